@@ -1,0 +1,170 @@
+// Adaptive sliding-mode controller with two SRWNNs (Section 3.3):
+//   tau = Mhat h^-1 (-K s - fhat),  fhat = [y_SRWNN1, y_SRWNN2]       eq. (29)
+//   W'  = Gamma f'(W)^T s - sigma Gamma ||s|| W                       eq. (30)
+// Eq. (30) is discretised by forward Euler at the control period dt; network i
+// only drives output i, so f'(W)^T s is dy_i/dw_i s_i for each network.
+// Network inputs: x = [v1, v2, kappa1, kappa2] (optionally scaled element-wise).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "wmr/control_output.hpp"
+#include "wmr/robot_parameters.hpp"
+#include "wmr/srwnn.hpp"
+#include "wmr/status.hpp"
+#include "wmr/tracking.hpp"
+#include "wmr/types.hpp"
+
+namespace wmr {
+
+template <class Scalar>
+struct AsmcConfig {
+  TrackingConfig<Scalar> tracking{};                ///< r, b, C, Lambda, zeta_dot source
+  Vector2<Scalar> K = Vector2<Scalar>(6, 6);        ///< diag(K), eq. (29)
+  Scalar Gamma{0.005};                              ///< tuning gain, eq. (30)
+  Scalar sigma{0.15};                               ///< sigma-modification, eq. (30)
+  Scalar dt{0.001};                                 ///< control period (s)
+  Matrix2<Scalar> M_hat = Matrix2<Scalar>::Zero();  ///< Mhat (set by from_robot)
+  Eigen::Matrix<Scalar, 4, 1> input_scale = Eigen::Matrix<Scalar, 4, 1>::Ones();  ///< x_k <- scale_k x_k
+  WeightInit init{WeightInit::ZeroOutput};
+  std::uint64_t seed{1};
+  Scalar dilation_floor{1e-3};                      ///< |vs| >= floor (projection; not in the paper)
+  Scalar weight_norm_max{1e4};                      ///< ||w_i|| bound (projection; not in the paper)
+  Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
+
+  /// The paper's Section 4 settings for a robot: Mhat = ratio M, K = 6, Lambda = 2.
+  static AsmcConfig from_robot(const RobotParameters<Scalar>& p, Scalar C = Scalar(0.5),
+                               Scalar mhat_ratio = Scalar(0.8)) noexcept {
+    AsmcConfig c;
+    c.tracking.r = p.r;
+    c.tracking.b = p.b;
+    c.tracking.C = C;
+    c.M_hat = mhat_ratio * ReducedDynamics<Scalar>::from(p).M();
+    return c;
+  }
+};
+
+template <class Scalar, int ProductNodes = 1>
+class Asmc {
+ public:
+  using Network = Srwnn<Scalar, 4, ProductNodes>;
+  using Config = AsmcConfig<Scalar>;
+  static constexpr bool kEstimatesF = true;
+
+  Asmc() noexcept = default;
+  explicit Asmc(const Config& cfg) noexcept { init(cfg); }
+
+  /// Set the configuration and draw the initial weights (CMSIS-style init).
+  void init(const Config& cfg) noexcept {
+    cfg_ = cfg;
+    invert2(cfg_.M_hat, M_hat_inv_);
+    reset();
+  }
+
+  /// Back to the initial weights (same seed), empty memory, zero torque.
+  void reset() noexcept {
+    SplitMix64 rng(cfg_.seed);
+    for (Network& n : nets_) {
+      n.initialise(cfg_.init, rng);
+      n.project_dilations(cfg_.dilation_floor);
+    }
+    for (int i = 0; i < 2; ++i) initial_[i] = nets_[i].weights();
+    last_tau_.setZero();
+  }
+
+  /// One control period: measurement and reference at t_k in, torque out.
+  StepStatus step(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
+                  ControlOutput<Scalar>& out) noexcept {
+    StepStatus st;
+    if (!all_finite(m, ref)) {  // hold the last good torque; learn nothing
+      st.set(Fault::NonFiniteInput);
+      return finish(out, last_tau_, st);
+    }
+    compute_tracking(cfg_.tracking, m, ref, ts_, st);
+
+    typename Network::InputVector x;
+    x << m.wheel_rates[0], m.wheel_rates[1], ts_.kappa[0], ts_.kappa[1];
+    x = x.cwiseProduct(cfg_.input_scale);
+    Vector2<Scalar> fhat(nets_[0].forward(x), nets_[1].forward(x));
+
+    // eq. (29): tau = Mhat h^-1 (-K s - fhat)
+    const Vector2<Scalar> u = -cfg_.K.cwiseProduct(ts_.s) - fhat;
+    ControlVector<Scalar> tau = cfg_.M_hat * (ts_.h_inv * u);
+    if (!tau.allFinite() || !fhat.allFinite()) {
+      st.set(Fault::NonFiniteOutput);
+      restore_initial_weights(st);
+      out.fhat.setZero();
+      return finish(out, last_tau_, st);
+    }
+    out.fhat = fhat;
+
+    // eq. (30): online tuning with sigma-modification, forward Euler over dt.
+    const Scalar s_norm = ts_.s.norm();
+    for (int i = 0; i < 2; ++i) {
+      nets_[i].gradient(grad_);
+      typename Network::WeightVector& w = nets_[i].weights();
+      w += (cfg_.dt * cfg_.Gamma) * (ts_.s[i] * grad_ - (cfg_.sigma * s_norm) * w);
+      if (nets_[i].project_dilations(cfg_.dilation_floor)) st.set(Fault::DilationProjected);
+      const Scalar n = w.norm();
+      if (!(n <= cfg_.weight_norm_max)) {
+        if (std::isfinite(n)) {
+          w *= cfg_.weight_norm_max / n;
+          st.set(Fault::WeightClamped);
+        } else {
+          restore_initial_weights(st);
+          break;
+        }
+      }
+      nets_[i].commit_memory();
+    }
+    return finish(out, tau, st);
+  }
+
+  const Config& config() const noexcept { return cfg_; }
+  const TrackingState<Scalar>& tracking() const noexcept { return ts_; }
+  const Matrix2<Scalar>& M_hat_inverse() const noexcept { return M_hat_inv_; }
+  const Network& network(int i) const noexcept { return nets_[i]; }
+  Network& network(int i) noexcept { return nets_[i]; }
+
+  /// Norm of all weights of both networks.
+  Scalar weight_norm() const noexcept {
+    return std::sqrt(nets_[0].weights().squaredNorm() + nets_[1].weights().squaredNorm());
+  }
+
+ private:
+  StepStatus finish(ControlOutput<Scalar>& out, ControlVector<Scalar> tau, StepStatus st) noexcept {
+    for (int i = 0; i < 2; ++i) {
+      if (tau[i] > cfg_.tau_max) {
+        tau[i] = cfg_.tau_max;
+        st.set(Fault::TorqueLimited);
+      } else if (tau[i] < -cfg_.tau_max) {
+        tau[i] = -cfg_.tau_max;
+        st.set(Fault::TorqueLimited);
+      }
+    }
+    last_tau_ = tau;
+    out.tau = tau;
+    out.status = st;
+    return st;
+  }
+
+  void restore_initial_weights(StepStatus& st) noexcept {
+    for (int i = 0; i < 2; ++i) {
+      nets_[i].weights() = initial_[i];
+      nets_[i].reset_memory();
+    }
+    st.set(Fault::WeightReset);
+  }
+
+  Config cfg_{};
+  Matrix2<Scalar> M_hat_inv_ = Matrix2<Scalar>::Identity();
+  Network nets_[2];
+  typename Network::WeightVector initial_[2];
+  typename Network::WeightVector grad_;
+  TrackingState<Scalar> ts_{};
+  ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
+};
+
+}  // namespace wmr

@@ -1,0 +1,73 @@
+// The total uncertainty tau_d of eq. (13): unknown bounded external
+// disturbance torques on the wheels. Section 4 uses
+//   tau_d = [3 + sin(0.5 t), 2.5 + cos(0.4 t)] (N m).
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "wmr/types.hpp"
+
+namespace wmr {
+
+/// tau_d,i(t) = offset_i + sin_amp_i sin(omega_i t) + cos_amp_i cos(omega_i t).
+template <class Scalar>
+class Disturbance {
+ public:
+  static Disturbance none() noexcept { return Disturbance(); }
+
+  /// Section 4: tau_d = [3 + sin(0.5 t), 2.5 + cos(0.4 t)].
+  static Disturbance paper() noexcept {
+    Disturbance d;
+    d.offset_ << Scalar(3), Scalar(2.5);
+    d.sin_amp_ << Scalar(1), Scalar(0);
+    d.cos_amp_ << Scalar(0), Scalar(1);
+    d.omega_ << Scalar(0.5), Scalar(0.4);
+    d.active_ = true;
+    return d;
+  }
+
+  /// Multiply the whole disturbance by k.
+  Disturbance scaled(Scalar k) const noexcept {
+    Disturbance d = *this;
+    d.offset_ *= k;
+    d.sin_amp_ *= k;
+    d.cos_amp_ *= k;
+    return d;
+  }
+
+  /// Add a constant step `delta` from time t_step on (fault injection).
+  Disturbance with_step(Scalar t_step, const Vector2<Scalar>& delta) const noexcept {
+    Disturbance d = *this;
+    d.step_time_ = t_step;
+    d.step_ = delta;
+    d.active_ = true;
+    return d;
+  }
+
+  bool active() const noexcept { return active_; }
+
+  Vector2<Scalar> operator()(Scalar t) const noexcept {
+    Vector2<Scalar> out = Vector2<Scalar>::Zero();
+    if (!active_) return out;
+    for (int i = 0; i < 2; ++i) {
+      const Scalar wt = omega_[i] * t;
+      out[i] = offset_[i];
+      if (sin_amp_[i] != Scalar(0)) out[i] += sin_amp_[i] * std::sin(wt);
+      if (cos_amp_[i] != Scalar(0)) out[i] += cos_amp_[i] * std::cos(wt);
+    }
+    if (t >= step_time_) out += step_;
+    return out;
+  }
+
+ private:
+  Vector2<Scalar> offset_ = Vector2<Scalar>::Zero();
+  Vector2<Scalar> sin_amp_ = Vector2<Scalar>::Zero();
+  Vector2<Scalar> cos_amp_ = Vector2<Scalar>::Zero();
+  Vector2<Scalar> omega_ = Vector2<Scalar>::Zero();
+  Vector2<Scalar> step_ = Vector2<Scalar>::Zero();
+  Scalar step_time_{std::numeric_limits<Scalar>::infinity()};
+  bool active_{false};
+};
+
+}  // namespace wmr

@@ -1,0 +1,130 @@
+// The slipping differential-drive robot: kinematics (5) with longitudinal and
+// lateral slip and the reduced dynamics (13), corrected as in MODEL-NOTES.md:
+//   Omega = r (v1 + v2)/2 + (gdR + gdL)/2,  w = r (v1 - v2)/(2b) + (gdR - gdL)/(2b)
+//   x_M' = Omega cos(th) - etad sin(th),  y_M' = Omega sin(th) + etad cos(th),  th' = w
+//   M v' + B(w) v + Q gdd + (1/r) B(w) gd + Cc w etad [1;1] + G etadd + tau_d(t) = tau
+// The torque is an input held by the caller (zero-order hold over a step).
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Core>
+
+#include "wmr/disturbance.hpp"
+#include "wmr/robot_parameters.hpp"
+#include "wmr/slip.hpp"
+#include "wmr/types.hpp"
+
+namespace wmr {
+
+/// Plant state: the pose of M, the wheel rates, and (for logging) the slip
+/// coordinates, which start at 0 and are integrated from the slip rates.
+template <class Scalar>
+using StateVector = Eigen::Matrix<Scalar, 8, 1>;
+
+namespace state {
+enum Index : int { kX = 0, kY = 1, kTheta = 2, kPhidotR = 3, kPhidotL = 4, kGammaR = 5, kGammaL = 6, kEta = 7 };
+}
+
+/// Everything exogenous at one instant: slips (rates, accelerations) and tau_d.
+template <class Scalar>
+struct ExogenousSample {
+  SlipSample<Scalar> slip;
+  Vector2<Scalar> tau_d = Vector2<Scalar>::Zero();
+};
+
+template <class Scalar>
+class SlippingWmr {
+ public:
+  SlippingWmr() noexcept : SlippingWmr(RobotParameters<Scalar>::table1()) {}
+  explicit SlippingWmr(const RobotParameters<Scalar>& p, const SlipProfile<Scalar>& slip = SlipProfile<Scalar>::none(),
+                       const Disturbance<Scalar>& dist = Disturbance<Scalar>::none()) noexcept
+      : params_(p), dyn_(ReducedDynamics<Scalar>::from(p)), slip_(slip), dist_(dist) {
+    invert2(dyn_.M(), M_inv_);
+    half_r_ = p.r / Scalar(2);
+    r_over_2b_ = p.r / (Scalar(2) * p.b);
+    inv_2b_ = Scalar(1) / (Scalar(2) * p.b);
+  }
+
+  /// The torque held over the next integration step (zero-order hold).
+  void set_torque(const ControlVector<Scalar>& tau) noexcept { tau_ = tau; }
+  const ControlVector<Scalar>& torque() const noexcept { return tau_; }
+
+  /// Slips and disturbance at t. The last evaluation is cached: RK4's two
+  /// mid-point stages, and the measurement and first stage, share a time.
+  const ExogenousSample<Scalar>& exogenous(Scalar t) noexcept {
+    if (!(t == cache_t_)) {
+      cache_.slip = slip_(t);
+      cache_.tau_d = dist_(t);
+      cache_t_ = t;
+    }
+    return cache_;
+  }
+
+  /// Rate of the pose (x_M', y_M', theta') at state x and time t: eq. (5).
+  Vector3<Scalar> pose_rate(const StateVector<Scalar>& x, Scalar t) noexcept {
+    const ExogenousSample<Scalar>& ex = exogenous(t);
+    const Scalar c = std::cos(x[state::kTheta]), s = std::sin(x[state::kTheta]);
+    return pose_rate(x, ex, c, s);
+  }
+
+  /// Wheel accelerations v' under torque tau: eq. (13) solved with M^-1.
+  Vector2<Scalar> wheel_acceleration(const StateVector<Scalar>& x, const ExogenousSample<Scalar>& ex,
+                                     const ControlVector<Scalar>& tau) const noexcept {
+    const Vector2<Scalar> v(x[state::kPhidotR], x[state::kPhidotL]);
+    const Vector2<Scalar> gd(ex.slip.rate[0], ex.slip.rate[1]);
+    const Vector2<Scalar> gdd(ex.slip.accel[0], ex.slip.accel[1]);
+    const Scalar etad = ex.slip.rate[2], etadd = ex.slip.accel[2];
+    const Scalar w = yaw_rate(v, gd);
+    // B(w) v + (1/r) B(w) gd = Bc w J (v + gd/r)
+    const Vector2<Scalar> Bterm = (dyn_.Bc * w) * apply_J(Vector2<Scalar>(v + dyn_.inv_r * gd));
+    const Vector2<Scalar> Qgdd(dyn_.Q1 * gdd[0] + dyn_.Q2 * gdd[1], dyn_.Q2 * gdd[0] + dyn_.Q1 * gdd[1]);
+    const Scalar Cterm = dyn_.Cc * w * etad;
+    const Scalar Gterm = dyn_.Gc * etadd;
+    const Vector2<Scalar> rhs(tau[0] - Bterm[0] - Qgdd[0] - Cterm - Gterm - ex.tau_d[0],
+                              tau[1] - Bterm[1] - Qgdd[1] - Cterm + Gterm - ex.tau_d[1]);
+    return M_inv_ * rhs;
+  }
+
+  /// The system function for the stepper: dxdt = f(x, t) with the held torque.
+  void operator()(const StateVector<Scalar>& x, StateVector<Scalar>& dxdt, Scalar t) noexcept {
+    const ExogenousSample<Scalar>& ex = exogenous(t);
+    const Scalar c = std::cos(x[state::kTheta]), s = std::sin(x[state::kTheta]);
+    dxdt.template head<3>() = pose_rate(x, ex, c, s);
+    dxdt.template segment<2>(state::kPhidotR) = wheel_acceleration(x, ex, tau_);
+    dxdt.template tail<3>() = ex.slip.rate;
+  }
+
+  const RobotParameters<Scalar>& parameters() const noexcept { return params_; }
+  const ReducedDynamics<Scalar>& dynamics() const noexcept { return dyn_; }
+  const SlipProfile<Scalar>& slip() const noexcept { return slip_; }
+  const Disturbance<Scalar>& disturbance() const noexcept { return dist_; }
+
+  /// True yaw rate w = mu + vt (eq. 4).
+  Scalar yaw_rate(const Vector2<Scalar>& v, const Vector2<Scalar>& gd) const noexcept {
+    return r_over_2b_ * (v[0] - v[1]) + inv_2b_ * (gd[0] - gd[1]);
+  }
+
+ private:
+  Vector3<Scalar> pose_rate(const StateVector<Scalar>& x, const ExogenousSample<Scalar>& ex, Scalar c,
+                            Scalar s) const noexcept {
+    const Scalar v1 = x[state::kPhidotR], v2 = x[state::kPhidotL];
+    const Scalar gdR = ex.slip.rate[0], gdL = ex.slip.rate[1], etad = ex.slip.rate[2];
+    const Scalar Omega = half_r_ * (v1 + v2) + Scalar(0.5) * (gdR + gdL);  // eq. (3)
+    const Scalar w = r_over_2b_ * (v1 - v2) + inv_2b_ * (gdR - gdL);      // eq. (4)
+    return Vector3<Scalar>(Omega * c - etad * s, Omega * s + etad * c, w);
+  }
+
+  RobotParameters<Scalar> params_;
+  ReducedDynamics<Scalar> dyn_;
+  SlipProfile<Scalar> slip_;
+  Disturbance<Scalar> dist_;
+  Matrix2<Scalar> M_inv_ = Matrix2<Scalar>::Identity();
+  Scalar half_r_{}, r_over_2b_{}, inv_2b_{};
+  ControlVector<Scalar> tau_ = ControlVector<Scalar>::Zero();
+  ExogenousSample<Scalar> cache_{};
+  Scalar cache_t_{std::numeric_limits<Scalar>::quiet_NaN()};
+};
+
+}  // namespace wmr

@@ -1,0 +1,148 @@
+// Self-recurrent wavelet neural network (SRWNN), eqs. (14)-(15):
+//   z_jk = (x_k + rho_jk phi_jk(N-1) - beta_jk) / vs_jk,   phi(z) = -z exp(-z^2/2)
+//   y    = sum_j v_j prod_k phi(z_jk) + sum_k a_k x_k
+// with the weight vector w = [a, beta, vs, rho, v] (eq. 15) and the analytic
+// Jacobian dy/dw used by the tuning law (30). phi(N-1) is the self-feedback
+// memory: the wavelet values of the previous control step (0 at start). The
+// Jacobian holds it constant (MODEL-NOTES.md).
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "wmr/random.hpp"
+
+namespace wmr {
+
+enum class WeightInit {
+  /// a = 0, v = 0 (zero initial output), beta and vs U[0,1], rho = 0. Default:
+  /// the paper's all-U[0,1] choice diverges for most seeds (MODEL-NOTES.md).
+  ZeroOutput,
+  /// The paper's choice: every weight U[0,1] except rho = 0. Known to diverge.
+  Paper,
+};
+
+template <class Scalar, int Inputs, int ProductNodes>
+class Srwnn {
+  static_assert(Inputs > 0 && ProductNodes > 0, "an SRWNN needs inputs and product nodes");
+
+ public:
+  static constexpr int kInputs = Inputs;
+  static constexpr int kProductNodes = ProductNodes;
+  /// N_i linear weights a, N_i N_v each of beta, vs, rho, and N_v output weights v.
+  static constexpr int kWeights = Inputs + 3 * Inputs * ProductNodes + ProductNodes;
+
+  using InputVector = Eigen::Matrix<Scalar, Inputs, 1>;
+  using WeightVector = Eigen::Matrix<Scalar, kWeights, 1>;
+  /// Row j = product node, column k = input.
+  using WaveletMatrix = Eigen::Matrix<Scalar, ProductNodes, Inputs, Eigen::RowMajor>;
+
+  // Offsets of each block in w = [a, beta, vs, rho, v].
+  static constexpr int kA = 0;
+  static constexpr int kBeta = Inputs;
+  static constexpr int kDilation = Inputs + Inputs * ProductNodes;
+  static constexpr int kRho = Inputs + 2 * Inputs * ProductNodes;
+  static constexpr int kV = Inputs + 3 * Inputs * ProductNodes;
+
+  Srwnn() noexcept {
+    weights_.setZero();
+    z_.setZero();
+    dphi_.setZero();
+    reset_memory();
+  }
+
+  /// Draw the initial weights from `rng` (in weight-vector order) and clear the memory.
+  void initialise(WeightInit scheme, SplitMix64& rng) noexcept {
+    weights_.setZero();
+    for (int i = kBeta; i < kRho; ++i) weights_[i] = Scalar(rng.uniform01());  // beta, vs
+    if (scheme == WeightInit::Paper) {
+      for (int k = 0; k < Inputs; ++k) weights_[kA + k] = Scalar(rng.uniform01());
+      for (int j = 0; j < ProductNodes; ++j) weights_[kV + j] = Scalar(rng.uniform01());
+    }
+    reset_memory();
+  }
+
+  void reset_memory() noexcept { phi_prev_.setZero(); phi_.setZero(); }
+
+  /// Eq. (14): output for input x; caches the wavelet layer for gradient().
+  Scalar forward(const InputVector& x) noexcept {
+    x_ = x;
+    Scalar y = Scalar(0);
+    for (int k = 0; k < Inputs; ++k) y += weights_[kA + k] * x[k];
+    for (int j = 0; j < ProductNodes; ++j) {
+      Scalar prod = Scalar(1);
+      for (int k = 0; k < Inputs; ++k) {
+        const int i = j * Inputs + k;
+        const Scalar z = (x[k] + weights_[kRho + i] * phi_prev_(j, k) - weights_[kBeta + i]) /
+                         weights_[kDilation + i];
+        const Scalar g = std::exp(Scalar(-0.5) * z * z);
+        z_(j, k) = z;
+        phi_(j, k) = -z * g;               // mother wavelet phi(z) = -z exp(-z^2/2)
+        dphi_(j, k) = (z * z - Scalar(1)) * g;  // phi'(z)
+        prod *= phi_(j, k);
+      }
+      P_[j] = prod;
+      y += weights_[kV + j] * prod;
+    }
+    return y;
+  }
+
+  /// dy/dw at the point of the last forward() (phi(N-1) held constant):
+  ///   dy/da_k = x_k, dy/dv_j = P_j, dy/dbeta_jk = -D_jk/vs_jk,
+  ///   dy/dvs_jk = -D_jk z_jk/vs_jk, dy/drho_jk = D_jk phi_jk(N-1)/vs_jk,
+  ///   D_jk = v_j phi'(z_jk) prod_{l != k} phi_jl.
+  void gradient(WeightVector& g) const noexcept {
+    for (int k = 0; k < Inputs; ++k) g[kA + k] = x_[k];
+    for (int j = 0; j < ProductNodes; ++j) {
+      g[kV + j] = P_[j];
+      // prod_{l != k} phi_jl by prefix/suffix products (no division: phi may be 0).
+      Scalar prefix[Inputs];
+      Scalar run = Scalar(1);
+      for (int k = 0; k < Inputs; ++k) {
+        prefix[k] = run;
+        run *= phi_(j, k);
+      }
+      Scalar suffix = Scalar(1);
+      for (int k = Inputs - 1; k >= 0; --k) {
+        const int i = j * Inputs + k;
+        const Scalar inv_vs = Scalar(1) / weights_[kDilation + i];
+        const Scalar D = weights_[kV + j] * prefix[k] * suffix * dphi_(j, k);
+        g[kBeta + i] = -D * inv_vs;
+        g[kDilation + i] = -D * z_(j, k) * inv_vs;
+        g[kRho + i] = D * phi_prev_(j, k) * inv_vs;
+        suffix *= phi_(j, k);
+      }
+    }
+  }
+
+  /// End of a control step: the wavelet values become the self-feedback memory.
+  void commit_memory() noexcept { phi_prev_ = phi_; }
+
+  /// Keep every dilation at least `floor` away from 0 (sign kept; 0 goes to +floor).
+  /// Returns true if any dilation was moved.
+  bool project_dilations(Scalar floor) noexcept {
+    bool moved = false;
+    for (int i = kDilation; i < kRho; ++i) {
+      const Scalar d = weights_[i];
+      if (!(d >= floor || d <= -floor)) {
+        weights_[i] = (d < Scalar(0)) ? -floor : floor;
+        moved = true;
+      }
+    }
+    return moved;
+  }
+
+  const WeightVector& weights() const noexcept { return weights_; }
+  WeightVector& weights() noexcept { return weights_; }
+  const WaveletMatrix& memory() const noexcept { return phi_prev_; }
+  const WaveletMatrix& wavelets() const noexcept { return phi_; }
+
+ private:
+  WeightVector weights_;
+  WaveletMatrix phi_prev_, phi_, z_, dphi_;
+  Eigen::Matrix<Scalar, ProductNodes, 1> P_ = Eigen::Matrix<Scalar, ProductNodes, 1>::Zero();
+  InputVector x_ = InputVector::Zero();
+};
+
+}  // namespace wmr

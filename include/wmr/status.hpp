@@ -1,0 +1,32 @@
+// Step status: what a controller step detected and how it was handled.
+// Steps never throw; they return these flags (Ruckig-style result) and the
+// torque they return is always finite.
+#pragma once
+
+#include <cstdint>
+
+namespace wmr {
+
+enum class Fault : std::uint32_t {
+  NonFiniteInput = 1u << 0,     ///< NaN/Inf in the measurement or reference: last good torque held
+  SingularH = 1u << 1,          ///< |zeta1| below its floor: h regularised (Remark 2)
+  NonFiniteOutput = 1u << 2,    ///< the law gave NaN/Inf: last good torque held, networks reset
+  DilationProjected = 1u << 3,  ///< a wavelet dilation was pushed back from 0
+  WeightReset = 1u << 4,        ///< non-finite weights: networks restored to their initial weights
+  WeightClamped = 1u << 5,      ///< weight vector scaled back onto its norm bound
+  TorqueLimited = 1u << 6,      ///< torque saturated at tau_max
+};
+
+struct StepStatus {
+  std::uint32_t flags = 0;
+
+  constexpr bool ok() const noexcept { return flags == 0; }
+  constexpr bool has(Fault f) const noexcept { return (flags & static_cast<std::uint32_t>(f)) != 0; }
+  constexpr void set(Fault f) noexcept { flags |= static_cast<std::uint32_t>(f); }
+  /// True when the step could not run the control law on this measurement.
+  constexpr bool degraded() const noexcept {
+    return has(Fault::NonFiniteInput) || has(Fault::NonFiniteOutput) || has(Fault::WeightReset);
+  }
+};
+
+}  // namespace wmr

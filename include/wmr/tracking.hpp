@@ -1,0 +1,117 @@
+// The tracking output shared by both controllers (Section 3): the point P at
+// distance C ahead of M follows the target D.
+//   zeta = R^T (p_D - p_M)                                    eq. (16)
+//   zeta_dd = h v' + Psi1 + Psi2                              eq. (17), h as corrected
+//   e = zeta - [C; 0],  s = edot + Lambda e                   eq. (18)
+//   kappa = h^-1 (Lambda edot + Psi1)                         eq. (19)
+//   Psi1 = mu J (zeta_dot + R^T pD_dot) + R^T pD_dd,  mu = r (v1 - v2)/(2b)   (known part)
+// det h = -zeta1 r^2/(2b): h is singular at zeta1 = 0 (Remark 2).
+#pragma once
+
+#include <cmath>
+
+#include "wmr/status.hpp"
+#include "wmr/trajectory.hpp"
+#include "wmr/types.hpp"
+
+namespace wmr {
+
+/// What the controller measures (MODEL-NOTES "Measurements"): the pose of M,
+/// its rate (e.g. differentiated localisation: it contains the slip), and the
+/// wheel rates from the encoders. Never the slips or tau_d.
+template <class Scalar>
+struct Measurement {
+  Vector3<Scalar> pose = Vector3<Scalar>::Zero();       ///< x_M, y_M, theta
+  Vector3<Scalar> pose_rate = Vector3<Scalar>::Zero();  ///< x_M', y_M', theta'
+  WheelRates<Scalar> wheel_rates = WheelRates<Scalar>::Zero();
+};
+
+/// Where the controller takes zeta_dot from.
+enum class ZetaDotSource {
+  PoseRate,  ///< zeta_dot = w J zeta + R^T (pD_dot - pM_dot) from the measured pose rate (default)
+  Encoders,  ///< zeta_dot = h v + R^T pD_dot: encoders only, blind to slip
+};
+
+/// Geometry and gains of the tracking output.
+template <class Scalar>
+struct TrackingConfig {
+  Scalar r{0.15};                                    ///< wheel radius (m)
+  Scalar b{0.3};                                     ///< half wheel separation (m)
+  Scalar C{0.5};                                     ///< look-ahead distance of P (m)
+  Vector2<Scalar> Lambda = Vector2<Scalar>(2, 2);    ///< diag(Lambda), eq. (18)
+  ZetaDotSource zeta_dot_source = ZetaDotSource::PoseRate;
+  Scalar zeta1_floor{0.05};  ///< |zeta1| below this regularises h (sign kept)
+};
+
+template <class Scalar>
+struct TrackingState {
+  Vector2<Scalar> zeta = Vector2<Scalar>::Zero();
+  Vector2<Scalar> zeta_dot = Vector2<Scalar>::Zero();
+  Vector2<Scalar> e = Vector2<Scalar>::Zero();
+  Vector2<Scalar> s = Vector2<Scalar>::Zero();
+  Vector2<Scalar> kappa = Vector2<Scalar>::Zero();
+  Vector2<Scalar> Psi1 = Vector2<Scalar>::Zero();
+  Vector2<Scalar> RT_pD_dot = Vector2<Scalar>::Zero();  ///< R^T pD_dot
+  Matrix2<Scalar> h = Matrix2<Scalar>::Zero();
+  Matrix2<Scalar> h_inv = Matrix2<Scalar>::Zero();
+  Scalar mu{};                ///< r (v1 - v2)/(2b)
+};
+
+/// True when every entry of the measurement and the reference is finite.
+template <class Scalar>
+inline bool all_finite(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref) noexcept {
+  return m.pose.allFinite() && m.pose_rate.allFinite() && m.wheel_rates.allFinite() && ref.p.allFinite() &&
+         ref.pd.allFinite() && ref.pdd.allFinite();
+}
+
+/// Compute zeta, h, Psi1, s and kappa. Sets Fault::SingularH when |zeta1| is
+/// below its floor (h is then built with zeta1 = +-floor, so h^-1 stays bounded).
+template <class Scalar>
+inline void compute_tracking(const TrackingConfig<Scalar>& cfg, const Measurement<Scalar>& m,
+                             const TrajectoryPoint<Scalar>& ref, TrackingState<Scalar>& ts,
+                             StepStatus& status) noexcept {
+  const Scalar c = std::cos(m.pose[2]), s = std::sin(m.pose[2]);
+  const Vector2<Scalar> dp(ref.p[0] - m.pose[0], ref.p[1] - m.pose[1]);
+  ts.zeta << c * dp[0] + s * dp[1], -s * dp[0] + c * dp[1];  // eq. (16)
+  ts.RT_pD_dot << c * ref.pd[0] + s * ref.pd[1], -s * ref.pd[0] + c * ref.pd[1];
+  const Vector2<Scalar> RT_pD_dd(c * ref.pdd[0] + s * ref.pdd[1], -s * ref.pdd[0] + c * ref.pdd[1]);
+  const Scalar v1 = m.wheel_rates[0], v2 = m.wheel_rates[1];
+  const Scalar half_r = cfg.r / Scalar(2), inv_b = Scalar(1) / cfg.b;
+  ts.mu = cfg.r * (v1 - v2) / (Scalar(2) * cfg.b);
+
+  // h of eq. (17), corrected: h = [[(z2/b - 1) r/2, -(z2/b + 1) r/2], [-z1 r/(2b), z1 r/(2b)]]
+  const Scalar z2b = ts.zeta[1] * inv_b;
+  ts.h(0, 0) = (z2b - Scalar(1)) * half_r;
+  ts.h(0, 1) = -(z2b + Scalar(1)) * half_r;
+  ts.h(1, 0) = -ts.zeta[0] * half_r * inv_b;
+  ts.h(1, 1) = ts.zeta[0] * half_r * inv_b;
+
+  if (cfg.zeta_dot_source == ZetaDotSource::PoseRate) {
+    const Vector2<Scalar> RT_pM_dot(c * m.pose_rate[0] + s * m.pose_rate[1], -s * m.pose_rate[0] + c * m.pose_rate[1]);
+    ts.zeta_dot = m.pose_rate[2] * apply_J(ts.zeta) + ts.RT_pD_dot - RT_pM_dot;
+  } else {
+    ts.zeta_dot = ts.h * m.wheel_rates + ts.RT_pD_dot;
+  }
+
+  // h^-1 in closed form; det h = -zeta1 r^2/(2b). Regularise near zeta1 = 0.
+  Scalar z1 = ts.zeta[0];
+  if (!(z1 >= cfg.zeta1_floor || z1 <= -cfg.zeta1_floor)) {
+    z1 = (z1 < Scalar(0)) ? -cfg.zeta1_floor : cfg.zeta1_floor;
+    status.set(Fault::SingularH);
+  }
+  const Scalar h10 = -z1 * half_r * inv_b, h11 = z1 * half_r * inv_b;
+  const Scalar inv_det = Scalar(1) / (ts.h(0, 0) * h11 - ts.h(0, 1) * h10);
+  ts.h_inv(0, 0) = h11 * inv_det;
+  ts.h_inv(0, 1) = -ts.h(0, 1) * inv_det;
+  ts.h_inv(1, 0) = -h10 * inv_det;
+  ts.h_inv(1, 1) = ts.h(0, 0) * inv_det;
+
+  ts.e << ts.zeta[0] - cfg.C, ts.zeta[1];                           // eq. (18)
+  ts.Psi1 = ts.mu * apply_J(Vector2<Scalar>(ts.zeta_dot + ts.RT_pD_dot)) + RT_pD_dd;
+  const Vector2<Scalar> Le = cfg.Lambda.cwiseProduct(ts.e);
+  const Vector2<Scalar> Led = cfg.Lambda.cwiseProduct(ts.zeta_dot);  // edot = zeta_dot
+  ts.s = ts.zeta_dot + Le;
+  ts.kappa = ts.h_inv * (Led + ts.Psi1);                           // eq. (19)
+}
+
+}  // namespace wmr

@@ -1,0 +1,38 @@
+// Fixed-size Eigen types named for what they hold, shared by every core header.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace wmr {
+
+template <class Scalar> using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
+template <class Scalar> using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+template <class Scalar> using Matrix2 = Eigen::Matrix<Scalar, 2, 2>;
+
+/// Wheel torques [tau_R, tau_L] (N m): the control input of eq. (13).
+template <class Scalar> using ControlVector = Vector2<Scalar>;
+/// Wheel rates v = [phidot_R, phidot_L] (rad/s), eq. (11).
+template <class Scalar> using WheelRates = Vector2<Scalar>;
+
+/// J = [[0, 1], [-1, 0]] applied to a 2-vector: J u = [u2, -u1].
+/// It appears in B(w) = Bc w J (eq. 13) and in d/dt R^T = w J R^T.
+template <class Scalar>
+inline Vector2<Scalar> apply_J(const Vector2<Scalar>& u) noexcept {
+  return Vector2<Scalar>(u.y(), -u.x());
+}
+
+/// Inverse of a 2x2 matrix in closed form; returns false (and leaves `inv`
+/// untouched) when |det| <= tiny, so callers can report a singular matrix.
+template <class Scalar>
+inline bool invert2(const Matrix2<Scalar>& m, Matrix2<Scalar>& inv, Scalar tiny = Scalar(0)) noexcept {
+  const Scalar det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+  if (!(det > tiny || det < -tiny)) return false;  // also false for NaN
+  const Scalar id = Scalar(1) / det;
+  inv(0, 0) = m(1, 1) * id;
+  inv(0, 1) = -m(0, 1) * id;
+  inv(1, 0) = -m(1, 0) * id;
+  inv(1, 1) = m(0, 0) * id;
+  return true;
+}
+
+}  // namespace wmr

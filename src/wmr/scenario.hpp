@@ -1,0 +1,82 @@
+// A scenario: one fixed-step closed-loop simulation as wmr_sim runs it (robot,
+// trajectory, controller and its gains, slips, disturbance), with its CSV
+// output and summary metrics. Compiled once here for both scalar types and the
+// supported numbers of product nodes, shared by the apps.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "wmr/metrics.hpp"
+#include "wmr/robot_parameters.hpp"
+#include "wmr/srwnn.hpp"
+#include "wmr/tracking.hpp"
+#include "wmr/trajectory.hpp"
+
+namespace wmr {
+namespace io {
+class CsvWriter;
+}
+
+enum class ControllerKind { Asmc, FeedbackLinearization };
+enum class ScalarKind { Double, Float };
+
+struct Scenario {
+  TrajectoryKind trajectory = TrajectoryKind::Circle;
+  ControllerKind controller = ControllerKind::Asmc;
+  ScalarKind scalar = ScalarKind::Double;
+  double duration = 40.0;  ///< s
+  double dt = 1e-3;        ///< control period = RK4 step (s)
+  RobotParameters<double> robot = RobotParameters<double>::table1();
+  double C = 0.5;          ///< look-ahead of P (m)
+  bool slip = true;        ///< the "paper" slip profile
+  double slip_scale = 1.0;
+  bool disturbance = true;  ///< the paper's tau_d
+  double mhat_ratio = 0.8;  ///< Mhat = ratio M
+  WeightInit init = WeightInit::ZeroOutput;
+  std::uint64_t seed = 1;
+  double K[2] = {6, 6};
+  double Lambda[2] = {2, 2};
+  double Gamma = 0.005;
+  double sigma = 0.15;
+  int product_nodes = 1;  ///< 1, 2, 4 or 8
+  double tau_max = std::numeric_limits<double>::infinity();
+  double input_scale[4] = {1, 1, 1, 1};
+  ZetaDotSource zeta_dot = ZetaDotSource::PoseRate;
+  long long log_every = 1;  ///< CSV row every N control steps
+};
+
+/// Supported numbers of SRWNN product nodes (template instances compiled here).
+inline constexpr int kSupportedProductNodes[] = {1, 2, 4, 8, 16};
+
+/// Empty when the scenario is valid, else one line saying what is wrong.
+std::string validate(const Scenario& s);
+
+struct ScenarioResult {
+  TrackingMetrics metrics{};
+  std::int64_t steps = 0;          ///< control steps run
+  bool diverged = false;           ///< state non-finite or |e| > 1e3 m or |v| > 1e4 rad/s
+  double diverged_at = 0;          ///< s
+  bool interrupted = false;        ///< the stop flag was raised
+  std::uint32_t faults_seen = 0;   ///< OR of every step's fault flags
+  std::int64_t fault_steps = 0;    ///< steps with a degraded status (input/output faults, weight resets)
+  double max_weight_norm = 0;
+  double final_weight_norm = 0;
+};
+
+/// The CSV columns, in order (MODEL-NOTES / README).
+const std::vector<std::string>& csv_columns();
+
+/// Polled once per control step; returning true stops the run.
+using StopFn = bool (*)();
+
+/// Run the scenario. `csv` (may be null) gets the header and one row every
+/// log_every steps; `stop` (may be null) is polled every step.
+ScenarioResult run_scenario(const Scenario& s, io::CsvWriter* csv, StopFn stop = nullptr);
+
+const char* to_string(TrajectoryKind k);
+const char* to_string(ControllerKind k);
+
+}  // namespace wmr

@@ -1,0 +1,81 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One test program per header; each Catch2 test case becomes a ctest test.
+function(wmr_unit_test name)
+  add_executable(test_${name} test_${name}.cpp)
+  target_link_libraries(test_${name} PRIVATE wmr::core Catch2::Catch2WithMain wmr_warnings ${ARGN})
+  target_compile_definitions(test_${name} PRIVATE
+    WMR_DATA_DIR="${PROJECT_SOURCE_DIR}/data/" WMR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/")
+  catch_discover_tests(test_${name} TEST_PREFIX "${name}: ")
+endfunction()
+
+foreach(t robot_parameters rk4 plant slip trajectory srwnn tracking asmc feedback_linearization closed_loop metrics)
+  wmr_unit_test(${t})
+endforeach()
+
+if(WMR_BUILD_APPS)
+  wmr_unit_test(urdf wmr::tools)
+  wmr_unit_test(csv wmr::tools)
+
+  # wmr_sim: successful runs, then every refused input.
+  add_test(NAME "wmr_sim: runs, CSV layout, determinism"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_run.sh $<TARGET_FILE:wmr_sim>)
+
+  set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)
+  set(urdf_dir ${CMAKE_CURRENT_SOURCE_DIR}/data/urdf)
+  # name | regex the single error line must match | arguments, ^-separated (-o @OUT@ is added)
+  set(cli_cases
+    "unknown flag|--bogus|--bogus"
+    "unknown trajectory|--traj.*square|--traj^square"
+    "unknown controller|--controller.*pid|--controller^pid"
+    "negative duration|--duration must be a positive|--duration^-1"
+    "zero duration|--duration must be a positive|--duration^0"
+    "NaN duration|--duration must be a positive|--duration^nan"
+    "non-numeric duration|--duration|--duration^abc"
+    "NaN gain|--gain-k must be positive|--gain-k^nan"
+    "negative gain|--gain-k must be positive|--gain-k^-6"
+    "three gains|--gain-k|--gain-k^1^2^3"
+    "zero lambda|--lambda must be positive|--lambda^0"
+    "negative gamma|--gamma must be|--gamma^-0.1"
+    "NaN sigma|--sigma must be|--sigma^nan"
+    "zero log-every|--log-every must be at least 1|--log-every^0"
+    "zero mhat ratio|--mhat-ratio must be a positive number|--mhat-ratio^0"
+    "unknown slip|--slip.*wet|--slip^wet"
+    "negative slip scale|--slip-scale|--slip-scale^-1"
+    "unknown init|--init.*random|--init^random"
+    "unsupported product nodes|product nodes must be one of|--product-nodes^3"
+    "zero tau-max|--tau-max must be positive|--tau-max^0"
+    "two input scales|--input-scale takes 1 or 4|--input-scale^1^2"
+    "missing output directory|directory .*does not exist|-o^/nonexistent-dir/x.csv"
+    "output under a file|not a directory|-o^/etc/hostname/x.csv"
+    "missing robot file|no-such-robot.urdf|--robot^/nonexistent/no-such-robot.urdf"
+  )
+  foreach(c IN LISTS cli_cases)
+    string(REPLACE "|" ";" parts "${c}")
+    list(GET parts 0 name)
+    list(GET parts 1 regex)
+    list(GET parts 2 args)
+    string(REPLACE "^" ";" args "${args}")
+    set(extra -o @OUT@ --duration 0.1)
+    if("${args}" MATCHES "^-o;")
+      set(extra --duration 0.1)
+    elseif("${args}" MATCHES "^--duration;")
+      set(extra -o @OUT@)
+    endif()
+    add_test(NAME "wmr_sim refuses: ${name}"
+             COMMAND ${expect} "${regex}" -- $<TARGET_FILE:wmr_sim> ${extra} ${args})
+  endforeach()
+  # Bad robots through the CLI (the loader's own tests cover every case).
+  foreach(f IN ITEMS empty not_xml truncated xacro one_wheel)
+    if(EXISTS ${urdf_dir}/${f}.urdf)
+      add_test(NAME "wmr_sim refuses: robot ${f}.urdf"
+               COMMAND ${expect} "${f}.urdf" -- $<TARGET_FILE:wmr_sim> --duration 0.1 -o @OUT@ --robot ${urdf_dir}/${f}.urdf)
+    endif()
+  endforeach()
+
+  # An outside project finds the installed package and links wmr::core.
+  add_test(NAME "package: find_package(wmr) from an installed tree"
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+endif()

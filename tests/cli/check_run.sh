@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# check_run.sh WMR_SIM: successful runs of wmr_sim — the default output name
+# in the working directory, the exact CSV header and row count, --log-every,
+# stdout output, the summary line, bit-identical reruns, and an existing
+# output file replaced only by a complete one.
+set -eu
+sim=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+
+header='t,x_D,y_D,x_P,y_P,x_M,y_M,theta,e1,e2,s1,s2,tau_R,tau_L,phidot_R,phidot_L,gamma_R,gamma_L,eta,fhat1,fhat2,f1,f2,w_norm,status'
+
+# Default output name, robot found from the executable (not from this directory).
+"$sim" --traj circle --duration 2 2>err.txt || fail "default run failed: $(cat err.txt)"
+[ -f circle_asmc.csv ] || fail "circle_asmc.csv not written"
+[ "$(head -n1 circle_asmc.csv)" = "$header" ] || fail "header differs: $(head -n1 circle_asmc.csv)"
+rows=$(($(wc -l < circle_asmc.csv) - 1))
+[ "$rows" -eq 2000 ] || fail "expected 2000 rows (2 s at 1 kHz), got $rows"
+grep -Eq 'RMS \|e\| .* mean \|e\| last 5 s .* max \|tau\| .* 2000 steps, wall .* ms' err.txt || fail "summary line: $(cat err.txt)"
+sed -n 2p circle_asmc.csv | grep -q '^0,2,2,0.5,0,0,0,0,1.5,2,' || fail "first row: $(sed -n 2p circle_asmc.csv)"
+awk -F, 'NR>1 && NF!=25 {bad=1} END {exit bad}' circle_asmc.csv || fail "a row without 25 fields"
+
+# Bit-identical rerun.
+"$sim" --traj circle --duration 2 -o again.csv 2>/dev/null
+cmp -s circle_asmc.csv again.csv || fail "rerun differs"
+
+# --log-every and the baseline; the f columns are 0 for the baseline.
+"$sim" --traj line --controller fl --duration 1 --log-every 10 -o fl.csv 2>/dev/null
+[ $(($(wc -l < fl.csv) - 1)) -eq 100 ] || fail "--log-every 10 over 1 s should give 100 rows"
+awk -F, 'NR>1 && ($22!=0 || $23!=0) {bad=1} END {exit bad}' fl.csv || fail "baseline f columns not 0"
+
+# stdout.
+"$sim" --traj figure8 --duration 0.5 -o - 2>/dev/null > stdout.csv
+[ $(($(wc -l < stdout.csv) - 1)) -eq 500 ] || fail "stdout output rows"
+
+# An existing file is replaced only by a complete run; no temporary left.
+echo "old content" > keep.csv
+"$sim" --traj circle --duration 0.2 -o keep.csv 2>/dev/null
+[ "$(head -n1 keep.csv)" = "$header" ] || fail "existing file not replaced"
+[ -z "$(ls -A | grep '\.tmp\.')" ] || fail "temporary file left: $(ls -A)"
+
+# float arithmetic, more product nodes and the paper's initial weights run too.
+"$sim" --traj circle --duration 1 --scalar float --product-nodes 4 -o f.csv 2>/dev/null || fail "float run"
+"$sim" --traj line --duration 1 --init paper -o p.csv 2>perr.txt || true
+grep -q 'known to diverge' perr.txt || fail "--init paper gives no warning"
+echo "all wmr_sim run checks passed"

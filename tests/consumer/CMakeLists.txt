@@ -1,0 +1,6 @@
+# A tiny outside project that uses an installed wmr-asmc, as firmware would.
+cmake_minimum_required(VERSION 3.25)
+project(wmr_consumer LANGUAGES CXX)
+find_package(wmr 0.1 CONFIG REQUIRED)
+add_executable(fw main.cpp)
+target_link_libraries(fw PRIVATE wmr::core)

@@ -1,0 +1,131 @@
+// The SRWNN ASMC (eqs. 29-30) on the paper's examples, against the baseline,
+// and its safeguards (returned status, finite torque, no exceptions).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "sim_helpers.hpp"
+
+using namespace wmr_test;
+
+namespace {
+template <class Ctrl, class Cfg>
+TrackingMetrics paper_run(const Trajectory<double>& tr, const Cfg& cfg, bool slip = true, bool dist = true) {
+  ClosedLoop<double, Ctrl> loop(paper_plant(slip, dist), Ctrl(cfg), tr);
+  loop.set_log_true_f(false);
+  return run(loop, 40.0);
+}
+}  // namespace
+
+TEST_CASE("paper setup: the ASMC tracks within a few cm, several times better than the baseline", "[asmc]") {
+  // Measured (zero-output init, seed 1): mean |e| over the last 5 s of 40 s
+  // line 2.53 cm, circle 3.25 cm; baseline 14.5 cm on both. MODEL-NOTES
+  // expects "a few centimetres ... several times smaller than the baseline's".
+  // The bounds leave ~35% margin for toolchain differences yet catch a
+  // controller that does not learn (Gamma = 0 gives ~7 cm, see below).
+  struct Case {
+    const char* name;
+    Trajectory<double> tr;
+    double asmc_bound;
+  };
+  for (const Case& c : {Case{"line", Trajectory<double>::line(), 0.035}, Case{"circle", Trajectory<double>::circle(), 0.045}}) {
+    const TrackingMetrics a = paper_run<Asmc<double>>(c.tr, paper_asmc());
+    const TrackingMetrics f = paper_run<FeedbackLinearization<double>>(c.tr, paper_fl());
+    INFO(c.name << ": ASMC " << a.mean_error_tail << " m, baseline " << f.mean_error_tail << " m, max tau after 1 s "
+                << a.max_torque_after);
+    CHECK(a.mean_error_tail < c.asmc_bound);
+    CHECK(f.mean_error_tail > 4.0 * a.mean_error_tail);
+    CHECK(a.max_torque_after < 10.0);  // bounded torques (Figures 8 and 11)
+  }
+}
+
+TEST_CASE("learning matters: Gamma = 0 (plain sliding mode) tracks worse than the tuned networks", "[asmc]") {
+  AsmcConfig<double> no_learning = paper_asmc();
+  no_learning.Gamma = 0;
+  const TrackingMetrics a = paper_run<Asmc<double>>(Trajectory<double>::circle(), paper_asmc());
+  const TrackingMetrics z = paper_run<Asmc<double>>(Trajectory<double>::circle(), no_learning);
+  INFO("tuned " << a.mean_error_tail << " untuned " << z.mean_error_tail);
+  CHECK(z.mean_error_tail > 1.5 * a.mean_error_tail);
+}
+
+TEST_CASE("the networks' estimate approaches the true f(x) of eq. (23)", "[asmc]") {
+  ClosedLoop<double, Asmc<double>> loop(paper_plant(), Asmc<double>(paper_asmc()), Trajectory<double>::circle());
+  double early = 0, late = 0;
+  for (long k = 0; k < 40000; ++k) {
+    const auto& r = loop.step();
+    const double d = (r.control.fhat - r.f).norm();
+    if (r.t >= 1 && r.t < 5) early += d / 4000;
+    if (r.t >= 35) late += d / 5000;
+  }
+  INFO("mean |fhat - f| over 1-5 s " << early << ", over 35-40 s " << late);
+  CHECK(late < 0.75 * early);
+}
+
+TEST_CASE("step() is noexcept and rejects a non-finite measurement, holding the last torque", "[asmc]") {
+  Asmc<double> ctrl(paper_asmc());
+  Measurement<double> m;
+  m.wheel_rates << 1, 1;
+  const TrajectoryPoint<double> ref = Trajectory<double>::circle()(0.0);
+  ControlOutput<double> out;
+  STATIC_REQUIRE(noexcept(ctrl.step(m, ref, out)));
+  REQUIRE(ctrl.step(m, ref, out).ok());
+  const ControlVector<double> good = out.tau;
+  const auto w = ctrl.network(0).weights();
+  m.pose[0] = std::numeric_limits<double>::quiet_NaN();
+  const StepStatus st = ctrl.step(m, ref, out);
+  CHECK(st.has(Fault::NonFiniteInput));
+  CHECK(out.tau == good);
+  CHECK(ctrl.network(0).weights() == w);  // nothing learnt from garbage
+  m.pose[0] = 0;
+  m.pose_rate[2] = std::numeric_limits<double>::infinity();
+  CHECK(ctrl.step(m, ref, out).has(Fault::NonFiniteInput));
+}
+
+TEST_CASE("target beside the robot (zeta1 = 0): h regularised, torque finite, status says so", "[asmc]") {
+  Asmc<double> ctrl(paper_asmc());
+  Measurement<double> m;
+  const TrajectoryPoint<double> ref{Vector2<double>(0, 1), Vector2<double>(0.1, 0), Vector2<double>::Zero()};
+  ControlOutput<double> out;
+  const StepStatus st = ctrl.step(m, ref, out);
+  CHECK(st.has(Fault::SingularH));
+  CHECK(out.tau.allFinite());
+}
+
+TEST_CASE("non-finite weights are restored to their initial values", "[asmc]") {
+  Asmc<double> ctrl(paper_asmc());
+  const auto w0 = ctrl.network(1).weights();
+  ctrl.network(1).weights()[0] = std::numeric_limits<double>::quiet_NaN();
+  Measurement<double> m;
+  m.wheel_rates << 3, 2;
+  ControlOutput<double> out;
+  const StepStatus st = ctrl.step(m, Trajectory<double>::line()(0.0), out);
+  CHECK(st.has(Fault::NonFiniteOutput));
+  CHECK(st.has(Fault::WeightReset));
+  CHECK(out.tau.allFinite());
+  CHECK(ctrl.network(1).weights() == w0);
+}
+
+TEST_CASE("weight norm bound and torque limit", "[asmc]") {
+  AsmcConfig<double> c = paper_asmc();
+  c.weight_norm_max = 1.0;  // tighter than the initial weights
+  c.tau_max = 2.0;
+  Asmc<double> ctrl(c);
+  Measurement<double> m;
+  m.wheel_rates << 3, 2;
+  ControlOutput<double> out;
+  const StepStatus st = ctrl.step(m, Trajectory<double>::line()(0.0), out);
+  CHECK(st.has(Fault::WeightClamped));
+  CHECK(st.has(Fault::TorqueLimited));
+  CHECK(ctrl.network(0).weights().norm() == Approx(1.0));
+  CHECK(out.tau.cwiseAbs().maxCoeff() == 2.0);
+}
+
+TEST_CASE("the paper's initial weights (all U[0,1]) are available and differ from the default", "[asmc]") {
+  AsmcConfig<double> c = paper_asmc();
+  c.init = WeightInit::Paper;
+  Asmc<double> paper(c);
+  Asmc<double> zero(paper_asmc());
+  CHECK(paper.network(0).weights().head<4>().minCoeff() > 0);
+  CHECK(zero.network(0).weights().head<4>().norm() == 0);
+}

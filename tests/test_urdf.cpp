@@ -1,0 +1,702 @@
+// Tests of the URDF loader (src/wmr/io/urdf.hpp).
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include "wmr/io/urdf.hpp"
+
+#ifndef WMR_DATA_DIR
+#error "WMR_DATA_DIR (absolute path of data/, with a trailing slash) must be defined"
+#endif
+#ifndef WMR_TEST_DATA_DIR
+#error "WMR_TEST_DATA_DIR (absolute path of tests/data/, with a trailing slash) must be defined"
+#endif
+
+namespace {
+
+using wmr::io::load_urdf_file;
+using wmr::io::load_urdf_string;
+using wmr::io::UrdfLoadResult;
+
+const std::string kPi2 = "1.5707963267948966";
+
+// ------------------------------------------------------------ URDF builder
+
+struct WheelSpec {
+  std::string joint, link;
+  std::string xyz;            // joint origin in the parent frame
+  std::string rpy = "0 0 0";  // joint origin rotation
+  std::string axis = "0 1 0";
+  std::string type = "continuous";
+  std::string parent = "base_link";
+  std::string mass = "2";
+  std::string inertia = R"(ixx="0.05" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.05")";
+  std::string radius = "0.15";
+  std::string collision_rpy = kPi2 + " 0 0";  // URDF cylinders lie along z
+  bool collision = true;
+};
+
+WheelSpec right_wheel() {
+  WheelSpec w;
+  w.joint = "right_wheel_joint";
+  w.link = "right_wheel";
+  w.xyz = "0 -0.3 0";
+  return w;
+}
+
+WheelSpec left_wheel() {
+  WheelSpec w;
+  w.joint = "left_wheel_joint";
+  w.link = "left_wheel";
+  w.xyz = "0 0.3 0";
+  return w;
+}
+
+struct RobotSpec {
+  std::string mass = "10";
+  std::string com = "0.2 0 0";
+  std::string inertia = R"(ixx="1.2" ixy="0" ixz="0" iyy="2.9" iyz="0" izz="4")";
+  std::vector<WheelSpec> wheels{right_wheel(), left_wheel()};
+  std::string extra;  // more XML inside <robot>
+};
+
+std::string wheel_xml(const WheelSpec& w) {
+  std::string s = "  <link name=\"" + w.link + "\">\n";
+  if (!w.mass.empty())
+    s += "    <inertial><origin xyz=\"0 0 0\"/><mass value=\"" + w.mass + "\"/><inertia " + w.inertia +
+         "/></inertial>\n";
+  if (w.collision)
+    s += "    <collision><origin xyz=\"0 0 0\" rpy=\"" + w.collision_rpy + "\"/><geometry><cylinder radius=\"" +
+         w.radius + "\" length=\"0.05\"/></geometry></collision>\n";
+  s += "  </link>\n";
+  s += "  <joint name=\"" + w.joint + "\" type=\"" + w.type + "\">\n    <parent link=\"" + w.parent +
+       "\"/>\n    <child link=\"" + w.link + "\"/>\n    <origin xyz=\"" + w.xyz + "\" rpy=\"" + w.rpy +
+       "\"/>\n    <axis xyz=\"" + w.axis + "\"/>\n";
+  if (w.type == "revolute") s += "    <limit lower=\"-1e9\" upper=\"1e9\" effort=\"10\" velocity=\"10\"/>\n";
+  s += "  </joint>\n";
+  return s;
+}
+
+std::string urdf(const RobotSpec& r) {
+  std::string s = "<?xml version=\"1.0\"?>\n<robot name=\"test_robot\">\n  <link name=\"base_link\">\n";
+  if (!r.mass.empty())
+    s += "    <inertial><origin xyz=\"" + r.com + "\"/><mass value=\"" + r.mass + "\"/><inertia " + r.inertia +
+         "/></inertial>\n";
+  s += "  </link>\n";
+  for (const WheelSpec& w : r.wheels) s += wheel_xml(w);
+  s += r.extra;
+  s += "</robot>\n";
+  return s;
+}
+
+// A fixed child link of base_link with an inertial.
+std::string fixed_link(const std::string& name, const std::string& xyz, const std::string& rpy, const std::string& mass,
+                       const std::string& inertia, const std::string& inertial_xyz = "0 0 0") {
+  return "  <link name=\"" + name + "\"><inertial><origin xyz=\"" + inertial_xyz + "\"/><mass value=\"" + mass +
+         "\"/><inertia " + inertia + "/></inertial></link>\n  <joint name=\"" + name +
+         "_joint\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"" + name + "\"/><origin xyz=\"" + xyz +
+         "\" rpy=\"" + rpy + "\"/></joint>\n";
+}
+
+// ------------------------------------------------------------ helpers
+
+UrdfLoadResult load(const RobotSpec& spec) { return load_urdf_string(urdf(spec), "robot.urdf"); }
+
+bool contains(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
+
+bool any_contains(const std::vector<std::string>& v, const std::string& what) {
+  for (const auto& s : v)
+    if (contains(s, what)) return true;
+  return false;
+}
+
+// ok == false, a single line starting with "<source>: ", and every keyword in it.
+void require_error(const UrdfLoadResult& r, const std::string& source, std::initializer_list<const char*> keywords) {
+  INFO("error: " << r.error);
+  REQUIRE_FALSE(r.ok);
+  CHECK(r.error.rfind(source + ": ", 0) == 0);
+  CHECK_FALSE(contains(r.error, "\n"));
+  for (const char* k : keywords) {
+    INFO("keyword: " << k);
+    CHECK(contains(r.error, k));
+  }
+}
+
+void require_error(const RobotSpec& spec, std::initializer_list<const char*> keywords) {
+  require_error(load(spec), "robot.urdf", keywords);
+}
+
+void require_error_xml(const std::string& xml, std::initializer_list<const char*> keywords) {
+  require_error(load_urdf_string(xml, "robot.urdf"), "robot.urdf", keywords);
+}
+
+constexpr double kTol = 1e-12;
+
+void check_table1(const wmr::RobotParameters<double>& p) {
+  const auto t = wmr::RobotParameters<double>::table1();
+  CHECK(std::abs(p.m_G - t.m_G) <= kTol);
+  CHECK(std::abs(p.I_G - t.I_G) <= kTol);
+  CHECK(std::abs(p.a - t.a) <= kTol);
+  CHECK(std::abs(p.m_W - t.m_W) <= kTol);
+  CHECK(std::abs(p.I_W - t.I_W) <= kTol);
+  CHECK(std::abs(p.I_D - t.I_D) <= kTol);
+  CHECK(std::abs(p.b - t.b) <= kTol);
+  CHECK(std::abs(p.r - t.r) <= kTol);
+}
+
+// Warnings other than the expected I_W > m_W r^2 one of Table 1.
+std::vector<std::string> other_warnings(const std::vector<std::string>& warnings) {
+  std::vector<std::string> out;
+  for (const auto& w : warnings)
+    if (!contains(w, "I_W = 0.1 kg m^2 exceeds m_W r^2")) out.push_back(w);
+  return out;
+}
+
+}  // namespace
+
+// ============================================================ valid robots
+
+TEST_CASE("data/wmr.urdf gives Table 1", "[urdf]") {
+  const UrdfLoadResult r = load_urdf_file(WMR_DATA_DIR "wmr.urdf");
+  INFO(r.error);
+  REQUIRE(r.ok);
+  CHECK(r.error.empty());
+  check_table1(r.robot.params);
+  CHECK(r.robot.params.valid());
+  CHECK(r.robot.right_wheel_joint == "right_wheel_joint");
+  CHECK(r.robot.left_wheel_joint == "left_wheel_joint");
+  // The only warning: Table 1's I_W exceeds m_W r^2.
+  REQUIRE(r.robot.warnings.size() == 1);
+  const std::string& w = r.robot.warnings[0];
+  CHECK(contains(w, "I_W = 0.1 kg m^2 exceeds m_W r^2 = 0.045 kg m^2"));
+  CHECK(contains(w, "impossible for a real wheel"));
+  CHECK(contains(w, "Table 1"));
+}
+
+TEST_CASE("the generated Table-1 robot matches the data file", "[urdf]") {
+  const UrdfLoadResult r = load(RobotSpec{});
+  INFO(r.error);
+  REQUIRE(r.ok);
+  check_table1(r.robot.params);
+  CHECK(other_warnings(r.robot.warnings).empty());
+}
+
+TEST_CASE("a realistic wheel (I_W < m_W r^2) gives no warning", "[urdf]") {
+  RobotSpec spec;
+  for (auto& w : spec.wheels) w.inertia = R"(ixx="0.012" ixy="0" ixz="0" iyy="0.0225" iyz="0" izz="0.012")";
+  const UrdfLoadResult r = load(spec);
+  INFO(r.error);
+  REQUIRE(r.ok);
+  CHECK(r.robot.warnings.empty());
+  CHECK(std::abs(r.robot.params.I_W - 0.0225) <= kTol);
+  CHECK(std::abs(r.robot.params.I_D - 0.012) <= kTol);
+}
+
+TEST_CASE("moving the platform centre of mass changes a only", "[urdf]") {
+  RobotSpec spec;
+  spec.com = "0.35 0 0.1";  // forward and up: a = 0.35, I_G about G unchanged
+  const UrdfLoadResult r = load(spec);
+  INFO(r.error);
+  REQUIRE(r.ok);
+  CHECK(std::abs(r.robot.params.a - 0.35) <= kTol);
+  CHECK(std::abs(r.robot.params.m_G - 10) <= kTol);
+  CHECK(std::abs(r.robot.params.I_G - 4) <= kTol);
+  CHECK(other_warnings(r.robot.warnings).empty());
+
+  SECTION("a centre of mass behind the axle gives a negative a") {
+    spec.com = "-0.1 0 0";
+    const UrdfLoadResult rb = load(spec);
+    REQUIRE(rb.ok);
+    CHECK(std::abs(rb.robot.params.a + 0.1) <= kTol);
+  }
+  SECTION("a lateral offset gives a warning") {
+    spec.com = "0.2 0.05 0";
+    const UrdfLoadResult rl = load(spec);
+    REQUIRE(rl.ok);
+    CHECK(std::abs(rl.robot.params.a - 0.2) <= kTol);
+    CHECK(std::abs(rl.robot.params.I_G - 4) <= kTol);
+    CHECK(any_contains(rl.robot.warnings, "to the side of the axle midpoint"));
+  }
+}
+
+TEST_CASE("an extra fixed child link with mass is lumped into the platform", "[urdf]") {
+  // A 2 kg battery 0.1 m behind M (and 0.05 m up), its frame rolled by 90 deg:
+  // its link-frame iyy becomes the base-frame izz. Its inertial origin is
+  // 0.02 m along the link y axis, which the roll turns into base z (no
+  // effect on a or I_G; it would if the rotation were ignored).
+  RobotSpec spec;
+  spec.extra = fixed_link("battery", "-0.1 0 0.05", kPi2 + " 0 0", "2",
+                          R"(ixx="0.01" ixy="0" ixz="0" iyy="0.03" iyz="0" izz="0.02")", "0 0.02 0");
+  const UrdfLoadResult r = load(spec);
+  INFO(r.error);
+  REQUIRE(r.ok);
+  const auto& p = r.robot.params;
+  // m_G = 10 + 2; G_x = (10 * 0.2 + 2 * -0.1) / 12 = 0.15.
+  CHECK(std::abs(p.m_G - 12) <= kTol);
+  CHECK(std::abs(p.a - 0.15) <= kTol);
+  // I_G = 4 + 10 * 0.05^2 + 0.03 + 2 * 0.25^2 = 4.18.
+  CHECK(std::abs(p.I_G - 4.18) <= kTol);
+  // The wheels are untouched.
+  CHECK(std::abs(p.m_W - 2) <= kTol);
+  CHECK(std::abs(p.I_W - 0.1) <= kTol);
+  CHECK(std::abs(p.I_D - 0.05) <= kTol);
+  CHECK(other_warnings(r.robot.warnings).empty());
+}
+
+TEST_CASE("a swivel caster (with a lateral-axis caster wheel) belongs to the platform", "[urdf]") {
+  RobotSpec spec;
+  spec.extra = R"(
+  <link name="caster_swivel"><inertial><origin xyz="0 0 0"/><mass value="0.5"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.002"/></inertial></link>
+  <joint name="caster_swivel_joint" type="continuous"><parent link="base_link"/><child link="caster_swivel"/>
+    <origin xyz="0.45 0 -0.05"/><axis xyz="0 0 1"/></joint>
+  <link name="caster_wheel"><inertial><origin xyz="0 0 0"/><mass value="0.5"/>
+    <inertia ixx="0.0003" ixy="0" ixz="0" iyy="0.0006" iyz="0" izz="0.0003"/></inertial>
+    <collision><origin rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.05" length="0.02"/></geometry></collision></link>
+  <joint name="caster_wheel_joint" type="continuous"><parent link="caster_swivel"/><child link="caster_wheel"/>
+    <origin xyz="-0.03 0 -0.05"/><axis xyz="0 1 0"/></joint>
+)";
+  const UrdfLoadResult r = load(spec);
+  INFO(r.error);
+  REQUIRE(r.ok);
+  CHECK(r.robot.right_wheel_joint == "right_wheel_joint");
+  CHECK(r.robot.left_wheel_joint == "left_wheel_joint");
+  const auto& p = r.robot.params;
+  const double m = 11;
+  const double gx = (10 * 0.2 + 0.5 * 0.45 + 0.5 * 0.42) / m;
+  const double ig = 4 + 10 * (0.2 - gx) * (0.2 - gx) + 0.002 + 0.5 * (0.45 - gx) * (0.45 - gx) + 0.0003 +
+                    0.5 * (0.42 - gx) * (0.42 - gx);
+  CHECK(std::abs(p.m_G - m) <= kTol);
+  CHECK(std::abs(p.a - gx) <= kTol);
+  CHECK(std::abs(p.I_G - ig) <= kTol);
+  CHECK(std::abs(p.r - 0.15) <= kTol);
+}
+
+TEST_CASE("rotated wheel frames (axis 0 0 1 turned lateral by the joint origin) are found", "[urdf]") {
+  // TurtleBot-style: the joint origin rolls the wheel frame by -90 deg so its
+  // z axis (the joint axis, and the cylinder's axis) points to +y. In the
+  // wheel frame the axle is z (izz = I_W) and the base vertical is -y (iyy = I_D).
+  RobotSpec spec;
+  spec.wheels.clear();
+  for (const char* side : {"a", "b"}) {
+    WheelSpec w;
+    w.joint = std::string("wheel_") + side + "_joint";
+    w.link = std::string("wheel_") + side;
+    w.xyz = side[0] == 'a' ? "0 0.3 0" : "0 -0.3 0";  // wheel_a is the left one
+    w.rpy = "-" + kPi2 + " 0 0";
+    w.axis = "0 0 1";
+    w.collision_rpy = "0 0 0";
+    w.inertia = R"(ixx="0.05" ixy="0" ixz="0" iyy="0.05" iyz="0" izz="0.1")";
+    spec.wheels.push_back(w);
+  }
+  const UrdfLoadResult r = load(spec);
+  INFO(r.error);
+  REQUIRE(r.ok);
+  check_table1(r.robot.params);
+  CHECK(r.robot.left_wheel_joint == "wheel_a_joint");
+  CHECK(r.robot.right_wheel_joint == "wheel_b_joint");
+  CHECK(other_warnings(r.robot.warnings).empty());
+
+  SECTION("I_D is the inertia about the base vertical, not about the wheel's own z") {
+    for (auto& w : spec.wheels) w.inertia = R"(ixx="0.04" ixy="0" ixz="0" iyy="0.06" iyz="0" izz="0.1")";
+    const UrdfLoadResult r2 = load(spec);
+    REQUIRE(r2.ok);
+    CHECK(std::abs(r2.robot.params.I_W - 0.1) <= kTol);
+    CHECK(std::abs(r2.robot.params.I_D - 0.06) <= kTol);
+    CHECK(any_contains(r2.robot.warnings, "not rotationally symmetric"));
+  }
+}
+
+TEST_CASE("revolute wheel joints, the left wheel listed first", "[urdf]") {
+  RobotSpec spec;
+  spec.wheels = {left_wheel(), right_wheel()};
+  for (auto& w : spec.wheels) w.type = "revolute";
+  const UrdfLoadResult r = load(spec);
+  INFO(r.error);
+  REQUIRE(r.ok);
+  check_table1(r.robot.params);
+  CHECK(r.robot.right_wheel_joint == "right_wheel_joint");
+  CHECK(r.robot.left_wheel_joint == "left_wheel_joint");
+}
+
+TEST_CASE("links fixed to a wheel are folded into the wheel", "[urdf]") {
+  // Rim 1.5 kg (no collision) + tyre 0.5 kg carrying the cylinder collision.
+  RobotSpec spec;
+  for (auto& w : spec.wheels) {
+    w.mass = "1.5";
+    w.inertia = R"(ixx="0.03" ixy="0" ixz="0" iyy="0.06" iyz="0" izz="0.03")";
+    w.collision = false;
+    spec.extra += "  <link name=\"" + w.link +
+                  "_tyre\"><inertial><mass value=\"0.5\"/>"
+                  "<inertia ixx=\"0.02\" ixy=\"0\" ixz=\"0\" iyy=\"0.04\" iyz=\"0\" izz=\"0.02\"/></inertial>"
+                  "<collision><origin rpy=\"" +
+                  kPi2 +
+                  " 0 0\"/><geometry><cylinder radius=\"0.15\" length=\"0.05\"/>"
+                  "</geometry></collision></link>\n  <joint name=\"" +
+                  w.link +
+                  "_tyre_joint\" type=\"fixed\">"
+                  "<parent link=\"" +
+                  w.link + "\"/><child link=\"" + w.link + "_tyre\"/></joint>\n";
+  }
+  const UrdfLoadResult r = load(spec);
+  INFO(r.error);
+  REQUIRE(r.ok);
+  check_table1(r.robot.params);
+}
+
+TEST_CASE("doubtful geometry gives warnings, not errors", "[urdf]") {
+  RobotSpec spec;
+  SECTION("wheels not coaxial") {
+    spec.wheels[0].xyz = "0.01 -0.3 0";
+    const UrdfLoadResult r = load(spec);
+    REQUIRE(r.ok);
+    CHECK(any_contains(r.robot.warnings, "not coaxial"));
+  }
+  SECTION("base frame not centred between the wheels") {
+    spec.wheels[0].xyz = "0 -0.2 0";
+    spec.wheels[1].xyz = "0 0.4 0";
+    spec.com = "0.2 0.1 0";
+    const UrdfLoadResult r = load(spec);
+    REQUIRE(r.ok);
+    CHECK(std::abs(r.robot.params.b - 0.3) <= kTol);
+    CHECK(any_contains(r.robot.warnings, "not at y = +-b"));
+    CHECK_FALSE(any_contains(r.robot.warnings, "to the side"));  // G is on the x axis through M
+  }
+  SECTION("a wheel axis pointing to -y") {
+    spec.wheels[0].axis = "0 -1 0";
+    const UrdfLoadResult r = load(spec);
+    REQUIRE(r.ok);
+    check_table1(r.robot.params);
+    CHECK(any_contains(r.robot.warnings, "points to -y"));
+  }
+  SECTION("a cylinder not along the axle") {
+    spec.wheels[1].collision_rpy = "0 0 0";
+    const UrdfLoadResult r = load(spec);
+    REQUIRE(r.ok);
+    CHECK(std::abs(r.robot.params.r - 0.15) <= kTol);
+    CHECK(any_contains(r.robot.warnings, "not aligned with the axle"));
+  }
+}
+
+TEST_CASE("xacro mentioned only in comments is fine", "[urdf]") {
+  RobotSpec spec;
+  spec.extra = "  <!-- generated by xacro from robot.urdf.xacro: ${wheel_radius} <xacro:macro name=\"w\"/> -->\n";
+  const UrdfLoadResult r = load(spec);
+  INFO(r.error);
+  REQUIRE(r.ok);
+  check_table1(r.robot.params);
+}
+
+// ============================================================ file-level errors
+
+TEST_CASE("file-level errors", "[urdf][errors]") {
+  SECTION("missing file") {
+    const UrdfLoadResult r = load_urdf_file(WMR_TEST_DATA_DIR "urdf/does_not_exist.urdf");
+    require_error(r, WMR_TEST_DATA_DIR "urdf/does_not_exist.urdf", {"does_not_exist.urdf", "not found"});
+  }
+  SECTION("a directory") {
+    const UrdfLoadResult r = load_urdf_file(WMR_TEST_DATA_DIR "urdf");
+    require_error(r, WMR_TEST_DATA_DIR "urdf", {"directory"});
+  }
+  SECTION("empty path") {
+    const UrdfLoadResult r = load_urdf_file("");
+    REQUIRE_FALSE(r.ok);
+    CHECK(contains(r.error, "no file name"));
+  }
+  SECTION("empty file") {
+    const UrdfLoadResult r = load_urdf_file(WMR_TEST_DATA_DIR "urdf/empty.urdf");
+    require_error(r, WMR_TEST_DATA_DIR "urdf/empty.urdf", {"empty.urdf", "empty"});
+  }
+  SECTION("white space only") { require_error_xml("  \n\t\n", {"empty"}); }
+  SECTION("not XML") {
+    const UrdfLoadResult r = load_urdf_file(WMR_TEST_DATA_DIR "urdf/not_xml.urdf");
+    require_error(r, WMR_TEST_DATA_DIR "urdf/not_xml.urdf", {"not_xml.urdf", "not an XML file", "This is not"});
+  }
+  SECTION("truncated XML") {
+    const UrdfLoadResult r = load_urdf_file(WMR_TEST_DATA_DIR "urdf/truncated.urdf");
+    require_error(r, WMR_TEST_DATA_DIR "urdf/truncated.urdf", {"truncated.urdf", "malformed XML", "truncated"});
+  }
+  SECTION("malformed XML (mismatched tags)") {
+    require_error_xml("<robot name=\"r\">\n  <link name=\"a\">\n  </joint>\n</robot>\n", {"malformed XML", "line 3"});
+  }
+  SECTION("a saved xacro file") {
+    const UrdfLoadResult r = load_urdf_file(WMR_TEST_DATA_DIR "urdf/xacro.urdf");
+    require_error(r, WMR_TEST_DATA_DIR "urdf/xacro.urdf",
+                  {"xacro.urdf", "still contains xacro", "xmlns:xacro", "line 3", "run xacro first"});
+  }
+  SECTION("one drive wheel (file)") {
+    const UrdfLoadResult r = load_urdf_file(WMR_TEST_DATA_DIR "urdf/one_wheel.urdf");
+    require_error(r, WMR_TEST_DATA_DIR "urdf/one_wheel.urdf", {"one_wheel.urdf", "only 1 drive wheel found"});
+  }
+  SECTION("not a URDF (an SDF file)") {
+    require_error_xml("<?xml version=\"1.0\"?>\n<sdf version=\"1.6\"><model name=\"m\"/></sdf>\n",
+                      {"<sdf>", "expected <robot>"});
+  }
+  SECTION("string sources are named by source_name, \"<string>\" by default") {
+    const UrdfLoadResult r = load_urdf_string("");
+    require_error(r, "<string>", {"empty"});
+  }
+}
+
+TEST_CASE("leftover xacro is refused", "[urdf][errors]") {
+  SECTION("${wheel_radius}") {
+    RobotSpec spec;
+    spec.wheels[0].radius = "${wheel_radius}";
+    require_error(spec, {"still contains xacro", "${wheel_radius}", "run xacro first"});
+  }
+  SECTION("$(find ...)") {
+    RobotSpec spec;
+    spec.extra =
+        "  <link name=\"mesh_link\"><visual><geometry><mesh filename=\"$(find wmr)/meshes/base.stl\"/>"
+        "</geometry></visual></link>\n";
+    require_error(spec, {"still contains xacro", "$(find wmr)"});
+  }
+  SECTION("<xacro:macro>") {
+    RobotSpec spec;
+    spec.extra =
+        "  <xacro:macro name=\"wheel\" params=\"side\">\n    <link name=\"${side}_wheel\"/>\n"
+        "  </xacro:macro>\n";
+    require_error(spec, {"still contains xacro", "<xacro:macro>"});
+  }
+  SECTION("an xacro: attribute") {
+    RobotSpec spec;
+    spec.extra = "  <link name=\"x\" xacro:if=\"true\"/>\n";
+    require_error(spec, {"still contains xacro", "xacro:if attribute"});
+  }
+}
+
+// ============================================================ robot-level errors
+
+TEST_CASE("drive wheel count", "[urdf][errors]") {
+  SECTION("one wheel") {
+    RobotSpec spec;
+    spec.wheels.pop_back();
+    require_error(spec, {"only 1 drive wheel found", "continuous/revolute", "lateral", "exactly 2"});
+  }
+  SECTION("no wheel") {
+    RobotSpec spec;
+    spec.wheels.clear();
+    require_error(spec, {"no drive wheel found", "exactly 2"});
+  }
+  SECTION("three wheels") {
+    RobotSpec spec;
+    WheelSpec w = left_wheel();
+    w.joint = "middle_wheel_joint";
+    w.link = "middle_wheel";
+    w.xyz = "0.3 0 0";
+    spec.wheels.push_back(w);
+    require_error(spec, {"3 drive wheels", "middle_wheel_joint", "skid-steer", "not supported"});
+  }
+  SECTION("four wheels (skid-steer)") {
+    RobotSpec spec;
+    spec.wheels.clear();
+    for (const char* x : {"0.25", "-0.25"})
+      for (const char* side : {"left", "right"}) {
+        WheelSpec w = side[0] == 'l' ? left_wheel() : right_wheel();
+        const std::string tag = std::string(x[0] == '-' ? "rear_" : "front_") + side;
+        w.joint = tag + "_wheel_joint";
+        w.link = tag + "_wheel";
+        w.xyz = std::string(x) + (side[0] == 'l' ? " 0.3 0" : " -0.3 0");
+        spec.wheels.push_back(w);
+      }
+    require_error(spec, {"4 drive wheels", "skid-steer", "more than two drive wheels", "not supported"});
+  }
+  SECTION("wheel axis not lateral") {
+    RobotSpec spec;
+    spec.wheels[1].axis = "0 0 1";
+    require_error(spec, {"only 1 drive wheel found", "left_wheel_joint", "axis", "not lateral"});
+  }
+  SECTION("no wheel axis lateral") {
+    RobotSpec spec;
+    for (auto& w : spec.wheels) w.axis = "1 0 0";
+    require_error(spec, {"no drive wheel found", "right_wheel_joint", "left_wheel_joint", "not lateral"});
+  }
+  SECTION("wheels on a movable sub-assembly are not drive wheels") {
+    RobotSpec spec;
+    spec.extra =
+        "  <link name=\"bogie\"/>\n  <joint name=\"bogie_joint\" type=\"continuous\"><parent link=\"base_link\"/>"
+        "<child link=\"bogie\"/><axis xyz=\"1 0 0\"/></joint>\n";
+    for (auto& w : spec.wheels) w.parent = "bogie";
+    require_error(spec, {"no drive wheel found", "below the movable joint 'bogie_joint'"});
+  }
+}
+
+TEST_CASE("masses", "[urdf][errors]") {
+  SECTION("zero platform mass") {
+    RobotSpec spec;
+    spec.mass = "0";
+    require_error(spec, {"platform mass m_G must be positive", "0 kg"});
+  }
+  SECTION("no platform inertial at all") {
+    RobotSpec spec;
+    spec.mass = "";
+    require_error(spec, {"m_G must be positive"});
+  }
+  SECTION("zero wheel mass") {
+    RobotSpec spec;
+    spec.wheels[0].mass = "0";
+    require_error(spec, {"wheel mass m_W must be positive", "right_wheel"});
+  }
+  SECTION("wheel without inertial") {
+    RobotSpec spec;
+    spec.wheels[1].mass = "";
+    require_error(spec, {"m_W must be positive", "left_wheel", "no <inertial>"});
+  }
+  SECTION("negative platform mass") {
+    RobotSpec spec;
+    spec.mass = "-10";
+    require_error(spec, {"negative mass", "base_link", "-10"});
+  }
+  SECTION("negative wheel mass") {
+    RobotSpec spec;
+    spec.wheels[1].mass = "-2";
+    require_error(spec, {"negative mass", "left_wheel"});
+  }
+  SECTION("negative mass hidden among positive ones") {
+    RobotSpec spec;
+    spec.extra = fixed_link("ballast", "0 0 0", "0 0 0", "-1", R"(ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0")");
+    require_error(spec, {"negative mass", "ballast"});
+  }
+  SECTION("wheel masses differ") {
+    RobotSpec spec;
+    spec.wheels[1].mass = "2.5";
+    require_error(spec, {"wheel masses differ", "2.5"});
+  }
+}
+
+TEST_CASE("wheel radius and collision", "[urdf][errors]") {
+  SECTION("zero radius") {
+    RobotSpec spec;
+    for (auto& w : spec.wheels) w.radius = "0";
+    require_error(spec, {"wheel radius r must be positive", "right_wheel"});
+  }
+  SECTION("negative radius") {
+    RobotSpec spec;
+    spec.wheels[1].radius = "-0.15";
+    require_error(spec, {"wheel radius r must be positive", "-0.15"});
+  }
+  SECTION("radii differ") {
+    RobotSpec spec;
+    spec.wheels[1].radius = "0.16";
+    require_error(spec, {"wheel radii differ", "0.15", "0.16"});
+  }
+  SECTION("missing collision") {
+    RobotSpec spec;
+    spec.wheels[0].collision = false;
+    require_error(spec, {"right_wheel", "no <cylinder> collision"});
+  }
+  SECTION("a sphere collision instead of a cylinder") {
+    RobotSpec spec;
+    spec.wheels[1].collision = false;
+    spec.extra = "";
+    std::string xml = urdf(spec);
+    const std::string anchor = "  <link name=\"left_wheel\">\n";
+    xml.replace(xml.find(anchor), anchor.size(),
+                anchor + "    <collision><geometry><sphere radius=\"0.15\"/></geometry></collision>\n");
+    require_error_xml(xml, {"left_wheel", "no <cylinder> collision", "sphere"});
+  }
+  SECTION("wheels at the same lateral position") {
+    RobotSpec spec;
+    spec.wheels[0].xyz = "0.2 0.3 0";
+    require_error(spec, {"same lateral position", "b is 0"});
+  }
+}
+
+TEST_CASE("non-finite numbers", "[urdf][errors]") {
+  SECTION("NaN mass") {
+    RobotSpec spec;
+    spec.mass = "nan";
+    require_error(spec, {"non-finite number 'nan'", "<mass value>", "base_link", "line"});
+  }
+  SECTION("NaN inertia") {
+    RobotSpec spec;
+    spec.wheels[0].inertia = R"(ixx="0.05" ixy="0" ixz="0" iyy="NaN" iyz="0" izz="0.05")";
+    require_error(spec, {"non-finite number 'NaN'", "<inertia iyy>", "right_wheel"});
+  }
+  SECTION("Inf in an origin") {
+    RobotSpec spec;
+    spec.wheels[1].xyz = "0 inf 0";
+    require_error(spec, {"non-finite number 'inf'", "<origin xyz>", "joint 'left_wheel_joint'"});
+  }
+  SECTION("-inf in an axis") {
+    RobotSpec spec;
+    spec.wheels[1].axis = "0 -inf 0";
+    require_error(spec, {"non-finite number '-inf'", "<axis xyz>"});
+  }
+  SECTION("overflowing cylinder radius") {
+    RobotSpec spec;
+    spec.wheels[1].radius = "1e999";
+    require_error(spec, {"non-finite number '1e999'", "<collision><geometry><cylinder radius>", "left_wheel"});
+  }
+  SECTION("NaN in an inertial origin rpy") {
+    RobotSpec spec;
+    spec.com = "0.2 0 0\" rpy=\"0 nan 0";
+    require_error(spec, {"non-finite number 'nan'", "<inertial><origin rpy>"});
+  }
+}
+
+TEST_CASE("urdfdom's own errors become one message", "[urdf][errors]") {
+  SECTION("a joint naming a missing link") {
+    RobotSpec spec;
+    spec.extra =
+        "  <joint name=\"ghost_joint\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"ghost\"/></joint>\n";
+    require_error(spec, {"urdfdom rejected the URDF", "ghost"});
+  }
+  SECTION("a revolute joint without limits") {
+    RobotSpec spec;
+    spec.extra =
+        "  <link name=\"arm\"/>\n  <joint name=\"arm_joint\" type=\"revolute\"><parent link=\"base_link\"/>"
+        "<child link=\"arm\"/><axis xyz=\"0 0 1\"/></joint>\n";
+    require_error(spec, {"urdfdom rejected the URDF", "arm_joint", "limits"});
+  }
+  SECTION("an unparsable number that urdfdom would silently drop") {
+    RobotSpec spec;
+    spec.wheels[0].mass = "two";
+    require_error(spec, {"urdfdom rejected the URDF", "two"});
+  }
+}
+
+TEST_CASE("the loader prints nothing, not even urdfdom's messages", "[urdf]") {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  std::FILE* sink = std::tmpfile();
+  REQUIRE(sink != nullptr);
+  const int saved_out = dup(1), saved_err = dup(2);
+  REQUIRE(saved_out >= 0);
+  REQUIRE(saved_err >= 0);
+  dup2(fileno(sink), 1);
+  dup2(fileno(sink), 2);
+
+  RobotSpec bad;
+  bad.extra =
+      "  <joint name=\"ghost_joint\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"ghost\"/></joint>\n";
+  RobotSpec dropped;
+  dropped.wheels[0].mass = "two";
+  const UrdfLoadResult r1 = load(bad);
+  const UrdfLoadResult r2 = load(dropped);
+  const UrdfLoadResult r3 = load_urdf_file(WMR_TEST_DATA_DIR "urdf/truncated.urdf");
+  const UrdfLoadResult r4 = load_urdf_file(WMR_DATA_DIR "wmr.urdf");
+
+  std::fflush(stdout);
+  std::fflush(stderr);
+  dup2(saved_out, 1);
+  dup2(saved_err, 2);
+  close(saved_out);
+  close(saved_err);
+  struct stat st {};
+  REQUIRE(fstat(fileno(sink), &st) == 0);
+  const long long printed = static_cast<long long>(st.st_size);
+  std::fclose(sink);
+
+  CHECK_FALSE(r1.ok);
+  CHECK_FALSE(r2.ok);
+  CHECK_FALSE(r3.ok);
+  CHECK(r4.ok);
+  CHECK(printed == 0);
+}
