@@ -56,3 +56,15 @@ TEST_CASE("the paper's disturbance tau_d = [3 + sin(0.5 t), 2.5 + cos(0.4 t)]", 
   CHECK(st(1.999)[0] == d(1.999)[0]);
   CHECK(st(2.0)[0] == Approx(d(2.0)[0] + 30));
 }
+
+TEST_CASE("a repeating patch: same window every period, oscillations run on", "[slip]") {
+  const SlipProfile<double> p = SlipProfile<double>::paper();
+  const SlipProfile<double> r = p.repeating(40.0);
+  for (double t : {0.0, 3.0, 10.0, 14.9, 30.0}) {
+    // W(t + 40) = W(t): subtract the oscillating part, which is not periodic in 40 s.
+    const double osc0 = 0.02 * std::sin(0.5 * t), osc40 = 0.02 * std::sin(0.5 * (t + 40));
+    CHECK(r(t + 40).rate[0] - osc40 == Approx(p(t).rate[0] - osc0).margin(1e-12));
+  }
+  CHECK(std::fabs(p(50.0).rate[0]) <= 0.02 + 1e-9);  // the single patch is over
+  CHECK(std::fabs(r(50.0).rate[0]) > 0.1);           // the repeated one is on
+}

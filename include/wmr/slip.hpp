@@ -59,6 +59,16 @@ class SlipProfile {
     return p;
   }
 
+  /// Repeat the slippery patch every `period` seconds (0: once). The window is
+  /// evaluated at t mod period (the patch term W (A + B sin(w1 .)) repeats
+  /// exactly); the small A0 sin(w0 t) oscillations run on. Choose a period
+  /// longer than t_off + 10 width so the window is ~0 at the wrap.
+  SlipProfile repeating(Scalar period) const noexcept {
+    SlipProfile p = *this;
+    p.period_ = period;
+    return p;
+  }
+
   const SlipChannel<Scalar>& channel(int i) const noexcept { return channel_[i]; }
   void set_channel(int i, const SlipChannel<Scalar>& c) noexcept {
     channel_[i] = c;
@@ -73,14 +83,15 @@ class SlipProfile {
     using std::cos;
     using std::sin;
     using std::tanh;
-    const Scalar u1 = tanh((t - t_on_) * inv_width_), u2 = tanh((t - t_off_) * inv_width_);
+    const Scalar tw = period_ > Scalar(0) ? std::fmod(t, period_) : t;  // time in the window
+    const Scalar u1 = tanh((tw - t_on_) * inv_width_), u2 = tanh((tw - t_off_) * inv_width_);
     const Scalar W = Scalar(0.5) * (u1 - u2);
     // dW/dt = 0.5/width [(1 - u1^2) - (1 - u2^2)] = 0.5/width (u2^2 - u1^2)
     const Scalar Wd = Scalar(0.5) * inv_width_ * (u2 * u2 - u1 * u1);
     for (int i = 0; i < 3; ++i) {
       const SlipChannel<Scalar>& c = channel_[i];
       const Scalar s0 = sin(c.w0 * t), c0 = cos(c.w0 * t);
-      const Scalar s1 = sin(c.w1 * t), c1 = cos(c.w1 * t);
+      const Scalar s1 = sin(c.w1 * tw), c1 = cos(c.w1 * tw);  // the patch repeats whole
       const Scalar patch = c.A + c.B * s1;
       out.rate[i] = scale_ * (c.A0 * s0 + W * patch);
       out.accel[i] = scale_ * (c.A0 * c.w0 * c0 + Wd * patch + W * c.B * c.w1 * c1);
@@ -92,6 +103,7 @@ class SlipProfile {
   SlipChannel<Scalar> channel_[3]{};
   Scalar scale_{1};
   Scalar t_on_{5}, t_off_{15}, inv_width_{2};
+  Scalar period_{0};
   bool active_{false};
 };
 
