@@ -80,3 +80,8 @@ if(WMR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+option(WMR_BUILD_BENCHMARKS "Build the Google Benchmark app in bench/ (needs libbenchmark-dev, libboost-dev)" OFF)
+if(WMR_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

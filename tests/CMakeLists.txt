@@ -79,3 +79,8 @@ if(WMR_BUILD_APPS)
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 endif()
+
+# Test groups kept in their own files (one owner each).
+foreach(group embedded batch reliability)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${group}.cmake OPTIONAL)
+endforeach()
