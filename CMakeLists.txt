@@ -47,10 +47,12 @@ if(WMR_BUILD_APPS)
   find_package(CLI11 REQUIRED)
 
   # wmr::tools: URDF loading, crash-safe CSV output, the scenario runner.
-  add_library(wmr_tools STATIC src/wmr/io/urdf.cpp src/wmr/io/csv.cpp src/wmr/scenario.cpp)
+  find_package(Threads REQUIRED)
+  add_library(wmr_tools STATIC src/wmr/io/urdf.cpp src/wmr/io/csv.cpp src/wmr/scenario.cpp src/wmr/realtime.cpp
+                               src/wmr/batch.cpp)
   add_library(wmr::tools ALIAS wmr_tools)
   target_include_directories(wmr_tools PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
-  target_link_libraries(wmr_tools PUBLIC wmr::core PRIVATE urdfdom::urdfdom_model wmr_warnings)
+  target_link_libraries(wmr_tools PUBLIC wmr::core Threads::Threads PRIVATE urdfdom::urdfdom_model wmr_warnings)
 
   configure_file(data/wmr.urdf ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/wmr/wmr.urdf COPYONLY)
 
@@ -61,7 +63,11 @@ if(WMR_BUILD_APPS)
        ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/wmr)
   target_compile_definitions(wmr_sim PRIVATE WMR_BIN_TO_DATA="${WMR_BIN_TO_DATA}")
 
-  install(TARGETS wmr_sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # wmr_batch: grids or random samples of scenarios on all cores, shardable.
+  add_executable(wmr_batch apps/wmr_batch.cpp)
+  target_link_libraries(wmr_batch PRIVATE wmr::tools CLI11::CLI11 wmr_warnings Threads::Threads)
+
+  install(TARGETS wmr_sim wmr_batch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES data/wmr.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/wmr)
 endif()
 

@@ -14,6 +14,7 @@
 
 #include "wmr/io/csv.hpp"
 #include "wmr/io/urdf.hpp"
+#include "wmr/realtime.hpp"
 #include "wmr/scenario.hpp"
 
 namespace {
@@ -28,6 +29,14 @@ std::string default_robot_path() {
   std::string exe(buf);
   const std::string dir = exe.substr(0, exe.find_last_of('/'));
   return dir + "/" + WMR_BIN_TO_DATA + "/wmr.urdf";
+}
+
+// --realtime: the scenario polls its stop hook once before every control step;
+// the hook sleeps to the next absolute 1 ms deadline first.
+wmr::rt::Pacer* g_pacer = nullptr;
+bool pace_then_check_interrupt() {
+  if (g_pacer) g_pacer->wait_next();
+  return wmr::io::interrupted();
 }
 
 int fail(const std::string& msg, int code = 2) {
@@ -60,6 +69,7 @@ int main(int argc, char** argv) {
   long long log_every = 1;
   unsigned long long seed = 1;
   int product_nodes = 1;
+  bool realtime = false;
 
   app.add_option("--traj", traj, "target trajectory: line (Example 1), circle (Example 2), figure8")
       ->check(CLI::IsMember({"line", "circle", "figure8"}))
@@ -99,6 +109,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"double", "float"}))
       ->capture_default_str();
   app.add_option("-o,--out", out, "CSV output file ('-' for stdout); default <traj>_<controller>.csv");
+  app.add_flag("--realtime", realtime,
+               "pace the loop on absolute deadlines of CLOCK_MONOTONIC, one control step per period "
+               "(same CSV); report lateness at the end");
   app.add_option("--log-every", log_every, "write one CSV row every N control steps (1 ms each)")
       ->capture_default_str();
 
@@ -177,13 +190,22 @@ int main(int argc, char** argv) {
   std::string err;
   if (!file.open(out, err)) return fail(err);
 
+  wmr::rt::Pacer pacer;
+  if (realtime) {
+    const auto period = std::chrono::nanoseconds(std::llround(s.dt * 1e9));
+    if (!pacer.start(period, static_cast<std::size_t>(std::llround(s.duration / s.dt))))
+      return fail("--realtime: cannot read CLOCK_MONOTONIC");
+    g_pacer = &pacer;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   wmr::ScenarioResult res;
   {
     wmr::io::CsvWriter csv(file);
-    res = wmr::run_scenario(s, &csv, &wmr::io::interrupted);
+    res = wmr::run_scenario(s, &csv, realtime ? &pace_then_check_interrupt : &wmr::io::interrupted);
     csv.flush();
   }
+  g_pacer = nullptr;
+  if (realtime) std::fprintf(stderr, "wmr_sim: realtime: %s\n", pacer.report().c_str());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   if (res.interrupted) {

@@ -1,0 +1,232 @@
+// wmr_batch: run a grid or a random sample of wmr_sim scenarios in parallel and
+// write one summary CSV row per scenario (its parameters and its metrics).
+//
+//   wmr_batch --traj line,circle --controller asmc,fl -o table.csv
+//   wmr_batch --gain-k 3,6,12,24,48 --traj line,circle -o k_sweep.csv
+//   wmr_batch --init paper --seed 1..10 --traj line,circle -o paper_init.csv
+//   wmr_batch --sample 200 --gain-k 2:50:log --mhat-ratio 0.5:1.5 --seed 1..1000 -o random.csv
+//
+// Many machines: --shard I/N runs the I-th of N contiguous slices of the same
+// plan; only shard 1 writes the header (--header auto), so
+//   for i in 1 2 3 4; do wmr_batch ... --shard $i/4 -o part$i.csv; done; cat part1.csv ... part4.csv
+// gives byte for byte the file that one machine writes without --shard.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "wmr/batch.hpp"
+#include "wmr/io/csv.hpp"
+#include "wmr/io/urdf.hpp"
+#include "wmr/scenario.hpp"
+
+namespace {
+
+int fail(const std::string& msg, int code = 2) {
+  std::fprintf(stderr, "wmr_batch: error: %s\n", msg.c_str());
+  return code;
+}
+
+struct KnobFlag {
+  const char* name;
+  const char* help;
+};
+
+// Same names and meanings as wmr_sim's flags; here each takes a value list.
+const KnobFlag kKnobFlags[] = {
+    {"traj", "trajectories: line, circle, figure8 (default circle)"},
+    {"controller", "controllers: asmc, fl (default asmc)"},
+    {"slip", "slip profiles: paper, none (default paper)"},
+    {"slip-scale", "slip scale factors (default 1)"},
+    {"disturbance", "disturbances: paper, none (default paper)"},
+    {"mhat-ratio", "Mhat = ratio M (default 0.8)"},
+    {"init", "initial weights: zero-output, paper (default zero-output)"},
+    {"zeta-dot", "zeta_dot sources: pose-rate, encoders (default pose-rate)"},
+    {"gain-k", "K values, k or k1/k2 (default 6)"},
+    {"lambda", "Lambda values, l or l1/l2 (default 2)"},
+    {"gamma", "tuning gains Gamma (default 0.005)"},
+    {"sigma", "sigma-modification gains (default 0.15)"},
+    {"product-nodes", "SRWNN product nodes: 1, 2, 4, 8, 16 (default 1)"},
+    {"input-scale", "network input scales, s or s1/s2/s3/s4 (default 1)"},
+    {"tau-max", "torque limits in N m, or inf (default inf)"},
+    {"lookahead", "look-ahead C in m (default 0.5)"},
+    {"duration", "simulated seconds (default 40)"},
+    {"scalar", "arithmetic: double, float (default double)"},
+    {"seed", "weight seeds, e.g. 1..10 (default 1)"},
+};
+
+bool is_directory(const std::string& p) {
+  struct stat st {};
+  return ::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Run a grid (or a random sample) of wmr_sim scenarios in parallel and write one summary CSV row per "
+      "scenario: its parameters and its metrics (RMS |e|, mean |e| over the last 5 s, max |e| after 5 s, "
+      "max |tau| over the run and after 1 s, energy, status).\n"
+      "Each knob flag takes a comma-separated list of values (the grid is their product, knobs in the fixed "
+      "order of the columns, the seed fastest); '/' separates the components of one value (--gain-k 6/12 is "
+      "K = diag(6, 12)); a..b is an integer range (--seed 1..10); lo:hi or lo:hi:log is a continuous range, "
+      "drawn (uniformly, or log-uniformly) with --sample N. Unlike wmr_sim, a flag takes one argument: "
+      "--gain-k 6,12 is two scenarios, --gain-k 6/12 one with K = diag(6, 12); a knob given twice keeps its "
+      "last list. A diverging scenario is a row with status "
+      "'diverged'. Rows come in scenario order whatever the number of threads.\n"
+      "Sharding: --shard I/N runs the I-th of N contiguous slices; with --header auto only shard 1 writes the "
+      "header, so the shards' files concatenated in the order 1..N equal the unsharded file byte for byte "
+      "(e.g. a Slurm array: --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT).",
+      "wmr_batch"};
+
+  std::map<std::string, std::string> specs;
+  for (const KnobFlag& k : kKnobFlags)
+    app.add_option(std::string("--") + k.name, specs[k.name], k.help)
+        ->type_name("LIST")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a later list replaces an earlier one
+
+  std::string out = "-", shard_text = "1/1", header = "auto", tag, trace_dir, robot;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  unsigned long long sample = 0, sample_seed = 1;
+  long long log_every = 10;
+  double progress = 2.0;
+  bool dry_run = false, quiet = false;
+
+  app.add_option("-o,--out", out, "summary CSV file ('-' for stdout)")->capture_default_str();
+  app.add_option("--sample", sample, "draw N random scenarios instead of the grid")->capture_default_str();
+  app.add_option("--sample-seed", sample_seed, "seed of the random sample")->capture_default_str();
+  app.add_option("--shard", shard_text, "run only the I-th of N disjoint slices, I/N")->capture_default_str();
+  app.add_option("--jobs", jobs, "worker threads (default: the machine's hardware threads)")->capture_default_str();
+  app.add_option("--header", header, "header line: auto (unless a shard other than 1), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}))
+      ->capture_default_str();
+  app.add_option("--tag", tag, "text written in the 'tag' column of every row");
+  app.add_option("--trace-dir", trace_dir, "also write each scenario's wmr_sim CSV to DIR/scenario_<index>.csv");
+  app.add_option("--log-every", log_every, "trace CSV: one row every N control steps")->capture_default_str();
+  app.add_option("--robot", robot, "robot URDF (default: the built-in Table 1 parameters)");
+  app.add_option("--progress", progress, "seconds between progress lines on stderr (0: none)")
+      ->capture_default_str();
+  app.add_flag("--dry-run", dry_run, "print how many scenarios the plan and the shard have, run nothing");
+  app.add_flag("-q,--quiet", quiet, "no progress and no summary line");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(std::string(e.what()) + " (see wmr_batch --help)");
+  }
+
+  if (jobs < 1) return fail("--jobs must be at least 1");
+  if (log_every < 1) return fail("--log-every must be at least 1, got " + std::to_string(log_every));
+  if (!(progress >= 0)) return fail("--progress must be a number of seconds >= 0");
+  if (sample > wmr::batch::kMaxScenarios) return fail("--sample must be at most 1e8");
+  wmr::batch::Shard shard;
+  if (const std::string err = wmr::batch::parse_shard(shard_text, shard); !err.empty()) return fail(err);
+  if (!trace_dir.empty() && !is_directory(trace_dir))
+    return fail("--trace-dir '" + trace_dir + "' is not an existing directory");
+
+  wmr::batch::Plan plan;
+  if (!robot.empty()) {
+    const wmr::io::UrdfLoadResult urdf = wmr::io::load_urdf_file(robot);
+    if (!urdf.ok) return fail(urdf.error);
+    for (const std::string& w : urdf.robot.warnings) std::fprintf(stderr, "wmr_batch: warning: %s\n", w.c_str());
+    plan.base.robot = urdf.robot.params;
+  }
+  plan.sample = sample;
+  plan.sample_seed = sample_seed;
+  for (const KnobFlag& k : kKnobFlags) {
+    if (app.count(std::string("--") + k.name) == 0) continue;
+    if (const std::string err = plan.set(k.name, specs[k.name]); !err.empty()) return fail(err);
+  }
+  if (const std::string err = plan.check(); !err.empty()) return fail(err);
+
+  const std::uint64_t total = plan.size();
+  const auto range = wmr::batch::shard_range(total, shard);
+  const std::uint64_t mine = range.second - range.first;
+  if (dry_run) {
+    std::printf("%llu scenarios; shard %llu/%llu runs indices [%llu, %llu): %llu scenarios\n",
+                static_cast<unsigned long long>(total), static_cast<unsigned long long>(shard.index),
+                static_cast<unsigned long long>(shard.count), static_cast<unsigned long long>(range.first),
+                static_cast<unsigned long long>(range.second), static_cast<unsigned long long>(mine));
+    return 0;
+  }
+
+  wmr::io::install_cleanup_on_signals();
+  // Refuse an unwritable output before running anything (the real file is
+  // written at the end, in one piece).
+  {
+    wmr::io::AtomicOutput probe;
+    std::string err;
+    if (!probe.open(out, err)) return fail(err);
+    probe.abort();
+  }
+
+  const bool tty = ::isatty(2) == 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+
+  wmr::batch::RunOptions opts;
+  opts.jobs = jobs;
+  opts.stop = &wmr::io::interrupted;
+  opts.trace_dir = trace_dir;
+  opts.log_every = log_every;
+  opts.progress_period = quiet ? 0.0 : progress;
+  bool printed_progress = false;
+  opts.progress = [&](std::uint64_t done, std::uint64_t n, std::uint64_t diverged) {
+    const double t = elapsed();
+    const double left = done > 0 ? t * static_cast<double>(n - done) / static_cast<double>(done) : 0.0;
+    std::fprintf(stderr, "%swmr_batch: %llu/%llu scenarios (%.0f%%), %llu diverged, %.0f s elapsed, ~%.0f s left%s",
+                 tty ? "\r" : "", static_cast<unsigned long long>(done), static_cast<unsigned long long>(n),
+                 100.0 * static_cast<double>(done) / static_cast<double>(n), static_cast<unsigned long long>(diverged),
+                 t, left, tty ? "\033[K" : "\n");
+    std::fflush(stderr);
+    printed_progress = true;
+  };
+
+  const std::vector<wmr::batch::Row> rows = wmr::batch::run(plan, range.first, range.second, opts);
+  if (printed_progress && tty) std::fputc('\n', stderr);
+
+  std::uint64_t diverged = 0;
+  bool interrupted = wmr::io::interrupted();
+  for (const wmr::batch::Row& r : rows) {
+    interrupted = interrupted || r.result.interrupted;
+    if (r.result.diverged) ++diverged;
+    if (!r.error.empty()) {
+      return fail("scenario " + std::to_string(r.index) + ": " + r.error, 1);
+    }
+  }
+  if (interrupted) {
+    std::fprintf(stderr, "wmr_batch: interrupted; nothing written to %s\n", out.c_str());
+    return 130;
+  }
+  const wmr::batch::Header hmode = header == "always"  ? wmr::batch::Header::Always
+                                  : header == "never" ? wmr::batch::Header::Never
+                                                      : wmr::batch::Header::Auto;
+  if (const std::string err = wmr::batch::write_summary(out, rows, tag, wmr::batch::header_wanted(hmode, shard));
+      !err.empty())
+    return fail(err, 1);
+
+  if (!quiet) {
+    std::fprintf(stderr, "wmr_batch: %llu scenarios", static_cast<unsigned long long>(mine));
+    if (shard.count > 1)
+      std::fprintf(stderr, " (shard %llu/%llu: indices %llu..%llu of %llu)", static_cast<unsigned long long>(shard.index),
+                   static_cast<unsigned long long>(shard.count), static_cast<unsigned long long>(range.first),
+                   static_cast<unsigned long long>(range.second ? range.second - 1 : 0),
+                   static_cast<unsigned long long>(total));
+    std::fprintf(stderr, " in %.1f s on %u threads, %llu diverged -> %s\n", elapsed(),
+                 static_cast<unsigned>(std::min<std::uint64_t>(jobs, std::max<std::uint64_t>(mine, 1))),
+                 static_cast<unsigned long long>(diverged), out == "-" ? "stdout" : out.c_str());
+  }
+  return 0;
+}

@@ -1,0 +1,117 @@
+#!/usr/bin/env bash
+# scripts/figures.sh — regenerate the evidence of the README from the code:
+# every PNG in docs/figures/, docs/RESULTS.md, and the part of README.md
+# between <!-- results:begin --> and <!-- results:end -->.
+#
+# It installs what it needs (Debian's python3-matplotlib and python3-numpy, for
+# /usr/bin/python3), builds wmr_sim and wmr_batch (Release), runs the wmr_sim
+# traces and the wmr_batch sweeps, then plots and writes the tables.
+# A few minutes on 2 cores (most of it the build).
+#
+# Environment: WMR_BUILD_DIR (default build-repro), WMR_JOBS (threads for the
+# build and the batches; default 2), WMR_README (default README.md),
+# WMR_FIGURES_DATA (where the runs go; default $WMR_BUILD_DIR/figures-data).
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${WMR_BUILD_DIR:-$root/build-repro}
+jobs=${WMR_JOBS:-2}
+readme=${WMR_README:-$root/README.md}
+data=${WMR_FIGURES_DATA:-$build/figures-data}
+py=/usr/bin/python3   # Debian's python, which python3-matplotlib serves (not another python3 on PATH)
+
+say() { echo "figures: $*" >&2; }
+die() { echo "figures: error: $*" >&2; exit 1; }
+
+# Fail early, before any work, if the README cannot take the results.
+[ -f "$readme" ] || die "$readme does not exist (it must contain the markers <!-- results:begin --> and <!-- results:end -->)"
+grep -q '<!-- results:begin -->' "$readme" && grep -q '<!-- results:end -->' "$readme" ||
+  die "$readme lacks the markers <!-- results:begin --> and <!-- results:end --> between which the results go"
+
+# 1. Packages (skips those present).
+"$root/scripts/install-deps.sh" python3-matplotlib python3-numpy
+"$py" -c 'import matplotlib, numpy' || die "$py cannot import matplotlib and numpy"
+
+# 2. Build.
+say "building wmr_sim and wmr_batch in $build"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
+cmake --build "$build" -j"$jobs" --target wmr_sim wmr_batch > /dev/null
+sim=$build/bin/wmr_sim
+batch=$build/bin/wmr_batch
+
+rm -rf "$data"
+mkdir -p "$data/traces"
+cd "$data"
+
+# The improved settings (see docs/RESULTS.md for how they were found). One
+# definition for both tools: wmr_sim takes vectors space-separated, wmr_batch
+# '/'-separated.
+K=24 LAMBDA=1 GAMMA=5 SIGMA=3 TAU_MAX=20 INPUT_SCALE="1 1 0.01 0.01"
+improved_sim=(--gain-k "$K" --lambda "$LAMBDA" --gamma "$GAMMA" --sigma "$SIGMA" --tau-max "$TAU_MAX"
+              --input-scale $INPUT_SCALE)
+improved_batch=(--gain-k "$K" --lambda "$LAMBDA" --gamma "$GAMMA" --sigma "$SIGMA" --tau-max "$TAU_MAX"
+                --input-scale "${INPUT_SCALE// //}")
+# The baseline has no network: only the gains and the torque limit apply.
+improved_fl_sim=(--gain-k "$K" --lambda "$LAMBDA" --tau-max "$TAU_MAX")
+printf '%s\n' "K=$K" "LAMBDA=$LAMBDA" "GAMMA=$GAMMA" "SIGMA=$SIGMA" "TAU_MAX=$TAU_MAX" "INPUT_SCALE=$INPUT_SCALE" \
+  > settings.txt
+
+# 3. Time series for the figures: wmr_sim, one CSV row every 10 ms.
+say "wmr_sim traces"
+for ex in line circle; do
+  "$sim" --traj $ex --controller asmc --log-every 10 -o traces/${ex}_paper_asmc.csv 2>> sim.log
+  "$sim" --traj $ex --controller fl --log-every 10 -o traces/${ex}_paper_fl.csv 2>> sim.log
+  "$sim" --traj $ex --controller asmc "${improved_sim[@]}" --log-every 10 -o traces/${ex}_improved_asmc.csv 2>> sim.log
+  "$sim" --traj $ex --controller fl "${improved_fl_sim[@]}" --log-every 10 -o traces/${ex}_improved_fl.csv 2>> sim.log
+done
+
+# 4. Tables: wmr_batch, on $jobs threads. Each sweep also keeps its traces
+# (every 10 ms) for the metrics over the last 10 s (|s| and |e|).
+run_batch() {  # name args...
+  local name=$1
+  shift
+  say "wmr_batch $name"
+  "$batch" --jobs "$jobs" --tag "$name" -o "$name.csv" "$@"
+}
+both=(--traj line,circle --controller asmc,fl)
+run_batch paper "${both[@]}"
+run_batch improved "${both[@]}" "${improved_batch[@]}"
+run_batch slips_off "${both[@]}" --slip none
+run_batch disturbance_off "${both[@]}" --disturbance none
+run_batch mhat_exact "${both[@]}" --mhat-ratio 1
+run_batch encoders "${both[@]}" --zeta-dot encoders
+run_batch improved_slips_off "${both[@]}" "${improved_batch[@]}" --slip none
+run_batch improved_disturbance_off "${both[@]}" "${improved_batch[@]}" --disturbance none
+run_batch improved_mhat_exact "${both[@]}" "${improved_batch[@]}" --mhat-ratio 1
+run_batch improved_encoders "${both[@]}" "${improved_batch[@]}" --zeta-dot encoders
+run_batch improved_encoders_slips_off "${both[@]}" "${improved_batch[@]}" --zeta-dot encoders --slip none
+run_batch improved_no_limit "${both[@]}" "${improved_batch[@]}" --tau-max inf
+run_batch paper_init --traj line,circle --init paper --seed 1..10
+run_batch improved_paper_init --traj line,circle --init paper --seed 1..10 "${improved_batch[@]}"
+run_batch wavelets --traj line,circle "${improved_batch[@]}" --product-nodes 1,4,16 \
+  --input-scale 1/1/0.01/0.01,0.1/0.1/0.01/0.01,0.1/0.1/0.1/0.1
+# One knob at a time around the improved settings (a later flag replaces the
+# preset's list).
+for knob in gain-k:12,24,48 lambda:1,2 gamma:0.5,5,20 sigma:0.15,1,3 input-scale:1,1/1/0.1/0.1,1/1/0.01/0.01 \
+            tau-max:10,20,30,inf product-nodes:1,4; do
+  IFS=: read -r name values <<< "$knob"
+  run_batch "oat_$name" --traj line,circle "${improved_batch[@]}" "--$name" "$values"
+done
+for sweep in k:--gain-k:3,6,12,24,48 gamma:--gamma:0.0005,0.005,0.05,0.5,5 sigma:--sigma:0,0.015,0.15,1.5,15; do
+  IFS=: read -r name flag values <<< "$sweep"
+  mkdir -p "traces/sweep_$name"
+  run_batch "sweep_$name" --traj line,circle $flag "$values" --trace-dir "traces/sweep_$name" --log-every 10
+done
+mkdir -p traces/sweep_k_improved
+run_batch sweep_k_improved --traj line,circle "${improved_batch[@]}" --gain-k 3,6,12,24,48 \
+  --trace-dir traces/sweep_k_improved --log-every 10
+# Robustness: 100 random scenarios each (Mhat error, slip scale, trajectory, seed).
+random=(--sample 100 --sample-seed 2024 --traj line,circle,figure8 --mhat-ratio 0.5:1.5 --slip-scale 0:2 --seed 1..1000)
+run_batch random_paper "${random[@]}"
+run_batch random_improved "${random[@]}" "${improved_batch[@]}"
+
+# 5. Figures, tables, docs/RESULTS.md and the README section.
+say "plotting"
+"$py" "$root/scripts/figures/make_figures.py" --data "$data" --figures "$root/docs/figures" \
+  --results "$root/docs/RESULTS.md" --readme "$readme"
+say "done: docs/figures/*.png, docs/RESULTS.md, results section of $readme"

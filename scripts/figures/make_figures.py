@@ -1,0 +1,985 @@
+#!/usr/bin/python3
+"""Figures and tables of the README from the runs of scripts/figures.sh.
+
+Run by scripts/figures.sh with Debian's /usr/bin/python3 (python3-matplotlib,
+python3-numpy). Reads the wmr_sim traces and the wmr_batch summaries in
+--data, writes the PNGs to --figures, docs/RESULTS.md to --results, and the
+part of --readme between <!-- results:begin --> and <!-- results:end -->.
+Nothing here is typed by hand: every number comes from the runs.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
+import numpy as np  # noqa: E402
+
+BEGIN, END = "<!-- results:begin -->", "<!-- results:end -->"
+EXAMPLES = [("line", "Example 1 (line)"), ("circle", "Example 2 (circle)")]
+COLORS = {"D": "black", "asmc": "tab:blue", "fl": "tab:orange", "asmc_i": "tab:green", "fl_i": "tab:red"}
+DPI = 110
+
+plt.rcParams.update({
+    "font.size": 10, "axes.titlesize": 10.5, "axes.labelsize": 10, "legend.fontsize": 8.5,
+    "axes.grid": True, "grid.alpha": 0.3, "lines.linewidth": 1.3, "figure.dpi": DPI,
+})
+
+
+def die(msg):
+    sys.stderr.write("make_figures: error: %s\n" % msg)
+    sys.exit(1)
+
+
+# ---------------------------------------------------------------- reading --
+def read_trace(path):
+    """A wmr_sim CSV as a dict of numpy arrays."""
+    if not os.path.exists(path):
+        die("missing trace %s" % path)
+    data = np.genfromtxt(path, delimiter=",", names=True)
+    return {n: np.asarray(data[n], dtype=float) for n in data.dtype.names}
+
+
+def read_rows(path):
+    if not os.path.exists(path):
+        die("missing batch summary %s" % path)
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        for k, v in list(r.items()):
+            try:
+                r[k + "#"] = float(v)
+            except ValueError:
+                pass
+    return rows
+
+
+def pick(rows, **kw):
+    out = [r for r in rows if all(r[k] == str(v) for k, v in kw.items())]
+    if not out:
+        die("no row with %s" % kw)
+    return out
+
+
+def one(rows, **kw):
+    out = pick(rows, **kw)
+    if len(out) != 1:
+        die("%d rows with %s, expected 1" % (len(out), kw))
+    return out[0]
+
+
+def tail_means(tr, seconds, duration):
+    """Mean |s| and |e| over t >= duration - seconds (trace samples)."""
+    m = tr["t"] >= duration - seconds - 1e-9
+    s = np.hypot(tr["s1"][m], tr["s2"][m])
+    e = np.hypot(tr["e1"][m], tr["e2"][m])
+    return float(s.mean()), float(e.mean())
+
+
+# ------------------------------------------------------------- formatting --
+def close(a, b, rel=0.02):
+    return abs(a - b) <= rel * abs(b)
+
+
+def mm(v):
+    v *= 1000.0
+    if v == 0:
+        return "0"
+    if v >= 100:
+        return "%.0f" % v
+    if v >= 10:
+        return "%.1f" % v
+    if v >= 0.1:
+        return "%.2f" % v
+    return "%.3f" % v
+
+
+def g3(v):
+    if v != v:
+        return "n/a"
+    if math.isinf(v):
+        return "inf"
+    if abs(v) >= 1000:
+        return "%.0f" % v
+    if abs(v) >= 100:
+        return "%.0f" % v
+    if abs(v) >= 10:
+        return "%.1f" % v
+    if abs(v) >= 1:
+        return "%.2f" % v
+    return "%.3g" % v
+
+
+def table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join(["---"] * len(header)) + "|"]
+    for r in rows:
+        out.append("| " + " | ".join(r) + " |")
+    return "\n".join(out)
+
+
+def metric_cells(r):
+    if r["status"] != "ok":
+        return ["%s at %.2f s" % (r["status"], r["diverged_at#"])] + [""] * 5
+    return [g3(r["rms_error#"]), mm(r["mean_error_tail#"]), mm(r["max_error_after#"]),
+            g3(r["max_torque#"]), g3(r["max_torque_after#"]), g3(r["energy#"])]
+
+
+METRIC_HEADER = ["RMS \\|e\\| (m)", "mean \\|e\\| last 5 s (mm)", "max \\|e\\| after 5 s (mm)",
+                 "max \\|τ\\| (N m)", "max \\|τ\\| after 1 s (N m)", "energy ∫τᵀτ dt (N² m² s)"]
+
+
+# ---------------------------------------------------------------- figures --
+def save(fig, figdir, name):
+    path = os.path.join(figdir, name)
+    fig.savefig(path, dpi=DPI, bbox_inches="tight")
+    plt.close(fig)
+    return name
+
+
+def shade_patch(ax, label=None):
+    ax.axvspan(5, 15, color="0.85", alpha=0.5, lw=0, label=label)
+
+
+def fig_slips(tr, figdir):
+    t = tr["t"]
+    fig, axs = plt.subplots(2, 1, figsize=(9, 5.2), sharex=True)
+    names = [("gamma_R", "γ_R (right wheel, longitudinal)"), ("gamma_L", "γ_L (left wheel, longitudinal)"),
+             ("eta", "η (lateral)")]
+    for key, label in names:
+        axs[0].plot(t, tr[key], label=label)
+        axs[1].plot(t, np.gradient(tr[key], t), label="d/dt " + label.split(" ")[0])
+    axs[0].set_ylabel("slip coordinate (m)")
+    axs[1].set_ylabel("slip rate (m/s)")
+    axs[1].set_xlabel("time t (s)")
+    axs[0].set_title("Wheel slips (the same in every run: exogenous functions of time; slippery patch 5-15 s shaded)")
+    for ax in axs:
+        shade_patch(ax)
+        ax.legend(loc="best")
+    return save(fig, figdir, "slips.png")
+
+
+def fig_paths(ex, title, tr, figdir, settings_text):
+    """Per setting: the whole run, and a zoom on the last seconds around D."""
+    fig, axs = plt.subplots(2, 2, figsize=(11, 9.2), gridspec_kw={"width_ratios": [1.35, 1]})
+    for row, (setting, label) in enumerate([("paper", "paper settings"), ("improved", "improved settings")]):
+        a, f = tr[(ex, setting, "asmc")], tr[(ex, setting, "fl")]
+        ca = COLORS["asmc"] if setting == "paper" else COLORS["asmc_i"]
+        cf = COLORS["fl"] if setting == "paper" else COLORS["fl_i"]
+        for col in range(2):
+            ax = axs[row][col]
+            # The zoom shows the last 5 s only (the circle is run 1.6 times).
+            ma = a["t"] >= (a["t"][-1] - 5.0 if col == 1 else -1.0)
+            mf = f["t"] >= (f["t"][-1] - 5.0 if col == 1 else -1.0)
+            ax.plot(a["x_D"][ma], a["y_D"][ma], "--", color=COLORS["D"], lw=1.6, label="target D")
+            ax.plot(a["x_P"][ma], a["y_P"][ma], color=ca, label="P, SRWNN-ASMC")
+            ax.plot(f["x_P"][mf], f["y_P"][mf], color=cf, label="P, baseline (feedback linearisation)")
+            if col == 0:
+                ax.plot(a["x_D"][0], a["y_D"][0], "ko", ms=5, label="D at t = 0")
+                ax.plot(a["x_P"][0], a["y_P"][0], "s", color="0.3", ms=5, label="P at t = 0")
+                ax.set_title("%s, %s" % (title, label) + ("" if setting == "paper" else ":\n" + settings_text),
+                             fontsize=9.5)
+                ax.set_aspect("equal", adjustable="datalim")
+            else:
+                # Zoom: a 0.6 m window around D over the last seconds, with D's
+                # positions at whole seconds marked, and where P was then.
+                t = a["t"]
+                k = int(np.argmin(np.abs(t - (t[-1] - 2.0))))
+                cx, cy = a["x_D"][k], a["y_D"][k]
+                ax.set_xlim(cx - 0.3, cx + 0.3)
+                ax.set_ylim(cy - 0.3, cy + 0.3)
+                ax.set_aspect("equal", adjustable="box")
+                for d, c in ((a, ca), (f, cf)):
+                    ax.plot([d["x_D"][k], d["x_P"][k]], [d["y_D"][k], d["y_P"][k]], ":", color=c, lw=1)
+                    ax.plot(d["x_P"][k], d["y_P"][k], "o", color=c, ms=4)
+                ax.plot(cx, cy, "ko", ms=4)
+                ax.set_title("zoom: the last 5 s in a 0.6 m window\n(dots: D and P at t = %.0f s)" % t[k],
+                             fontsize=9.5)
+            ax.set_xlabel("x (m)")
+            ax.set_ylabel("y (m)")
+            ax.legend(loc="best", fontsize=7.5)
+    fig.tight_layout()
+    return save(fig, figdir, "%s_paths.png" % ex)
+
+
+def fig_errors(ex, title, tr, figdir):
+    fig, axs = plt.subplots(3, 1, figsize=(9.5, 8), sharex=True)
+    variants = [("paper", "asmc", "ASMC, paper settings", COLORS["asmc"], "-"),
+                ("paper", "fl", "baseline, paper settings", COLORS["fl"], "-"),
+                ("improved", "asmc", "ASMC, improved settings", COLORS["asmc_i"], "-"),
+                ("improved", "fl", "baseline, improved gains", COLORS["fl_i"], "--")]
+    for setting, ctrl, label, color, ls in variants:
+        d = tr[(ex, setting, ctrl)]
+        axs[0].plot(d["t"], d["e1"], ls, color=color, label=label)
+        axs[1].plot(d["t"], d["e2"], ls, color=color, label=label)
+        axs[2].semilogy(d["t"], np.maximum(np.hypot(d["e1"], d["e2"]), 1e-7), ls, color=color, label=label)
+    e0 = tr[(ex, "paper", "asmc")]
+    axs[0].set_ylim(-0.3, 0.3)
+    axs[1].set_ylim(-0.3, 0.3)
+    axs[0].set_ylabel("e₁ (m)")
+    axs[1].set_ylabel("e₂ (m)")
+    axs[2].set_ylabel("|e| = |p_D − p_P| (m)")
+    axs[2].set_xlabel("time t (s)")
+    axs[0].set_title("%s: position error in the body frame (y clipped to ±0.3 m; it starts at e = (%.1f, %.1f) m)"
+                     % (title, e0["e1"][0], e0["e2"][0]))
+    axs[2].set_title("|e| on a log scale")
+    for i, ax in enumerate(axs):
+        shade_patch(ax, "slippery patch (5-15 s)" if i == 0 else None)
+    axs[0].legend(loc="upper right", ncol=2)
+    return save(fig, figdir, "%s_errors.png" % ex)
+
+
+def fig_torques(ex, title, tr, figdir, tau_max):
+    fig, axs = plt.subplots(2, 2, figsize=(11, 6.4), gridspec_kw={"width_ratios": [1, 2.2]})
+    for row, (setting, label) in enumerate([("paper", "paper settings"), ("improved", "improved settings")]):
+        d = tr[(ex, setting, "asmc")]
+        t = d["t"]
+        for col in range(2):
+            ax = axs[row][col]
+            ax.plot(t, d["tau_R"], label="τ_R (right wheel)")
+            ax.plot(t, d["tau_L"], label="τ_L (left wheel)")
+            if col == 0:
+                ax.set_xlim(0, 2)
+                ax.set_title("%s, ASMC, %s: first 2 s" % (title, label))
+            else:
+                m = t >= 1.0
+                lim = 1.15 * max(np.abs(d["tau_R"][m]).max(), np.abs(d["tau_L"][m]).max())
+                ax.set_xlim(1, t[-1])
+                ax.set_ylim(-lim, lim)
+                ax.set_title("after the first second (zoomed)")
+                shade_patch(ax)
+            if setting == "improved" and col == 0 and math.isfinite(tau_max):
+                ax.axhline(tau_max, color="0.4", ls=":", lw=1, label="±τ_max")
+                ax.axhline(-tau_max, color="0.4", ls=":", lw=1)
+            ax.set_ylabel("torque (N m)")
+            ax.legend(loc="best")
+    axs[1][0].set_xlabel("time t (s)")
+    axs[1][1].set_xlabel("time t (s)")
+    return save(fig, figdir, "%s_torques.png" % ex)
+
+
+def fig_network(ex, title, tr, figdir):
+    fig, axs = plt.subplots(3, 2, figsize=(11, 8), sharex=True)
+    for col, (setting, label) in enumerate([("paper", "paper settings"), ("improved", "improved settings")]):
+        d = tr[(ex, setting, "asmc")]
+        t = d["t"]
+        m = t >= 2.0
+        for row, i in enumerate(("1", "2")):
+            ax = axs[row][col]
+            ax.plot(t, d["f" + i], color="0.2", lw=1.6, label="true f%s(x), eq. (23)" % i)
+            ax.plot(t, d["fhat" + i], "--", color=COLORS["asmc"] if setting == "paper" else COLORS["asmc_i"],
+                    label="network estimate f̂%s" % i)
+            both = np.concatenate([d["f" + i][m], d["fhat" + i][m]])
+            lo, hi = np.percentile(both, 0.5), np.percentile(both, 99.5)
+            pad = 0.15 * (hi - lo + 1e-9)
+            ax.set_ylim(lo - pad, hi + pad)
+            ax.set_ylabel("f%s (m/s²)" % i)
+            ax.set_title("%s: f%s and its estimate (y range: t ≥ 2 s)" % (label, i))
+            shade_patch(ax)
+            ax.legend(loc="best")
+        ax = axs[2][col]
+        ax.plot(t, d["w_norm"], color="tab:purple")
+        ax.set_ylabel("‖Ŵ‖ (both networks)")
+        ax.set_xlabel("time t (s)")
+        ax.set_title("%s: weight norm" % label)
+        shade_patch(ax)
+    fig.suptitle("%s: the networks' estimate f̂ against the true f(x) of eq. (23)" % title, y=1.0)
+    fig.tight_layout()
+    return save(fig, figdir, "%s_network.png" % ex)
+
+
+def fig_k_sweep(ks, sweep, figdir):
+    fig, axs = plt.subplots(1, 3, figsize=(13, 4.2))
+    for ex, title in EXAMPLES:
+        for setting, ls, mk in (("paper", "-", "o"), ("improved", "--", "s")):
+            pts = sweep[setting][ex]
+            s = [pts[k]["s10"] * 1000 for k in ks]
+            e = [pts[k]["e10"] * 1000 for k in ks]
+            pk = [pts[k]["row"]["max_torque#"] for k in ks]
+            pa = [pts[k]["row"]["max_torque_after#"] for k in ks]
+            c = COLORS["asmc"] if ex == "line" else COLORS["fl"]
+            lab = "%s, %s" % (title.split(" (")[1][:-1], setting)
+            axs[0].loglog(ks, s, ls, marker=mk, color=c, label=lab)
+            axs[1].loglog(ks, e, ls, marker=mk, color=c, label=lab)
+            if setting == "paper":
+                axs[2].loglog(ks, pk, ls, marker=mk, color=c, label="max |τ|, " + lab)
+                axs[2].loglog(ks, pa, ":", marker=mk, color=c, label="max |τ| after 1 s, " + lab)
+    kk = np.array(ks, dtype=float)
+    ref = sweep["paper"]["line"][ks[0]]["s10"] * 1000
+    axs[0].loglog(kk, ref * kk[0] / kk, color="0.6", lw=1, label="∝ 1/K (the trend of the bound (39))")
+    axs[0].set_ylabel("mean |s| over the last 10 s (mm/s)")
+    axs[1].set_ylabel("mean |e| over the last 10 s (mm)")
+    axs[2].set_ylabel("torque (N m)")
+    axs[0].set_title("sliding vector s")
+    axs[1].set_title("position error e")
+    axs[2].set_title("torque, paper settings")
+    for ax in axs:
+        ax.set_xlabel("gain K (K = diag(K, K))")
+        ax.set_xticks(ks)
+        ax.set_xticklabels([str(k) for k in ks])
+        ax.minorticks_off()
+        ax.legend(loc="best", fontsize=7.5)
+        plain_log_labels(ax)
+    fig.suptitle("Sweep of K (40 s runs): paper settings (solid) and improved settings (dashed)", y=1.02)
+    fig.tight_layout()
+    return save(fig, figdir, "k_sweep.png")
+
+
+def plain_log_labels(ax):
+    """Plain numbers on a log y axis; minor labels too when it spans less than a decade."""
+    fmt = matplotlib.ticker.FuncFormatter(lambda v, _: "%g" % v)
+    ax.yaxis.set_major_formatter(fmt)
+    lo, hi = ax.get_ylim()
+    if lo > 0 and hi / lo < 10:
+        ax.yaxis.set_minor_formatter(fmt)
+    else:
+        ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+
+
+def fig_gamma_sigma(gam, sig, figdir):
+    fig, axs = plt.subplots(2, 2, figsize=(11, 7), sharex="col")
+    for col, (name, pts, symbol, paper) in enumerate([("gamma", gam, "Γ", 0.005), ("sigma", sig, "σ", 0.15)]):
+        for ex, title in EXAMPLES:
+            c = COLORS["asmc"] if ex == "line" else COLORS["fl"]
+            xs = sorted(pts[ex])
+            ok = [x for x in xs if pts[ex][x]["row"]["status"] == "ok"]
+            bad = [x for x in xs if x not in ok]
+            axs[0][col].plot(ok, [pts[ex][x]["e10"] * 1000 for x in ok], "-o", color=c, label=ex)
+            axs[1][col].plot(ok, [pts[ex][x]["row"]["max_torque#"] for x in ok], "-o", color=c,
+                             label="max |τ|, " + ex)
+            axs[1][col].plot(ok, [pts[ex][x]["row"]["max_torque_after#"] for x in ok], ":s", color=c,
+                             label="max |τ| after 1 s, " + ex)
+            for x in bad:
+                for r in range(2):
+                    axs[r][col].axvline(x, color=c, ls="--", lw=1,
+                                        label=("%s diverged (t = %.2f s)" % (ex, pts[ex][x]["row"]["diverged_at#"]))
+                                        if r == 0 else None)
+        for r in range(2):
+            ax = axs[r][col]
+            if name == "gamma":
+                ax.set_xscale("log")
+            else:
+                ax.set_xscale("symlog", linthresh=0.01)
+            ax.set_yscale("log")
+            ax.axvline(paper, color="0.5", lw=6, alpha=0.25, label="the paper's value" if r == 0 else None)
+            ax.legend(loc="best", fontsize=7.5)
+            plain_log_labels(ax)
+        axs[0][col].set_ylabel("mean |e| over the last 10 s (mm)")
+        axs[1][col].set_ylabel("torque (N m)")
+        axs[1][col].set_xlabel(symbol)
+        axs[0][col].set_title("sweep of %s (the paper's other settings)" % symbol)
+    fig.tight_layout()
+    return save(fig, figdir, "gamma_sigma_sweep.png")
+
+
+# ------------------------------------------------------------------- main --
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--data", required=True)
+    ap.add_argument("--figures", required=True)
+    ap.add_argument("--results", required=True)
+    ap.add_argument("--readme", required=True)
+    a = ap.parse_args()
+    D = a.data
+    os.makedirs(a.figures, exist_ok=True)
+
+    with open(a.readme) as f:
+        readme = f.read()
+    if BEGIN not in readme or END not in readme or readme.index(BEGIN) > readme.index(END):
+        die("%s lacks the markers %s and %s (in this order) between which the results go" % (a.readme, BEGIN, END))
+
+    settings = dict(line.strip().split("=", 1) for line in open(os.path.join(D, "settings.txt")) if "=" in line)
+    tau_max = float(settings["TAU_MAX"])
+    improved_text = "K = %s, Λ = %s, Γ = %s, σ = %s, input scale [%s], τ_max = %s N m" % (
+        settings["K"], settings["LAMBDA"], settings["GAMMA"], settings["SIGMA"],
+        settings["INPUT_SCALE"].replace(" ", ", "), settings["TAU_MAX"])
+    improved_flags = "`--gain-k %s --lambda %s --gamma %s --sigma %s --input-scale %s --tau-max %s`" % (
+        settings["K"], settings["LAMBDA"], settings["GAMMA"], settings["SIGMA"], settings["INPUT_SCALE"],
+        settings["TAU_MAX"])
+
+    # Traces.
+    tr = {}
+    for ex, _ in EXAMPLES:
+        for setting in ("paper", "improved"):
+            for ctrl in ("asmc", "fl"):
+                tr[(ex, setting, ctrl)] = read_trace(os.path.join(D, "traces", "%s_%s_%s.csv" % (ex, setting, ctrl)))
+
+    B = {name: read_rows(os.path.join(D, name + ".csv")) for name in (
+        "paper", "improved", "slips_off", "disturbance_off", "mhat_exact", "encoders", "improved_slips_off",
+        "improved_disturbance_off", "improved_mhat_exact", "improved_encoders", "improved_encoders_slips_off",
+        "improved_no_limit", "paper_init",
+        "improved_paper_init", "wavelets", "sweep_k", "sweep_gamma", "sweep_sigma", "sweep_k_improved",
+        "random_paper", "random_improved")}
+    OAT = [("gain-k", "K", "k1"), ("lambda", "Λ", "lambda1"), ("gamma", "Γ", "gamma"), ("sigma", "σ", "sigma"),
+           ("input-scale", "input scale", None), ("tau-max", "τ_max (N m)", "tau_max"),
+           ("product-nodes", "product nodes", "product_nodes")]
+    for knob, _, _ in OAT:
+        B["oat_" + knob] = read_rows(os.path.join(D, "oat_%s.csv" % knob))
+    duration = float(B["paper"][0]["duration"])
+
+    # Cross-checks: the wmr_sim traces and the wmr_batch rows describe the same runs.
+    worst = 0.0
+    for ex, _ in EXAMPLES:
+        for setting in ("paper", "improved"):
+            for ctrl in ("asmc", "fl"):
+                row = one(B[setting], traj=ex, controller=ctrl)
+                _, e5 = tail_means(tr[(ex, setting, ctrl)], 5.0, duration)
+                rel = abs(e5 - row["mean_error_tail#"]) / row["mean_error_tail#"]
+                worst = max(worst, rel)
+                if rel > 0.05:
+                    die("%s %s %s: mean |e| over the last 5 s is %.6g in the wmr_sim trace (100 Hz) but %.6g in "
+                        "the wmr_batch row (1 kHz)" % (ex, setting, ctrl, e5, row["mean_error_tail#"]))
+
+    # Sweeps with their traces: mean |s| and |e| over the last 10 s.
+    def sweep_points(name, column):
+        pts = {}
+        rows = B[name]
+        for r in rows:
+            trace = os.path.join(D, "traces", name, "scenario_%06d.csv" % int(r["index"]))
+            d = {"row": r, "s10": float("nan"), "e10": float("nan"), "s5": float("nan")}
+            if r["status"] == "ok":
+                t = read_trace(trace)
+                d["s10"], d["e10"] = tail_means(t, 10.0, duration)
+                d["s5"], _ = tail_means(t, 5.0, duration)
+            pts.setdefault(r["traj"], {})[float(r[column])] = d
+        return pts
+
+    ksw = {"paper": sweep_points("sweep_k", "k1"), "improved": sweep_points("sweep_k_improved", "k1")}
+    gsw = sweep_points("sweep_gamma", "gamma")
+    ssw = sweep_points("sweep_sigma", "sigma")
+    ks = sorted(ksw["paper"]["line"])
+    ks_int = [int(k) if float(k).is_integer() else k for k in ks]
+    for setting in ksw:
+        for ex in ksw[setting]:
+            ksw[setting][ex] = {int(k) if float(k).is_integer() else k: v for k, v in ksw[setting][ex].items()}
+
+    # Figures.
+    figs = {}
+    figs["slips"] = fig_slips(tr[("line", "paper", "asmc")], a.figures)
+    for ex, title in EXAMPLES:
+        figs[ex + "_paths"] = fig_paths(ex, title, tr, a.figures, improved_text)
+        figs[ex + "_errors"] = fig_errors(ex, title, tr, a.figures)
+        figs[ex + "_torques"] = fig_torques(ex, title, tr, a.figures, tau_max)
+        figs[ex + "_network"] = fig_network(ex, title, tr, a.figures)
+    figs["k_sweep"] = fig_k_sweep(ks_int, ksw, a.figures)
+    figs["gamma_sigma"] = fig_gamma_sigma(gsw, ssw, a.figures)
+
+    # ---- tables
+    def main_table():
+        rows = []
+        for ex, title in EXAMPLES:
+            for setting, ctrl, label in (("paper", "asmc", "SRWNN-ASMC, paper settings"),
+                                         ("paper", "fl", "baseline (feedback linearisation), paper settings"),
+                                         ("improved", "asmc", "SRWNN-ASMC, improved settings"),
+                                         ("improved", "fl", "baseline, improved gains (same K, Λ, τ_max)")):
+                rows.append([title, label] + metric_cells(one(B[setting], traj=ex, controller=ctrl)))
+        return table(["example", "controller"] + METRIC_HEADER, rows)
+
+    ablations = [("paper settings", "paper"), ("slips off (`--slip none`)", "slips_off"),
+                 ("disturbance off (`--disturbance none`)", "disturbance_off"),
+                 ("Mhat = M (`--mhat-ratio 1`)", "mhat_exact"),
+                 ("ζ̇ from encoders only (`--zeta-dot encoders`)", "encoders")]
+    ablations_i = [("improved settings", "improved"), ("improved, slips off", "improved_slips_off"),
+                   ("improved, disturbance off", "improved_disturbance_off"),
+                   ("improved, Mhat = M", "improved_mhat_exact"),
+                   ("improved, ζ̇ from encoders only", "improved_encoders"),
+                   ("improved, ζ̇ from encoders only, slips off", "improved_encoders_slips_off"),
+                   ("improved without the torque limit (`--tau-max inf`)", "improved_no_limit")]
+
+    def ablation_pivot(items):
+        head = ["variant"]
+        for ex, _ in EXAMPLES:
+            head += ["%s ASMC" % ex, "%s baseline" % ex]
+        rows = []
+        for label, name in items:
+            cells = [label]
+            for ex, _ in EXAMPLES:
+                for ctrl in ("asmc", "fl"):
+                    r = one(B[name], traj=ex, controller=ctrl)
+                    cells.append(mm(r["mean_error_tail#"]) if r["status"] == "ok" else r["status"])
+            rows.append(cells)
+        return table(head, rows)
+
+    def ablation_full(items):
+        rows = []
+        for label, name in items:
+            for ex, title in EXAMPLES:
+                for ctrl in ("asmc", "fl"):
+                    rows.append([label, ex, "ASMC" if ctrl == "asmc" else "baseline"] +
+                                metric_cells(one(B[name], traj=ex, controller=ctrl)))
+        return table(["variant", "example", "controller"] + METRIC_HEADER, rows)
+
+    def init_summary(name):
+        out = {}
+        for ex, _ in EXAMPLES:
+            rows = pick(B[name], traj=ex)
+            div = [r for r in rows if r["status"] == "diverged"]
+            ok = [r for r in rows if r["status"] == "ok"]
+            out[ex] = {
+                "n": len(rows), "div": len(div),
+                "div_seeds": ", ".join(r["seed"] for r in div),
+                "div_t": (min(r["diverged_at#"] for r in div), max(r["diverged_at#"] for r in div)) if div else None,
+                "ok_e": sorted(r["mean_error_tail#"] for r in ok),
+                "ok_peak": max((r["max_torque#"] for r in ok), default=float("nan")),
+                "ok_after": max((r["max_torque_after#"] for r in ok), default=float("nan")),
+            }
+        return out
+
+    pinit = init_summary("paper_init")
+    pinit_i = init_summary("improved_paper_init")
+
+    def init_table():
+        rows = []
+        for label, s in (("paper settings", pinit), ("improved settings", pinit_i)):
+            for ex, title in EXAMPLES:
+                d = s[ex]
+                rows.append([
+                    label, title, "%d of %d" % (d["div"], d["n"]),
+                    ("seeds %s, at t = %.2f-%.2f s" % (d["div_seeds"], d["div_t"][0], d["div_t"][1])) if d["div"] else "-",
+                    ("%s-%s" % (mm(d["ok_e"][0]), mm(d["ok_e"][-1]))) if d["ok_e"] else "-",
+                    g3(d["ok_peak"]), g3(d["ok_after"])])
+        return table(["settings", "example", "diverged", "which / when",
+                      "survivors: mean \\|e\\| last 5 s (mm, min-max)", "survivors: max \\|τ\\| (N m)",
+                      "survivors: max \\|τ\\| after 1 s (N m)"], rows)
+
+    def k_table(setting):
+        head = ["K"]
+        for ex, _ in EXAMPLES:
+            head += ["%s: mean \\|s\\| last 10 s (mm/s)" % ex, "%s: mean \\|e\\| last 10 s (mm)" % ex,
+                     "%s: max \\|e\\| after 5 s (mm)" % ex, "%s: max \\|τ\\| (N m)" % ex,
+                     "%s: max \\|τ\\| after 1 s (N m)" % ex]
+        rows = []
+        for k in ks_int:
+            cells = [str(k)]
+            for ex, _ in EXAMPLES:
+                p = ksw[setting][ex][k]
+                r = p["row"]
+                if r["status"] != "ok":
+                    cells += [r["status"], "", "", "", ""]
+                    continue
+                cells += [mm(p["s10"]), mm(p["e10"]), mm(r["max_error_after#"]), g3(r["max_torque#"]),
+                          g3(r["max_torque_after#"])]
+            rows.append(cells)
+        return table(head, rows)
+
+    def gs_table(pts, symbol):
+        head = [symbol]
+        for ex, _ in EXAMPLES:
+            head += ["%s: mean \\|s\\| last 10 s (mm/s)" % ex, "%s: mean \\|e\\| last 10 s (mm)" % ex,
+                     "%s: max \\|τ\\| (N m)" % ex, "%s: max \\|τ\\| after 1 s (N m)" % ex]
+        rows = []
+        for x in sorted(pts["line"]):
+            cells = ["%g" % x]
+            for ex, _ in EXAMPLES:
+                p = pts[ex][x]
+                r = p["row"]
+                if r["status"] != "ok":
+                    cells += ["diverged at %.2f s" % r["diverged_at#"], "", "", ""]
+                    continue
+                cells += [mm(p["s10"]), mm(p["e10"]), g3(r["max_torque#"]), g3(r["max_torque_after#"])]
+            rows.append(cells)
+        return table(head, rows)
+
+    def wavelet_table():
+        rows = []
+        for r in B["wavelets"]:
+            rows.append([r["traj"], r["product_nodes"],
+                         "[%s]" % ", ".join("%g" % r["input_scale%d#" % i] for i in range(1, 5)),
+                         mm(r["mean_error_tail#"]), g3(r["max_torque_after#"]), g3(r["max_weight_norm#"])])
+        return table(["example", "product nodes", "input scale [v₁, v₂, κ₁, κ₂]", "mean \\|e\\| last 5 s (mm)",
+                      "max \\|τ\\| after 1 s (N m)", "max ‖Ŵ‖"], rows)
+
+    def oat_table():
+        rows = []
+        for knob, label, col in OAT:
+            rs = B["oat_" + knob]
+            values = []
+            for r in rs:
+                v = ("[%s]" % ", ".join(r["input_scale%d" % i] for i in range(1, 5))) if col is None else r[col]
+                if v not in values:
+                    values.append(v)
+            for v in values:
+                def match(r):
+                    return (("[%s]" % ", ".join(r["input_scale%d" % i] for i in range(1, 5))) if col is None
+                            else r[col]) == v
+                cells = ["%s = %s" % (label, v)]
+                for ex, _ in EXAMPLES:
+                    r = [x for x in rs if x["traj"] == ex and match(x)][0]
+                    if r["status"] != "ok":
+                        cells += [r["status"], "", ""]
+                        continue
+                    lim = r["max_torque_after#"] >= r["tau_max#"] * (1 - 1e-9)
+                    cells += [mm(r["mean_error_tail#"]), g3(r["max_torque_after#"]) + (" (on the limit)" if lim else ""),
+                              g3(r["max_torque#"])]
+                rows.append(cells)
+        head = ["knob (others: improved settings)"]
+        for ex, _ in EXAMPLES:
+            head += ["%s: mean \\|e\\| last 5 s (mm)" % ex, "%s: max \\|τ\\| after 1 s (N m)" % ex,
+                     "%s: max \\|τ\\| (N m)" % ex]
+        return table(head, rows)
+
+    def random_table():
+        rows = []
+        for label, name in (("paper settings", "random_paper"), ("improved settings", "random_improved")):
+            for ex in ("line", "circle", "figure8"):
+                rs = [r for r in B[name] if r["traj"] == ex]
+                ok = [r for r in rs if r["status"] == "ok"]
+                e = sorted(r["mean_error_tail#"] for r in ok)
+                rows.append([label, ex, str(len(rs)), str(len(rs) - len(ok)),
+                             mm(float(np.median(e))) if e else "-", mm(e[-1]) if e else "-",
+                             g3(max(r["max_torque_after#"] for r in ok)) if ok else "-",
+                             g3(max(r["max_torque#"] for r in ok)) if ok else "-"])
+        return table(["settings", "trajectory", "scenarios", "diverged", "median mean \\|e\\| last 5 s (mm)",
+                      "worst mean \\|e\\| last 5 s (mm)", "worst max \\|τ\\| after 1 s (N m)",
+                      "worst max \\|τ\\| (N m)"], rows)
+
+    # ---- the numbers the text quotes
+    P = {(ex, c): one(B["paper"], traj=ex, controller=c) for ex, _ in EXAMPLES for c in ("asmc", "fl")}
+    I = {(ex, c): one(B["improved"], traj=ex, controller=c) for ex, _ in EXAMPLES for c in ("asmc", "fl")}
+    NL = {ex: one(B["improved_no_limit"], traj=ex, controller="asmc") for ex, _ in EXAMPLES}
+    DO = {(ex, c): one(B["disturbance_off"], traj=ex, controller=c) for ex, _ in EXAMPLES for c in ("asmc", "fl")}
+    SO = {(ex, c): one(B["slips_off"], traj=ex, controller=c) for ex, _ in EXAMPLES for c in ("asmc", "fl")}
+    ENC_I = {ex: one(B["improved_encoders"], traj=ex, controller="asmc") for ex, _ in EXAMPLES}
+    ENC_I0 = {ex: one(B["improved_encoders_slips_off"], traj=ex, controller="asmc") for ex, _ in EXAMPLES}
+    aim_met = all(I[(ex, "asmc")]["mean_error_tail#"] < 0.005 and I[(ex, "asmc")]["max_torque_after#"] < 10
+                  for ex, _ in EXAMPLES)
+    wl = B["wavelets"]
+    pn_same = all(len({r["mean_error_tail"] for r in wl if r["traj"] == ex and
+                       r["input_scale1"] == s1 and r["input_scale3"] == s3}) == 1
+                  for ex, _ in EXAMPLES for s1, s3 in {(r["input_scale1"], r["input_scale3"]) for r in wl})
+
+    vs = [tr[(ex, st, "asmc")] for ex, _ in EXAMPLES for st in ("paper", "improved")]
+    vmax = max(max(np.abs(d["phidot_R"]).max(), np.abs(d["phidot_L"]).max()) for d in vs)
+    late = [np.concatenate([np.abs(d["phidot_R"][d["t"] >= 5]), np.abs(d["phidot_L"][d["t"] >= 5])]) for d in vs]
+    vlo, vhi = min(x.min() for x in late), max(x.max() for x in late)
+
+    def k_claims(setting):
+        out = []
+        for ex, title in EXAMPLES:
+            pts = ksw[setting][ex]
+            k0, k1 = ks_int[0], ks_int[-1]
+            s = [pts[k]["s10"] for k in ks_int]
+            e = [pts[k]["e10"] for k in ks_int]
+            mono_s = all(s[i + 1] < s[i] for i in range(len(s) - 1))
+            mono_e = all(e[i + 1] < e[i] for i in range(len(e) - 1))
+            slope = np.polyfit(np.log(ks_int), np.log(s), 1)[0]
+            out.append({
+                "ex": ex, "title": title, "k0": k0, "k1": k1, "s0": s[0], "s1": s[-1], "e0": e[0], "e1": e[-1],
+                "mono_s": mono_s, "mono_e": mono_e, "slope": slope,
+                "pk0": pts[k0]["row"]["max_torque#"], "pk1": pts[k1]["row"]["max_torque#"],
+                "pa0": pts[k0]["row"]["max_torque_after#"], "pa1": pts[k1]["row"]["max_torque_after#"],
+                "ma0": pts[k0]["row"]["max_error_after#"], "ma1": pts[k1]["row"]["max_error_after#"],
+                "E0": pts[k0]["row"]["energy#"], "E1": pts[k1]["row"]["energy#"],
+                "emin_k": ks_int[int(np.argmin(e))], "emin": min(e)})
+        return out
+
+    kc = k_claims("paper")
+    kci = k_claims("improved")
+
+    def k_bullets(claims, setting_label):
+        lines = []
+        for c in claims:
+            lines.append(
+                "- %s, %s: raising K from %s to %s (%.0f×) changes the steady |s| (mean over the last 10 s) from "
+                "%s to %s mm/s (%s; log-log slope %.2f, where the bound (39) on |s| would give −1) and the steady "
+                "|e| from %s to %s mm (%s; smallest, %s mm, at K = %s). Max |e| after 5 s goes from %s to %s mm. The "
+                "peak torque goes from %s to %s N m (%.1f×), the torque after the first second from %s to %s N m, "
+                "the control energy from %s to %s N² m² s."
+                % (c["title"], setting_label, c["k0"], c["k1"], c["k1"] / c["k0"], mm(c["s0"]), mm(c["s1"]),
+                   "monotonically" if c["mono_s"] else "not monotonically", c["slope"], mm(c["e0"]), mm(c["e1"]),
+                   "monotonically" if c["mono_e"] else "not monotonically", mm(c["emin"]), c["emin_k"],
+                   mm(c["ma0"]), mm(c["ma1"]), g3(c["pk0"]), g3(c["pk1"]), c["pk1"] / c["pk0"], g3(c["pa0"]),
+                   g3(c["pa1"]), g3(c["E0"]), g3(c["E1"])))
+        return "\n".join(lines)
+
+    def k_verdict():
+        slow = all(c["slope"] > -0.8 for c in kc)
+        not_mono = any(not (c["mono_s"] and c["mono_e"]) for c in kc)
+        fast = "; ".join("%s %s-%s mm for K = %s-%s" % (
+            c["ex"], mm(min(ksw["improved"][c["ex"]][k]["e10"] for k in ks_int[1:])),
+            mm(max(ksw["improved"][c["ex"]][k]["e10"] for k in ks_int[1:])), ks_int[1], c["k1"]) for c in kci)
+        k6 = 6 if 6 in ks_int else ks_int[1]
+        grow = ", ".join("%.1f× on the %s" % (ksw["paper"][c["ex"]][c["k1"]]["row"]["max_torque#"] /
+                                               ksw["paper"][c["ex"]][k6]["row"]["max_torque#"], c["ex"]) for c in kc)
+        per_k = [ksw["paper"][ex][k]["row"]["max_torque#"] / k for ex, _ in EXAMPLES for k in ks_int if k >= k6]
+        prop = bool(per_k) and all(
+            close(ksw["paper"][ex][k]["row"]["max_torque#"] / k, ksw["paper"][ex][k6]["row"]["max_torque#"] / k6)
+            for ex, _ in EXAMPLES for k in ks_int if k >= k6)
+        if prop:
+            torque = ("the peak torque grows in proportion to K: from K = %s to %s (%.0f×) it grows %s, since "
+                      "from K = %s on the peak is the first step's torque, Mhat h⁻¹ (−K s(0))" % (
+                          k6, ks_int[-1], ks_int[-1] / k6, grow, k6))
+        else:
+            torque = "the peak torque grows with K: from K = %s to %s (%.0f×) it grows %s" % (
+                k6, ks_int[-1], ks_int[-1] / k6, grow)
+        if slow or not_mono:
+            head = ("- *Not supported:* \"s can be made arbitrarily small by raising K\". At the paper's Γ the "
+                    "steady |s| and |e| fall with K %s%s, while %s. " % (
+                        "more slowly than 1/K" if slow else "about like 1/K",
+                        " and not monotonically" if not_mono else "", torque))
+        else:
+                head = ("- *Supported:* the steady |s| falls about like 1/K, as the bound (39) says; but %s. " % torque)
+        return head + (
+            "The bound (39) holds b_δ, the networks' residual, fixed; it is not: a larger K leaves a smaller s "
+            "to drive the tuning law (30), so the networks learn less. With fast adaptation (improved settings) "
+            "the steady error is set by the adaptation, not by K: %s." % fast)
+
+    gamma_ok_max = max(x for ex, _ in EXAMPLES for x, p in gsw[ex].items() if p["row"]["status"] == "ok")
+    gx = sorted(gsw["line"])
+    g_lo, g_hi = gx[0], max(x for x in gx if all(gsw[ex][x]["row"]["status"] == "ok" for ex, _ in EXAMPLES))
+    sig_ref = 0.15
+    sig_dev = max(abs(ssw[ex][x]["e10"] / ssw[ex][sig_ref]["e10"] - 1) for ex, _ in EXAMPLES for x in ssw[ex]
+                  if x <= 1.5 and ssw[ex][x]["row"]["status"] == "ok")
+    sig_top = max(ssw["line"])
+    gamma_div = sorted({"%g" % x for ex, _ in EXAMPLES for x, p in gsw[ex].items() if p["row"]["status"] != "ok"})
+
+    def pct(a_, b_):
+        return "%.0f×" % (a_ / b_) if b_ > 0 else "∞"
+
+    summary_lines = [
+        "- **Paper settings** (K = 6, Λ = 2, Γ = 0.005, σ = 0.15, one product node, Mhat = 0.8 M, zero-output "
+        "initial weights): the ASMC's mean |e| over the last 5 s is %s mm on the line and %s mm on the circle; "
+        "the baseline's %s mm and %s mm (%s and %s larger). The ASMC's torque peaks at %s N m (line) and %s N m "
+        "(circle) in the first instant (the initial error is %.2f m and %.2f m), then stays below %s N m after "
+        "the first second."
+        % (mm(P[("line", "asmc")]["mean_error_tail#"]), mm(P[("circle", "asmc")]["mean_error_tail#"]),
+           mm(P[("line", "fl")]["mean_error_tail#"]), mm(P[("circle", "fl")]["mean_error_tail#"]),
+           pct(P[("line", "fl")]["mean_error_tail#"], P[("line", "asmc")]["mean_error_tail#"]),
+           pct(P[("circle", "fl")]["mean_error_tail#"], P[("circle", "asmc")]["mean_error_tail#"]),
+           g3(P[("line", "asmc")]["max_torque#"]), g3(P[("circle", "asmc")]["max_torque#"]),
+           math.hypot(tr[("line", "paper", "asmc")]["e1"][0], tr[("line", "paper", "asmc")]["e2"][0]),
+           math.hypot(tr[("circle", "paper", "asmc")]["e1"][0], tr[("circle", "paper", "asmc")]["e2"][0]),
+           g3(max(P[("line", "asmc")]["max_torque_after#"], P[("circle", "asmc")]["max_torque_after#"]))),
+        "- **Improved settings** (%s): mean |e| over the last 5 s %s mm (line) and %s mm (circle), max |τ| after "
+        "the first second %s and %s N m, peak %s N m (the limit); the aim (under 5 mm with |τ| under 10 N m "
+        "after 1 s on both examples) is %s. The baseline with the same gains and limit stays at %s and %s mm: "
+        "the gain comes from the networks, not from K."
+        % (improved_flags, mm(I[("line", "asmc")]["mean_error_tail#"]), mm(I[("circle", "asmc")]["mean_error_tail#"]),
+           g3(I[("line", "asmc")]["max_torque_after#"]), g3(I[("circle", "asmc")]["max_torque_after#"]),
+           g3(max(I[("line", "asmc")]["max_torque#"], I[("circle", "asmc")]["max_torque#"])),
+           "**met**" if aim_met else "**not met**",
+           mm(I[("line", "fl")]["mean_error_tail#"]), mm(I[("circle", "fl")]["mean_error_tail#"])),
+        "- **`--init paper`** (every weight U[0, 1], as the paper says) over seeds 1-10: %d of 10 diverge on "
+        "the line and %d of 10 on the circle (paper settings); the survivors peak at up to %s N m. Under the "
+        "improved settings (with the torque limit) %s."
+        % (pinit["line"]["div"], pinit["circle"]["div"],
+           g3(max(pinit["line"]["ok_peak"], pinit["circle"]["ok_peak"])),
+           "no seed diverges on either example" if pinit_i["line"]["div"] + pinit_i["circle"]["div"] == 0 else
+           "%d and %d of 10 diverge" % (pinit_i["line"]["div"], pinit_i["circle"]["div"])),
+    ]
+
+    def supports_for(where):
+        return [x.replace("(see docs/RESULTS.md)", where) for x in supports]
+
+    supports = [
+        "What the data supports and what it does not:",
+        "",
+        "- *Supported:* s and e stay bounded for every K and σ tried and for Γ up to %s (uniform ultimate "
+        "boundedness), and the ASMC beats the baseline on both examples by a factor of %s-%s in steady error "
+        "with the paper's gains."
+        % (g3(gamma_ok_max),pct(min(P[(ex, "fl")]["mean_error_tail#"] / P[(ex, "asmc")]["mean_error_tail#"] for ex, _ in EXAMPLES), 1),
+           pct(max(P[(ex, "fl")]["mean_error_tail#"] / P[(ex, "asmc")]["mean_error_tail#"] for ex, _ in EXAMPLES), 1)),
+        k_bullets(kc, "paper settings"),
+        k_verdict(),
+        "- *Also measured:* the slips matter little for the steady error (slips off: ASMC %s / %s mm, "
+        "baseline %s / %s mm on line / circle): the disturbance τ_d does (disturbance off: ASMC %s / %s mm, "
+        "baseline %s / %s mm%s). Raising Γ is what removes the error: from Γ = %s to %s the steady |e| "
+        "(last 10 s) goes from %s to %s mm on the line and from %s to %s mm on the circle, but the peak "
+        "torque goes from %s to %s N m, and Γ = %s diverges at the paper's other settings. σ changes the "
+        "steady |e| by at most %.0f%% between 0 and 1.5 (σ = %s: %s / %s mm). The wavelet layer is inert: "
+        "%s (see docs/RESULTS.md). With ζ̇ from the encoders only, the improved ASMC stays at %s / %s mm; "
+        "with the slips off as well it is back to %s / %s mm: the encoders are blind to the slip velocity, "
+        "which goes straight into s."
+        % (mm(SO[("line", "asmc")]["mean_error_tail#"]), mm(SO[("circle", "asmc")]["mean_error_tail#"]),
+           mm(SO[("line", "fl")]["mean_error_tail#"]), mm(SO[("circle", "fl")]["mean_error_tail#"]),
+           mm(DO[("line", "asmc")]["mean_error_tail#"]), mm(DO[("circle", "asmc")]["mean_error_tail#"]),
+           mm(DO[("line", "fl")]["mean_error_tail#"]), mm(DO[("circle", "fl")]["mean_error_tail#"]),
+           "; without it the baseline is better than the ASMC on the %s" % " and the ".join(
+               ex for ex, _ in EXAMPLES if DO[(ex, "fl")]["mean_error_tail#"] < DO[(ex, "asmc")]["mean_error_tail#"])
+           if any(DO[(ex, "fl")]["mean_error_tail#"] < DO[(ex, "asmc")]["mean_error_tail#"] for ex, _ in EXAMPLES)
+           else "",
+           "%g" % g_lo, "%g" % g_hi, mm(gsw["line"][g_lo]["e10"]), mm(gsw["line"][g_hi]["e10"]),
+           mm(gsw["circle"][g_lo]["e10"]), mm(gsw["circle"][g_hi]["e10"]),
+           g3(max(gsw[ex][g_lo]["row"]["max_torque#"] for ex, _ in EXAMPLES)),
+           g3(max(gsw[ex][g_hi]["row"]["max_torque#"] for ex, _ in EXAMPLES)),
+           ", ".join(gamma_div) if gamma_div else "none",
+           100 * sig_dev, "%g" % sig_top, mm(ssw["line"][sig_top]["e10"]), mm(ssw["circle"][sig_top]["e10"]),
+           "1, 4 and 16 product nodes give bit-for-bit the same metrics" if pn_same else
+           "the number of product nodes changes the metrics a little",
+           mm(ENC_I["line"]["mean_error_tail#"]), mm(ENC_I["circle"]["mean_error_tail#"]),
+           mm(ENC_I0["line"]["mean_error_tail#"]), mm(ENC_I0["circle"]["mean_error_tail#"])),
+        "- *The torque limit is part of the improvement:* without it the improved gains peak at %s N m "
+        "(line) and %s N m (circle) in the first second."
+        % (g3(NL["line"]["max_torque#"]), g3(NL["circle"]["max_torque#"])),
+    ]
+
+    def img(name, prefix, alt):
+        return "![%s](%s%s)" % (alt, prefix, name)
+
+    def figures_block(prefix, full):
+        out = [img(figs["slips"], prefix, "wheel slips"), ""]
+        for ex, title in EXAMPLES:
+            out += ["**%s**" % title, "",
+                    img(figs[ex + "_paths"], prefix, title + ": paths"), "",
+                    img(figs[ex + "_errors"], prefix, title + ": position errors"), "",
+                    img(figs[ex + "_torques"], prefix, title + ": ASMC torques"), ""]
+            if full:
+                out += [img(figs[ex + "_network"], prefix, title + ": network estimate and weight norm"), ""]
+        return out
+
+    regen = ("Generated by `scripts/figures.sh` (`wmr_sim` traces and `wmr_batch` sweeps, 40 s runs at the "
+             "1 ms control period); do not edit by hand.")
+
+    readme_part = "\n".join([
+        "",
+        regen,
+        "",
+        "### Examples 1 and 2: the ASMC against the baseline",
+        "",
+        main_table(),
+        "",
+    ] + summary_lines + [
+        "",
+    ] + figures_block("docs/figures/", False) + [
+        "### Ablations: mean |e| over the last 5 s (mm)",
+        "",
+        ablation_pivot(ablations + ablations_i),
+        "",
+        "### The paper's initial weights (`--init paper`, seeds 1-10)",
+        "",
+        init_table(),
+        "",
+        "### Theorem 1 measured: sweep of K (paper settings otherwise)",
+        "",
+        k_table("paper"),
+        "",
+        img(figs["k_sweep"], "docs/figures/", "K sweep"),
+        "",
+    ] + supports_for("(see docs/RESULTS.md)") + [
+        "",
+        "More (every metric of every ablation, the Γ and σ sweeps, the network's estimate of f, the wavelet "
+        "layer, 200 random scenarios): [docs/RESULTS.md](docs/RESULTS.md).",
+        "",
+    ])
+
+    results = "\n".join([
+        "# Results: the paper's Examples 1 and 2, reproduced and measured",
+        "",
+        regen + " The numbers below are the same as in the README's results section, with more detail.",
+        "",
+        "Reproduce: `scripts/figures.sh` (installs python3-matplotlib, builds `wmr_sim` and `wmr_batch`, "
+        "runs everything on 2 threads, writes `docs/figures/*.png`, this file and the README section). The "
+        "raw runs stay in `build-repro/figures-data/` (one CSV per batch, the traces in `traces/`).",
+        "",
+        "Metrics: |e| = |p_D − p_P| (m); RMS over the whole 40 s run; mean over the last 5 s; max after 5 s; "
+        "max |τ_i| over the run and after the first second; energy ∫τᵀτ dt. These come from `wmr_batch` "
+        "(every 1 ms step, the same code as `wmr_sim`). The means of |s| and |e| over the last 10 s come from "
+        "the runs' traces, one row every 10 ms (the library has no 10 s tail metric yet); as a check, the "
+        "traces' mean |e| over the last 5 s agrees with `wmr_batch`'s to %.2g%%." % (100 * worst),
+        "",
+        "## Examples 1 and 2",
+        "",
+        main_table(),
+        "",
+    ] + summary_lines + [
+        "",
+        "How the improved settings were found: `wmr_batch` grids, the last of them `wmr_batch --traj "
+        "line,circle --gain-k 6,12,24 --lambda 1,2 --gamma 0.5,1,2,5 --sigma 0.15,1,3 --input-scale "
+        "1/1/0.1/0.1,1/1/0.01/0.01 --tau-max 15,20,30,50,100` (1,440 scenarios, about a minute and a half "
+        "on 2 cores), keeping the settings with mean |e| over the last 5 s under 5 mm on both examples and "
+        "max |τ| after 1 s under 10 N m, and among them the lowest peak torque. The table below moves one "
+        "knob at a time away from them. What it shows: Γ (%g times the paper's) is what removes the steady "
+        "error; the networks then act as a fast adaptive linear regressor on the wheel rates (which are "
+        "nearly constant on both paths, so Σ a_k v_k can stand for the disturbance); scaling the κ inputs "
+        "down keeps the large κ of the first second from driving the weights; σ, Λ and τ_max decide "
+        "whether the torque is still on its limit after the first second."
+        % (float(settings["GAMMA"]) / 0.005),
+        "",
+        "### One knob at a time around the improved settings",
+        "",
+        oat_table(),
+        "",
+    ] + figures_block("figures/", True) + [
+        "## Ablations",
+        "",
+        "Mean |e| over the last 5 s (mm):",
+        "",
+        ablation_pivot(ablations + ablations_i),
+        "",
+        "Every metric:",
+        "",
+        ablation_full(ablations + ablations_i),
+        "",
+        "## The paper's initial weights (`--init paper`, seeds 1-10)",
+        "",
+        init_table(),
+        "",
+        "## Theorem 1 measured",
+        "",
+        "### Sweep of K, paper settings otherwise",
+        "",
+        k_table("paper"),
+        "",
+        "### Sweep of K, improved settings otherwise",
+        "",
+        k_table("improved"),
+        "",
+        img(figs["k_sweep"], "figures/", "K sweep"),
+        "",
+    ] + supports_for("(see the wavelet table below)") + [
+        "",
+        k_bullets(kci, "improved settings"),
+        "",
+        "### Sweep of Γ (paper settings otherwise)",
+        "",
+        gs_table(gsw, "Γ"),
+        "",
+        "### Sweep of σ (paper settings otherwise)",
+        "",
+        gs_table(ssw, "σ"),
+        "",
+        img(figs["gamma_sigma"], "figures/", "Gamma and sigma sweeps"),
+        "",
+        "## The wavelet layer and the input scaling (improved settings otherwise)",
+        "",
+        "With the inputs unscaled (wheel rates up to %.0f rad/s in the transient and %.1f-%.1f rad/s after 5 s"
+        "; β and the dilations drawn in [0, 1]) the wavelets φ(z) = −z exp(−z²/2) are numerically zero and "
+        "only the linear part Σ a_k x_k learns: %s. Scaling v by 0.1 puts the inputs where the wavelets "
+        "live, but it also slows the linear part's learning 100-fold (its gradient is the input): the error "
+        "grows to %s / %s mm (line / circle; the baseline with the same gains: %s / %s mm)."
+        % (vmax, vlo, vhi,
+           "1, 4 and 16 product nodes give bit-for-bit the same metrics" if pn_same else
+           "the number of product nodes changes the metrics only a little",
+           mm(one(B["wavelets"], traj="line", product_nodes=1, input_scale1="0.1", input_scale3="0.01")["mean_error_tail#"]),
+           mm(one(B["wavelets"], traj="circle", product_nodes=1, input_scale1="0.1", input_scale3="0.01")["mean_error_tail#"]),
+           mm(I[("line", "fl")]["mean_error_tail#"]), mm(I[("circle", "fl")]["mean_error_tail#"])),
+        "",
+        wavelet_table(),
+        "",
+        "## Robustness: 100 random scenarios per setting",
+        "",
+        "`wmr_batch --sample 100 --sample-seed 2024 --traj line,circle,figure8 --mhat-ratio 0.5:1.5 "
+        "--slip-scale 0:2 --seed 1..1000` (the figure-eight is not in the paper):",
+        "",
+        random_table(),
+        "",
+    ])
+
+    with open(a.results, "w") as f:
+        f.write(results)
+    start = readme.index(BEGIN) + len(BEGIN)
+    stop = readme.index(END)
+    new = readme[:start] + "\n" + readme_part + "\n" + readme[stop:]
+    tmp = a.readme + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(new)
+    os.replace(tmp, a.readme)
+    print("make_figures: %d figures in %s, %s, %s" % (len(figs), a.figures, a.results, a.readme))
+
+
+if __name__ == "__main__":
+    main()

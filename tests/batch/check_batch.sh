@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# check_batch.sh WMR_BATCH WMR_SIM: the wmr_batch command line — shards
+# concatenate to the unsharded file (header only in shard 1), the thread count
+# changes nothing, a row's metrics are wmr_sim's, a diverging scenario is a row,
+# traces, --dry-run, and every refused input gives one error line, exit 2 and
+# no output file.
+set -eu
+batch=$1
+sim=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+
+plan=(--traj line,circle --controller asmc,fl --seed 1..3 --duration 0.3)
+
+"$batch" "${plan[@]}" --jobs 2 -o whole.csv 2>err.txt || fail "unsharded run: $(cat err.txt)"
+[ "$(wc -l < whole.csv)" -eq 13 ] || fail "expected header + 12 rows, got $(wc -l < whole.csv) lines"
+head -n1 whole.csv | grep -q '^index,tag,traj,controller,' || fail "header: $(head -n1 whole.csv)"
+grep -q '12 scenarios in .* s on 2 threads, 0 diverged -> whole.csv' err.txt || fail "summary line: $(cat err.txt)"
+
+# Shards: N = 1, 3, 5 and 20 (more shards than scenarios: some are empty files).
+for n in 1 3 5 20; do
+  rm -f part_*.csv
+  for i in $(seq 1 "$n"); do
+    "$batch" "${plan[@]}" --jobs 1 --shard "$i/$n" -q -o "part_$i.csv" || fail "shard $i/$n"
+  done
+  for i in $(seq 1 "$n"); do cat "part_$i.csv"; done > joined.csv
+  cmp -s whole.csv joined.csv || fail "shards 1..$n concatenated differ from the unsharded file"
+done
+"$batch" "${plan[@]}" --shard 2/3 --header always -q -o h.csv
+head -n1 h.csv | grep -q '^index,' || fail "--header always"
+"$batch" "${plan[@]}" --header never -q -o n.csv
+[ "$(wc -l < n.csv)" -eq 12 ] || fail "--header never"
+
+# Threads change nothing.
+"$batch" "${plan[@]}" --jobs 3 -q -o j3.csv
+cmp -s whole.csv j3.csv || fail "--jobs 3 differs from --jobs 2"
+
+# A row carries wmr_sim's metrics (wmr_sim loads the robot from data/wmr.urdf).
+"$sim" --traj circle --controller asmc --duration 2 --gain-k 12 -o sim.csv 2>sim.txt
+"$batch" --traj circle --controller asmc --duration 2 --gain-k 12 -q -o row.csv
+rms=$(awk -F, 'NR==2 {print $30}' row.csv)
+tail5=$(awk -F, 'NR==2 {print $31}' row.csv)
+grep -q "RMS |e| $(printf '%.4g' "$rms") m, mean |e| last 5 s $(printf '%.4g' "$tail5") m" sim.txt ||
+  fail "row metrics ($rms, $tail5) differ from wmr_sim's: $(cat sim.txt)"
+
+# A diverging scenario is a row, and the run succeeds.
+"$batch" --traj circle --init paper --seed 7,8 --duration 1 -q -o div.csv || fail "a diverging scenario failed the batch"
+awk -F, 'NR==2 {exit !($27=="diverged" && $28>0)} ' div.csv || fail "diverged row: $(sed -n 2p div.csv)"
+awk -F, 'NR==3 {exit !($27=="ok")} ' div.csv || fail "ok row: $(sed -n 3p div.csv)"
+
+# Random sample: deterministic; a shard of it is a slice of it.
+"$batch" --sample 6 --sample-seed 9 --gain-k 2:40:log --traj line,circle --duration 0.2 -q -o s1.csv
+"$batch" --sample 6 --sample-seed 9 --gain-k 2:40:log --traj line,circle --duration 0.2 -q --shard 2/2 -o s2.csv
+[ "$(sed -n 5,7p s1.csv)" = "$(cat s2.csv)" ] || fail "sample shard 2/2 is not rows 4..6 of the sample"
+
+# Traces.
+mkdir traces
+"$batch" --traj line,circle --duration 0.5 --trace-dir traces --log-every 5 -q -o t.csv
+[ "$(wc -l < traces/scenario_000001.csv)" -eq 101 ] || fail "trace rows"
+[ -z "$(ls -A traces | grep -v '^scenario_00000[01].csv$')" ] || fail "stray files in traces: $(ls -A traces)"
+
+# --dry-run runs nothing.
+out=$("$batch" "${plan[@]}" --shard 2/5 --dry-run)
+[ "$out" = "12 scenarios; shard 2/5 runs indices [2, 4): 2 scenarios" ] || fail "--dry-run: $out"
+
+# Refusals: exit 2, one line naming the problem, no file.
+refuse() {  # regex args...   (output: $out_file, default bad.csv)
+  local regex=$1
+  shift
+  rm -f bad.csv
+  set +e
+  "$batch" "$@" -o "${out_file:-bad.csv}" > out.txt 2> err.txt
+  local rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || fail "'$*' exited $rc, expected 2"
+  [ "$(wc -l < err.txt)" -eq 1 ] || fail "'$*' printed $(wc -l < err.txt) lines: $(cat err.txt)"
+  grep -Eq "^wmr_batch: error: .*$regex" err.txt || fail "'$*': '$(cat err.txt)' does not match '$regex'"
+  [ ! -e bad.csv ] || fail "'$*' wrote an output file"
+}
+refuse "--shard" --shard 0/3
+refuse "--shard" --shard 4/3
+refuse "--shard" --shard x
+refuse "--traj: 'square'" --traj line,square
+refuse "--gain-k -1: gain K must be positive" --gain-k 3,-1
+refuse "needs --sample N" --gamma 0.01:0.1
+refuse "--seed" --seed 5..1
+refuse "--jobs" --jobs 0
+refuse "--bogus" --bogus 1
+refuse "--trace-dir" --trace-dir /nonexistent-dir
+out_file=/nonexistent-dir/x.csv refuse "does not exist" --duration 0.1
+echo "all wmr_batch checks passed"
