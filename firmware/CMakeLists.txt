@@ -1,0 +1,75 @@
+# wmr-asmc firmware example for a Cortex-M4F: the float SRWNN-ASMC at 1 kHz
+# against the float RK4 plant, run under QEMU (mps2-an386) with semihosting.
+# A standalone project, configured with the cross toolchain file:
+#
+#   cmake -S firmware -B build-fw -DCMAKE_TOOLCHAIN_FILE=$PWD/cmake/arm-none-eabi.cmake
+#   cmake --build build-fw && ctest --test-dir build-fw --output-on-failure
+#
+# Options:
+#   WMR_CORE_INCLUDE_DIR  the core headers (default: ../include); point it at a
+#                         patched copy to measure a proposed core change
+#   WMR_FW_DURATION_MS    simulated milliseconds (default 6000)
+#   WMR_FW_STACK_SIZE     bytes reserved for the main stack (default 8192)
+cmake_minimum_required(VERSION 3.25)
+project(wmr_firmware VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_CROSSCOMPILING)
+  message(FATAL_ERROR "firmware/ is cross-built: configure it with -DCMAKE_TOOLCHAIN_FILE=<project>/cmake/arm-none-eabi.cmake")
+endif()
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (every type is -Os)" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+set(WMR_CORE_INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../include" CACHE PATH "wmr core headers")
+set(WMR_FW_DURATION_MS 6000 CACHE STRING "simulated milliseconds")
+set(WMR_FW_STACK_SIZE 8192 CACHE STRING "main stack bytes")
+if(NOT EXISTS "${WMR_CORE_INCLUDE_DIR}/wmr/asmc.hpp")
+  message(FATAL_ERROR "no wmr core headers in WMR_CORE_INCLUDE_DIR=${WMR_CORE_INCLUDE_DIR}")
+endif()
+# Eigen is header-only: the host's headers serve the target.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# The emulator that runs the image for `add_test(... COMMAND wmr_fw)`; set
+# before add_executable so it initialises the target's CROSSCOMPILING_EMULATOR.
+# -icount shift=10: every instruction advances virtual time by 2^10 ns, so the
+# SysTick count around a call gives its exact instruction count.
+find_program(WMR_QEMU_SYSTEM_ARM qemu-system-arm)
+if(WMR_QEMU_SYSTEM_ARM)
+  set(CMAKE_CROSSCOMPILING_EMULATOR ${WMR_QEMU_SYSTEM_ARM} -M mps2-an386 -nographic -semihosting -icount shift=10 -kernel)
+endif()
+
+set(fw_src ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set(fw_ld ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
+add_executable(wmr_fw
+  ${fw_src}/startup_mps2.cpp ${fw_src}/port_mps2.cpp ${fw_src}/format.cpp ${fw_src}/main.cpp
+  ${fw_src}/controller.cpp ${fw_src}/baseline.cpp ${fw_src}/plant.cpp)
+set_target_properties(wmr_fw PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${fw_ld})
+target_include_directories(wmr_fw PRIVATE ${fw_src} ${WMR_CORE_INCLUDE_DIR})
+target_link_libraries(wmr_fw PRIVATE Eigen3::Eigen)
+target_compile_definitions(wmr_fw PRIVATE FW_TARGET_MPS2 FW_DURATION_MS=${WMR_FW_DURATION_MS})
+# Warnings are errors here; -Wdouble-promotion catches any float silently
+# widened to (soft-float) double in the float core. -fstack-usage writes one
+# .su file per object, -fcallgraph-info a .ci call graph (the report script
+# reads both).
+target_compile_options(wmr_fw PRIVATE -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion -fstack-usage -fcallgraph-info=su)
+target_link_options(wmr_fw PRIVATE -T${fw_ld} -nostartfiles -Wl,--defsym=STACK_SIZE=${WMR_FW_STACK_SIZE}
+                    -Wl,-Map=$<TARGET_FILE_DIR:wmr_fw>/wmr_fw.map -Wl,--cref -Wl,--print-memory-usage)
+add_custom_command(TARGET wmr_fw POST_BUILD
+  COMMAND ${CMAKE_SIZE} $<TARGET_FILE:wmr_fw>
+  COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:wmr_fw> $<TARGET_FILE_DIR:wmr_fw>/wmr_fw.bin
+  VERBATIM)
+
+# ---- run it on the emulated Cortex-M4F --------------------------------------
+# Semihosting output arrives on QEMU's stderr; the exit status is the firmware's.
+enable_testing()
+if(WMR_QEMU_SYSTEM_ARM)
+  add_test(NAME "firmware: float ASMC at 1 kHz on the emulated Cortex-M4F" COMMAND wmr_fw)
+  set_tests_properties("firmware: float ASMC at 1 kHz on the emulated Cortex-M4F" PROPERTIES
+    FAIL_REGULAR_EXPRESSION "FAIL|FAULT|qemu: fatal" TIMEOUT 120)
+else()
+  message(WARNING "qemu-system-arm not found (Debian: qemu-system-arm): the firmware builds but its test is not registered")
+endif()

@@ -1,0 +1,266 @@
+// wmr-asmc firmware example: the float SRWNN-ASMC controller at a 1 kHz step
+// against the float RK4 plant on the circle of Example 2 (the paper's slips
+// and disturbance torque), the same loop as wmr::ClosedLoop::step:
+//   t_k = k dt;  measure at t_k;  tau_k = controller(measurement, reference(t_k));
+//   hold tau_k over one RK4 step of dt.
+// Prints a row every 100 steps and a summary; on the emulated M4F it also
+// prints the instructions per step (SysTick under qemu -icount shift=10) and
+// the stack each step used (painted stack). Exit status 0 when the run tracked
+// the circle and every self-check passed.
+#include <cstdint>
+#include <cstring>
+
+#include "app.hpp"
+#include "format.hpp"
+#include "port.hpp"
+
+#if defined(FW_HOST_CROSSCHECK)
+#include "wmr/closed_loop.hpp"
+#endif
+
+#ifndef FW_DURATION_MS
+#define FW_DURATION_MS 6000  // a few seconds: the slippery patch starts to bite at ~4 s
+#endif
+
+namespace {
+
+using fw::Scalar;
+
+constexpr std::int64_t kSteps = FW_DURATION_MS;  // 1 ms per step
+constexpr Scalar kDt = Scalar(0.001);
+constexpr Scalar kLookahead = Scalar(0.5);  // C, as in controller_init
+constexpr std::int64_t kRowEvery = 100;
+
+fw::Measurement meas;
+fw::Reference ref;
+fw::Output out, shadow_out;
+
+/// Instructions of one measured call: min, max, sum.
+struct Cost {
+  std::uint32_t min = 0xFFFFFFFFu, max = 0;
+  std::uint64_t sum = 0, n = 0;
+  void add(std::uint32_t v) {
+    if (v < min) min = v;
+    if (v > max) max = v;
+    sum += v;
+    ++n;
+  }
+};
+Cost cost_controller, cost_baseline, cost_plant, cost_measure, cost_reference;
+std::uint32_t window_overhead = 0;  // instructions of an empty measured window
+std::uint32_t stack_controller = 0, stack_baseline = 0, stack_plant = 0;
+
+// Measure `call` in instructions (when there is a counter).
+template <class F>
+inline void measured(Cost& c, F&& call) {
+  const std::uint32_t a = fw::counter_now();
+  call();
+  const std::uint32_t b = fw::counter_now();
+  if (fw::has_counter()) c.add(fw::ticks_to_instructions(fw::ticks_between(a, b)) - window_overhead);
+}
+
+// Deepest stack use of `call`, bytes below the caller's stack pointer.
+template <class F>
+inline void probed(std::uint32_t& deepest, F&& call) {
+  fw::stack_paint();
+  const std::uintptr_t sp = fw::stack_pointer();
+  call();
+  const std::uintptr_t low = fw::stack_lowest_written();
+  if (sp > low && sp - low > deepest) deepest = static_cast<std::uint32_t>(sp - low);
+}
+
+bool calibrate_counter(fw::Line& line) {
+  if (!fw::has_counter()) return true;
+  std::uint32_t a = fw::counter_now();
+  std::uint32_t b = fw::counter_now();
+  window_overhead = fw::ticks_to_instructions(fw::ticks_between(a, b));
+  a = fw::counter_now();
+  asm volatile(".rept 1000\n\tnop\n\t.endr" ::: "memory");
+  b = fw::counter_now();
+  const std::uint32_t nops = fw::ticks_to_instructions(fw::ticks_between(a, b)) - window_overhead;
+  line.str("counter: SysTick at 1024/40 ticks per instruction, empty window ").u(window_overhead)
+      .str(" instructions, 1000 nops measured as ").u(nops).emit();
+  return nops == 1000;
+}
+
+// Instructions of the libm functions the core calls, on a few typical
+// arguments, and their deepest stack (huge arguments take sinf/cosf through
+// the long argument reduction, the deepest path).
+volatile float libm_sink;
+void measure_libm(fw::Line& line) {
+  if (!fw::has_counter()) return;
+  // Four typical arguments, one of the size a heading reaches after many
+  // turns (1e4 rad), one huge (1e30: the long argument reduction).
+  static volatile float args[4][6] = {{0.1f, 1.3f, 2.9f, 5.5f, 1e4f, 1e30f},
+                                      {0.1f, 1.3f, 2.9f, 5.5f, 1e4f, 1e30f},
+                                      {-0.1f, -2.0f, -10.0f, -30.0f, -80.0f, 100.0f},
+                                      {-10.5f, -0.3f, 0.4f, 9.0f, 20.0f, 1e30f}};
+  static const char* const names[5] = {"sinf", "cosf", "expf", "tanhf", "sqrtf"};
+  std::uint32_t deepest = 0, deepest_huge = 0;
+  for (int f = 0; f < 5; ++f) {
+    Cost c;
+    for (int i = 0; i < 6; ++i) {
+      // Argument read and result written through volatiles inside the window,
+      // so the call cannot move out of it.
+      volatile float* const arg = &args[f < 4 ? f : 0][i];
+      auto call = [&] {
+        const float a = *arg;
+        float r;
+        switch (f) {
+          case 0: r = std::sin(a); break;
+          case 1: r = std::cos(a); break;
+          case 2: r = std::exp(a); break;
+          case 3: r = std::tanh(a); break;
+          default: r = std::sqrt(a); break;
+        }
+        libm_sink = r;
+      };
+      if (i < 4) measured(c, call);  // typical arguments
+      probed(i < 5 ? deepest : deepest_huge, call);
+    }
+    line.str("cost libm ").str(names[f]).str(" instructions min ").u(c.min).str(" max ").u(c.max).emit();
+  }
+  line.str("stack libm deepest call bytes ").u(deepest).str(" (arguments up to 1e4), ").u(deepest_huge)
+      .str(" (huge arguments, 1e30)").emit();
+}
+
+void print_cost(fw::Line& line, const char* what, const Cost& c) {
+  line.str("cost ").str(what).str(" instructions min ").u(c.min).str(" mean ").u(c.n ? (c.sum + c.n / 2) / c.n : 0)
+      .str(" max ").u(c.max).str(" over ").u(c.n).str(" calls").emit();
+}
+
+void print_row(fw::Line& line, std::int64_t k, Scalar t, const wmr::Vector2<Scalar>& p_P,
+               const wmr::Vector2<Scalar>& e, const fw::Output& o, Scalar w_norm) {
+  line.str("row ").i(k).sp().sci(t).sp().sci(p_P[0]).sp().sci(p_P[1]).sp().sci(e[0]).sp().sci(e[1]).sp()
+      .sci(o.tau[0]).sp().sci(o.tau[1]).sp().sci(w_norm).sp().hex(o.status.flags).emit();
+}
+
+}  // namespace
+
+int main() {
+  fw::board_init();
+  fw::Line line;
+  line.str("wmr-fw: float SRWNN-ASMC, circle (Example 2), paper slips and tau_d, dt 1 ms, ").i(kSteps)
+      .str(" steps on ").str(fw::platform_name()).emit();
+  bool ok = calibrate_counter(line);
+
+  fw::plant_init();
+  fw::controller_init();
+  fw::baseline_init();
+
+#if defined(FW_HOST_CROSSCHECK)
+  // Host only: the library's own closed loop, stepped beside the firmware's.
+  wmr::ClosedLoop<Scalar, fw::Controller> library(fw::plant, fw::controller, wmr::Trajectory<Scalar>::circle(), kDt);
+  library.set_log_true_f(false);
+  std::int64_t crosscheck_mismatch = -1;
+#endif
+
+  line.str("# columns: k t x_P y_P e1 e2 tau_R tau_L w_norm status").emit();
+  double sum_e2 = 0, sum_e_last = 0, max_e_after = 0, max_tau_after = 0;
+  std::int64_t n_last = 0;
+  std::uint32_t faults = 0;
+  for (std::int64_t k = 0; k < kSteps; ++k) {
+    const Scalar t = Scalar(k) * kDt;
+    measured(cost_reference, [&] { fw::reference(t, ref); });
+    measured(cost_measure, [&] { fw::plant_measure(t, meas); });
+    if (fw::has_counter() && k % 10 == 0) {  // stack probes: every 10th step (painting costs time)
+      probed(stack_controller, [&] { fw::controller_step(meas, ref, out); });
+      probed(stack_baseline, [&] { fw::baseline_step(meas, ref, shadow_out); });
+    } else {
+      measured(cost_controller, [&] { fw::controller_step(meas, ref, out); });
+      measured(cost_baseline, [&] { fw::baseline_step(meas, ref, shadow_out); });
+    }
+
+    // Log what ClosedLoop logs: P from the state before the step, e of the controller.
+    const fw::Vec2 p_P = fw::plant_tracked_point(kLookahead);
+    const fw::Vec2 e = fw::controller_error();
+    const double en2 = double(e[0]) * double(e[0]) + double(e[1]) * double(e[1]);
+    sum_e2 += en2;
+    if (k >= kSteps - 1000) {
+      sum_e_last += __builtin_sqrt(en2);
+      ++n_last;
+    }
+    if (k >= 3000 && en2 > max_e_after * max_e_after) max_e_after = __builtin_sqrt(en2);
+    for (int i = 0; i < 2; ++i) {
+      const double a = out.tau[i] < 0 ? -double(out.tau[i]) : double(out.tau[i]);
+      if (k >= 1000 && a > max_tau_after) max_tau_after = a;
+    }
+    faults |= out.status.flags;
+    if (k % kRowEvery == 0) print_row(line, k, t, p_P, e, out, fw::controller_weight_norm());
+
+    if (fw::has_counter() && k % 10 == 5)
+      probed(stack_plant, [&] { fw::plant_step(t, kDt, out.tau); });
+    else
+      measured(cost_plant, [&] { fw::plant_step(t, kDt, out.tau); });
+
+#if defined(FW_HOST_CROSSCHECK)
+    // The same heading sensor as plant_measure.
+    const wmr::StepRecord<Scalar>& r =
+        library.step([](std::int64_t, fw::Measurement& lm) { lm.pose[2] = fw::wrap_heading(lm.pose[2]); });
+    if (crosscheck_mismatch < 0 &&
+        (std::memcmp(r.control.tau.data(), out.tau.data(), sizeof(Scalar) * 2) != 0 ||
+         std::memcmp(library.state().data(), fw::state.data(), sizeof(Scalar) * 8) != 0 ||
+         std::memcmp(r.p_P.data(), p_P.data(), sizeof(Scalar) * 2) != 0))
+      crosscheck_mismatch = k;
+#endif
+    if (!fw::plant_state_finite()) {
+      line.str("FAIL: the state is no longer finite at step ").i(k).emit();
+      return 1;
+    }
+  }
+
+  // After the run: one more controller step with the heading 2000 turns on
+  // (12566 rad, as a robot that has circled for hours reports it unwrapped).
+  // sin/cos then take newlib's long argument reduction: its cost and stack.
+  Cost cost_far;
+  std::uint32_t stack_far = 0;
+  if (fw::has_counter()) {
+    fw::Measurement far = meas;
+    far.pose[2] += Scalar(2000 * 6.28318530717958647692);
+    fw::Output far_out;
+    measured(cost_far, [&] { fw::controller_step(far, ref, far_out); });
+    probed(stack_far, [&] { fw::controller_step(far, ref, far_out); });
+  }
+
+  const double rms = __builtin_sqrt(sum_e2 / double(kSteps));
+  const double mean_last = sum_e_last / double(n_last);
+  line.str("summary rms_e ").sci(rms).str(" mean_e_last_1s ").sci(mean_last).str(" max_e_after_3s ")
+      .sci(max_e_after).str(" max_tau_after_1s ").sci(max_tau_after).str(" w_norm ")
+      .sci(fw::controller_weight_norm()).str(" faults ").hex(faults).emit();
+
+  if (fw::has_counter()) {
+    print_cost(line, "controller_step", cost_controller);
+    print_cost(line, "baseline_step", cost_baseline);
+    print_cost(line, "plant_step", cost_plant);
+    print_cost(line, "plant_measure", cost_measure);
+    print_cost(line, "reference", cost_reference);
+    measure_libm(line);
+    print_cost(line, "controller_step_unwrapped_heading", cost_far);
+    line.str("stack controller_step bytes ").u(stack_controller).emit();
+    line.str("stack controller_step_unwrapped_heading bytes ").u(stack_far).emit();
+    line.str("stack baseline_step bytes ").u(stack_baseline).emit();
+    line.str("stack plant_step bytes ").u(stack_plant).emit();
+    line.str("ram sizeof Asmc<float,1> ").u(sizeof(fw::Controller)).str(" FeedbackLinearization<float> ")
+        .u(sizeof(fw::Baseline)).str(" SlippingWmr<float> ").u(sizeof(fw::Plant)).str(" Rk4 ")
+        .u(sizeof(fw::Stepper)).emit();
+  }
+#if defined(FW_HOST_CROSSCHECK)
+  if (crosscheck_mismatch >= 0) {
+    line.str("FAIL: the firmware loop differs from wmr::ClosedLoop<float> at step ").i(crosscheck_mismatch).emit();
+    ok = false;
+  } else {
+    line.str("check: the firmware loop equals wmr::ClosedLoop<float, Asmc<float>> bit for bit over ").i(kSteps)
+        .str(" steps").emit();
+  }
+#endif
+
+  // The run must track the circle: |e| has come down from 2.5 m at t = 0 to
+  // about 0.2 m (the networks are still learning the disturbance at 6 s).
+  if (!(mean_last < 0.3)) {
+    line.str("FAIL: mean |e| over the last second is ").sci(mean_last).str(" m (limit 3e-01 m)").emit();
+    ok = false;
+  }
+  if (!ok) line.str("FAIL: a self-check failed").emit();
+  line.str(ok ? "PASS" : "FAIL").emit();
+  return ok ? 0 : 1;
+}

@@ -1,0 +1,246 @@
+#!/usr/bin/env bash
+# embedded-report.sh [--check] [BUILD_DIR]
+#
+# Cross-builds the firmware example (firmware/, cmake/arm-none-eabi.cmake),
+# runs it on the emulated Cortex-M4F (qemu-system-arm -M mps2-an386
+# -semihosting -icount shift=10) and regenerates the measured section of
+# docs/EMBEDDED.md (between the embedded-report markers):
+#   * flash and RAM of the image (arm-none-eabi-size), split by object file
+#     from the linker map: the controller's own code, the baseline, the plant,
+#     the application, startup, libm, newlib-nano's libc, libgcc; and the
+#     controller and the plant each with the library members they pull in
+#     (from the map's cross-reference table);
+#   * the stack: static frames (-fstack-usage) summed along the call graph
+#     (-fcallgraph-info=su) of the controller and plant steps, and the depth
+#     measured on the target with a painted stack;
+#   * zero heap: no malloc/free/_sbrk in the image (and no heap region);
+#   * instructions per call, read from SysTick around each call.
+# --check: print the report, leave docs/EMBEDDED.md alone.
+# Environment: WMR_CORE_INCLUDE_DIR=<dir> measures a patched copy of the core
+# headers instead of include/ (to try a proposed core change).
+# Needs: cmake, gcc-arm-none-eabi, libnewlib-arm-none-eabi,
+# libstdc++-arm-none-eabi-newlib, qemu-system-arm, awk.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+check=0
+if [ "${1:-}" = "--check" ]; then
+  check=1
+  shift
+fi
+build=${1:-$root/build-emb-report}
+doc=$root/docs/EMBEDDED.md
+for t in arm-none-eabi-gcc arm-none-eabi-size arm-none-eabi-nm qemu-system-arm cmake awk; do
+  command -v "$t" >/dev/null || { echo "embedded-report: $t not found (scripts/install-deps.sh gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)" >&2; exit 1; }
+done
+
+core=${WMR_CORE_INCLUDE_DIR:-$root/include}
+mkdir -p "$build"
+cmake -S "$root/firmware" -B "$build" -DCMAKE_TOOLCHAIN_FILE="$root/cmake/arm-none-eabi.cmake" \
+  -DCMAKE_BUILD_TYPE=Release -DWMR_CORE_INCLUDE_DIR="$core" >"$build/report-configure.log" 2>&1 ||
+  { cat "$build/report-configure.log"; exit 1; }
+cmake --build "$build" --parallel 2 >"$build/report-build.log" 2>&1 || { cat "$build/report-build.log"; exit 1; }
+elf=$build/wmr_fw.elf
+map=$build/wmr_fw.map
+objdir=$build/CMakeFiles/wmr_fw.dir/src
+out=$build/qemu-output.txt
+qemu-system-arm -M mps2-an386 -nographic -semihosting -icount shift=10 -kernel "$elf" </dev/null >"$out" 2>&1 ||
+  { cat "$out"; echo "embedded-report: the firmware failed under QEMU" >&2; exit 1; }
+grep -q '^PASS$' "$out" || { cat "$out"; exit 1; }
+
+# ---- footprint: sizes by object from the map, closures from the cross reference
+footprint=$(awk '
+  function hex(s,   i, v) { v = 0; s = tolower(substr(s, 3)); for (i = 1; i <= length(s); i++) v = v * 16 + index("0123456789abcdef", substr(s, i, 1)) - 1; return v }
+  function base(p) { sub(/.*\//, "", p); return p }
+  /^Linker script and memory map/ { inmap = 1; next }
+  /^Cross Reference Table/ { inmap = 0; incref = 1; next }
+  inmap && /^\.[A-Za-z_]/ { split($0, a, " "); out = a[1]; if (a[2] ~ /^0x/ && a[3] ~ /^0x/) {} ; next }
+  inmap {
+    line = $0
+    if (pending != "") { line = pending " " line; pending = "" }
+    n = split(line, f, " ")
+    if (n == 1 && f[1] ~ /^\./) { pending = f[1]; next }
+    if (n >= 4 && f[1] ~ /^\./ && f[2] ~ /^0x/ && f[3] ~ /^0x/) {
+      sz = hex(f[3]); o = base(f[4])
+      if (sz == 0) next
+      if (out == ".text" || out == ".rodata" || out == ".isr_vector" || out == ".ARM.exidx" || out == ".ARM.extab" || out == ".init_array") flash[o] += sz
+      else if (out == ".data") { flash[o] += sz; ram[o] += sz }
+      else if (out == ".bss") ram[o] += sz
+      objs[o] = 1
+    }
+    next
+  }
+  incref && NF == 2 && $0 !~ /^ / { sym = $1; def[sym] = base($2); next }
+  incref && NF == 1 && sym != "" { refs[sym] = refs[sym] " " base($1); next }
+  function group(o) {
+    if (o ~ /^controller\.cpp/) return "controller"
+    if (o ~ /^baseline\.cpp/) return "baseline"
+    if (o ~ /^plant\.cpp/) return "plant"
+    if (o ~ /^(main|format)\.cpp/) return "app"
+    if (o ~ /^(startup|port)_/) return "startup"
+    if (o ~ /^libm\.a/) return "libm"
+    if (o ~ /^libc/) return "libc"
+    if (o ~ /^libgcc/) return "libgcc"
+    if (o ~ /^libstdc/) return "libstdcxx"
+    return "other"
+  }
+  function closure(roots,   s, changed, k, n, r, i, d, fl, rl) {
+    delete in_set; n = split(roots, rl, " "); for (i = 1; i <= n; i++) in_set[rl[i]] = 1; changed = 1
+    while (changed) {
+      changed = 0
+      for (s in def) {
+        d = def[s]
+        if (d in in_set || d !~ /\(/) continue
+        n = split(refs[s], r, " ")
+        for (i = 1; i <= n; i++) if (r[i] in in_set) { in_set[d] = 1; changed = 1; break }
+      }
+    }
+    fl = 0; for (k in in_set) fl += flash[k]
+    return fl
+  }
+  END {
+    for (o in objs) { g = group(o); gf[g] += flash[o]; gr[g] += ram[o]; tf += flash[o]; tr += ram[o] }
+    split("controller baseline plant app startup libm libc libgcc libstdcxx other", order, " ")
+    for (i = 1; i <= 10; i++) printf "%s %d %d\n", order[i], gf[order[i]], gr[order[i]]
+    printf "total %d %d\n", tf, tr
+    printf "controller_closure %d 0\n", closure("controller.cpp.obj")
+    libs = ""; for (k in in_set) if (k ~ /\(/) { m = k; sub(/.*\(lib_a-/, "", m); sub(/.*\(/, "", m); sub(/\.o\)$/, "", m); libs = libs " " m }
+    printf "controller_libs %s\n", libs
+    printf "plant_closure %d 0\n", closure("plant.cpp.obj")
+    libs = ""; for (k in in_set) if (k ~ /\(/) { m = k; sub(/.*\(lib_a-/, "", m); sub(/.*\(/, "", m); sub(/\.o\)$/, "", m); libs = libs " " m }
+    printf "plant_libs %s\n", libs
+    printf "both_closure %d 0\n", closure("controller.cpp.obj plant.cpp.obj")
+  }' "$map")
+fp() { echo "$footprint" | awk -v k="$1" -v c="$2" '$1 == k { print $c }'; }
+read -r text data bss < <(arm-none-eabi-size "$elf" | awk 'NR == 2 { print $1, $2, $3 }')
+stack_reserved=$(awk '/^ *0x[0-9a-f]+ +STACK_SIZE = 0x/ { print $NF; exit }' "$map")
+stack_reserved=$((stack_reserved))
+
+# ---- heap: nothing that allocates is linked
+heap_syms=$(arm-none-eabi-nm "$elf" | awk '{ print $NF }' | grep -E '^(malloc|_malloc_r|free|_free_r|calloc|realloc|_sbrk|_sbrk_r|_Znwj|_Znaj)$' || true)
+[ -z "$heap_syms" ] && heap="none: no malloc, free, _sbrk or operator new in the image; the linker script has no heap region" ||
+  heap="LINKED: $heap_syms"
+
+# ---- stack: static frames along the call graph
+static_stack() {  # root-symbol -> "bytes|library functions reached"
+  cat "$objdir"/*.ci | awk -v root="$1" '
+    function strip(t) { sub(/^.*:/, "", t); return t }
+    /^node:/ {
+      t = $0; sub(/.*title: "/, "", t); sub(/".*/, "", t); t = strip(t)
+      l = $0
+      if (match(l, /[0-9]+ bytes \(/)) { fr = substr(l, RSTART, RLENGTH); sub(/ bytes.*/, "", fr); if (!(t in frame) || fr + 0 > frame[t]) frame[t] = fr + 0 }
+      else if (!(t in frame)) ext[t] = 1
+    }
+    /^edge:/ {
+      s = $0; sub(/.*sourcename: "/, "", s); sub(/".*/, "", s); s = strip(s)
+      d = $0; sub(/.*targetname: "/, "", d); sub(/".*/, "", d); d = strip(d)
+      if (!((s, d) in seen)) { seen[s, d] = 1; nc[s]++; callee[s, nc[s]] = d }
+    }
+    function depth(f,   i, best, v) {
+      if (f in memo) return memo[f]
+      if (f in busy) return 0
+      busy[f] = 1
+      if (!(f in frame)) { lib[f] = 1; memo[f] = 0; return 0 }
+      best = 0
+      for (i = 1; i <= nc[f]; i++) { v = depth(callee[f, i]); if (v > best) best = v }
+      memo[f] = frame[f] + best
+      return memo[f]
+    }
+    END { d = depth(root); l = ""; for (f in lib) if (f !~ /^__builtin/) l = l " " f; print d "|" l }'
+}
+ctl_static=$(static_stack _ZN2fw15controller_stepERKN3wmr11MeasurementIfEERKNS0_15TrajectoryPointIfEERNS0_13ControlOutputIfEE)
+plant_static=$(static_stack _ZN2fw10plant_stepEffRKN5Eigen6MatrixIfLi2ELi1ELi0ELi2ELi1EEE)
+bl_static=$(static_stack _ZN2fw13baseline_stepERKN3wmr11MeasurementIfEERKNS0_15TrajectoryPointIfEERNS0_13ControlOutputIfEE)
+su_frame() { cat "$objdir"/*.su | grep -F "$1" | awk -F'\t' '{ print $2 }' | sort -n | tail -1; }
+
+val() { awk -v k="$1" -v f="$2" '$0 ~ "^" k " " { n = split($0, a, " "); for (i = 1; i < n; i++) if (a[i] == f) { print a[i + 1]; exit } }' "$out"; }
+cost() { awk -v w="$1" -v f="$2" '$1 == "cost" && $2 == w { for (i = 3; i < NF; i++) if ($i == f) { print $(i + 1); exit } }' "$out"; }
+stackv() { awk -v w="$1" '$1 == "stack" && $2 == w { print $4; exit }' "$out"; }
+ok() { if [ "$1" -lt "$2" ]; then echo "met"; else echo "**missed**"; fi; }
+
+ctl_mean=$(cost controller_step mean); ctl_max=$(cost controller_step max); ctl_min=$(cost controller_step min)
+ctl_stack=$(stackv controller_step)
+ctl_far=$(cost controller_step_unwrapped_heading mean); ctl_far_stack=$(stackv controller_step_unwrapped_heading)
+code_ctl=$(fp controller 2); code_plant=$(fp plant 2)
+code_both=$((code_ctl + code_plant))
+code_both_libs=$(fp both_closure 2)
+kb() { awk -v b="$1" 'BEGIN { printf "%.1f KB", b / 1024 }'; }
+pct() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f %%", 100 * a / b }'; }
+budget_168=$(awk -v i="$ctl_max" 'BEGIN { printf "%.1f %%", 100 * i / 168000 }')
+gcc_v=$(arm-none-eabi-gcc -dumpversion)
+qemu_v=$(qemu-system-arm --version | head -1 | sed 's/QEMU emulator version //')
+
+report=$(cat <<EOF
+<!-- embedded-report:begin (generated by scripts/embedded-report.sh; do not edit by hand) -->
+Measured on $(date -u +%Y-%m-%d) with arm-none-eabi-gcc $gcc_v (-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16
+-mfloat-abi=hard -Os, newlib-nano) and QEMU $qemu_v (-M mps2-an386 -icount shift=10), core headers
+${WMR_CORE_INCLUDE_DIR:-include/ of the work tree}. The run: $(awk '/^wmr-fw:/ { sub(/^wmr-fw: /, ""); print; exit }' "$out").
+Counter self-check: $(awk '/^counter:/ { sub(/^counter: /, ""); print; exit }' "$out").
+
+**Against the goals**
+
+| goal | measured | |
+| --- | --- | --- |
+| ASMC controller step under 3,000 instructions | mean $ctl_mean, max $ctl_max (min $ctl_min) instructions; max = $budget_168 of a 1 ms step at 168 MHz if 1 instruction took 1 cycle | $(ok "$ctl_max" 3000) |
+| its stack under 512 B | $ctl_stack B measured (painted stack, every 10th step); static $(echo "$ctl_static" | cut -d'|' -f1) B own frames + libm | $(ok "$ctl_stack" 512) |
+| controller's and plant's code under 16 KB | $(kb "$code_both") ($(kb "$code_ctl") controller + $(kb "$code_plant") plant, their own objects: flash incl. constants); with every libm/libc/libgcc member either pulls in, $(kb "$code_both_libs") | $(ok "$code_both" 16384) |
+| zero heap | $heap | met |
+| (robustness) the same step with an unwrapped heading of 12,566 rad (2,000 turns) | $ctl_far instructions, $ctl_far_stack B stack: newlib's long argument reduction in sinf/cosf (see "The heading") | $(ok "$ctl_far" 3000) / $(ok "$ctl_far_stack" 512) |
+
+**Flash and RAM** (\`arm-none-eabi-size\`: text $text, data $data, bss $bss; flash = text + data = $((text + data)) B,
+RAM = data + bss = $((data + bss)) B of which $stack_reserved B is the reserved main stack)
+
+| part | flash (B) | RAM (B) |
+| --- | ---: | ---: |
+| controller: SRWNN-ASMC float, circle reference (controller.cpp) | $(fp controller 2) | $(fp controller 3) |
+| baseline: feedback linearisation (baseline.cpp) | $(fp baseline 2) | $(fp baseline 3) |
+| plant: slipping robot + RK4 (plant.cpp) | $(fp plant 2) | $(fp plant 3) |
+| application: loop, statistics, formatting (main.cpp, format.cpp) | $(fp app 2) | $(fp app 3) |
+| startup, vector table, semihosting (startup_mps2.cpp, port_mps2.cpp) | $(fp startup 2) | $(fp startup 3) |
+| libm (newlib) | $(fp libm 2) | $(fp libm 3) |
+| libc (newlib-nano: memcpy, memset, strlen, errno) | $(fp libc 2) | $(fp libc 3) |
+| libgcc (soft-float double for init and printing, 64-bit division) | $(fp libgcc 2) | $(fp libgcc 3) |
+| main stack (reserved) | 0 | $stack_reserved |
+| **total** | $(fp total 2) | $(( $(fp total 3) + stack_reserved )) |
+| controller with what it pulls in from the libraries | $(fp controller_closure 2) | |
+| plant with what it pulls in from the libraries | $(fp plant_closure 2) | |
+| controller and plant with what they pull in (union) | $(fp both_closure 2) | |
+
+The controller pulls in:$(echo "$footprint" | awk '$1 == "controller_libs" { for (i = 2; i <= NF; i++) printf " %s", $i }').
+The plant pulls in:$(echo "$footprint" | awk '$1 == "plant_libs" { for (i = 2; i <= NF; i++) printf " %s", $i }').
+No printf: the firmware formats its own lines (format.cpp). RAM of the objects: $(awk '/^ram / { sub(/^ram /, ""); print; exit }' "$out") bytes.
+
+**Stack** (bytes below the caller's stack pointer)
+
+| call | measured on the target | static: own frames along the call graph (-fstack-usage, -fcallgraph-info) | library functions below it |
+| --- | ---: | ---: | --- |
+| controller_step (ASMC) | $ctl_stack | $(echo "$ctl_static" | cut -d'|' -f1) (Asmc::step $(su_frame 'Asmc<Scalar, ProductNodes>::step') B, compute_tracking $(su_frame 'compute_tracking') B) | $(echo "$ctl_static" | cut -d'|' -f2) |
+| baseline_step | $(stackv baseline_step) | $(echo "$bl_static" | cut -d'|' -f1) | $(echo "$bl_static" | cut -d'|' -f2) |
+| plant_step (RK4 of the plant) | $(stackv plant_step) | $(echo "$plant_static" | cut -d'|' -f1) | $(echo "$plant_static" | cut -d'|' -f2) |
+| deepest libm call: arguments up to 1e4 / huge (1e30) | $(awk '/^stack libm/ { print $6 " / " $11; exit }' "$out") | | |
+
+**Instructions per call** (SysTick ticks / 25.6, minus the empty window; $(cost controller_step over) of the steps
+measured, every 10th probed the stack instead)
+
+| call | min | mean | max |
+| --- | ---: | ---: | ---: |
+$(awk '$1 == "cost" && $2 !~ /^libm$/ { printf "| %s | %s | %s | %s |\n", $2, $5, $7, $9 }
+       $1 == "cost" && $2 == "libm" { printf "| libm %s (4 typical arguments, incl. ~4 instructions of volatile load/store) | %s | | %s |\n", $3, $6, $8 }' "$out")
+<!-- embedded-report:end -->
+EOF
+)
+
+echo "$report"
+if [ "$check" -eq 0 ]; then
+  if [ ! -f "$doc" ] || ! grep -q '<!-- embedded-report:begin' "$doc"; then
+    echo "embedded-report: $doc has no embedded-report markers" >&2
+    exit 1
+  fi
+  tmp=$(mktemp)
+  printf '%s\n' "$report" >"$build/report.md"
+  awk -v rep="$build/report.md" '
+    /<!-- embedded-report:begin/ { while ((getline l < rep) > 0) print l; skip = 1; next }
+    /<!-- embedded-report:end/ { skip = 0; next }
+    !skip { print }' "$doc" >"$tmp"
+  mv "$tmp" "$doc"
+  echo "embedded-report: updated $doc"
+fi

@@ -1,0 +1,141 @@
+# Firmware-grade tests (issue 5), included by tests/CMakeLists.txt. See
+# docs/EMBEDDED.md for what each one proves.
+#   no_alloc     zero heap after construction (Eigen's runtime guard + counting new/malloc)
+#   float        float vs double on both examples, ASMC and baseline, with a stated bound
+#   realtime     the host pacer's lateness statistics (injected samples)
+#   noexcept     the core compiles with -fno-exceptions -fno-rtti -Werror (float and double)
+#   firmware     cross-build for the Cortex-M4F, run under QEMU, compare with the host float build
+#   determinism  bit-identical CSV: two Release runs and a -O0 (Debug-flags) build of wmr_sim
+set(_emb ${CMAKE_CURRENT_SOURCE_DIR}/embedded)
+
+# ---- unit tests ---------------------------------------------------------------
+wmr_unit_test(no_alloc)
+target_sources(test_no_alloc PRIVATE ${PROJECT_SOURCE_DIR}/src/wmr/realtime.cpp)
+target_include_directories(test_no_alloc PRIVATE ${PROJECT_SOURCE_DIR}/src)
+wmr_unit_test(float)
+wmr_unit_test(realtime)
+target_sources(test_realtime PRIVATE ${PROJECT_SOURCE_DIR}/src/wmr/realtime.cpp)
+target_include_directories(test_realtime PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+# ---- the core without exceptions and RTTI -----------------------------------
+# Two objects (float, double) outside `all`: the ctest test compiles them.
+foreach(_s float double)
+  add_library(wmr_noexcept_${_s} OBJECT EXCLUDE_FROM_ALL ${_emb}/noexcept_core.cpp)
+  target_link_libraries(wmr_noexcept_${_s} PRIVATE wmr::core)
+  target_compile_definitions(wmr_noexcept_${_s} PRIVATE WMR_NOEXCEPT_SCALAR=${_s})
+  target_compile_options(wmr_noexcept_${_s} PRIVATE
+    -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror)
+endforeach()
+add_test(NAME "embedded: core compiles with -fno-exceptions -fno-rtti -Werror (float, double)"
+         COMMAND ${_emb}/check_noexcept.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${CMAKE_NM}
+                 $<TARGET_OBJECTS:wmr_noexcept_float> $<TARGET_OBJECTS:wmr_noexcept_double>)
+# The longest of these tests (two compilations, ~6-15 s): started first so it
+# overlaps the others under ctest -j.
+set_tests_properties("embedded: core compiles with -fno-exceptions -fno-rtti -Werror (float, double)"
+                     PROPERTIES TIMEOUT 300 COST 1000)
+
+# ---- the firmware example ------------------------------------------------------
+# The host float build of the firmware application (same sources, stdout, no
+# counter): it also checks, step by step, that its loop equals wmr::ClosedLoop.
+set(_fw ${PROJECT_SOURCE_DIR}/firmware)
+add_executable(wmr_fw_host ${_fw}/src/main.cpp ${_fw}/src/controller.cpp ${_fw}/src/baseline.cpp
+               ${_fw}/src/plant.cpp ${_fw}/src/format.cpp ${_fw}/src/port_host.cpp)
+target_include_directories(wmr_fw_host PRIVATE ${_fw}/src)
+target_link_libraries(wmr_fw_host PRIVATE wmr::core wmr_warnings)
+target_compile_definitions(wmr_fw_host PRIVATE FW_HOST_CROSSCHECK)
+target_compile_options(wmr_fw_host PRIVATE -Werror -Wdouble-promotion)
+add_test(NAME "firmware: host float build equals wmr::ClosedLoop<float> bit for bit" COMMAND wmr_fw_host)
+set_tests_properties("firmware: host float build equals wmr::ClosedLoop<float> bit for bit" PROPERTIES
+                     FAIL_REGULAR_EXPRESSION "FAIL")
+
+# The cross build: a separate CMake project (firmware/) configured with
+# cmake/arm-none-eabi.cmake, built as part of `all` when the cross compiler is
+# installed. Without it (or without QEMU) the tests below skip on a developer
+# machine and fail under CI.
+find_program(WMR_ARM_NONE_EABI_GCC arm-none-eabi-gcc)
+find_program(WMR_QEMU_SYSTEM_ARM qemu-system-arm)
+set(_fw_bin ${PROJECT_BINARY_DIR}/firmware)
+set(_t_qemu "firmware: float ASMC at 1 kHz on the emulated Cortex-M4F (QEMU mps2-an386)")
+set(_t_cmp "firmware: QEMU results match the host float build")
+if(WMR_ARM_NONE_EABI_GCC)
+  include(ExternalProject)
+  set(_fw_qemu_arg)
+  if(WMR_QEMU_SYSTEM_ARM)
+    set(_fw_qemu_arg -DWMR_QEMU_SYSTEM_ARM=${WMR_QEMU_SYSTEM_ARM})
+  endif()
+  ExternalProject_Add(wmr_firmware
+    SOURCE_DIR ${_fw}
+    BINARY_DIR ${_fw_bin}
+    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake -DCMAKE_BUILD_TYPE=Release
+               -DEigen3_DIR=${Eigen3_DIR} ${_fw_qemu_arg}
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON  # the sub-build decides what is out of date (sources, core headers)
+    USES_TERMINAL_BUILD ON)
+  if(WMR_QEMU_SYSTEM_ARM)
+    # The firmware project's own test (CMAKE_CROSSCOMPILING_EMULATOR = QEMU).
+    add_test(NAME "${_t_qemu}" COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${_fw_bin} --output-on-failure --no-tests=error)
+    add_test(NAME "${_t_cmp}" COMMAND ${_emb}/compare_host_qemu.sh ${WMR_QEMU_SYSTEM_ARM} ${_fw_bin}/wmr_fw.elf
+                                      $<TARGET_FILE:wmr_fw_host>)
+    set_tests_properties("${_t_qemu}" "${_t_cmp}" PROPERTIES TIMEOUT 180)
+  else()
+    set(_why "qemu-system-arm not found: install Debian's qemu-system-arm to run the firmware")
+  endif()
+else()
+  set(_why "arm-none-eabi-gcc not found: install Debian's gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib (and qemu-system-arm) to cross-build and run the firmware")
+endif()
+if(DEFINED _why)
+  message(STATUS "wmr firmware tests: ${_why}")
+  foreach(_t "${_t_qemu}" "${_t_cmp}")
+    add_test(NAME "${_t}" COMMAND ${_emb}/missing_tool.sh "SKIP: ${_why}")
+    set_tests_properties("${_t}" PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
+
+# ---- determinism: Release vs -O0, and --realtime ------------------------------
+# wmr_sim_O0: wmr_sim and wmr::tools rebuilt from the same sources with Debug
+# flags (-O0 -g, NDEBUG undefined) in this build tree, so ctest needs no second
+# configure. Deferred to the end of tests/ so every source the other groups add
+# to wmr_tools (and the owner's additions) is included.
+function(wmr_embedded_add_sim_O0)
+  if(NOT TARGET wmr_sim OR NOT TARGET wmr_tools)
+    return()
+  endif()
+  set(_srcs)
+  foreach(_tgt wmr_sim wmr_tools)
+    get_target_property(_dir ${_tgt} SOURCE_DIR)
+    get_target_property(_list ${_tgt} SOURCES)
+    foreach(_f IN LISTS _list)
+      if(NOT IS_ABSOLUTE "${_f}")
+        set(_f "${_dir}/${_f}")
+      endif()
+      list(APPEND _srcs "${_f}")
+    endforeach()
+  endforeach()
+  list(REMOVE_DUPLICATES _srcs)
+  add_executable(wmr_sim_O0 ${_srcs})
+  foreach(_tgt wmr_sim wmr_tools)
+    get_target_property(_libs ${_tgt} LINK_LIBRARIES)
+    foreach(_l IN LISTS _libs)
+      if(_l AND NOT _l STREQUAL "wmr::tools" AND NOT _l STREQUAL "wmr_tools")
+        target_link_libraries(wmr_sim_O0 PRIVATE ${_l})
+      endif()
+    endforeach()
+    foreach(_p INCLUDE_DIRECTORIES COMPILE_DEFINITIONS)
+      get_target_property(_v ${_tgt} ${_p})
+      if(_v)
+        set_property(TARGET wmr_sim_O0 APPEND PROPERTY ${_p} ${_v})
+      endif()
+    endforeach()
+  endforeach()
+  # After CMAKE_CXX_FLAGS_RELEASE on the command line: the last -O wins.
+  target_compile_options(wmr_sim_O0 PRIVATE -O0 -g -UNDEBUG)
+  add_test(NAME "determinism: bit-identical CSV across runs and a Release and a -O0 build of wmr_sim"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_determinism.sh $<TARGET_FILE:wmr_sim>
+                   $<TARGET_FILE:wmr_sim_O0>)
+  set_tests_properties("determinism: bit-identical CSV across runs and a Release and a -O0 build of wmr_sim"
+                       PROPERTIES TIMEOUT 300)
+  add_test(NAME "wmr_sim --realtime: same CSV as unpaced, lateness report"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_realtime_csv.sh $<TARGET_FILE:wmr_sim>)
+  set_tests_properties("wmr_sim --realtime: same CSV as unpaced, lateness report" PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+cmake_language(DEFER CALL wmr_embedded_add_sim_O0)

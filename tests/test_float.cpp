@@ -1,0 +1,118 @@
+// float vs double: both examples (line, eq. 40; circle, eq. 41), the ASMC and
+// the baseline, 40 s each with the paper's slips and disturbance, run in float
+// and in double side by side.
+//
+// The bound. Tracking feeds position errors back, so rounding errors do not
+// add up over the run; what remains is a bias. The position update
+// x += dt/6 (k1 + 2 k2 + 2 k3 + k4) adds ~1 mm per 1 ms step to a coordinate
+// of size |x|; in float each addition is rounded to the grid ulp(|x|), an
+// error of up to ulp/2 per step that repeats from step to step while the
+// increment changes slowly, i.e. a velocity bias of up to ulp/(2 dt). The loop
+// s = e' + Lambda e (eq. 18) holds a velocity bias b with a position offset of
+// b / Lambda. Per coordinate, with the largest |x| and |y| of the run:
+//   bound = sqrt(ulp(x_max)^2 + ulp(y_max)^2) / (2 dt Lambda)
+// (circle, |x| < 8 m, |y| < 8 m: 0.17 mm; line, |x| up to 44 m, |y| up to
+// 18 m: 1.07 mm). The test allows 1.5 times that for transients and the
+// rounding of everything else (whose errors the same loop also forgets).
+// The float run must differ from the double run (it really is float), stay
+// within the bound, and give the same RMS tracking error to 0.1 %.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sim_helpers.hpp"
+
+using namespace wmr_test;
+
+namespace {
+
+struct Comparison {
+  double max_dp = 0;          ///< max |p_P(float) - p_P(double)| over the run (m)
+  double bound = 0;           ///< the quantisation bound above, for this run (m)
+  double max_dtau = 0;        ///< max |tau(float) - tau(double)| after 1 s (N m)
+  double max_tau = 0;         ///< max |tau| after 1 s (double) (N m)
+  double rms_f = 0, rms_d = 0;
+  bool finite = true;
+};
+
+double ulp_float(double v) {
+  const float f = static_cast<float>(std::fabs(v));
+  return static_cast<double>(std::nextafter(f, std::numeric_limits<float>::infinity()) - f);
+}
+
+template <template <class> class Controller, class CfgF, class CfgD>
+Comparison compare(const CfgF& cf, const CfgD& cd, const Trajectory<float>& tf, const Trajectory<double>& td) {
+  ClosedLoop<float, Controller<float>> lf(paper_plant<float>(), Controller<float>(cf), tf);
+  ClosedLoop<double, Controller<double>> ld(paper_plant<double>(), Controller<double>(cd), td);
+  lf.set_log_true_f(false);
+  ld.set_log_true_f(false);
+  MetricsAccumulator af(1e-3, 35.0), ad(1e-3, 35.0);
+  Comparison c;
+  double x_max = 0, y_max = 0;
+  for (long k = 0; k < 40000; ++k) {
+    const StepRecord<float>& rf = lf.step();
+    const StepRecord<double>& rd = ld.step();
+    c.max_dp = std::max(c.max_dp, (rf.p_P.cast<double>() - rd.p_P).norm());
+    x_max = std::max(x_max, std::fabs(rd.x[state::kX]));
+    y_max = std::max(y_max, std::fabs(rd.x[state::kY]));
+    if (rd.t >= 1.0) {
+      c.max_dtau = std::max(c.max_dtau, (rf.control.tau.cast<double>() - rd.control.tau).cwiseAbs().maxCoeff());
+      c.max_tau = std::max(c.max_tau, rd.control.tau.cwiseAbs().maxCoeff());
+    }
+    af.add(rf.t, rf.e, rf.control.tau);
+    ad.add(rd.t, rd.e, rd.control.tau);
+  }
+  c.finite = lf.state_finite() && ld.state_finite();
+  const double dt = 1e-3, Lambda = 2.0;  // the paper's settings (sim_helpers)
+  c.bound = std::hypot(ulp_float(x_max), ulp_float(y_max)) / (2 * dt * Lambda);
+  c.rms_f = af.result().rms_error;
+  c.rms_d = ad.result().rms_error;
+  return c;
+}
+
+void check(const char* what, const Comparison& c) {
+  INFO(what << ": max |dp_P| " << c.max_dp << " m, bound " << c.bound << " m (x1.5 allowed), max |dtau| "
+            << c.max_dtau << " N m of max |tau| " << c.max_tau << ", RMS |e| float " << c.rms_f << " double "
+            << c.rms_d);
+  CHECK(c.finite);
+  CHECK(c.max_dp > 1e-9);              // float arithmetic really ran
+  CHECK(c.max_dp < 1.5 * c.bound);     // the quantisation bound
+  CHECK(c.max_dtau < 0.01 * c.max_tau);  // torques agree to 1 % of their peak
+  CHECK(std::fabs(c.rms_f - c.rms_d) < 1e-3 * c.rms_d);
+}
+
+template <class S>
+using AsmcN1 = Asmc<S, 1>;
+
+}  // namespace
+
+TEST_CASE("the bound itself: float ulp at the run's coordinates", "[float]") {
+  CHECK(ulp_float(1.0) == Approx(1.1920929e-7));
+  CHECK(ulp_float(8.0) == Approx(9.5367432e-7));
+  CHECK(ulp_float(44.0) == Approx(3.8146973e-6));
+  // circle: |x| < 8 m, |y| < 8 m -> 0.17 mm; line at 40 s: 1.07 mm
+  CHECK(std::hypot(ulp_float(7.9), ulp_float(4.9)) / 4e-3 == Approx(1.686e-4).epsilon(0.01));
+  CHECK(std::hypot(ulp_float(44.0), ulp_float(18.0)) / 4e-3 == Approx(1.066e-3).epsilon(0.01));
+}
+
+TEST_CASE("float vs double, ASMC, circle (Example 2)", "[float]") {
+  check("ASMC circle", compare<AsmcN1>(paper_asmc<float>(), paper_asmc<double>(), Trajectory<float>::circle(),
+                                       Trajectory<double>::circle()));
+}
+
+TEST_CASE("float vs double, ASMC, line (Example 1)", "[float]") {
+  check("ASMC line", compare<AsmcN1>(paper_asmc<float>(), paper_asmc<double>(), Trajectory<float>::line(),
+                                     Trajectory<double>::line()));
+}
+
+TEST_CASE("float vs double, baseline, circle (Example 2)", "[float]") {
+  check("baseline circle", compare<FeedbackLinearization>(paper_fl<float>(), paper_fl<double>(),
+                                                          Trajectory<float>::circle(), Trajectory<double>::circle()));
+}
+
+TEST_CASE("float vs double, baseline, line (Example 1)", "[float]") {
+  check("baseline line", compare<FeedbackLinearization>(paper_fl<float>(), paper_fl<double>(),
+                                                        Trajectory<float>::line(), Trajectory<double>::line()));
+}
