@@ -106,19 +106,49 @@ TEST_CASE("non-finite weights are restored to their initial values", "[asmc]") {
   CHECK(ctrl.network(1).weights() == w0);
 }
 
-TEST_CASE("weight norm bound and torque limit", "[asmc]") {
+TEST_CASE("weight norm bound", "[asmc]") {
   AsmcConfig<double> c = paper_asmc();
-  c.weight_norm_max = 1.0;  // tighter than the initial weights
-  c.tau_max = 2.0;
+  c.weight_norm_max = 1.0;  // tighter than the initial weights (norm ~1.7 per network)
   Asmc<double> ctrl(c);
   Measurement<double> m;
   m.wheel_rates << 3, 2;
   ControlOutput<double> out;
   const StepStatus st = ctrl.step(m, Trajectory<double>::line()(0.0), out);
   CHECK(st.has(Fault::WeightClamped));
-  CHECK(st.has(Fault::TorqueLimited));
   CHECK(ctrl.network(0).weights().norm() == Approx(1.0));
+}
+
+TEST_CASE("torque limit saturates and stops learning (anti-windup)", "[asmc]") {
+  AsmcConfig<double> c = paper_asmc();
+  c.tau_max = 2.0;
+  Asmc<double> ctrl(c);
+  const auto w0 = ctrl.network(0).weights();
+  Measurement<double> m;
+  m.wheel_rates << 3, 2;
+  ControlOutput<double> out;
+  const StepStatus st = ctrl.step(m, Trajectory<double>::line()(0.0), out);
+  CHECK(st.has(Fault::TorqueLimited));
   CHECK(out.tau.cwiseAbs().maxCoeff() == 2.0);
+  CHECK(ctrl.network(0).weights() == w0);  // saturated: the weights do not integrate the error
+  // Unsaturated, the same step learns.
+  Asmc<double> free_ctrl(paper_asmc());
+  free_ctrl.step(m, Trajectory<double>::line()(0.0), out);
+  CHECK(free_ctrl.network(0).weights() != w0);
+}
+
+TEST_CASE("a stale (repeated) measurement is reported and not learnt from", "[asmc]") {
+  Asmc<double> ctrl(paper_asmc());
+  Measurement<double> m;
+  m.pose << 0.1, 0.2, 0.3;
+  m.wheel_rates << 3, 2;
+  ControlOutput<double> out;
+  const Trajectory<double> tr = Trajectory<double>::circle();
+  CHECK_FALSE(ctrl.step(m, tr(0.0), out).has(Fault::StaleInput));
+  const auto w = ctrl.network(0).weights();
+  CHECK(ctrl.step(m, tr(0.001), out).has(Fault::StaleInput));  // target moved, sensor did not
+  CHECK(ctrl.network(0).weights() == w);
+  m.pose[0] += 1e-6;
+  CHECK_FALSE(ctrl.step(m, tr(0.002), out).has(Fault::StaleInput));
 }
 
 TEST_CASE("the paper's initial weights (all U[0,1]) are available and differ from the default", "[asmc]") {

@@ -72,6 +72,7 @@ class Asmc {
     }
     for (int i = 0; i < 2; ++i) initial_[i] = nets_[i].weights();
     last_tau_.setZero();
+    has_prev_ = false;
   }
 
   /// One control period: measurement and reference at t_k in, torque out.
@@ -82,6 +83,14 @@ class Asmc {
       st.set(Fault::NonFiniteInput);
       return finish(out, last_tau_, st);
     }
+    // A frozen sensor repeats its last sample exactly; the law still acts on it
+    // but the networks must not learn from a stale error.
+    if (has_prev_ && m.pose == prev_.pose && m.pose_rate == prev_.pose_rate &&
+        m.wheel_rates == prev_.wheel_rates && !(ref.p == prev_ref_p_))
+      st.set(Fault::StaleInput);
+    prev_ = m;
+    prev_ref_p_ = ref.p;
+    has_prev_ = true;
     compute_tracking(cfg_.tracking, m, ref, ts_, st);
 
     typename Network::InputVector x;
@@ -99,6 +108,16 @@ class Asmc {
       return finish(out, last_tau_, st);
     }
     out.fhat = fhat;
+
+    // No learning when the law is not in charge of the plant: saturated torque
+    // (anti-windup: the weights would integrate an error they cannot act on),
+    // a regularised h (target abeam or behind: the gradient direction is
+    // meaningless) or a stale measurement. The memory still advances.
+    const bool saturated = !(tau.cwiseAbs().maxCoeff() <= cfg_.tau_max);
+    if (saturated || st.has(Fault::SingularH) || st.has(Fault::StaleInput)) {
+      for (Network& n : nets_) n.commit_memory();
+      return finish(out, tau, st);
+    }
 
     // eq. (30): online tuning with sigma-modification, forward Euler over dt.
     const Scalar s_norm = ts_.s.norm();
@@ -165,6 +184,9 @@ class Asmc {
   typename Network::WeightVector grad_;
   TrackingState<Scalar> ts_{};
   ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
+  Measurement<Scalar> prev_{};
+  Vector2<Scalar> prev_ref_p_ = Vector2<Scalar>::Zero();
+  bool has_prev_{false};
 };
 
 }  // namespace wmr

@@ -81,8 +81,8 @@ class ClosedLoop {
     filter(k_, m);
     controller_.step(m, rec_.ref, rec_.control);
 
-    const Scalar c = std::cos(x_[state::kTheta]), s = std::sin(x_[state::kTheta]);
-    rec_.p_P << x_[state::kX] + C_ * c, x_[state::kY] + C_ * s;
+    const Vector2<Scalar> cs = plant_.heading(x_[state::kTheta]);  // cached by pose_rate above
+    rec_.p_P << x_[state::kX] + C_ * cs[0], x_[state::kY] + C_ * cs[1];
     rec_.e = controller_.tracking().e;
     rec_.s = controller_.tracking().s;
     rec_.weight_norm = controller_.weight_norm();
@@ -100,7 +100,8 @@ class ClosedLoop {
   Vector2<Scalar> true_f(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref, Scalar t,
                          const ControlVector<Scalar>& tau) noexcept {
     StepStatus ignored;
-    compute_tracking(truth_cfg_, m, ref, truth_, ignored);
+    const Vector2<Scalar> cs = plant_.heading(m.pose[2]);  // cached when m.pose[2] is the state's
+    compute_tracking(truth_cfg_, m, ref, truth_, ignored, cs[0], cs[1]);
     const ExogenousSample<Scalar>& ex = plant_.exogenous(t);
     const Vector2<Scalar> vdot = plant_.wheel_acceleration(x_, ex, tau);
     const Scalar inv_2b = Scalar(1) / (Scalar(2) * truth_cfg_.b);

@@ -47,20 +47,31 @@ class Disturbance {
 
   bool active() const noexcept { return active_; }
 
-  Vector2<Scalar> operator()(Scalar t) const noexcept {
+  Vector2<Scalar> operator()(Scalar t) const noexcept { return eval<1>(t, nullptr); }
+
+  /// The same, taking sin/cos of an argument already in `memo` from there
+  /// (same argument bits, so the same values).
+  template <int N>
+  Vector2<Scalar> operator()(Scalar t, const SinCosMemo<Scalar, N>& memo) const noexcept {
+    return eval<N>(t, &memo);
+  }
+
+ private:
+  template <int N>
+  Vector2<Scalar> eval(Scalar t, const SinCosMemo<Scalar, N>* memo) const noexcept {
     Vector2<Scalar> out = Vector2<Scalar>::Zero();
     if (!active_) return out;
     for (int i = 0; i < 2; ++i) {
       const Scalar wt = omega_[i] * t;
       out[i] = offset_[i];
-      if (sin_amp_[i] != Scalar(0)) out[i] += sin_amp_[i] * std::sin(wt);
-      if (cos_amp_[i] != Scalar(0)) out[i] += cos_amp_[i] * std::cos(wt);
+      const int j = memo ? memo->find(wt) : -1;
+      if (sin_amp_[i] != Scalar(0)) out[i] += sin_amp_[i] * (j >= 0 ? memo->sine[j] : std::sin(wt));
+      if (cos_amp_[i] != Scalar(0)) out[i] += cos_amp_[i] * (j >= 0 ? memo->cosine[j] : std::cos(wt));
     }
     if (t >= step_time_) out += step_;
     return out;
   }
 
- private:
   Vector2<Scalar> offset_ = Vector2<Scalar>::Zero();
   Vector2<Scalar> sin_amp_ = Vector2<Scalar>::Zero();
   Vector2<Scalar> cos_amp_ = Vector2<Scalar>::Zero();

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include <Eigen/Core>
@@ -53,20 +54,34 @@ class SlippingWmr {
 
   /// Slips and disturbance at t. The last evaluation is cached: RK4's two
   /// mid-point stages, and the measurement and first stage, share a time.
+  /// tau_d reuses the slip profile's sin/cos of bit-identical arguments (the
+  /// paper's tau_d frequencies 0.5 and 0.4 are slip frequencies too).
   const ExogenousSample<Scalar>& exogenous(Scalar t) noexcept {
     if (!(t == cache_t_)) {
-      cache_.slip = slip_(t);
-      cache_.tau_d = dist_(t);
+      SinCosMemo<Scalar, 6> memo;
+      cache_.slip = slip_(t, memo);
+      cache_.tau_d = dist_(t, memo);
       cache_t_ = t;
     }
     return cache_;
   }
 
+  /// (cos theta, sin theta). The last angle is cached by its bit pattern: the
+  /// measurement, RK4's first stage and the closed loop's p_P and true f all
+  /// use the heading of the same state.
+  Vector2<Scalar> heading(Scalar theta) noexcept {
+    if (std::memcmp(&theta, &heading_theta_, sizeof(Scalar)) != 0) {
+      heading_ = Vector2<Scalar>(std::cos(theta), std::sin(theta));
+      heading_theta_ = theta;
+    }
+    return heading_;
+  }
+
   /// Rate of the pose (x_M', y_M', theta') at state x and time t: eq. (5).
   Vector3<Scalar> pose_rate(const StateVector<Scalar>& x, Scalar t) noexcept {
     const ExogenousSample<Scalar>& ex = exogenous(t);
-    const Scalar c = std::cos(x[state::kTheta]), s = std::sin(x[state::kTheta]);
-    return pose_rate(x, ex, c, s);
+    const Vector2<Scalar> cs = heading(x[state::kTheta]);
+    return pose_rate(x, ex, cs[0], cs[1]);
   }
 
   /// Wheel accelerations v' under torque tau: eq. (13) solved with M^-1.
@@ -90,8 +105,8 @@ class SlippingWmr {
   /// The system function for the stepper: dxdt = f(x, t) with the held torque.
   void operator()(const StateVector<Scalar>& x, StateVector<Scalar>& dxdt, Scalar t) noexcept {
     const ExogenousSample<Scalar>& ex = exogenous(t);
-    const Scalar c = std::cos(x[state::kTheta]), s = std::sin(x[state::kTheta]);
-    dxdt.template head<3>() = pose_rate(x, ex, c, s);
+    const Vector2<Scalar> cs = heading(x[state::kTheta]);
+    dxdt.template head<3>() = pose_rate(x, ex, cs[0], cs[1]);
     dxdt.template segment<2>(state::kPhidotR) = wheel_acceleration(x, ex, tau_);
     dxdt.template tail<3>() = ex.slip.rate;
   }
@@ -125,6 +140,8 @@ class SlippingWmr {
   ControlVector<Scalar> tau_ = ControlVector<Scalar>::Zero();
   ExogenousSample<Scalar> cache_{};
   Scalar cache_t_{std::numeric_limits<Scalar>::quiet_NaN()};
+  Vector2<Scalar> heading_ = Vector2<Scalar>(Scalar(1), Scalar(0));
+  Scalar heading_theta_{0};  // (cos 0, sin 0) = (1, 0): +0 only, -0 has other bits
 };
 
 }  // namespace wmr

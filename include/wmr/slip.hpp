@@ -77,7 +77,18 @@ class SlipProfile {
   bool active() const noexcept { return active_ && scale_ != Scalar(0); }
   Scalar scale() const noexcept { return scale_; }
 
-  SlipSample<Scalar> operator()(Scalar t) const noexcept {
+  SlipSample<Scalar> operator()(Scalar t) const noexcept { return eval<1>(t, nullptr); }
+
+  /// The same, also recording the sin/cos pairs it computed in `memo` (for
+  /// the disturbance at the same instant).
+  template <int N>
+  SlipSample<Scalar> operator()(Scalar t, SinCosMemo<Scalar, N>& memo) const noexcept {
+    return eval<N>(t, &memo);
+  }
+
+ private:
+  template <int N>
+  SlipSample<Scalar> eval(Scalar t, SinCosMemo<Scalar, N>* memo) const noexcept {
     SlipSample<Scalar> out;
     if (!active()) return out;
     using std::cos;
@@ -92,6 +103,10 @@ class SlipProfile {
       const SlipChannel<Scalar>& c = channel_[i];
       const Scalar s0 = sin(c.w0 * t), c0 = cos(c.w0 * t);
       const Scalar s1 = sin(c.w1 * tw), c1 = cos(c.w1 * tw);  // the patch repeats whole
+      if (memo) {
+        memo->add(c.w0 * t, s0, c0);
+        memo->add(c.w1 * tw, s1, c1);
+      }
       const Scalar patch = c.A + c.B * s1;
       out.rate[i] = scale_ * (c.A0 * s0 + W * patch);
       out.accel[i] = scale_ * (c.A0 * c.w0 * c0 + Wd * patch + W * c.B * c.w1 * c1);
@@ -99,7 +114,6 @@ class SlipProfile {
     return out;
   }
 
- private:
   SlipChannel<Scalar> channel_[3]{};
   Scalar scale_{1};
   Scalar t_on_{5}, t_off_{15}, inv_width_{2};

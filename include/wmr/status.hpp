@@ -14,7 +14,8 @@ enum class Fault : std::uint32_t {
   DilationProjected = 1u << 3,  ///< a wavelet dilation was pushed back from 0
   WeightReset = 1u << 4,        ///< non-finite weights: networks restored to their initial weights
   WeightClamped = 1u << 5,      ///< weight vector scaled back onto its norm bound
-  TorqueLimited = 1u << 6,      ///< torque saturated at tau_max
+  TorqueLimited = 1u << 6,      ///< torque saturated at tau_max: no learning this step (anti-windup)
+  StaleInput = 1u << 7,         ///< measurement bit-identical to the previous one while the target moves: no learning
 };
 
 struct StepStatus {

@@ -66,11 +66,11 @@ inline bool all_finite(const Measurement<Scalar>& m, const TrajectoryPoint<Scala
 
 /// Compute zeta, h, Psi1, s and kappa. Sets Fault::SingularH when |zeta1| is
 /// below its floor (h is then built with zeta1 = +-floor, so h^-1 stays bounded).
+/// `c`, `s` are cos and sin of m.pose[2] (callers that have them already).
 template <class Scalar>
 inline void compute_tracking(const TrackingConfig<Scalar>& cfg, const Measurement<Scalar>& m,
-                             const TrajectoryPoint<Scalar>& ref, TrackingState<Scalar>& ts,
-                             StepStatus& status) noexcept {
-  const Scalar c = std::cos(m.pose[2]), s = std::sin(m.pose[2]);
+                             const TrajectoryPoint<Scalar>& ref, TrackingState<Scalar>& ts, StepStatus& status,
+                             Scalar c, Scalar s) noexcept {
   const Vector2<Scalar> dp(ref.p[0] - m.pose[0], ref.p[1] - m.pose[1]);
   ts.zeta << c * dp[0] + s * dp[1], -s * dp[0] + c * dp[1];  // eq. (16)
   ts.RT_pD_dot << c * ref.pd[0] + s * ref.pd[1], -s * ref.pd[0] + c * ref.pd[1];
@@ -112,6 +112,13 @@ inline void compute_tracking(const TrackingConfig<Scalar>& cfg, const Measuremen
   const Vector2<Scalar> Led = cfg.Lambda.cwiseProduct(ts.zeta_dot);  // edot = zeta_dot
   ts.s = ts.zeta_dot + Le;
   ts.kappa = ts.h_inv * (Led + ts.Psi1);                           // eq. (19)
+}
+
+template <class Scalar>
+inline void compute_tracking(const TrackingConfig<Scalar>& cfg, const Measurement<Scalar>& m,
+                             const TrajectoryPoint<Scalar>& ref, TrackingState<Scalar>& ts,
+                             StepStatus& status) noexcept {
+  compute_tracking(cfg, m, ref, ts, status, Scalar(std::cos(m.pose[2])), Scalar(std::sin(m.pose[2])));
 }
 
 }  // namespace wmr

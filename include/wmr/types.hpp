@@ -1,6 +1,8 @@
 // Fixed-size Eigen types named for what they hold, shared by every core header.
 #pragma once
 
+#include <cstring>
+
 #include <Eigen/Core>
 
 namespace wmr {
@@ -34,5 +36,31 @@ inline bool invert2(const Matrix2<Scalar>& m, Matrix2<Scalar>& inv, Scalar tiny 
   inv(1, 1) = m(0, 0) * id;
   return true;
 }
+
+/// Sines and cosines already computed at one instant, found again by the bit
+/// pattern of their argument: an exact match returns the very values the
+/// first evaluation got, so sharing them never changes a result. (The slip
+/// profile fills one, the disturbance reads it: the paper's tau_d frequencies
+/// are slip frequencies too.)
+template <class Scalar, int N>
+struct SinCosMemo {
+  static_assert(N > 0, "a memo holds at least one value");
+  int size = 0;
+  Scalar arg[N], sine[N], cosine[N];
+
+  void add(Scalar a, Scalar s, Scalar c) noexcept {
+    if (size == N) return;
+    arg[size] = a;
+    sine[size] = s;
+    cosine[size] = c;
+    ++size;
+  }
+  /// Index of argument `a` (same bits), or -1.
+  int find(Scalar a) const noexcept {
+    for (int i = 0; i < size; ++i)
+      if (std::memcmp(&arg[i], &a, sizeof(Scalar)) == 0) return i;
+    return -1;
+  }
+};
 
 }  // namespace wmr

@@ -1,7 +1,19 @@
 #include "wmr/scenario.hpp"
 
+#ifdef __linux__
+#include <sched.h>
+#endif
+
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <memory>
+#include <mutex>
 #include <sstream>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include "wmr/asmc.hpp"
 #include "wmr/closed_loop.hpp"
@@ -37,6 +49,175 @@ void fill_tracking(const Scenario& s, TrackingConfig<Scalar>& t) {
   t.zeta_dot_source = s.zeta_dot;
 }
 
+// ---- CSV rows --------------------------------------------------------------
+
+/// The numbers of one CSV row (csv_columns() order), taken from a step record.
+template <class Scalar>
+struct RowValues {
+  Scalar v[24];
+  long long status;
+
+  void set(const StepRecord<Scalar>& r) noexcept {
+    const auto& x = r.x;
+    const Scalar row[] = {r.t,         r.ref.p[0],         r.ref.p[1],         r.p_P[0],
+                          r.p_P[1],    x[state::kX],       x[state::kY],       x[state::kTheta],
+                          r.e[0],      r.e[1],             r.s[0],             r.s[1],
+                          r.control.tau[0], r.control.tau[1], x[state::kPhidotR], x[state::kPhidotL],
+                          x[state::kGammaR], x[state::kGammaL], x[state::kEta],  r.control.fhat[0],
+                          r.control.fhat[1], r.f[0],          r.f[1],             r.weight_norm};
+    for (int i = 0; i < 24; ++i) v[i] = row[i];
+    status = static_cast<long long>(r.control.status.flags);
+  }
+
+  void write(io::CsvWriter& csv) const {
+    for (Scalar x : v) csv.field(x);
+    csv.field(status);
+    csv.end_row();
+  }
+};
+
+/// CPUs this process may run on (its affinity mask on Linux: `taskset -c 0`
+/// gives 1), else what the standard library reports.
+unsigned usable_cpus() noexcept {
+#ifdef __linux__
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return static_cast<unsigned>(CPU_COUNT(&set));
+#endif
+  return std::thread::hardware_concurrency();
+}
+
+/// Scenarios running in this process now: the CSV helper thread is used only
+/// by a run that has the process to itself (batch runs already fill the cores).
+std::atomic<int> g_active_runs{0};
+
+struct ActiveRun {
+  ActiveRun() noexcept { g_active_runs.fetch_add(1, std::memory_order_relaxed); }
+  ~ActiveRun() { g_active_runs.fetch_sub(1, std::memory_order_relaxed); }
+  ActiveRun(const ActiveRun&) = delete;
+  ActiveRun& operator=(const ActiveRun&) = delete;
+};
+
+/// Formats the CSV rows on a helper thread while the loop runs: the loop fills
+/// chunks of rows, the helper formats full chunks in order into the writer
+/// and hands them back (a few chunks in rotation, one lock per chunk). The
+/// bytes written are exactly those of formatting in the loop; only the writer
+/// is touched by the helper, and finish() returns once every row is written.
+template <class Scalar>
+class RowPipeline {
+ public:
+  static constexpr std::size_t kChunkRows = 512;
+  static constexpr std::size_t kChunks = 4;
+
+  /// Worth a thread: a long run, alone in the process, with a second CPU to run on.
+  static bool worthwhile(std::int64_t rows) noexcept {
+    return rows >= static_cast<std::int64_t>(2 * kChunkRows) && g_active_runs.load(std::memory_order_relaxed) == 1 &&
+           usable_cpus() >= 2;
+  }
+
+  /// Starts the helper; throws std::system_error (or std::bad_alloc) if it cannot.
+  explicit RowPipeline(io::CsvWriter& csv) : csv_(csv), chunks_(kChunks) {
+    for (std::vector<RowValues<Scalar>>& c : chunks_) c.resize(kChunkRows);
+    for (std::size_t i = 0; i < kChunks; ++i) free_[i] = i;
+    n_free_ = kChunks;
+    cur_ = take_free();
+    helper_ = std::thread([this] { consume(); });
+  }
+  RowPipeline(const RowPipeline&) = delete;
+  RowPipeline& operator=(const RowPipeline&) = delete;
+  ~RowPipeline() {
+    try {
+      finish();
+    } catch (...) {  // run_loop calls finish() itself; this is only the unwinding path
+    }
+  }
+
+  void add(const StepRecord<Scalar>& r) {
+    chunks_[cur_][fill_++].set(r);
+    if (fill_ == kChunkRows) {
+      hand_over(cur_, fill_);
+      cur_ = take_free();
+      fill_ = 0;
+    }
+  }
+
+  /// Write the remaining rows, stop and join the helper; rethrows what the
+  /// helper threw. Idempotent.
+  void finish() {
+    if (!helper_.joinable()) return;
+    if (fill_ > 0) hand_over(cur_, fill_);
+    fill_ = 0;
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      done_ = true;
+    }
+    full_cv_.notify_one();
+    helper_.join();
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+
+ private:
+  std::size_t take_free() {
+    std::unique_lock<std::mutex> lock(m_);
+    free_cv_.wait(lock, [this] { return n_free_ > 0; });
+    return free_[--n_free_];
+  }
+
+  void hand_over(std::size_t chunk, std::size_t rows) {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      full_[(full_head_ + n_full_) % kChunks] = {chunk, rows};
+      ++n_full_;
+    }
+    full_cv_.notify_one();
+  }
+
+  void consume() noexcept {
+    try {
+      for (;;) {
+        Full job;
+        {
+          std::unique_lock<std::mutex> lock(m_);
+          full_cv_.wait(lock, [this] { return n_full_ > 0 || done_; });
+          if (n_full_ == 0) return;  // done and drained
+          job = full_[full_head_];
+          full_head_ = (full_head_ + 1) % kChunks;
+          --n_full_;
+        }
+        for (std::size_t i = 0; i < job.rows; ++i) chunks_[job.chunk][i].write(csv_);
+        {
+          std::lock_guard<std::mutex> lock(m_);
+          free_[n_free_++] = job.chunk;
+        }
+        free_cv_.notify_one();
+      }
+    } catch (...) {
+      error_ = std::current_exception();
+      std::lock_guard<std::mutex> lock(m_);
+      n_free_ = kChunks;  // never block the loop again: later rows are dropped
+      for (std::size_t i = 0; i < kChunks; ++i) free_[i] = i;
+      free_cv_.notify_all();
+    }
+  }
+
+  struct Full {
+    std::size_t chunk = 0, rows = 0;
+  };
+
+  io::CsvWriter& csv_;
+  std::vector<std::vector<RowValues<Scalar>>> chunks_;
+  std::mutex m_;
+  std::condition_variable full_cv_, free_cv_;
+  std::size_t free_[kChunks]{};
+  std::size_t n_free_ = 0;
+  Full full_[kChunks]{};
+  std::size_t full_head_ = 0, n_full_ = 0;
+  bool done_ = false;
+  std::size_t cur_ = 0, fill_ = 0;
+  std::exception_ptr error_;
+  std::thread helper_;
+};
+
 template <class Scalar, class Controller>
 ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::CsvWriter* csv,
                         StopFn stop) {
@@ -47,6 +228,17 @@ ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::Csv
   MetricsAccumulator acc(s.dt, s.duration - 5.0, 5.0, 1.0);
   ScenarioResult res;
   if (csv) csv->header(csv_columns());
+  // Rows are formatted on a helper thread when that pays (see RowPipeline),
+  // else right here; the CSV bytes are the same either way.
+  std::unique_ptr<RowPipeline<Scalar>> pipeline;
+  if (csv && RowPipeline<Scalar>::worthwhile((n + s.log_every - 1) / s.log_every)) {
+    try {
+      pipeline = std::make_unique<RowPipeline<Scalar>>(*csv);
+    } catch (const std::exception&) {  // no thread (or memory) to be had: format in the loop
+      pipeline.reset();
+    }
+  }
+  RowValues<Scalar> row;
   for (std::int64_t k = 0; k < n; ++k) {
     if (stop && stop()) {
       res.interrupted = true;
@@ -60,16 +252,12 @@ ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::Csv
     if (wn > res.max_weight_norm) res.max_weight_norm = wn;
     res.final_weight_norm = wn;
     if (csv && k % s.log_every == 0) {
-      const auto& x = r.x;
-      const Scalar row[] = {r.t,         r.ref.p[0],         r.ref.p[1],         r.p_P[0],
-                            r.p_P[1],    x[state::kX],       x[state::kY],       x[state::kTheta],
-                            r.e[0],      r.e[1],             r.s[0],             r.s[1],
-                            r.control.tau[0], r.control.tau[1], x[state::kPhidotR], x[state::kPhidotL],
-                            x[state::kGammaR], x[state::kGammaL], x[state::kEta],  r.control.fhat[0],
-                            r.control.fhat[1], r.f[0],          r.f[1],             r.weight_norm};
-      for (Scalar v : row) csv->field(v);
-      csv->field(static_cast<long long>(r.control.status.flags));
-      csv->end_row();
+      if (pipeline) {
+        pipeline->add(r);
+      } else {
+        row.set(r);
+        row.write(*csv);
+      }
     }
     ++res.steps;
     const StateVector<Scalar>& xn = loop.state();
@@ -82,6 +270,7 @@ ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::Csv
       break;
     }
   }
+  if (pipeline) pipeline->finish();  // every row is in the writer before we return
   res.metrics = acc.result();
   return res;
 }
@@ -145,10 +334,12 @@ std::string validate(const Scenario& s) {
   std::ostringstream e;
   if (!finite(s.duration) || s.duration <= 0) e << "duration must be a positive number of seconds";
   else if (!finite(s.dt) || s.dt <= 0 || s.dt > 0.1) e << "dt must be in (0, 0.1] s";
-  else if (std::llround(s.duration / s.dt) < 1) e << "duration is shorter than one control step";
   else if (s.duration / s.dt > 1e10) e << "duration is too long (more than 1e10 steps)";
+  else if (std::llround(s.duration / s.dt) < 1) e << "duration is shorter than one control step";
   else if (!s.robot.valid()) e << "robot parameters must be finite with positive masses, radius and separation";
-  else if (!finite(s.C) || s.C <= 0) e << "the look-ahead C must be positive";
+  else if (!finite(s.C) || s.C <= TrackingConfig<double>{}.zeta1_floor)
+    e << "the look-ahead C must be larger than the " << TrackingConfig<double>{}.zeta1_floor
+      << " m floor of |zeta1| (h is regularised below it)";
   else if (!finite(s.slip_scale) || s.slip_scale < 0) e << "slip scale must be a finite number >= 0";
   else if (!finite(s.mhat_ratio) || s.mhat_ratio <= 0) e << "mhat ratio must be a positive number";
   else if (!finite(s.K[0]) || !finite(s.K[1]) || s.K[0] <= 0 || s.K[1] <= 0) e << "gain K must be positive";
@@ -172,6 +363,7 @@ std::string validate(const Scenario& s) {
 }
 
 ScenarioResult run_scenario(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
+  const ActiveRun active;
   return s.scalar == ScalarKind::Float ? run_scalar<float>(s, csv, stop) : run_scalar<double>(s, csv, stop);
 }
 

@@ -65,7 +65,10 @@ std::string excerpt(const std::string& s, std::size_t pos, std::size_t n) {
     if (c == '\n' || c == '\r' || c == '\t') {
       out += ' ';
     } else if (c < 0x20 || c == 0x7f) {
-      out += '?';
+      static const char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
     } else {
       out += static_cast<char>(c);
     }
@@ -663,8 +666,10 @@ UrdfRobot load(const std::string& input) {
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);  // UTF-8 BOM
   const std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) fail(input.empty() ? "the file is empty" : "the file is empty (only white space)");
-  if (text[first] != '<' || text.find('\0') != std::string::npos)
+  if (text[first] != '<')
     fail("not an XML file: it starts with \"" + excerpt(text, first, 20) + "\" instead of '<'");
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    fail("not a text file: it contains a NUL byte at offset " + std::to_string(nul));
   const std::string stripped = strip_comments(text);
   check_no_xacro(stripped);
   check_xml(text, stripped);
@@ -728,6 +733,11 @@ UrdfLoadResult load_urdf_file(const std::string& path) noexcept {
     const fs::file_status st = fs::status(path, ec);
     if (st.type() == fs::file_type::not_found) fail("file not found");
     if (st.type() == fs::file_type::directory) fail("is a directory, not a URDF file");
+    // A FIFO would block forever and a device (/dev/zero) never ends: regular files only.
+    if (st.type() != fs::file_type::regular) fail("is not a regular file (a device, FIFO or socket?)");
+    constexpr std::uintmax_t kMaxBytes = 16u << 20;
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > kMaxBytes) fail("is larger than 16 MiB: not a robot description");
     errno = 0;
     std::ifstream in(path, std::ios::in | std::ios::binary);
     if (!in) {

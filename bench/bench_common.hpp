@@ -1,0 +1,101 @@
+// Shared set-up of the benchmarks and the callgrind probe: the paper's
+// Section 4 scenario built exactly as src/wmr/scenario.cpp builds it (Table 1
+// robot, "paper" slips and tau_d, Mhat = 0.8 M, K = 6, Lambda = 2, 1 ms), plus
+// the Boost.Odeint peer of our RK4 stepper on the same plant.
+#pragma once
+
+#include <cstdint>
+
+#include <boost/numeric/odeint/external/eigen/eigen_algebra.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+
+#include "wmr/wmr.hpp"
+
+namespace wmr_bench {
+
+using namespace wmr;
+
+template <class Scalar>
+SlippingWmr<Scalar> paper_plant(bool slip = true, bool dist = true) {
+  return SlippingWmr<Scalar>(RobotParameters<Scalar>::table1(),
+                             slip ? SlipProfile<Scalar>::paper() : SlipProfile<Scalar>::none(),
+                             dist ? Disturbance<Scalar>::paper() : Disturbance<Scalar>::none());
+}
+
+template <class Scalar>
+AsmcConfig<Scalar> paper_asmc() {
+  return AsmcConfig<Scalar>::from_robot(RobotParameters<Scalar>::table1(), Scalar(0.5), Scalar(0.8));
+}
+
+template <class Scalar>
+FeedbackLinearizationConfig<Scalar> paper_fl() {
+  return FeedbackLinearizationConfig<Scalar>::from_robot(RobotParameters<Scalar>::table1(), Scalar(0.5),
+                                                         Scalar(0.8));
+}
+
+template <class Scalar, int PN = 1>
+ClosedLoop<Scalar, Asmc<Scalar, PN>> asmc_loop(const Trajectory<Scalar>& traj = Trajectory<Scalar>::circle()) {
+  return ClosedLoop<Scalar, Asmc<Scalar, PN>>(paper_plant<Scalar>(), Asmc<Scalar, PN>(paper_asmc<Scalar>()), traj,
+                                              Scalar(0.001));
+}
+
+template <class Scalar>
+ClosedLoop<Scalar, FeedbackLinearization<Scalar>> fl_loop(
+    const Trajectory<Scalar>& traj = Trajectory<Scalar>::circle()) {
+  return ClosedLoop<Scalar, FeedbackLinearization<Scalar>>(
+      paper_plant<Scalar>(), FeedbackLinearization<Scalar>(paper_fl<Scalar>()), traj, Scalar(0.001));
+}
+
+// ---- the integrator peer ----------------------------------------------------
+
+using State = StateVector<double>;
+using OdeintRk4 = boost::numeric::odeint::runge_kutta4<State, double, State, double,
+                                                       boost::numeric::odeint::vector_space_algebra>;
+
+/// A torque that is not constant over the run (so the wheel rates move), held
+/// over each step like the controller's: tau_k = [4 + 2 sin(k/500), 3.5 + cos(k/700)].
+inline ControlVector<double> open_loop_torque(std::int64_t k) {
+  const double u = static_cast<double>(k);
+  return ControlVector<double>(4.0 + 2.0 * std::sin(u / 500.0), 3.5 + std::cos(u / 700.0));
+}
+
+/// The plant as both steppers see it: one out-of-line call per RHS
+/// evaluation, so the compiler treats the two alike (handed the plant itself,
+/// GCC inlines all four evaluations into our do_step and spills; through
+/// odeint's layers it does not: that measures inlining luck, not the stepper).
+struct PlantSystem {
+  SlippingWmr<double>* plant;
+  __attribute__((noinline)) void operator()(const State& x, State& dxdt, double t) const noexcept {
+    (*plant)(x, dxdt, t);
+  }
+};
+
+/// n open-loop steps of our Rk4 on `plant` from x over t_k = k dt.
+inline void run_ours(SlippingWmr<double>& plant, Rk4<State>& rk, State& x, std::int64_t k0, std::int64_t n,
+                     double dt) {
+  PlantSystem sys{&plant};
+  for (std::int64_t k = k0; k < k0 + n; ++k) {
+    plant.set_torque(open_loop_torque(k));
+    rk.do_step(sys, x, static_cast<double>(k) * dt, dt);
+  }
+}
+
+/// The same with Boost.Odeint's classic runge_kutta4.
+inline void run_odeint(SlippingWmr<double>& plant, OdeintRk4& rk, State& x, std::int64_t k0, std::int64_t n,
+                       double dt) {
+  const PlantSystem sys{&plant};
+  for (std::int64_t k = k0; k < k0 + n; ++k) {
+    plant.set_torque(open_loop_torque(k));
+    rk.do_step(sys, x, static_cast<double>(k) * dt, dt);
+  }
+}
+
+/// A cheap linear system x' = A x (A a fixed 8x8 band) to expose the pure
+/// stepper overhead of both integrators.
+struct LinearSystem {
+  void operator()(const State& x, State& dxdt, double) const noexcept {
+    for (int i = 0; i < 8; ++i) dxdt[i] = -0.5 * x[i] + 0.25 * x[(i + 1) % 8] - 0.125 * x[(i + 7) % 8];
+  }
+};
+
+}  // namespace wmr_bench

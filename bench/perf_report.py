@@ -1,0 +1,505 @@
+#!/usr/bin/env python3
+"""Write docs/PERFORMANCE.md from the raw results of scripts/perf-report.sh.
+
+Reads, in --results: machine.txt, verify_format.txt, peer_check.txt, bits.txt,
+wall.txt, hyperfine.json (optional), time_v.txt, bench.{cur,base}.json,
+cg.{cur,base}.<case>.<n> (callgrind outputs) and head.ref / baseline.ref.
+Only the standard library is used.
+"""
+import argparse
+import json
+import os
+import re
+import statistics
+from collections import defaultdict
+
+CASES = {
+    "asmc1": "ASMC N_v = 1, circle, true f logged (the CSV run's loop)",
+    "asmc1-notruef": "ASMC N_v = 1, circle, true f not computed",
+    "asmc1-float": "ASMC N_v = 1, circle, float",
+    "asmc4-figure8": "ASMC N_v = 4, figure-eight",
+    "fl": "feedback linearisation, circle",
+    "rk4-ours": "open-loop plant step, our Rk4",
+    "rk4-odeint": "open-loop plant step, Boost.Odeint runge_kutta4",
+    "csv-circle": "run_scenario with CSV rows (circle), per step incl. one row",
+    "csv-circle-float": "the same in float",
+}
+
+
+def read(path, default=""):
+    try:
+        with open(path) as f:
+            return f.read()
+    except OSError:
+        return default
+
+
+# ---- callgrind -----------------------------------------------------------------------
+
+def parse_callgrind(path):
+    """Self cost per (object, function), call counts per callee, and the total."""
+    names = {"ob": {}, "fn": {}, "fl": {}}
+    space = {"ob": "ob", "cob": "ob", "fn": "fn", "cfn": "fn", "fl": "fl", "fi": "fl", "fe": "fl", "cfi": "fl",
+             "cfl": "fl"}
+    self_cost = defaultdict(int)
+    calls = defaultdict(int)
+    ob = fn = cfn = cob = None
+    skip_next = False
+    total = 0
+    with open(path) as f:
+        for line in f:
+            line = line.rstrip("\n")
+            if not line:
+                continue
+            m = re.match(r"^(ob|cob|fn|cfn|fl|fi|fe|cfi|cfl)=(.*)$", line)
+            if m:
+                key, rest = m.groups()
+                sp = space[key]
+                mm = re.match(r"^\((\d+)\)(?: (.*))?$", rest)
+                if mm:
+                    ident, name = mm.groups()
+                    if name is not None:
+                        names[sp][ident] = name
+                    name = names[sp].get(ident, ident)
+                else:
+                    name = rest
+                if key == "ob":
+                    ob = name
+                    cob = None
+                elif key == "fn":
+                    fn = name
+                    cob = None
+                elif key == "cob":
+                    cob = name
+                elif key == "cfn":
+                    cfn = name
+                continue
+            if line.startswith("calls="):
+                calls[(ob, cob or ob, cfn)] += int(line.split("=")[1].split()[0])
+                skip_next = True
+                continue
+            if line.startswith("totals:") or line.startswith("summary:"):
+                total = int(line.split()[1])
+                continue
+            if line[0] in "0123456789+-*":
+                parts = line.split()
+                if len(parts) >= 2:
+                    cost = int(parts[-1])
+                    if skip_next:  # the inclusive cost of the call just named
+                        skip_next = False
+                        cob = None  # cob= applies to one call only
+                    else:
+                        self_cost[(ob, fn)] += cost
+    return self_cost, calls, total
+
+
+def per_step(res, which, case, n1, n2):
+    p1 = os.path.join(res, f"cg.{which}.{case}.{n1}")
+    p2 = os.path.join(res, f"cg.{which}.{case}.{n2}")
+    if not (os.path.exists(p1) and os.path.exists(p2)):
+        return None
+    s1, c1, t1 = parse_callgrind(p1)
+    s2, c2, t2 = parse_callgrind(p2)
+    n = float(n2 - n1)
+    libm = sum(v for (o, _), v in s2.items() if o and "libm.so" in o) - sum(
+        v for (o, _), v in s1.items() if o and "libm.so" in o)
+    libm_calls = defaultdict(float)
+    for key in set(c1) | set(c2):  # calls into libm from outside it
+        caller, o, f = key
+        if o and "libm.so" in o and not (caller and "libm.so" in caller):
+            libm_calls[f or "?"] += (c2.get(key, 0) - c1.get(key, 0)) / n
+    top = []
+    for key in set(s1) | set(s2):
+        d = (s2.get(key, 0) - s1.get(key, 0)) / n
+        if d >= 20:
+            top.append((d, key))
+    top.sort(reverse=True)
+    return {"total": (t2 - t1) / n, "libm": libm / n, "libm_calls": dict(libm_calls), "top": top[:12]}
+
+
+# ---- benchmarks -----------------------------------------------------------------------------
+
+def load_bench(path):
+    """name -> median entry (dict) of a Google Benchmark JSON file."""
+    try:
+        with open(path) as f:
+            data = json.load(f)
+    except (OSError, ValueError):
+        return {}
+    out = {}
+    for b in data.get("benchmarks", []):
+        if b.get("aggregate_name", "median") != "median":
+            continue
+        out[b.get("run_name", b["name"])] = b
+    return out
+
+
+def unit_ns(b):
+    scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
+    return scale
+
+
+def fmt_ns(ns):
+    if ns is None:
+        return "-"
+    if ns >= 1e6:
+        return f"{ns / 1e6:.1f} ms"
+    if ns >= 1e4:
+        return f"{ns / 1e3:.1f} us"
+    if ns >= 1e3:
+        return f"{ns / 1e3:.2f} us"
+    return f"{ns:.1f} ns"
+
+
+def item_ns(b, counter):
+    """Per-item time from an inverted rate counter (seconds per item) in ns."""
+    if b is None or counter not in b:
+        return None
+    return float(b[counter]) * 1e9
+
+
+def bench_time(b, real=False):
+    if b is None:
+        return None
+    return float(b["real_time" if real else "cpu_time"]) * unit_ns(b)
+
+
+# ---- document -------------------------------------------------------------------------------
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--results", required=True)
+    ap.add_argument("--n1", type=int, required=True)
+    ap.add_argument("--n2", type=int, required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    res = a.results
+
+    machine = read(os.path.join(res, "machine.txt")).strip().split("\n")
+    head = read(os.path.join(res, "head.ref")).strip()
+    base_ref = read(os.path.join(res, "baseline.ref")).strip()
+    has_base = bool(base_ref)
+    cur = load_bench(os.path.join(res, "bench.cur.json"))
+    base = load_bench(os.path.join(res, "bench.base.json")) if has_base else {}
+
+    # wall times of wmr_sim
+    walls = defaultdict(list)
+    for line in read(os.path.join(res, "wall.txt")).split("\n"):
+        p = line.split()
+        if len(p) == 3 and p[2]:
+            walls[(p[0], p[1])].append(float(p[2]))
+
+    def wall(which, name, f=statistics.median):
+        v = walls.get((which, name))
+        return f(v) if v else None
+
+    hyper = {}
+    try:
+        with open(os.path.join(res, "hyperfine.json")) as f:
+            for r in json.load(f)["results"]:
+                hyper[r["command"]] = r
+    except (OSError, ValueError, KeyError):
+        pass
+    rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", read(os.path.join(res, "time_v.txt")))
+
+    cg = {w: {c: per_step(res, w, c, a.n1, a.n2) for c in CASES} for w in ("cur", "base")}
+
+    L = []
+    w = L.append
+    w("# Performance")
+    w("")
+    w("Generated by `scripts/perf-report.sh` (do not edit by hand: rerun it). Numbers are from one")
+    w("session on the machine below; the baseline column is the tree at the baseline commit, built")
+    w("with the same bench/ sources and run in the same session, so the ratios compare like with like.")
+    w("The machine is shared with other work: wall times are medians (and minima) of repeated runs.")
+    w("")
+    w(f"- tree: `{head}`" + (f", baseline: `{base_ref}`" if has_base else ", no baseline"))
+    par = read(os.path.join(res, "parallel.txt")).split()
+    if len(par) == 2:
+        one, two = float(par[0]), float(par[1])
+        w(f"- second CPU: two copies of a fixed loop side by side took {two / one:.2f}x one copy's time "
+          f"({'free' if two / one < 1.3 else 'busy with other work: the helper thread could not run in parallel'})")
+    if machine and machine[0]:
+        w(f"- CPU: {machine[0]}, {machine[1] if len(machine) > 1 else '?'} cores at "
+          f"{machine[2] if len(machine) > 2 else '?'} MHz; {machine[3] if len(machine) > 3 else ''}")
+        if len(machine) > 4:
+            w(f"- load when the report started: `{machine[4].strip()}`")
+    w("- build: Release (`-O3 -DNDEBUG`), `-ffp-contract=off`, no `-march`, no `-ffast-math`;")
+    w("  Google Benchmark 1.7 from Debian (its \"library was built as DEBUG\" banner concerns the")
+    w("  library's own code, not the timed code), Boost.Odeint 1.74.")
+    w("")
+
+    # ---- goals
+    w("## Against the goals")
+    w("")
+    w("| what | baseline | now | ratio | goal |")
+    w("|---|---|---|---|---|")
+    c_now, c_base = wall("cur", "circle"), wall("base", "circle")
+
+    def ratio(x, y):
+        return f"{x / y:.2f}x" if x and y else "-"
+
+    w(f"| `wmr_sim --traj circle` (40,000 steps + 40,001 CSV rows, 18 MB), its reported wall time, median "
+      f"(min) | {fmt_ns(c_base * 1e6) if c_base else '-'} ({fmt_ns(wall('base', 'circle', min) * 1e6) if c_base else '-'}) "
+      f"| {fmt_ns(c_now * 1e6) if c_now else '-'} ({fmt_ns(wall('cur', 'circle', min) * 1e6) if c_now else '-'}) "
+      f"| {ratio(c_now, c_base)} | 50 ms |")
+    o_now, o_base = wall("cur", "circle-1cpu"), wall("base", "circle-1cpu")
+    if o_now:
+        w(f"| same on one CPU (`taskset -c 0`: rows formatted in the loop) | {fmt_ns(o_base * 1e6) if o_base else '-'} "
+          f"| {fmt_ns(o_now * 1e6)} | {ratio(o_now, o_base)} | |")
+    f_now, f_base = wall("cur", "float"), wall("base", "float")
+    w(f"| same, `--scalar float` | {fmt_ns(f_base * 1e6) if f_base else '-'} | {fmt_ns(f_now * 1e6) if f_now else '-'} "
+      f"| {ratio(f_now, f_base)} | |")
+    l_now, l_base = wall("cur", "fl"), wall("base", "fl")
+    w(f"| same, `--controller fl` | {fmt_ns(l_base * 1e6) if l_base else '-'} | {fmt_ns(l_now * 1e6) if l_now else '-'} "
+      f"| {ratio(l_now, l_base)} | |")
+    for name, label, counter in [
+        ("BM_ClosedLoop_Asmc1/2000", "closed-loop step, ASMC N_v = 1 (true f logged), CPU", "step"),
+        ("BM_Rk4_Ours/1000", "RK4 step on the slipping plant, CPU", "step"),
+        ("BM_Format_Ours_Double", "one CSV number, format_double (std::to_chars in the baseline), CPU", "value"),
+        ("BM_CsvRow", "one 25-field CSV row through CsvWriter, CPU", "row"),
+    ]:
+        now_v, base_v = item_ns(cur.get(name), counter), item_ns(base.get(name), counter)
+        w(f"| {label} | {fmt_ns(base_v)} | {fmt_ns(now_v)} | {ratio(now_v, base_v)} | |")
+    cs = cg["cur"].get("asmc1")
+    bs = cg["base"].get("asmc1")
+    if cs:
+        w(f"| instructions per closed-loop step (ASMC N_v = 1, callgrind) | {bs['total']:.0f} | {cs['total']:.0f} "
+          f"| {ratio(cs['total'], bs['total']) if bs else '-'} | |" if bs else
+          f"| instructions per closed-loop step (callgrind) | - | {cs['total']:.0f} | - | |")
+    csv_c, csv_b = cg["cur"].get("csv-circle"), cg["base"].get("csv-circle")
+    if csv_c:
+        w(f"| instructions per step of the CSV run (step + one row, all threads) | "
+          f"{csv_b['total']:.0f} | {csv_c['total']:.0f} | {ratio(csv_c['total'], csv_b['total'])} | |" if csv_b else
+          f"| instructions per step of the CSV run | - | {csv_c['total']:.0f} | - | |")
+    o = item_ns(cur.get("BM_Rk4_Ours/1000"), "step")
+    p = item_ns(cur.get("BM_Rk4_Odeint/1000"), "step")
+    w(f"| ours / Boost.Odeint, RK4 step on the slipping plant (same run) | | {fmt_ns(o)} / {fmt_ns(p)} "
+      f"| {ratio(o, p)} | <= 1 |")
+    w("")
+    if hyper:
+        w("Whole process (`hyperfine -N`, includes loading the URDF, process start and the final `fsync`"
+          " of the 18 MB file, which the reported wall time leaves out):")
+        w("")
+        w("| command | mean | sd | min |")
+        w("|---|---|---|---|")
+        for k, r in hyper.items():
+            w(f"| {k} | {r['mean'] * 1e3:.1f} ms | {r['stddev'] * 1e3:.1f} ms | {r['min'] * 1e3:.1f} ms |")
+        w("")
+    if rss:
+        w(f"Peak resident memory of `wmr_sim --traj circle`: {int(rss.group(1)) / 1024:.1f} MiB (`/usr/bin/time -v`).")
+        w("")
+
+    # ---- correctness
+    w("## Results are unchanged")
+    w("")
+    w("Every optimisation keeps the CSV bit-identical. SHA-256 of the CSVs (`--robot data/wmr.urdf`):")
+    w("")
+    w("| case | arguments | rows | bytes | sha256 (now) | = baseline |")
+    w("|---|---|---|---|---|---|")
+    for line in read(os.path.join(res, "bits.txt")).strip().split("\n"):
+        p = line.split("|")
+        if len(p) < 6:
+            continue
+        same = "-" if not p[3] else ("yes" if p[2] == p[3] else "**NO**")
+        w(f"| {p[0]} | `{p[1]}` | {int(p[4]) - 1} + header | {p[5]} | `{p[2][:16]}...` | {same} |")
+    w("")
+    vf = read(os.path.join(res, "verify_format.txt")).strip().split("\n")
+    w(f"- Number formatting: `wmr_verify_format`: {vf[-1] if vf else '?'} (format_double / format_float against")
+    w("  std::to_chars byte for byte: random bit patterns, magnitudes 1e-30..1e17, the CSV range, integers,")
+    w("  dyadic fractions, powers of 2 and 10 and their neighbours, subnormals, extremes, the buffer-size")
+    w("  contract). `wmr_verify_format --float-exhaustive` checks all 2^32 floats (about 9 minutes here; it found 0 mismatches when this change was made).")
+    pc = read(os.path.join(res, "peer_check.txt")).strip()
+    w(f"- Integrator peer: {pc}")
+    w("")
+
+    # ---- benchmarks table
+    w("## Benchmarks (Google Benchmark, medians)")
+    w("")
+    w("Per-item times are CPU time per step / call / row (the `BM_Scenario_*` rows are wall time per run and,")
+    w("in brackets, CPU of all threads per run).")
+    w("")
+    w("| benchmark | baseline | now | now / baseline |" if has_base else "| benchmark | now |")
+    w("|---|---|---|---|" if has_base else "|---|---|")
+    order = list(cur.keys())
+    for name in order:
+        b_now = cur[name]
+        b_base = base.get(name)
+        counter = next((k for k in ("step", "row", "value") if k in b_now), None)
+        if name.startswith("BM_Scenario"):
+            v_now, v_base = bench_time(b_now, real=True), bench_time(b_base, real=True)
+            extra_now = f" ({b_now.get('cpu_ms_all_threads', 0):.1f} ms CPU)"
+            extra_base = f" ({b_base.get('cpu_ms_all_threads', 0):.1f} ms CPU)" if b_base else ""
+        else:
+            v_now, v_base = item_ns(b_now, counter), item_ns(b_base, counter)
+            extra_now = extra_base = ""
+        if has_base:
+            w(f"| {name} | {fmt_ns(v_base)}{extra_base} | {fmt_ns(v_now)}{extra_now} | {ratio(v_now, v_base)} |")
+        else:
+            w(f"| {name} | {fmt_ns(v_now)}{extra_now} |")
+    w("")
+    w("Same-run ratios of the integrator peers (ours / odeint): " + ", ".join(
+        f"{label} {ratio(item_ns(cur.get(x), 'step'), item_ns(cur.get(y), 'step'))}"
+        for label, x, y in [("slipping plant", "BM_Rk4_Ours/1000", "BM_Rk4_Odeint/1000"),
+                            ("plant without slip and tau_d", "BM_Rk4_Ours_NoSlip/1000", "BM_Rk4_Odeint_NoSlip/1000"),
+                            ("cheap linear system (stepper overhead)", "BM_Rk4_Ours_Linear/1000",
+                             "BM_Rk4_Odeint_Linear/1000")]) + ".")
+    w("Both steppers reach the plant through the same out-of-line wrapper: handed the plant itself, GCC")
+    w("inlines all four evaluations into our `do_step` inside the benchmark loop and spills (about 6 % slower")
+    w("there), while odeint's layers keep it out of line; in `ClosedLoop` the plant is not inlined either.")
+    w("The state after 40,000 steps agrees to round-off (see above): only the final weighted sum is")
+    w("associated differently (odeint: x + dt/6 k1 + dt/3 k2 + dt/3 k3 + dt/6 k4).")
+    w("")
+
+    # ---- callgrind
+    w("## Instructions per step (callgrind)")
+    w("")
+    w(f"`wmr_probe CASE N` runs N steps; instructions per step = (I({a.n2}) - I({a.n1})) / {a.n2 - a.n1}, so")
+    w("start-up cancels. libm = instructions spent inside libm (sin, cos, sincos, tanh, exp).")
+    w("")
+    w("| case | baseline | now | now: libm | now: rest |" if has_base else "| case | now | libm | rest |")
+    w("|---|---|---|---|---|" if has_base else "|---|---|---|---|")
+    for c, label in CASES.items():
+        x, y = cg["cur"].get(c), cg["base"].get(c)
+        if not x:
+            continue
+        if has_base:
+            w(f"| {label} | {y['total']:.0f} | {x['total']:.0f} | {x['libm']:.0f} | {x['total'] - x['libm']:.0f} |"
+              if y else f"| {label} | - | {x['total']:.0f} | {x['libm']:.0f} | {x['total'] - x['libm']:.0f} |")
+        else:
+            w(f"| {label} | {x['total']:.0f} | {x['libm']:.0f} | {x['total'] - x['libm']:.0f} |")
+    w("")
+    if cs:
+        calls = ", ".join(f"{k} {v:.2f}" for k, v in sorted(cs["libm_calls"].items(), key=lambda kv: -kv[1]) if v >= 0.01)
+        w(f"libm calls per ASMC step now: {calls}" +
+          (("; baseline: " + ", ".join(f"{k} {v:.2f}" for k, v in sorted(bs["libm_calls"].items(), key=lambda kv: -kv[1])
+                                       if v >= 0.01)) if bs else "") + ".")
+        w("")
+        w("Where the ASMC step's instructions go now (self cost per step, functions above 20):")
+        w("")
+        w("| instructions | function |")
+        w("|---|---|")
+        for d, (ob, fn) in cs["top"]:
+            fn = re.sub(r"\(.*", "(...)", fn or "?")
+            w(f"| {d:.0f} | `{fn}` ({os.path.basename(ob or '?')}) |")
+        w("")
+
+    # ---- floor
+    w("## The floor")
+    w("")
+    lf = cur.get("BM_LibmFloor_Asmc1/40000")
+    step_now = item_ns(cur.get("BM_ClosedLoop_Asmc1/2000"), "step")
+    lf_ns = item_ns(lf, "step")
+    slip_times = lf.get("slip_times_per_step") if lf else None
+    w("As long as the results must stay bit-identical, every libm call on a distinct argument has to be")
+    w("made, by the same libm function: that is the floor of a closed-loop step. Per ASMC step:")
+    w("")
+    w("- sin and cos of 4 distinct headings (state x_k and RK4 stages 2-4); the code does 5 (the")
+    w("  controller recomputes x_k's heading: sharing it needs a change of the controller interface);")
+    w("- sin and cos of the reference (circle: 0.25 t);")
+    w(f"- per distinct slip time, 6 sin/cos pairs and 2 tanh: the stage times t_k, t_k + dt/2, t_k + dt, and "
+      f"(k+1) dt when it differs from t_k + dt in the last bit (a third of the steps): "
+      f"{slip_times:.3f} distinct times per step on average;" if slip_times else
+      "- per distinct slip time, 6 sin/cos pairs and 2 tanh;")
+    w("- tau_d's sin(0.5 t) and cos(0.4 t) are the slip's own sin/cos of the same bits, so they cost nothing now;")
+    w("- 8 exp (2 networks x 4 wavelets).")
+    w("")
+    if lf_ns and step_now:
+        w(f"`BM_LibmFloor_Asmc1` makes exactly these calls on arguments of the same kind: **{fmt_ns(lf_ns)} per step**, "
+          f"against {fmt_ns(step_now)} for the whole closed-loop step ({100 * lf_ns / step_now:.0f} %). "
+          f"The rest, {fmt_ns(step_now - lf_ns)}, is the arithmetic of the plant (4 RHS evaluations), the two")
+        w("networks (forward pass, Jacobian, weight update, projections), the tracking output (twice: controller and")
+        w("true f) and the bookkeeping; in instructions it is the \"rest\" column above.")
+    if cs:
+        w(f"In instructions: libm is {cs['libm']:.0f} of {cs['total']:.0f} per step ({100 * cs['libm'] / cs['total']:.0f} %).")
+    w("")
+    c_row = item_ns(cur.get("BM_CsvRow"), "row")
+    if c_row and step_now:
+        w(f"A CSV run does one step and one row per millisecond of simulated time: {fmt_ns(step_now)} + "
+          f"{fmt_ns(c_row)} = {fmt_ns(step_now + c_row)} of CPU per step, {40000 * (step_now + c_row) / 1e6:.0f} ms of "
+          "CPU for the 40 s circle run. On one core that is the floor of this design; run_scenario therefore")
+        w("formats the rows on a helper thread when the process has a second CPU to itself (see \"What changed\"),")
+        w(f"so the wall time approaches max(step, row) x 40,000 = {40000 * max(step_now, c_row) / 1e6:.0f} ms; splitting")
+        w(f"the work evenly would approach (step + row) / 2 x 40,000 = {20000 * (step_now + c_row) / 1e6:.0f} ms.")
+        w("")
+    w(STATIC_TEXT)
+    with open(a.out, "w") as f:
+        f.write("\n".join(L) + "\n")
+
+
+STATIC_TEXT = r"""
+## What changed (all bit-identical)
+
+Measured first with callgrind (`valgrind --tool=callgrind` on `wmr_sim --traj circle --duration 10`):
+57 % of the baseline's instructions were `std::to_chars(double)` (about 560 per number, 24 numbers
+a row), 12 % `sincos`, the rest the plant, the two networks and the tracking output.
+
+| file | change |
+|---|---|
+| `src/wmr/io/csv.cpp` | `format_double` / `format_float` take a fast path (the Schubfach method: one 64x128-bit product, the interval ends by exact addition, round-to-odd comparisons; digits 16 at a time in SSE2 lanes; the result laid out in registers and stored without reloads) for finite normal values below 2^53 (float 2^24) that are not non-integral powers of two; everything else, and any case the fast path cannot decide exactly (an endpoint within 2^-69 of an integer that is not one), goes to `std::to_chars`. The output is byte-for-byte `std::to_chars`' (shortest round trip, shorter of fixed and scientific, ties to fixed), checked by `wmr_verify_format`. `CsvWriter::field` formats straight into its buffer (it reserves `kMaxNumberChars` per field). Build with `-DWMR_CSV_STD_TO_CHARS_ONLY` to use `std::to_chars` alone. |
+| `src/wmr/scenario.cpp` | the CSV row values are handed in chunks of 512 rows to a helper thread that formats them into the writer while the loop runs (4 chunks in rotation, one mutex lock per chunk), when the run writes at least 1,024 rows, the process may run on at least 2 CPUs (its affinity mask) and no other `run_scenario` runs in the process (a batch already fills the cores); otherwise, and if no thread can be started, the rows are formatted in the loop as before. With the second CPU busy with other work the two threads share one CPU and the run is about 7 % slower than formatting in the loop; with it free, the run takes about half the time. The writer is only touched by one thread at a time and every row is written, in order, before `run_scenario` returns: the bytes are the same. The stop hook (SIGINT, `--realtime` pacing) is still polled before every step by the loop itself. |
+| `include/wmr/plant.hpp` | `SlippingWmr::heading(theta)`: (cos, sin) of the last heading, cached by its bit pattern; used by the measurement, RK4's first stage (same state), `ClosedLoop`'s p_P and true f. `exogenous(t)` lets tau_d reuse the slip profile's sin/cos of arguments with the same bits. |
+| `include/wmr/types.hpp` | `SinCosMemo<Scalar, N>`: sin/cos pairs of one instant, found again by the argument's bit pattern. |
+| `include/wmr/slip.hpp` | `SlipProfile::operator()(t, memo)`: the same evaluation, also recording its 6 sin/cos pairs. |
+| `include/wmr/disturbance.hpp` | `Disturbance::operator()(t, memo)`: takes sin/cos of an argument found in the memo from there. |
+| `include/wmr/tracking.hpp` | `compute_tracking(cfg, m, ref, ts, status, c, s)` overload taking cos/sin of the heading; the old signature forwards to it. |
+| `include/wmr/closed_loop.hpp` | p_P and `true_f` use `plant().heading(theta)` instead of recomputing cos/sin of the same heading. |
+
+Why the shared sin/cos are the same bits: a cached value is only reused for an argument with the same
+bit pattern (so -0 and +0, or NaNs, never mix), and libm is a pure function. GCC turns a sin/cos pair
+of one argument into one `sincos` call; glibc's `sincos` gives exactly `sin` and `cos` (checked here
+for 520 million double arguments, including every slip and tau_d argument of 20,000 s of simulation,
+and for every float), which the baseline already relied on. No change reorders a floating-point
+operation, and `asmc.hpp` / `srwnn.hpp` are untouched.
+
+The public API only grew: `SlippingWmr::heading`, the memo overloads of the slip profile and the
+disturbance, the `compute_tracking` overload and `SinCosMemo`; every existing call compiles as before.
+
+## Not done
+
+Bit-identical, but beyond this change:
+
+- Work split between the two threads: the formatting thread is the longer one (about 1.3 us of a
+  row against 1.0 us of a step), so the run takes about max(step, row) x 40,000. Tried and dropped:
+  the loop formatting a growing share of the rows to text itself, the helper passing that text through
+  `CsvWriter::text` - its quoting scan and per-character `put` cost about 230 instructions a field,
+  nearly what formatting costs (+14 % instructions in all), so the helper saved little. With a way
+  to append an already formatted row (a `csv.hpp` change) the split would approach
+  (step + row) / 2 x 40,000, about 47 ms here.
+- The formatter still spends about 310 instructions a number (std::to_chars: 560); most of it is
+  spread over many small steps (no single hot spot is left).
+- Share the heading's cos/sin with the controller: one sincos less per step, but the measurement or
+  the controller interface would have to carry them (`asmc.hpp` is being changed for fault handling).
+- A faster float path: `format_float` is only about as fast as `std::to_chars(float)`.
+- The heading cache costs about 60 instructions per step where nothing hits it (an open-loop plant
+  without slip: 1165 -> 1228 instructions, +4 % time); in the closed loop it saves a sincos and more.
+
+Possible deliberate numerical changes (they change the bits, so they are not done):
+
+- One time base per step: evaluate the last RK4 stage at (k+1) dt instead of t_k + dt (they differ in
+  the last bit a third of the time): 2 instead of 2.33 slip evaluations per step (about -4 % of a step).
+- Slip profile by angle addition: sin/cos of w t_k from those of w t_(k-1) (a rotation) instead of 12
+  libm calls per evaluation: about -30 % of a step, but the values differ in the last bits and drift.
+- Reassociation: the RK4 sum as Boost.Odeint writes it (x + dt/6 k1 + dt/3 k2 + ...), or Eigen
+  expressions evaluated in another order; FMA contraction (`-ffp-contract=fast`) and `-march=native`:
+  faster on some machines, different bits, and machine-dependent results.
+- Not the shortest form (for example `%.17g`): cheaper to print, but the spec requires the shortest
+  round trip.
+
+## How to reproduce
+
+    scripts/perf-report.sh                    # this tree and the baseline, writes docs/PERFORMANCE.md
+    scripts/perf-report.sh --no-baseline      # this tree only
+    cmake -S . -B build-perf -DCMAKE_BUILD_TYPE=Release -DWMR_BUILD_BENCHMARKS=ON
+    cmake --build build-perf -j2 --target wmr_bench wmr_probe wmr_verify_format wmr_sim
+    build-perf/bin/wmr_bench --benchmark_filter=Rk4      # ours against Boost.Odeint
+    build-perf/bin/wmr_verify_format --float-exhaustive  # every float against std::to_chars
+    valgrind --tool=callgrind build-perf/bin/wmr_probe asmc1 12000
+
+Benchmarks never assert times; the test suite has none either. With `WMR_BUILD_BENCHMARKS=ON` and
+tests on, ctest also runs two quick checks: the formatter against `std::to_chars` (2 million values)
+and our RK4 against Boost.Odeint's on the same grid (agreement to round-off).
+"""
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,97 @@
+// wmr_probe: a fixed amount of work for callgrind / perf / time.
+//   wmr_probe CASE STEPS
+// runs STEPS steps of CASE and prints a checksum. Instructions per step are
+// (I(n2) - I(n1)) / (n2 - n1) from two runs, so start-up cancels out
+// (scripts/perf-report.sh does this).
+// Cases: asmc1 asmc1-notruef asmc1-float asmc4-figure8 asmc16 fl  (closed loop, circle
+// unless named), rk4-ours rk4-odeint (open-loop plant steps), csv-circle (run_scenario
+// with CSV rows, STEPS = steps of the run; the file is discarded, never fsync'ed),
+// csv-circle-float (the same in float).
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "bench_common.hpp"
+#include "wmr/io/csv.hpp"
+#include "wmr/scenario.hpp"
+
+namespace {
+
+using namespace wmr_bench;
+
+template <class Loop>
+double run_loop(Loop loop, long n, bool true_f = true) {
+  loop.set_log_true_f(true_f);
+  double sum = 0;
+  for (long k = 0; k < n; ++k) {
+    const auto& r = loop.step();
+    sum += static_cast<double>(r.control.tau[0]) + static_cast<double>(r.f[0]);
+  }
+  return sum + static_cast<double>(loop.state()[0]);
+}
+
+double run_rk4(bool odeint, long n) {
+  SlippingWmr<double> plant = paper_plant<double>();
+  State x = State::Zero();
+  x << 0.1, -0.2, 0.3, 2.0, 1.5, 0.0, 0.0, 0.0;
+  if (odeint) {
+    OdeintRk4 rk;
+    run_odeint(plant, rk, x, 0, n, 0.001);
+  } else {
+    Rk4<State> rk;
+    run_ours(plant, rk, x, 0, n, 0.001);
+  }
+  return x.sum();
+}
+
+double run_csv(long n, wmr::ScalarKind scalar = wmr::ScalarKind::Double) {
+  wmr::Scenario s;
+  s.scalar = scalar;
+  s.duration = static_cast<double>(n) * s.dt;
+  const std::string target = "/tmp/wmr_probe." + std::to_string(::getpid()) + ".csv";
+  wmr::io::AtomicOutput out;
+  std::string err;
+  if (!out.open(target, err)) {
+    std::fprintf(stderr, "wmr_probe: %s\n", err.c_str());
+    std::exit(2);
+  }
+  wmr::ScenarioResult res;
+  {
+    wmr::io::CsvWriter csv(out);
+    res = wmr::run_scenario(s, &csv);
+    csv.flush();
+  }
+  out.abort();
+  return res.metrics.rms_error + static_cast<double>(res.steps);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: wmr_probe CASE STEPS\n");
+    return 2;
+  }
+  const std::string c = argv[1];
+  const long n = std::atol(argv[2]);
+  double r = 0;
+  if (c == "asmc1") r = run_loop(asmc_loop<double, 1>(), n);
+  else if (c == "asmc1-notruef") r = run_loop(asmc_loop<double, 1>(), n, false);
+  else if (c == "asmc1-float") r = run_loop(asmc_loop<float, 1>(), n);
+  else if (c == "asmc4-figure8") r = run_loop(asmc_loop<double, 4>(Trajectory<double>::figure_eight()), n);
+  else if (c == "asmc16") r = run_loop(asmc_loop<double, 16>(), n);
+  else if (c == "fl") r = run_loop(fl_loop<double>(), n);
+  else if (c == "rk4-ours") r = run_rk4(false, n);
+  else if (c == "rk4-odeint") r = run_rk4(true, n);
+  else if (c == "csv-circle") r = run_csv(n);
+  else if (c == "csv-circle-float") r = run_csv(n, wmr::ScalarKind::Float);
+  else {
+    std::fprintf(stderr, "wmr_probe: unknown case '%s'\n", c.c_str());
+    return 2;
+  }
+  std::printf("%s %ld %.17g\n", c.c_str(), n, r);
+  return 0;
+}

@@ -1,0 +1,174 @@
+#!/usr/bin/env bash
+# Regenerate docs/PERFORMANCE.md: build the benchmarks (Release, own build
+# directory), check that the fast number formatting equals std::to_chars, check
+# that the CSVs are bit-identical to the baseline's, time wmr_sim and the Google
+# Benchmark suite for this tree and the baseline in the same session, count
+# instructions per step with callgrind, and write the document.
+#
+#   scripts/perf-report.sh [--build DIR] [--baseline REF | --no-baseline]
+#                          [--repetitions N] [--out FILE] [--keep]
+#
+#   --build DIR      build directory of this tree (default build-perf)
+#   --baseline REF   git ref to compare with (default 3c56659, the last commit
+#                    before the performance work); it is exported with
+#                    `git archive` into a temporary directory (no git state
+#                    changes) and built with this tree's bench/
+#   --no-baseline    only this tree
+#   --repetitions N  benchmark repetitions (default 5; medians are reported)
+#   --out FILE       default docs/PERFORMANCE.md
+#   --keep           keep the temporary directory (raw results) and say where
+#
+# Needs: cmake, g++, libbenchmark-dev, libboost-dev, valgrind, python3, git
+# (for the baseline); hyperfine is used when installed. Builds with -j2 only:
+# the machine is shared. Takes about 10 minutes with the baseline.
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+build="$root/build-perf"
+baseline_ref=3c56659
+reps=5
+out="$root/docs/PERFORMANCE.md"
+keep=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build) build=$(realpath -m "$2"); shift 2 ;;
+    --baseline) baseline_ref=$2; shift 2 ;;
+    --no-baseline) baseline_ref=""; shift ;;
+    --repetitions) reps=$2; shift 2 ;;
+    --out) out=$(realpath -m "$2"); shift 2 ;;
+    --keep) keep=1; shift ;;
+    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
+    *) echo "perf-report: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+for tool in cmake valgrind callgrind_annotate python3 sha256sum; do
+  command -v "$tool" >/dev/null || { echo "perf-report: '$tool' not found" >&2; exit 2; }
+done
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/wmr-perf.XXXXXX")
+if [ "$keep" -eq 1 ]; then
+  trap 'echo "perf-report: raw results kept in $tmp" >&2' EXIT
+else
+  trap 'rm -rf "$tmp"' EXIT
+fi
+res="$tmp/results"
+mkdir -p "$res"
+log() { echo "perf-report: $*" >&2; }
+
+targets=(wmr_sim wmr_bench wmr_probe wmr_verify_format)
+build_tree() {  # src build cmake-option targets...
+  cmake -S "$1" -B "$2" -DCMAKE_BUILD_TYPE=Release -DWMR_BUILD_BENCHMARKS=ON "$3" >"$res/cmake.$(basename "$2").log"
+  cmake --build "$2" -j2 --target "${@:4}" >"$res/build.$(basename "$2").log" 2>&1 ||
+    { tail -30 "$res/build.$(basename "$2").log" >&2; exit 1; }
+}
+
+log "building this tree in $build"
+build_tree "$root" "$build" -DWMR_BUILD_APPS=ON "${targets[@]}"
+cur="$build/bin"
+
+base=""
+if [ -n "$baseline_ref" ]; then
+  log "exporting and building baseline $baseline_ref"
+  mkdir -p "$tmp/base-src"
+  git -C "$root" archive "$baseline_ref" | tar -x -C "$tmp/base-src"
+  rm -rf "$tmp/base-src/bench"
+  cp -r "$root/bench" "$tmp/base-src/bench"
+  build_tree "$tmp/base-src" "$tmp/base-build" -DWMR_BUILD_TESTS=OFF wmr_sim wmr_bench wmr_probe
+  base="$tmp/base-build/bin"
+  git -C "$root" rev-parse --short "$baseline_ref" >"$res/baseline.ref"
+fi
+git -C "$root" rev-parse --short HEAD >"$res/head.ref" 2>/dev/null || echo "?" >"$res/head.ref"
+{ grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//'; nproc; grep -m1 MHz /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//';
+  g++ --version | head -1; uptime; } >"$res/machine.txt"
+# Is the second CPU free? Two copies of a fixed loop, one after the other and side by side.
+python3 - >"$res/parallel.txt" <<'PY'
+import subprocess, time
+code = "s=0\nfor i in range(3000000): s+=i*i\n"
+t0 = time.time(); subprocess.run(["python3", "-c", code]); one = time.time() - t0
+t0 = time.time(); ps = [subprocess.Popen(["python3", "-c", code]) for _ in range(2)]; [p.wait() for p in ps]
+print(f"{one:.3f} {time.time() - t0:.3f}")
+PY
+
+# ---- correctness of the fast paths --------------------------------------------------
+log "format check"
+"$cur/wmr_verify_format" --count 1000000 >"$res/verify_format.txt"
+log "peer check"
+"$cur/wmr_bench" --wmr_check_only >"$res/peer_check.txt"
+
+# ---- bit identity ------------------------------------------------------------------------
+cases=("circle|--traj circle" "line|--traj line" "fl|--controller fl" "float|--scalar float"
+       "figure8-pn4|--traj figure8 --product-nodes 4")
+robot="$root/data/wmr.urdf"
+: >"$res/bits.txt"
+for c in "${cases[@]}"; do
+  name=${c%%|*}; args=${c#*|}
+  # shellcheck disable=SC2086
+  "$cur/wmr_sim" $args --robot "$robot" -o "$tmp/cur-$name.csv" 2>/dev/null
+  h_cur=$(sha256sum "$tmp/cur-$name.csv" | cut -c1-64)
+  h_base=""
+  if [ -n "$base" ]; then
+    # shellcheck disable=SC2086
+    "$base/wmr_sim" $args --robot "$robot" -o "$tmp/base-$name.csv" 2>/dev/null
+    h_base=$(sha256sum "$tmp/base-$name.csv" | cut -c1-64)
+  fi
+  echo "$name|$args|$h_cur|$h_base|$(wc -l <"$tmp/cur-$name.csv")|$(stat -c %s "$tmp/cur-$name.csv")" >>"$res/bits.txt"
+done
+
+# ---- wmr_sim wall time (its own "wall" line: the run, without URDF loading and fsync) -------
+log "timing wmr_sim"
+: >"$res/wall.txt"
+for i in $(seq 1 9); do
+  for which in cur base; do
+    [ "$which" = base ] && [ -z "$base" ] && continue
+    bin=$cur; [ "$which" = base ] && bin=$base
+    for c in "circle|--traj circle" "float|--scalar float" "fl|--controller fl"; do
+      name=${c%%|*}; args=${c#*|}
+      # shellcheck disable=SC2086
+      w=$("$bin/wmr_sim" $args --robot "$robot" -o "$tmp/t.csv" 2>&1 | sed -n 's/.*wall \([0-9.]*\) ms.*/\1/p')
+      echo "$which $name $w" >>"$res/wall.txt"
+    done
+    if command -v taskset >/dev/null; then  # one CPU: the CSV rows are formatted in the loop
+      w=$(taskset -c 0 "$bin/wmr_sim" --traj circle --robot "$robot" -o "$tmp/t.csv" 2>&1 |
+          sed -n 's/.*wall \([0-9.]*\) ms.*/\1/p')
+      echo "$which circle-1cpu $w" >>"$res/wall.txt"
+    fi
+  done
+done
+if command -v hyperfine >/dev/null; then
+  hf=(hyperfine -N -w 2 -r 10 --export-json "$res/hyperfine.json"
+      -n current "$cur/wmr_sim --traj circle --robot $robot -o $tmp/h.csv")
+  [ -n "$base" ] && hf+=(-n baseline "$base/wmr_sim --traj circle --robot $robot -o $tmp/h.csv")
+  "${hf[@]}" >"$res/hyperfine.txt" 2>&1 || true
+fi
+/usr/bin/time -v "$cur/wmr_sim" --traj circle --robot "$robot" -o "$tmp/t.csv" 2>"$res/time_v.txt" >/dev/null || true
+
+# ---- Google Benchmark ------------------------------------------------------------------------
+log "benchmarks (current)"
+gb=(--benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true --benchmark_min_time=0.2)
+"$cur/wmr_bench" "${gb[@]}" --benchmark_out="$res/bench.cur.json" --benchmark_out_format=json >"$res/bench.cur.txt" 2>&1
+if [ -n "$base" ]; then
+  log "benchmarks (baseline)"
+  "$base/wmr_bench" "${gb[@]}" --benchmark_out="$res/bench.base.json" --benchmark_out_format=json >"$res/bench.base.txt" 2>&1
+fi
+
+# ---- callgrind: instructions per step = (I(n2) - I(n1)) / (n2 - n1) ----------------------------
+log "callgrind"
+n1=2000; n2=12000
+probe_cases=(asmc1 asmc1-notruef asmc1-float asmc4-figure8 fl rk4-ours rk4-odeint csv-circle csv-circle-float)
+for which in cur base; do
+  [ "$which" = base ] && [ -z "$base" ] && continue
+  bin=$cur; [ "$which" = base ] && bin=$base
+  for c in "${probe_cases[@]}"; do
+    for n in $n1 $n2; do
+      valgrind --tool=callgrind --callgrind-out-file="$res/cg.$which.$c.$n" "$bin/wmr_probe" "$c" "$n" \
+        >/dev/null 2>"$res/cg.$which.$c.$n.log"
+    done
+  done
+done
+
+# ---- the document -------------------------------------------------------------------------------
+log "writing $out"
+mkdir -p "$(dirname "$out")"
+python3 "$root/bench/perf_report.py" --results "$res" --n1 $n1 --n2 $n2 --out "$out"
+log "done: $out"

@@ -1,0 +1,77 @@
+// libFuzzer harness for wmr_sim's command line: wmr::parse_sim_cli()
+// (src/wmr/sim_cli.hpp, the parsing factored out of apps/wmr_sim.cpp) on
+// arbitrary argument vectors. The input is split at NUL bytes into at most
+// 64 arguments after argv[0] = "wmr_sim". Must never crash, hang or trip a
+// sanitizer; a Fail is one printable line; a Run must hold only values that
+// wmr::validate() and the controller can take -- then validate() is run
+// and, for a short valid scenario (at most 200 steps), the run itself, so
+// that the values that slip through reach the controller (e.g. huge gains
+// cast to float).
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "wmr/sim_cli.hpp"
+
+namespace {
+[[noreturn]] void contract(const char* what, const std::string& detail) {
+  std::fprintf(stderr, "fuzz_sim_cli: contract broken: %s: %s\n", what, detail.c_str());
+  std::abort();
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size > 4096) return -1;
+  std::vector<std::string> args{"wmr_sim"};
+  std::string cur;
+  for (std::size_t i = 0; i < size; ++i) {
+    if (data[i] == 0) {
+      args.push_back(cur);
+      cur.clear();
+      if (args.size() > 65) return -1;
+    } else {
+      cur.push_back(static_cast<char>(data[i]));
+    }
+  }
+  if (!cur.empty()) args.push_back(cur);
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  argv.push_back(nullptr);
+
+  wmr::Scenario s;
+  wmr::SimCliOptions o;
+  const wmr::SimCliResult r = wmr::parse_sim_cli(static_cast<int>(args.size()), argv.data(), s, o);
+  switch (r.action) {
+    case wmr::SimCliAction::PrintHelp:
+      if (r.text.find("--duration") == std::string::npos) contract("help without --duration", r.text);
+      return 0;
+    case wmr::SimCliAction::Fail:
+      if (r.text.empty()) contract("failure without a message", "");
+      if (r.text.find('\n') != std::string::npos) contract("error of more than one line", r.text);
+      if (r.text.rfind("internal error", 0) == 0) contract("internal error", r.text);  // not quoted input
+      for (char c : r.text)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) contract("control character in the error", r.text);
+      return 0;
+    case wmr::SimCliAction::Run:
+      break;
+  }
+  // What the CLI let through must be what the controller can take.
+  auto finite_pos = [](double v) { return std::isfinite(v) && v > 0; };
+  if (!finite_pos(s.duration) || !finite_pos(s.C) || !finite_pos(s.mhat_ratio) || !finite_pos(s.K[0]) ||
+      !finite_pos(s.K[1]) || !finite_pos(s.Lambda[0]) || !finite_pos(s.Lambda[1]) || !(s.tau_max > 0) ||
+      !(std::isfinite(s.Gamma) && s.Gamma >= 0) || !(std::isfinite(s.sigma) && s.sigma >= 0) ||
+      !(std::isfinite(s.slip_scale) && s.slip_scale >= 0) || s.log_every < 1)
+    contract("a non-finite or out-of-range value was accepted", "");
+  for (double v : s.input_scale)
+    if (!finite_pos(v)) contract("a non-finite or non-positive input scale was accepted", "");
+  const std::string err = wmr::validate(s);
+  if (err.empty() && s.duration / s.dt <= 200) {
+    const wmr::ScenarioResult res = wmr::run_scenario(s, nullptr);
+    if (res.steps < 1) contract("a valid scenario ran no step", "");
+  }
+  return 0;
+}

@@ -1,0 +1,183 @@
+# Reliability tests (issue 4), included by tests/CMakeLists.txt:
+#   * fault injection in the closed loop (test_faults.cpp) and the one-hour soak
+#     (test_soak.cpp);
+#   * every refused command-line value and bad robot file not covered by
+#     tests/CMakeLists.txt, through tests/cli/expect_error.sh;
+#   * output safety: read-only directory, SIGINT/SIGTERM/SIGKILL mid-run,
+#     paths that are not regular files;
+#   * the fuzz harnesses' seed corpus and regression inputs replayed with any
+#     compiler (tests/fuzz/CMakeLists.txt); the libFuzzer binaries themselves
+#     with -DWMR_BUILD_FUZZERS=ON and clang (CMakePresets.json, preset "fuzz").
+# Every bug these tests found is fixed; the cases that exposed one are plain
+# tests now (the note in each says what was wrong).
+
+option(WMR_BUILD_FUZZERS "Build the libFuzzer harnesses in tests/fuzz (clang; see CMakePresets.json, preset fuzz)" OFF)
+
+wmr_unit_test(faults)
+wmr_unit_test(soak)
+
+if(NOT WMR_BUILD_APPS)
+  return()
+endif()
+
+set(rel_cli ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set(bad_urdf ${CMAKE_CURRENT_SOURCE_DIR}/data/urdf/bad)
+# AddressSanitizer reserves terabytes of address space: no `ulimit -v` with it.
+set(rel_sanitized OFF)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=([a-z,]*,)?address")
+  set(rel_sanitized ON)
+endif()
+
+# ---- bad command-line values -------------------------------------------------
+# name | regex the single error line must match | arguments, ^-separated.
+# -o @OUT@ --duration 0.1 is added unless the arguments start with -o or
+# --duration (as in tests/CMakeLists.txt, which has 24 more cases).
+set(rel_cli_cases
+  "infinite duration|--duration must be a positive|--duration^inf"
+  "duration below one step|shorter than one control step|--duration^0.0004"
+  "malformed duration|--duration|--duration^1e"
+  "duration with trailing blank|--duration|--duration^5 "
+  "repeated duration|--duration|--duration^1^--duration^2"
+  "zero lookahead|--lookahead must be a positive|--lookahead^0"
+  "negative lookahead|--lookahead must be a positive|--lookahead^-1"
+  "NaN lookahead|--lookahead must be a positive|--lookahead^nan"
+  "infinite lookahead|--lookahead must be a positive|--lookahead^inf"
+  "NaN slip scale|--slip-scale must be a finite|--slip-scale^nan"
+  "infinite slip scale|--slip-scale must be a finite|--slip-scale^inf"
+  "NaN mhat ratio|--mhat-ratio must be a positive|--mhat-ratio^nan"
+  "negative mhat ratio|--mhat-ratio must be a positive|--mhat-ratio^-0.8"
+  "infinite mhat ratio|--mhat-ratio must be a positive|--mhat-ratio^inf"
+  "zero gain|--gain-k must be positive|--gain-k^0"
+  "infinite gain|--gain-k must be positive|--gain-k^inf"
+  "overflowing gain|--gain-k must be positive, got inf|--gain-k^1e400"
+  "negative second gain|--gain-k must be positive|--gain-k^6^-6"
+  "NaN lambda|--lambda must be positive|--lambda^nan"
+  "infinite second lambda|--lambda must be positive|--lambda^2^inf"
+  "three lambdas|--lambda|--lambda^1^2^3"
+  "NaN gamma|--gamma must be a finite|--gamma^nan"
+  "infinite gamma|--gamma must be a finite|--gamma^inf"
+  "negative sigma|--sigma must be a finite|--sigma^-1"
+  "infinite sigma|--sigma must be a finite|--sigma^inf"
+  "NaN tau-max|--tau-max must be positive|--tau-max^nan"
+  "negative tau-max|--tau-max must be positive|--tau-max^-5"
+  "zero input scale|--input-scale factors must be positive|--input-scale^0"
+  "NaN input scale|--input-scale factors must be positive|--input-scale^nan"
+  "negative input scale|--input-scale factors must be positive|--input-scale^-1^1^1^1"
+  "three input scales|--input-scale takes 1 or 4|--input-scale^1^2^3"
+  "five input scales|--input-scale|--input-scale^1^2^3^4^5"
+  "negative log-every|--log-every must be at least 1|--log-every^-5"
+  "fractional log-every|--log-every|--log-every^1.5"
+  "non-numeric log-every|--log-every|--log-every^abc"
+  "non-numeric seed|--seed|--seed^abc"
+  "fractional seed|--seed|--seed^1.5"
+  "zero product nodes|product nodes must be one of|--product-nodes^0"
+  "negative product nodes|product nodes must be one of|--product-nodes^-1"
+  "32 product nodes|product nodes must be one of|--product-nodes^32"
+  "overflowing product nodes|--product-nodes|--product-nodes^99999999999"
+  "non-numeric product nodes|--product-nodes|--product-nodes^abc"
+  "unknown zeta-dot source|--zeta-dot.*foo|--zeta-dot^foo"
+  "unknown scalar|--scalar.*long|--scalar^long"
+  "unknown disturbance|--disturbance.*big|--disturbance^big"
+  "flag without its value|--traj|--traj"
+  "repeated trajectory|--traj|--traj^line^--traj^circle"
+  "unexpected positional argument|not expected: extra|extra"
+  "output is a directory|it is a directory|-o^/tmp"
+  "output path ends with a slash|names a directory|-o^/tmp/"
+  "output where no file can be created|cannot create temporary file|-o^/proc/wmr-sim-test.csv"
+  "robot is a directory|is a directory|--robot^/tmp"
+  "robot is a device|not a regular file|--robot^/dev/null"
+)
+
+# Formerly bugs (fixed): huge duration, seed wrap-around, look-ahead inside the |zeta1| floor.
+list(APPEND rel_cli_cases
+  "huge duration|duration is too long|--duration^1e300"
+  "negative seed|--seed|--seed^-1"
+  "overflowing seed|--seed|--seed^18446744073709551616"
+  "lookahead inside the h floor|--lookahead|--lookahead^0.03"
+)
+
+function(rel_split c out_name out_regex out_args)
+  string(REPLACE "|" ";" parts "${c}")
+  list(GET parts 0 n)
+  list(GET parts 1 r)
+  list(GET parts 2 a)
+  string(REPLACE "^" ";" a "${a}")
+  set(extra -o @OUT@ --duration 0.1)
+  if("${a}" MATCHES "^-o;")
+    set(extra --duration 0.1)
+  elseif("${a}" MATCHES "^--duration;")
+    set(extra -o @OUT@)
+  endif()
+  set(${out_name} "${n}" PARENT_SCOPE)
+  set(${out_regex} "${r}" PARENT_SCOPE)
+  set(${out_args} ${extra} ${a} PARENT_SCOPE)
+endfunction()
+
+foreach(c IN LISTS rel_cli_cases)
+  rel_split("${c}" n r a)
+  add_test(NAME "wmr_sim refuses: ${n}" COMMAND ${expect} "${r}" -- $<TARGET_FILE:wmr_sim> ${a})
+endforeach()
+# Empty values cannot travel through the ^-lists above.
+add_test(NAME "wmr_sim refuses: empty output name"
+         COMMAND ${expect} "--out|empty" -- $<TARGET_FILE:wmr_sim> --duration 0.1 -o "")
+add_test(NAME "wmr_sim refuses: empty robot name"
+         COMMAND ${expect} "--robot|empty" -- $<TARGET_FILE:wmr_sim> --duration 0.1 -o @OUT@ --robot "")
+
+# ---- bad robot files through the CLI -------------------------------------------
+# file in tests/data/urdf/bad | regex naming the problem (the file name is
+# checked too: every loader message starts with it)
+set(rel_bad_robots
+  "zero_platform_mass|platform mass m_G must be positive.*0 kg"
+  "negative_wheel_mass|negative mass -2 kg"
+  "zero_radius|wheel radius r must be positive.* is 0 m"
+  "negative_radius|wheel radius r must be positive.* is -0.15 m"
+  "nan_mass|non-finite number 'nan'.*<mass value> of link 'base_link'"
+  "nan_inertia|non-finite number 'NaN'.*<inertia iyy> of link 'right_wheel'"
+  "inf_origin|non-finite number 'inf'.*<origin xyz> of joint 'left_wheel_joint'"
+  "overflow_radius|non-finite number '1e999'"
+  "axis_not_lateral|no drive wheel found.*axis"
+  "wheels_same_side|same lateral position.*b is 0"
+  "skid_steer|4 drive wheels found.*skid-steer.*not supported"
+  "sdf_not_urdf|root element is <sdf>, expected <robot>"
+  "wrong_root|root element is <launch>, expected <robot>"
+)
+foreach(c IN LISTS rel_bad_robots)
+  string(REPLACE "|" ";" parts "${c}")
+  list(GET parts 0 f)
+  list(GET parts 1 r)
+  add_test(NAME "wmr_sim refuses: robot bad/${f}.urdf"
+           COMMAND ${expect} "bad/${f}.urdf: .*${r}" -- $<TARGET_FILE:wmr_sim> --duration 0.1 -o @OUT@
+                   --robot ${bad_urdf}/${f}.urdf)
+endforeach()
+add_test(NAME "wmr_sim refuses: robot bad/binary.urdf, printable message"
+         COMMAND ${rel_cli}/expect_printable_error.sh "bad/binary.urdf: .*(NUL|binary)" --
+                 $<TARGET_FILE:wmr_sim> --duration 0.1 -o @OUT@ --robot ${bad_urdf}/binary.urdf)
+
+add_test(NAME "wmr_sim refuses: control characters in an argument, one printable line"
+         COMMAND ${rel_cli}/control_chars.sh $<TARGET_FILE:wmr_sim>)
+
+# ---- output safety -------------------------------------------------------------
+add_test(NAME "wmr_sim refuses: output in a read-only directory (as nobody)"
+         COMMAND ${rel_cli}/readonly_dir.sh $<TARGET_FILE:wmr_sim>)
+add_test(NAME "wmr_sim output safety: SIGINT, SIGTERM, SIGKILL mid-run"
+         COMMAND ${rel_cli}/kill_test.sh $<TARGET_FILE:wmr_sim>)
+set(rel_special
+  "robot-fifo|robot is a FIFO: refused at once, no hang|load_urdf_file() opens a FIFO and blocks forever (no regular-file check)"
+  "out-fifo|output target is a FIFO: refused, never replaced|AtomicOutput::open() refuses only directories: commit() renames the CSV over a FIFO or device node (as root, -o /dev/null would replace /dev/null)"
+)
+if(NOT rel_sanitized)
+  list(APPEND rel_special
+    "robot-devzero|robot is /dev/zero: refused, no memory exhaustion|load_urdf_file() reads an endless device until std::bad_alloc ('internal error')")
+endif()
+foreach(c IN LISTS rel_special)
+  string(REPLACE "|" ";" parts "${c}")
+  list(GET parts 0 case_)
+  list(GET parts 1 n)
+  list(GET parts 2 note)
+  add_test(NAME "wmr_sim special files: ${n}"
+           COMMAND ${rel_cli}/special_files.sh ${case_} $<TARGET_FILE:wmr_sim>)
+  set_tests_properties("wmr_sim special files: ${n}" PROPERTIES TIMEOUT 60)
+endforeach()
+
+# ---- fuzz harnesses: corpus replay (any compiler), libFuzzer binaries (clang) ----
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/fuzz ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
