@@ -141,3 +141,14 @@ TEST_CASE("h is regularised near zeta1 = 0 and says so", "[tracking]") {
   compute_tracking(config(), m, ahead, ts, st2);
   CHECK_FALSE(st2.has(Fault::SingularH));
 }
+
+TEST_CASE("wrap_heading: untouched within 16 turns, wrapped beyond with the same sin/cos", "[tracking]") {
+  for (double th : {0.0, -0.0, 3.0, -7.5, 100.0, -100.0}) CHECK(wrap_heading(th) == th);
+  for (double th : {1e3, -1e3, 12566.37, 1e6}) {
+    const double w = wrap_heading(th);
+    CHECK(std::fabs(w) <= M_PI + 1e-12);
+    CHECK(std::cos(w) == Approx(std::cos(th)).margin(1e-9));
+    CHECK(std::sin(w) == Approx(std::sin(th)).margin(1e-9));
+  }
+  CHECK(std::fabs(wrap_heading(12566.37f)) <= 3.1416f);
+}

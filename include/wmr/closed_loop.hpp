@@ -99,19 +99,23 @@ class ClosedLoop {
   /// The true f(x) at the exact measurement, with tau held (eq. 23).
   Vector2<Scalar> true_f(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref, Scalar t,
                          const ControlVector<Scalar>& tau) noexcept {
-    StepStatus ignored;
-    const Vector2<Scalar> cs = plant_.heading(m.pose[2]);  // cached when m.pose[2] is the state's
-    compute_tracking(truth_cfg_, m, ref, truth_, ignored, cs[0], cs[1]);
-    const ExogenousSample<Scalar>& ex = plant_.exogenous(t);
-    const Vector2<Scalar> vdot = plant_.wheel_acceleration(x_, ex, tau);
-    const Scalar inv_2b = Scalar(1) / (Scalar(2) * truth_cfg_.b);
-    const Scalar vt = (ex.slip.rate[0] - ex.slip.rate[1]) * inv_2b;
-    const Scalar vt_dot = (ex.slip.accel[0] - ex.slip.accel[1]) * inv_2b;
-    const Vector2<Scalar> slip_acc(Scalar(0.5) * (ex.slip.accel[0] + ex.slip.accel[1]), ex.slip.accel[2]);
-    const Vector2<Scalar> Psi2 = vt * apply_J(Vector2<Scalar>(truth_.zeta_dot + truth_.RT_pD_dot)) +
-                                 vt_dot * apply_J(truth_.zeta) - slip_acc;
-    const Vector2<Scalar> s_dot = truth_.h * (vdot + truth_.kappa) + Psi2;
-    return s_dot - truth_.h * (controller_.M_hat_inverse() * tau);
+    if constexpr (!Controller::kEstimatesF) {
+      return Vector2<Scalar>::Zero();  // f is the ASMC's; the baseline has no estimate to compare
+    } else {
+      StepStatus ignored;
+      const Vector2<Scalar> cs = plant_.heading(m.pose[2]);  // cached when m.pose[2] is the state's
+      compute_tracking(truth_cfg_, m, ref, truth_, ignored, cs[0], cs[1]);
+      const ExogenousSample<Scalar>& ex = plant_.exogenous(t);
+      const Vector2<Scalar> vdot = plant_.wheel_acceleration(x_, ex, tau);
+      const Scalar inv_2b = Scalar(1) / (Scalar(2) * truth_cfg_.b);
+      const Scalar vt = (ex.slip.rate[0] - ex.slip.rate[1]) * inv_2b;
+      const Scalar vt_dot = (ex.slip.accel[0] - ex.slip.accel[1]) * inv_2b;
+      const Vector2<Scalar> slip_acc(Scalar(0.5) * (ex.slip.accel[0] + ex.slip.accel[1]), ex.slip.accel[2]);
+      const Vector2<Scalar> Psi2 = vt * apply_J(Vector2<Scalar>(truth_.zeta_dot + truth_.RT_pD_dot)) +
+                                   vt_dot * apply_J(truth_.zeta) - slip_acc;
+      const Vector2<Scalar> s_dot = truth_.h * (vdot + truth_.kappa) + Psi2;
+      return s_dot - truth_.h * (controller_.M_hat_inverse() * tau);
+    }
   }
 
   /// True once the state is no longer finite.

@@ -57,6 +57,19 @@ struct TrackingState {
   Scalar mu{};                ///< r (v1 - v2)/(2b)
 };
 
+/// An unwrapped heading far from 0 (a robot that has turned many times) makes
+/// sin/cos slow on a microcontroller (newlib's float sinf/cosf switch to the
+/// long argument reduction above ~201 rad: ~5,900 instead of ~1,800
+/// instructions per controller step, see docs/EMBEDDED.md). Headings beyond
+/// 32 pi are brought back to [-pi, pi]; smaller ones are left untouched, bit
+/// for bit, so results within 16 turns do not change.
+template <class Scalar>
+inline Scalar wrap_heading(Scalar th) noexcept {
+  const Scalar two_pi = Scalar(6.283185307179586476925286766559);
+  if (th > Scalar(16) * two_pi || th < Scalar(-16) * two_pi) return std::remainder(th, two_pi);
+  return th;
+}
+
 /// True when every entry of the measurement and the reference is finite.
 template <class Scalar>
 inline bool all_finite(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref) noexcept {
@@ -118,7 +131,8 @@ template <class Scalar>
 inline void compute_tracking(const TrackingConfig<Scalar>& cfg, const Measurement<Scalar>& m,
                              const TrajectoryPoint<Scalar>& ref, TrackingState<Scalar>& ts,
                              StepStatus& status) noexcept {
-  compute_tracking(cfg, m, ref, ts, status, Scalar(std::cos(m.pose[2])), Scalar(std::sin(m.pose[2])));
+  const Scalar th = wrap_heading(m.pose[2]);
+  compute_tracking(cfg, m, ref, ts, status, Scalar(std::cos(th)), Scalar(std::sin(th)));
 }
 
 }  // namespace wmr
