@@ -23,6 +23,26 @@ if(WMR_BUILD_APPS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_run.sh $<TARGET_FILE:wmr_sim>)
 
   set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)
+  # One ctest test per "name|regex|args" case (args ^-separated): wmr_sim must
+  # refuse with one error line matching regex and write nothing; `-o @OUT@` and
+  # `--duration 0.1` are added unless the case sets them itself.
+  function(wmr_sim_refusals list_var)
+    foreach(c IN LISTS ${list_var})
+      string(REPLACE "|" ";" parts "${c}")
+      list(GET parts 0 name)
+      list(GET parts 1 regex)
+      list(GET parts 2 args)
+      string(REPLACE "^" ";" args "${args}")
+      set(extra -o @OUT@ --duration 0.1)
+      if("${args}" MATCHES "^-o;")
+        set(extra --duration 0.1)
+      elseif("${args}" MATCHES "^--duration;")
+        set(extra -o @OUT@)
+      endif()
+      add_test(NAME "wmr_sim refuses: ${name}"
+               COMMAND ${expect} "${regex}" -- $<TARGET_FILE:wmr_sim> ${extra} ${args})
+    endforeach()
+  endfunction()
   set(urdf_dir ${CMAKE_CURRENT_SOURCE_DIR}/data/urdf)
   # name | regex the single error line must match | arguments, ^-separated (-o @OUT@ is added)
   set(cli_cases
@@ -51,21 +71,7 @@ if(WMR_BUILD_APPS)
     "output under a file|not a directory|-o^/etc/hostname/x.csv"
     "missing robot file|no-such-robot.urdf|--robot^/nonexistent/no-such-robot.urdf"
   )
-  foreach(c IN LISTS cli_cases)
-    string(REPLACE "|" ";" parts "${c}")
-    list(GET parts 0 name)
-    list(GET parts 1 regex)
-    list(GET parts 2 args)
-    string(REPLACE "^" ";" args "${args}")
-    set(extra -o @OUT@ --duration 0.1)
-    if("${args}" MATCHES "^-o;")
-      set(extra --duration 0.1)
-    elseif("${args}" MATCHES "^--duration;")
-      set(extra -o @OUT@)
-    endif()
-    add_test(NAME "wmr_sim refuses: ${name}"
-             COMMAND ${expect} "${regex}" -- $<TARGET_FILE:wmr_sim> ${extra} ${args})
-  endforeach()
+  wmr_sim_refusals(cli_cases)
   # Bad robots through the CLI (the loader's own tests cover every case).
   foreach(f IN ITEMS empty not_xml truncated xacro one_wheel)
     if(EXISTS ${urdf_dir}/${f}.urdf)

@@ -96,27 +96,7 @@ list(APPEND rel_cli_cases
   "lookahead inside the h floor|--lookahead|--lookahead^0.03"
 )
 
-function(rel_split c out_name out_regex out_args)
-  string(REPLACE "|" ";" parts "${c}")
-  list(GET parts 0 n)
-  list(GET parts 1 r)
-  list(GET parts 2 a)
-  string(REPLACE "^" ";" a "${a}")
-  set(extra -o @OUT@ --duration 0.1)
-  if("${a}" MATCHES "^-o;")
-    set(extra --duration 0.1)
-  elseif("${a}" MATCHES "^--duration;")
-    set(extra -o @OUT@)
-  endif()
-  set(${out_name} "${n}" PARENT_SCOPE)
-  set(${out_regex} "${r}" PARENT_SCOPE)
-  set(${out_args} ${extra} ${a} PARENT_SCOPE)
-endfunction()
-
-foreach(c IN LISTS rel_cli_cases)
-  rel_split("${c}" n r a)
-  add_test(NAME "wmr_sim refuses: ${n}" COMMAND ${expect} "${r}" -- $<TARGET_FILE:wmr_sim> ${a})
-endforeach()
+wmr_sim_refusals(rel_cli_cases)
 # Empty values cannot travel through the ^-lists above.
 add_test(NAME "wmr_sim refuses: empty output name"
          COMMAND ${expect} "--out|empty" -- $<TARGET_FILE:wmr_sim> --duration 0.1 -o "")
