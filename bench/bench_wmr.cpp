@@ -183,8 +183,11 @@ void BM_Controller_Asmc(benchmark::State& st) {
   static const Recording<Scalar> rec = record<Scalar, PN>(2000, Trajectory<Scalar>::circle());
   controller_steps(st, Asmc<Scalar, PN>(paper_asmc<Scalar>()), rec);
 }
+// Scaling in the number of wavelets: 1, 2, 4, 8, 16 product nodes.
 BENCHMARK(BM_Controller_Asmc<double, 1>);
+BENCHMARK(BM_Controller_Asmc<double, 2>);
 BENCHMARK(BM_Controller_Asmc<double, 4>);
+BENCHMARK(BM_Controller_Asmc<double, 8>);
 BENCHMARK(BM_Controller_Asmc<double, 16>);
 BENCHMARK(BM_Controller_Asmc<float, 1>);
 
@@ -229,6 +232,8 @@ void BM_ClosedLoop_Asmc1_Float(benchmark::State& st) { loop_steps(st, asmc_loop<
 void BM_ClosedLoop_Asmc4_Figure8(benchmark::State& st) {
   loop_steps(st, asmc_loop<double, 4>(Trajectory<double>::figure_eight()), true);
 }
+template <int PN>
+void BM_ClosedLoop_AsmcN(benchmark::State& st) { loop_steps(st, asmc_loop<double, PN>(), true); }
 void BM_ClosedLoop_Asmc16(benchmark::State& st) { loop_steps(st, asmc_loop<double, 16>(), true); }
 void BM_ClosedLoop_Fl(benchmark::State& st) { loop_steps(st, fl_loop<double>(), true); }
 BENCHMARK(BM_ClosedLoop_Asmc1)->Arg(2000);
@@ -236,6 +241,9 @@ BENCHMARK(BM_ClosedLoop_Asmc1_NoTrueF)->Arg(2000);
 BENCHMARK(BM_ClosedLoop_Asmc1_Float)->Arg(2000);
 BENCHMARK(BM_ClosedLoop_Asmc4_Figure8)->Arg(2000);
 BENCHMARK(BM_ClosedLoop_Asmc16)->Arg(2000);
+BENCHMARK(BM_ClosedLoop_AsmcN<2>)->Arg(2000);
+BENCHMARK(BM_ClosedLoop_AsmcN<4>)->Arg(2000);
+BENCHMARK(BM_ClosedLoop_AsmcN<8>)->Arg(2000);
 BENCHMARK(BM_ClosedLoop_Fl)->Arg(2000);
 
 // ---- the libm floor ------------------------------------------------------------------------
@@ -412,6 +420,14 @@ void BM_Scenario_Figure8_Pn4_Csv(benchmark::State& st) {
   s.product_nodes = 4;
   scenario(st, s, true);
 }
+// Cost per simulated second must not grow with the duration (no drift, no growing state).
+void BM_Scenario_Circle_NoCsv_Seconds(benchmark::State& st) {
+  wmr::Scenario s = circle();
+  s.duration = static_cast<double>(st.range(0));
+  scenario(st, s, false);
+  st.counters["per_sim_second"] = per_item(static_cast<double>(st.range(0)));
+}
+BENCHMARK(BM_Scenario_Circle_NoCsv_Seconds)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Scenario_Circle_Csv)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Scenario_Circle_NoCsv)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Scenario_Circle_Float_Csv)->Unit(benchmark::kMillisecond)->UseRealTime();

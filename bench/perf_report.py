@@ -351,6 +351,45 @@ def main():
     w("associated differently (odeint: x + dt/6 k1 + dt/3 k2 + dt/3 k3 + dt/6 k4).")
     w("")
 
+    # ---- scaling
+    w("## Scaling")
+    w("")
+    w("Cost against the number of wavelets (SRWNN product nodes N_v; each network has 4 + 13 N_v weights),")
+    w("CPU time per step, and the increment per added node relative to N_v = 1:")
+    w("")
+    w("| N_v | controller step | per added node | closed-loop step (ASMC + RK4 plant) | per added node |")
+    w("|---|---|---|---|---|")
+    ctl = {n: item_ns(cur.get(f"BM_Controller_Asmc<double, {n}>"), "step") for n in (1, 2, 4, 8, 16)}
+    cl_names = {1: "BM_ClosedLoop_Asmc1/2000", 2: "BM_ClosedLoop_AsmcN<2>/2000", 4: "BM_ClosedLoop_AsmcN<4>/2000",
+                8: "BM_ClosedLoop_AsmcN<8>/2000", 16: "BM_ClosedLoop_Asmc16/2000"}
+    cl = {n: item_ns(cur.get(name), "step") for n, name in cl_names.items()}
+    for n in (1, 2, 4, 8, 16):
+        def inc(tab):
+            if n == 1 or tab.get(n) is None or tab.get(1) is None:
+                return "-"
+            return fmt_ns((tab[n] - tab[1]) / (n - 1))
+        w(f"| {n} | {fmt_ns(ctl.get(n))} | {inc(ctl)} | {fmt_ns(cl.get(n))} | {inc(cl)} |")
+    w("")
+    w("A constant increment per added node is linear growth in the number of wavelets.")
+    w("")
+    w("Whole simulation (circle, ASMC, no CSV) per simulated second against the duration: constant means")
+    w("no drift and no state that grows with time.")
+    w("")
+    w("| duration | wall per run | CPU per run | CPU per simulated second |")
+    w("|---|---|---|---|")
+    for d in (10, 100, 1000):
+        b = cur.get(f"BM_Scenario_Circle_NoCsv_Seconds/{d}/real_time")
+        cpu_ns = float(b["cpu_ms_all_threads"]) * 1e6 if b and "cpu_ms_all_threads" in b else None
+        w(f"| {d} s | {fmt_ns(bench_time(b, real=True))} | {fmt_ns(cpu_ns)} | "
+          f"{fmt_ns(cpu_ns / d if cpu_ns is not None else None)} |")
+    w("")
+    bt = read(os.path.join(res, "batch_time.txt")).split()
+    if len(bt) >= 5:
+        el, us, sy, pct, ncpu = bt[0], bt[1], bt[2], bt[3], bt[4]
+        w(f"Batch runner: `wmr_batch --traj line,circle --seed 1..20` (40 scenarios of 40 s) took {el} s elapsed,")
+        w(f"{us} s user + {sy} s system: {pct} CPU on {ncpu} cores (100% = one core busy).")
+        w("")
+
     # ---- callgrind
     w("## Instructions per step (callgrind)")
     w("")

@@ -56,7 +56,7 @@ res="$tmp/results"
 mkdir -p "$res"
 log() { echo "perf-report: $*" >&2; }
 
-targets=(wmr_sim wmr_bench wmr_probe wmr_verify_format)
+targets=(wmr_sim wmr_batch wmr_bench wmr_probe wmr_verify_format)
 build_tree() {  # src build cmake-option targets...
   cmake -S "$1" -B "$2" -DCMAKE_BUILD_TYPE=Release -DWMR_BUILD_BENCHMARKS=ON "$3" >"$res/cmake.$(basename "$2").log"
   cmake --build "$2" -j2 --target "${@:4}" >"$res/build.$(basename "$2").log" 2>&1 ||
@@ -142,6 +142,11 @@ if command -v hyperfine >/dev/null; then
   "${hf[@]}" >"$res/hyperfine.txt" 2>&1 || true
 fi
 /usr/bin/time -v "$cur/wmr_sim" --traj circle --robot "$robot" -o "$tmp/t.csv" 2>"$res/time_v.txt" >/dev/null || true
+# The batch runner's use of the cores: 40 scenarios of 40 s on all CPUs
+# (elapsed, user, system seconds and CPU percent of the whole process).
+/usr/bin/time -f "%e %U %S %P" "$cur/wmr_batch" --traj line,circle --seed 1..20 -o "$tmp/b.csv" \
+  2>&1 >/dev/null | tail -n 1 >"$res/batch_time.txt" || true
+nproc >>"$res/batch_time.txt"
 
 # ---- Google Benchmark ------------------------------------------------------------------------
 log "benchmarks (current)"
