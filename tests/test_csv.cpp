@@ -996,3 +996,31 @@ TEST_CASE("signals: SIGKILL leaves at most a hidden temp file, never a partial t
     CHECK(names[0].rfind(".out.csv.tmp.", 0) == 0);  // documented leftover
     CHECK(names[1] == "out.csv");
 }
+
+TEST_CASE("format_double / format_float equal std::to_chars byte for byte", "[csv][format]") {
+  // The fast formatter must give exactly std::to_chars' shortest form (the
+  // spec's), on random bit patterns and on values of the CSV's range.
+  std::uint64_t state = 0x2545F4914F6CDD1DULL;
+  auto next = [&state] {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  char a[64], b[64];
+  for (int i = 0; i < 200000; ++i) {
+    double v;
+    const std::uint64_t bits = next();
+    std::memcpy(&v, &bits, sizeof v);
+    if (i % 2) v = static_cast<double>(static_cast<std::int64_t>(bits >> 20)) * 1e-9;  // CSV-like magnitudes
+    if (std::isnan(v)) continue;
+    const std::size_t n = wmr::io::format_double(a, sizeof a, v);
+    char* e = std::to_chars(b, b + sizeof b, v).ptr;
+    REQUIRE(std::string(a, n) == std::string(b, static_cast<std::size_t>(e - b)));
+    const float f = static_cast<float>(v);
+    if (std::isnan(f)) continue;
+    const std::size_t nf = wmr::io::format_float(a, sizeof a, f);
+    char* ef = std::to_chars(b, b + sizeof b, f).ptr;
+    REQUIRE(std::string(a, nf) == std::string(b, static_cast<std::size_t>(ef - b)));
+  }
+}
