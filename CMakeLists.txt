@@ -30,7 +30,7 @@ target_include_directories(wmr_core INTERFACE
 target_link_libraries(wmr_core INTERFACE Eigen3::Eigen)
 target_compile_features(wmr_core INTERFACE cxx_std_17)
 # Determinism: no fused multiply-add contraction (results must not depend on
-# the compiler's choice). Never -ffast-math.
+# the compiler's choice). No unsafe-math flags anywhere.
 target_compile_options(wmr_core INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
 
 # Warnings for the project's own targets.

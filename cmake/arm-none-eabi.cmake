@@ -41,7 +41,7 @@ set(CMAKE_ASM_FLAGS_INIT "${WMR_ARM_CPU_FLAGS}")
 # newlib-nano; unused sections are dropped.
 set(CMAKE_EXE_LINKER_FLAGS_INIT "${WMR_ARM_CPU_FLAGS} --specs=nano.specs -Wl,--gc-sections")
 
-# -Os in every configuration (firmware is sized, not only timed); never -ffast-math.
+# -Os in every configuration (firmware is sized, not only timed); no unsafe-math flags.
 foreach(lang C CXX ASM)
   set(CMAKE_${lang}_FLAGS_RELEASE_INIT "-Os -DNDEBUG")
   set(CMAKE_${lang}_FLAGS_MINSIZEREL_INIT "-Os -DNDEBUG")
