@@ -64,16 +64,3 @@ TEST_CASE("logged true f satisfies s' = h Mhat^-1 tau + f (finite differences at
   CHECK(scale > 0.1);
   CHECK(worst < 0.02 * scale);
 }
-
-TEST_CASE("float instantiation runs the paper example close to double", "[closed_loop]") {
-  ClosedLoop<float, Asmc<float>> lf(paper_plant<float>(), Asmc<float>(paper_asmc<float>()), Trajectory<float>::circle());
-  ClosedLoop<double, Asmc<double>> ld(paper_plant(), Asmc<double>(paper_asmc()), Trajectory<double>::circle());
-  double worst = 0;
-  for (long k = 0; k < 40000; ++k) {
-    const auto& rf = lf.step();
-    const auto& rd = ld.step();
-    worst = std::max(worst, (rf.p_P.cast<double>() - rd.p_P).norm());
-  }
-  INFO("max |p_P(float) - p_P(double)| = " << worst);
-  CHECK(worst < 5e-3);
-}

@@ -164,16 +164,6 @@ Trace simulate(Loop& loop, double seconds, Filter filter = Filter{}, Hook hook =
   return tr;
 }
 
-template <class Scalar = double>
-Trajectory<Scalar> trajectory(TrajectoryKind k) {
-  switch (k) {
-    case TrajectoryKind::Line: return Trajectory<Scalar>::line();
-    case TrajectoryKind::FigureEight: return Trajectory<Scalar>::figure_eight();
-    case TrajectoryKind::Circle: break;
-  }
-  return Trajectory<Scalar>::circle();
-}
-
 const char* name(TrajectoryKind k) {
   return k == TrajectoryKind::Line ? "line" : k == TrajectoryKind::Circle ? "circle" : "figure8";
 }
@@ -184,7 +174,7 @@ ClosedLoop<Scalar, Asmc<Scalar>> paper_loop(TrajectoryKind k, const AsmcConfig<S
                                             const SlipProfile<Scalar>& slip = SlipProfile<Scalar>::paper(),
                                             const Disturbance<Scalar>& dist = Disturbance<Scalar>::paper()) {
   return ClosedLoop<Scalar, Asmc<Scalar>>(SlippingWmr<Scalar>(RobotParameters<Scalar>::table1(), slip, dist),
-                                          Asmc<Scalar>(cfg), trajectory<Scalar>(k));
+                                          Asmc<Scalar>(cfg), Trajectory<Scalar>::of(k));
 }
 
 /// The unfaulted run, computed once per trajectory and scalar.
@@ -269,7 +259,7 @@ class DeratedActuator {
 /// Initial heading that puts the first target point p_D(0) at `bearing_deg`
 /// in the robot frame (0 = straight ahead, 180 = behind, +90 = left).
 StateVector<double> start_with_target_at(TrajectoryKind k, double bearing_deg) {
-  const Vector2<double> pd = trajectory(k)(0.0).p;
+  const Vector2<double> pd = Trajectory<double>::of(k)(0.0).p;
   StateVector<double> x0 = StateVector<double>::Zero();
   x0[state::kTheta] = std::atan2(pd.y(), pd.x()) - bearing_deg * kPi / 180.0;
   return x0;

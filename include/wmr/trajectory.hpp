@@ -29,6 +29,9 @@ class Trajectory {
   /// peak speed about 0.85 m/s.
   static Trajectory figure_eight() noexcept { return Trajectory(TrajectoryKind::FigureEight); }
 
+  /// The trajectory of a kind (for code that selects it at run time).
+  static Trajectory of(TrajectoryKind k) noexcept { return Trajectory(k); }
+
   TrajectoryKind kind() const noexcept { return kind_; }
 
   TrajectoryPoint<Scalar> operator()(Scalar t) const noexcept {

@@ -34,16 +34,6 @@ SlippingWmr<Scalar> make_plant(const Scenario& s) {
 }
 
 template <class Scalar>
-Trajectory<Scalar> make_trajectory(TrajectoryKind k) {
-  switch (k) {
-    case TrajectoryKind::Line: return Trajectory<Scalar>::line();
-    case TrajectoryKind::FigureEight: return Trajectory<Scalar>::figure_eight();
-    case TrajectoryKind::Circle: break;
-  }
-  return Trajectory<Scalar>::circle();
-}
-
-template <class Scalar>
 void fill_tracking(const Scenario& s, TrackingConfig<Scalar>& t) {
   t.Lambda << Scalar(s.Lambda[0]), Scalar(s.Lambda[1]);
   t.zeta_dot_source = s.zeta_dot;
@@ -221,7 +211,7 @@ class RowPipeline {
 template <class Scalar, class Controller>
 ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::CsvWriter* csv,
                         StopFn stop) {
-  ClosedLoop<Scalar, Controller> loop(make_plant<Scalar>(s), controller, make_trajectory<Scalar>(s.trajectory),
+  ClosedLoop<Scalar, Controller> loop(make_plant<Scalar>(s), controller, Trajectory<Scalar>::of(s.trajectory),
                                       Scalar(s.dt));
   loop.set_log_true_f(csv != nullptr);
   const std::int64_t n = std::llround(s.duration / s.dt);
