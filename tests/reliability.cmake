@@ -120,6 +120,7 @@ set(rel_bad_robots
   "skid_steer|4 drive wheels found.*skid-steer.*not supported"
   "sdf_not_urdf|root element is <sdf>, expected <robot>"
   "wrong_root|root element is <launch>, expected <robot>"
+  "latin1|not valid UTF-8 text: byte 0xE9 .*line 2, column 7"
 )
 foreach(c IN LISTS rel_bad_robots)
   string(REPLACE "|" ";" parts "${c}")

@@ -444,6 +444,39 @@ TEST_CASE("file-level errors", "[urdf][errors]") {
   }
 }
 
+// TinyXML 2.6.2 steps over as many bytes as a UTF-8 lead byte announces, even
+// past the end of the text (a heap over-read found by fuzz_urdf): the loader
+// checks the encoding first. Each case must be refused with the position.
+TEST_CASE("text that is not UTF-8 is refused before any XML parser sees it", "[urdf][errors]") {
+  SECTION("a 3-byte lead byte as the last byte (the fuzzer's find)") {
+    require_error_xml("<robot name=\"r\">\n<link name=\"base_link\xEC",
+                      {"not valid UTF-8", "0xEC", "3-byte", "cuts short", "line 2, column 22", "byte offset 38"});
+  }
+  SECTION("a 4-byte character cut after two bytes") {
+    require_error_xml("<robot name=\"\xF0\x9F", {"not valid UTF-8", "0xF0", "4-byte", "cuts short", "line 1"});
+  }
+  SECTION("a stray continuation byte (Latin-1 text)") {
+    require_error_xml("<robot name=\"caf\xE9\"/>\n", {"not valid UTF-8", "0xE9", "malformed 3-byte"});
+    require_error_xml("<robot name=\"\x80\"/>\n", {"not valid UTF-8", "0x80", "cannot start"});
+  }
+  SECTION("an overlong form, a surrogate, a code point above U+10FFFF") {
+    require_error_xml("<robot name=\"\xC0\xBC\"/>", {"0xC0", "cannot start"});
+    require_error_xml("<robot name=\"\xE0\x80\xBC\"/>", {"0xE0", "malformed 3-byte"});
+    require_error_xml("<robot name=\"\xED\xA0\x80\"/>", {"0xED", "malformed 3-byte"});
+    require_error_xml("<robot name=\"\xF4\x90\x80\x80\"/>", {"0xF4", "malformed 4-byte"});
+    require_error_xml("<robot name=\"\xF8\x88\x80\x80\x80\"/>", {"0xF8", "cannot start"});
+  }
+  SECTION("well-formed UTF-8 of every length loads (comments, names)") {
+    RobotSpec spec;
+    spec.extra = "  <!-- r\xC3\xA9glage \xE2\x86\x92 \xF0\x9F\xA4\x96 \xF4\x8F\xBF\xBF -->\n" +
+                 fixed_link("capteur_\xC3\xA9\xE2\x82\xAC", "0 0 0", "0 0 0", "0.001",
+                            R"(ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6")");
+    const UrdfLoadResult r = load(spec);
+    INFO(r.error);
+    REQUIRE(r.ok);
+  }
+}
+
 TEST_CASE("leftover xacro is refused", "[urdf][errors]") {
   SECTION("${wheel_radius}") {
     RobotSpec spec;

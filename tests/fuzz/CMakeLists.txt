@@ -4,30 +4,14 @@
 #       regression inputs (crashes found, kept in regressions/) on every run.
 #   fuzz_urdf, fuzz_sim_cli                -- libFuzzer binaries, with
 #       -DWMR_BUILD_FUZZERS=ON and clang (preset "fuzz"); scripts/fuzz.sh runs them.
-# parse_sim_cli() lives in src/wmr/sim_cli.cpp, a proposal not yet compiled
-# into wmr::tools: it is built here until the top CMakeLists.txt takes it.
-
-get_target_property(_wmr_tools_sources wmr_tools SOURCES)
-if(_wmr_tools_sources MATCHES "sim_cli\\.cpp")
-  set(wmr_sim_cli_lib wmr::tools)
-else()
-  add_library(wmr_sim_cli STATIC ${PROJECT_SOURCE_DIR}/src/wmr/sim_cli.cpp)
-  target_link_libraries(wmr_sim_cli PUBLIC wmr::tools PRIVATE CLI11::CLI11 wmr_warnings)
-  set(wmr_sim_cli_lib wmr_sim_cli)
-endif()
-
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(urdf_inputs ${fuzz_dir}/corpus/urdf ${fuzz_dir}/regressions/urdf ${PROJECT_SOURCE_DIR}/data
                 ${PROJECT_SOURCE_DIR}/tests/data/urdf)
 set(sim_cli_inputs ${fuzz_dir}/corpus/sim_cli ${fuzz_dir}/regressions/sim_cli)
 
 foreach(h urdf sim_cli)
-  set(lib wmr::tools)
-  if(h STREQUAL "sim_cli")
-    set(lib ${wmr_sim_cli_lib})
-  endif()
   add_executable(fuzz_${h}_replay fuzz_${h}.cpp replay_main.cpp)
-  target_link_libraries(fuzz_${h}_replay PRIVATE ${lib} wmr_warnings)
+  target_link_libraries(fuzz_${h}_replay PRIVATE wmr::tools wmr_warnings)
   add_test(NAME "fuzz replay: ${h} seed corpus and regressions" COMMAND fuzz_${h}_replay ${${h}_inputs})
 
   if(WMR_BUILD_FUZZERS)
@@ -37,7 +21,7 @@ foreach(h urdf sim_cli)
     add_executable(fuzz_${h} fuzz_${h}.cpp)
     target_compile_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
     target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(fuzz_${h} PRIVATE ${lib} wmr_warnings)
+    target_link_libraries(fuzz_${h} PRIVATE wmr::tools wmr_warnings)
     # A short smoke run in the fuzz build's own ctest (the timed runs are
     # scripts/fuzz.sh). New inputs go to the first corpus directory, so that
     # is one in the build tree, never the seed corpus.

@@ -104,6 +104,65 @@ bool is_name_char(char c) {
 
 // ---------------------------------------------------------------- text checks
 
+// Offset of the first byte that is not part of well-formed UTF-8 (Unicode
+// Table 3-7: no overlong forms, no surrogates, nothing above U+10FFFF), or npos.
+// TinyXML 2.6.2 (used by urdfdom too) trusts a lead byte: one that announces
+// more continuation bytes than the text has makes it step past the end of the
+// buffer (a heap over-read found by fuzzing). So no text reaches it unchecked.
+std::size_t invalid_utf8_at(const std::string& s, std::size_t& length_expected) {
+  const std::size_t n = s.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+    if (c >= 0xC2 && c <= 0xDF) {
+      len = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      if (c == 0xE0) lo = 0xA0;  // no overlong 3-byte forms
+      if (c == 0xED) hi = 0x9F;  // no UTF-16 surrogates
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      if (c == 0xF0) lo = 0x90;  // no overlong 4-byte forms
+      if (c == 0xF4) hi = 0x8F;  // nothing above U+10FFFF
+    }
+    length_expected = len;
+    if (len == 0 || i + len > n) return i;
+    for (std::size_t k = 1; k < len; ++k) {
+      const unsigned char b = static_cast<unsigned char>(s[i + k]);
+      if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xBF)) return i;
+    }
+    i += len;
+  }
+  return std::string::npos;
+}
+
+void check_utf8(const std::string& s) {
+  std::size_t len = 0;
+  const std::size_t at = invalid_utf8_at(s, len);
+  if (at == std::string::npos) return;
+  static const char hex[] = "0123456789ABCDEF";
+  const unsigned char c = static_cast<unsigned char>(s[at]);
+  const std::string byte = std::string("0x") + hex[c >> 4] + hex[c & 15];
+  const std::size_t line_start = s.rfind('\n', at == 0 ? 0 : at - 1);
+  const std::size_t column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+  std::string why;
+  if (len == 0)
+    why = "byte " + byte + " cannot start a UTF-8 character";
+  else if (at + len > s.size())
+    why = "byte " + byte + " starts a " + std::to_string(len) + "-byte UTF-8 character that the file cuts short";
+  else
+    why = "byte " + byte + " starts a malformed " + std::to_string(len) + "-byte UTF-8 sequence";
+  fail("not valid UTF-8 text: " + why + " (line " + std::to_string(line_of(s, at)) + ", column " +
+       std::to_string(column) + ", byte offset " + std::to_string(at) +
+       "); convert the file to UTF-8, e.g. `iconv -f latin1 -t utf-8`");
+}
+
 // XML comments replaced by spaces (newlines kept so line numbers stay right);
 // an unterminated comment runs to the end of the text.
 std::string strip_comments(const std::string& s) {
@@ -670,6 +729,7 @@ UrdfRobot load(const std::string& input) {
     fail("not an XML file: it starts with \"" + excerpt(text, first, 20) + "\" instead of '<'");
   if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
     fail("not a text file: it contains a NUL byte at offset " + std::to_string(nul));
+  check_utf8(text);
   const std::string stripped = strip_comments(text);
   check_no_xacro(stripped);
   check_xml(text, stripped);

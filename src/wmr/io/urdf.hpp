@@ -11,7 +11,10 @@
 // How the file is read
 // --------------------
 //  * Text checks before any parsing: an unreadable, missing or empty file, a
-//    text that does not start with '<' (not XML) and leftover xacro are errors.
+//    text that does not start with '<' (not XML), a NUL byte, text that is not
+//    well-formed UTF-8 (a Latin-1 file, a multi-byte character cut short; the
+//    error gives line, column and byte offset: TinyXML 2.6.2, under urdfdom
+//    too, reads past the end of such text) and leftover xacro are errors.
 //    Xacro is recognised (outside XML comments) by `${`, `$(`, an element or
 //    attribute whose name starts with `xacro:` and an `xmlns:xacro`
 //    declaration; the error quotes the first hit and its line and asks to run
