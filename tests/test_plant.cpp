@@ -111,3 +111,27 @@ TEST_CASE("the exogenous cache never changes values", "[plant]") {
   CHECK(a.tau_d == b.tau_d);
   CHECK(a.tau_d == Disturbance<double>::paper()(7.25));
 }
+
+TEST_CASE("the stage shift: t + h from the cached t by the addition theorems, else directly", "[plant]") {
+  SlippingWmr<double> shifted(P, SlipProfile<double>::paper(), Disturbance<double>::paper());
+  shifted.set_stage_shift(0.0005);
+  SlippingWmr<double> direct(P, SlipProfile<double>::paper(), Disturbance<double>::paper());
+  for (double t = 4.0; t < 16.0; t += 0.001) {
+    shifted.exogenous(t);
+    const auto a = shifted.exogenous(t + 0.0005);  // the shortcut
+    const auto b = direct.exogenous(t + 0.0005);
+    CHECK((a.slip.rate - b.slip.rate).cwiseAbs().maxCoeff() < 1e-13);
+    CHECK((a.slip.accel - b.slip.accel).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((a.tau_d - b.tau_d).cwiseAbs().maxCoeff() < 1e-13);
+  }
+  // Any other time is evaluated directly, bit for bit.
+  shifted.exogenous(7.0);
+  const auto c = shifted.exogenous(7.25);
+  const auto e = direct.exogenous(7.25);
+  CHECK(c.slip.rate == e.slip.rate);
+  CHECK(c.tau_d == e.tau_d);
+  // Off again: the same as never set.
+  shifted.set_stage_shift(0);
+  shifted.exogenous(7.0);
+  CHECK(shifted.exogenous(7.0005).slip.rate == direct.exogenous(7.0005).slip.rate);
+}

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <vector>
 
 #include "wmr/plant.hpp"
 #include "wmr/rk4.hpp"
@@ -59,4 +60,32 @@ TEST_CASE("RK4 on the slipping plant converges with order 4", "[rk4]") {
   CHECK(r2 < 19.0);
   // Observed order log2(ratio) close to 4.
   CHECK(std::log2(r2) == Approx(4.0).margin(0.25));
+}
+
+TEST_CASE("do_step with t_next = t + dt is the four-argument step bit for bit; t_next is the last stage's time", "[rk4]") {
+  using V2 = Eigen::Vector2d;
+  wmr::Rk4<V2> a, b;
+  V2 xa(1.0, -0.5), xb = xa;
+  auto sys = [](const V2& x, V2& dx, double t) {
+    dx << x[1] * std::cos(t), -x[0] + std::sin(3 * t);
+  };
+  for (int k = 0; k < 50; ++k) {
+    a.do_step(sys, xa, 0.01 * k, 0.01);
+    b.do_step(sys, xb, 0.01 * k, 0.01, 0.01 * k + 0.01);
+  }
+  CHECK(xa == xb);
+  std::vector<double> times;
+  auto rec = [&](const V2&, V2& dx, double t) {
+    times.push_back(t);
+    dx.setZero();
+  };
+  V2 x = V2::Zero();
+  wmr::Rk4<V2> c;
+  c.do_step(rec, x, 0.2, 0.1, 0.3);  // 0.2 + 0.1 = 0.30000000000000004 != 0.3
+  REQUIRE(times.size() == 4);
+  CHECK(times[0] == 0.2);
+  CHECK(times[1] == 0.2 + 0.05);
+  CHECK(times[2] == 0.2 + 0.05);
+  CHECK(times[3] == 0.3);
+  CHECK(0.2 + 0.1 != 0.3);
 }

@@ -68,3 +68,62 @@ TEST_CASE("a repeating patch: same window every period, oscillations run on", "[
   CHECK(std::fabs(p(50.0).rate[0]) <= 0.02 + 1e-9);  // the single patch is over
   CHECK(std::fabs(r(50.0).rate[0]) > 0.1);           // the repeated one is on
 }
+
+// advance() replaces sin/cos/tanh at t + h by the addition theorems from the
+// phases at t. It must agree with direct evaluation to round-off everywhere
+// (patch edges, long times) and refuse a step across a repeating window's wrap.
+TEST_CASE("phases advanced by the addition theorems agree with direct evaluation", "[slip]") {
+  const SlipProfile<double> p = SlipProfile<double>::paper();
+  const double h = 0.0005;  // the RK4 mid-point of a 1 ms step
+  const SlipShift<double> sh = p.shift(h);
+  double worst_rate = 0, worst_accel = 0;
+  for (double t : {0.0, 4.37, 4.9995, 5.0, 5.25, 9.999, 14.75, 15.0005, 29.1, 612.3, 3599.9995}) {
+    for (int k = 0; k < 200; ++k) {
+      const double t0 = t + k * 0.001;
+      SlipPhase<double> q;
+      REQUIRE(p.advance(p.phase(t0), t0, sh, q));
+      const SlipSample<double> a = p.sample(q), d = p(t0 + h);
+      worst_rate = std::max(worst_rate, (a.rate - d.rate).cwiseAbs().maxCoeff());
+      worst_accel = std::max(worst_accel, (a.accel - d.accel).cwiseAbs().maxCoeff());
+    }
+  }
+  // Rates are O(0.2 m/s), accelerations O(0.5 m/s^2); the arguments w t reach
+  // 5400 rad at 1 h, whose ulp is 9e-13: direct evaluation itself is no better.
+  CHECK(worst_rate < 5e-13);
+  CHECK(worst_accel < 5e-12);
+  CHECK(worst_rate > 0);  // not bit-identical: the comparison is not vacuous
+
+  SECTION("direct evaluation through phase() and sample() is the old operator()") {
+    for (double t = 0; t < 20; t += 0.377) {
+      const SlipSample<double> a = p.sample(p.phase(t)), b = p(t);
+      CHECK(a.rate == b.rate);
+      CHECK(a.accel == b.accel);
+    }
+  }
+  SECTION("a repeating window refuses to advance across its wrap, and agrees elsewhere") {
+    const SlipProfile<double> r = p.repeating(20.0);
+    const SlipShift<double> rs = r.shift(h);
+    SlipPhase<double> q;
+    CHECK_FALSE(r.advance(r.phase(19.9998), 19.9998, rs, q));
+    REQUIRE(r.advance(r.phase(25.0), 25.0, rs, q));
+    CHECK((r.sample(q).rate - r(25.0 + h).rate).cwiseAbs().maxCoeff() < 1e-14);
+  }
+  SECTION("an inactive profile advances to zero rates") {
+    const SlipProfile<double> n = SlipProfile<double>::none();
+    SlipPhase<double> q;
+    REQUIRE(n.advance(n.phase(3.0), 3.0, n.shift(h), q));
+    CHECK(n.sample(q).rate.isZero(0));
+  }
+}
+
+TEST_CASE("the disturbance advanced by the addition theorems agrees with direct evaluation", "[slip]") {
+  const Disturbance<double> d = Disturbance<double>::paper();
+  const DisturbanceShift<double> sh = d.shift(0.0005);
+  double worst = 0;
+  for (double t = 0; t < 3600; t += 7.3) {
+    const Vector2<double> a = d.sample(Disturbance<double>::advance(d.phase(t), sh), t + 0.0005);
+    worst = std::max(worst, (a - d(t + 0.0005)).cwiseAbs().maxCoeff());
+  }
+  CHECK(worst < 1e-12);
+  CHECK(d.sample(d.phase(12.5), 12.5) == d(12.5));
+}

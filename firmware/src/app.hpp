@@ -55,11 +55,12 @@ wmr::StepStatus baseline_step(const Measurement& m, const Reference& ref, Output
 // plant.cpp: Table 1 robot, the paper's slip profile and tau_d, RK4.
 extern Plant plant;
 extern State state;
-void plant_init() noexcept;
+/// Build the plant; RK4 steps will be of dt.
+void plant_init(Scalar dt) noexcept;
 /// What the robot's sensors give at t: pose, pose rate, wheel rates.
 void plant_measure(Scalar t, Measurement& m) noexcept;
-/// Hold tau over one RK4 step of dt from t.
-void plant_step(Scalar t, Scalar dt, const wmr::ControlVector<Scalar>& tau) noexcept;
+/// Hold tau over one RK4 step of dt from t = k dt to t_next = (k+1) dt.
+void plant_step(Scalar t, Scalar dt, Scalar t_next, const wmr::ControlVector<Scalar>& tau) noexcept;
 /// The tracked point P = p_M + C [cos th, sin th] of the current state.
 Vec2 plant_tracked_point(Scalar C) noexcept;
 bool plant_state_finite() noexcept;

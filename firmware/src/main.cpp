@@ -144,7 +144,7 @@ int main() {
       .str(" steps on ").str(fw::platform_name()).emit();
   bool ok = calibrate_counter(line);
 
-  fw::plant_init();
+  fw::plant_init(kDt);
   fw::controller_init();
   fw::baseline_init();
 
@@ -188,10 +188,11 @@ int main() {
     faults |= out.status.flags;
     if (k % kRowEvery == 0) print_row(line, k, t, p_P, e, out, fw::controller_weight_norm());
 
+    const Scalar t_next = Scalar(k + 1) * kDt;
     if (fw::has_counter() && k % 10 == 5)
-      probed(stack_plant, [&] { fw::plant_step(t, kDt, out.tau); });
+      probed(stack_plant, [&] { fw::plant_step(t, kDt, t_next, out.tau); });
     else
-      measured(cost_plant, [&] { fw::plant_step(t, kDt, out.tau); });
+      measured(cost_plant, [&] { fw::plant_step(t, kDt, t_next, out.tau); });
 
 #if defined(FW_HOST_CROSSCHECK)
     // The same heading sensor as plant_measure.

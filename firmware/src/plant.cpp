@@ -11,9 +11,10 @@ namespace {
 Stepper stepper;
 }
 
-void plant_init() noexcept {
+void plant_init(Scalar dt) noexcept {
   plant = Plant(wmr::RobotParameters<Scalar>::table1(), wmr::SlipProfile<Scalar>::paper(),
                 wmr::Disturbance<Scalar>::paper());
+  plant.set_stage_shift(dt / Scalar(2));  // RK4 mid-points without sin/cos/tanh, as in ClosedLoop
   state.setZero();  // M at the origin, theta = 0, wheels at rest, slips at 0
 }
 
@@ -24,9 +25,9 @@ void plant_measure(Scalar t, Measurement& m) noexcept {
   m.wheel_rates = state.segment<2>(wmr::state::kPhidotR);
 }
 
-void plant_step(Scalar t, Scalar dt, const wmr::ControlVector<Scalar>& tau) noexcept {
+void plant_step(Scalar t, Scalar dt, Scalar t_next, const wmr::ControlVector<Scalar>& tau) noexcept {
   plant.set_torque(tau);
-  stepper.do_step(plant, state, t, dt);
+  stepper.do_step(plant, state, t, dt, t_next);
 }
 
 Vec2 plant_tracked_point(Scalar C) noexcept {

@@ -49,6 +49,7 @@ class ClosedLoop {
     truth_cfg_ = tc;
     truth_cfg_.zeta_dot_source = ZetaDotSource::PoseRate;
     C_ = tc.C;
+    plant_.set_stage_shift(dt / Scalar(2));  // RK4's mid-point stages need no sin/cos/tanh
     reset();
   }
 
@@ -91,7 +92,7 @@ class ClosedLoop {
     }
 
     plant_.set_torque(rec_.control.tau);
-    stepper_.do_step(plant_, x_, t, dt_);
+    stepper_.do_step(plant_, x_, t, dt_, Scalar(k_ + 1) * dt_);  // last stage at t_{k+1}: cached for the next step
     ++k_;
     return rec_;
   }

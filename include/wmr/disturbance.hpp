@@ -10,6 +10,18 @@
 
 namespace wmr {
 
+/// sin/cos(omega_i t) of both channels at one instant (Disturbance::phase()).
+template <class Scalar>
+struct DisturbancePhase {
+  Scalar s[2]{}, c[2]{};
+};
+
+/// sin/cos(omega_i h): moves a DisturbancePhase forward by h (Disturbance::shift()).
+template <class Scalar>
+struct DisturbanceShift {
+  Scalar sh[2]{}, ch[2]{};
+};
+
 /// tau_d,i(t) = offset_i + sin_amp_i sin(omega_i t) + cos_amp_i cos(omega_i t).
 template <class Scalar>
 class Disturbance {
@@ -47,31 +59,65 @@ class Disturbance {
 
   bool active() const noexcept { return active_; }
 
-  Vector2<Scalar> operator()(Scalar t) const noexcept { return eval<1>(t, nullptr); }
+  Vector2<Scalar> operator()(Scalar t) const noexcept { return sample(phase<1>(t, nullptr), t); }
 
   /// The same, taking sin/cos of an argument already in `memo` from there
   /// (same argument bits, so the same values).
   template <int N>
   Vector2<Scalar> operator()(Scalar t, const SinCosMemo<Scalar, N>& memo) const noexcept {
-    return eval<N>(t, &memo);
+    return sample(phase<N>(t, &memo), t);
   }
 
- private:
-  template <int N>
-  Vector2<Scalar> eval(Scalar t, const SinCosMemo<Scalar, N>* memo) const noexcept {
+  /// sin/cos(omega_i t), from `memo` where it holds the argument, else computed
+  /// (only for channels with a sine or cosine term).
+  template <int N = 1>
+  DisturbancePhase<Scalar> phase(Scalar t, const SinCosMemo<Scalar, N>* memo = nullptr) const noexcept {
+    DisturbancePhase<Scalar> p;
+    if (!active_) return p;
+    for (int i = 0; i < 2; ++i) {
+      if (sin_amp_[i] == Scalar(0) && cos_amp_[i] == Scalar(0)) continue;
+      const Scalar wt = omega_[i] * t;
+      const int j = memo ? memo->find(wt) : -1;
+      p.s[i] = j >= 0 ? memo->sine[j] : std::sin(wt);
+      p.c[i] = j >= 0 ? memo->cosine[j] : std::cos(wt);
+    }
+    return p;
+  }
+
+  DisturbanceShift<Scalar> shift(Scalar h) const noexcept {
+    DisturbanceShift<Scalar> d;
+    for (int i = 0; i < 2; ++i) {
+      d.sh[i] = std::sin(omega_[i] * h);
+      d.ch[i] = std::cos(omega_[i] * h);
+    }
+    return d;
+  }
+
+  /// The phase at t + h from the phase at t (addition theorems, no sin/cos call).
+  static DisturbancePhase<Scalar> advance(const DisturbancePhase<Scalar>& p,
+                                          const DisturbanceShift<Scalar>& d) noexcept {
+    DisturbancePhase<Scalar> q;
+    for (int i = 0; i < 2; ++i) {
+      q.s[i] = p.s[i] * d.ch[i] + p.c[i] * d.sh[i];
+      q.c[i] = p.c[i] * d.ch[i] - p.s[i] * d.sh[i];
+    }
+    return q;
+  }
+
+  /// tau_d at t from the phase at t.
+  Vector2<Scalar> sample(const DisturbancePhase<Scalar>& p, Scalar t) const noexcept {
     Vector2<Scalar> out = Vector2<Scalar>::Zero();
     if (!active_) return out;
     for (int i = 0; i < 2; ++i) {
-      const Scalar wt = omega_[i] * t;
       out[i] = offset_[i];
-      const int j = memo ? memo->find(wt) : -1;
-      if (sin_amp_[i] != Scalar(0)) out[i] += sin_amp_[i] * (j >= 0 ? memo->sine[j] : std::sin(wt));
-      if (cos_amp_[i] != Scalar(0)) out[i] += cos_amp_[i] * (j >= 0 ? memo->cosine[j] : std::cos(wt));
+      if (sin_amp_[i] != Scalar(0)) out[i] += sin_amp_[i] * p.s[i];
+      if (cos_amp_[i] != Scalar(0)) out[i] += cos_amp_[i] * p.c[i];
     }
     if (t >= step_time_) out += step_;
     return out;
   }
 
+ private:
   Vector2<Scalar> offset_ = Vector2<Scalar>::Zero();
   Vector2<Scalar> sin_amp_ = Vector2<Scalar>::Zero();
   Vector2<Scalar> cos_amp_ = Vector2<Scalar>::Zero();

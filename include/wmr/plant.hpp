@@ -56,14 +56,38 @@ class SlippingWmr {
   /// mid-point stages, and the measurement and first stage, share a time.
   /// tau_d reuses the slip profile's sin/cos of bit-identical arguments (the
   /// paper's tau_d frequencies 0.5 and 0.4 are slip frequencies too).
+  /// With set_stage_shift(h), a time equal to the cached one plus h (RK4's
+  /// mid-point after its first stage) is reached by the addition theorems
+  /// from the cached phases, without any sin, cos or tanh call.
   const ExogenousSample<Scalar>& exogenous(Scalar t) noexcept {
-    if (!(t == cache_t_)) {
+    if (t == cache_t_) return cache_;
+    SlipPhase<Scalar> next;
+    if (shift_on_ && t == cache_t_ + shift_h_ && slip_.advance(slip_phase_, cache_t_, slip_shift_, next)) {
+      slip_phase_ = next;
+      dist_phase_ = Disturbance<Scalar>::advance(dist_phase_, dist_shift_);
+    } else {
       SinCosMemo<Scalar, 6> memo;
-      cache_.slip = slip_(t, memo);
-      cache_.tau_d = dist_(t, memo);
-      cache_t_ = t;
+      slip_phase_ = slip_.template phase<6>(t, &memo);
+      dist_phase_ = dist_.template phase<6>(t, &memo);
     }
+    cache_.slip = slip_.sample(slip_phase_);
+    cache_.tau_d = dist_.sample(dist_phase_, t);
+    cache_t_ = t;
     return cache_;
+  }
+
+  /// Evaluate the exogenous signals at t_c + h from those at the cached t_c
+  /// by the addition theorems (deliberately not bit-identical to evaluating
+  /// at t_c + h directly: a few ulp apart). ClosedLoop sets h = dt/2, the
+  /// RK4 mid-point, which then costs no transcendental call; h <= 0 turns it off.
+  void set_stage_shift(Scalar h) noexcept {
+    shift_on_ = h > Scalar(0);
+    shift_h_ = h;
+    if (shift_on_) {
+      slip_shift_ = slip_.shift(h);
+      dist_shift_ = dist_.shift(h);
+    }
+    cache_t_ = std::numeric_limits<Scalar>::quiet_NaN();
   }
 
   /// (cos theta, sin theta). The last angle is cached by its bit pattern: the
@@ -140,6 +164,12 @@ class SlippingWmr {
   ControlVector<Scalar> tau_ = ControlVector<Scalar>::Zero();
   ExogenousSample<Scalar> cache_{};
   Scalar cache_t_{std::numeric_limits<Scalar>::quiet_NaN()};
+  SlipPhase<Scalar> slip_phase_{};  // the phases behind cache_
+  DisturbancePhase<Scalar> dist_phase_{};
+  bool shift_on_ = false;
+  Scalar shift_h_{0};
+  SlipShift<Scalar> slip_shift_{};
+  DisturbanceShift<Scalar> dist_shift_{};
   Vector2<Scalar> heading_ = Vector2<Scalar>(Scalar(1), Scalar(0));
   Scalar heading_theta_{0};  // (cos 0, sin 0) = (1, 0): +0 only, -0 has other bits
 };

@@ -14,6 +14,16 @@ class Rk4 {
   ///   k4 = f(x + dt k3, t + dt),  x <- x + dt/6 (k1 + 2 k2 + 2 k3 + k4).
   template <class System, class Time>
   void do_step(System& sys, State& x, Time t, Time dt) noexcept {
+    do_step(sys, x, t, dt, t + dt);
+  }
+
+  /// The same with the end time of the step given: the last stage is
+  /// evaluated at t_next instead of t + dt. Pass t = k dt and t_next = (k+1) dt
+  /// from an integer step count (as ClosedLoop does): t + dt and (k+1) dt can
+  /// differ in the last bit, and only with t_next is the last stage's time the
+  /// next step's first, so a system that caches by time evaluates it once.
+  template <class System, class Time>
+  void do_step(System& sys, State& x, Time t, Time dt, Time t_next) noexcept {
     const Time half = dt / Time(2);
     const Time th = t + half;
     sys(x, k1_, t);
@@ -22,7 +32,7 @@ class Rk4 {
     tmp_ = x + half * k2_;
     sys(tmp_, k3_, th);
     tmp_ = x + dt * k3_;
-    sys(tmp_, k4_, t + dt);
+    sys(tmp_, k4_, t_next);
     x += (dt / Time(6)) * (k1_ + Time(2) * (k2_ + k3_) + k4_);
   }
 

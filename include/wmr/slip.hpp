@@ -26,6 +26,24 @@ struct SlipChannel {
   Scalar A0{0}, w0{0}, A{0}, B{0}, w1{0};
 };
 
+/// The transcendental part of the profile at one instant: the sin/cos of
+/// every channel's two phases and the window's two tanh. SlipProfile::sample()
+/// turns it into rates and accelerations with arithmetic alone.
+template <class Scalar>
+struct SlipPhase {
+  Scalar tw{0};         ///< time in the window (t mod period)
+  Scalar u1{0}, u2{0};  ///< tanh((tw - t_on)/width), tanh((tw - t_off)/width)
+  Scalar s0[3]{}, c0[3]{}, s1[3]{}, c1[3]{};  ///< sin/cos(w0 t), sin/cos(w1 tw) per channel
+};
+
+/// Constants that move a SlipPhase forward by a fixed time h (SlipProfile::shift()).
+template <class Scalar>
+struct SlipShift {
+  Scalar h{0};
+  Scalar th{0};  ///< tanh(h / width)
+  Scalar sh0[3]{}, ch0[3]{}, sh1[3]{}, ch1[3]{};  ///< sin/cos(w0 h), sin/cos(w1 h)
+};
+
 template <class Scalar>
 class SlipProfile {
  public:
@@ -77,42 +95,103 @@ class SlipProfile {
   bool active() const noexcept { return active_ && scale_ != Scalar(0); }
   Scalar scale() const noexcept { return scale_; }
 
-  SlipSample<Scalar> operator()(Scalar t) const noexcept { return eval<1>(t, nullptr); }
+  SlipSample<Scalar> operator()(Scalar t) const noexcept { return sample(phase<1>(t, nullptr)); }
 
   /// The same, also recording the sin/cos pairs it computed in `memo` (for
   /// the disturbance at the same instant).
   template <int N>
   SlipSample<Scalar> operator()(Scalar t, SinCosMemo<Scalar, N>& memo) const noexcept {
-    return eval<N>(t, &memo);
+    return sample(phase<N>(t, &memo));
   }
 
- private:
-  template <int N>
-  SlipSample<Scalar> eval(Scalar t, SinCosMemo<Scalar, N>* memo) const noexcept {
-    SlipSample<Scalar> out;
-    if (!active()) return out;
+  /// The phases at t, evaluated directly: 6 sin/cos pairs and 2 tanh (none
+  /// when the profile is inactive). The pairs go to `memo` when given.
+  template <int N = 1>
+  SlipPhase<Scalar> phase(Scalar t, SinCosMemo<Scalar, N>* memo = nullptr) const noexcept {
+    SlipPhase<Scalar> p;
+    if (!active()) return p;
     using std::cos;
     using std::sin;
     using std::tanh;
     const Scalar tw = period_ > Scalar(0) ? std::fmod(t, period_) : t;  // time in the window
-    const Scalar u1 = tanh((tw - t_on_) * inv_width_), u2 = tanh((tw - t_off_) * inv_width_);
-    const Scalar W = Scalar(0.5) * (u1 - u2);
-    // dW/dt = 0.5/width [(1 - u1^2) - (1 - u2^2)] = 0.5/width (u2^2 - u1^2)
-    const Scalar Wd = Scalar(0.5) * inv_width_ * (u2 * u2 - u1 * u1);
+    p.tw = tw;
+    p.u1 = tanh((tw - t_on_) * inv_width_);
+    p.u2 = tanh((tw - t_off_) * inv_width_);
     for (int i = 0; i < 3; ++i) {
       const SlipChannel<Scalar>& c = channel_[i];
-      const Scalar s0 = sin(c.w0 * t), c0 = cos(c.w0 * t);
-      const Scalar s1 = sin(c.w1 * tw), c1 = cos(c.w1 * tw);  // the patch repeats whole
+      p.s0[i] = sin(c.w0 * t);
+      p.c0[i] = cos(c.w0 * t);
+      p.s1[i] = sin(c.w1 * tw);  // the patch repeats whole
+      p.c1[i] = cos(c.w1 * tw);
       if (memo) {
-        memo->add(c.w0 * t, s0, c0);
-        memo->add(c.w1 * tw, s1, c1);
+        memo->add(c.w0 * t, p.s0[i], p.c0[i]);
+        memo->add(c.w1 * tw, p.s1[i], p.c1[i]);
       }
-      const Scalar patch = c.A + c.B * s1;
-      out.rate[i] = scale_ * (c.A0 * s0 + W * patch);
-      out.accel[i] = scale_ * (c.A0 * c.w0 * c0 + Wd * patch + W * c.B * c.w1 * c1);
+    }
+    return p;
+  }
+
+  /// Constants for advance() by a fixed h (one RK4 half step): 6 sin/cos pairs, 1 tanh.
+  SlipShift<Scalar> shift(Scalar h) const noexcept {
+    SlipShift<Scalar> s;
+    s.h = h;
+    s.th = std::tanh(h * inv_width_);
+    for (int i = 0; i < 3; ++i) {
+      s.sh0[i] = std::sin(channel_[i].w0 * h);
+      s.ch0[i] = std::cos(channel_[i].w0 * h);
+      s.sh1[i] = std::sin(channel_[i].w1 * h);
+      s.ch1[i] = std::cos(channel_[i].w1 * h);
+    }
+    return s;
+  }
+
+  /// The phases at t + s.h from those at t, by the addition theorems
+  ///   sin(a + b) = sin a cos b + cos a sin b,  cos(a + b) = cos a cos b - sin a sin b,
+  ///   tanh(a + b) = (tanh a + tanh b) / (1 + tanh a tanh b),
+  /// with no sin, cos or tanh call. They agree with phase(t + s.h) to a few
+  /// ulp (the arguments w (t + h) and w t + w h round differently). Returns
+  /// false, leaving `to` alone, when a repeating window wraps within (t, t + h]:
+  /// evaluate phase() then.
+  bool advance(const SlipPhase<Scalar>& from, Scalar t, const SlipShift<Scalar>& s,
+               SlipPhase<Scalar>& to) const noexcept {
+    if (!active()) {
+      to = SlipPhase<Scalar>();
+      return true;
+    }
+    Scalar tw = from.tw + s.h;
+    if (period_ > Scalar(0)) {
+      tw = std::fmod(t + s.h, period_);
+      if (!(tw >= from.tw)) return false;  // wrapped
+    }
+    to.tw = tw;
+    to.u1 = (from.u1 + s.th) / (Scalar(1) + from.u1 * s.th);
+    to.u2 = (from.u2 + s.th) / (Scalar(1) + from.u2 * s.th);
+    for (int i = 0; i < 3; ++i) {
+      to.s0[i] = from.s0[i] * s.ch0[i] + from.c0[i] * s.sh0[i];
+      to.c0[i] = from.c0[i] * s.ch0[i] - from.s0[i] * s.sh0[i];
+      to.s1[i] = from.s1[i] * s.ch1[i] + from.c1[i] * s.sh1[i];
+      to.c1[i] = from.c1[i] * s.ch1[i] - from.s1[i] * s.sh1[i];
+    }
+    return true;
+  }
+
+  /// Slip rates and accelerations from the phases (arithmetic only).
+  SlipSample<Scalar> sample(const SlipPhase<Scalar>& p) const noexcept {
+    SlipSample<Scalar> out;
+    if (!active()) return out;
+    const Scalar W = Scalar(0.5) * (p.u1 - p.u2);
+    // dW/dt = 0.5/width [(1 - u1^2) - (1 - u2^2)] = 0.5/width (u2^2 - u1^2)
+    const Scalar Wd = Scalar(0.5) * inv_width_ * (p.u2 * p.u2 - p.u1 * p.u1);
+    for (int i = 0; i < 3; ++i) {
+      const SlipChannel<Scalar>& c = channel_[i];
+      const Scalar patch = c.A + c.B * p.s1[i];
+      out.rate[i] = scale_ * (c.A0 * p.s0[i] + W * patch);
+      out.accel[i] = scale_ * (c.A0 * c.w0 * p.c0[i] + Wd * patch + W * c.B * c.w1 * p.c1[i]);
     }
     return out;
   }
+
+ private:
 
   SlipChannel<Scalar> channel_[3]{};
   Scalar scale_{1};
