@@ -70,17 +70,31 @@ struct PlantSystem {
   }
 };
 
-/// n open-loop steps of our Rk4 on `plant` from x over t_k = k dt.
+/// The plant as ClosedLoop configures it: RK4 mid-points by the addition
+/// theorems (SlippingWmr::set_stage_shift). Both steppers get this plant.
+inline SlippingWmr<double> stepped_plant(bool slip, bool dist, double dt) {
+  SlippingWmr<double> plant = paper_plant<double>(slip, dist);
+  plant.set_stage_shift(dt / 2);
+  return plant;
+}
+
+/// n open-loop steps of our Rk4 on `plant` from x over t_k = k dt, as
+/// ClosedLoop drives it: the last stage at t_{k+1} = (k+1) dt from the step
+/// count (with_t_next), or with Odeint's call do_step(sys, x, t, dt).
 inline void run_ours(SlippingWmr<double>& plant, Rk4<State>& rk, State& x, std::int64_t k0, std::int64_t n,
-                     double dt) {
+                     double dt, bool with_t_next = true) {
   PlantSystem sys{&plant};
   for (std::int64_t k = k0; k < k0 + n; ++k) {
     plant.set_torque(open_loop_torque(k));
-    rk.do_step(sys, x, static_cast<double>(k) * dt, dt);
+    if (with_t_next)
+      rk.do_step(sys, x, static_cast<double>(k) * dt, dt, static_cast<double>(k + 1) * dt);
+    else
+      rk.do_step(sys, x, static_cast<double>(k) * dt, dt);
   }
 }
 
-/// The same with Boost.Odeint's classic runge_kutta4.
+/// The same with Boost.Odeint's classic runge_kutta4 (its interface has no
+/// end time: the last stage is at t + dt).
 inline void run_odeint(SlippingWmr<double>& plant, OdeintRk4& rk, State& x, std::int64_t k0, std::int64_t n,
                        double dt) {
   const PlantSystem sys{&plant};

@@ -84,6 +84,17 @@ void BM_Exogenous(benchmark::State& st) {  // slip profile (6 sin/cos + 2 tanh) 
 }
 BENCHMARK(BM_Exogenous);
 
+void BM_Exogenous_Shifted(benchmark::State& st) {  // t + dt/2 from the cached t: addition theorems
+  SlippingWmr<double> plant = stepped_plant(true, true, kDt);
+  double t = 7.0;
+  for (auto _ : st) {
+    t += 0.0005;  // t == cached t + dt/2 every call
+    benchmark::DoNotOptimize(plant.exogenous(t));
+  }
+  st.counters["value"] = per_item(1);
+}
+BENCHMARK(BM_Exogenous_Shifted);
+
 // ---- RK4: ours against Boost.Odeint -------------------------------------------
 
 State initial_state() {
@@ -92,28 +103,32 @@ State initial_state() {
   return x;
 }
 
-template <bool Odeint>
+// Stepper: 0 ours as ClosedLoop calls it (last stage at (k+1) dt), 1 Odeint,
+// 2 ours called like Odeint (last stage at t + dt: the same evaluations).
+template <int Stepper>
 void rk4_plant(benchmark::State& st, bool slip) {
   const std::int64_t n = st.range(0);
-  SlippingWmr<double> plant = paper_plant<double>(slip, slip);
+  SlippingWmr<double> plant = stepped_plant(slip, slip, kDt);
   Rk4<State> ours;
   OdeintRk4 peer;
   for (auto _ : st) {
     State x = initial_state();
-    if constexpr (Odeint)
+    if constexpr (Stepper == 1)
       run_odeint(plant, peer, x, 0, n, kDt);
     else
-      run_ours(plant, ours, x, 0, n, kDt);
+      run_ours(plant, ours, x, 0, n, kDt, Stepper == 0);
     benchmark::DoNotOptimize(x);
   }
   st.counters["step"] = per_item(static_cast<double>(n));
 }
-void BM_Rk4_Ours(benchmark::State& st) { rk4_plant<false>(st, true); }
-void BM_Rk4_Odeint(benchmark::State& st) { rk4_plant<true>(st, true); }
-void BM_Rk4_Ours_NoSlip(benchmark::State& st) { rk4_plant<false>(st, false); }
-void BM_Rk4_Odeint_NoSlip(benchmark::State& st) { rk4_plant<true>(st, false); }
+void BM_Rk4_Ours(benchmark::State& st) { rk4_plant<0>(st, true); }
+void BM_Rk4_Odeint(benchmark::State& st) { rk4_plant<1>(st, true); }
+void BM_Rk4_Ours_OdeintCalls(benchmark::State& st) { rk4_plant<2>(st, true); }
+void BM_Rk4_Ours_NoSlip(benchmark::State& st) { rk4_plant<0>(st, false); }
+void BM_Rk4_Odeint_NoSlip(benchmark::State& st) { rk4_plant<1>(st, false); }
 BENCHMARK(BM_Rk4_Ours)->Arg(1000);
 BENCHMARK(BM_Rk4_Odeint)->Arg(1000);
+BENCHMARK(BM_Rk4_Ours_OdeintCalls)->Arg(1000);
 BENCHMARK(BM_Rk4_Ours_NoSlip)->Arg(1000);
 BENCHMARK(BM_Rk4_Odeint_NoSlip)->Arg(1000);
 
@@ -435,12 +450,13 @@ BENCHMARK(BM_Scenario_Figure8_Pn4_Csv)->Unit(benchmark::kMillisecond)->UseRealTi
 
 // ---- check of the integrator peers ---------------------------------------------------------
 
-/// 40,000 open-loop steps with both steppers from the same state: they differ
-/// only by the association of the final weighted sum (odeint: x + dt/6 k1 +
-/// dt/3 k2 + ...; ours: x + dt/6 (k1 + 2 (k2 + k3) + k4)), so they agree to
-/// round-off. Returns false (and says why) if they do not.
+/// 40,000 open-loop steps with both steppers from the same state, as timed
+/// above: they differ only by the association of the final weighted sum
+/// (odeint: x + dt/6 k1 + dt/3 k2 + ...; ours: x + dt/6 (k1 + 2 (k2 + k3) + k4))
+/// and by the last stage's time where (k+1) dt and k dt + dt differ in the last
+/// bit, so they agree to round-off. Returns false (and says why) if they do not.
 bool check_peers() {
-  SlippingWmr<double> p1 = paper_plant<double>(), p2 = paper_plant<double>();
+  SlippingWmr<double> p1 = stepped_plant(true, true, kDt), p2 = stepped_plant(true, true, kDt);
   Rk4<State> ours;
   OdeintRk4 peer;
   State a = initial_state(), b = initial_state();

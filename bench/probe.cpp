@@ -34,7 +34,7 @@ double run_loop(Loop loop, long n, bool true_f = true) {
 }
 
 double run_rk4(bool odeint, long n) {
-  SlippingWmr<double> plant = paper_plant<double>();
+  SlippingWmr<double> plant = stepped_plant(true, true, 0.001);
   State x = State::Zero();
   x << 0.1, -0.2, 0.3, 2.0, 1.5, 0.0, 0.0, 0.0;
   if (odeint) {

@@ -21,6 +21,8 @@ if(WMR_BUILD_APPS)
   # wmr_sim: successful runs, then every refused input.
   add_test(NAME "wmr_sim: runs, CSV layout, determinism"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_run.sh $<TARGET_FILE:wmr_sim>)
+  add_test(NAME "wmr_sim: the CSV with a helper thread is the CSV formatted in the loop"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/threaded_csv.sh $<TARGET_FILE:wmr_sim>)
 
   set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)
   # One ctest test per "name|regex|args" case (args ^-separated): wmr_sim must

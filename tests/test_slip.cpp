@@ -80,8 +80,8 @@ TEST_CASE("phases advanced by the addition theorems agree with direct evaluation
   for (double t : {0.0, 4.37, 4.9995, 5.0, 5.25, 9.999, 14.75, 15.0005, 29.1, 612.3, 3599.9995}) {
     for (int k = 0; k < 200; ++k) {
       const double t0 = t + k * 0.001;
-      SlipPhase<double> q;
-      REQUIRE(p.advance(p.phase(t0), t0, sh, q));
+      SlipPhase<double> q = p.phase(t0);
+      REQUIRE(p.advance(q, t0, sh));
       const SlipSample<double> a = p.sample(q), d = p(t0 + h);
       worst_rate = std::max(worst_rate, (a.rate - d.rate).cwiseAbs().maxCoeff());
       worst_accel = std::max(worst_accel, (a.accel - d.accel).cwiseAbs().maxCoeff());
@@ -103,15 +103,18 @@ TEST_CASE("phases advanced by the addition theorems agree with direct evaluation
   SECTION("a repeating window refuses to advance across its wrap, and agrees elsewhere") {
     const SlipProfile<double> r = p.repeating(20.0);
     const SlipShift<double> rs = r.shift(h);
-    SlipPhase<double> q;
-    CHECK_FALSE(r.advance(r.phase(19.9998), 19.9998, rs, q));
-    REQUIRE(r.advance(r.phase(25.0), 25.0, rs, q));
+    SlipPhase<double> q = r.phase(19.9998);
+    const SlipPhase<double> before = q;
+    CHECK_FALSE(r.advance(q, 19.9998, rs));
+    CHECK(q.s1[0] == before.s1[0]);  // left alone
+    q = r.phase(25.0);
+    REQUIRE(r.advance(q, 25.0, rs));
     CHECK((r.sample(q).rate - r(25.0 + h).rate).cwiseAbs().maxCoeff() < 1e-14);
   }
   SECTION("an inactive profile advances to zero rates") {
     const SlipProfile<double> n = SlipProfile<double>::none();
-    SlipPhase<double> q;
-    REQUIRE(n.advance(n.phase(3.0), 3.0, n.shift(h), q));
+    SlipPhase<double> q = n.phase(3.0);
+    REQUIRE(n.advance(q, 3.0, n.shift(h)));
     CHECK(n.sample(q).rate.isZero(0));
   }
 }
@@ -121,7 +124,9 @@ TEST_CASE("the disturbance advanced by the addition theorems agrees with direct 
   const DisturbanceShift<double> sh = d.shift(0.0005);
   double worst = 0;
   for (double t = 0; t < 3600; t += 7.3) {
-    const Vector2<double> a = d.sample(Disturbance<double>::advance(d.phase(t), sh), t + 0.0005);
+    DisturbancePhase<double> q = d.phase(t);
+    Disturbance<double>::advance(q, sh);
+    const Vector2<double> a = d.sample(q, t + 0.0005);
     worst = std::max(worst, (a - d(t + 0.0005)).cwiseAbs().maxCoeff());
   }
   CHECK(worst < 1e-12);

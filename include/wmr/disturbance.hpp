@@ -93,15 +93,13 @@ class Disturbance {
     return d;
   }
 
-  /// The phase at t + h from the phase at t (addition theorems, no sin/cos call).
-  static DisturbancePhase<Scalar> advance(const DisturbancePhase<Scalar>& p,
-                                          const DisturbanceShift<Scalar>& d) noexcept {
-    DisturbancePhase<Scalar> q;
+  /// Move the phase at t to t + h (addition theorems, no sin/cos call).
+  static void advance(DisturbancePhase<Scalar>& p, const DisturbanceShift<Scalar>& d) noexcept {
     for (int i = 0; i < 2; ++i) {
-      q.s[i] = p.s[i] * d.ch[i] + p.c[i] * d.sh[i];
-      q.c[i] = p.c[i] * d.ch[i] - p.s[i] * d.sh[i];
+      const Scalar s = p.s[i], c = p.c[i];
+      p.s[i] = s * d.ch[i] + c * d.sh[i];
+      p.c[i] = c * d.ch[i] - s * d.sh[i];
     }
-    return q;
   }
 
   /// tau_d at t from the phase at t.

@@ -60,19 +60,7 @@ class SlippingWmr {
   /// mid-point after its first stage) is reached by the addition theorems
   /// from the cached phases, without any sin, cos or tanh call.
   const ExogenousSample<Scalar>& exogenous(Scalar t) noexcept {
-    if (t == cache_t_) return cache_;
-    SlipPhase<Scalar> next;
-    if (shift_on_ && t == cache_t_ + shift_h_ && slip_.advance(slip_phase_, cache_t_, slip_shift_, next)) {
-      slip_phase_ = next;
-      dist_phase_ = Disturbance<Scalar>::advance(dist_phase_, dist_shift_);
-    } else {
-      SinCosMemo<Scalar, 6> memo;
-      slip_phase_ = slip_.template phase<6>(t, &memo);
-      dist_phase_ = dist_.template phase<6>(t, &memo);
-    }
-    cache_.slip = slip_.sample(slip_phase_);
-    cache_.tau_d = dist_.sample(dist_phase_, t);
-    cache_t_ = t;
+    if (!(t == cache_t_)) refresh(t);
     return cache_;
   }
 
@@ -153,6 +141,19 @@ class SlippingWmr {
     const Scalar Omega = half_r_ * (v1 + v2) + Scalar(0.5) * (gdR + gdL);  // eq. (3)
     const Scalar w = r_over_2b_ * (v1 - v2) + inv_2b_ * (gdR - gdL);      // eq. (4)
     return Vector3<Scalar>(Omega * c - etad * s, Omega * s + etad * c, w);
+  }
+
+  void refresh(Scalar t) noexcept {
+    if (shift_on_ && t == cache_t_ + shift_h_ && slip_.advance(slip_phase_, cache_t_, slip_shift_)) {
+      Disturbance<Scalar>::advance(dist_phase_, dist_shift_);
+    } else {
+      SinCosMemo<Scalar, 6> memo;
+      slip_phase_ = slip_.template phase<6>(t, &memo);
+      dist_phase_ = dist_.template phase<6>(t, &memo);
+    }
+    cache_.slip = slip_.sample(slip_phase_);
+    cache_.tau_d = dist_.sample(dist_phase_, t);
+    cache_t_ = t;
   }
 
   RobotParameters<Scalar> params_;

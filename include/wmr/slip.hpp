@@ -145,32 +145,29 @@ class SlipProfile {
     return s;
   }
 
-  /// The phases at t + s.h from those at t, by the addition theorems
+  /// Move the phases `p` at t to t + s.h by the addition theorems
   ///   sin(a + b) = sin a cos b + cos a sin b,  cos(a + b) = cos a cos b - sin a sin b,
   ///   tanh(a + b) = (tanh a + tanh b) / (1 + tanh a tanh b),
   /// with no sin, cos or tanh call. They agree with phase(t + s.h) to a few
   /// ulp (the arguments w (t + h) and w t + w h round differently). Returns
-  /// false, leaving `to` alone, when a repeating window wraps within (t, t + h]:
+  /// false, leaving `p` alone, when a repeating window wraps within (t, t + h]:
   /// evaluate phase() then.
-  bool advance(const SlipPhase<Scalar>& from, Scalar t, const SlipShift<Scalar>& s,
-               SlipPhase<Scalar>& to) const noexcept {
-    if (!active()) {
-      to = SlipPhase<Scalar>();
-      return true;
-    }
-    Scalar tw = from.tw + s.h;
+  bool advance(SlipPhase<Scalar>& p, Scalar t, const SlipShift<Scalar>& s) const noexcept {
+    if (!active()) return true;  // all zero, and stays so
+    Scalar tw = p.tw + s.h;
     if (period_ > Scalar(0)) {
       tw = std::fmod(t + s.h, period_);
-      if (!(tw >= from.tw)) return false;  // wrapped
+      if (!(tw >= p.tw)) return false;  // wrapped
     }
-    to.tw = tw;
-    to.u1 = (from.u1 + s.th) / (Scalar(1) + from.u1 * s.th);
-    to.u2 = (from.u2 + s.th) / (Scalar(1) + from.u2 * s.th);
+    p.tw = tw;
+    p.u1 = (p.u1 + s.th) / (Scalar(1) + p.u1 * s.th);
+    p.u2 = (p.u2 + s.th) / (Scalar(1) + p.u2 * s.th);
     for (int i = 0; i < 3; ++i) {
-      to.s0[i] = from.s0[i] * s.ch0[i] + from.c0[i] * s.sh0[i];
-      to.c0[i] = from.c0[i] * s.ch0[i] - from.s0[i] * s.sh0[i];
-      to.s1[i] = from.s1[i] * s.ch1[i] + from.c1[i] * s.sh1[i];
-      to.c1[i] = from.c1[i] * s.ch1[i] - from.s1[i] * s.sh1[i];
+      const Scalar s0 = p.s0[i], c0 = p.c0[i], s1 = p.s1[i], c1 = p.c1[i];
+      p.s0[i] = s0 * s.ch0[i] + c0 * s.sh0[i];
+      p.c0[i] = c0 * s.ch0[i] - s0 * s.sh0[i];
+      p.s1[i] = s1 * s.ch1[i] + c1 * s.sh1[i];
+      p.c1[i] = c1 * s.ch1[i] - s1 * s.sh1[i];
     }
     return true;
   }

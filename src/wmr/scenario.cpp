@@ -90,9 +90,14 @@ struct ActiveRun {
 
 /// Formats the CSV rows on a helper thread while the loop runs: the loop fills
 /// chunks of rows, the helper formats full chunks in order into the writer
-/// and hands them back (a few chunks in rotation, one lock per chunk). The
-/// bytes written are exactly those of formatting in the loop; only the writer
-/// is touched by the helper, and finish() returns once every row is written.
+/// and hands them back (a few chunks in rotation, one lock per chunk).
+/// Formatting a row costs more than a step, so the helper would be the
+/// bottleneck: when it already has a chunk waiting, the loop formats the
+/// chunk it just filled itself, into memory, and the helper only writes those
+/// bytes in their turn. The work splits about evenly between the two threads.
+/// The bytes written are exactly those of formatting in the loop; only the
+/// writer is touched by the helper, and finish() returns once every row is
+/// written.
 template <class Scalar>
 class RowPipeline {
  public:
@@ -106,8 +111,9 @@ class RowPipeline {
   }
 
   /// Starts the helper; throws std::system_error (or std::bad_alloc) if it cannot.
-  explicit RowPipeline(io::CsvWriter& csv) : csv_(csv), chunks_(kChunks) {
+  explicit RowPipeline(io::CsvWriter& csv) : csv_(csv), chunks_(kChunks), bytes_(kChunks) {
     for (std::vector<RowValues<Scalar>>& c : chunks_) c.resize(kChunkRows);
+    for (std::string& b : bytes_) b.reserve(kChunkRows * kRowBytes);
     for (std::size_t i = 0; i < kChunks; ++i) free_[i] = i;
     n_free_ = kChunks;
     cur_ = take_free();
@@ -125,6 +131,7 @@ class RowPipeline {
   void add(const StepRecord<Scalar>& r) {
     chunks_[cur_][fill_++].set(r);
     if (fill_ == kChunkRows) {
+      if (helper_behind()) format_here(cur_, fill_);
       hand_over(cur_, fill_);
       cur_ = take_free();
       fill_ = 0;
@@ -153,6 +160,22 @@ class RowPipeline {
     return free_[--n_free_];
   }
 
+  /// The helper has a filled chunk queued besides the one it is working on.
+  bool helper_behind() {
+    std::lock_guard<std::mutex> lock(m_);
+    return n_full_ > 0 && !error_;
+  }
+
+  /// Format a chunk on this thread, into its byte buffer.
+  void format_here(std::size_t chunk, std::size_t rows) {
+    std::string& b = bytes_[chunk];
+    b.clear();
+    io::CsvWriter mem(b);
+    for (std::size_t i = 0; i < rows; ++i) chunks_[chunk][i].write(mem);
+    mem.flush();
+    formatted_[chunk] = true;
+  }
+
   void hand_over(std::size_t chunk, std::size_t rows) {
     {
       std::lock_guard<std::mutex> lock(m_);
@@ -174,7 +197,12 @@ class RowPipeline {
           full_head_ = (full_head_ + 1) % kChunks;
           --n_full_;
         }
-        for (std::size_t i = 0; i < job.rows; ++i) chunks_[job.chunk][i].write(csv_);
+        if (formatted_[job.chunk]) {  // formatted by the loop (the chunk is ours until handed back)
+          csv_.rows_formatted_elsewhere(bytes_[job.chunk], job.rows);
+          formatted_[job.chunk] = false;
+        } else {
+          for (std::size_t i = 0; i < job.rows; ++i) chunks_[job.chunk][i].write(csv_);
+        }
         {
           std::lock_guard<std::mutex> lock(m_);
           free_[n_free_++] = job.chunk;
@@ -182,8 +210,8 @@ class RowPipeline {
         free_cv_.notify_one();
       }
     } catch (...) {
-      error_ = std::current_exception();
       std::lock_guard<std::mutex> lock(m_);
+      error_ = std::current_exception();
       n_free_ = kChunks;  // never block the loop again: later rows are dropped
       for (std::size_t i = 0; i < kChunks; ++i) free_[i] = i;
       free_cv_.notify_all();
@@ -194,8 +222,12 @@ class RowPipeline {
     std::size_t chunk = 0, rows = 0;
   };
 
+  static constexpr std::size_t kRowBytes = 640;  // 24 numbers of <= 24 chars, commas, status, newline
+
   io::CsvWriter& csv_;
   std::vector<std::vector<RowValues<Scalar>>> chunks_;
+  std::vector<std::string> bytes_;  // a chunk formatted by the loop (format_here)
+  bool formatted_[kChunks]{};
   std::mutex m_;
   std::condition_variable full_cv_, free_cv_;
   std::size_t free_[kChunks]{};

@@ -865,8 +865,22 @@ void AtomicOutput::abort() noexcept {
 CsvWriter::~CsvWriter() { flush(); }
 
 void CsvWriter::flush() {
-    if (len_ > 0) out_->write(buf_, len_);
+    if (len_ > 0) {
+        if (sink_ != nullptr)
+            sink_->append(buf_, len_);
+        else
+            out_->write(buf_, len_);
+    }
     len_ = 0;
+}
+
+void CsvWriter::rows_formatted_elsewhere(std::string_view bytes, std::size_t rows) {
+    flush();
+    if (sink_ != nullptr)
+        sink_->append(bytes.data(), bytes.size());
+    else
+        out_->write(bytes.data(), bytes.size());
+    rows_ += rows;
 }
 
 char* CsvWriter::begin_field() {

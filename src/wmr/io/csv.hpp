@@ -130,6 +130,10 @@ private:
 class CsvWriter {
 public:
     explicit CsvWriter(AtomicOutput& out) noexcept : out_(&out) {}
+    // Rows into memory (appended to `sink`), the same bytes as into a file:
+    // for formatting rows on one thread and writing them from another
+    // (rows_formatted_elsewhere()).
+    explicit CsvWriter(std::string& sink) noexcept : sink_(&sink) {}
     ~CsvWriter();  // flush()es a pending (unfinished) row, if any
     CsvWriter(const CsvWriter&) = delete;
     CsvWriter& operator=(const CsvWriter&) = delete;
@@ -155,10 +159,13 @@ public:
     void text(std::string_view s);
 
     void end_row();
+    // Complete rows formatted by another writer (over a string), `rows` of
+    // them: pending bytes are handed on first, so the order is kept.
+    void rows_formatted_elsewhere(std::string_view bytes, std::size_t rows);
     // Hand any pending bytes to the output (normally not needed).
     void flush();
 
-    bool good() const noexcept { return out_->good(); }
+    bool good() const noexcept { return sink_ != nullptr || out_->good(); }
     std::size_t rows() const noexcept { return rows_; }  // end_row() calls (header included)
 
 private:
@@ -167,7 +174,8 @@ private:
     void put(const char* p, std::size_t n);
     void put(char c);
 
-    AtomicOutput* out_;
+    AtomicOutput* out_ = nullptr;  // exactly one of out_ and sink_ is set
+    std::string* sink_ = nullptr;
     std::size_t len_ = 0;
     std::size_t fields_ = 0;  // fields in the current row
     std::size_t rows_ = 0;
