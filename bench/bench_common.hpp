@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #include <boost/numeric/odeint/external/eigen/eigen_algebra.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
@@ -70,11 +72,37 @@ struct PlantSystem {
   }
 };
 
+// scripts/perf-report.sh builds these sources against an older tree too (the
+// baseline): what it lacks is detected, and the call is the old one there.
+template <class P, class = void>
+struct HasStageShift : std::false_type {};
+template <class P>
+struct HasStageShift<P, std::void_t<decltype(std::declval<P&>().set_stage_shift(0.0))>> : std::true_type {};
+template <class R, class Sys, class = void>
+struct HasTNext : std::false_type {};
+template <class R, class Sys>
+struct HasTNext<R, Sys,
+                std::void_t<decltype(std::declval<R&>().do_step(std::declval<Sys&>(), std::declval<State&>(), 0.0,
+                                                                0.0, 0.0))>> : std::true_type {};
+
+template <class P>
+void enable_stage_shift(P& plant, double h) {
+  if constexpr (HasStageShift<P>::value) plant.set_stage_shift(h);
+}
+/// rk.do_step(sys, x, t, dt, t_next) where the stepper has it, else (t, dt).
+template <class R, class Sys>
+void step_to(R& rk, Sys& sys, State& x, double t, double dt, double t_next) {
+  if constexpr (HasTNext<R, Sys>::value)
+    rk.do_step(sys, x, t, dt, t_next);
+  else
+    rk.do_step(sys, x, t, dt);
+}
+
 /// The plant as ClosedLoop configures it: RK4 mid-points by the addition
 /// theorems (SlippingWmr::set_stage_shift). Both steppers get this plant.
 inline SlippingWmr<double> stepped_plant(bool slip, bool dist, double dt) {
   SlippingWmr<double> plant = paper_plant<double>(slip, dist);
-  plant.set_stage_shift(dt / 2);
+  enable_stage_shift(plant, dt / 2);
   return plant;
 }
 
@@ -86,10 +114,8 @@ inline void run_ours(SlippingWmr<double>& plant, Rk4<State>& rk, State& x, std::
   PlantSystem sys{&plant};
   for (std::int64_t k = k0; k < k0 + n; ++k) {
     plant.set_torque(open_loop_torque(k));
-    if (with_t_next)
-      rk.do_step(sys, x, static_cast<double>(k) * dt, dt, static_cast<double>(k + 1) * dt);
-    else
-      rk.do_step(sys, x, static_cast<double>(k) * dt, dt);
+    const double t = static_cast<double>(k) * dt;
+    step_to(rk, sys, x, t, dt, with_t_next ? static_cast<double>(k + 1) * dt : t + dt);
   }
 }
 

@@ -1,15 +1,18 @@
 // wmr_bench: Google Benchmark suite of the core and the CSV path.
 //
 //   BM_PlantRhs_*      one evaluation of the plant's right-hand side
+//   BM_Exogenous[_Shifted]  slips and tau_d at a new time: directly, or from
+//                      the cached time by the addition theorems (RK4 mid-point)
 //   BM_Rk4_{Ours,Odeint}[_NoSlip|_Linear]   RK4 steps on the same system, our
-//                      stepper against Boost.Odeint's runge_kutta4 (same grid)
+//                      stepper against Boost.Odeint's runge_kutta4 (same grid);
+//                      _OdeintCalls: ours called as Odeint is (last stage at t + dt)
 //   BM_Controller_*    one controller step on recorded closed-loop measurements
 //   BM_ClosedLoop_*    one closed-loop period (measure, control, true f, RK4)
 //   BM_Format_*        one number, std::to_chars against wmr::io::format_*
 //   BM_CsvRow          one 25-field row through CsvWriter into an AtomicOutput
 //   BM_Scenario_*      a whole wmr_sim run (40 s, 40,000 steps) via run_scenario
 //                      (wall clock; counter cpu_ms_all_threads = process CPU)
-//   BM_LibmFloor_Asmc1 the libm calls one ASMC step cannot do without
+//   BM_LibmFloor_Asmc1 the libm calls one ASMC step of this design makes
 //
 // Per-step / per-call times are the counters ("step", "row", "value"; seconds
 // per item, printed in ns/us). Before the benchmarks, the integrator peers are
@@ -263,12 +266,13 @@ BENCHMARK(BM_ClosedLoop_Fl)->Arg(2000);
 
 // ---- the libm floor ------------------------------------------------------------------------
 
-/// The libm work of one ASMC (N_v = 1) closed-loop step that no bit-identical
-/// change can remove, on the same kind of arguments: sin/cos of the 4 distinct
-/// headings (state x_k and RK4 stages 2-4; today's code does 5: the controller
-/// recomputes x_k's), of the circle reference, and per distinct slip time (2, or
-/// 3 when t_k + dt differs from (k+1) dt in the last bit) 6 sin/cos pairs and
-/// 2 tanh (tau_d shares the slip's 0.5 t and 0.4 t); 2 networks x 4 wavelets exp.
+/// The libm work of one ASMC (N_v = 1) closed-loop step of this design, on
+/// the same kind of arguments: sin/cos of the 4 distinct headings (state x_k
+/// and RK4 stages 2-4; the code does 5: the controller recomputes x_k's), of
+/// the circle reference, 6 sin/cos pairs and 2 tanh for the slips at the one
+/// new time t_{k+1} (t_k is cached from the last step, t_k + dt/2 comes from it
+/// by the addition theorems, tau_d shares the slip's 0.5 t and 0.4 t), and
+/// 2 networks x 4 wavelets exp.
 void BM_LibmFloor_Asmc1(benchmark::State& st) {
   const std::int64_t n = st.range(0);
   const double w[6] = {0.5, 1.5, 0.4, 1.2, 0.3, 0.8};
@@ -276,21 +280,16 @@ void BM_LibmFloor_Asmc1(benchmark::State& st) {
   std::int64_t slip_times = 0;
   for (auto _ : st) {
     for (std::int64_t k = 0; k < n; ++k) {
-      const double t = static_cast<double>(k) * kDt, th = t + kDt / 2, t1 = t + kDt;
+      const double t = static_cast<double>(k) * kDt, t1 = static_cast<double>(k + 1) * kDt;
       const double theta = 0.25 * t + 1.2;
       for (int s = 0; s < 4; ++s) {
         benchmark::DoNotOptimize(theta);
         acc += std::sin(theta + 1e-6 * s) + std::cos(theta + 1e-6 * s);
       }
       acc += std::sin(0.25 * t) + std::cos(0.25 * t);
-      const double times[3] = {t, th, t1};
-      const int distinct = t1 != static_cast<double>(k + 1) * kDt ? 3 : 2;
-      for (int j = 0; j < distinct; ++j) {
-        const double tj = j < 2 ? times[j] : t1;
-        for (double wi : w) acc += std::sin(wi * tj) + std::cos(wi * tj);
-        acc += std::tanh((tj - 5.0) * 2.0) - std::tanh((tj - 15.0) * 2.0);
-      }
-      slip_times += distinct;
+      for (double wi : w) acc += std::sin(wi * t1) + std::cos(wi * t1);
+      acc += std::tanh((t1 - 5.0) * 2.0) - std::tanh((t1 - 15.0) * 2.0);
+      slip_times += 1;
       for (int i = 0; i < 8; ++i) {
         const double z = 0.3 + 1e-3 * i + 1e-6 * static_cast<double>(k);
         acc += std::exp(-0.5 * z * z);

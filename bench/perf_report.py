@@ -253,20 +253,21 @@ def main():
     l_now, l_base = wall("cur", "fl"), wall("base", "fl")
     w(f"| same, `--controller fl` | {fmt_ns(l_base * 1e6) if l_base else '-'} | {fmt_ns(l_now * 1e6) if l_now else '-'} "
       f"| {ratio(l_now, l_base)} | |")
-    for name, label, counter in [
-        ("BM_ClosedLoop_Asmc1/2000", "closed-loop step, ASMC N_v = 1 (true f logged), CPU", "step"),
-        ("BM_Rk4_Ours/1000", "RK4 step on the slipping plant, CPU", "step"),
-        ("BM_Format_Ours_Double", "one CSV number, format_double (std::to_chars in the baseline), CPU", "value"),
-        ("BM_CsvRow", "one 25-field CSV row through CsvWriter, CPU", "row"),
+    for name, label, counter, goal in [
+        ("BM_ClosedLoop_Asmc1/2000", "closed-loop step, ASMC N_v = 1 (true f logged), CPU", "step", "300 ns"),
+        ("BM_ClosedLoop_Asmc1_NoTrueF/2000", "closed-loop step, ASMC N_v = 1 (true f not computed), CPU", "step", "300 ns"),
+        ("BM_Rk4_Ours/1000", "RK4 step on the slipping plant, CPU", "step", ""),
+        ("BM_Format_Ours_Double", "one CSV number, format_double (std::to_chars in the baseline), CPU", "value", ""),
+        ("BM_CsvRow", "one 25-field CSV row through CsvWriter, CPU", "row", ""),
     ]:
         now_v, base_v = item_ns(cur.get(name), counter), item_ns(base.get(name), counter)
-        w(f"| {label} | {fmt_ns(base_v)} | {fmt_ns(now_v)} | {ratio(now_v, base_v)} | |")
+        w(f"| {label} | {fmt_ns(base_v)} | {fmt_ns(now_v)} | {ratio(now_v, base_v)} | {goal} |")
     cs = cg["cur"].get("asmc1")
     bs = cg["base"].get("asmc1")
     if cs:
         w(f"| instructions per closed-loop step (ASMC N_v = 1, callgrind) | {bs['total']:.0f} | {cs['total']:.0f} "
-          f"| {ratio(cs['total'], bs['total']) if bs else '-'} | |" if bs else
-          f"| instructions per closed-loop step (callgrind) | - | {cs['total']:.0f} | - | |")
+          f"| {ratio(cs['total'], bs['total']) if bs else '-'} | 2,000 |" if bs else
+          f"| instructions per closed-loop step (callgrind) | - | {cs['total']:.0f} | - | 2,000 |")
     csv_c, csv_b = cg["cur"].get("csv-circle"), cg["base"].get("csv-circle")
     if csv_c:
         w(f"| instructions per step of the CSV run (step + one row, all threads) | "
@@ -274,12 +275,21 @@ def main():
           f"| instructions per step of the CSV run | - | {csv_c['total']:.0f} | - | |")
     o = item_ns(cur.get("BM_Rk4_Ours/1000"), "step")
     p = item_ns(cur.get("BM_Rk4_Odeint/1000"), "step")
-    w(f"| ours / Boost.Odeint, RK4 step on the slipping plant (same run) | | {fmt_ns(o)} / {fmt_ns(p)} "
-      f"| {ratio(o, p)} | <= 1 |")
+    w(f"| ours / Boost.Odeint, RK4 step on the slipping plant (same run; ours as ClosedLoop calls it) | | "
+      f"{fmt_ns(o)} / {fmt_ns(p)} | {ratio(o, p)} | <= 1 |")
+    q = item_ns(cur.get("BM_Rk4_Ours_OdeintCalls/1000"), "step")
+    if q:
+        w(f"| the same, ours called as Odeint is (`do_step(sys, x, t, dt)`: the same evaluations) | | "
+          f"{fmt_ns(q)} / {fmt_ns(p)} | {ratio(q, p)} | <= 1 |")
+    ro, rp = cg["cur"].get("rk4-ours"), cg["cur"].get("rk4-odeint")
+    if ro and rp:
+        w(f"| ours / Boost.Odeint in instructions per RK4 step (callgrind) | | {ro['total']:.0f} / {rp['total']:.0f} "
+          f"| {ratio(ro['total'], rp['total'])} | <= 1 |")
     w("")
     if hyper:
-        w("Whole process (`hyperfine -N`, includes loading the URDF, process start and the final `fsync`"
-          " of the 18 MB file, which the reported wall time leaves out):")
+        w("Whole process (`hyperfine -N`, includes process start, loading the URDF and committing the 18 MB")
+        w("file: `fsync`, then the rename over the previous output, whose blocks the file system frees;")
+        w("the reported wall time leaves these out). On tmpfs (`/dev/shm`) `fsync` and freeing cost ~nothing:")
         w("")
         w("| command | mean | sd | min |")
         w("|---|---|---|---|")
@@ -291,18 +301,22 @@ def main():
         w("")
 
     # ---- correctness
-    w("## Results are unchanged")
+    w("## Results")
     w("")
-    w("Every optimisation keeps the CSV bit-identical. SHA-256 of the CSVs (`--robot data/wmr.urdf`):")
+    w("Every optimisation but one keeps the CSV bit-identical. The exception is deliberate (see \"What")
+    w("changed\", part 2): RK4's last stage at (k+1) dt and the mid-point slips and tau_d by the addition")
+    w("theorems move every value by round-off. SHA-256 of the CSVs (`--robot data/wmr.urdf`) and the largest")
+    w("difference of any CSV value from the baseline's (relative to the largest |value| of its column):")
     w("")
-    w("| case | arguments | rows | bytes | sha256 (now) | = baseline |")
-    w("|---|---|---|---|---|---|")
+    w("| case | arguments | rows | bytes | sha256 (now) | = baseline | max difference (relative) |")
+    w("|---|---|---|---|---|---|---|")
     for line in read(os.path.join(res, "bits.txt")).strip().split("\n"):
         p = line.split("|")
         if len(p) < 6:
             continue
-        same = "-" if not p[3] else ("yes" if p[2] == p[3] else "**NO**")
-        w(f"| {p[0]} | `{p[1]}` | {int(p[4]) - 1} + header | {p[5]} | `{p[2][:16]}...` | {same} |")
+        same = "-" if not p[3] else ("yes" if p[2] == p[3] else "no")
+        diff = p[6] if len(p) > 6 and p[6] else "-"
+        w(f"| {p[0]} | `{p[1]}` | {int(p[4]) - 1} + header | {p[5]} | `{p[2][:16]}...` | {same} | {diff} |")
     w("")
     vf = read(os.path.join(res, "verify_format.txt")).strip().split("\n")
     w(f"- Number formatting: `wmr_verify_format`: {vf[-1] if vf else '?'} (format_double / format_float against")
@@ -430,21 +444,26 @@ def main():
     step_now = item_ns(cur.get("BM_ClosedLoop_Asmc1/2000"), "step")
     lf_ns = item_ns(lf, "step")
     slip_times = lf.get("slip_times_per_step") if lf else None
-    w("As long as the results must stay bit-identical, every libm call on a distinct argument has to be")
-    w("made, by the same libm function: that is the floor of a closed-loop step. Per ASMC step:")
+    w("Every libm call on a distinct argument costs ~100 instructions here; the design fixes how many a step")
+    w("needs. Per ASMC step now:")
     w("")
     w("- sin and cos of 4 distinct headings (state x_k and RK4 stages 2-4); the code does 5 (the")
     w("  controller recomputes x_k's heading: sharing it needs a change of the controller interface);")
     w("- sin and cos of the reference (circle: 0.25 t);")
-    w(f"- per distinct slip time, 6 sin/cos pairs and 2 tanh: the stage times t_k, t_k + dt/2, t_k + dt, and "
-      f"(k+1) dt when it differs from t_k + dt in the last bit (a third of the steps): "
-      f"{slip_times:.3f} distinct times per step on average;" if slip_times else
-      "- per distinct slip time, 6 sin/cos pairs and 2 tanh;")
-    w("- tau_d's sin(0.5 t) and cos(0.4 t) are the slip's own sin/cos of the same bits, so they cost nothing now;")
+    w("- 6 sin/cos pairs and 2 tanh for the slips at one new time per step, t_{k+1}: t_k was evaluated as the")
+    w("  last stage of the step before (RK4's last stage is at (k+1) dt, the next step's t_k, bit for bit),")
+    w("  and the mid-point t_k + dt/2 comes from t_k by the addition theorems with no libm call"
+      + (f" ({slip_times:.2f} direct evaluations per step);" if slip_times else ";"))
+    w("- tau_d's sin(0.5 t) and cos(0.4 t) are the slip's own sin/cos of the same bits, so they cost nothing;")
     w("- 8 exp (2 networks x 4 wavelets).")
     w("")
+    w("Before the deliberate change the slips needed 2.33 direct evaluations per step (t_k, t_k + dt/2,")
+    w("t_k + dt, and (k+1) dt when it differs from t_k + dt in the last bit): 8 sin/cos pairs and 2.65 tanh more.")
+    w("Below this count only a different libm would go: our own sin/cos/exp kernels (fewer instructions than")
+    w("glibc's, same results on every platform), not done (see \"Not done\").")
+    w("")
     if lf_ns and step_now:
-        w(f"`BM_LibmFloor_Asmc1` makes exactly these calls on arguments of the same kind: **{fmt_ns(lf_ns)} per step**, "
+        w(f"`BM_LibmFloor_Asmc1` makes these calls on arguments of the same kind: **{fmt_ns(lf_ns)} per step**, "
           f"against {fmt_ns(step_now)} for the whole closed-loop step ({100 * lf_ns / step_now:.0f} %). "
           f"The rest, {fmt_ns(step_now - lf_ns)}, is the arithmetic of the plant (4 RHS evaluations), the two")
         w("networks (forward pass, Jacobian, weight update, projections), the tracking output (twice: controller and")
@@ -456,10 +475,10 @@ def main():
     if c_row and step_now:
         w(f"A CSV run does one step and one row per millisecond of simulated time: {fmt_ns(step_now)} + "
           f"{fmt_ns(c_row)} = {fmt_ns(step_now + c_row)} of CPU per step, {40000 * (step_now + c_row) / 1e6:.0f} ms of "
-          "CPU for the 40 s circle run. On one core that is the floor of this design; run_scenario therefore")
-        w("formats the rows on a helper thread when the process has a second CPU to itself (see \"What changed\"),")
-        w(f"so the wall time approaches max(step, row) x 40,000 = {40000 * max(step_now, c_row) / 1e6:.0f} ms; splitting")
-        w(f"the work evenly would approach (step + row) / 2 x 40,000 = {20000 * (step_now + c_row) / 1e6:.0f} ms.")
+          "CPU for the 40 s circle run. On one core that is the floor of this design; with a second CPU,")
+        w("run_scenario splits the rows between the loop and a helper thread (see \"What changed\"), so the")
+        w(f"wall time approaches (step + row) / 2 x 40,000 = {20000 * (step_now + c_row) / 1e6:.0f} ms plus the "
+          "write(2) calls of 18 MB.")
         w("")
     w(STATIC_TEXT)
     with open(a.out, "w") as f:
@@ -467,7 +486,9 @@ def main():
 
 
 STATIC_TEXT = r"""
-## What changed (all bit-identical)
+## What changed
+
+### Part 1: bit-identical
 
 Measured first with callgrind (`valgrind --tool=callgrind` on `wmr_sim --traj circle --duration 10`):
 57 % of the baseline's instructions were `std::to_chars(double)` (about 560 per number, 24 numbers
@@ -476,7 +497,8 @@ a row), 12 % `sincos`, the rest the plant, the two networks and the tracking out
 | file | change |
 |---|---|
 | `src/wmr/io/csv.cpp` | `format_double` / `format_float` take a fast path (the Schubfach method: one 64x128-bit product, the interval ends by exact addition, round-to-odd comparisons; digits 16 at a time in SSE2 lanes; the result laid out in registers and stored without reloads) for finite normal values below 2^53 (float 2^24) that are not non-integral powers of two; everything else, and any case the fast path cannot decide exactly (an endpoint within 2^-69 of an integer that is not one), goes to `std::to_chars`. The output is byte-for-byte `std::to_chars`' (shortest round trip, shorter of fixed and scientific, ties to fixed), checked by `wmr_verify_format`. `CsvWriter::field` formats straight into its buffer (it reserves `kMaxNumberChars` per field). Build with `-DWMR_CSV_STD_TO_CHARS_ONLY` to use `std::to_chars` alone. |
-| `src/wmr/scenario.cpp` | the CSV row values are handed in chunks of 512 rows to a helper thread that formats them into the writer while the loop runs (4 chunks in rotation, one mutex lock per chunk), when the run writes at least 1,024 rows, the process may run on at least 2 CPUs (its affinity mask) and no other `run_scenario` runs in the process (a batch already fills the cores); otherwise, and if no thread can be started, the rows are formatted in the loop as before. With the second CPU busy with other work the two threads share one CPU and the run is about 7 % slower than formatting in the loop; with it free, the run takes about half the time. The writer is only touched by one thread at a time and every row is written, in order, before `run_scenario` returns: the bytes are the same. The stop hook (SIGINT, `--realtime` pacing) is still polled before every step by the loop itself. |
+| `src/wmr/scenario.cpp` | the CSV row values are handed in chunks of 512 rows to a helper thread that formats them into the writer while the loop runs (4 chunks in rotation, one mutex lock per chunk), when the run writes at least 1,024 rows, the process may run on at least 2 CPUs (its affinity mask) and no other `run_scenario` runs in the process (a batch already fills the cores); otherwise, and if no thread can be started, the rows are formatted in the loop as before. With the second CPU busy with other work the two threads share one CPU and the run is about 7 % slower than formatting in the loop; with it free, the run takes about half the time. A row costs more than a step, so the helper alone would be the bottleneck (max(step, row) x 40,000): when it already has a filled chunk waiting, the loop formats the chunk it just filled itself, into memory (a `CsvWriter` over a string), and the helper writes those bytes in their turn; the work splits about evenly and the run approaches (step + row) / 2 x 40,000. The writer is only touched by one thread at a time and every row is written, in order, before `run_scenario` returns: the bytes are the same (ctest: the CSV of runs with 2 CPUs against the same runs pinned to one). The stop hook (SIGINT, `--realtime` pacing) is still polled before every step by the loop itself. |
+| `src/wmr/io/csv.hpp` | `CsvWriter(std::string&)`: the same rows into memory; `rows_formatted_elsewhere()` hands such bytes to the file writer in order. |
 | `include/wmr/plant.hpp` | `SlippingWmr::heading(theta)`: (cos, sin) of the last heading, cached by its bit pattern; used by the measurement, RK4's first stage (same state), `ClosedLoop`'s p_P and true f. `exogenous(t)` lets tau_d reuse the slip profile's sin/cos of arguments with the same bits. |
 | `include/wmr/types.hpp` | `SinCosMemo<Scalar, N>`: sin/cos pairs of one instant, found again by the argument's bit pattern. |
 | `include/wmr/slip.hpp` | `SlipProfile::operator()(t, memo)`: the same evaluation, also recording its 6 sin/cos pairs. |
@@ -494,36 +516,42 @@ operation, and `asmc.hpp` / `srwnn.hpp` are untouched.
 The public API only grew: `SlippingWmr::heading`, the memo overloads of the slip profile and the
 disturbance, the `compute_tracking` overload and `SinCosMemo`; every existing call compiles as before.
 
+### Part 2: a deliberate numerical change (commit `166e25f`)
+
+The profile after part 1 showed the slip profile's libm calls as the largest item left: 14 of the
+20 sincos and all tanh of a step, for 2.33 direct evaluations per step. Two changes remove 1.33 of them:
+
+| file | change |
+|---|---|
+| `include/wmr/rk4.hpp` | `do_step(sys, x, t, dt, t_next)`: the last stage at `t_next`; `do_step(sys, x, t, dt)` is `t_next = t + dt`, bit for bit as before. `ClosedLoop` passes (k+1) dt from its integer step count, which is the next step's t_k exactly (k dt + dt is not, a third of the time), so the next step's first stage and measurement hit the plant's cache. |
+| `include/wmr/slip.hpp`, `disturbance.hpp` | the evaluation split into `phase(t)` (the sin, cos and tanh), `sample(phase)` (arithmetic), and `shift(h)` / `advance(phase, t, shift)`: the phases at t + h from those at t by sin(a+b) = sin a cos b + cos a sin b, cos(a+b) = cos a cos b - sin a sin b, tanh(a+b) = (tanh a + tanh b)/(1 + tanh a tanh b), with no libm call. A repeating window that wraps within the shift is evaluated directly. `operator()(t)` is `sample(phase(t))`, bit for bit as before. |
+| `include/wmr/plant.hpp` | `set_stage_shift(h)`: a time equal to the cached one plus h is reached by `advance()`; `ClosedLoop` sets h = dt/2 (RK4's mid-point), the firmware example too. Off by default: a plant stepped by hand behaves as before. |
+
+What it changes: each mid-point value is within a few ulp of direct evaluation (the arguments w(t + h)
+and wt + wh round differently; tests bound it: slip rates 5e-13, accelerations 5e-12 over 1 h of time),
+and there is no recurrence: every step starts from a direct evaluation, so nothing drifts. Over the
+40 s runs the CSVs move by round-off (table "Results"); every metric of docs/RESULTS.md keeps its printed
+digits. The golden hashes changed once, at this commit.
+
 ## Not done
 
-Bit-identical, but beyond this change:
-
-- Work split between the two threads: the formatting thread is the longer one (about 1.3 us of a
-  row against 1.0 us of a step), so the run takes about max(step, row) x 40,000. Tried and dropped:
-  the loop formatting a growing share of the rows to text itself, the helper passing that text through
-  `CsvWriter::text` - its quoting scan and per-character `put` cost about 230 instructions a field,
-  nearly what formatting costs (+14 % instructions in all), so the helper saved little. With a way
-  to append an already formatted row (a `csv.hpp` change) the split would approach
-  (step + row) / 2 x 40,000, about 47 ms here.
-- The formatter still spends about 310 instructions a number (std::to_chars: 560); most of it is
-  spread over many small steps (no single hot spot is left).
 - Share the heading's cos/sin with the controller: one sincos less per step, but the measurement or
-  the controller interface would have to carry them (`asmc.hpp` is being changed for fault handling).
-- A faster float path: `format_float` is only about as fast as `std::to_chars(float)`.
+  the controller interface would have to carry them.
+- Own sin/cos/exp kernels instead of glibc's (Cody-Waite reduction and minimax polynomials: about a
+  third of glibc's instructions, and the same bits on every platform, newlib included): the only way
+  toward the 2,000-instruction goal, since glibc's calls alone are about 1,900 instructions of a step
+  now; a numerical change of its own, with an accuracy proof per function, left for a later issue.
+- The formatter still spends about 310 instructions a number (std::to_chars: 560); most of it is
+  spread over many small steps (no single hot spot is left). A faster float path: `format_float` is
+  only about as fast as `std::to_chars(float)`.
 - The heading cache costs about 60 instructions per step where nothing hits it (an open-loop plant
-  without slip: 1165 -> 1228 instructions, +4 % time); in the closed loop it saves a sincos and more.
-
-Possible deliberate numerical changes (they change the bits, so they are not done):
-
-- One time base per step: evaluate the last RK4 stage at (k+1) dt instead of t_k + dt (they differ in
-  the last bit a third of the time): 2 instead of 2.33 slip evaluations per step (about -4 % of a step).
-- Slip profile by angle addition: sin/cos of w t_k from those of w t_(k-1) (a rotation) instead of 12
-  libm calls per evaluation: about -30 % of a step, but the values differ in the last bits and drift.
-- Reassociation: the RK4 sum as Boost.Odeint writes it (x + dt/6 k1 + dt/3 k2 + ...), or Eigen
-  expressions evaluated in another order; FMA contraction (`-ffp-contract=fast`) and `-march=native`:
-  faster on some machines, different bits, and machine-dependent results.
-- Not the shortest form (for example `%.17g`): cheaper to print, but the spec requires the shortest
-  round trip.
+  without slip); in the closed loop it saves a sincos and more.
+- Start the disk write-out during the run (`sync_file_range`) so the final `fsync` waits for less:
+  tried, the `fsync` fell from 32 to 20 ms but the run itself slowed by 10-20 ms on this 2-CPU
+  machine (the kernel's write-out competes for the CPUs), so the whole process was no faster.
+- Other numerical changes: the RK4 sum as Boost.Odeint associates it, FMA contraction
+  (`-ffp-contract=fast`) and `-march=native` (machine-dependent results), or a CSV form other than the
+  shortest round trip (for example `%.17g`, which the spec rules out).
 
 ## How to reproduce
 

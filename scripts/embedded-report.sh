@@ -148,8 +148,11 @@ static_stack() {  # root-symbol -> "bytes|library functions reached"
     END { d = depth(root); l = ""; for (f in lib) if (f !~ /^__builtin/) l = l " " f; print d "|" l }'
 }
 ctl_static=$(static_stack _ZN2fw15controller_stepERKN3wmr11MeasurementIfEERKNS0_15TrajectoryPointIfEERNS0_13ControlOutputIfEE)
-plant_static=$(static_stack _ZN2fw10plant_stepEffRKN5Eigen6MatrixIfLi2ELi1ELi0ELi2ELi1EEE)
+plant_static=$(static_stack _ZN2fw10plant_stepEfffRKN5Eigen6MatrixIfLi2ELi1ELi0ELi2ELi1EEE)
 bl_static=$(static_stack _ZN2fw13baseline_stepERKN3wmr11MeasurementIfEERKNS0_15TrajectoryPointIfEERNS0_13ControlOutputIfEE)
+for v in "$ctl_static" "$plant_static" "$bl_static"; do  # a renamed step function: its frame would read 0
+  case $v in 0\|*) echo "embedded-report: a step function was not found in the call graph (renamed?)" >&2; exit 1 ;; esac
+done
 su_frame() { cat "$objdir"/*.su | grep -F "$1" | awk -F'\t' '{ print $2 }' | sort -n | tail -1; }
 
 val() { awk -v k="$1" -v f="$2" '$0 ~ "^" k " " { n = split($0, a, " "); for (i = 1; i < n; i++) if (a[i] == f) { print a[i + 1]; exit } }' "$out"; }

@@ -48,9 +48,9 @@ done
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/wmr-perf.XXXXXX")
 if [ "$keep" -eq 1 ]; then
-  trap 'echo "perf-report: raw results kept in $tmp" >&2' EXIT
+  trap 'rm -f /dev/shm/wmr-perf-h.csv; echo "perf-report: raw results kept in $tmp" >&2' EXIT
 else
-  trap 'rm -rf "$tmp"' EXIT
+  trap 'rm -rf "$tmp"; rm -f /dev/shm/wmr-perf-h.csv' EXIT
 fi
 res="$tmp/results"
 mkdir -p "$res"
@@ -112,7 +112,25 @@ for c in "${cases[@]}"; do
     "$base/wmr_sim" $args --robot "$robot" -o "$tmp/base-$name.csv" 2>/dev/null
     h_base=$(sha256sum "$tmp/base-$name.csv" | cut -c1-64)
   fi
-  echo "$name|$args|$h_cur|$h_base|$(wc -l <"$tmp/cur-$name.csv")|$(stat -c %s "$tmp/cur-$name.csv")" >>"$res/bits.txt"
+  diff=""
+  if [ -n "$h_base" ] && [ "$h_cur" != "$h_base" ]; then  # largest difference of any value, relative to its column
+    diff=$(python3 - "$tmp/cur-$name.csv" "$tmp/base-$name.csv" <<'PY'
+import csv, sys
+a, b = (list(csv.reader(open(f))) for f in sys.argv[1:3])
+if len(a) != len(b) or a[0] != b[0]:
+    print("different layout"); sys.exit()
+worst, where = 0.0, ""
+for j, col in enumerate(a[0]):
+    x = [float(r[j]) for r in a[1:]]; y = [float(r[j]) for r in b[1:]]
+    scale = max(max(abs(v) for v in x), 1e-300)
+    d = max(abs(u - v) for u, v in zip(x, y))
+    if d / scale > worst:
+        worst, where = d / scale, f"{d:.2g} in {col} ({d / scale:.2g})"
+print(where or "0")
+PY
+)
+  fi
+  echo "$name|$args|$h_cur|$h_base|$(wc -l <"$tmp/cur-$name.csv")|$(stat -c %s "$tmp/cur-$name.csv")|$diff" >>"$res/bits.txt"
 done
 
 # ---- wmr_sim wall time (its own "wall" line: the run, without URDF loading and fsync) -------
@@ -139,6 +157,9 @@ if command -v hyperfine >/dev/null; then
   hf=(hyperfine -N -w 2 -r 10 --export-json "$res/hyperfine.json"
       -n current "$cur/wmr_sim --traj circle --robot $robot -o $tmp/h.csv")
   [ -n "$base" ] && hf+=(-n baseline "$base/wmr_sim --traj circle --robot $robot -o $tmp/h.csv")
+  if [ -d /dev/shm ] && [ -w /dev/shm ]; then
+    hf+=(-n "current, output on tmpfs" "$cur/wmr_sim --traj circle --robot $robot -o /dev/shm/wmr-perf-h.csv")
+  fi
   "${hf[@]}" >"$res/hyperfine.txt" 2>&1 || true
 fi
 /usr/bin/time -v "$cur/wmr_sim" --traj circle --robot "$robot" -o "$tmp/t.csv" 2>"$res/time_v.txt" >/dev/null || true

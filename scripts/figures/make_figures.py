@@ -661,20 +661,24 @@ def main():
         out = []
         for ex, title in EXAMPLES:
             pts = ksw[setting][ex]
-            k0, k1 = ks_int[0], ks_int[-1]
-            s = [pts[k]["s10"] for k in ks_int]
-            e = [pts[k]["e10"] for k in ks_int]
+            ks_ok = [k for k in ks_int if pts[k]["row"]["status"] == "ok"]  # a diverged run has no steady state
+            dropped = [k for k in ks_int if k not in ks_ok]
+            if len(ks_ok) < 2:
+                continue
+            k0, k1 = ks_ok[0], ks_ok[-1]
+            s = [pts[k]["s10"] for k in ks_ok]
+            e = [pts[k]["e10"] for k in ks_ok]
             mono_s = all(s[i + 1] < s[i] for i in range(len(s) - 1))
             mono_e = all(e[i + 1] < e[i] for i in range(len(e) - 1))
-            slope = np.polyfit(np.log(ks_int), np.log(s), 1)[0]
-            out.append({
+            slope = np.polyfit(np.log(ks_ok), np.log(s), 1)[0]
+            out.append({"dropped": dropped,
                 "ex": ex, "title": title, "k0": k0, "k1": k1, "s0": s[0], "s1": s[-1], "e0": e[0], "e1": e[-1],
                 "mono_s": mono_s, "mono_e": mono_e, "slope": slope,
                 "pk0": pts[k0]["row"]["max_torque#"], "pk1": pts[k1]["row"]["max_torque#"],
                 "pa0": pts[k0]["row"]["max_torque_after#"], "pa1": pts[k1]["row"]["max_torque_after#"],
                 "ma0": pts[k0]["row"]["max_error_after#"], "ma1": pts[k1]["row"]["max_error_after#"],
                 "E0": pts[k0]["row"]["energy#"], "E1": pts[k1]["row"]["energy#"],
-                "emin_k": ks_int[int(np.argmin(e))], "emin": min(e)})
+                "emin_k": ks_ok[int(np.argmin(e))], "emin": min(e)})
         return out
 
     kc = k_claims("paper")
@@ -684,12 +688,14 @@ def main():
         lines = []
         for c in claims:
             lines.append(
-                "- %s, %s: raising K from %s to %s (%.0f×) changes the steady |s| (mean over the last 10 s) from "
+                "- %s, %s%s: raising K from %s to %s (%.0f×) changes the steady |s| (mean over the last 10 s) from "
                 "%s to %s mm/s (%s; log-log slope %.2f, where the bound (39) on |s| would give −1) and the steady "
                 "|e| from %s to %s mm (%s; smallest, %s mm, at K = %s). Max |e| after 5 s goes from %s to %s mm. The "
                 "peak torque goes from %s to %s N m (%.1f×), the torque after the first second from %s to %s N m, "
                 "the control energy from %s to %s N² m² s."
-                % (c["title"], setting_label, c["k0"], c["k1"], c["k1"] / c["k0"], mm(c["s0"]), mm(c["s1"]),
+                % (c["title"], setting_label,
+                   (" (K = %s diverged: left out)" % ", ".join(str(k) for k in c["dropped"])) if c["dropped"] else "",
+                   c["k0"], c["k1"], c["k1"] / c["k0"], mm(c["s0"]), mm(c["s1"]),
                    "monotonically" if c["mono_s"] else "not monotonically", c["slope"], mm(c["e0"]), mm(c["e1"]),
                    "monotonically" if c["mono_e"] else "not monotonically", mm(c["emin"]), c["emin_k"],
                    mm(c["ma0"]), mm(c["ma1"]), g3(c["pk0"]), g3(c["pk1"]), c["pk1"] / c["pk0"], g3(c["pa0"]),
