@@ -18,8 +18,8 @@
 #   --out FILE       default docs/PERFORMANCE.md
 #   --keep           keep the temporary directory (raw results) and say where
 #
-# Needs: cmake, g++, libbenchmark-dev, libboost-dev, valgrind, python3, git
-# (for the baseline); hyperfine is used when installed. Builds with -j2 only:
+# Needs (installed through scripts/install-deps.sh when missing): cmake, g++,
+# libbenchmark-dev, libboost-dev, valgrind, python3, hyperfine, git (for the baseline). Builds with -j2 only:
 # the machine is shared. Takes about 10 minutes with the baseline.
 set -euo pipefail
 
@@ -42,6 +42,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 
+"$(dirname "$0")/install-deps.sh" libbenchmark-dev libboost-dev valgrind python3 hyperfine git
 for tool in cmake valgrind callgrind_annotate python3 sha256sum; do
   command -v "$tool" >/dev/null || { echo "perf-report: '$tool' not found" >&2; exit 2; }
 done
