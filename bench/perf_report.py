@@ -363,6 +363,11 @@ def main():
     w("there), while odeint's layers keep it out of line; in `ClosedLoop` the plant is not inlined either.")
     w("The state after 40,000 steps agrees to round-off (see above): only the final weighted sum is")
     w("associated differently (odeint: x + dt/6 k1 + dt/3 k2 + dt/3 k3 + dt/6 k4).")
+    w("In time the slipping plant comes out even although odeint's loop executes a quarter more")
+    w("instructions (callgrind, above): what it does again is the slips at (k+1) dt where t_k + dt missed")
+    w("the cache, work that does not depend on the state, so the out-of-order core runs it beside the")
+    w("state's chain of dependent RHS evaluations, which sets the time. The noise floor of these rows:")
+    w("in the baseline column `BM_Rk4_Ours` and `BM_Rk4_Ours_OdeintCalls` are the same code.")
     w("")
 
     # ---- scaling
@@ -539,7 +544,7 @@ digits. The golden hashes changed once, at this commit.
   the controller interface would have to carry them.
 - Own sin/cos/exp kernels instead of glibc's (Cody-Waite reduction and minimax polynomials: about a
   third of glibc's instructions, and the same bits on every platform, newlib included): the only way
-  toward the 2,000-instruction goal, since glibc's calls alone are about 1,900 instructions of a step
+  toward the 2,000-instruction goal, since glibc's calls alone are about 1,800 instructions of a step
   now; a numerical change of its own, with an accuracy proof per function, left for a later issue.
 - The formatter still spends about 310 instructions a number (std::to_chars: 560); most of it is
   spread over many small steps (no single hot spot is left). A faster float path: `format_float` is
