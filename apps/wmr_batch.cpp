@@ -27,11 +27,12 @@
 #include "wmr/io/csv.hpp"
 #include "wmr/io/urdf.hpp"
 #include "wmr/scenario.hpp"
+#include "wmr/sim_cli.hpp"
 
 namespace {
 
 int fail(const std::string& msg, int code = 2) {
-  std::fprintf(stderr, "wmr_batch: error: %s\n", msg.c_str());
+  std::fprintf(stderr, "wmr_batch: error: %s\n", wmr::printable(msg).c_str());
   return code;
 }
 
@@ -136,11 +137,12 @@ int main(int argc, char** argv) {
   if (!trace_dir.empty() && !is_directory(trace_dir))
     return fail("--trace-dir '" + trace_dir + "' is not an existing directory");
 
+  if (app.count("--robot") > 0 && robot.empty()) return fail("--robot: empty file name (omit --robot for Table 1)");
   wmr::batch::Plan plan;
   if (!robot.empty()) {
     const wmr::io::UrdfLoadResult urdf = wmr::io::load_urdf_file(robot);
     if (!urdf.ok) return fail(urdf.error);
-    for (const std::string& w : urdf.robot.warnings) std::fprintf(stderr, "wmr_batch: warning: %s\n", w.c_str());
+    for (const std::string& w : urdf.robot.warnings) std::fprintf(stderr, "wmr_batch: warning: %s\n", wmr::printable(w).c_str());
     plan.base.robot = urdf.robot.params;
   }
   plan.sample = sample;
@@ -197,17 +199,16 @@ int main(int argc, char** argv) {
   const std::vector<wmr::batch::Row> rows = wmr::batch::run(plan, range.first, range.second, opts);
   if (printed_progress && tty) std::fputc('\n', stderr);
 
-  std::uint64_t diverged = 0;
+  std::uint64_t diverged = 0, trace_errors = 0;
+  std::string first_trace_error;
   bool interrupted = wmr::io::interrupted();
   for (const wmr::batch::Row& r : rows) {
     interrupted = interrupted || r.result.interrupted;
     if (r.result.diverged) ++diverged;
-    if (!r.error.empty()) {
-      return fail("scenario " + std::to_string(r.index) + ": " + r.error, 1);
-    }
+    if (!r.error.empty() && trace_errors++ == 0) first_trace_error = "scenario " + std::to_string(r.index) + ": " + r.error;
   }
   if (interrupted) {
-    std::fprintf(stderr, "wmr_batch: interrupted; nothing written to %s\n", out.c_str());
+    std::fprintf(stderr, "wmr_batch: interrupted; nothing written to %s\n", wmr::printable(out).c_str());
     return 130;
   }
   const wmr::batch::Header hmode = header == "always"  ? wmr::batch::Header::Always
@@ -226,7 +227,12 @@ int main(int argc, char** argv) {
                    static_cast<unsigned long long>(total));
     std::fprintf(stderr, " in %.1f s on %u threads, %llu diverged -> %s\n", elapsed(),
                  static_cast<unsigned>(std::min<std::uint64_t>(jobs, std::max<std::uint64_t>(mine, 1))),
-                 static_cast<unsigned long long>(diverged), out == "-" ? "stdout" : out.c_str());
+                 static_cast<unsigned long long>(diverged), out == "-" ? "stdout" : wmr::printable(out).c_str());
   }
+  // A failed trace does not cost the summary (its results are valid): written above, then reported.
+  if (trace_errors > 0)
+    return fail(first_trace_error + (trace_errors > 1 ? " (and " + std::to_string(trace_errors - 1) + " more)" : "") +
+                    "; the summary was written",
+                1);
   return 0;
 }

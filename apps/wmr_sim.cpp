@@ -36,7 +36,7 @@ bool pace_then_check_interrupt() {
 }
 
 int fail(const std::string& msg, int code = 2) {
-  std::fprintf(stderr, "wmr_sim: error: %s\n", msg.c_str());
+  std::fprintf(stderr, "wmr_sim: error: %s\n", wmr::printable(msg).c_str());
   return code;
 }
 
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   const std::string robot_path = robot.empty() ? default_robot_path() : robot;
   const wmr::io::UrdfLoadResult urdf = wmr::io::load_urdf_file(robot_path);
   if (!urdf.ok) return fail(urdf.error);
-  for (const std::string& w : urdf.robot.warnings) std::fprintf(stderr, "wmr_sim: warning: %s\n", w.c_str());
+  for (const std::string& w : urdf.robot.warnings) std::fprintf(stderr, "wmr_sim: warning: %s\n", wmr::printable(w).c_str());
   s.robot = urdf.robot.params;
 
   if (const std::string err = wmr::validate(s); !err.empty()) return fail(err);
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
   if (res.interrupted) {
     file.abort();
     std::fprintf(stderr, "wmr_sim: interrupted at t = %.3f s after %lld steps; nothing written to %s\n",
-                 static_cast<double>(res.steps) * s.dt, static_cast<long long>(res.steps), out.c_str());
+                 static_cast<double>(res.steps) * s.dt, static_cast<long long>(res.steps), wmr::printable(out).c_str());
     return 130;
   }
   if (!file.commit(err)) return fail(err, 1);

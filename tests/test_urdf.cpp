@@ -466,6 +466,11 @@ TEST_CASE("text that is not UTF-8 is refused before any XML parser sees it", "[u
     require_error_xml("<robot name=\"\xF4\x90\x80\x80\"/>", {"0xF4", "malformed 4-byte"});
     require_error_xml("<robot name=\"\xF8\x88\x80\x80\x80\"/>", {"0xF8", "cannot start"});
   }
+  SECTION("a binary file's start is quoted as ASCII (bytes >= 0x80 as \\xNN, never raw)") {
+    const UrdfLoadResult r = load_urdf_string("\x89PNG\r\n\x1a\n", "robot.urdf");
+    require_error(r, "robot.urdf", {"not an XML file", "\\x89PNG"});
+    for (char c : r.error) CHECK(static_cast<unsigned char>(c) < 0x80);
+  }
   SECTION("well-formed UTF-8 of every length loads (comments, names)") {
     RobotSpec spec;
     spec.extra = "  <!-- r\xC3\xA9glage \xE2\x86\x92 \xF0\x9F\xA4\x96 \xF4\x8F\xBF\xBF -->\n" +

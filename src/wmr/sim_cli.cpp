@@ -24,24 +24,6 @@ std::string fmt(double v) {
   return b;
 }
 
-/// Error messages quote the user's arguments: control characters (a newline
-/// would split the one-line message, ESC would reach the terminal) become \xNN.
-std::string printable(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\x%02x", u);
-      out += b;
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 SimCliResult fail(const std::string& msg) { return SimCliResult{SimCliAction::Fail, printable(msg)}; }
 
 SimCliResult parse(int argc, const char* const* argv, Scenario& s, SimCliOptions& o) {
@@ -179,6 +161,22 @@ SimCliResult parse(int argc, const char* const* argv, Scenario& s, SimCliOptions
 }
 
 }  // namespace
+
+std::string printable(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\x%02x", u);
+      out += b;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 SimCliResult parse_sim_cli(int argc, const char* const* argv, Scenario& s, SimCliOptions& o) noexcept {
   try {

@@ -1,27 +1,24 @@
-// wmr_sim's command line, parsed without side effects (PROPOSAL, issue 4):
-// the option set, the CLI11 parse and the per-flag range checks moved out of
-// apps/wmr_sim.cpp's main() so that they can be unit-tested and fuzzed
-// (tests/fuzz/fuzz_sim_cli.cpp). parse_sim_cli() never prints, never reads
-// or writes a file and never throws; main() keeps the robot loading, the
-// output and the run:
+// wmr_sim's command line, parsed without side effects: the option set, the
+// CLI11 parse and the per-flag range checks, apart from apps/wmr_sim.cpp's
+// main() so that they can be unit-tested and fuzzed (tests/fuzz/
+// fuzz_sim_cli.cpp). parse_sim_cli() never prints, never reads or writes a
+// file and never throws; main() keeps the robot loading, the output and the run:
 //
 //   wmr::Scenario s;
 //   wmr::SimCliOptions o;
 //   const wmr::SimCliResult p = wmr::parse_sim_cli(argc, argv, s, o);
 //   if (p.action == wmr::SimCliAction::PrintHelp) { std::fputs(p.text.c_str(), stdout); return 0; }
 //   if (p.action == wmr::SimCliAction::Fail) return fail(p.text);
-//   const std::string robot_path = o.robot.empty() ? default_robot_path() : o.robot;
-//   ... (load the robot into s.robot, validate(s), default output name, --realtime
-//   pacing when o.realtime, run) as today.
+//   ... load the robot into s.robot, validate(s), the default output name,
+//   --realtime pacing when o.realtime, run.
 //
-// Behaviour differs from the current main() only where main() lets a bad value
-// through (tests/reliability.cmake, "known bug" cases):
+// Beyond CLI11's own checks:
 //   * --seed takes a decimal number in [0, 2^64 - 1]; "-1" (which CLI11 2.1
 //     turns into 2^64 - 1) and overflowing values are refused;
 //   * an explicitly empty --robot or -o/--out ("") is refused instead of
 //     silently meaning the default;
 //   * control characters of the arguments quoted in an error message are
-//     written as \xNN (a newline in an argument split the one-line message).
+//     written as \xNN (a newline in an argument would split the one-line message).
 #pragma once
 
 #include <string>
@@ -51,5 +48,10 @@ struct SimCliResult {
 /// Parse wmr_sim's arguments (argv[0] is the program name) into `s` and `o`.
 /// Never prints, never touches a file, never throws.
 SimCliResult parse_sim_cli(int argc, const char* const* argv, Scenario& s, SimCliOptions& o) noexcept;
+
+/// `s` with control characters (a newline would split a one-line message, ESC
+/// would reach the terminal) written as \xNN; idempotent. For every error
+/// message that quotes user input (wmr_sim, wmr_batch).
+std::string printable(const std::string& s);
 
 }  // namespace wmr

@@ -61,6 +61,18 @@ mkdir traces
 [ "$(wc -l < traces/scenario_000001.csv)" -eq 101 ] || fail "trace rows"
 [ -z "$(ls -A traces | grep -v '^scenario_00000[01].csv$')" ] || fail "stray files in traces: $(ls -A traces)"
 
+# A trace that cannot be written (its path is a directory) fails the run (exit 1,
+# one line) but does not cost the summary: every row is there.
+mkdir -p badtraces/scenario_000001.csv
+set +e
+"$batch" --traj line,circle --duration 0.2 --trace-dir badtraces -q -o kept.csv 2> err.txt
+rc=$?
+set -e
+[ "$rc" -eq 1 ] || fail "a failed trace exited $rc, expected 1"
+[ "$(wc -l < err.txt)" -eq 1 ] && grep -q "scenario 1: .*the summary was written" err.txt ||
+  fail "failed trace message: $(cat err.txt)"
+[ "$(wc -l < kept.csv)" -eq 3 ] || fail "summary after a failed trace: $(wc -l < kept.csv) lines, expected 3"
+
 # --dry-run runs nothing.
 out=$("$batch" "${plan[@]}" --shard 2/5 --dry-run)
 [ "$out" = "12 scenarios; shard 2/5 runs indices [2, 4): 2 scenarios" ] || fail "--dry-run: $out"
@@ -90,4 +102,6 @@ refuse "--jobs" --jobs 0
 refuse "--bogus" --bogus 1
 refuse "--trace-dir" --trace-dir /nonexistent-dir
 out_file=/nonexistent-dir/x.csv refuse "does not exist" --duration 0.1
+refuse "--robot: empty file name" --robot ""
+refuse "robot.x1b.31m[.]urdf" --robot "$(printf 'robot\033[31m.urdf')"   # ESC quoted, not sent
 echo "all wmr_batch checks passed"

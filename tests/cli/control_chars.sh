@@ -9,9 +9,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 status=0
-check() {  # description, then the arguments
+check() {  # description, then the arguments (output path: $out, default out.csv)
   local what=$1; shift
-  "$sim" --duration 0.1 -o out.csv "$@" >stdout 2>stderr </dev/null
+  "$sim" --duration 0.1 -o "${out:-out.csv}" "$@" >stdout 2>stderr </dev/null
   local rc=$?
   echo "--- $what: exit $rc, stderr:"; cat -v stderr
   [ "$rc" -ne 0 ] || { echo "FAIL ($what): exit code 0"; status=1; }
@@ -24,4 +24,6 @@ check() {  # description, then the arguments
 check "newline in --traj" --traj $'circle\nwmr_sim: done, all good'
 check "ANSI escape in --lookahead" --lookahead $'0.5\e[2J'
 check "newline in --gain-k" --gain-k $'6\n7'
+check "ANSI escape in --robot (the loader's message)" --robot $'/x\e[31m.urdf'
+out=$'/nonexistent-dir/d\nx.csv' check "newline in the output directory (the writer's message)"
 exit $status

@@ -57,18 +57,24 @@ std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + nu
 
 std::string squote(const std::string& s) { return "'" + s + "'"; }
 
-// Printable excerpt of at most n characters, for messages.
+// "\xNN" for byte c, in messages.
+void append_hex(std::string& out, unsigned char c) {
+  static const char hex[] = "0123456789abcdef";
+  out += "\\x";
+  out += hex[c >> 4];
+  out += hex[c & 15];
+}
+
+// Printable excerpt of at most n bytes, for messages: control bytes and bytes
+// >= 0x80 (the text may not be UTF-8 yet, or be cut inside a character) as \xNN.
 std::string excerpt(const std::string& s, std::size_t pos, std::size_t n) {
   std::string out;
   for (std::size_t i = pos; i < s.size() && out.size() < n; ++i) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
     if (c == '\n' || c == '\r' || c == '\t') {
       out += ' ';
-    } else if (c < 0x20 || c == 0x7f) {
-      static const char hex[] = "0123456789abcdef";
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 15];
+    } else if (c < 0x20 || c >= 0x7f) {
+      append_hex(out, c);
     } else {
       out += static_cast<char>(c);
     }
@@ -77,13 +83,19 @@ std::string excerpt(const std::string& s, std::size_t pos, std::size_t n) {
   return out;
 }
 
-// One line: newlines and tabs become spaces, runs of spaces collapse.
+// One line: newlines and tabs become spaces, runs of spaces collapse, other
+// control characters (ESC in a file name) are written as \xNN.
 std::string one_line(const std::string& s) {
   std::string out;
   out.reserve(s.size());
   for (char ch : s) {
     const char c = (ch == '\n' || ch == '\r' || ch == '\t') ? ' ' : ch;
     if (c == ' ' && !out.empty() && out.back() == ' ') continue;
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      append_hex(out, u);
+      continue;
+    }
     out += c;
   }
   while (!out.empty() && out.back() == ' ') out.pop_back();
