@@ -138,8 +138,7 @@ class RowPipeline {
     }
   }
 
-  /// Write the remaining rows, stop and join the helper; rethrows what the
-  /// helper threw. Idempotent.
+  /// Write the remaining rows, stop and join the helper. Idempotent.
   void finish() {
     if (!helper_.joinable()) return;
     if (fill_ > 0) hand_over(cur_, fill_);
@@ -150,7 +149,6 @@ class RowPipeline {
     }
     full_cv_.notify_one();
     helper_.join();
-    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
   }
 
  private:
@@ -163,17 +161,14 @@ class RowPipeline {
   /// The helper has a filled chunk queued besides the one it is working on.
   bool helper_behind() {
     std::lock_guard<std::mutex> lock(m_);
-    return n_full_ > 0 && !error_;
+    return n_full_ > 0;
   }
 
-  /// Format a chunk on this thread, into its byte buffer.
+  /// Format a chunk on this thread, into its byte buffer (then not empty).
   void format_here(std::size_t chunk, std::size_t rows) {
-    std::string& b = bytes_[chunk];
-    b.clear();
-    io::CsvWriter mem(b);
+    io::CsvWriter mem(bytes_[chunk]);
     for (std::size_t i = 0; i < rows; ++i) chunks_[chunk][i].write(mem);
     mem.flush();
-    formatted_[chunk] = true;
   }
 
   void hand_over(std::size_t chunk, std::size_t rows) {
@@ -185,36 +180,31 @@ class RowPipeline {
     full_cv_.notify_one();
   }
 
+  /// Nothing here throws: a write error is kept by the AtomicOutput and
+  /// reported by its commit().
   void consume() noexcept {
-    try {
-      for (;;) {
-        Full job;
-        {
-          std::unique_lock<std::mutex> lock(m_);
-          full_cv_.wait(lock, [this] { return n_full_ > 0 || done_; });
-          if (n_full_ == 0) return;  // done and drained
-          job = full_[full_head_];
-          full_head_ = (full_head_ + 1) % kChunks;
-          --n_full_;
-        }
-        if (formatted_[job.chunk]) {  // formatted by the loop (the chunk is ours until handed back)
-          csv_.rows_formatted_elsewhere(bytes_[job.chunk], job.rows);
-          formatted_[job.chunk] = false;
-        } else {
-          for (std::size_t i = 0; i < job.rows; ++i) chunks_[job.chunk][i].write(csv_);
-        }
-        {
-          std::lock_guard<std::mutex> lock(m_);
-          free_[n_free_++] = job.chunk;
-        }
-        free_cv_.notify_one();
+    for (;;) {
+      Full job;
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        full_cv_.wait(lock, [this] { return n_full_ > 0 || done_; });
+        if (n_full_ == 0) return;  // done and drained
+        job = full_[full_head_];
+        full_head_ = (full_head_ + 1) % kChunks;
+        --n_full_;
       }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(m_);
-      error_ = std::current_exception();
-      n_free_ = kChunks;  // never block the loop again: later rows are dropped
-      for (std::size_t i = 0; i < kChunks; ++i) free_[i] = i;
-      free_cv_.notify_all();
+      std::string& bytes = bytes_[job.chunk];  // the chunk is ours until handed back
+      if (!bytes.empty()) {                     // formatted by the loop
+        csv_.rows_formatted_elsewhere(bytes, job.rows);
+        bytes.clear();
+      } else {
+        for (std::size_t i = 0; i < job.rows; ++i) chunks_[job.chunk][i].write(csv_);
+      }
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        free_[n_free_++] = job.chunk;
+      }
+      free_cv_.notify_one();
     }
   }
 
@@ -226,8 +216,7 @@ class RowPipeline {
 
   io::CsvWriter& csv_;
   std::vector<std::vector<RowValues<Scalar>>> chunks_;
-  std::vector<std::string> bytes_;  // a chunk formatted by the loop (format_here)
-  bool formatted_[kChunks]{};
+  std::vector<std::string> bytes_;  // a chunk formatted by the loop (format_here), else empty
   std::mutex m_;
   std::condition_variable full_cv_, free_cv_;
   std::size_t free_[kChunks]{};
@@ -236,7 +225,6 @@ class RowPipeline {
   std::size_t full_head_ = 0, n_full_ = 0;
   bool done_ = false;
   std::size_t cur_ = 0, fill_ = 0;
-  std::exception_ptr error_;
   std::thread helper_;
 };
 

@@ -864,22 +864,21 @@ void AtomicOutput::abort() noexcept {
 
 CsvWriter::~CsvWriter() { flush(); }
 
+void CsvWriter::emit(const char* p, std::size_t n) {
+    if (sink_ != nullptr)
+        sink_->append(p, n);
+    else
+        out_->write(p, n);
+}
+
 void CsvWriter::flush() {
-    if (len_ > 0) {
-        if (sink_ != nullptr)
-            sink_->append(buf_, len_);
-        else
-            out_->write(buf_, len_);
-    }
+    if (len_ > 0) emit(buf_, len_);
     len_ = 0;
 }
 
 void CsvWriter::rows_formatted_elsewhere(std::string_view bytes, std::size_t rows) {
     flush();
-    if (sink_ != nullptr)
-        sink_->append(bytes.data(), bytes.size());
-    else
-        out_->write(bytes.data(), bytes.size());
+    emit(bytes.data(), bytes.size());
     rows_ += rows;
 }
 

@@ -171,6 +171,7 @@ public:
 private:
     static constexpr std::size_t kCap = 4096;
     char* begin_field();
+    void emit(const char* p, std::size_t n);  // to the sink or the output
     void put(const char* p, std::size_t n);
     void put(char c);
 
