@@ -277,7 +277,6 @@ void BM_LibmFloor_Asmc1(benchmark::State& st) {
   const std::int64_t n = st.range(0);
   const double w[6] = {0.5, 1.5, 0.4, 1.2, 0.3, 0.8};
   double acc = 0;
-  std::int64_t slip_times = 0;
   for (auto _ : st) {
     for (std::int64_t k = 0; k < n; ++k) {
       const double t = static_cast<double>(k) * kDt, t1 = static_cast<double>(k + 1) * kDt;
@@ -289,7 +288,6 @@ void BM_LibmFloor_Asmc1(benchmark::State& st) {
       acc += std::sin(0.25 * t) + std::cos(0.25 * t);
       for (double wi : w) acc += std::sin(wi * t1) + std::cos(wi * t1);
       acc += std::tanh((t1 - 5.0) * 2.0) - std::tanh((t1 - 15.0) * 2.0);
-      slip_times += 1;
       for (int i = 0; i < 8; ++i) {
         const double z = 0.3 + 1e-3 * i + 1e-6 * static_cast<double>(k);
         acc += std::exp(-0.5 * z * z);
@@ -298,8 +296,6 @@ void BM_LibmFloor_Asmc1(benchmark::State& st) {
   }
   benchmark::DoNotOptimize(acc);
   st.counters["step"] = per_item(static_cast<double>(n));
-  st.counters["slip_times_per_step"] =
-      static_cast<double>(slip_times) / (static_cast<double>(n) * static_cast<double>(st.iterations()));
 }
 BENCHMARK(BM_LibmFloor_Asmc1)->Arg(40000);
 

@@ -448,7 +448,6 @@ def main():
     lf = cur.get("BM_LibmFloor_Asmc1/40000")
     step_now = item_ns(cur.get("BM_ClosedLoop_Asmc1/2000"), "step")
     lf_ns = item_ns(lf, "step")
-    slip_times = lf.get("slip_times_per_step") if lf else None
     w("Every libm call on a distinct argument costs ~100 instructions here; the design fixes how many a step")
     w("needs. Per ASMC step now:")
     w("")
@@ -457,8 +456,7 @@ def main():
     w("- sin and cos of the reference (circle: 0.25 t);")
     w("- 6 sin/cos pairs and 2 tanh for the slips at one new time per step, t_{k+1}: t_k was evaluated as the")
     w("  last stage of the step before (RK4's last stage is at (k+1) dt, the next step's t_k, bit for bit),")
-    w("  and the mid-point t_k + dt/2 comes from t_k by the addition theorems with no libm call"
-      + (f" ({slip_times:.2f} direct evaluations per step);" if slip_times else ";"))
+    w("  and the mid-point t_k + dt/2 comes from t_k by the addition theorems with no libm call;")
     w("- tau_d's sin(0.5 t) and cos(0.4 t) are the slip's own sin/cos of the same bits, so they cost nothing;")
     w("- 8 exp (2 networks x 4 wavelets).")
     w("")

@@ -187,7 +187,7 @@ Counter self-check: $(awk '/^counter:/ { sub(/^counter: /, ""); print; exit }' "
 | its stack under 512 B | $ctl_stack B measured (painted stack, every 10th step); static $(echo "$ctl_static" | cut -d'|' -f1) B own frames + libm | $(ok "$ctl_stack" 512) |
 | controller's and plant's code under 16 KB | $(kb "$code_both") ($(kb "$code_ctl") controller + $(kb "$code_plant") plant, their own objects: flash incl. constants); with every libm/libc/libgcc member either pulls in, $(kb "$code_both_libs") | $(ok "$code_both" 16384) |
 | zero heap | $heap | met |
-| (robustness) the same step with an unwrapped heading of 12,566 rad (2,000 turns) | $ctl_far instructions, $ctl_far_stack B stack: newlib's long argument reduction in sinf/cosf (see "The heading") | $(ok "$ctl_far" 3000) / $(ok "$ctl_far_stack" 512) |
+| (robustness) the same step with an unwrapped heading of 12,566 rad (2,000 turns) | $ctl_far instructions, $ctl_far_stack B stack: the core's wmr::wrap_heading keeps sinf/cosf off newlib's long argument reduction (see "The heading") | $(ok "$ctl_far" 3000) / $(ok "$ctl_far_stack" 512) |
 
 **Flash and RAM** (\`arm-none-eabi-size\`: text $text, data $data, bss $bss; flash = text + data = $((text + data)) B,
 RAM = data + bss = $((data + bss)) B of which $stack_reserved B is the reserved main stack)

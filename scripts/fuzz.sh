@@ -12,6 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
+scripts/install-deps.sh clang-14 libclang-rt-14-dev
 secs=${1:-${FUZZ_SECONDS:-60}}
 seed=${FUZZ_SEED:-1}
 cmake --preset fuzz

@@ -42,7 +42,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-"$(dirname "$0")/install-deps.sh" libbenchmark-dev libboost-dev valgrind python3 hyperfine git
+"$(dirname "$0")/install-deps.sh" libbenchmark-dev libboost-dev valgrind python3 hyperfine git time
 for tool in cmake valgrind callgrind_annotate python3 sha256sum; do
   command -v "$tool" >/dev/null || { echo "perf-report: '$tool' not found" >&2; exit 2; }
 done
@@ -161,13 +161,13 @@ if command -v hyperfine >/dev/null; then
   if [ -d /dev/shm ] && [ -w /dev/shm ]; then
     hf+=(-n "current, output on tmpfs" "$cur/wmr_sim --traj circle --robot $robot -o /dev/shm/wmr-perf-h.csv")
   fi
-  "${hf[@]}" >"$res/hyperfine.txt" 2>&1 || true
+  "${hf[@]}" >"$res/hyperfine.txt" 2>&1 || { cat "$res/hyperfine.txt" >&2; exit 1; }
 fi
-/usr/bin/time -v "$cur/wmr_sim" --traj circle --robot "$robot" -o "$tmp/t.csv" 2>"$res/time_v.txt" >/dev/null || true
+/usr/bin/time -v "$cur/wmr_sim" --traj circle --robot "$robot" -o "$tmp/t.csv" 2>"$res/time_v.txt" >/dev/null
 # The batch runner's use of the cores: 40 scenarios of 40 s on all CPUs
 # (elapsed, user, system seconds and CPU percent of the whole process).
 /usr/bin/time -f "%e %U %S %P" "$cur/wmr_batch" --traj line,circle --seed 1..20 -o "$tmp/b.csv" \
-  2>&1 >/dev/null | tail -n 1 >"$res/batch_time.txt" || true
+  2>&1 >/dev/null | tail -n 1 >"$res/batch_time.txt"
 nproc >>"$res/batch_time.txt"
 
 # ---- Google Benchmark ------------------------------------------------------------------------

@@ -18,6 +18,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
+scripts/install-deps.sh valgrind
 cmake --preset release
 cmake --build --preset release
 bin=$root/build-rel/bin

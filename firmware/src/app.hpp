@@ -27,11 +27,10 @@ using Reference = wmr::TrajectoryPoint<Scalar>;
 using Output = wmr::ControlOutput<Scalar>;
 using Vec2 = wmr::Vector2<Scalar>;
 
-/// The heading as a localisation or IMU reports it: wrapped into [-pi, pi].
-/// The control law uses it only through cos/sin, and newlib's float sinf/cosf
-/// are short only for |x| up to ~201 rad: an unwrapped heading (a robot that
-/// has turned 32 times) costs the controller step ~4000 more instructions and
-/// ~450 B more stack (docs/EMBEDDED.md). Unchanged, bit for bit, inside the range.
+/// The heading sensor model: a localisation or IMU reports the heading wrapped
+/// into [-pi, pi] (unchanged, bit for bit, inside the range). Not the core's
+/// wmr::wrap_heading, which only folds headings beyond 16 turns (a caller that
+/// reports them unwrapped) so that newlib's sinf/cosf stay short.
 inline Scalar wrap_heading(Scalar th) noexcept {
   const Scalar pi = Scalar(3.14159265358979323846);
   if (th >= -pi && th <= pi) return th;

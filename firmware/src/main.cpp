@@ -212,7 +212,8 @@ int main() {
 
   // After the run: one more controller step with the heading 2000 turns on
   // (12566 rad, as a robot that has circled for hours reports it unwrapped).
-  // sin/cos then take newlib's long argument reduction: its cost and stack.
+  // The core brings it back to [-pi, pi] (wmr::wrap_heading) before sin/cos,
+  // which would otherwise take newlib's long argument reduction: its cost and stack.
   Cost cost_far;
   std::uint32_t stack_far = 0;
   if (fw::has_counter()) {

@@ -31,8 +31,8 @@ void plant_step(Scalar t, Scalar dt, Scalar t_next, const wmr::ControlVector<Sca
 }
 
 Vec2 plant_tracked_point(Scalar C) noexcept {
-  const Scalar th = state[wmr::state::kTheta];
-  return Vec2(state[wmr::state::kX] + C * std::cos(th), state[wmr::state::kY] + C * std::sin(th));
+  const Vec2 cs = plant.heading(state[wmr::state::kTheta]);  // cached: plant_measure computed it
+  return Vec2(state[wmr::state::kX] + C * cs[0], state[wmr::state::kY] + C * cs[1]);
 }
 
 bool plant_state_finite() noexcept { return state.allFinite(); }
