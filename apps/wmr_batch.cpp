@@ -23,6 +23,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "wmr/cli_numbers.hpp"
+
 #include "wmr/batch.hpp"
 #include "wmr/io/csv.hpp"
 #include "wmr/io/urdf.hpp"
@@ -102,16 +104,24 @@ int main(int argc, char** argv) {
   bool dry_run = false, quiet = false;
 
   app.add_option("-o,--out", out, "summary CSV file ('-' for stdout)")->capture_default_str();
-  app.add_option("--sample", sample, "draw N random scenarios instead of the grid")->capture_default_str();
-  app.add_option("--sample-seed", sample_seed, "seed of the random sample")->capture_default_str();
+  app.add_option("--sample", sample, "draw N random scenarios instead of the grid")
+      ->transform(wmr::decimal<unsigned long long>())
+      ->capture_default_str();
+  app.add_option("--sample-seed", sample_seed, "seed of the random sample")
+      ->transform(wmr::decimal<unsigned long long>())
+      ->capture_default_str();
   app.add_option("--shard", shard_text, "run only the I-th of N disjoint slices, I/N")->capture_default_str();
-  app.add_option("--jobs", jobs, "worker threads (default: the machine's hardware threads)")->capture_default_str();
+  app.add_option("--jobs", jobs, "worker threads (default: the machine's hardware threads)")
+      ->transform(wmr::decimal<unsigned>())
+      ->capture_default_str();
   app.add_option("--header", header, "header line: auto (unless a shard other than 1), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}))
       ->capture_default_str();
   app.add_option("--tag", tag, "text written in the 'tag' column of every row");
   app.add_option("--trace-dir", trace_dir, "also write each scenario's wmr_sim CSV to DIR/scenario_<index>.csv");
-  app.add_option("--log-every", log_every, "trace CSV: one row every N control steps")->capture_default_str();
+  app.add_option("--log-every", log_every, "trace CSV: one row every N control steps")
+      ->transform(wmr::decimal<long long>())
+      ->capture_default_str();
   app.add_option("--robot", robot, "robot URDF (default: the built-in Table 1 parameters)");
   app.add_option("--progress", progress, "seconds between progress lines on stderr (0: none)")
       ->capture_default_str();

@@ -94,6 +94,8 @@ list(APPEND rel_cli_cases
   "negative seed|--seed|--seed^-1"
   "overflowing seed|--seed|--seed^18446744073709551616"
   "lookahead inside the h floor|--lookahead|--lookahead^0.03"
+  "hexadecimal log-every (CLI11 reads base 0)|--log-every: '0x10' is not a whole number|--log-every^0x10"
+  "hexadecimal product nodes|--product-nodes: '0x4' is not a whole number|--product-nodes^0x4"
 )
 
 wmr_sim_refusals(rel_cli_cases)

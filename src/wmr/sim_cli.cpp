@@ -12,6 +12,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "wmr/cli_numbers.hpp"
+
 namespace wmr {
 namespace {
 
@@ -33,7 +35,8 @@ SimCliResult parse(int argc, const char* const* argv, Scenario& s, SimCliOptions
       "wmr_sim"};
 
   std::string traj = "circle", controller = "asmc", slip = "paper", disturbance = "paper", init = "zero-output";
-  std::string robot, out, scalar = "double", zeta_dot = "pose-rate", seed_text = "1";
+  std::string robot, out, scalar = "double", zeta_dot = "pose-rate";
+  std::uint64_t seed = 1;
   double duration = 40, mhat_ratio = 0.8, gamma = 0.005, sigma = 0.15, C = 0.5, slip_scale = 1.0;
   double tau_max = std::numeric_limits<double>::infinity();
   std::vector<double> gain_k{6, 6}, lambda{2, 2}, input_scale{1, 1, 1, 1};
@@ -62,13 +65,15 @@ SimCliResult parse(int argc, const char* const* argv, Scenario& s, SimCliOptions
   app.add_option("--init", init, "initial SRWNN weights: zero-output (default) or paper (known to diverge)")
       ->check(CLI::IsMember({"zero-output", "paper"}))
       ->capture_default_str();
-  // Read as text: CLI11 2.1 converts "-1" to 2^64 - 1 for an unsigned target.
-  app.add_option("--seed", seed_text, "seed of the initial weights")->capture_default_str();
+  app.add_option("--seed", seed, "seed of the initial weights")
+      ->transform(decimal<std::uint64_t>())
+      ->capture_default_str();
   app.add_option("--gain-k", gain_k, "K = diag(k1, k2) of eq. (29); one value sets both")->expected(1, 2);
   app.add_option("--lambda", lambda, "Lambda = diag(l1, l2) of eq. (18); one value sets both")->expected(1, 2);
   app.add_option("--gamma", gamma, "tuning gain Gamma of eq. (30)")->capture_default_str();
   app.add_option("--sigma", sigma, "sigma-modification gain of eq. (30)")->capture_default_str();
   app.add_option("--product-nodes", product_nodes, "SRWNN product nodes N_v: 1, 2, 4, 8 or 16")
+      ->transform(decimal<int>())
       ->capture_default_str();
   app.add_option("--input-scale", input_scale, "scale of the network inputs [v1, v2, kappa1, kappa2]; one value sets all")
       ->expected(1, 4);
@@ -86,6 +91,7 @@ SimCliResult parse(int argc, const char* const* argv, Scenario& s, SimCliOptions
                "pace the loop on absolute deadlines of CLOCK_MONOTONIC, one control step per period "
                "(same CSV); report lateness at the end");
   app.add_option("--log-every", log_every, "write one CSV row every N control steps (1 ms each)")
+      ->transform(decimal<long long>())
       ->capture_default_str();
 
   try {
@@ -118,14 +124,6 @@ SimCliResult parse(int argc, const char* const* argv, Scenario& s, SimCliOptions
   if (input_scale.size() != 1 && input_scale.size() != 4)
     return fail("--input-scale takes 1 or 4 values, got " + std::to_string(input_scale.size()));
   if (log_every < 1) return fail("--log-every must be at least 1, got " + std::to_string(log_every));
-  unsigned long long seed = 0;
-  {
-    const char* b = seed_text.data();
-    const char* e = b + seed_text.size();
-    const auto r = std::from_chars(b, e, seed);
-    if (seed_text.empty() || r.ec != std::errc() || r.ptr != e)
-      return fail("--seed must be a whole number from 0 to 18446744073709551615, got '" + seed_text + "'");
-  }
   if (robot_opt->count() > 0 && robot.empty()) return fail("--robot: empty file name");
   if (out_opt->count() > 0 && out.empty()) return fail("--out: empty file name (use '-' for stdout)");
 

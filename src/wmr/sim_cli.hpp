@@ -13,8 +13,10 @@
 //   --realtime pacing when o.realtime, run.
 //
 // Beyond CLI11's own checks:
-//   * --seed takes a decimal number in [0, 2^64 - 1]; "-1" (which CLI11 2.1
-//     turns into 2^64 - 1) and overflowing values are refused;
+//   * whole-number options (--seed, --log-every, --product-nodes) take a
+//     decimal number that fits their type (wmr/cli_numbers.hpp): "-1" for the
+//     seed (which CLI11 2.1 turns into 2^64 - 1), overflow, "0x10" are refused
+//     and "010" is 10, not octal 8;
 //   * an explicitly empty --robot or -o/--out ("") is refused instead of
 //     silently meaning the default;
 //   * control characters of the arguments quoted in an error message are

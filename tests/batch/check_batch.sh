@@ -99,6 +99,8 @@ refuse "--gain-k -1: gain K must be positive" --gain-k 3,-1
 refuse "needs --sample N" --gamma 0.01:0.1
 refuse "--seed" --seed 5..1
 refuse "--jobs" --jobs 0
+refuse "--jobs: '0x10' is not a whole number" --jobs 0x10
+refuse "--sample-seed: '-1' is not a whole number" --sample-seed -1 --sample 3 --gamma 1:2
 refuse "--bogus" --bogus 1
 refuse "--trace-dir" --trace-dir /nonexistent-dir
 out_file=/nonexistent-dir/x.csv refuse "does not exist" --duration 0.1

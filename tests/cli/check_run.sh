@@ -26,6 +26,10 @@ awk -F, 'NR>1 && NF!=25 {bad=1} END {exit bad}' circle_asmc.csv || fail "a row w
 "$sim" --traj circle --duration 2 -o again.csv 2>/dev/null
 cmp -s circle_asmc.csv again.csv || fail "rerun differs"
 
+# A leading zero is decimal (CLI11 alone would read 010 as octal 8).
+"$sim" --traj circle --duration 0.1 --log-every 010 -o lead0.csv 2>/dev/null
+[ "$(wc -l < lead0.csv)" -eq 11 ] || fail "--log-every 010: expected header + 10 rows, got $(wc -l < lead0.csv) lines"
+
 # --log-every and the baseline; the f columns are 0 for the baseline.
 "$sim" --traj line --controller fl --duration 1 --log-every 10 -o fl.csv 2>/dev/null
 [ $(($(wc -l < fl.csv) - 1)) -eq 100 ] || fail "--log-every 10 over 1 s should give 100 rows"
