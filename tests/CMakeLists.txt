@@ -7,7 +7,9 @@ function(wmr_unit_test name)
   target_link_libraries(test_${name} PRIVATE wmr::core Catch2::Catch2WithMain wmr_warnings ${ARGN})
   target_compile_definitions(test_${name} PRIVATE
     WMR_DATA_DIR="${PROJECT_SOURCE_DIR}/data/" WMR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/")
-  catch_discover_tests(test_${name} TEST_PREFIX "${name}: ")
+  # -w NoTests: a name that the discovered filter does not match (a ; or [ in it)
+  # fails instead of passing with "No test cases matched".
+  catch_discover_tests(test_${name} TEST_PREFIX "${name}: " EXTRA_ARGS -w NoTests)
 endfunction()
 
 foreach(t robot_parameters rk4 plant slip trajectory srwnn tracking asmc feedback_linearization closed_loop metrics)

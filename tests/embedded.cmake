@@ -136,6 +136,5 @@ function(wmr_embedded_add_sim_O0)
                        PROPERTIES TIMEOUT 300)
   add_test(NAME "wmr_sim --realtime: same CSV as unpaced, lateness report"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_realtime_csv.sh $<TARGET_FILE:wmr_sim>)
-  set_tests_properties("wmr_sim --realtime: same CSV as unpaced, lateness report" PROPERTIES SKIP_RETURN_CODE 77)
 endfunction()
 cmake_language(DEFER CALL wmr_embedded_add_sim_O0)

@@ -16,6 +16,7 @@
 
 #include "wmr/batch.hpp"
 #include "wmr/scenario.hpp"
+#include "test_files.hpp"
 
 using namespace wmr;
 using namespace wmr::batch;
@@ -32,26 +33,8 @@ Plan plan_of(std::initializer_list<std::pair<const char*, const char*>> knobs) {
   return p;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-struct TempDir {
-  std::string path;
-  TempDir() {
-    char tmpl[] = "/tmp/wmr_test_batch.XXXXXX";
-    const char* d = ::mkdtemp(tmpl);
-    REQUIRE(d != nullptr);
-    path = d;
-  }
-  ~TempDir() {
-    const std::string cmd = "rm -rf '" + path + "'";
-    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "could not remove %s\n", path.c_str());
-  }
-};
+using wmr_test::read_file;
+using wmr_test::TempDir;
 
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out;
@@ -127,7 +110,7 @@ TEST_CASE("grid: the product of the lists, first knob slowest, seed fastest, wha
   CHECK(std::isinf(s0.tau_max));
 }
 
-TEST_CASE("grid: an empty plan is the single default scenario; a knob given twice keeps the last list") {
+TEST_CASE("grid: an empty plan is the single default scenario, and a knob given twice keeps the last list") {
   Plan p;
   REQUIRE(p.check().empty());
   REQUIRE(p.size() == 1u);
@@ -379,13 +362,13 @@ TEST_CASE("summary CSV: the shards' files concatenated in order equal the unshar
       const auto r = shard_range(n, s);
       const std::string part = dir.path + "/part" + std::to_string(i) + ".csv";
       REQUIRE(write_summary(part, run(p, r.first, r.second, opts), "t1", header_wanted(Header::Auto, s)).empty());
-      cat += slurp(part);
+      cat += read_file(part);
     }
     INFO(N << " shards");
-    CHECK(cat == slurp(whole));
+    CHECK(cat == read_file(whole));
   }
   // The layout: header, then one row per scenario with every column.
-  std::istringstream in(slurp(whole));
+  std::istringstream in(read_file(whole));
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> head = split_csv_line(line);
@@ -409,7 +392,7 @@ TEST_CASE("summary CSV: every field is the scenario's parameter or metric, exact
   TempDir dir;
   const std::string path = dir.path + "/one.csv";
   REQUIRE(write_summary(path, rows, "my tag", true).empty());
-  std::istringstream in(slurp(path));
+  std::istringstream in(read_file(path));
   std::string h, v;
   std::getline(in, h);
   std::getline(in, v);
@@ -558,7 +541,7 @@ TEST_CASE("run: traces are the wmr_sim CSV of each scenario, named by index") {
   const std::vector<Row> rows = run(p, 0, 2, opts);
   for (const Row& r : rows) {
     CHECK(r.error.empty());
-    const std::string text = slurp(trace_path(dir.path, r.index));
+    const std::string text = read_file(trace_path(dir.path, r.index));
     std::istringstream in(text);
     std::string line;
     std::getline(in, line);

@@ -33,7 +33,7 @@ TEST_CASE("two runs give bit-identical records", "[closed_loop]") {
   for (long k = 0; k < 100; ++k) REQUIRE(a.step().x == c.step().x);
 }
 
-TEST_CASE("the torque is held over the step: the plant sees tau_k on [t_k, t_k+1)", "[closed_loop]") {
+TEST_CASE("the torque is held over the step: the plant sees tau_k from t_k to t_k+1", "[closed_loop]") {
   ClosedLoop<double, Asmc<double>> loop(paper_plant(), Asmc<double>(paper_asmc()), Trajectory<double>::circle());
   for (int k = 0; k < 10; ++k) {
     const auto& r = loop.step();

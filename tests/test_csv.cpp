@@ -1,6 +1,8 @@
 // Tests for wmr::io::AtomicOutput / CsvWriter / format_double (Catch2 v2).
 
 #include "wmr/io/csv.hpp"
+#include "wmr/random.hpp"
+#include "test_files.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -36,15 +38,7 @@ namespace {
 
 // ---------------------------------------------------------------- helpers
 
-struct SplitMix64 {
-    std::uint64_t s;
-    std::uint64_t next() {
-        std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
-    }
-};
+using wmr::SplitMix64;
 
 double bits_to_double(std::uint64_t b) {
     double d;
@@ -108,27 +102,8 @@ int sig_digits(const std::string& s) {
     return static_cast<int>(b - a + 1);
 }
 
-struct TempDir {
-    std::string path;
-    TempDir() {
-        char t[] = "/tmp/wmr_csv_test.XXXXXX";
-        char* p = ::mkdtemp(t);
-        REQUIRE(p != nullptr);
-        path = p;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        // restore permissions of anything a test made read-only, then remove
-        for (auto it = std::filesystem::recursive_directory_iterator(path, ec);
-             !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
-            if (it->is_directory(ec)) ::chmod(it->path().c_str(), 0700);
-        ::chmod(path.c_str(), 0700);
-        std::filesystem::remove_all(path, ec);
-    }
-    std::string operator/(const std::string& name) const { return path + "/" + name; }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-};
+using wmr_test::TempDir;
+using wmr_test::read_file;
 
 bool exists(const std::string& p) {
     struct stat st;
@@ -146,17 +121,6 @@ std::vector<std::string> list_dir(const std::string& dir) {
     ::closedir(d);
     std::sort(names.begin(), names.end());
     return names;
-}
-
-std::string read_file(const std::string& p) {
-    std::FILE* f = std::fopen(p.c_str(), "rb");
-    REQUIRE(f != nullptr);
-    std::string s;
-    char buf[65536];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) s.append(buf, n);
-    std::fclose(f);
-    return s;
 }
 
 void write_file(const std::string& p, const std::string& content) {
@@ -1000,13 +964,8 @@ TEST_CASE("signals: SIGKILL leaves at most a hidden temp file, never a partial t
 TEST_CASE("format_double / format_float equal std::to_chars byte for byte", "[csv][format]") {
   // The fast formatter must give exactly std::to_chars' shortest form (the
   // spec's), on random bit patterns and on values of the CSV's range.
-  std::uint64_t state = 0x2545F4914F6CDD1DULL;
-  auto next = [&state] {
-    state ^= state << 13;
-    state ^= state >> 7;
-    state ^= state << 17;
-    return state;
-  };
+  SplitMix64 rng(0x2545F4914F6CDD1DULL);
+  auto next = [&rng] { return rng.next(); };
   char a[64], b[64];
   for (int i = 0; i < 200000; ++i) {
     double v;

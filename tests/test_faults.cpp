@@ -397,11 +397,9 @@ TEST_CASE("a stale (frozen) measurement: torque bounded, weights bounded, recove
   }
 }
 
-// Missing behaviour: the controller cannot tell a repeated (bit-identical)
-// measurement from a fresh one, so a hung sensor goes unreported. Proposed:
-// Fault::StaleInput, set by Asmc::step (and FeedbackLinearization::step) when
-// pose, pose rate and wheel rates are bit-identical to the previous step's
-// while the reference moves; report only (not degraded()).
+// A hung sensor repeats its last sample bit for bit: Asmc::step reports
+// Fault::StaleInput (pose, pose rate and wheel rates bit-identical to the
+// previous step's while the reference moves) and does not learn from it.
 TEST_CASE("a stale measurement is reported through the status", "[faults]") {
   auto loop = paper_loop(TrajectoryKind::Circle);
   Measurement<double> frozen;
@@ -410,7 +408,8 @@ TEST_CASE("a stale measurement is reported through the status", "[faults]") {
     if (k > kFaultStep && k < kFaultStep + 100) m = frozen;
   });
   std::int64_t reported = 0;
-  for (std::int64_t k = kFaultStep + 1; k < kFaultStep + 100; ++k) reported += f.flags[k] != 0;
+  for (std::int64_t k = kFaultStep + 1; k < kFaultStep + 100; ++k)
+    reported += (f.flags[k] & static_cast<std::uint32_t>(Fault::StaleInput)) != 0;
   CHECK(reported == 99);
 }
 

@@ -118,7 +118,7 @@ TEST_CASE("report() formats microseconds", "[realtime]") {
   CHECK(r == "3 steps at 1 ms: lateness p50 52.3 us, p99 81.0 us, max 1250.0 us, 1 missed deadline");
 }
 
-TEST_CASE("start() refuses a non-positive period; wait_next() needs start()", "[realtime]") {
+TEST_CASE("start() refuses a non-positive period, and wait_next() needs start()", "[realtime]") {
   Pacer p;
   CHECK_FALSE(p.wait_next());
   CHECK_FALSE(p.start(std::chrono::nanoseconds(0), 10));

@@ -62,7 +62,7 @@ TEST_CASE("RK4 on the slipping plant converges with order 4", "[rk4]") {
   CHECK(std::log2(r2) == Approx(4.0).margin(0.25));
 }
 
-TEST_CASE("do_step with t_next = t + dt is the four-argument step bit for bit; t_next is the last stage's time", "[rk4]") {
+TEST_CASE("do_step with t_next = t + dt is the four-argument step bit for bit, and t_next is the last stage's time", "[rk4]") {
   using V2 = Eigen::Vector2d;
   wmr::Rk4<V2> a, b;
   V2 xa(1.0, -0.5), xb = xa;

@@ -49,10 +49,6 @@ echo "old content" > keep.csv
 "$sim" --traj circle --duration 1 --scalar float --product-nodes 4 -o f.csv 2>/dev/null || fail "float run"
 "$sim" --traj line --duration 1 --init paper -o p.csv 2>perr.txt || true
 grep -q 'known to diverge' perr.txt || fail "--init paper gives no warning"
-# --realtime paces the same loop: same CSV, and a lateness report.
-"$sim" --traj circle --duration 0.3 -o paced.csv --realtime 2>rt.txt || fail "realtime run: $(cat rt.txt)"
-"$sim" --traj circle --duration 0.3 -o unpaced.csv 2>/dev/null
-cmp -s paced.csv unpaced.csv || fail "--realtime changes the CSV"
-grep -Eq 'realtime: .*p50 .*p99 .*max .*missed' rt.txt || fail "no lateness report: $(cat rt.txt)"
+# --realtime: tests/embedded/check_realtime_csv.sh.
 
 echo "all wmr_sim run checks passed"

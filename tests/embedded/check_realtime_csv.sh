@@ -3,16 +3,12 @@
 #
 # wmr_sim --realtime paces the same loop on absolute 1 ms deadlines: it must
 # write exactly the CSV of the unpaced run and report lateness percentiles and
-# missed deadlines. Skipped (exit 77) while wmr_sim has no --realtime flag.
+# missed deadlines.
 set -u
 sim=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-if ! "$sim" --help 2>&1 | grep -q -- '--realtime'; then
-  echo "SKIP: wmr_sim has no --realtime flag yet (see docs/EMBEDDED.md, 'Wiring --realtime')"
-  exit 77
-fi
 "$sim" --traj circle --duration 1.5 -o "$work/plain.csv" 2>/dev/null || fail "unpaced run"
 "$sim" --traj circle --duration 1.5 --realtime -o "$work/rt.csv" 2>"$work/err" || fail "paced run: $(cat "$work/err")"
 cmp -s "$work/plain.csv" "$work/rt.csv" || fail "--realtime changed the CSV: $(cmp "$work/plain.csv" "$work/rt.csv")"
