@@ -69,12 +69,8 @@ class SlippingWmr {
   /// at t_c + h directly: a few ulp apart). ClosedLoop sets h = dt/2, the
   /// RK4 mid-point, which then costs no transcendental call; h <= 0 turns it off.
   void set_stage_shift(Scalar h) noexcept {
-    shift_on_ = h > Scalar(0);
-    shift_h_ = h;
-    if (shift_on_) {
-      slip_shift_ = slip_.shift(h);
-      dist_shift_ = dist_.shift(h);
-    }
+    slip_shift_ = h > Scalar(0) ? slip_.shift(h) : SlipShift<Scalar>{};  // h = 0: off
+    dist_shift_ = h > Scalar(0) ? dist_.shift(h) : DisturbanceShift<Scalar>{};
     cache_t_ = std::numeric_limits<Scalar>::quiet_NaN();
   }
 
@@ -144,7 +140,8 @@ class SlippingWmr {
   }
 
   void refresh(Scalar t) noexcept {
-    if (shift_on_ && t == cache_t_ + shift_h_ && slip_.advance(slip_phase_, cache_t_, slip_shift_)) {
+    const bool shifted = slip_shift_.h > Scalar(0) && t == cache_t_ + slip_shift_.h;
+    if (shifted && slip_.advance(slip_phase_, cache_t_, slip_shift_)) {
       Disturbance<Scalar>::advance(dist_phase_, dist_shift_);
     } else {
       SinCosMemo<Scalar, 6> memo;
@@ -167,9 +164,7 @@ class SlippingWmr {
   Scalar cache_t_{std::numeric_limits<Scalar>::quiet_NaN()};
   SlipPhase<Scalar> slip_phase_{};  // the phases behind cache_
   DisturbancePhase<Scalar> dist_phase_{};
-  bool shift_on_ = false;
-  Scalar shift_h_{0};
-  SlipShift<Scalar> slip_shift_{};
+  SlipShift<Scalar> slip_shift_{};  // h == 0: no stage shift
   DisturbanceShift<Scalar> dist_shift_{};
   Vector2<Scalar> heading_ = Vector2<Scalar>(Scalar(1), Scalar(0));
   Scalar heading_theta_{0};  // (cos 0, sin 0) = (1, 0): +0 only, -0 has other bits
