@@ -38,34 +38,6 @@ int fail(const std::string& msg, int code = 2) {
   return code;
 }
 
-struct KnobFlag {
-  const char* name;
-  const char* help;
-};
-
-// Same names and meanings as wmr_sim's flags; here each takes a value list.
-const KnobFlag kKnobFlags[] = {
-    {"traj", "trajectories: line, circle, figure8 (default circle)"},
-    {"controller", "controllers: asmc, fl (default asmc)"},
-    {"slip", "slip profiles: paper, none (default paper)"},
-    {"slip-scale", "slip scale factors (default 1)"},
-    {"disturbance", "disturbances: paper, none (default paper)"},
-    {"mhat-ratio", "Mhat = ratio M (default 0.8)"},
-    {"init", "initial weights: zero-output, paper (default zero-output)"},
-    {"zeta-dot", "zeta_dot sources: pose-rate, encoders (default pose-rate)"},
-    {"gain-k", "K values, k or k1/k2 (default 6)"},
-    {"lambda", "Lambda values, l or l1/l2 (default 2)"},
-    {"gamma", "tuning gains Gamma (default 0.005)"},
-    {"sigma", "sigma-modification gains (default 0.15)"},
-    {"product-nodes", "SRWNN product nodes: 1, 2, 4, 8, 16 (default 1)"},
-    {"input-scale", "network input scales, s or s1/s2/s3/s4 (default 1)"},
-    {"tau-max", "torque limits in N m, or inf (default inf)"},
-    {"lookahead", "look-ahead C in m (default 0.5)"},
-    {"duration", "simulated seconds (default 40)"},
-    {"scalar", "arithmetic: double, float (default double)"},
-    {"seed", "weight seeds, e.g. 1..10 (default 1)"},
-};
-
 bool is_directory(const std::string& p) {
   struct stat st {};
   return ::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
@@ -91,10 +63,14 @@ int main(int argc, char** argv) {
       "wmr_batch"};
 
   std::map<std::string, std::string> specs;
-  for (const KnobFlag& k : kKnobFlags)
-    app.add_option(std::string("--") + k.name, specs[k.name], k.help)
+  // Same names and meanings as wmr_sim's flags; here each takes a value list.
+  for (int i = 0; i < wmr::batch::kKnobCount; ++i) {
+    const auto k = static_cast<wmr::batch::Knob>(i);
+    const std::string name = wmr::batch::knob_name(k);
+    app.add_option("--" + name, specs[name], wmr::batch::knob_help(k))
         ->type_name("LIST")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a later list replaces an earlier one
+  }
 
   std::string out = "-", shard_text = "1/1", header = "auto", tag, trace_dir, robot;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
@@ -157,9 +133,9 @@ int main(int argc, char** argv) {
   }
   plan.sample = sample;
   plan.sample_seed = sample_seed;
-  for (const KnobFlag& k : kKnobFlags) {
-    if (app.count(std::string("--") + k.name) == 0) continue;
-    if (const std::string err = plan.set(k.name, specs[k.name]); !err.empty()) return fail(err);
+  for (const auto& [name, list] : specs) {
+    if (app.count("--" + name) == 0) continue;
+    if (const std::string err = plan.set(name, list); !err.empty()) return fail(err);
   }
   if (const std::string err = plan.check(); !err.empty()) return fail(err);
 

@@ -26,29 +26,30 @@ struct KnobInfo {
   const char* name;
   Kind kind;
   std::vector<const char*> choices;  // Enum only
+  const char* help;                   // the wmr_batch flag's help text
 };
 
 const std::vector<KnobInfo>& knobs() {
   static const std::vector<KnobInfo> k = {
-      {Knob::Traj, "traj", Kind::Enum, {"line", "circle", "figure8"}},
-      {Knob::Controller, "controller", Kind::Enum, {"asmc", "fl"}},
-      {Knob::Slip, "slip", Kind::Enum, {"paper", "none"}},
-      {Knob::SlipScale, "slip-scale", Kind::Real, {}},
-      {Knob::Disturbance, "disturbance", Kind::Enum, {"paper", "none"}},
-      {Knob::MhatRatio, "mhat-ratio", Kind::Real, {}},
-      {Knob::Init, "init", Kind::Enum, {"zero-output", "paper"}},
-      {Knob::ZetaDot, "zeta-dot", Kind::Enum, {"pose-rate", "encoders"}},
-      {Knob::GainK, "gain-k", Kind::Pair, {}},
-      {Knob::Lambda, "lambda", Kind::Pair, {}},
-      {Knob::Gamma, "gamma", Kind::Real, {}},
-      {Knob::Sigma, "sigma", Kind::Real, {}},
-      {Knob::ProductNodes, "product-nodes", Kind::Int, {}},
-      {Knob::InputScale, "input-scale", Kind::Quad, {}},
-      {Knob::TauMax, "tau-max", Kind::Real, {}},
-      {Knob::Lookahead, "lookahead", Kind::Real, {}},
-      {Knob::Duration, "duration", Kind::Real, {}},
-      {Knob::Scalar, "scalar", Kind::Enum, {"double", "float"}},
-      {Knob::Seed, "seed", Kind::Int, {}},
+      {Knob::Traj, "traj", Kind::Enum, {"line", "circle", "figure8"}, "trajectories: line, circle, figure8 (default circle)"},
+      {Knob::Controller, "controller", Kind::Enum, {"asmc", "fl"}, "controllers: asmc, fl (default asmc)"},
+      {Knob::Slip, "slip", Kind::Enum, {"paper", "none"}, "slip profiles: paper, none (default paper)"},
+      {Knob::SlipScale, "slip-scale", Kind::Real, {}, "slip scale factors (default 1)"},
+      {Knob::Disturbance, "disturbance", Kind::Enum, {"paper", "none"}, "disturbances: paper, none (default paper)"},
+      {Knob::MhatRatio, "mhat-ratio", Kind::Real, {}, "Mhat = ratio M (default 0.8)"},
+      {Knob::Init, "init", Kind::Enum, {"zero-output", "paper"}, "initial weights: zero-output, paper (default zero-output)"},
+      {Knob::ZetaDot, "zeta-dot", Kind::Enum, {"pose-rate", "encoders"}, "zeta_dot sources: pose-rate, encoders (default pose-rate)"},
+      {Knob::GainK, "gain-k", Kind::Pair, {}, "K values, k or k1/k2 (default 6)"},
+      {Knob::Lambda, "lambda", Kind::Pair, {}, "Lambda values, l or l1/l2 (default 2)"},
+      {Knob::Gamma, "gamma", Kind::Real, {}, "tuning gains Gamma (default 0.005)"},
+      {Knob::Sigma, "sigma", Kind::Real, {}, "sigma-modification gains (default 0.15)"},
+      {Knob::ProductNodes, "product-nodes", Kind::Int, {}, "SRWNN product nodes: 1, 2, 4, 8, 16 (default 1)"},
+      {Knob::InputScale, "input-scale", Kind::Quad, {}, "network input scales, s or s1/s2/s3/s4 (default 1)"},
+      {Knob::TauMax, "tau-max", Kind::Real, {}, "torque limits in N m, or inf (default inf)"},
+      {Knob::Lookahead, "lookahead", Kind::Real, {}, "look-ahead C in m (default 0.5)"},
+      {Knob::Duration, "duration", Kind::Real, {}, "simulated seconds (default 40)"},
+      {Knob::Scalar, "scalar", Kind::Enum, {"double", "float"}, "arithmetic: double, float (default double)"},
+      {Knob::Seed, "seed", Kind::Int, {}, "weight seeds, e.g. 1..10 (default 1)"},
   };
   return k;
 }
@@ -132,16 +133,8 @@ void apply(Knob k, const Value& v, double u, Scenario& s) {
     case Knob::Lookahead: s.C = x; break;
     case Knob::Duration: s.duration = x; break;
     case Knob::Scalar: s.scalar = v.text == "float" ? ScalarKind::Float : ScalarKind::Double; break;
-    case Knob::Seed: break;  // integer: set by the caller (exact for 64-bit seeds)
+    case Knob::Seed: parse_u64(v.text, s.seed); break;  // the text, not the double: exact for every 64-bit seed
   }
-}
-
-void apply_value(Knob k, const Value& v, double u, Scenario& s) {
-  if (k == Knob::Seed) {
-    parse_u64(v.text, s.seed);  // the text, not the double: exact for every 64-bit seed
-    return;
-  }
-  apply(k, v, u, s);
 }
 
 std::string join_choices(const KnobInfo& ki) {
@@ -233,6 +226,7 @@ SplitMix64 sample_stream(std::uint64_t seed, std::uint64_t index) {
 }  // namespace
 
 const char* knob_name(Knob k) { return info(k).name; }
+const char* knob_help(Knob k) { return info(k).help; }
 
 bool knob_from_name(std::string_view name, Knob& out) {
   while (!name.empty() && name.front() == '-') name.remove_prefix(1);
@@ -264,7 +258,7 @@ std::string Plan::set(std::string_view name, std::string_view spec) {
     const double probes[] = {0.0, 1.0};
     for (double u : probes) {
       Scenario t = base;
-      apply_value(k, v, u, t);
+      apply(k, v, u, t);
       const std::string err = validate(t);
       if (!err.empty()) return flag(ki) + " " + v.text + ": " + err;
       if (!v.range) break;
@@ -313,11 +307,11 @@ Scenario Plan::at(std::uint64_t index) const {
       const double ui = u[static_cast<int>(a.knob)];
       const Value& v0 = a.values.front();
       if (v0.range) {
-        apply_value(a.knob, v0, ui, s);
+        apply(a.knob, v0, ui, s);
       } else {
         std::size_t j = static_cast<std::size_t>(ui * static_cast<double>(a.values.size()));
         if (j >= a.values.size()) j = a.values.size() - 1;
-        apply_value(a.knob, a.values[j], 0.0, s);
+        apply(a.knob, a.values[j], 0.0, s);
       }
     }
     return s;
@@ -325,7 +319,7 @@ Scenario Plan::at(std::uint64_t index) const {
   std::uint64_t rest = index;
   for (auto it = axes.rbegin(); it != axes.rend(); ++it) {
     const std::uint64_t m = it->values.size();
-    apply_value(it->knob, it->values[static_cast<std::size_t>(rest % m)], 0.0, s);
+    apply(it->knob, it->values[static_cast<std::size_t>(rest % m)], 0.0, s);
     rest /= m;
   }
   return s;

@@ -61,6 +61,8 @@ inline constexpr int kKnobCount = 19;
 
 /// The flag name of a knob without dashes ("gain-k"), and back (false if unknown).
 const char* knob_name(Knob k);
+/// Its flag's help text (values and default).
+const char* knob_help(Knob k);
 bool knob_from_name(std::string_view name, Knob& out);
 
 /// One value of a knob: text for the enumerations, numbers otherwise; or a
