@@ -88,6 +88,6 @@ if(WMR_BUILD_TESTS)
 endif()
 
 option(WMR_BUILD_BENCHMARKS "Build the Google Benchmark app in bench/ (needs libbenchmark-dev, libboost-dev)" OFF)
-if(WMR_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(WMR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -50,7 +50,12 @@ foreach(lang C CXX ASM)
 endforeach()
 
 # Libraries and headers of the target only; programs (qemu, size) from the host.
-set(CMAKE_FIND_ROOT_PATH "${_arm_bin}/../arm-none-eabi")
+# (Debian: /usr/lib/arm-none-eabi; a toolchain unpacked elsewhere: <prefix>/arm-none-eabi)
+if(EXISTS "${_arm_bin}/../lib/arm-none-eabi/include")
+  set(CMAKE_FIND_ROOT_PATH "${_arm_bin}/../lib/arm-none-eabi")
+else()
+  set(CMAKE_FIND_ROOT_PATH "${_arm_bin}/../arm-none-eabi")
+endif()
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)

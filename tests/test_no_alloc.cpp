@@ -241,7 +241,6 @@ TEST_CASE("positive controls: the counters see new, malloc and an Eigen heap mat
   CHECK(w.eigen_trips >= 1);
   CHECK(w.allocations >= 1);
   // Outside the window Eigen may allocate again.
-  w = Window{};
   const long e0 = eigen_assert_failures.load();
   Eigen::MatrixXd ok(2, 2);
   ok.setZero();

@@ -884,7 +884,7 @@ def main():
         "Metrics: |e| = |p_D − p_P| (m); RMS over the whole 40 s run; mean over the last 5 s; max after 5 s; "
         "max |τ_i| over the run and after the first second; energy ∫τᵀτ dt. These come from `wmr_batch` "
         "(every 1 ms step, the same code as `wmr_sim`). The means of |s| and |e| over the last 10 s come from "
-        "the runs' traces, one row every 10 ms (the library has no 10 s tail metric yet); as a check, the "
+        "the runs' traces, one row every 10 ms (the batch summary has the 5 s tail only; no flag sets a 10 s window); as a check, the "
         "traces' mean |e| over the last 5 s agrees with `wmr_batch`'s to %.2g%%." % (100 * worst),
         "",
         "## Examples 1 and 2",

@@ -31,6 +31,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } else {
     if (r.error.rfind("fuzz.urdf: ", 0) != 0) contract("error not prefixed by the source name", r.error);
     if (r.error.find('\n') != std::string::npos) contract("error of more than one line", r.error);
+    for (char c : r.error)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) contract("control character in the error", r.error);
     // The loader's own "internal error" (an exception it caught), not input quoted in a message.
     if (r.error.rfind("fuzz.urdf: internal error", 0) == 0) contract("internal error", r.error);
     if (!r.robot.warnings.empty()) contract("failed load with warnings", r.robot.warnings.front());
