@@ -537,8 +537,10 @@ TEST_CASE("summary metrics: torque peak and energy of a run held on its torque l
 }
 
 TEST_CASE("run: a diverging scenario is a row with its status, not a crash") {
-  // The paper's initial weights diverge on the circle for most seeds; seed 7 within 0.3 s.
-  Plan p = plan_of({{"traj", "circle"}, {"init", "paper"}, {"seed", "7,8"}, {"duration", "1"}});
+  // The paper's initial weights diverge on the circle for most seeds under the paper's law
+  // alone (the any-start supervisor of the default asmc rescues them); seed 7 within 0.3 s.
+  Plan p = plan_of(
+      {{"traj", "circle"}, {"controller", "asmc-paper"}, {"init", "paper"}, {"seed", "7,8"}, {"duration", "1"}});
   RunOptions opts;
   opts.jobs = 2;
   const std::vector<Row> rows = run(p, 0, p.size(), opts);

@@ -12,6 +12,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
+#include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/srwnn.hpp"
 #include "wmr/status.hpp"
@@ -34,6 +35,7 @@ struct AsmcConfig {
   Scalar dilation_floor{1e-3};                              ///< |vs| >= floor (projection; not in the paper)
   Scalar weight_norm_max{1e4};                              ///< ||w_i|| bound (projection; not in the paper)
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
+  RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp); enabled = false: the paper's law only
 
   /// The first problem of the configuration, or ConfigError::None (checked
   /// in this order): the tracking output (TrackingConfig::check), every number
@@ -42,6 +44,8 @@ struct AsmcConfig {
   ConfigError check() const noexcept {
     const ConfigError t = tracking.check();
     if (t != ConfigError::None) return t;
+    const ConfigError rc = recovery.check();
+    if (rc != ConfigError::None) return rc;
     const Scalar all[] = {K[0],           K[1],           Gamma,          sigma,         dt,
                           M_hat(0, 0),    M_hat(0, 1),    M_hat(1, 0),    M_hat(1, 1),   input_scale[0],
                           input_scale[1], input_scale[2], input_scale[3], dilation_floor};
@@ -107,6 +111,7 @@ class Asmc {
     for (int i = 0; i < 2; ++i) initial_[i] = nets_[i].weights();
     last_tau_.setZero();
     has_prev_ = false;
+    supervisor_.reset();
   }
 
   /// One control period: measurement and reference at t_k in, torque out.
@@ -135,6 +140,8 @@ class Asmc {
     // eq. (29): tau = Mhat h^-1 (-K s - fhat)
     const Vector2<Scalar> u = -cfg_.K.cwiseProduct(ts_.s) - fhat;
     ControlVector<Scalar> tau = cfg_.M_hat * (ts_.h_inv * u);
+    // Outside the law's domain (Remark 2) the any-start supervisor blends in its recovery law.
+    supervisor_.apply(cfg_.recovery, cfg_.tracking, ts_, m, ref, cfg_.K, cfg_.M_hat, cfg_.dt, cfg_.tau_max, tau, st);
     if (!tau.allFinite() || !fhat.allFinite()) {
       st.set(Fault::NonFiniteOutput);
       restore_initial_weights(st);
@@ -146,9 +153,10 @@ class Asmc {
     // No learning when the law is not in charge of the plant: saturated torque
     // (anti-windup: the weights would integrate an error they cannot act on),
     // a regularised h (target abeam or behind: the gradient direction is
-    // meaningless) or a stale measurement. The memory still advances.
+    // meaningless), the recovery law blended in, or a stale measurement. The
+    // memory still advances.
     const bool saturated = !(tau.cwiseAbs().maxCoeff() <= cfg_.tau_max);
-    if (saturated || st.has(Fault::SingularH) || st.has(Fault::StaleInput)) {
+    if (saturated || st.has(Fault::SingularH) || st.has(Fault::StaleInput) || st.has(Fault::Recovering)) {
       for (Network& n : nets_) n.commit_memory();
       return finish(out, tau, st);
     }
@@ -222,6 +230,7 @@ class Asmc {
   Measurement<Scalar> prev_{};
   Vector2<Scalar> prev_ref_p_ = Vector2<Scalar>::Zero();
   bool has_prev_{false};
+  RecoverySupervisor<Scalar> supervisor_{};
 };
 
 }  // namespace wmr

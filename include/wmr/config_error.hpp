@@ -21,6 +21,7 @@ enum class ConfigError : std::uint8_t {
   NonPositiveLength,    ///< b or r <= 0 (Table 1, eq. 3-4)
   LookaheadBelowFloor,  ///< C <= the |zeta1| floor: h would be regularised at the set point (Remark 2)
   NonPositiveBound,     ///< a projection bound or a limit (dilation floor, ||w|| bound, tau_max, zeta1 floor) <= 0
+  BadRecoveryDomain,    ///< the any-start supervisor's domain edges are not ordered (recovery.hpp)
 };
 
 /// One line naming the problem (never null).
@@ -38,6 +39,8 @@ inline constexpr const char* to_string(ConfigError e) noexcept {
     case ConfigError::NonPositiveLength: return "wheel radius r and half separation b must be positive";
     case ConfigError::LookaheadBelowFloor: return "the look-ahead C must exceed the |zeta1| floor";
     case ConfigError::NonPositiveBound: return "bounds and limits must be positive";
+    case ConfigError::BadRecoveryDomain:
+      return "the recovery domain needs -1 <= cos_bearing_out < cos_bearing_in <= 1 and 0 <= zeta1_out < zeta1_in <= 1";
   }
   return "unknown configuration error";
 }

@@ -10,6 +10,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
+#include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
 #include "wmr/tracking.hpp"
@@ -23,16 +24,21 @@ struct FeedbackLinearizationConfig {
   Matrix2<Scalar> M_hat = Matrix2<Scalar>::Zero();
   Scalar Bc_hat{0};  ///< nominal B coefficient (ratio Bc)
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};
+  Scalar dt{0.001};                   ///< control period (s): the supervisor's hand-over ramp
+  RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's
 
-  /// The first problem, or ConfigError::None: the tracking output, every
+  /// The first problem, or ConfigError::None: the tracking output, the supervisor, every
   /// number finite (tau_max may be +inf), K > 0, Mhat invertible, tau_max > 0.
   ConfigError check() const noexcept {
     const ConfigError t = tracking.check();
     if (t != ConfigError::None) return t;
-    const Scalar all[] = {K[0], K[1], M_hat(0, 0), M_hat(0, 1), M_hat(1, 0), M_hat(1, 1), Bc_hat};
+    const ConfigError rc = recovery.check();
+    if (rc != ConfigError::None) return rc;
+    const Scalar all[] = {K[0], K[1], M_hat(0, 0), M_hat(0, 1), M_hat(1, 0), M_hat(1, 1), Bc_hat, dt};
     for (Scalar p : all)
       if (!std::isfinite(p)) return ConfigError::NonFinite;
     if (std::isnan(tau_max)) return ConfigError::NonFinite;
+    if (!(dt > 0)) return ConfigError::NonPositiveDt;
     if (!(K[0] > 0 && K[1] > 0)) return ConfigError::NonPositiveGain;
     if (!(tau_max > 0)) return ConfigError::NonPositiveBound;
     Matrix2<Scalar> inv;
@@ -74,7 +80,10 @@ class FeedbackLinearization {
 
   /// What the last init() returned (NotInitialised before the first).
   ConfigError init_status() const noexcept { return init_status_; }
-  void reset() noexcept { last_tau_.setZero(); }
+  void reset() noexcept {
+    last_tau_.setZero();
+    supervisor_.reset();
+  }
 
   StepStatus step(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
                   ControlOutput<Scalar>& out) noexcept {
@@ -86,8 +95,8 @@ class FeedbackLinearization {
     } else {
       compute_tracking(cfg_.tracking, m, ref, ts_, st);
       const Vector2<Scalar> u = ts_.h_inv * (-cfg_.K.cwiseProduct(ts_.s)) - ts_.kappa;
-      const ControlVector<Scalar> cand =
-          cfg_.M_hat * u + (cfg_.Bc_hat * ts_.mu) * apply_J(Vector2<Scalar>(m.wheel_rates));
+      ControlVector<Scalar> cand = cfg_.M_hat * u + (cfg_.Bc_hat * ts_.mu) * apply_J(Vector2<Scalar>(m.wheel_rates));
+      supervisor_.apply(cfg_.recovery, cfg_.tracking, ts_, m, ref, cfg_.K, cfg_.M_hat, cfg_.dt, cfg_.tau_max, cand, st);
       if (cand.allFinite())
         tau = cand;
       else
@@ -118,6 +127,7 @@ class FeedbackLinearization {
   ConfigError init_status_{ConfigError::NotInitialised};
   TrackingState<Scalar> ts_{};
   ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
+  RecoverySupervisor<Scalar> supervisor_{};
 };
 
 }  // namespace wmr

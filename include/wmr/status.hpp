@@ -16,6 +16,8 @@ enum class Fault : std::uint32_t {
   WeightClamped = 1u << 5,      ///< weight vector scaled back onto its norm bound
   TorqueLimited = 1u << 6,      ///< torque saturated at tau_max: no learning this step (anti-windup)
   StaleInput = 1u << 7,         ///< measurement bit-identical to the previous one while the target moves: no learning
+  Recovering = 1u << 8,  ///< outside the law's domain (target abeam, behind or too near): recovery law blended in, no
+                         ///< learning (recovery.hpp)
 };
 
 struct StepStatus {

@@ -53,7 +53,7 @@ grep -q "RMS |e| $(printf '%.4g' "$rms") m, steady error $(printf '%.4g' "$tail5
 [ "$(field status short.csv 2)" = lost ] || fail "a 2 s run is not 'lost': $(sed -n 2p short.csv)"
 
 # A diverging scenario is a row, and the run succeeds.
-"$batch" --traj circle --init paper --seed 7,8 --duration 1 -q -o div.csv || fail "a diverging scenario failed the batch"
+"$batch" --traj circle --controller asmc-paper --init paper --seed 7,8 --duration 1 -q -o div.csv || fail "a diverging scenario failed the batch"
 [ "$(field status div.csv 2)" = diverged ] && awk "BEGIN {exit !($(field diverged_at div.csv 2) > 0)}" ||
   fail "diverged row: $(sed -n 2p div.csv)"
 [ "$(field status div.csv 3)" = lost ] || fail "finite row of 1 s (cannot settle): $(sed -n 3p div.csv)"

@@ -77,15 +77,16 @@ std::vector<Option> make_table() {
        "file:"},
       {"controller",
        "NAME",
-       "asmc (SRWNN ASMC, eq. 29-30) or fl (feedback linearisation)",
+       "asmc (SRWNN ASMC, eq. 29-30, with the any-start supervisor), fl (feedback linearisation, with the "
+       "supervisor) or asmc-paper (the paper's law alone: no supervisor)",
        Kind::Choice,
        1,
-       {"asmc", "fl"},
+       {"asmc", "fl", "asmc-paper"},
        {},
        {},
        true,
        [](Scenario& s, const Value& v) {
-         s.controller = v.text == "fl" ? ControllerKind::FeedbackLinearization : ControllerKind::Asmc;
+         controller_from_string(v.text, s.controller);  // one of the choices: check() ran
        },
        [](const Scenario& s) { return text(to_string(s.controller)); }},
       {"slip",

@@ -165,6 +165,7 @@ ScenarioResult run_asmc(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
   c.init = s.init;
   c.seed = s.seed;
   c.tau_max = Scalar(s.tau_max);
+  c.recovery.enabled = s.controller != ControllerKind::AsmcPaper;
   for (int i = 0; i < 4; ++i) c.input_scale[i] = Scalar(s.input_scale[i]);
   return run_loop<Scalar>(s, Asmc<Scalar, PN>(c), csv, stop);
 }
@@ -177,6 +178,7 @@ ScenarioResult run_scalar(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
     fill_tracking(s, c.tracking);
     c.K << Scalar(s.K[0]), Scalar(s.K[1]);
     c.tau_max = Scalar(s.tau_max);
+    c.dt = Scalar(s.dt);
     return run_loop<Scalar>(s, FeedbackLinearization<Scalar>(c), csv, stop);
   }
   switch (s.product_nodes) {
@@ -200,7 +202,32 @@ const char* to_string(TrajectoryKind k) {
   return "?";
 }
 
-const char* to_string(ControllerKind k) { return k == ControllerKind::Asmc ? "asmc" : "fl"; }
+namespace {
+struct ControllerName {
+  ControllerKind kind;
+  const char* name;
+};
+constexpr ControllerName kControllerNames[] = {
+    {ControllerKind::Asmc, "asmc"},
+    {ControllerKind::FeedbackLinearization, "fl"},
+    {ControllerKind::AsmcPaper, "asmc-paper"},
+};
+}  // namespace
+
+const char* to_string(ControllerKind k) {
+  for (const ControllerName& c : kControllerNames)
+    if (c.kind == k) return c.name;
+  return "?";
+}
+
+bool controller_from_string(const std::string& name, ControllerKind& k) {
+  for (const ControllerName& c : kControllerNames)
+    if (name == c.name) {
+      k = c.kind;
+      return true;
+    }
+  return false;
+}
 
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> cols = {

@@ -20,7 +20,10 @@ namespace io {
 class CsvWriter;
 }
 
-enum class ControllerKind { Asmc, FeedbackLinearization };
+/// --controller: asmc (the paper's law with the any-start supervisor of
+/// recovery.hpp), fl (feedback linearisation, with the same supervisor),
+/// asmc-paper (the paper's law alone, as before the supervisor).
+enum class ControllerKind { Asmc, FeedbackLinearization, AsmcPaper };
 /// The disturbance torque tau_d: the paper's, none, or the paper's as a
 /// disturbing acceleration (per kg): tau_d (m r) / (m r of Table 1), so it
 /// pushes a 1 kg robot as hard, for its size, as it pushes the paper's 10 kg.
@@ -103,5 +106,7 @@ ScenarioResult run_scenario(const Scenario& s, io::CsvWriter* csv, StopFn stop =
 
 const char* to_string(TrajectoryKind k);
 const char* to_string(ControllerKind k);
+/// The kind named `name` (a --controller choice); false if none is.
+bool controller_from_string(const std::string& name, ControllerKind& k);
 
 }  // namespace wmr
