@@ -23,6 +23,11 @@ FeedbackLinearizationConfig<Scalar> paper_fl(Scalar mhat_ratio = Scalar(paper::k
   return paper::feedback_linearization_config<Scalar>(mhat_ratio);
 }
 
+template <class Scalar = double>
+FeedbackLinearizationIntegralConfig<Scalar> paper_fli(Scalar mhat_ratio = Scalar(paper::kMhatRatio)) {
+  return paper::feedback_linearization_integral_config<Scalar>(mhat_ratio);
+}
+
 /// Run `seconds` of the loop; metrics with the tail window = last 5 s.
 template <class Loop>
 TrackingMetrics run(Loop& loop, double seconds) {

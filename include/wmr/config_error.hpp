@@ -14,7 +14,7 @@ enum class ConfigError : std::uint8_t {
   NonFinite,            ///< a NaN or an infinity where a finite number is needed
   NonPositiveDt,        ///< the control period dt is <= 0
   NonPositiveGain,      ///< K, Lambda (eq. 18, 29) or an input scale factor <= 0
-  NegativeGain,         ///< Gamma or sigma of eq. (30) < 0
+  NegativeGain,         ///< Gamma or sigma of eq. (30), or an integral gain, < 0
   SingularMhat,         ///< Mhat cannot be inverted (eq. 29 needs Mhat h^-1 and Mhat^-1)
   NonPositiveMass,      ///< m_G or m_W <= 0 (Table 1)
   NegativeInertia,      ///< I_G, I_W or I_D < 0 (Table 1)
@@ -31,7 +31,7 @@ inline constexpr const char* to_string(ConfigError e) noexcept {
     case ConfigError::NonFinite: return "a parameter is not finite";
     case ConfigError::NonPositiveDt: return "the control period dt must be positive";
     case ConfigError::NonPositiveGain: return "gains K, Lambda and input scale factors must be positive";
-    case ConfigError::NegativeGain: return "Gamma and sigma must be >= 0";
+    case ConfigError::NegativeGain: return "Gamma, sigma and integral gains must be >= 0";
     case ConfigError::SingularMhat: return "Mhat is singular (not invertible)";
     case ConfigError::NonPositiveMass: return "masses m_G and m_W must be positive";
     case ConfigError::NegativeInertia: return "inertias I_G, I_W and I_D must be >= 0";

@@ -11,6 +11,7 @@
 #include "wmr/asmc.hpp"
 #include "wmr/disturbance.hpp"
 #include "wmr/feedback_linearization.hpp"
+#include "wmr/feedback_linearization_integral.hpp"
 #include "wmr/plant.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/simulator.hpp"
@@ -82,6 +83,20 @@ FeedbackLinearizationConfig<Scalar> feedback_linearization_config(
   FeedbackLinearizationConfig<Scalar> c = FeedbackLinearizationConfig<Scalar>::from_robot(p, Scalar(kC), mhat_ratio);
   c.tracking.Lambda << Scalar(kLambda), Scalar(kLambda);
   c.K << Scalar(kK), Scalar(kK);
+  return c;
+}
+
+/// The feedback-linearisation baseline with integral action ("fl-i"): the
+/// paper's K, Lambda, Mhat and control period, K_I = 8 (the project's choice,
+/// feedback_linearization_integral.hpp).
+template <class Scalar>
+FeedbackLinearizationIntegralConfig<Scalar> feedback_linearization_integral_config(
+    Scalar mhat_ratio = Scalar(kMhatRatio), const RobotParameters<Scalar>& p = robot<Scalar>()) noexcept {
+  FeedbackLinearizationIntegralConfig<Scalar> c =
+      FeedbackLinearizationIntegralConfig<Scalar>::from_robot(p, Scalar(kC), mhat_ratio);
+  c.tracking.Lambda << Scalar(kLambda), Scalar(kLambda);
+  c.K << Scalar(kK), Scalar(kK);
+  c.dt = Scalar(kDt);
   return c;
 }
 

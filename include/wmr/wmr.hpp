@@ -8,6 +8,7 @@
 #include "wmr/control_output.hpp"
 #include "wmr/disturbance.hpp"
 #include "wmr/feedback_linearization.hpp"
+#include "wmr/feedback_linearization_integral.hpp"
 #include "wmr/metrics.hpp"
 #include "wmr/paper.hpp"
 #include "wmr/plant.hpp"
