@@ -28,6 +28,11 @@ FeedbackLinearizationIntegralConfig<Scalar> paper_fli(Scalar mhat_ratio = Scalar
   return paper::feedback_linearization_integral_config<Scalar>(mhat_ratio);
 }
 
+template <class Scalar = double>
+BacksteppingConfig<Scalar> paper_backstepping(Scalar mhat_ratio = Scalar(paper::kMhatRatio)) {
+  return paper::backstepping_config<Scalar>(mhat_ratio);
+}
+
 /// Run `seconds` of the loop; metrics with the tail window = last 5 s.
 template <class Loop>
 TrackingMetrics run(Loop& loop, double seconds) {

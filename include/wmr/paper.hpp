@@ -9,6 +9,7 @@
 #pragma once
 
 #include "wmr/asmc.hpp"
+#include "wmr/backstepping.hpp"
 #include "wmr/disturbance.hpp"
 #include "wmr/feedback_linearization.hpp"
 #include "wmr/feedback_linearization_integral.hpp"
@@ -96,6 +97,18 @@ FeedbackLinearizationIntegralConfig<Scalar> feedback_linearization_integral_conf
       FeedbackLinearizationIntegralConfig<Scalar>::from_robot(p, Scalar(kC), mhat_ratio);
   c.tracking.Lambda << Scalar(kLambda), Scalar(kLambda);
   c.K << Scalar(kK), Scalar(kK);
+  c.dt = Scalar(kDt);
+  return c;
+}
+
+/// The Kanayama backstepping baseline ("backstepping") with the same C, Mhat
+/// and control period (its gains are the project's, backstepping.hpp); Lambda
+/// is the paper's, for the logged s only.
+template <class Scalar>
+BacksteppingConfig<Scalar> backstepping_config(Scalar mhat_ratio = Scalar(kMhatRatio),
+                                               const RobotParameters<Scalar>& p = robot<Scalar>()) noexcept {
+  BacksteppingConfig<Scalar> c = BacksteppingConfig<Scalar>::from_robot(p, Scalar(kC), mhat_ratio);
+  c.tracking.Lambda << Scalar(kLambda), Scalar(kLambda);
   c.dt = Scalar(kDt);
   return c;
 }

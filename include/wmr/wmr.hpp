@@ -2,6 +2,7 @@
 #pragma once
 
 #include "wmr/asmc.hpp"
+#include "wmr/backstepping.hpp"
 #include "wmr/closed_loop.hpp"
 #include "wmr/config_error.hpp"
 #include "wmr/controller_concept.hpp"
