@@ -33,6 +33,11 @@ BacksteppingConfig<Scalar> paper_backstepping(Scalar mhat_ratio = Scalar(paper::
   return paper::backstepping_config<Scalar>(mhat_ratio);
 }
 
+template <class Scalar = double>
+BoundaryLayerSmcConfig<Scalar> paper_smc(Scalar mhat_ratio = Scalar(paper::kMhatRatio)) {
+  return paper::boundary_layer_smc_config<Scalar>(mhat_ratio);
+}
+
 /// Run `seconds` of the loop; metrics with the tail window = last 5 s.
 template <class Loop>
 TrackingMetrics run(Loop& loop, double seconds) {

@@ -10,6 +10,7 @@
 
 #include "wmr/asmc.hpp"
 #include "wmr/backstepping.hpp"
+#include "wmr/boundary_layer_smc.hpp"
 #include "wmr/disturbance.hpp"
 #include "wmr/feedback_linearization.hpp"
 #include "wmr/feedback_linearization_integral.hpp"
@@ -110,6 +111,17 @@ BacksteppingConfig<Scalar> backstepping_config(Scalar mhat_ratio = Scalar(kMhatR
   BacksteppingConfig<Scalar> c = BacksteppingConfig<Scalar>::from_robot(p, Scalar(kC), mhat_ratio);
   c.tracking.Lambda << Scalar(kLambda), Scalar(kLambda);
   c.dt = Scalar(kDt);
+  return c;
+}
+
+/// The boundary-layer sliding-mode baseline ("smc"): the paper's K, Lambda
+/// and Mhat, eta = 3, phi = 0.05 (the project's, boundary_layer_smc.hpp).
+template <class Scalar>
+BoundaryLayerSmcConfig<Scalar> boundary_layer_smc_config(Scalar mhat_ratio = Scalar(kMhatRatio),
+                                                         const RobotParameters<Scalar>& p = robot<Scalar>()) noexcept {
+  BoundaryLayerSmcConfig<Scalar> c = BoundaryLayerSmcConfig<Scalar>::from_robot(p, Scalar(kC), mhat_ratio);
+  c.tracking.Lambda << Scalar(kLambda), Scalar(kLambda);
+  c.K << Scalar(kK), Scalar(kK);
   return c;
 }
 

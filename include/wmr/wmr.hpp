@@ -3,6 +3,7 @@
 
 #include "wmr/asmc.hpp"
 #include "wmr/backstepping.hpp"
+#include "wmr/boundary_layer_smc.hpp"
 #include "wmr/closed_loop.hpp"
 #include "wmr/config_error.hpp"
 #include "wmr/controller_concept.hpp"
