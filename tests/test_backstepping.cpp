@@ -36,7 +36,7 @@ StateVector<double> target_behind(const Trajectory<double>& t, double offset_deg
 
 }  // namespace
 
-TEST_CASE("backstepping implements the controller interface; step and reset are noexcept", "[backstepping]") {
+TEST_CASE("backstepping implements the controller interface, step and reset are noexcept", "[backstepping]") {
   STATIC_REQUIRE(check_controller<Bs, double>());
   STATIC_REQUIRE(check_controller<Backstepping<float>, float>());
   STATIC_REQUIRE(!Bs::kEstimatesF);

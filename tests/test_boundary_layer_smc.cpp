@@ -23,7 +23,7 @@ const char* path_name(int i) { return i == 0 ? "line" : (i == 1 ? "circle" : "fi
 
 }  // namespace
 
-TEST_CASE("smc implements the controller interface; step and reset are noexcept", "[smc]") {
+TEST_CASE("smc implements the controller interface, step and reset are noexcept", "[smc]") {
   STATIC_REQUIRE(check_controller<Smc, double>());
   STATIC_REQUIRE(check_controller<BoundaryLayerSmc<float>, float>());
   const BoundaryLayerSmcConfig<double> cfg = paper_smc();
@@ -52,7 +52,7 @@ TEST_CASE("smc with eta = 0 is FeedbackLinearization bit for bit", "[smc]") {
   CHECK(differ == 0);
 }
 
-TEST_CASE("paper setup (slip + tau_d): smc tracks within its boundary layer, 8x better than FL; phi sets the error",
+TEST_CASE("paper setup (slip + tau_d): smc tracks within its boundary layer, 8x better than FL, phi sets the error",
           "[smc]") {
   // Measured (mean |e| over the last 5 s of 40 s): 13.2 mm on each path with
   // phi = 0.05, 2.9 mm with phi = 0.01; FL 145 mm.

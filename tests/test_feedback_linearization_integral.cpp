@@ -24,7 +24,7 @@ const char* path_name(int i) { return i == 0 ? "line" : (i == 1 ? "circle" : "fi
 
 }  // namespace
 
-TEST_CASE("fl-i implements the controller interface; step and reset are noexcept", "[fl-i]") {
+TEST_CASE("fl-i implements the controller interface, step and reset are noexcept", "[fl-i]") {
   STATIC_REQUIRE(check_controller<Fli, double>());
   STATIC_REQUIRE(check_controller<FeedbackLinearizationIntegral<float>, float>());
   STATIC_REQUIRE(!Fli::kEstimatesF);
