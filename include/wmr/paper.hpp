@@ -9,8 +9,11 @@
 #pragma once
 
 #include "wmr/asmc.hpp"
+#include "wmr/backstepping.hpp"
+#include "wmr/boundary_layer_smc.hpp"
 #include "wmr/disturbance.hpp"
 #include "wmr/feedback_linearization.hpp"
+#include "wmr/feedback_linearization_integral.hpp"
 #include "wmr/plant.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/simulator.hpp"
@@ -80,6 +83,43 @@ template <class Scalar>
 FeedbackLinearizationConfig<Scalar> feedback_linearization_config(
     Scalar mhat_ratio = Scalar(kMhatRatio), const RobotParameters<Scalar>& p = robot<Scalar>()) noexcept {
   FeedbackLinearizationConfig<Scalar> c = FeedbackLinearizationConfig<Scalar>::from_robot(p, Scalar(kC), mhat_ratio);
+  c.tracking.Lambda << Scalar(kLambda), Scalar(kLambda);
+  c.K << Scalar(kK), Scalar(kK);
+  return c;
+}
+
+/// The feedback-linearisation baseline with integral action ("fl-i"): the
+/// paper's K, Lambda, Mhat and control period, K_I = 8 (the project's choice,
+/// feedback_linearization_integral.hpp).
+template <class Scalar>
+FeedbackLinearizationIntegralConfig<Scalar> feedback_linearization_integral_config(
+    Scalar mhat_ratio = Scalar(kMhatRatio), const RobotParameters<Scalar>& p = robot<Scalar>()) noexcept {
+  FeedbackLinearizationIntegralConfig<Scalar> c =
+      FeedbackLinearizationIntegralConfig<Scalar>::from_robot(p, Scalar(kC), mhat_ratio);
+  c.tracking.Lambda << Scalar(kLambda), Scalar(kLambda);
+  c.K << Scalar(kK), Scalar(kK);
+  c.dt = Scalar(kDt);
+  return c;
+}
+
+/// The Kanayama backstepping baseline ("backstepping") with the same C, Mhat
+/// and control period (its gains are the project's, backstepping.hpp); Lambda
+/// is the paper's, for the logged s only.
+template <class Scalar>
+BacksteppingConfig<Scalar> backstepping_config(Scalar mhat_ratio = Scalar(kMhatRatio),
+                                               const RobotParameters<Scalar>& p = robot<Scalar>()) noexcept {
+  BacksteppingConfig<Scalar> c = BacksteppingConfig<Scalar>::from_robot(p, Scalar(kC), mhat_ratio);
+  c.tracking.Lambda << Scalar(kLambda), Scalar(kLambda);
+  c.dt = Scalar(kDt);
+  return c;
+}
+
+/// The boundary-layer sliding-mode baseline ("smc"): the paper's K, Lambda
+/// and Mhat, eta = 3, phi = 0.05 (the project's, boundary_layer_smc.hpp).
+template <class Scalar>
+BoundaryLayerSmcConfig<Scalar> boundary_layer_smc_config(Scalar mhat_ratio = Scalar(kMhatRatio),
+                                                         const RobotParameters<Scalar>& p = robot<Scalar>()) noexcept {
+  BoundaryLayerSmcConfig<Scalar> c = BoundaryLayerSmcConfig<Scalar>::from_robot(p, Scalar(kC), mhat_ratio);
   c.tracking.Lambda << Scalar(kLambda), Scalar(kLambda);
   c.K << Scalar(kK), Scalar(kK);
   return c;

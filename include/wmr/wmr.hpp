@@ -2,12 +2,15 @@
 #pragma once
 
 #include "wmr/asmc.hpp"
+#include "wmr/backstepping.hpp"
+#include "wmr/boundary_layer_smc.hpp"
 #include "wmr/closed_loop.hpp"
 #include "wmr/config_error.hpp"
 #include "wmr/controller_concept.hpp"
 #include "wmr/control_output.hpp"
 #include "wmr/disturbance.hpp"
 #include "wmr/feedback_linearization.hpp"
+#include "wmr/feedback_linearization_integral.hpp"
 #include "wmr/metrics.hpp"
 #include "wmr/paper.hpp"
 #include "wmr/plant.hpp"
