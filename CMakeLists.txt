@@ -72,7 +72,7 @@ if(WMR_BUILD_APPS)
   # Scenario files (--config) are TOML, read with Debian's libtomlplusplus-dev.
   find_package(tomlplusplus 3 REQUIRED)
   add_library(wmr_tools STATIC src/wmr/tools/scenario.cpp src/wmr/tools/realtime.cpp src/wmr/tools/batch.cpp src/wmr/tools/sim_cli.cpp
-                               src/wmr/tools/options.cpp src/wmr/tools/config_file.cpp src/wmr/tools/path_file.cpp src/wmr/tools/fit_robot.cpp)
+                               src/wmr/tools/options.cpp src/wmr/tools/sensors.cpp src/wmr/tools/config_file.cpp src/wmr/tools/path_file.cpp src/wmr/tools/fit_robot.cpp)
   add_library(wmr::tools ALIAS wmr_tools)
   target_include_directories(wmr_tools PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
   target_link_libraries(wmr_tools PUBLIC wmr::core wmr::io Threads::Threads PRIVATE CLI11::CLI11 tomlplusplus::tomlplusplus wmr_warnings)

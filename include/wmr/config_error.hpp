@@ -21,6 +21,7 @@ enum class ConfigError : std::uint8_t {
   NonPositiveLength,    ///< b or r <= 0 (Table 1, eq. 3-4)
   LookaheadBelowFloor,  ///< C <= the |zeta1| floor: h would be regularised at the set point (Remark 2)
   NonPositiveBound,     ///< a projection bound or a limit (dilation floor, ||w|| bound, tau_max, zeta1 floor) <= 0
+  BandwidthOutOfRange,  ///< a filter bandwidth <= 0 or above 1/dt (pose_rate_estimator.hpp)
 };
 
 /// One line naming the problem (never null).
@@ -38,6 +39,7 @@ inline constexpr const char* to_string(ConfigError e) noexcept {
     case ConfigError::NonPositiveLength: return "wheel radius r and half separation b must be positive";
     case ConfigError::LookaheadBelowFloor: return "the look-ahead C must exceed the |zeta1| floor";
     case ConfigError::NonPositiveBound: return "bounds and limits must be positive";
+    case ConfigError::BandwidthOutOfRange: return "the estimator bandwidth must be positive and at most 1/dt";
   }
   return "unknown configuration error";
 }

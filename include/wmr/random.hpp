@@ -4,6 +4,7 @@
 // Flood 2014) is small, fast and fully specified.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 namespace wmr {
@@ -25,5 +26,28 @@ class SplitMix64 {
  private:
   std::uint64_t state_;
 };
+
+/// A counter-based generator: the generator of draw `k` of stream `stream`
+/// of seed `seed` is a pure function of the three, so a draw never moves when
+/// other streams are used or not, when steps are skipped, or when runs are
+/// spread over threads.
+constexpr SplitMix64 counter_stream(std::uint64_t seed, std::uint64_t stream, std::uint64_t k) noexcept {
+  SplitMix64 a(seed);
+  SplitMix64 b(a.next() ^ (stream * 0xD1B54A32D192ED03ULL));
+  SplitMix64 c(b.next() + k);
+  return SplitMix64(c.next());
+}
+
+/// Two independent standard normal deviates from two uniforms (Box-Muller;
+/// not std::normal_distribution, whose values differ between standard
+/// libraries). u1 is taken in (0, 1], so the logarithm is finite.
+inline void standard_normal_pair(SplitMix64& g, double& z0, double& z1) noexcept {
+  const double u1 = 1.0 - g.uniform01();  // (0, 1]
+  const double u2 = g.uniform01();
+  const double rad = std::sqrt(-2.0 * std::log(u1));
+  const double ang = 6.283185307179586476925286766559 * u2;
+  z0 = rad * std::cos(ang);
+  z1 = rad * std::sin(ang);
+}
 
 }  // namespace wmr

@@ -12,6 +12,7 @@
 #include "wmr/paper.hpp"
 #include "wmr/plant.hpp"
 #include "wmr/plant_concept.hpp"
+#include "wmr/pose_rate_estimator.hpp"
 #include "wmr/random.hpp"
 #include "wmr/rk4.hpp"
 #include "wmr/simulator.hpp"

@@ -11,6 +11,7 @@
 #include <limits>
 #include <system_error>
 
+#include "wmr/tools/sensors.hpp"
 #include "wmr/tracking.hpp"
 
 namespace wmr {
@@ -555,6 +556,120 @@ std::vector<Option> make_table() {
        true,
        [](Scenario& s, const Value& v) { s.disturbance_scale = v.num[0]; },
        [](const Scenario& s) { return num1(s.disturbance_scale); }},
+      // Sensors as a robot has them (src/wmr/tools/sensors.hpp); every default
+      // is the exact sensor of the paper's simulation, bit for bit.
+      {"pose-noise",
+       "SIGMA_M [SIGMA_RAD]",
+       "Gaussian noise of the measured pose: standard deviation on x_M, y_M (m) and on theta (rad); one value sets "
+       "both (0 to 1)",
+       Kind::Real,
+       2,
+       {},
+       {0, 1},
+       {},
+       true,
+       [](Scenario& s, const Value& v) {
+         s.pose_noise[0] = comp(v, 0);
+         s.pose_noise[1] = comp(v, 1);
+       },
+       [](const Scenario& s) { return vec2(Vector2<double>(s.pose_noise[0], s.pose_noise[1])); }},
+      {"rate-noise",
+       "SIGMA_MPS [SIGMA_RADPS]",
+       "Gaussian noise of the measured pose rate (with --pose-rate measured): standard deviation on x_M', y_M' "
+       "(m/s) and on theta' (rad/s); one value sets both (0 to 100)",
+       Kind::Real,
+       2,
+       {},
+       {0, 100},
+       {},
+       true,
+       [](Scenario& s, const Value& v) {
+         s.rate_noise[0] = comp(v, 0);
+         s.rate_noise[1] = comp(v, 1);
+       },
+       [](const Scenario& s) { return vec2(Vector2<double>(s.rate_noise[0], s.rate_noise[1])); }},
+      {"pose-rate",
+       "NAME",
+       "the controller's pose rate: measured (the plant's exact rate, plus --rate-noise), estimated (the "
+       "library's PoseRateEstimator on the sensed pose, the encoders' rate as its known input) or pose-only (the "
+       "estimator on the pose alone)",
+       Kind::Choice,
+       1,
+       {"measured", "estimated", "pose-only"},
+       {},
+       {},
+       true,
+       [](Scenario& s, const Value& v) {
+         s.pose_rate = v.text == "estimated"   ? PoseRateSource::Estimated
+                       : v.text == "pose-only" ? PoseRateSource::EstimatedPoseOnly
+                                               : PoseRateSource::Measured;
+       },
+       [](const Scenario& s) {
+         return text(s.pose_rate == PoseRateSource::Estimated           ? "estimated"
+                     : s.pose_rate == PoseRateSource::EstimatedPoseOnly ? "pose-only"
+                                                                        : "measured");
+       }},
+      {"encoder-counts",
+       "N",
+       "encoder counts per wheel turn: the wheel rates become count differences per control period (0: exact "
+       "rates; at most 1e6)",
+       Kind::Count,
+       1,
+       {},
+       {0, 1e6},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.encoder_counts = static_cast<long long>(v.num[0]); },
+       [](const Scenario& s) { return num1(static_cast<double>(s.encoder_counts)); }},
+      {"delay",
+       "N",
+       "measurement delay: the controller sees the sensors of N control periods ago (0 to 1000)",
+       Kind::Count,
+       1,
+       {},
+       {0, static_cast<double>(tools::kMaxDelay)},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.delay = static_cast<long long>(v.num[0]); },
+       [](const Scenario& s) { return num1(static_cast<double>(s.delay)); }},
+      {"noise-seed",
+       "SEED",
+       "seed of the sensor noise, independent of --seed (0 to 2^64-1)",
+       Kind::Seed,
+       1,
+       {},
+       {},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.noise_seed = v.seed; },
+       [](const Scenario& s) {
+         Value v;
+         v.seed = s.noise_seed;
+         return v;
+       }},
+      {"dt",
+       "SECONDS",
+       "control period: the controller's step and the plant's RK4 step (s, 1e-4 to 0.05)",
+       Kind::Real,
+       1,
+       {},
+       {1e-4, 0.05},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.dt = v.num[0]; },
+       [](const Scenario& s) { return num1(s.dt); }},
+      {"pose-rate-bandwidth",
+       "OMEGA",
+       "the pose-rate estimator's bandwidth (rad/s, 0.1 to 1e4, at most 1/dt): rate noise ~ sigma sqrt(OMEGA^3 dt / "
+       "4), lag ~ 2 / OMEGA",
+       Kind::Real,
+       1,
+       {},
+       {0.1, 1e4},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.pose_rate_bandwidth = v.num[0]; },
+       [](const Scenario& s) { return num1(s.pose_rate_bandwidth); }},
   };
 }
 
@@ -764,7 +879,10 @@ Error validate(const Scenario& s) {
   // Between options, and what the library needs that no flag sets.
   if (!std::isfinite(s.dt) || s.dt <= 0 || s.dt > 0.1) return Error("dt must be in (0, 0.1] s");
   if (s.duration / s.dt > 1e10) return Error("--duration is too long (more than 1e10 control steps)");
-  if (std::llround(s.duration / s.dt) < 1) return Error("--duration is shorter than one control step");
+  if (std::llround(s.duration / s.dt) < 1) return Error("--duration is shorter than one control step (--dt)");
+  if (s.pose_rate != PoseRateSource::Measured && s.pose_rate_bandwidth * s.dt > 1)
+    return Error("--pose-rate-bandwidth times --dt must be at most 1, got " + number_text(s.pose_rate_bandwidth) +
+                 " rad/s at " + number_text(s.dt) + " s");
   if (!s.robot.valid()) return Error("robot parameters must be finite with positive masses, radius and separation");
   return {};
 }

@@ -26,6 +26,7 @@
 #include "wmr/io/csv_writer.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/tools/path_file.hpp"
+#include "wmr/tools/sensors.hpp"
 #include "wmr/simulator.hpp"
 
 namespace wmr {
@@ -98,6 +99,11 @@ ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::Csv
   }
   ClosedLoop<Scalar, Controller> loop(make_plant<Scalar>(s), controller, traj);
   loop.set_log_true_f(csv != nullptr);
+  // Sensors as a robot has them (sensors.hpp), only when an option asks for
+  // them: the exact sensors take the loop's own step, bit for bit as before.
+  std::unique_ptr<tools::SensorModel<Scalar>> sensors;
+  if (const tools::SensorConfig sc = tools::sensor_config(s); !sc.exact())
+    sensors = std::make_unique<tools::SensorModel<Scalar>>(sc);
   const std::int64_t n = std::llround(s.duration / s.dt);
   MetricsAccumulator acc(s.dt, s.duration, s.settle_threshold * s.traj.scale);
   ScenarioResult res;
@@ -119,7 +125,8 @@ ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::Csv
       res.interrupted = true;
       break;
     }
-    const StepRecord<Scalar>& r = loop.step();
+    const StepRecord<Scalar>& r =
+        sensors ? loop.step([&](std::int64_t kk, Measurement<Scalar>& m) noexcept { (*sensors)(kk, m); }) : loop.step();
     acc.add(r.t, r.e, r.control.tau);
     res.faults_seen |= r.control.status.flags;
     if (r.control.status.degraded()) ++res.fault_steps;

@@ -29,6 +29,11 @@ enum class ScalarKind { Double, Float };
 /// --fit-robot: auto scales the paper's scenario (path, disturbance, gains) to a
 /// robot other than Table 1's (src/wmr/tools/fit_robot.hpp); off keeps it unscaled.
 enum class FitRobot { Auto, Off };
+/// --pose-rate: where the controller's pose rate comes from (src/wmr/tools/sensors.hpp):
+/// the plant's exact rate (plus --rate-noise), or the library's PoseRateEstimator
+/// on the sensed (noisy, quantised, delayed) pose, with the encoders' rate as its
+/// known input (complementary) or from the pose alone.
+enum class PoseRateSource { Measured, Estimated, EstimatedPoseOnly };
 
 struct Scenario {
   TrajectoryKind trajectory = TrajectoryKind::Circle;
@@ -67,6 +72,15 @@ struct Scenario {
   FitRobot fit_robot = FitRobot::Auto;
   double settle_threshold = 0.2;  ///< m at path scale 1: settled when |e| stays below this times --traj-scale  ///<
                                   ///< scale the scenario to a robot other than Table 1's
+  // Sensors as a robot has them (src/wmr/tools/sensors.hpp); the defaults are
+  // the exact sensors of the paper's simulation, bit for bit.
+  double pose_noise[2] = {0, 0};  ///< Gaussian pose noise: sigma on x, y (m), on theta (rad)
+  double rate_noise[2] = {0, 0};  ///< Gaussian pose-rate noise (--pose-rate measured): m/s on x', y', rad/s on theta'
+  PoseRateSource pose_rate = PoseRateSource::Measured;
+  long long encoder_counts = 0;     ///< encoder counts per wheel turn; 0: exact wheel rates
+  long long delay = 0;              ///< measurement delay in control periods (0 .. tools::kMaxDelay)
+  std::uint64_t noise_seed = 1;     ///< seed of the sensor noise (independent of `seed`)
+  double pose_rate_bandwidth = 25;  ///< rad/s: the estimator's omega (pose_rate_estimator.hpp)
 };
 
 /// Supported numbers of SRWNN product nodes (template instances compiled here).
