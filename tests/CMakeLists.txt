@@ -12,7 +12,7 @@ function(wmr_unit_test name)
   catch_discover_tests(test_${name} TEST_PREFIX "${name}: " EXTRA_ARGS -w NoTests)
 endfunction()
 
-foreach(t robot_parameters rk4 plant motor slip trajectory srwnn tracking asmc feedback_linearization closed_loop metrics)
+foreach(t robot_parameters rk4 plant motor slip trajectory srwnn tracking asmc feedback_linearization closed_loop metrics pose_rate_estimator)
   wmr_unit_test(${t})
 endforeach()
 

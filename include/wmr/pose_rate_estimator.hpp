@@ -159,13 +159,13 @@ class PoseRateEstimator {
     return a;
   }
 
-  /// The encoders' rate in the world frame at the filtered heading: forward
+  /// The encoders' rate in the world frame at the filtered heading (predicted to t_k): forward
   /// speed r (v1 + v2) / 2, yaw rate r (v1 - v2) / (2 b) (no slip); 0 without encoders.
   Vector3<Scalar> encoder_rate(const Measurement<Scalar>& m) const noexcept {
     if (!cfg_.use_encoders) return Vector3<Scalar>::Zero();
     const Scalar v1 = m.wheel_rates[0], v2 = m.wheel_rates[1];
     const Scalar fwd = cfg_.r * (v1 + v2) / Scalar(2);
-    const Scalar th = started_ ? pose_[2] : m.pose[2];
+    const Scalar th = started_ ? pose_[2] + cfg_.dt * rate_[2] : m.pose[2];  // the heading predicted for t_k
     return Vector3<Scalar>(fwd * Scalar(std::cos(th)), fwd * Scalar(std::sin(th)),
                            cfg_.r * (v1 - v2) / (Scalar(2) * cfg_.b));
   }
