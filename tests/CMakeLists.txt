@@ -23,6 +23,7 @@ if(WMR_BUILD_APPS)
   wmr_unit_test(sim_cli wmr::tools)
   wmr_unit_test(path_file wmr::tools)
   wmr_unit_test(fit_robot wmr::tools)
+  wmr_unit_test(sensors wmr::tools)
 
   # wmr_sim: successful runs, then every refused input.
   add_test(NAME "wmr_sim: runs, CSV layout, determinism"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # scenario_options.sh WMR_SIM: the scenario options of the real-robots work.
 # Neutral values are bit-identical to no flag (--traj-scale 1 --traj-rate 1,
-# --disturbance-scale 1, a start pose of 0); the start pose is the first row's
+# --disturbance-scale 1, a start pose of 0, the exact sensors); the sensor
+# noise is deterministic per --noise-seed; the start pose is the first row's
 # pose; a user's path through samples of the paper's circle tracks like the
 # circle; a bad path file is refused with its line.
 set -eu
@@ -16,7 +17,20 @@ for traj in line circle figure8; do
   "$sim" --traj "$traj" --duration 3 --traj-scale 1 --traj-rate 1 --disturbance-scale 1 \
     --start-x 0 --start-y 0 --start-theta 0 -o neutral.csv 2>/dev/null
   cmp -s plain.csv neutral.csv || fail "$traj: neutral scenario options change the run"
+  # The exact sensors, spelled out (any noise seed, the default period, any bandwidth).
+  "$sim" --traj "$traj" --duration 3 --pose-noise 0 0 --rate-noise 0 0 --pose-rate measured --encoder-counts 0 \
+    --delay 0 --noise-seed 12345 --dt 0.001 --pose-rate-bandwidth 40 -o exact.csv 2>/dev/null
+  cmp -s plain.csv exact.csv || fail "$traj: the exact sensors' options change the run"
 done
+
+# Sensor noise: the same --noise-seed gives the same run, another seed another;
+# the noise never reaches the logged truth columns' definition (t is the same).
+"$sim" --traj circle --duration 1 --pose-noise 0.001 0.001 --pose-rate estimated --noise-seed 3 -o n3.csv 2>/dev/null
+"$sim" --traj circle --duration 1 --pose-noise 0.001 0.001 --pose-rate estimated --noise-seed 3 -o n3b.csv 2>/dev/null
+"$sim" --traj circle --duration 1 --pose-noise 0.001 0.001 --pose-rate estimated --noise-seed 4 -o n4.csv 2>/dev/null
+cmp -s n3.csv n3b.csv || fail "--noise-seed 3 twice: different runs"
+cmp -s n3.csv n4.csv && fail "--noise-seed 3 and 4: the same run"
+cmp -s <(cut -d, -f1 n3.csv) <(cut -d, -f1 plain.csv | head -n "$(wc -l < n3.csv)") || fail "noise moved the time column"
 
 "$sim" --traj line --duration 0.01 --start-x 1.5 --start-y -2 --start-theta 0.5 -o start.csv 2>/dev/null
 sed -n 2p start.csv | awk -F, '{exit !($6 == 1.5 && $7 == -2 && $8 == 0.5)}' || fail "start pose: $(sed -n 2p start.csv)"
