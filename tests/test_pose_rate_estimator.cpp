@@ -202,7 +202,7 @@ TEST_CASE("pose-rate estimator: the heading wraps across +-pi without a spike") 
   CHECK(worst_diff < 1e-6);
 }
 
-TEST_CASE("pose-rate estimator: reset() reruns bit for bit; a copy continues identically") {
+TEST_CASE("pose-rate estimator: reset() reruns bit for bit, and a copy continues identically") {
   Est e = make(30, true);
   auto run = [](Est& est, int n) {
     std::vector<double> out;
@@ -225,6 +225,15 @@ TEST_CASE("pose-rate estimator: reset() reruns bit for bit; a copy continues ide
   const std::vector<double> b = run(e, 3000);
   REQUIRE(a.size() == b.size());
   CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+  // A copy taken mid-run continues as the original does.
+  Est c = e;
+  Measurement<double> m;
+  for (int k = 0; k < 100; ++k) {
+    m.pose << 0.01 * k, std::sin(0.01 * k), 3.1 + 0.002 * k;
+    m.wheel_rates << 2, 1;
+    const Vector3<double> r1 = e.step(m), r2 = c.step(m);
+    REQUIRE(std::memcmp(r1.data(), r2.data(), sizeof(double) * 3) == 0);
+  }
 }
 
 TEST_CASE("pose-rate estimator: init() refuses bad configs with the first problem, and changes nothing") {

@@ -7,8 +7,9 @@
 #    lists each with its measured deviation); then this hash changes in the
 #    same commit.
 # 2. --write-config FILE writes the complete effective scenario, and
-#    `wmr_sim --config FILE` reproduces the run byte for byte; a written file
-#    read back and written again is the same file.
+#    `wmr_sim --config FILE` reproduces the run byte for byte (the sensor
+#    options and their noise seed included); a written file read back and
+#    written again is the same file.
 set -eu
 sim=$1
 golden=13469824bc718bf8f881aac506cbdd7f5bec5ae6586a57caed6089ae2a2471f5
@@ -39,6 +40,8 @@ done <<'RUNS'
 --traj figure8 --duration 2 --controller fl --gain-k 6 9 --mhat-ratio 1.2345678901234567
 --traj circle --duration 2 --scalar float --product-nodes 4 --seed 18446744073709551615 --log-every 7
 --traj line --duration 1 --slip none --disturbance none --zeta-dot encoders --lookahead 0.7 --slip-scale 0.3
+--traj circle --duration 1 --pose-noise 0.001 0.002 --rate-noise 0.01 0.02 --encoder-counts 4096 --delay 3 --noise-seed 18446744073709551615 --dt 0.002
+--traj figure8 --duration 1 --pose-noise 0.001 --pose-rate estimated --pose-rate-bandwidth 30.5 --delay 2 --noise-seed 7
 RUNS
 
 # --dry-run writes no CSV.
