@@ -13,7 +13,7 @@ function(wmr_unit_test name)
 endfunction()
 
 foreach(t robot_parameters rk4 plant motor slip trajectory srwnn tracking asmc feedback_linearization
-          feedback_linearization_integral backstepping boundary_layer_smc closed_loop metrics)
+          feedback_linearization_integral backstepping boundary_layer_smc closed_loop metrics pose_rate_estimator)
   wmr_unit_test(${t})
 endforeach()
 
@@ -24,6 +24,7 @@ if(WMR_BUILD_APPS)
   wmr_unit_test(sim_cli wmr::tools)
   wmr_unit_test(path_file wmr::tools)
   wmr_unit_test(fit_robot wmr::tools)
+  wmr_unit_test(sensors wmr::tools)
 
   # wmr_sim: successful runs, then every refused input.
   add_test(NAME "wmr_sim: runs, CSV layout, determinism"
