@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   if (const wmr::Error err = wmr::options::validate(s)) return fail(err.message());
   if (s.trajectory == wmr::TrajectoryKind::Spline)
     if (const auto path = wmr::load_path_cached(s.traj_file); !path.ok()) return fail(path.error().message());
-  if (s.init == wmr::WeightInit::Paper && s.controller != wmr::ControllerKind::FeedbackLinearization)
+  if (s.init == wmr::WeightInit::Paper && wmr::is_asmc(s.controller))
     std::fprintf(stderr,
                  "wmr_sim: warning: --init paper (every weight U[0,1]) is known to diverge for most seeds "
                  "(see README)\n");

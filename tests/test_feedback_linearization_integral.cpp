@@ -156,8 +156,11 @@ TEST_CASE("fl-i: the integrator is clamped at integral_max and frozen while h is
   }
   CHECK(peak == 0.05);
 
-  // Target abeam of M (zeta1 = 0): SingularH, no integration.
-  Fli c(paper_fli());
+  // Target abeam of M (zeta1 = 0): SingularH, no integration (the any-start
+  // supervisor off: it would hold the recovery law until the robot is near the path).
+  FeedbackLinearizationIntegralConfig<double> bare = paper_fli();
+  bare.recovery.enabled = false;
+  Fli c(bare);
   Measurement<double> m;
   m.pose << 0, 0, 0;
   TrajectoryPoint<double> ref{Vector2<double>(0, 1), Vector2<double>(1, 0), Vector2<double>(0, 0)};
@@ -169,6 +172,15 @@ TEST_CASE("fl-i: the integrator is clamped at integral_max and frozen while h is
   ref.p << 1, 1;  // target ahead: integrates
   CHECK_FALSE(c.step(m, ref, out).has(Fault::SingularH));
   CHECK(c.integral() != Vector2<double>::Zero());
+
+  // With the supervisor: the abeam target starts the recovery law, which the
+  // integrator does not follow, even once the target is ahead but still far.
+  Fli sup(paper_fli());
+  ref.p << 0, 1;
+  CHECK(sup.step(m, ref, out).has(Fault::Recovering));
+  ref.p << 1, 1;
+  CHECK(sup.step(m, ref, out).has(Fault::Recovering));
+  CHECK(sup.integral() == Vector2<double>::Zero());
 }
 
 TEST_CASE("fl-i holds its torque and integrator on a non-finite input", "[fl-i]") {

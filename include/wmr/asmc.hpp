@@ -36,6 +36,10 @@ struct AsmcConfig {
   Scalar weight_norm_max{1e4};                              ///< ||w_i|| bound (projection; not in the paper)
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp); enabled = false: the paper's law only
+  /// false: the ablation without the wavelet layer: the output weights v are
+  /// held at 0 and only the linear weights a of eq. (14) are tuned, so each
+  /// network is the adaptive linear regressor a^T x (--controller asmc-linear).
+  bool wavelets{true};
 
   /// The first problem of the configuration, or ConfigError::None (checked
   /// in this order): the tracking output (TrackingConfig::check), every number
@@ -107,6 +111,7 @@ class Asmc {
     for (Network& n : nets_) {
       n.initialise(cfg_.init, rng);
       n.project_dilations(cfg_.dilation_floor);
+      if (!cfg_.wavelets) n.weights().template tail<ProductNodes>().setZero();  // v = 0: no wavelet output
     }
     for (int i = 0; i < 2; ++i) initial_[i] = nets_[i].weights();
     last_tau_.setZero();
@@ -165,6 +170,7 @@ class Asmc {
     const Scalar s_norm = ts_.s.norm();
     for (int i = 0; i < 2; ++i) {
       nets_[i].gradient(grad_);
+      if (!cfg_.wavelets) grad_.template tail<Network::kWeights - 4>().setZero();  // only a is tuned
       typename Network::WeightVector& w = nets_[i].weights();
       w += (cfg_.dt * cfg_.Gamma) * (ts_.s[i] * grad_ - (cfg_.sigma * s_norm) * w);
       if (nets_[i].project_dilations(cfg_.dilation_floor)) st.set(Fault::DilationProjected);

@@ -26,6 +26,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
+#include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
 #include "wmr/tracking.hpp"
@@ -41,18 +42,23 @@ struct BoundaryLayerSmcConfig {
   Matrix2<Scalar> M_hat = Matrix2<Scalar>::Zero();
   Scalar Bc_hat{0};                                         ///< nominal B coefficient (ratio Bc)
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
+  Scalar dt{0.001};                                         ///< control period (s): the supervisor's hand-over ramp
+  RecoveryConfig<Scalar> recovery{};                        ///< any-start supervisor (recovery.hpp), as the ASMC's
 
   /// The first problem, or ConfigError::None (in this order): the tracking
-  /// output, every number finite (tau_max may be +inf), K > 0, eta >= 0,
+  /// output, the supervisor, every number finite (tau_max may be +inf), dt > 0, K > 0, eta >= 0,
   /// phi > 0 and tau_max > 0, Mhat invertible.
   ConfigError check() const noexcept {
     const ConfigError t = tracking.check();
     if (t != ConfigError::None) return t;
+    const ConfigError rc = recovery.check();
+    if (rc != ConfigError::None) return rc;
     const Scalar all[] = {K[0],        K[1],        eta[0],      eta[1],      phi[0], phi[1],
-                          M_hat(0, 0), M_hat(0, 1), M_hat(1, 0), M_hat(1, 1), Bc_hat};
+                          M_hat(0, 0), M_hat(0, 1), M_hat(1, 0), M_hat(1, 1), Bc_hat, dt};
     for (Scalar p : all)
       if (!std::isfinite(p)) return ConfigError::NonFinite;
     if (std::isnan(tau_max)) return ConfigError::NonFinite;
+    if (!(dt > 0)) return ConfigError::NonPositiveDt;
     if (!(K[0] > 0 && K[1] > 0)) return ConfigError::NonPositiveGain;
     if (!(eta[0] >= 0 && eta[1] >= 0)) return ConfigError::NegativeGain;
     if (!(phi[0] > 0 && phi[1] > 0 && tau_max > 0)) return ConfigError::NonPositiveBound;
@@ -98,7 +104,10 @@ class BoundaryLayerSmc {
 
   /// What the last init() returned (NotInitialised before the first).
   ConfigError init_status() const noexcept { return init_status_; }
-  void reset() noexcept { last_tau_.setZero(); }
+  void reset() noexcept {
+    last_tau_.setZero();
+    supervisor_.reset();
+  }
 
   StepStatus step(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
                   ControlOutput<Scalar>& out) noexcept {
@@ -115,8 +124,8 @@ class BoundaryLayerSmc {
         sw[i] = cfg_.eta[i] * (x > Scalar(1) ? Scalar(1) : (x < Scalar(-1) ? Scalar(-1) : x));
       }
       const Vector2<Scalar> u = ts_.h_inv * (-cfg_.K.cwiseProduct(ts_.s) - sw) - ts_.kappa;
-      const ControlVector<Scalar> cand =
-          cfg_.M_hat * u + (cfg_.Bc_hat * ts_.mu) * apply_J(Vector2<Scalar>(m.wheel_rates));
+      ControlVector<Scalar> cand = cfg_.M_hat * u + (cfg_.Bc_hat * ts_.mu) * apply_J(Vector2<Scalar>(m.wheel_rates));
+      supervisor_.apply(cfg_.recovery, cfg_.tracking, ts_, m, ref, cfg_.K, cfg_.M_hat, cfg_.dt, tau_limit_, cand, st);
       if (cand.allFinite())
         tau = cand;
       else
@@ -148,6 +157,7 @@ class BoundaryLayerSmc {
   Scalar tau_limit_{std::numeric_limits<Scalar>::infinity()};
   TrackingState<Scalar> ts_{};
   ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
+  RecoverySupervisor<Scalar> supervisor_{};
 };
 
 }  // namespace wmr

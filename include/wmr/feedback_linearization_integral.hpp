@@ -33,6 +33,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
+#include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
 #include "wmr/tracking.hpp"
@@ -49,13 +50,16 @@ struct FeedbackLinearizationIntegralConfig {
   Scalar dt{0.001};                                         ///< control period (s): the integrator's step
   Scalar integral_max{2};                                   ///< |sigma_i| bound (m); the paper needs ~0.3
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
+  RecoveryConfig<Scalar> recovery{};                        ///< any-start supervisor (recovery.hpp), as the ASMC's
 
   /// The first problem, or ConfigError::None (in this order): the tracking
-  /// output, every number finite (tau_max may be +inf), dt > 0, K > 0,
+  /// output, the supervisor, every number finite (tau_max may be +inf), dt > 0, K > 0,
   /// K_I >= 0 (0: plain FL), tau_max and integral_max > 0, Mhat invertible.
   ConfigError check() const noexcept {
     const ConfigError t = tracking.check();
     if (t != ConfigError::None) return t;
+    const ConfigError rc = recovery.check();
+    if (rc != ConfigError::None) return rc;
     const Scalar all[] = {K[0],        K[1],        K_I[0], K_I[1], M_hat(0, 0), M_hat(0, 1),
                           M_hat(1, 0), M_hat(1, 1), Bc_hat, dt,     integral_max};
     for (Scalar p : all)
@@ -113,6 +117,7 @@ class FeedbackLinearizationIntegral {
   void reset() noexcept {
     last_tau_.setZero();
     sigma_.setZero();
+    supervisor_.reset();
   }
 
   StepStatus step(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
@@ -127,12 +132,13 @@ class FeedbackLinearizationIntegral {
       compute_tracking(cfg_.tracking, m, ref, ts_, st);
       // tau = Mhat [h^-1 (-K s - K_I sigma) - kappa] + Bhat(mu) v
       const Vector2<Scalar> u = ts_.h_inv * (-cfg_.K.cwiseProduct(ts_.s) - cfg_.K_I.cwiseProduct(sigma_)) - ts_.kappa;
-      const ControlVector<Scalar> cand =
-          cfg_.M_hat * u + (cfg_.Bc_hat * ts_.mu) * apply_J(Vector2<Scalar>(m.wheel_rates));
+      ControlVector<Scalar> cand = cfg_.M_hat * u + (cfg_.Bc_hat * ts_.mu) * apply_J(Vector2<Scalar>(m.wheel_rates));
+      supervisor_.apply(cfg_.recovery, cfg_.tracking, ts_, m, ref, cfg_.K, cfg_.M_hat, cfg_.dt, tau_limit_, cand, st);
       if (cand.allFinite()) {
         tau = cand;
-        // Conditional integration (anti-windup): not while the law is clipped or h regularised.
-        integrate = cand.cwiseAbs().maxCoeff() <= tau_limit_ && !st.has(Fault::SingularH);
+        // Conditional integration (anti-windup): not while the law is clipped, h regularised
+        // or the recovery law blended in.
+        integrate = cand.cwiseAbs().maxCoeff() <= tau_limit_ && !st.has(Fault::SingularH) && !st.has(Fault::Recovering);
       } else {
         st.set(Fault::NonFiniteOutput);
       }
@@ -174,6 +180,7 @@ class FeedbackLinearizationIntegral {
   Scalar tau_limit_{std::numeric_limits<Scalar>::infinity()};
   ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
   Vector2<Scalar> sigma_ = Vector2<Scalar>::Zero();
+  RecoverySupervisor<Scalar> supervisor_{};
 };
 
 }  // namespace wmr

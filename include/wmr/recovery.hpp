@@ -41,12 +41,12 @@ namespace wmr {
 /// 0.95 C): there the supervisor never acts.
 template <class Scalar>
 struct RecoveryConfig {
-  bool enabled{true};           ///< false: the paper's law everywhere (--controller asmc-paper)
+  bool enabled{true};                 ///< false: the paper's law everywhere (--controller asmc-paper)
   Scalar cos_bearing_in{0.69465837};  ///< cos 46 deg: the law's domain is the cone |alpha| <= 46 deg ...
-  Scalar zeta1_in{0.6};         ///< ... with zeta1 >= 0.6 C
-  Scalar handover_radius{1.0};  ///< back to the law once inside its domain with |e| <= this times C
-  Scalar ramp_time{0.5};        ///< s: w rises 0 -> 1 over this at the hand-over
-  Scalar release_time{0.05};    ///< s: w falls 1 -> 0 over this on leaving the domain
+  Scalar zeta1_in{0.6};               ///< ... with zeta1 >= 0.6 C
+  Scalar handover_radius{1.0};        ///< back to the law once inside its domain with |e| <= this times C
+  Scalar ramp_time{0.5};              ///< s: w rises 0 -> 1 over this at the hand-over
+  Scalar release_time{0.05};          ///< s: w falls 1 -> 0 over this on leaving the domain
 
   /// The first problem, or ConfigError::None: finite, 0 < cos_bearing_in <= 1,
   /// 0 < zeta1_in <= 1 (a fraction of C), handover radius > 0, times >= 0.
@@ -54,8 +54,8 @@ struct RecoveryConfig {
     const Scalar all[] = {cos_bearing_in, zeta1_in, handover_radius, ramp_time, release_time};
     for (Scalar p : all)
       if (!std::isfinite(p)) return ConfigError::NonFinite;
-    if (!(cos_bearing_in > Scalar(0) && cos_bearing_in <= Scalar(1) && zeta1_in > Scalar(0) &&
-          zeta1_in <= Scalar(1) && handover_radius > Scalar(0) && ramp_time >= Scalar(0) && release_time >= Scalar(0)))
+    if (!(cos_bearing_in > Scalar(0) && cos_bearing_in <= Scalar(1) && zeta1_in > Scalar(0) && zeta1_in <= Scalar(1) &&
+          handover_radius > Scalar(0) && ramp_time >= Scalar(0) && release_time >= Scalar(0)))
       return ConfigError::BadRecoveryDomain;
     return ConfigError::None;
   }
@@ -92,7 +92,8 @@ inline Vector2<Scalar> recovery_wheel_reference(const TrackingConfig<Scalar>& tc
   // Bearing rate of D seen from a robot at rest: (zeta x RT_pD_dot) / rho^2, for rho >= C.
   const Scalar w_D = rho > tc.C ? (z1 * ts.RT_pD_dot[1] - z2 * ts.RT_pD_dot[0]) / rho2 : Scalar(0);
   const Scalar k_rho = k_alpha > tc.Lambda[0] ? k_alpha : tc.Lambda[0];
-  const Scalar u_ref = (cos_a > Scalar(0) ? cos_a : Scalar(0)) * clamp_abs(ts.RT_pD_dot[0] + k_rho * (z1 - tc.C), u_cap);
+  const Scalar u_ref =
+      (cos_a > Scalar(0) ? cos_a : Scalar(0)) * clamp_abs(ts.RT_pD_dot[0] + k_rho * (z1 - tc.C), u_cap);
   const Scalar w_ref = clamp_abs(k_alpha * alpha + w_D, w_cap);
   return Vector2<Scalar>((u_ref + tc.b * w_ref) / tc.r, (u_ref - tc.b * w_ref) / tc.r);
 }

@@ -78,11 +78,13 @@ std::vector<Option> make_table() {
        "file:"},
       {"controller",
        "NAME",
-       "asmc (SRWNN ASMC, eq. 29-30, with the any-start supervisor), fl (feedback linearisation, with the "
-       "supervisor) or asmc-paper (the paper's law alone: no supervisor)",
+       "asmc (SRWNN ASMC, eq. 29-30, with the any-start supervisor), fl (feedback linearisation), asmc-paper (the "
+       "paper's law alone: no supervisor), asmc-linear (asmc without the wavelet layer), fl-i (fl with integral "
+       "action), backstepping (Kanayama, PI wheel loop) or smc (boundary-layer sliding mode); all but asmc-paper "
+       "and backstepping have the supervisor",
        Kind::Choice,
        1,
-       {"asmc", "fl", "asmc-paper"},
+       {"asmc", "fl", "asmc-paper", "asmc-linear", "fl-i", "backstepping", "smc"},
        {},
        {},
        true,

@@ -22,7 +22,10 @@
 
 #include "wmr/asmc.hpp"
 #include "wmr/closed_loop.hpp"
+#include "wmr/backstepping.hpp"
+#include "wmr/boundary_layer_smc.hpp"
 #include "wmr/feedback_linearization.hpp"
+#include "wmr/feedback_linearization_integral.hpp"
 #include "wmr/io/csv_writer.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/tools/path_file.hpp"
@@ -173,20 +176,52 @@ ScenarioResult run_asmc(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
   c.seed = s.seed;
   c.tau_max = Scalar(s.tau_max);
   c.recovery.enabled = s.controller != ControllerKind::AsmcPaper;
+  c.wavelets = s.controller != ControllerKind::AsmcLinear;
   for (int i = 0; i < 4; ++i) c.input_scale[i] = Scalar(s.input_scale[i]);
   return run_loop<Scalar>(s, Asmc<Scalar, PN>(c), csv, stop);
 }
 
 template <class Scalar>
 ScenarioResult run_scalar(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
-  if (s.controller == ControllerKind::FeedbackLinearization) {
-    FeedbackLinearizationConfig<Scalar> c =
-        FeedbackLinearizationConfig<Scalar>::from_robot(s.robot.cast<Scalar>(), Scalar(s.C), Scalar(s.mhat_ratio));
-    fill_tracking(s, c.tracking);
-    c.K << Scalar(s.K[0]), Scalar(s.K[1]);
-    c.tau_max = Scalar(s.tau_max);
-    c.dt = Scalar(s.dt);
-    return run_loop<Scalar>(s, FeedbackLinearization<Scalar>(c), csv, stop);
+  const RobotParameters<Scalar> robot = s.robot.cast<Scalar>();
+  const Vector2<Scalar> K(Scalar(s.K[0]), Scalar(s.K[1]));
+  switch (s.controller) {
+    case ControllerKind::FeedbackLinearization: {
+      auto c = FeedbackLinearizationConfig<Scalar>::from_robot(robot, Scalar(s.C), Scalar(s.mhat_ratio));
+      fill_tracking(s, c.tracking);
+      c.K = K;
+      c.tau_max = Scalar(s.tau_max);
+      c.dt = Scalar(s.dt);
+      return run_loop<Scalar>(s, FeedbackLinearization<Scalar>(c), csv, stop);
+    }
+    case ControllerKind::FeedbackLinearizationIntegral: {
+      auto c = FeedbackLinearizationIntegralConfig<Scalar>::from_robot(robot, Scalar(s.C), Scalar(s.mhat_ratio));
+      fill_tracking(s, c.tracking);
+      c.K = K;
+      c.K_I = K.cwiseProduct(K) * Scalar(2.0 / 9.0);  // poles -K/3, -2K/3 of s: the paper's K = 6 gives K_I = 8
+      c.tau_max = Scalar(s.tau_max);
+      c.dt = Scalar(s.dt);
+      return run_loop<Scalar>(s, FeedbackLinearizationIntegral<Scalar>(c), csv, stop);
+    }
+    case ControllerKind::BoundaryLayerSmc: {
+      auto c = BoundaryLayerSmcConfig<Scalar>::from_robot(robot, Scalar(s.C), Scalar(s.mhat_ratio));
+      fill_tracking(s, c.tracking);
+      c.K = K;
+      c.tau_max = Scalar(s.tau_max);
+      c.dt = Scalar(s.dt);
+      return run_loop<Scalar>(s, BoundaryLayerSmc<Scalar>(c), csv, stop);
+    }
+    case ControllerKind::Backstepping: {
+      // Kanayama gains and the wheel loop are the controller's own (backstepping.hpp): K does not apply.
+      auto c = BacksteppingConfig<Scalar>::from_robot(robot, Scalar(s.C), Scalar(s.mhat_ratio));
+      fill_tracking(s, c.tracking);
+      c.tau_max = Scalar(s.tau_max);
+      c.dt = Scalar(s.dt);
+      return run_loop<Scalar>(s, Backstepping<Scalar>(c), csv, stop);
+    }
+    case ControllerKind::Asmc:
+    case ControllerKind::AsmcPaper:
+    case ControllerKind::AsmcLinear: break;
   }
   switch (s.product_nodes) {
     case 2: return run_asmc<Scalar, 2>(s, csv, stop);
@@ -218,6 +253,10 @@ constexpr ControllerName kControllerNames[] = {
     {ControllerKind::Asmc, "asmc"},
     {ControllerKind::FeedbackLinearization, "fl"},
     {ControllerKind::AsmcPaper, "asmc-paper"},
+    {ControllerKind::AsmcLinear, "asmc-linear"},
+    {ControllerKind::FeedbackLinearizationIntegral, "fl-i"},
+    {ControllerKind::Backstepping, "backstepping"},
+    {ControllerKind::BoundaryLayerSmc, "smc"},
 };
 }  // namespace
 

@@ -22,8 +22,23 @@ class CsvWriter;
 
 /// --controller: asmc (the paper's law with the any-start supervisor of
 /// recovery.hpp), fl (feedback linearisation, with the same supervisor),
-/// asmc-paper (the paper's law alone, as before the supervisor).
-enum class ControllerKind { Asmc, FeedbackLinearization, AsmcPaper };
+/// asmc-paper (the paper's law alone, as before the supervisor), asmc-linear
+/// (asmc without the wavelet layer: the ablation), and the baselines fl-i
+/// (FL with integral action), backstepping (Kanayama + PI wheel loop) and smc
+/// (boundary-layer sliding mode without networks).
+enum class ControllerKind {
+  Asmc,
+  FeedbackLinearization,
+  AsmcPaper,
+  AsmcLinear,
+  FeedbackLinearizationIntegral,
+  Backstepping,
+  BoundaryLayerSmc
+};
+/// True for the controllers with networks (asmc, asmc-paper, asmc-linear).
+inline bool is_asmc(ControllerKind k) {
+  return k == ControllerKind::Asmc || k == ControllerKind::AsmcPaper || k == ControllerKind::AsmcLinear;
+}
 /// The disturbance torque tau_d: the paper's, none, or the paper's as a
 /// disturbing acceleration (per kg): tau_d (m r) / (m r of Table 1), so it
 /// pushes a 1 kg robot as hard, for its size, as it pushes the paper's 10 kg.

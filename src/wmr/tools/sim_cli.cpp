@@ -25,7 +25,7 @@ SimCliResult fail(const std::string& msg) {
 
 SimCliResult parse(int argc, const char* const* argv, Scenario& s, SimCliOptions& o) {
   CLI::App app{
-      "Simulate the SRWNN adaptive sliding-mode controller (or the feedback-linearisation baseline) on a "
+      "Simulate the SRWNN adaptive sliding-mode controller (or a baseline: --controller) on a "
       "differential-drive robot with wheel slip, model error and disturbances; write the run as CSV.\n"
       "Scenario options can also come from a TOML file (--config FILE, keys the long option names); flags on "
       "the command line win over the file. Each option may be given once.",
