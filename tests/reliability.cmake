@@ -86,6 +86,13 @@ add_test(NAME "wmr_sim refuses: robot bad/binary.urdf, printable message"
 add_test(NAME "wmr_sim refuses: control characters in an argument, one printable line"
          COMMAND ${rel_cli}/control_chars.sh $<TARGET_FILE:wmr_sim>)
 
+# ---- adversarial robot files (issue 13): bounded before the XML parsers see them ----
+add_test(NAME "wmr_sim refuses: adversarial URDFs (depth, elements, attributes, links, DTD, roots, tree) in bounded time"
+         COMMAND ${CMAKE_COMMAND} -E env WMR_SANITIZED=$<IF:$<BOOL:${rel_sanitized}>,1,0>
+                 ${rel_cli}/urdf_bounds.sh $<TARGET_FILE:wmr_sim> ${PROJECT_SOURCE_DIR}/data/wmr.urdf)
+set_tests_properties("wmr_sim refuses: adversarial URDFs (depth, elements, attributes, links, DTD, roots, tree) in bounded time"
+                     PROPERTIES TIMEOUT 300)
+
 # ---- output safety -------------------------------------------------------------
 add_test(NAME "wmr_sim refuses: output in a read-only directory (as nobody)"
          COMMAND ${rel_cli}/readonly_dir.sh $<TARGET_FILE:wmr_sim>)

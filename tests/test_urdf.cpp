@@ -705,11 +705,11 @@ TEST_CASE("non-finite numbers", "[urdf][errors]") {
 }
 
 TEST_CASE("urdfdom's own errors become one message", "[urdf][errors]") {
-  SECTION("a joint naming a missing link") {
+  SECTION("a joint naming a missing link (the loader's tree check, before urdfdom)") {
     RobotSpec spec;
     spec.extra =
         "  <joint name=\"ghost_joint\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"ghost\"/></joint>\n";
-    require_error(spec, {"urdfdom rejected the URDF", "ghost"});
+    require_error(spec, {"joint 'ghost_joint'", "child link 'ghost', which is not a <link>"});
   }
   SECTION("a revolute joint without limits") {
     RobotSpec spec;

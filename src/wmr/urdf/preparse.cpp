@@ -79,7 +79,7 @@ std::string owner_of(const TiXmlElement* e) {
   return "";
 }
 
-void check_finite_attributes(const TiXmlElement* e) {
+void check_finite_attributes_of(const TiXmlElement* e) {
   static const std::map<std::string, std::vector<std::string>> numeric = {
       {"origin", {"xyz", "rpy"}},
       {"axis", {"xyz"}},
@@ -90,30 +90,118 @@ void check_finite_attributes(const TiXmlElement* e) {
       {"box", {"size"}},
       {"mesh", {"scale"}},
   };
-  for (; e != nullptr; e = e->NextSiblingElement()) {
-    const auto it = numeric.find(e->ValueStr());
-    if (it != numeric.end()) {
-      for (const std::string& attr : it->second) {
-        const char* value = e->Attribute(attr.c_str());
-        if (value == nullptr) continue;
-        std::istringstream tokens{std::string(value)};
-        std::string tok;
-        while (tokens >> tok) {
-          if (!non_finite_token(tok)) continue;
-          // Element path below the enclosing <link>/<joint>, e.g. <collision><geometry><cylinder radius>.
-          std::string where = "<" + e->ValueStr() + " " + attr + ">";
-          for (const TiXmlNode* n = e->Parent(); n != nullptr && n->ToElement() != nullptr; n = n->Parent()) {
-            const std::string tag = n->ToElement()->ValueStr();
-            if (tag == "link" || tag == "joint" || tag == "robot") break;
-            where = "<" + tag + ">" + where;
-          }
-          const std::string owner = owner_of(e);
-          fail("non-finite number " + squote(tok) + " (NaN/Inf) in " + where + (owner.empty() ? "" : " of " + owner) +
-               " on line " + std::to_string(e->Row()));
-        }
+  const auto it = numeric.find(e->ValueStr());
+  if (it == numeric.end()) return;
+  for (const std::string& attr : it->second) {
+    const char* value = e->Attribute(attr.c_str());
+    if (value == nullptr) continue;
+    std::istringstream tokens{std::string(value)};
+    std::string tok;
+    while (tokens >> tok) {
+      if (!non_finite_token(tok)) continue;
+      // Element path below the enclosing <link>/<joint>, e.g. <collision><geometry><cylinder radius>.
+      std::string where = "<" + e->ValueStr() + " " + attr + ">";
+      for (const TiXmlNode* n = e->Parent(); n != nullptr && n->ToElement() != nullptr; n = n->Parent()) {
+        const std::string tag = n->ToElement()->ValueStr();
+        if (tag == "link" || tag == "joint" || tag == "robot") break;
+        where = "<" + tag + ">" + where;
       }
+      const std::string owner = owner_of(e);
+      fail("non-finite number " + squote(tok) + " (NaN/Inf) in " + where + (owner.empty() ? "" : " of " + owner) +
+           " on line " + std::to_string(e->Row()));
     }
-    check_finite_attributes(e->FirstChildElement());
+  }
+}
+
+// Every element below (and including) `root`, in document order, without
+// recursion (the depth is bounded by check_xml_bounds, but a loop needs no bound).
+void check_finite_attributes(const TiXmlElement* root) {
+  const TiXmlElement* e = root;
+  while (e != nullptr) {
+    check_finite_attributes_of(e);
+    if (const TiXmlElement* child = e->FirstChildElement()) {
+      e = child;
+      continue;
+    }
+    while (e != nullptr && e != root && e->NextSiblingElement() == nullptr) {
+      const TiXmlNode* p = e->Parent();
+      e = p ? p->ToElement() : nullptr;
+    }
+    if (e == nullptr || e == root) break;
+    e = e->NextSiblingElement();
+  }
+}
+
+std::string attr_of(const TiXmlElement* e, const char* name) {
+  const char* v = e ? e->Attribute(name) : nullptr;
+  return v ? v : "";
+}
+
+std::string name_list(const std::vector<std::string>& names, std::size_t max = 5) {
+  std::string s;
+  for (std::size_t i = 0; i < names.size() && i < max; ++i) s += (i ? ", " : "") + squote(names[i]);
+  if (names.size() > max) s += " and " + std::to_string(names.size() - max) + " more";
+  return s;
+}
+
+// The links and joints of <robot> must form one tree: every joint's parent and
+// child is a <link>, no link is the child of two joints, no joint connects a
+// link to itself, exactly one root, and every link is reachable from it (a
+// detached cycle of joints would carry mass the model silently drops).
+// Missing names and duplicate links are left to urdfdom (its messages say so).
+void check_tree(const TiXmlElement* robot) {
+  std::map<std::string, int> link_line;
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link"))
+    if (const char* n = l->Attribute("name")) link_line.emplace(n, l->Row());
+  struct J {
+    std::string name, parent, child;
+    int line;
+  };
+  std::vector<J> joints;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    J x{attr_of(j, "name"), attr_of(j->FirstChildElement("parent"), "link"),
+        attr_of(j->FirstChildElement("child"), "link"), j->Row()};
+    if (x.name.empty() || x.parent.empty() || x.child.empty()) continue;  // urdfdom's error
+    joints.push_back(std::move(x));
+  }
+  std::map<std::string, std::string> parent_joint;           // child link -> joint
+  std::map<std::string, std::vector<std::string>> children;  // parent link -> child links
+  for (const J& j : joints) {
+    const std::string where = "joint " + squote(j.name) + " (line " + std::to_string(j.line) + ")";
+    if (!link_line.count(j.parent))
+      fail(where + " names the parent link " + squote(j.parent) + ", which is not a <link> of the robot");
+    if (!link_line.count(j.child))
+      fail(where + " names the child link " + squote(j.child) + ", which is not a <link> of the robot");
+    if (j.parent == j.child) fail(where + " connects link " + squote(j.child) + " to itself");
+    const auto [it, fresh] = parent_joint.emplace(j.child, j.name);
+    if (!fresh)
+      fail("link " + squote(j.child) + " is the child of two joints, " + squote(it->second) + " and " + squote(j.name) +
+           "; a URDF is a tree (one parent joint per link)");
+    children[j.parent].push_back(j.child);
+  }
+  std::vector<std::string> roots;
+  for (const auto& kv : link_line)
+    if (!parent_joint.count(kv.first)) roots.push_back(kv.first);
+  if (link_line.empty()) return;  // urdfdom: no link
+  if (roots.empty()) fail("the joints form a cycle through every link: there is no root link (a URDF is a tree)");
+  if (roots.size() > 1)
+    fail("the links are not one tree: " + std::to_string(roots.size()) + " links have no parent joint (" +
+         name_list(roots) + "); connect them with joints to one root link");
+  std::map<std::string, bool> reached{{roots.front(), true}};
+  std::vector<std::string> queue{roots.front()};
+  for (std::size_t k = 0; k < queue.size(); ++k) {
+    const auto it = children.find(queue[k]);
+    if (it == children.end()) continue;
+    for (const std::string& c : it->second)
+      if (reached.emplace(c, true).second) queue.push_back(c);
+  }
+  if (queue.size() != link_line.size()) {
+    std::vector<std::string> lost;
+    for (const auto& kv : link_line)
+      if (!reached.count(kv.first)) lost.push_back(kv.first);
+    fail("link" + std::string(lost.size() == 1 ? " " : "s ") + name_list(lost) +
+         " cannot be reached from the root link " + squote(roots.front()) +
+         ": their joints form a cycle (a URDF is one tree; their mass would be ignored)");
   }
 }
 
@@ -155,6 +243,7 @@ PreparsedText preparse(const std::string& input) {
   check_utf8(text);
   out.without_comments = strip_comments(text);
   check_no_xacro(out.without_comments);
+  check_xml_bounds(out.without_comments);
   return out;
 }
 
@@ -243,6 +332,94 @@ void check_no_xacro(const std::string& text) {
   }
 }
 
+// ---------------------------------------------------------------- bounds
+
+// One pass over the text, no recursion and no allocation per element: the
+// sizes TinyXML and urdfdom are fed are bounded before they see the text
+// (TinyXML's parse is quadratic in the depth and in the attributes of one
+// element, urdfdom's model is destroyed recursively along a chain of links).
+// Also refused here: a DTD (<!DOCTYPE>, entities), a second root element and
+// text after the root. Anything else malformed is left to TinyXML's message.
+void check_xml_bounds(const std::string& s) {
+  const std::size_t n = s.size();
+  std::size_t depth = 0, elements = 0, links = 0, joints = 0;
+  bool root_closed = false;
+  auto where = [&](std::size_t at) { return " (line " + std::to_string(line_of(s, at)) + ")"; };
+  auto why = std::string(": not a robot description (the limit protects the XML parsers)");
+  std::size_t i = 0;
+  while (i < n) {
+    const char c = s[i];
+    if (c != '<') {
+      if (root_closed && !is_space(c))
+        fail("text after the end of the root element: \"" + excerpt(s, i, 20) + "\"" + where(i) +
+             "; a URDF has exactly one <robot> element");
+      ++i;
+      continue;
+    }
+    if (s.compare(i, 2, "<?") == 0) {  // processing instruction, <?xml ...?>
+      const std::size_t e = s.find("?>", i + 2);
+      if (e == std::string::npos) return;  // TinyXML's error
+      i = e + 2;
+      continue;
+    }
+    if (s.compare(i, 9, "<![CDATA[") == 0) {
+      const std::size_t e = s.find("]]>", i + 9);
+      if (e == std::string::npos) return;
+      i = e + 3;
+      continue;
+    }
+    if (s.compare(i, 2, "<!") == 0)
+      fail("a <!" +
+           excerpt(s.substr(i + 2, std::min<std::size_t>(s.find_first_of(" \t\r\n>[", i + 2) - i - 2, 20)), 0, 20) +
+           " declaration" + where(i) +
+           ": document type definitions and entities are not supported in a URDF; remove it");
+    if (s.compare(i, 2, "</") == 0) {
+      const std::size_t e = s.find('>', i + 2);
+      if (e == std::string::npos) return;
+      if (depth > 0 && --depth == 0) root_closed = true;
+      i = e + 1;
+      continue;
+    }
+    // A start tag: its name, then attributes up to '>' (quoted values may hold '>').
+    const std::size_t at = i;
+    std::size_t k = i + 1;
+    while (k < n && is_name_char(s[k])) ++k;
+    const std::size_t name_len = k - i - 1;
+    const auto tag = [&] { return excerpt(s.substr(i + 1, std::min<std::size_t>(name_len, 40)), 0, 40); };
+    if (root_closed)
+      fail("a second root element <" + tag() + ">" + where(at) +
+           " after the end of the first; a URDF has exactly one <robot> element");
+    if (++elements > kMaxXmlElements) fail("more than " + std::to_string(kMaxXmlElements) + " XML elements" + why);
+    if (depth == 1 && name_len == 4 && s.compare(i + 1, 4, "link") == 0 && ++links > kMaxLinks)
+      fail("more than " + std::to_string(kMaxLinks) + " <link> elements" + where(at) + why);
+    if (depth == 1 && name_len == 5 && s.compare(i + 1, 5, "joint") == 0 && ++joints > kMaxJoints)
+      fail("more than " + std::to_string(kMaxJoints) + " <joint> elements" + where(at) + why);
+    std::size_t attributes = 0;
+    char quote = 0;
+    bool closed = false, empty_element = false;
+    for (; k < n; ++k) {
+      const char d = s[k];
+      if (quote) {
+        if (d == quote) quote = 0;
+      } else if (d == '"' || d == '\'') {
+        quote = d;
+      } else if (d == '=') {
+        if (++attributes > kMaxAttributes)
+          fail("an element <" + tag() + ">" + where(at) + " has more than " + std::to_string(kMaxAttributes) +
+               " attributes" + why);
+      } else if (d == '>') {
+        closed = true;
+        empty_element = k > i && s[k - 1] == '/';
+        break;
+      }
+    }
+    if (!closed) return;  // an unterminated tag: TinyXML's error
+    if (!empty_element && ++depth > kMaxXmlDepth)
+      fail("the XML elements are nested more than " + std::to_string(kMaxXmlDepth) + " levels deep" + where(at) + why);
+    i = k + 1;
+  }
+}
+
 // ---------------------------------------------------------------- TinyXML pass
 
 void check_xml(const PreparsedText& in) {
@@ -265,6 +442,7 @@ void check_xml(const PreparsedText& in) {
     if (root->ValueStr() == "sdf") msg += " (this is an SDF file)";
     fail(msg);
   }
+  check_tree(root);
   check_finite_attributes(root);
 }
 

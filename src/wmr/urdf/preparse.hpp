@@ -3,6 +3,7 @@
 // (messages.hpp) for the first problem found. Not installed.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace wmr::urdf::detail {
@@ -26,8 +27,22 @@ std::string strip_comments(const std::string& text);
 /// attributes, with their line; the xmlns:xacro declaration is accepted.
 void check_no_xacro(const std::string& without_comments);
 
+/// The bounds of what the XML parsers are given (check_xml_bounds), each
+/// named in its error message.
+inline constexpr std::size_t kMaxXmlDepth = 64;         ///< nesting depth of elements
+inline constexpr std::size_t kMaxXmlElements = 200000;  ///< elements in the file
+inline constexpr std::size_t kMaxAttributes = 100;      ///< attributes of one element
+inline constexpr std::size_t kMaxLinks = 1000;          ///< <link> children of <robot>
+inline constexpr std::size_t kMaxJoints = 1000;         ///< <joint> children of <robot>
+/// One linear, non-recursive scan (preparse() calls it): the limits above, no
+/// DTD (<!DOCTYPE>, <!ENTITY>), one root element and nothing but white space
+/// after it.
+void check_xml_bounds(const std::string& without_comments);
+
 /// TinyXML pass: well-formed XML, root element <robot>, every number of the
-/// elements urdfdom reads finite (urdfdom would log a NaN and drop the element).
+/// elements urdfdom reads finite (urdfdom would log a NaN and drop the element);
+/// the links and joints one tree (every joint's parent and child a <link>, one
+/// parent joint per link, one root, every link reachable from it).
 void check_xml(const PreparsedText& text);
 
 }  // namespace wmr::urdf::detail

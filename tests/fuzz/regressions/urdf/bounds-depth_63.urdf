@@ -1,0 +1,102 @@
+<?xml version="1.0"?>
+<!--
+  The differential-drive robot of Table 1 of the paper:
+    m_G = 10 kg, I_G = 4 kg m^2, a = 0.2 m,
+    m_W = 2 kg,  I_W = 0.1 kg m^2, I_D = 0.05 kg m^2,
+    b = 0.3 m,   r = 0.15 m.
+  Frames follow REP-103 (x forward, y left, z up). base_link sits at M, the
+  midpoint of the wheel axle; the platform centre of mass G is a = 0.2 m ahead
+  of it. The caster carries no mass so that the platform keeps exactly
+  m_G = 10 kg and I_G = 4 kg m^2 about G.
+  Note: I_W = 0.1 kg m^2 exceeds m_W r^2 = 0.045 kg m^2, which no real wheel
+  can do; these are the paper's values, and the loader warns about them.
+-->
+<robot name="wmr_table1">
+
+  <material name="grey"><color rgba="0.6 0.6 0.6 1"/></material>
+  <material name="black"><color rgba="0.1 0.1 0.1 1"/></material>
+
+  <!-- Platform: 10 kg, G at (0.2 0 0); a flat plate, ixx + iyy >= izz = 4. -->
+  <link name="base_link">
+    <inertial>
+      <origin xyz="0.2 0 0" rpy="0 0 0"/>
+      <mass value="10"/>
+      <inertia ixx="1.2" ixy="0" ixz="0" iyy="2.9" iyz="0" izz="4"/>
+    </inertial>
+    <visual>
+      <origin xyz="0.2 0 0.05" rpy="0 0 0"/>
+      <geometry><box size="0.9 0.5 0.1"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <collision>
+      <origin xyz="0.2 0 0.05" rpy="0 0 0"/>
+      <geometry><box size="0.9 0.5 0.1"/></geometry>
+    </collision>
+  </link>
+
+  <!-- Drive wheels: axle along y, r = 0.15 m, 2 kg,
+       I_W = iyy = 0.1 (about the axle), I_D = izz = ixx = 0.05 (a diameter). -->
+  <link name="right_wheel">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="2"/>
+      <inertia ixx="0.05" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.05"/>
+    </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.15" length="0.05"/></geometry>
+      <material name="black"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.15" length="0.05"/></geometry>
+    </collision>
+  </link>
+  <joint name="right_wheel_joint" type="continuous">
+    <parent link="base_link"/>
+    <child link="right_wheel"/>
+    <origin xyz="0 -0.3 0" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+  </joint>
+
+  <link name="left_wheel">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="2"/>
+      <inertia ixx="0.05" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.05"/>
+    </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.15" length="0.05"/></geometry>
+      <material name="black"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.15" length="0.05"/></geometry>
+    </collision>
+  </link>
+  <joint name="left_wheel_joint" type="continuous">
+    <parent link="base_link"/>
+    <child link="left_wheel"/>
+    <origin xyz="0 0.3 0" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+  </joint>
+
+  <!-- Massless ball caster at the front, touching the ground (z = -r). -->
+  <link name="caster_link">
+    <visual>
+      <geometry><sphere radius="0.05"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <collision>
+      <geometry><sphere radius="0.05"/></geometry>
+    </collision>
+  </link>
+  <joint name="caster_joint" type="fixed">
+    <parent link="base_link"/>
+    <child link="caster_link"/>
+    <origin xyz="0.45 0 -0.1" rpy="0 0 0"/>
+  </joint>
+
+<gazebo><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x><x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></x></gazebo>
+</robot>
