@@ -50,6 +50,8 @@ bool is_directory(const std::string& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A closed stdout/stderr must not become the output's temporary file.
+  if (!wmr::io::open_standard_fds()) return 2;
   CLI::App app{
       "Run a grid (or a random sample) of wmr_sim scenarios in parallel and write one summary CSV row per "
       "scenario: its parameters and its metrics (RMS |e|, mean |e| over the last 5 s, max |e| after 5 s, "

@@ -55,6 +55,8 @@ std::string fmt(double v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A closed stdout/stderr must not become the output's temporary file.
+  if (!wmr::io::open_standard_fds()) return 2;
   wmr::Scenario s;
   wmr::SimCliOptions opt;
   const wmr::SimCliResult parsed = wmr::parse_sim_cli(argc, argv, s, opt);

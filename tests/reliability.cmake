@@ -93,6 +93,10 @@ add_test(NAME "wmr_sim refuses: adversarial URDFs (depth, elements, attributes, 
 set_tests_properties("wmr_sim refuses: adversarial URDFs (depth, elements, attributes, links, DTD, roots, tree) in bounded time"
                      PROPERTIES TIMEOUT 300)
 
+# ---- closed standard descriptors (issue 13 c) --------------------------------
+add_test(NAME "wmr_sim, wmr_batch: with fd 0, 1 or 2 closed the CSV holds only CSV"
+         COMMAND ${rel_cli}/closed_fds.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>)
+
 # ---- output safety -------------------------------------------------------------
 add_test(NAME "wmr_sim refuses: output in a read-only directory (as nobody)"
          COMMAND ${rel_cli}/readonly_dir.sh $<TARGET_FILE:wmr_sim>)

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <initializer_list>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace wmr::io {
@@ -92,6 +93,20 @@ void install_cleanup_on_signals() noexcept {
     sa.sa_flags = SA_RESTART;
     ::sigaction(sig, &sa, nullptr);
   }
+}
+
+bool open_standard_fds() noexcept {
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    // The lowest free descriptor is `fd` (the ones below it are open by now).
+    const int got = ::open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
+    if (got < 0) return false;
+    if (got != fd) {
+      if (::dup2(got, fd) < 0) return false;
+      ::close(got);
+    }
+  }
+  return true;
 }
 
 bool interrupted() noexcept { return g_interrupted.load(std::memory_order_relaxed) != 0; }

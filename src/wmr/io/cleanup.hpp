@@ -21,6 +21,13 @@
 
 namespace wmr::io {
 
+// Any of the standard descriptors 0, 1, 2 that is closed (`2>&-`) gets
+// /dev/null opened on it, so that no file the program opens later (a
+// temporary output) becomes fd 1 or 2 and receives warnings or progress
+// lines. Call first thing in main(). False if /dev/null cannot be opened (the
+// program should then exit: it cannot even report).
+bool open_standard_fds() noexcept;
+
 // Install the SIGINT/SIGTERM cleanup handlers described above.  Call once,
 // early in main(); calling again re-installs them.
 void install_cleanup_on_signals() noexcept;
