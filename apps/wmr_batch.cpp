@@ -47,6 +47,43 @@ bool is_directory(const std::string& p) {
   return ::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
+/// Which input (or trace) of the batch `out` is, or "".
+std::string input_named_by(const std::string& out, const wmr::batch::Plan& plan, const std::string& config,
+                           const std::string& trace_dir, std::pair<std::uint64_t, std::uint64_t> range) {
+  if (out == "-") return "";
+  if (wmr::io::same_file(out, plan.base.robot_file)) return "the --robot file";
+  if (wmr::io::same_file(out, config)) return "the --config file";
+  for (const wmr::batch::Axis& a : plan.axes) {
+    const wmr::options::Option& o = wmr::options::table()[a.option];
+    if (o.kind != wmr::options::Kind::Path && !o.prefix) continue;
+    for (const wmr::batch::Value& v : a.values) {
+      std::string path = v.text;
+      if (o.prefix && path.rfind(o.prefix, 0) == 0) path = path.substr(std::string(o.prefix).size());
+      if (wmr::io::same_file(out, path)) return "the file of --" + std::string(o.name) + " " + v.text;
+    }
+  }
+  if (!trace_dir.empty()) {
+    // The trace of one of the shard's scenarios: same directory, scenario_<index>.csv.
+    const std::size_t slash = out.rfind('/');
+    const std::string dir = slash == std::string::npos ? "." : out.substr(0, slash == 0 ? 1 : slash);
+    const std::string base = slash == std::string::npos ? out : out.substr(slash + 1);
+    struct stat a {
+    }, b{};
+    if (::stat(dir.c_str(), &a) == 0 && ::stat(trace_dir.c_str(), &b) == 0 && a.st_dev == b.st_dev &&
+        a.st_ino == b.st_ino && base.rfind("scenario_", 0) == 0 && base.size() > 13 &&
+        base.compare(base.size() - 4, 4, ".csv") == 0) {
+      const std::string digits = base.substr(9, base.size() - 13);
+      std::uint64_t index = 0;
+      const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+      if (r.ec == std::errc() && r.ptr == digits.data() + digits.size() && index >= range.first &&
+          index < range.second &&
+          wmr::batch::trace_path(trace_dir, index).substr(trace_dir.size()).find(base) != std::string::npos)
+        return "the trace of scenario " + std::to_string(index) + " (--trace-dir)";
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -86,7 +123,7 @@ int main(int argc, char** argv) {
   unsigned long long sample = 0, sample_seed = 1;
   long long log_every = 10;
   double progress = 2.0;
-  bool dry_run = false, quiet = false;
+  bool dry_run = false, quiet = false, force = false;
 
   app.add_option("-o,--out", out, "summary CSV file ('-' for stdout)")->capture_default_str();
   app.add_option("--sample", sample, "draw N random scenarios instead of the grid")
@@ -114,6 +151,7 @@ int main(int argc, char** argv) {
   app.add_option("--progress", progress, "seconds between progress lines on stderr (0: none)")->capture_default_str();
   app.add_flag("--dry-run", dry_run, "print how many scenarios the plan and the shard have, run nothing");
   app.add_flag("-q,--quiet", quiet, "no progress and no summary line");
+  app.add_flag("--force", force, "replace an existing summary file even if it is write-protected");
 
   if (const std::string r = wmr::repeated_flag(argc, argv); !r.empty())
     return fail(r + " is given more than once (one list per option; see wmr_batch --help)");
@@ -225,7 +263,9 @@ int main(int argc, char** argv) {
   // written at the end, in one piece).
   {
     wmr::io::AtomicOutput probe;
-    if (const wmr::Error err = probe.open(out)) return fail(err.message());
+    if (const std::string in = input_named_by(out, plan, config_path, trace_dir, range); !in.empty())
+      return fail("cannot write '" + out + "': it is " + in + "; choose another output file");
+    if (const wmr::Error err = probe.open(out, wmr::io::OpenOptions{force})) return fail(err.message());
     probe.abort();
   }
 
@@ -270,7 +310,7 @@ int main(int argc, char** argv) {
   const wmr::batch::Header hmode = header == "always"  ? wmr::batch::Header::Always
                                    : header == "never" ? wmr::batch::Header::Never
                                                        : wmr::batch::Header::Auto;
-  if (const wmr::Error err = wmr::batch::write_summary(out, rows, tag, wmr::batch::header_wanted(hmode, shard)))
+  if (const wmr::Error err = wmr::batch::write_summary(out, rows, tag, wmr::batch::header_wanted(hmode, shard), force))
     return fail(err.message(), 1);
 
   if (!quiet) {

@@ -41,6 +41,14 @@ bool pace_then_check_interrupt() {
   return wmr::io::interrupted();
 }
 
+/// Which input of the run `out` is (the same file), or "".
+std::string input_named_by(const std::string& out, const wmr::Scenario& s, const std::string& config) {
+  if (wmr::io::same_file(out, s.robot_file)) return "the --robot file";
+  if (s.trajectory == wmr::TrajectoryKind::Spline && wmr::io::same_file(out, s.traj_file)) return "the --traj file";
+  if (wmr::io::same_file(out, config)) return "the --config file";
+  return "";
+}
+
 int fail(const std::string& msg, int code = 2) {
   std::fprintf(stderr, "wmr_sim: error: %s\n", wmr::printable(msg).c_str());
   return code;
@@ -95,7 +103,10 @@ int main(int argc, char** argv) {
 
   if (!opt.write_config.empty()) {
     wmr::io::AtomicOutput cfg;
-    if (const wmr::Error err = cfg.open(opt.write_config)) return fail("--write-config: " + err.message());
+    if (const std::string in = input_named_by(opt.write_config, s, opt.config); !in.empty())
+      return fail("--write-config: cannot write '" + opt.write_config + "': it is " + in);
+    if (const wmr::Error err = cfg.open(opt.write_config, wmr::io::OpenOptions{opt.force}))
+      return fail("--write-config: " + err.message());
     cfg.write(wmr::config::write(s,
                                  "wmr_sim scenario: wmr_sim --config FILE reproduces this run\n"
                                  "keys: the long option names (wmr_sim --help)"));
@@ -107,7 +118,10 @@ int main(int argc, char** argv) {
 
   wmr::io::install_cleanup_on_signals();
   wmr::io::AtomicOutput file;
-  if (const wmr::Error err = file.open(out)) return fail(err.message());
+  // An output that is one of the run's inputs would destroy it.
+  if (const std::string in = input_named_by(out, s, opt.config); !in.empty())
+    return fail("cannot write '" + out + "': it is " + in + "; choose another output file");
+  if (const wmr::Error err = file.open(out, wmr::io::OpenOptions{opt.force})) return fail(err.message());
 
   wmr::rt::Pacer pacer;
   if (realtime) {

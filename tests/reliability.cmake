@@ -39,7 +39,7 @@ set(rel_cli_cases
   "unexpected positional argument|not expected: extra|extra"
   "output is a directory|it is a directory|-o^/tmp"
   "output path ends with a slash|names a directory|-o^/tmp/"
-  "output where no file can be created|cannot create temporary file|-o^/proc/wmr-sim-test.csv"
+  "output in a system directory|will not create a file in the system directory .?/proc|-o^/proc/wmr-sim-test.csv"
   "robot is a directory|is a directory|--robot^/tmp"
   "robot is a device|not a regular file|--robot^/dev/null"
   "scenario file is a directory|--config /tmp: not a regular file|--config^/tmp"
@@ -97,6 +97,10 @@ set_tests_properties("wmr_sim refuses: adversarial URDFs (depth, elements, attri
 add_test(NAME "wmr_sim, wmr_batch: with fd 0, 1 or 2 closed the CSV holds only CSV"
          COMMAND ${rel_cli}/closed_fds.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>)
 
+# ---- where the output goes (issue 13 d; README, "Output files") ---------------
+add_test(NAME "wmr_sim, wmr_batch: output paths (/dev/null, /dev/stdout, symlinks, inputs, write-protected, traces, FIFO)"
+         COMMAND ${rel_cli}/output_paths.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch> ${PROJECT_SOURCE_DIR}/data/wmr.urdf)
+
 # ---- output safety -------------------------------------------------------------
 add_test(NAME "wmr_sim refuses: output in a read-only directory (as nobody)"
          COMMAND ${rel_cli}/readonly_dir.sh $<TARGET_FILE:wmr_sim>)
@@ -104,7 +108,7 @@ add_test(NAME "wmr_sim output safety: SIGINT, SIGTERM, SIGKILL mid-run"
          COMMAND ${rel_cli}/kill_test.sh $<TARGET_FILE:wmr_sim>)
 set(rel_special
   "robot-fifo|robot is a FIFO: refused at once, no hang|load_urdf_file() opens a FIFO and blocks forever (no regular-file check)"
-  "out-fifo|output target is a FIFO: refused, never replaced|AtomicOutput::open() refuses only directories: commit() renames the CSV over a FIFO or device node (as root, -o /dev/null would replace /dev/null)"
+  "out-fifo|output target is a FIFO nobody reads: refused at once, never replaced|AtomicOutput::open() refused only directories: commit() renamed the CSV over a FIFO or device node (as root, -o /dev/null would replace /dev/null): now a FIFO with a reader is written directly (tests/cli/output_paths.sh)"
 )
 if(NOT rel_sanitized)
   list(APPEND rel_special

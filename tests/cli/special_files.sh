@@ -4,8 +4,10 @@
 #                  (not a regular file), no hang (bounded by a 3 s timeout)
 #   robot-devzero  --robot /dev/zero (endless): refused, no hang, no memory
 #                  exhaustion (address space capped at 512 MiB, 20 s timeout)
-#   out-fifo       -o names an existing FIFO: refused (one error naming it),
-#                  and the FIFO is still a FIFO afterwards (never replaced)
+#   out-fifo       -o names an existing FIFO nobody reads: refused at once (one
+#                  error naming it), and the FIFO is still a FIFO afterwards
+#                  (never replaced; with a reader it is written directly:
+#                  output_paths.sh)
 # Everything lives in a fresh temporary directory: no system file is touched
 # (never point these tests at /dev/null: a bug would replace it).
 set -u

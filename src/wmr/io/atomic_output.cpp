@@ -5,7 +5,9 @@
 
 #include "wmr/io/cleanup.hpp"
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <system_error>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
@@ -26,6 +29,8 @@ namespace wmr::io {
 namespace {
 
 std::string errstr(int e) { return std::generic_category().message(e); }
+
+std::atomic<bool> g_write_failed{false};
 
 // Current umask without changing it process-wide (umask(2) can only be read
 // by setting it, which races with other threads creating files).
@@ -72,10 +77,12 @@ void AtomicOutput::take(AtomicOutput& o) noexcept {
   slot_ = std::exchange(o.slot_, -1);
   error_ = std::exchange(o.error_, 0);
   to_stdout_ = std::exchange(o.to_stdout_, false);
+  direct_ = std::exchange(o.direct_, false);
   committed_ = std::exchange(o.committed_, false);
   target_ = std::move(o.target_);
   dir_ = std::move(o.dir_);
   temp_path_ = std::move(o.temp_path_);
+  final_path_ = std::move(o.final_path_);
   buf_ = std::move(o.buf_);
   len_ = std::exchange(o.len_, 0);
   o.target_.clear();
@@ -83,11 +90,14 @@ void AtomicOutput::take(AtomicOutput& o) noexcept {
   o.temp_path_.clear();
 }
 
-Error AtomicOutput::open(const std::string& target) {
+Error AtomicOutput::open(const std::string& target) { return open(target, OpenOptions{}); }
+
+Error AtomicOutput::open(const std::string& target, const OpenOptions& options) {
   abort();
   error_ = 0;
   committed_ = false;
   to_stdout_ = false;
+  direct_ = false;
   target_ = target;
   dir_.clear();
 
@@ -105,44 +115,84 @@ Error AtomicOutput::open(const std::string& target) {
     return Error{};
   }
 
-  const std::size_t slash = target.rfind('/');
-  const std::string prefix = slash == std::string::npos ? std::string() : target.substr(0, slash + 1);
-  const std::string base = slash == std::string::npos ? target : target.substr(slash + 1);
+  // Through a symbolic link: the file it names, in the end, is written (the
+  // temporary beside it, renamed over it), never the link itself.
+  std::string path = target;
+  struct stat st;
+  if (::lstat(target.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
+    if (char* resolved = ::realpath(target.c_str(), nullptr)) {
+      path = resolved;
+      std::free(resolved);
+    } else {
+      const int e = errno;
+      // /dev/stdout of a pipe: /proc/self/fd/1 names no path, but opens.
+      if (::stat(target.c_str(), &st) == 0 && (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode)))
+        return open_direct(target, st);
+      if (e == ENOENT) return fail("it is a symbolic link to a file or directory that does not exist");
+      return fail("cannot resolve the symbolic link: " + errstr(e));
+    }
+  }
+
+  const std::size_t slash = path.rfind('/');
+  const std::string prefix = slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
   if (slash == std::string::npos)
     dir_ = ".";
   else if (slash == 0)
     dir_ = "/";
   else
-    dir_ = target.substr(0, slash);
+    dir_ = path.substr(0, slash);
 
   if (base.empty() || base == "." || base == "..") return fail("path names a directory, not a file");
 
-  struct stat st;
   if (::stat(dir_.c_str(), &st) != 0) {
     const int e = errno;
     if (e == ENOENT) return fail("directory '" + dir_ + "' does not exist");
     return fail("cannot access directory '" + dir_ + "': " + errstr(e));
   }
   if (!S_ISDIR(st.st_mode)) return fail("'" + dir_ + "' is not a directory");
-  if (::stat(target.c_str(), &st) == 0) {
+  st.st_mode = 0;
+  if (::stat(path.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) return fail("it is a directory");
-    // rename() would replace a FIFO or a device node (e.g. /dev/full) by a file.
-    if (!S_ISREG(st.st_mode))
-      return fail("it exists and is not a regular file (a device, FIFO or socket?); use '-' for stdout");
+    // A terminal, /dev/null, a FIFO (a pipe): written directly, never replaced.
+    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) return open_direct(path, st);
+    // rename() would replace a socket or a disk by a file.
+    if (!S_ISREG(st.st_mode)) return fail("it exists and is not a regular file, a device or a FIFO (a socket?)");
+  }
+  const bool protected_file = S_ISREG(st.st_mode) && ((st.st_mode & 0222) == 0 || ::access(path.c_str(), W_OK) != 0);
+  // Never create (and rename) a file in a system directory: /dev, /proc, /sys.
+  if (char* real_dir = ::realpath(dir_.c_str(), nullptr)) {
+    const std::string d = real_dir;
+    std::free(real_dir);
+    for (const char* sys : {"/dev", "/proc", "/sys"}) {
+      const std::size_t len = std::strlen(sys);
+      if (d.compare(0, len, sys) == 0 && (d.size() == len || (d[len] == '/' && std::string(sys) != "/dev")))
+        return fail("will not create a file in the system directory '" + d + "'");
+    }
   }
   if (::access(dir_.c_str(), W_OK | X_OK) != 0) {
     const int e = errno;
     return fail("directory '" + dir_ + "' is not writable: " + errstr(e));
   }
+  if (protected_file && !options.force) return fail("the file is write-protected; give --force to replace it");
 
   // Keep the temp name within NAME_MAX (255) even for long base names.
   std::string tmpl = prefix + "." + base.substr(0, 200) + ".tmp.XXXXXX";
   std::vector<char> name(tmpl.begin(), tmpl.end());
   name.push_back('\0');
   buf_.reset(new char[kBufferSize]);  // before mkostemp: a throw leaks nothing
+  final_path_ = path;
+  // Registered before it exists: a signal between mkostemp and registration
+  // would leave it behind. The name is complete only after mkostemp, so the
+  // slot is filled after, with signals blocked in between.
+  sigset_t all, old;
+  sigfillset(&all);
+  pthread_sigmask(SIG_BLOCK, &all, &old);
   const int fd = ::mkostemp(name.data(), O_CLOEXEC);
+  const int e = errno;
+  if (fd >= 0) slot_ = register_temp_file(name.data());
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);
   if (fd < 0) {
-    const int e = errno;
     buf_.reset();
     return fail("cannot create temporary file in '" + dir_ + "': " + errstr(e));
   }
@@ -150,7 +200,24 @@ Error AtomicOutput::open(const std::string& target) {
   temp_path_.assign(name.data());
   // mkstemp creates 0600; give the file the permissions a plain open() would.
   (void)::fchmod(fd, static_cast<mode_t>(0666 & ~current_umask()));
-  slot_ = register_temp_file(temp_path_);
+  return Error{};
+}
+
+Error AtomicOutput::open_direct(const std::string& path, const struct stat& st) {
+  // O_NONBLOCK: a FIFO without a reader fails at once (ENXIO) instead of
+  // blocking forever; cleared again for the writes.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) {
+    const int e = errno;
+    if (e == ENXIO && S_ISFIFO(st.st_mode))
+      return Error("cannot write '" + target_ + "': it is a FIFO (a pipe) that nobody reads");
+    return Error("cannot write '" + target_ + "': " + errstr(e));
+  }
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags >= 0) (void)::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+  buf_.reset(new char[kBufferSize]);
+  fd_ = fd;
+  direct_ = true;
   return Error{};
 }
 
@@ -160,10 +227,12 @@ bool AtomicOutput::write_all(const char* p, std::size_t n) noexcept {
     if (r < 0) {
       if (errno == EINTR) continue;
       if (error_ == 0) error_ = errno;
+      g_write_failed.store(true, std::memory_order_relaxed);
       return false;
     }
     if (r == 0) {  // should not happen for regular files; avoid spinning
       if (error_ == 0) error_ = EIO;
+      g_write_failed.store(true, std::memory_order_relaxed);
       return false;
     }
     p += r;
@@ -217,6 +286,17 @@ Error AtomicOutput::commit() {
     buf_.reset();
     return Error{};
   }
+  if (direct_) {  // a device or FIFO: nothing to sync or rename
+    const int fd = std::exchange(fd_, -1);
+    direct_ = false;
+    if (::close(fd) != 0 && errno != EINTR) {
+      const int e = errno;
+      return fail("close failed: " + errstr(e));
+    }
+    committed_ = true;
+    buf_.reset();
+    return Error{};
+  }
 
   const std::string interrupted_msg = "interrupted by signal; temporary file removed";
   if (temp_file_removed_by_signal(slot_)) return fail(interrupted_msg);
@@ -231,7 +311,7 @@ Error AtomicOutput::commit() {
     const int e = errno;
     return fail("close failed: " + errstr(e));
   }
-  if (::rename(temp_path_.c_str(), target_.c_str()) != 0) {
+  if (::rename(temp_path_.c_str(), final_path_.c_str()) != 0) {
     const int e = errno;
     if (e == ENOENT && temp_file_removed_by_signal(slot_)) return fail(interrupted_msg);
     return fail("cannot rename temporary file '" + temp_path_ + "': " + errstr(e));
@@ -256,12 +336,28 @@ void AtomicOutput::abort() noexcept {
   if (fd_ >= 0 && !to_stdout_) ::close(fd_);
   fd_ = -1;
   to_stdout_ = false;
+  direct_ = false;
   if (!temp_path_.empty() && !committed_) ::unlink(temp_path_.c_str());
   // Unregister after unlink: a signal in between only repeats the unlink.
   unregister_temp_file(std::exchange(slot_, -1));
   temp_path_.clear();
   buf_.reset();
   len_ = 0;
+}
+
+}  // namespace wmr::io
+
+namespace wmr::io {
+
+bool any_write_failed() noexcept { return g_write_failed.load(std::memory_order_relaxed); }
+
+void clear_write_failed() noexcept { g_write_failed.store(false, std::memory_order_relaxed); }
+
+bool same_file(const std::string& a, const std::string& b) noexcept {
+  struct stat sa, sb;
+  if (a.empty() || b.empty() || a == "-" || b == "-") return false;
+  if (::stat(a.c_str(), &sa) != 0 || ::stat(b.c_str(), &sb) != 0) return false;
+  return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino && S_ISREG(sa.st_mode);
 }
 
 }  // namespace wmr::io

@@ -4,9 +4,21 @@
 // directory (`<dir>/.<basename>.tmp.XXXXXX`), and only commit() renames it
 // over the target (rename(2) within one directory is atomic).  Until commit()
 // succeeds an existing target keeps its old content; a missing target stays
-// missing.  The temporary file is registered for removal on SIGINT/SIGTERM
-// (cleanup.hpp); after SIGKILL or a power loss it may remain, but the target
-// is never partial.
+// missing.  The temporary file is registered for removal on every terminating
+// signal (cleanup.hpp); after SIGKILL or a power loss it may remain, but the
+// target is never partial.
+//
+// Which file is written (README, "Output files"):
+//   * a symbolic link is followed to the file it names in the end (realpath):
+//     the temporary is created beside that file and renamed over it, so the
+//     link stays a link; a link to nothing is refused;
+//   * an existing character device or FIFO (a terminal, /dev/null, a pipe,
+//     /dev/stdout of a pipe) is written directly: no temporary, no rename,
+//     so it is never replaced (and is not atomic); a FIFO nobody reads is
+//     refused at once instead of blocking;
+//   * a socket, a block device or a directory is refused, and so is a new file
+//     in /dev, /proc or /sys (nothing is ever renamed into them);
+//   * an existing write-protected file is refused unless OpenOptions::force.
 //
 // POSIX/Linux only.  An AtomicOutput object is not thread-safe; different
 // objects may be used from different threads.
@@ -19,7 +31,23 @@
 
 #include "wmr/io/error.hpp"
 
+struct stat;
+
 namespace wmr::io {
+
+/// True once any AtomicOutput's write failed (ENOSPC, EFBIG, EIO, EPIPE, ...)
+/// in this process: a run polls it to stop at the first failed write instead
+/// of computing on for nothing. Async-signal-safe, thread-safe.
+bool any_write_failed() noexcept;
+void clear_write_failed() noexcept;  ///< for tests
+
+/// `a` and `b` exist and are the same regular file (device and inode), e.g.
+/// an output that is also an input.
+bool same_file(const std::string& a, const std::string& b) noexcept;
+
+struct OpenOptions {
+  bool force = false;  ///< replace an existing write-protected file (--force)
+};
 
 class AtomicOutput {
  public:
@@ -39,6 +67,7 @@ class AtomicOutput {
   //   cannot write 'out/x.csv': directory 'out' is not writable: Permission denied
   // If *this was already open, the previous output is aborted first.
   Error open(const std::string& target);
+  Error open(const std::string& target, const OpenOptions& options);
 
   // Buffered write.  Returns false if this or any earlier write failed (the
   // first error is kept and reported by commit()) or if not open.  A bool,
@@ -60,12 +89,14 @@ class AtomicOutput {
   bool good() const noexcept { return error_ == 0; }  // no write error so far
   int error_code() const noexcept { return error_; }  // first errno, 0 if none
   bool is_stdout() const noexcept { return to_stdout_; }
+  bool is_direct() const noexcept { return direct_; }  // a device or FIFO, written in place
   const std::string& target() const noexcept { return target_; }
   // Path of the hidden temp file while open; empty for stdout, after
   // commit() and after abort().
   const std::string& temp_path() const noexcept { return temp_path_; }
 
  private:
+  Error open_direct(const std::string& path, const struct stat& st);
   bool flush_buffer() noexcept;
   bool write_all(const char* p, std::size_t n) noexcept;
   void take(AtomicOutput& other) noexcept;
@@ -74,10 +105,12 @@ class AtomicOutput {
   int slot_ = -1;  // index in the signal-cleanup registry, -1 if none
   int error_ = 0;  // first errno of a failed write
   bool to_stdout_ = false;
+  bool direct_ = false;  // a device or FIFO written in place
   bool committed_ = false;
   std::string target_;
   std::string dir_;
   std::string temp_path_;
+  std::string final_path_;  // the file renamed over: target_ with links resolved
   std::unique_ptr<char[]> buf_;
   std::size_t len_ = 0;
 };

@@ -431,9 +431,10 @@ const std::vector<std::string>& summary_columns() {
   return cols;
 }
 
-Error write_summary(const std::string& path, const std::vector<Row>& rows, std::string_view tag, bool header) {
+Error write_summary(const std::string& path, const std::vector<Row>& rows, std::string_view tag, bool header,
+                    bool force) {
   io::AtomicOutput file;
-  if (const Error err = file.open(path)) return err;
+  if (const Error err = file.open(path, io::OpenOptions{force})) return err;
   {
     io::CsvWriter csv(file);
     if (header) csv.header(summary_columns());

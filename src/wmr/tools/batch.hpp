@@ -142,7 +142,8 @@ void write_row(io::CsvWriter& csv, const Row& row, std::string_view tag);
 
 /// Write the summary of `rows` (header first if `header`) to `path` ('-':
 /// stdout) through an AtomicOutput: the file appears complete or not at all.
-Error write_summary(const std::string& path, const std::vector<Row>& rows, std::string_view tag, bool header);
+Error write_summary(const std::string& path, const std::vector<Row>& rows, std::string_view tag, bool header,
+                    bool force = false);
 
 /// "ok", "lost" or "diverged" (or "interrupted"): metrics.hpp.
 const char* status_text(const ScenarioResult& r);

@@ -58,6 +58,7 @@ SimCliResult parse(int argc, const char* const* argv, Scenario& s, SimCliOptions
                  "--config FILE then reproduces the run byte for byte")
       ->type_name("FILE");
   app.add_flag("--dry-run", o.dry_run, "check the scenario and load the robot (and write --write-config), do not run");
+  app.add_flag("--force", o.force, "replace an existing output file even if it is write-protected");
   app.add_flag("--realtime", o.realtime,
                "pace the loop on absolute deadlines of CLOCK_MONOTONIC, one control step per period "
                "(same CSV); report lateness at the end");

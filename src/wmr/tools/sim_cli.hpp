@@ -37,6 +37,7 @@ struct SimCliOptions {
   std::string write_config;  ///< --write-config: write the effective scenario here
   bool dry_run = false;      ///< --dry-run: check (and write the config), do not run
   bool realtime = false;     ///< --realtime: pace the loop on CLOCK_MONOTONIC deadlines
+  bool force = false;        ///< --force: replace a write-protected output file
 };
 
 enum class SimCliAction {
