@@ -3,7 +3,8 @@
 #     (test_soak.cpp);
 #   * every refused command-line value and bad robot file not covered by
 #     tests/CMakeLists.txt, through tests/cli/expect_error.sh;
-#   * output safety: read-only directory, SIGINT/SIGTERM/SIGKILL mid-run,
+#   * output safety: read-only directory, SIGINT/SIGTERM/SIGKILL mid-run, every
+#     terminating signal (signals.sh), closed fds 0-2, output paths, failed writes,
 #     paths that are not regular files;
 #   * the fuzz harnesses' seed corpus and regression inputs replayed with any
 #     compiler (tests/fuzz/CMakeLists.txt); the libFuzzer binaries themselves
@@ -100,6 +101,12 @@ add_test(NAME "wmr_sim, wmr_batch: with fd 0, 1 or 2 closed the CSV holds only C
 # ---- where the output goes (issue 13 d; README, "Output files") ---------------
 add_test(NAME "wmr_sim, wmr_batch: output paths (/dev/null, /dev/stdout, symlinks, inputs, write-protected, traces, FIFO)"
          COMMAND ${rel_cli}/output_paths.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch> ${PROJECT_SOURCE_DIR}/data/wmr.urdf)
+
+# ---- every terminating signal removes every temporary (issue 13 e) ------------
+add_test(NAME "wmr_sim, wmr_batch: 12 terminating signals mid-run (48 traces at once) leave no temporary"
+         COMMAND ${rel_cli}/signals.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>)
+set_tests_properties("wmr_sim, wmr_batch: 12 terminating signals mid-run (48 traces at once) leave no temporary"
+                     PROPERTIES TIMEOUT 400 RUN_SERIAL ON)
 
 # ---- output safety -------------------------------------------------------------
 add_test(NAME "wmr_sim refuses: output in a read-only directory (as nobody)"

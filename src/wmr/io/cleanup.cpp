@@ -7,7 +7,8 @@
 #include <csignal>
 #include <cstddef>
 #include <cstring>
-#include <initializer_list>
+#include <mutex>
+#include <new>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -17,38 +18,83 @@ namespace wmr::io {
 // ---------------------------------------------------------------------------
 // Signal cleanup registry
 //
-// Fixed-size, statically allocated: the handler only does lock-free atomic
-// operations, unlink(2), sigaction(2) and raise(3), all async-signal-safe.
-// Slot states: free -> claimed (path being copied) -> active -> (removed by
-// the handler) -> free.
+// No fixed number of slots, and still nothing for the handler but lock-free
+// atomic loads and compare-exchanges, unlink(2), sigaction(2) and raise(3)
+// (all async-signal-safe): the slots live in chunks of doubling size (chunk k
+// holds 16 << k slots), allocated outside signal context, under a mutex, by
+// register_temp_file() and published through an atomic pointer; a chunk never
+// moves and is never freed, so the handler can walk every published chunk at
+// any moment. 27 chunks hold 2^31 slots. Slot states: free -> claimed (path
+// being copied) -> active -> free (unregistered) or removed (the handler took
+// it: then it stays removed, so the handler's read of its path never races
+// with a new owner's write).
 // ---------------------------------------------------------------------------
 
 namespace {
 
 static_assert(ATOMIC_INT_LOCK_FREE == 2, "need lock-free atomic<int> for the signal handler");
 
-constexpr int kSlots = 32;
+constexpr int kChunks = 27;
+constexpr int kFirstChunkSlots = 16;
 constexpr std::size_t kSlotPathMax = 4096;  // PATH_MAX on Linux
 enum SlotState : int { kFree = 0, kClaimed = 1, kActive = 2, kRemoved = 3 };
 
-std::atomic<int> g_slot_state[kSlots];  // static storage: zero == kFree
-char g_slot_path[kSlots][kSlotPathMax];
+struct Slot {
+  std::atomic<int> state{kFree};
+  char path[kSlotPathMax];
+};
+
+std::atomic<Slot*> g_chunk[kChunks];  // static storage: all null
+std::mutex g_grow;                    // serialises allocating a chunk (never taken by the handler)
 std::atomic<int> g_interrupted{0};
 
-void cleanup_signal_handler(int sig) {
-  const int saved_errno = errno;
-  for (int i = 0; i < kSlots; ++i) {
-    int expected = kActive;
-    if (g_slot_state[i].compare_exchange_strong(expected, kRemoved, std::memory_order_acq_rel))
-      ::unlink(g_slot_path[i]);
+constexpr int chunk_slots(int k) { return kFirstChunkSlots << k; }
+constexpr int chunk_first(int k) { return kFirstChunkSlots * ((1 << k) - 1); }  // index of chunk k's slot 0
+
+Slot* slot_at(int index) noexcept {
+  if (index < 0) return nullptr;
+  for (int k = 0; k < kChunks; ++k) {
+    if (index < chunk_first(k) + chunk_slots(k)) {
+      Slot* c = g_chunk[k].load(std::memory_order_acquire);
+      return c ? &c[index - chunk_first(k)] : nullptr;
+    }
   }
+  return nullptr;
+}
+
+void remove_all_temp_files() noexcept {
+  for (int k = 0; k < kChunks; ++k) {
+    Slot* c = g_chunk[k].load(std::memory_order_acquire);
+    if (c == nullptr) break;  // chunks are published in order
+    for (int i = 0; i < chunk_slots(k); ++i) {
+      int expected = kActive;
+      if (c[i].state.compare_exchange_strong(expected, kRemoved, std::memory_order_acq_rel)) ::unlink(c[i].path);
+    }
+  }
+}
+
+// The signals whose default action ends the process (SIGKILL and SIGSTOP
+// cannot be caught; SIGSEGV & co. are bugs, left to their default).
+constexpr int kTerminating[] = {SIGHUP,  SIGINT,  SIGQUIT, SIGTERM,   SIGUSR1, SIGUSR2,
+                                SIGALRM, SIGPIPE, SIGXFSZ, SIGVTALRM, SIGPROF, SIGXCPU};
+
+void cleanup_signal_handler(int sig, siginfo_t* info, void*) {
+  const int saved_errno = errno;
+  // SIGXFSZ that the kernel raised for our own write beyond `ulimit -f`: that
+  // write fails with EFBIG, and the program reports it and stops (its
+  // temporary removed by the normal path). Sent by someone else: terminate.
+  if (sig == SIGXFSZ && info != nullptr && info->si_code == SI_USER && info->si_pid == ::getpid()) {
+    errno = saved_errno;
+    return;
+  }
+  remove_all_temp_files();
   if (sig == SIGINT && g_interrupted.exchange(1) == 0) {
     errno = saved_errno;
     return;  // first SIGINT: let the application stop cleanly
   }
-  // SIGTERM, or a second SIGINT: terminate with the default action.  The
-  // signal is blocked while we are in the handler, so it is delivered as
-  // soon as the handler returns.
+  // Any other, or a second SIGINT: terminate with the default action, so the
+  // exit status says the signal. It is blocked while we are in the handler,
+  // so it is delivered as soon as the handler returns.
   struct sigaction sa;
   std::memset(&sa, 0, sizeof sa);
   sa.sa_handler = SIG_DFL;
@@ -62,35 +108,65 @@ void cleanup_signal_handler(int sig) {
 
 int register_temp_file(const std::string& path) noexcept {
   if (path.size() >= kSlotPathMax) return -1;
-  for (int i = 0; i < kSlots; ++i) {
-    int expected = kFree;
-    if (g_slot_state[i].compare_exchange_strong(expected, kClaimed, std::memory_order_acq_rel)) {
-      std::memcpy(g_slot_path[i], path.c_str(), path.size() + 1);
-      g_slot_state[i].store(kActive, std::memory_order_release);
-      return i;
+  for (int k = 0; k < kChunks; ++k) {
+    Slot* c = g_chunk[k].load(std::memory_order_acquire);
+    if (c == nullptr) {
+      try {
+        std::lock_guard<std::mutex> lock(g_grow);
+        c = g_chunk[k].load(std::memory_order_acquire);
+        if (c == nullptr) {
+          c = new (std::nothrow) Slot[static_cast<std::size_t>(chunk_slots(k))];
+          if (c == nullptr) return -1;  // no memory: the file just has no signal cleanup
+          g_chunk[k].store(c, std::memory_order_release);
+        }
+      } catch (...) {
+        return -1;
+      }
+    }
+    for (int i = 0; i < chunk_slots(k); ++i) {
+      int expected = kFree;
+      if (c[i].state.compare_exchange_strong(expected, kClaimed, std::memory_order_acq_rel)) {
+        std::memcpy(c[i].path, path.c_str(), path.size() + 1);
+        c[i].state.store(kActive, std::memory_order_release);
+        return chunk_first(k) + i;
+      }
     }
   }
-  return -1;  // registry full: output still works, just no signal cleanup
+  return -1;
 }
 
 void unregister_temp_file(int slot) noexcept {
-  if (slot >= 0) g_slot_state[slot].store(kFree, std::memory_order_release);
+  if (Slot* s = slot_at(slot)) {
+    int expected = kActive;  // a removed slot stays removed (see above)
+    s->state.compare_exchange_strong(expected, kFree, std::memory_order_acq_rel);
+  }
 }
 
 bool temp_file_removed_by_signal(int slot) noexcept {
-  return slot >= 0 && g_slot_state[slot].load(std::memory_order_acquire) == kRemoved;
+  const Slot* s = slot_at(slot);
+  return s != nullptr && s->state.load(std::memory_order_acquire) == kRemoved;
+}
+
+int registered_temp_files() noexcept {
+  int n = 0;
+  for (int k = 0; k < kChunks; ++k) {
+    Slot* c = g_chunk[k].load(std::memory_order_acquire);
+    if (c == nullptr) break;
+    for (int i = 0; i < chunk_slots(k); ++i) n += c[i].state.load(std::memory_order_acquire) == kActive;
+  }
+  return n;
 }
 
 void install_cleanup_on_signals() noexcept {
-  for (int sig : {SIGINT, SIGTERM}) {
+  for (int sig : kTerminating) {
     struct sigaction old;
     if (::sigaction(sig, nullptr, &old) == 0 && !(old.sa_flags & SA_SIGINFO) && old.sa_handler == SIG_IGN)
-      continue;  // keep signals ignored (nohup, background jobs)
+      continue;  // keep signals ignored (nohup, background jobs, SIGPIPE ignored by the parent)
     struct sigaction sa;
     std::memset(&sa, 0, sizeof sa);
-    sa.sa_handler = cleanup_signal_handler;
+    sa.sa_sigaction = cleanup_signal_handler;
     sigfillset(&sa.sa_mask);  // no nesting of our handler with other signals
-    sa.sa_flags = SA_RESTART;
+    sa.sa_flags = SA_RESTART | SA_SIGINFO;
     ::sigaction(sig, &sa, nullptr);
   }
 }

@@ -1,14 +1,21 @@
 // wmr-asmc -- removing temporary files when the program is stopped by a signal.
 //
-// install_cleanup_on_signals() installs SIGINT/SIGTERM handlers that unlink
-// every temporary file registered here (AtomicOutput registers its own).
+// install_cleanup_on_signals() installs handlers for every terminating signal
+// (SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE,
+// SIGXFSZ, SIGVTALRM, SIGPROF, SIGXCPU) that unlink every temporary file
+// registered here (AtomicOutput registers its own).
 //   * SIGINT : temp files are removed and interrupted() becomes true; the
 //              program keeps running so its loop can poll interrupted(),
 //              print a message and exit non-zero.  commit() of an output
 //              whose temp file was removed fails ("interrupted ...").
 //              A second SIGINT terminates the process with the default action.
-//   * SIGTERM: temp files are removed, then the signal is re-raised with the
-//              default action (the process terminates as usual).
+//   * the others: temp files are removed, then the signal is re-raised with
+//              the default action (the process terminates as usual, and its
+//              exit status says the signal).
+//   * SIGXFSZ raised by the kernel for the process's own write beyond
+//              `ulimit -f` is not fatal: that write fails with EFBIG, which
+//              the program reports (a failed write) after removing its
+//              temporary. SIGXFSZ sent by another process terminates.
 //   * SIGKILL (and power loss, etc.) cannot be caught: a temporary file may
 //     remain in its directory.
 // Signals that are ignored (SIG_IGN, e.g. background jobs / nohup) when
@@ -28,7 +35,7 @@ namespace wmr::io {
 // program should then exit: it cannot even report).
 bool open_standard_fds() noexcept;
 
-// Install the SIGINT/SIGTERM cleanup handlers described above.  Call once,
+// Install the cleanup handlers described above.  Call once,
 // early in main(); calling again re-installs them.
 void install_cleanup_on_signals() noexcept;
 // True once a SIGINT was received by the handler.  Async-signal-safe.
@@ -36,13 +43,17 @@ bool interrupted() noexcept;
 // Reset the flag (mainly for tests).
 void clear_interrupted() noexcept;
 
-// The registry: a fixed number of slots (statically allocated, so the handler
-// needs no allocation or lock).  register_temp_file() returns the slot, or -1
-// when the path is too long or every slot is taken (the file then just has no
-// signal cleanup).  A slot of -1 is accepted, and ignored, by the others.
+// The registry: no fixed number of slots (chunks of doubling size, allocated
+// by register_temp_file() outside signal context and never moved or freed, so
+// the handler needs no allocation or lock).  register_temp_file() returns the
+// slot, or -1 when the path is too long (>= 4096 bytes) or no memory is left
+// (the file then just has no signal cleanup).  Thread-safe.  A slot of -1 is
+// accepted, and ignored, by the others.
 int register_temp_file(const std::string& path) noexcept;
 void unregister_temp_file(int slot) noexcept;
 // True when the handler has unlinked the file of `slot`.
 bool temp_file_removed_by_signal(int slot) noexcept;
+// Number of registered (active) temporary files, for tests.
+int registered_temp_files() noexcept;
 
 }  // namespace wmr::io
