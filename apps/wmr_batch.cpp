@@ -18,6 +18,8 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <exception>
+#include <new>
 #include <string>
 #include <thread>
 #include <vector>
@@ -86,9 +88,7 @@ std::string input_named_by(const std::string& out, const wmr::batch::Plan& plan,
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  // A closed stdout/stderr must not become the output's temporary file.
-  if (!wmr::io::open_standard_fds()) return 2;
+int run_main(int argc, char** argv) {
   CLI::App app{
       "Run a grid (or a random sample) of wmr_sim scenarios in parallel and write one summary CSV row per "
       "scenario: its parameters and its metrics (RMS |e|, mean |e| over the last 5 s, max |e| after 5 s, "
@@ -259,15 +259,15 @@ int main(int argc, char** argv) {
   }
 
   wmr::io::install_cleanup_on_signals();
-  // Refuse an unwritable output before running anything (the real file is
-  // written at the end, in one piece).
-  {
-    wmr::io::AtomicOutput probe;
-    if (const std::string in = input_named_by(out, plan, config_path, trace_dir, range); !in.empty())
-      return fail("cannot write '" + out + "': it is " + in + "; choose another output file");
-    if (const wmr::Error err = probe.open(out, wmr::io::OpenOptions{force})) return fail(err.message());
-    probe.abort();
-  }
+  // The summary is written as the rows finish, in scenario order, into the
+  // temporary file; it appears at `out` complete (commit) or not at all.
+  if (const std::string in = input_named_by(out, plan, config_path, trace_dir, range); !in.empty())
+    return fail("cannot write '" + out + "': it is " + in + "; choose another output file");
+  wmr::io::AtomicOutput summary;
+  if (const wmr::Error err = summary.open(out, wmr::io::OpenOptions{force})) return fail(err.message());
+  const wmr::batch::Header hmode = header == "always"  ? wmr::batch::Header::Always
+                                   : header == "never" ? wmr::batch::Header::Never
+                                                       : wmr::batch::Header::Auto;
 
   const bool tty = ::isatty(2) == 1;
   const auto t0 = std::chrono::steady_clock::now();
@@ -275,7 +275,8 @@ int main(int argc, char** argv) {
 
   wmr::batch::RunOptions opts;
   opts.jobs = jobs;
-  opts.stop = &wmr::io::interrupted;
+  // SIGINT, or the first failed write (summary or trace): stop every scenario.
+  opts.stop = [] { return wmr::io::interrupted() || wmr::io::any_write_failed(); };
   opts.trace_dir = trace_dir;
   opts.log_every = log_every;
   opts.progress_period = quiet ? 0.0 : progress;
@@ -291,27 +292,44 @@ int main(int argc, char** argv) {
     printed_progress = true;
   };
 
-  const std::vector<wmr::batch::Row> rows = wmr::batch::run(plan, range.first, range.second, opts);
-  if (printed_progress && tty) std::fputc('\n', stderr);
-
   std::uint64_t diverged = 0, trace_errors = 0;
   std::string first_trace_error;
-  bool interrupted = wmr::io::interrupted();
-  for (const wmr::batch::Row& r : rows) {
-    interrupted = interrupted || r.result.interrupted;
-    if (r.result.diverged) ++diverged;
-    if (!r.error.empty() && trace_errors++ == 0)
-      first_trace_error = "scenario " + std::to_string(r.index) + ": " + r.error;
+  bool interrupted = false;
+  {
+    wmr::io::CsvWriter csv(summary);
+    if (wmr::batch::header_wanted(hmode, shard)) csv.header(wmr::batch::summary_columns());
+    wmr::batch::run(plan, range.first, range.second, opts, [&](const wmr::batch::Row& r) {
+      interrupted = interrupted || r.result.interrupted;
+      if (r.result.diverged) ++diverged;
+      if (!r.error.empty()) {
+        const std::string e = "scenario " + std::to_string(r.index) + ": " + r.error;
+        if (trace_errors++ == 0) first_trace_error = e;
+      }
+      if (interrupted) return false;
+      wmr::batch::write_row(csv, r, tag);
+      return summary.good() && !wmr::io::any_write_failed();
+    });
+    csv.flush();
   }
-  if (interrupted) {
+  if (printed_progress && tty) std::fputc('\n', stderr);
+
+  // The first failed write stopped the batch: one line naming the file, nothing at `out`.
+  if (!summary.good()) {
+    const wmr::Error err = summary.commit();
+    return fail(err ? err.message() : "cannot write '" + out + "'", 1);
+  }
+  if (wmr::io::any_write_failed()) {  // a trace's write failed
+    summary.abort();
+    return fail(
+        wmr::io::first_write_failure() + "; the batch was stopped, nothing written to " + (out == "-" ? "stdout" : out),
+        1);
+  }
+  if (interrupted || wmr::io::interrupted()) {
+    summary.abort();
     std::fprintf(stderr, "wmr_batch: interrupted; nothing written to %s\n", wmr::printable(out).c_str());
     return 130;
   }
-  const wmr::batch::Header hmode = header == "always"  ? wmr::batch::Header::Always
-                                   : header == "never" ? wmr::batch::Header::Never
-                                                       : wmr::batch::Header::Auto;
-  if (const wmr::Error err = wmr::batch::write_summary(out, rows, tag, wmr::batch::header_wanted(hmode, shard), force))
-    return fail(err.message(), 1);
+  if (const wmr::Error err = summary.commit()) return fail(err.message(), 1);
 
   if (!quiet) {
     std::fprintf(stderr, "wmr_batch: %llu scenarios", static_cast<unsigned long long>(mine));
@@ -330,4 +348,21 @@ int main(int argc, char** argv) {
                     "; the summary was written",
                 1);
   return 0;
+}
+
+// No exception leaves main: one error line and exit 2 (the temporaries are
+// removed by the AtomicOutputs' destructors on the way out).
+int main(int argc, char** argv) {
+  // A closed stdout/stderr must not become the output's temporary file.
+  if (!wmr::io::open_standard_fds()) return 2;
+  try {
+    return run_main(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("wmr_batch: error: out of memory\n", stderr);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wmr_batch: error: internal error: %s\n", wmr::printable(e.what()).c_str());
+  } catch (...) {
+    std::fputs("wmr_batch: error: internal error (unknown exception)\n", stderr);
+  }
+  return 2;
 }

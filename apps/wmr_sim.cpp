@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <new>
 #include <string>
 
 #include "wmr/tools/config_file.hpp"
@@ -36,9 +38,12 @@ std::string default_robot_path() {
 // --realtime: the scenario polls its stop hook once before every control step;
 // the hook sleeps to the next absolute 1 ms deadline first.
 wmr::rt::Pacer* g_pacer = nullptr;
-bool pace_then_check_interrupt() {
+// Stop at SIGINT, and at the first failed write (a full disk, `ulimit -f`, a
+// closed pipe): computing on would only be thrown away.
+bool stop_run() { return wmr::io::interrupted() || wmr::io::any_write_failed(); }
+bool pace_then_check_stop() {
   if (g_pacer) g_pacer->wait_next();
-  return wmr::io::interrupted();
+  return stop_run();
 }
 
 /// Which input of the run `out` is (the same file), or "".
@@ -62,9 +67,7 @@ std::string fmt(double v) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  // A closed stdout/stderr must not become the output's temporary file.
-  if (!wmr::io::open_standard_fds()) return 2;
+int run_main(int argc, char** argv) {
   wmr::Scenario s;
   wmr::SimCliOptions opt;
   const wmr::SimCliResult parsed = wmr::parse_sim_cli(argc, argv, s, opt);
@@ -134,13 +137,17 @@ int main(int argc, char** argv) {
   wmr::ScenarioResult res;
   {
     wmr::io::CsvWriter csv(file);
-    res = wmr::run_scenario(s, &csv, realtime ? &pace_then_check_interrupt : &wmr::io::interrupted);
+    res = wmr::run_scenario(s, &csv, realtime ? &pace_then_check_stop : &stop_run);
     csv.flush();
   }
   g_pacer = nullptr;
   if (realtime) std::fprintf(stderr, "wmr_sim: realtime: %s\n", pacer.report().c_str());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+  if (!file.good()) {  // the first failed write stopped the run: one line naming the file, no file left
+    const wmr::Error err = file.commit();
+    return fail(err ? err.message() : "cannot write '" + out + "'", 1);
+  }
   if (res.interrupted) {
     file.abort();
     std::fprintf(stderr, "wmr_sim: interrupted at t = %.3f s after %lld steps; nothing written to %s\n",
@@ -165,4 +172,21 @@ int main(int argc, char** argv) {
                g(m.max_torque_after, "").c_str(), g(res.max_wheel_speed, " rad/s").c_str(),
                static_cast<long long>(res.steps), wall * 1e3);
   return res.diverged ? 3 : 0;
+}
+
+// No exception leaves main: one error line and exit 2 (the temporaries are
+// removed by the AtomicOutputs' destructors on the way out).
+int main(int argc, char** argv) {
+  // A closed stdout/stderr must not become the output's temporary file.
+  if (!wmr::io::open_standard_fds()) return 2;
+  try {
+    return run_main(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("wmr_sim: error: out of memory\n", stderr);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wmr_sim: error: internal error: %s\n", wmr::printable(e.what()).c_str());
+  } catch (...) {
+    std::fputs("wmr_sim: error: internal error (unknown exception)\n", stderr);
+  }
+  return 2;
 }

@@ -108,6 +108,19 @@ add_test(NAME "wmr_sim, wmr_batch: 12 terminating signals mid-run (48 traces at 
 set_tests_properties("wmr_sim, wmr_batch: 12 terminating signals mid-run (48 traces at once) leave no temporary"
                      PROPERTIES TIMEOUT 400 RUN_SERIAL ON)
 
+# ---- the first failed write stops the run (issue 13 f) --------------------------
+add_test(NAME "wmr_sim, wmr_batch: the first failed write (/dev/full, ulimit -f, closed pipe) stops the run"
+         COMMAND ${rel_cli}/failed_write.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>)
+set_tests_properties("wmr_sim, wmr_batch: the first failed write (/dev/full, ulimit -f, closed pipe) stops the run"
+                     PROPERTIES TIMEOUT 120)
+
+# ---- plans of any size stream; values the machine cannot serve refused (issue 13 b)
+add_test(NAME "wmr_batch: memory independent of the plan size, rows in order; --jobs and --realtime bounded"
+         COMMAND ${CMAKE_COMMAND} -E env WMR_SANITIZED=$<IF:$<BOOL:${rel_sanitized}>,1,0>
+                 ${rel_cli}/batch_stream.sh $<TARGET_FILE:wmr_batch> $<TARGET_FILE:wmr_sim>)
+set_tests_properties("wmr_batch: memory independent of the plan size, rows in order; --jobs and --realtime bounded"
+                     PROPERTIES TIMEOUT 300)
+
 # ---- output safety -------------------------------------------------------------
 add_test(NAME "wmr_sim refuses: output in a read-only directory (as nobody)"
          COMMAND ${rel_cli}/readonly_dir.sh $<TARGET_FILE:wmr_sim>)

@@ -160,3 +160,10 @@ TEST_CASE("an overrun step counts a missed deadline and the schedule catches up"
   CHECK(s.missed >= 3);      // the three passed deadlines (scheduling may add more, never fewer)
   CHECK(s.max_ns >= 2 * T);  // the first late step ran >= 2.5 periods after its deadline
 }
+
+TEST_CASE("start() reserves at most kMaxSamples whatever the run's length (--realtime --duration 1e7)", "[realtime]") {
+  Pacer p;
+  REQUIRE(p.start(std::chrono::milliseconds(1), static_cast<std::size_t>(1e10)));  // 1e7 s at 1 kHz
+  CHECK(p.capacity() <= Pacer::kMaxSamples);
+  CHECK(p.capacity() >= 1000);
+}

@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -31,6 +32,17 @@ namespace {
 std::string errstr(int e) { return std::generic_category().message(e); }
 
 std::atomic<bool> g_write_failed{false};
+std::mutex g_failure_mu;
+std::string g_first_failure;  // under g_failure_mu
+
+void note_write_failure(const std::string& target, int e) noexcept {
+  g_write_failed.store(true, std::memory_order_relaxed);
+  try {
+    std::lock_guard<std::mutex> lock(g_failure_mu);
+    if (g_first_failure.empty()) g_first_failure = "cannot write '" + target + "': write failed: " + errstr(e);
+  } catch (...) {
+  }
+}
 
 // Current umask without changing it process-wide (umask(2) can only be read
 // by setting it, which races with other threads creating files).
@@ -227,12 +239,12 @@ bool AtomicOutput::write_all(const char* p, std::size_t n) noexcept {
     if (r < 0) {
       if (errno == EINTR) continue;
       if (error_ == 0) error_ = errno;
-      g_write_failed.store(true, std::memory_order_relaxed);
+      note_write_failure(target_, error_);
       return false;
     }
     if (r == 0) {  // should not happen for regular files; avoid spinning
       if (error_ == 0) error_ = EIO;
-      g_write_failed.store(true, std::memory_order_relaxed);
+      note_write_failure(target_, error_);
       return false;
     }
     p += r;
@@ -351,7 +363,16 @@ namespace wmr::io {
 
 bool any_write_failed() noexcept { return g_write_failed.load(std::memory_order_relaxed); }
 
-void clear_write_failed() noexcept { g_write_failed.store(false, std::memory_order_relaxed); }
+void clear_write_failed() noexcept {
+  g_write_failed.store(false, std::memory_order_relaxed);
+  std::lock_guard<std::mutex> lock(g_failure_mu);
+  g_first_failure.clear();
+}
+
+std::string first_write_failure() {
+  std::lock_guard<std::mutex> lock(g_failure_mu);
+  return g_first_failure;
+}
 
 bool same_file(const std::string& a, const std::string& b) noexcept {
   struct stat sa, sb;

@@ -40,6 +40,9 @@ namespace wmr::io {
 /// of computing on for nothing. Async-signal-safe, thread-safe.
 bool any_write_failed() noexcept;
 void clear_write_failed() noexcept;  ///< for tests
+/// The first failed write's message, "cannot write '<file>': write failed:
+/// <reason>", or empty.
+std::string first_write_failure();
 
 /// `a` and `b` exist and are the same regular file (device and inode), e.g.
 /// an output that is also an input.

@@ -326,15 +326,16 @@ std::string trace_path(const std::string& dir, std::uint64_t index) {
   return dir + "/" + name;
 }
 
-std::vector<Row> run(const Plan& plan, std::uint64_t first, std::uint64_t last, const RunOptions& opts) {
-  const std::uint64_t n = last > first ? last - first : 0;
-  std::vector<Row> rows(static_cast<std::size_t>(n));
-  if (n == 0) return rows;
-  std::atomic<std::uint64_t> next{0}, done{0}, diverged{0};
-  std::mutex mu;
-  std::condition_variable cv;
+namespace {
 
-  auto one = [&](Row& r) {
+/// Scenario `r.index` run (with its trace when opts.trace_dir is set) into `r`.
+void run_one(const Plan& plan, const RunOptions& opts, Row& r) {
+  if (opts.stop && opts.stop()) {
+    r.result.interrupted = true;
+    return;
+  }
+  try {
+    r.scenario = plan.at(r.index);
     if (opts.trace_dir.empty()) {
       r.result = run_scenario(r.scenario, nullptr, opts.stop);
       return;
@@ -344,6 +345,7 @@ std::vector<Row> run(const Plan& plan, std::uint64_t first, std::uint64_t last, 
     io::AtomicOutput out;
     if (const Error err = out.open(trace_path(opts.trace_dir, r.index))) {
       r.error = err.message();
+      r.trace_failed = true;
       r.result = run_scenario(r.scenario, nullptr, opts.stop);
       return;
     }
@@ -352,62 +354,130 @@ std::vector<Row> run(const Plan& plan, std::uint64_t first, std::uint64_t last, 
       r.result = run_scenario(s, &csv, opts.stop);
       csv.flush();
     }
-    if (r.result.interrupted)
+    if (!out.good()) {  // a failed write: the message, the temporary removed
+      r.trace_failed = true;
+      r.error = out.commit().message();
+    } else if (r.result.interrupted) {
       out.abort();
-    else if (const Error err = out.commit())
+    } else if (const Error err = out.commit()) {
+      r.trace_failed = true;
       r.error = err.message();
-  };
+    }
+  } catch (const std::exception& e) {
+    r.error = e.what();
+  } catch (...) {
+    r.error = "unknown exception";
+  }
+}
+
+}  // namespace
+
+std::uint64_t run(const Plan& plan, std::uint64_t first, std::uint64_t last, const RunOptions& opts,
+                  const std::function<bool(const Row&)>& sink) {
+  const std::uint64_t n = last > first ? last - first : 0;
+  if (n == 0) return 0;
+  const unsigned jobs = static_cast<unsigned>(std::max<std::uint64_t>(1, std::min<std::uint64_t>(opts.jobs, n)));
+  // The rows between the oldest one not yet handed to `sink` and the newest
+  // one being run: a window of a few rows per thread, whatever n is.
+  const std::size_t window = static_cast<std::size_t>(std::min<std::uint64_t>(n, 4ull * jobs + 4));
+  std::vector<Row> ring(window);
+  std::vector<char> ready(window, 0);
+  std::mutex mu;
+  std::condition_variable main_cv, work_cv;
+  std::uint64_t next = 0, emitted = 0, done = 0, diverged = 0;  // under mu
+  bool halt = false;                                            // under mu
 
   auto worker = [&]() {
     for (;;) {
-      const std::uint64_t i = next.fetch_add(1);
-      if (i >= n) break;
-      Row& r = rows[static_cast<std::size_t>(i)];
-      r.index = first + i;
-      r.scenario = plan.at(first + i);
-      if (opts.stop && opts.stop()) {
-        r.result.interrupted = true;
-      } else {
-        try {
-          one(r);
-        } catch (const std::exception& e) {
-          r.error = e.what();
-        } catch (...) {
-          r.error = "unknown exception";
-        }
+      std::uint64_t i;
+      {
+        std::unique_lock<std::mutex> lock(mu);
+        work_cv.wait(lock, [&] { return halt || next >= n || next < emitted + window; });
+        if (halt || next >= n) return;
+        i = next++;
       }
-      if (r.result.diverged) diverged.fetch_add(1);
+      Row r;
+      r.index = first + i;
+      run_one(plan, opts, r);
       {
         std::lock_guard<std::mutex> lock(mu);
-        done.fetch_add(1);
+        if (r.result.diverged) ++diverged;
+        ++done;
+        ring[static_cast<std::size_t>(i % window)] = std::move(r);
+        ready[static_cast<std::size_t>(i % window)] = 1;
       }
-      cv.notify_one();
+      main_cv.notify_one();
     }
   };
 
-  const unsigned jobs = static_cast<unsigned>(std::max<std::uint64_t>(1, std::min<std::uint64_t>(opts.jobs, n)));
   std::vector<std::thread> pool;
-  pool.reserve(jobs);
-  for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
-  {
-    const bool report = opts.progress && opts.progress_period > 0;
-    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(report ? opts.progress_period : 3600.0));
-    std::unique_lock<std::mutex> lock(mu);
-    auto due = std::chrono::steady_clock::now() + period;
-    while (done.load() < n) {
-      if (cv.wait_until(lock, due, [&] { return done.load() >= n; })) break;
-      if (std::chrono::steady_clock::now() >= due) {
-        if (report) {
-          lock.unlock();
-          opts.progress(done.load(), n, diverged.load());
-          lock.lock();
-        }
-        due = std::chrono::steady_clock::now() + period;
+  try {
+    pool.reserve(jobs);
+    for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  } catch (const std::exception&) {
+    // The machine gave fewer threads than asked for: run on those (or, with
+    // none at all, on this thread below).
+  }
+
+  const bool report = opts.progress && opts.progress_period > 0;
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(report ? std::max(opts.progress_period, kMinProgressPeriod) : 3600.0));
+  auto due = std::chrono::steady_clock::now() + period;
+  std::unique_lock<std::mutex> lock(mu);
+  while (!halt && emitted < n) {
+    if (pool.empty()) {  // no thread could be started: one row at a time, here
+      lock.unlock();
+      Row r;
+      r.index = first + emitted;
+      run_one(plan, opts, r);
+      lock.lock();
+      ++next;
+      ++done;
+      if (r.result.diverged) ++diverged;
+      ring[static_cast<std::size_t>(emitted % window)] = std::move(r);
+      ready[static_cast<std::size_t>(emitted % window)] = 1;
+    }
+    // Hand every finished row, in index order, to the sink.
+    while (emitted < n && ready[static_cast<std::size_t>(emitted % window)]) {
+      const std::size_t k = static_cast<std::size_t>(emitted % window);
+      Row r = std::move(ring[k]);
+      ready[k] = 0;
+      ++emitted;
+      lock.unlock();
+      work_cv.notify_all();
+      const bool go_on = sink(r) && !r.result.interrupted;
+      lock.lock();
+      if (!go_on) {
+        halt = true;
+        break;
       }
     }
+    if (halt || emitted >= n) break;
+    if (!pool.empty())
+      main_cv.wait_until(lock, due, [&] { return ready[static_cast<std::size_t>(emitted % window)] != 0; });
+    if (std::chrono::steady_clock::now() >= due) {
+      if (report) {
+        const std::uint64_t d = done, v = diverged;
+        lock.unlock();
+        opts.progress(d, n, v);
+        lock.lock();
+      }
+      due = std::chrono::steady_clock::now() + period;
+    }
   }
+  halt = true;
+  lock.unlock();
+  work_cv.notify_all();
   for (std::thread& t : pool) t.join();
+  return emitted;
+}
+
+std::vector<Row> run(const Plan& plan, std::uint64_t first, std::uint64_t last, const RunOptions& opts) {
+  std::vector<Row> rows;
+  run(plan, first, last, opts, [&](const Row& r) {
+    rows.push_back(r);
+    return true;
+  });
   return rows;
 }
 

@@ -115,15 +115,20 @@ struct Row {
   std::uint64_t index = 0;
   Scenario scenario{};
   ScenarioResult result{};
-  std::string error;  ///< trace output failed (the result is still valid)
+  std::string error;          ///< trace output failed (the result is still valid)
+  bool trace_failed = false;  ///< the trace could not be written (error says why)
 };
+
+/// The shortest time between two progress() calls (a smaller
+/// RunOptions::progress_period is raised to it): a few lines a second at most.
+inline constexpr double kMinProgressPeriod = 0.25;
 
 struct RunOptions {
   unsigned jobs = 1;             ///< worker threads (>= 1)
   StopFn stop = nullptr;         ///< polled every step of every scenario
   std::string trace_dir;         ///< non-empty: per-scenario CSV traces here
   long long log_every = 10;      ///< trace: one row every N steps
-  double progress_period = 2.0;  ///< s between progress() calls (<= 0: never)
+  double progress_period = 2.0;  ///< s between progress() calls (<= 0: never; at least kMinProgressPeriod)
   /// Called from the calling thread while the batch runs (done, total, diverged).
   std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)> progress;
 };
@@ -131,9 +136,18 @@ struct RunOptions {
 /// Path of the trace of scenario `index` in `dir`: dir/scenario_000042.csv.
 std::string trace_path(const std::string& dir, std::uint64_t index);
 
-/// Run scenarios [first, last) of the plan on opts.jobs threads. The rows come
-/// back in index order whatever the order in which the threads finish; each is
-/// the result wmr::run_scenario gives for that scenario alone.
+/// Run scenarios [first, last) of the plan on opts.jobs threads (fewer if the
+/// machine cannot start that many; none: on the calling thread), handing each
+/// row to `sink` on the calling thread, in index order whatever the order in
+/// which the threads finish; each is the result wmr::run_scenario gives for
+/// that scenario alone. Streams: the scenarios are made one at a time from the
+/// plan and only a window of a few rows per thread is held, so memory does not
+/// grow with last - first. Stops early (no further rows) when `sink` returns
+/// false or a row is interrupted (opts.stop); returns the rows handed over.
+std::uint64_t run(const Plan& plan, std::uint64_t first, std::uint64_t last, const RunOptions& opts,
+                  const std::function<bool(const Row&)>& sink);
+
+/// The rows of run() above collected in a vector (for tests and small batches).
 std::vector<Row> run(const Plan& plan, std::uint64_t first, std::uint64_t last, const RunOptions& opts);
 
 /// The summary CSV: its columns, and one row of a run.

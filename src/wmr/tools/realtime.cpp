@@ -70,7 +70,9 @@ bool Pacer::start(std::chrono::nanoseconds period, std::size_t expected_steps) {
   if (period.count() <= 0) return false;
   period_ns_ = period.count();
   samples_.clear();
-  samples_.reserve(expected_steps);
+  // O(1) memory: at most kMaxSamples samples are kept (8 MiB, 17 min at 1 kHz);
+  // later ones count in max and missed only (LatenessStats::dropped).
+  samples_.reserve(std::min(expected_steps, kMaxSamples));
   steps_ = missed_ = dropped_ = max_ns_ = 0;
   if (clock_gettime(CLOCK_MONOTONIC, &next_) != 0) return false;
   add_ns(next_, period_ns_);

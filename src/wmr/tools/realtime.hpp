@@ -51,7 +51,11 @@ class Pacer {
  public:
   Pacer() = default;
 
-  /// Reserve room for `expected_steps` samples (the only allocation), read the
+  /// The most samples kept for the percentiles, whatever the run's length.
+  static constexpr std::size_t kMaxSamples = std::size_t{1} << 20;
+
+  /// Reserve room for `expected_steps` samples, at most kMaxSamples (the only
+  /// allocation: memory does not grow with the run), read the
   /// clock and set the first deadline one period from now. Returns false if
   /// the period is not positive or the clock cannot be read.
   bool start(std::chrono::nanoseconds period, std::size_t expected_steps);
