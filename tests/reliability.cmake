@@ -121,6 +121,12 @@ add_test(NAME "wmr_batch: memory independent of the plan size, rows in order; --
 set_tests_properties("wmr_batch: memory independent of the plan size, rows in order; --jobs and --realtime bounded"
                      PROPERTIES TIMEOUT 300)
 
+# ---- bounded messages: warning floods, progress rate, long quotes (issue 13 g) --
+add_test(NAME "wmr_sim, wmr_batch: repeated and distinct URDF warnings capped, progress at most 4 lines a second"
+         COMMAND ${rel_cli}/warning_floods.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch> ${PROJECT_SOURCE_DIR}/data/wmr.urdf)
+set_tests_properties("wmr_sim, wmr_batch: repeated and distinct URDF warnings capped, progress at most 4 lines a second"
+                     PROPERTIES TIMEOUT 120)
+
 # ---- output safety -------------------------------------------------------------
 add_test(NAME "wmr_sim refuses: output in a read-only directory (as nobody)"
          COMMAND ${rel_cli}/readonly_dir.sh $<TARGET_FILE:wmr_sim>)

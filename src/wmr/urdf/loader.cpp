@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <string>
 #include <utility>
@@ -22,6 +23,16 @@ namespace wmr::urdf {
 namespace {
 
 using namespace detail;
+
+constexpr std::size_t kMaxWarnings = 10;
+
+// Occurrences of the first `shown` distinct warnings.
+std::size_t shown_total(std::size_t shown, const std::vector<std::string>& distinct,
+                        std::map<std::string, std::size_t>& count) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < shown && i < distinct.size(); ++i) n += count[distinct[i]];
+  return n;
+}
 
 // ---------------------------------------------------------------- urdfdom pass
 
@@ -65,6 +76,28 @@ class CaptureHandler : public console_bridge::OutputHandler {
   return model;
 }
 
+// A warning, like an error, names the file it is about. A flood (one warning
+// per collision of 100k links) is cut: a repeated warning is given once with
+// its count, and after kMaxWarnings distinct ones a last line says how many
+// more there were.
+std::vector<std::string> bounded_warnings(const std::vector<std::string>& in, const std::string& source_name) {
+  std::vector<std::string> distinct;
+  std::map<std::string, std::size_t> count;
+  for (const std::string& w : in)
+    if (count[w]++ == 0) distinct.push_back(w);
+  std::vector<std::string> out;
+  for (const std::string& w : distinct) {
+    if (out.size() == kMaxWarnings) {
+      out.push_back(one_line(source_name + ": and " +
+                             std::to_string(in.size() - shown_total(out.size(), distinct, count)) + " more warnings"));
+      break;
+    }
+    const std::size_t n = count[w];
+    out.push_back(one_line(source_name + ": " + w + (n > 1 ? " (" + std::to_string(n) + " times)" : "")));
+  }
+  return out;
+}
+
 UrdfRobot load(const std::string& input, const std::string& source_name, const UrdfLoadOptions& options) {
   const PreparsedText text = preparse(input);
   check_xml(text);
@@ -89,8 +122,7 @@ UrdfRobot load(const std::string& input, const std::string& source_name, const U
   }
   check_finite_model(*model);
   UrdfRobot robot = interpret(*model, options);
-  // A warning, like an error, names the file it is about.
-  for (std::string& w : robot.warnings) w = one_line(source_name + ": " + w);
+  robot.warnings = bounded_warnings(robot.warnings, source_name);
   return robot;
 }
 
