@@ -98,10 +98,13 @@ refused "it is the trace of scenario 2" "$batch" --seed 1..3 --duration 0.01 --t
 
 # A FIFO: written directly when someone reads it, refused at once when nobody does.
 mkfifo fifo.csv
-( timeout 20 cat fifo.csv > from_fifo.csv ) &
-reader=$!
+# The test holds the FIFO open (read and write) itself, so there is a reader
+# before wmr_sim opens it (no race with a background reader); the 11 rows fit
+# in the pipe's buffer and are read back after the run.
+exec 3<>fifo.csv
 timeout 20 "$sim" "${run[@]}" -o fifo.csv 2>err.txt || fail "FIFO with a reader: $(cat err.txt)"
-wait $reader
+timeout 5 head -n 11 <&3 > from_fifo.csv
+exec 3>&-
 rows from_fifo.csv 11
 [ -p fifo.csv ] || fail "fifo.csv is no longer a FIFO"
 refused "fifo.csv': it is a FIFO \(a pipe\) that nobody reads" timeout 10 "$sim" "${run[@]}" -o fifo.csv
