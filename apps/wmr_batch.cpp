@@ -18,6 +18,8 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <exception>
+#include <new>
 #include <string>
 #include <thread>
 #include <vector>
@@ -47,9 +49,46 @@ bool is_directory(const std::string& p) {
   return ::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
+/// Which input (or trace) of the batch `out` is, or "".
+std::string input_named_by(const std::string& out, const wmr::batch::Plan& plan, const std::string& config,
+                           const std::string& trace_dir, std::pair<std::uint64_t, std::uint64_t> range) {
+  if (out == "-") return "";
+  if (wmr::io::same_file(out, plan.base.robot_file)) return "the --robot file";
+  if (wmr::io::same_file(out, config)) return "the --config file";
+  for (const wmr::batch::Axis& a : plan.axes) {
+    const wmr::options::Option& o = wmr::options::table()[a.option];
+    if (o.kind != wmr::options::Kind::Path && !o.prefix) continue;
+    for (const wmr::batch::Value& v : a.values) {
+      std::string path = v.text;
+      if (o.prefix && path.rfind(o.prefix, 0) == 0) path = path.substr(std::string(o.prefix).size());
+      if (wmr::io::same_file(out, path)) return "the file of --" + std::string(o.name) + " " + v.text;
+    }
+  }
+  if (!trace_dir.empty()) {
+    // The trace of one of the shard's scenarios: same directory, scenario_<index>.csv.
+    const std::size_t slash = out.rfind('/');
+    const std::string dir = slash == std::string::npos ? "." : out.substr(0, slash == 0 ? 1 : slash);
+    const std::string base = slash == std::string::npos ? out : out.substr(slash + 1);
+    struct stat a {
+    }, b{};
+    if (::stat(dir.c_str(), &a) == 0 && ::stat(trace_dir.c_str(), &b) == 0 && a.st_dev == b.st_dev &&
+        a.st_ino == b.st_ino && base.rfind("scenario_", 0) == 0 && base.size() > 13 &&
+        base.compare(base.size() - 4, 4, ".csv") == 0) {
+      const std::string digits = base.substr(9, base.size() - 13);
+      std::uint64_t index = 0;
+      const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+      if (r.ec == std::errc() && r.ptr == digits.data() + digits.size() && index >= range.first &&
+          index < range.second &&
+          wmr::batch::trace_path(trace_dir, index).substr(trace_dir.size()).find(base) != std::string::npos)
+        return "the trace of scenario " + std::to_string(index) + " (--trace-dir)";
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
-int main(int argc, char** argv) {
+int run_main(int argc, char** argv) {
   CLI::App app{
       "Run a grid (or a random sample) of wmr_sim scenarios in parallel and write one summary CSV row per "
       "scenario: its parameters and its metrics (RMS |e|, mean |e| over the last 5 s, max |e| after 5 s, "
@@ -84,7 +123,7 @@ int main(int argc, char** argv) {
   unsigned long long sample = 0, sample_seed = 1;
   long long log_every = 10;
   double progress = 2.0;
-  bool dry_run = false, quiet = false;
+  bool dry_run = false, quiet = false, force = false;
 
   app.add_option("-o,--out", out, "summary CSV file ('-' for stdout)")->capture_default_str();
   app.add_option("--sample", sample, "draw N random scenarios instead of the grid")
@@ -112,6 +151,7 @@ int main(int argc, char** argv) {
   app.add_option("--progress", progress, "seconds between progress lines on stderr (0: none)")->capture_default_str();
   app.add_flag("--dry-run", dry_run, "print how many scenarios the plan and the shard have, run nothing");
   app.add_flag("-q,--quiet", quiet, "no progress and no summary line");
+  app.add_flag("--force", force, "replace an existing summary file even if it is write-protected");
 
   if (const std::string r = wmr::repeated_flag(argc, argv); !r.empty())
     return fail(r + " is given more than once (one list per option; see wmr_batch --help)");
@@ -219,13 +259,15 @@ int main(int argc, char** argv) {
   }
 
   wmr::io::install_cleanup_on_signals();
-  // Refuse an unwritable output before running anything (the real file is
-  // written at the end, in one piece).
-  {
-    wmr::io::AtomicOutput probe;
-    if (const wmr::Error err = probe.open(out)) return fail(err.message());
-    probe.abort();
-  }
+  // The summary is written as the rows finish, in scenario order, into the
+  // temporary file; it appears at `out` complete (commit) or not at all.
+  if (const std::string in = input_named_by(out, plan, config_path, trace_dir, range); !in.empty())
+    return fail("cannot write '" + out + "': it is " + in + "; choose another output file");
+  wmr::io::AtomicOutput summary;
+  if (const wmr::Error err = summary.open(out, wmr::io::OpenOptions{force})) return fail(err.message());
+  const wmr::batch::Header hmode = header == "always"  ? wmr::batch::Header::Always
+                                   : header == "never" ? wmr::batch::Header::Never
+                                                       : wmr::batch::Header::Auto;
 
   const bool tty = ::isatty(2) == 1;
   const auto t0 = std::chrono::steady_clock::now();
@@ -233,7 +275,8 @@ int main(int argc, char** argv) {
 
   wmr::batch::RunOptions opts;
   opts.jobs = jobs;
-  opts.stop = &wmr::io::interrupted;
+  // SIGINT, or the first failed write (summary or trace): stop every scenario.
+  opts.stop = [] { return wmr::io::interrupted() || wmr::io::any_write_failed(); };
   opts.trace_dir = trace_dir;
   opts.log_every = log_every;
   opts.progress_period = quiet ? 0.0 : progress;
@@ -249,27 +292,44 @@ int main(int argc, char** argv) {
     printed_progress = true;
   };
 
-  const std::vector<wmr::batch::Row> rows = wmr::batch::run(plan, range.first, range.second, opts);
-  if (printed_progress && tty) std::fputc('\n', stderr);
-
   std::uint64_t diverged = 0, trace_errors = 0;
   std::string first_trace_error;
-  bool interrupted = wmr::io::interrupted();
-  for (const wmr::batch::Row& r : rows) {
-    interrupted = interrupted || r.result.interrupted;
-    if (r.result.diverged) ++diverged;
-    if (!r.error.empty() && trace_errors++ == 0)
-      first_trace_error = "scenario " + std::to_string(r.index) + ": " + r.error;
+  bool interrupted = false;
+  {
+    wmr::io::CsvWriter csv(summary);
+    if (wmr::batch::header_wanted(hmode, shard)) csv.header(wmr::batch::summary_columns());
+    wmr::batch::run(plan, range.first, range.second, opts, [&](const wmr::batch::Row& r) {
+      interrupted = interrupted || r.result.interrupted;
+      if (r.result.diverged) ++diverged;
+      if (!r.error.empty()) {
+        const std::string e = "scenario " + std::to_string(r.index) + ": " + r.error;
+        if (trace_errors++ == 0) first_trace_error = e;
+      }
+      if (interrupted) return false;
+      wmr::batch::write_row(csv, r, tag);
+      return summary.good() && !wmr::io::any_write_failed();
+    });
+    csv.flush();
   }
-  if (interrupted) {
+  if (printed_progress && tty) std::fputc('\n', stderr);
+
+  // The first failed write stopped the batch: one line naming the file, nothing at `out`.
+  if (!summary.good()) {
+    const wmr::Error err = summary.commit();
+    return fail(err ? err.message() : "cannot write '" + out + "'", 1);
+  }
+  if (wmr::io::any_write_failed()) {  // a trace's write failed
+    summary.abort();
+    return fail(
+        wmr::io::first_write_failure() + "; the batch was stopped, nothing written to " + (out == "-" ? "stdout" : out),
+        1);
+  }
+  if (interrupted || wmr::io::interrupted()) {
+    summary.abort();
     std::fprintf(stderr, "wmr_batch: interrupted; nothing written to %s\n", wmr::printable(out).c_str());
     return 130;
   }
-  const wmr::batch::Header hmode = header == "always"  ? wmr::batch::Header::Always
-                                   : header == "never" ? wmr::batch::Header::Never
-                                                       : wmr::batch::Header::Auto;
-  if (const wmr::Error err = wmr::batch::write_summary(out, rows, tag, wmr::batch::header_wanted(hmode, shard)))
-    return fail(err.message(), 1);
+  if (const wmr::Error err = summary.commit()) return fail(err.message(), 1);
 
   if (!quiet) {
     std::fprintf(stderr, "wmr_batch: %llu scenarios", static_cast<unsigned long long>(mine));
@@ -288,4 +348,21 @@ int main(int argc, char** argv) {
                     "; the summary was written",
                 1);
   return 0;
+}
+
+// No exception leaves main: one error line and exit 2 (the temporaries are
+// removed by the AtomicOutputs' destructors on the way out).
+int main(int argc, char** argv) {
+  // A closed stdout/stderr must not become the output's temporary file.
+  if (!wmr::io::open_standard_fds()) return 2;
+  try {
+    return run_main(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("wmr_batch: error: out of memory\n", stderr);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wmr_batch: error: internal error: %s\n", wmr::printable(e.what()).c_str());
+  } catch (...) {
+    std::fputs("wmr_batch: error: internal error (unknown exception)\n", stderr);
+  }
+  return 2;
 }

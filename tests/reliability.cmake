@@ -3,7 +3,8 @@
 #     (test_soak.cpp);
 #   * every refused command-line value and bad robot file not covered by
 #     tests/CMakeLists.txt, through tests/cli/expect_error.sh;
-#   * output safety: read-only directory, SIGINT/SIGTERM/SIGKILL mid-run,
+#   * output safety: read-only directory, SIGINT/SIGTERM/SIGKILL mid-run, every
+#     terminating signal (signals.sh), closed fds 0-2, output paths, failed writes,
 #     paths that are not regular files;
 #   * the fuzz harnesses' seed corpus and regression inputs replayed with any
 #     compiler (tests/fuzz/CMakeLists.txt); the libFuzzer binaries themselves
@@ -39,7 +40,7 @@ set(rel_cli_cases
   "unexpected positional argument|not expected: extra|extra"
   "output is a directory|it is a directory|-o^/tmp"
   "output path ends with a slash|names a directory|-o^/tmp/"
-  "output where no file can be created|cannot create temporary file|-o^/proc/wmr-sim-test.csv"
+  "output in a system directory|will not create a file in the system directory .?/proc|-o^/proc/wmr-sim-test.csv"
   "robot is a directory|is a directory|--robot^/tmp"
   "robot is a device|not a regular file|--robot^/dev/null"
   "scenario file is a directory|--config /tmp: not a regular file|--config^/tmp"
@@ -86,6 +87,46 @@ add_test(NAME "wmr_sim refuses: robot bad/binary.urdf, printable message"
 add_test(NAME "wmr_sim refuses: control characters in an argument, one printable line"
          COMMAND ${rel_cli}/control_chars.sh $<TARGET_FILE:wmr_sim>)
 
+# ---- adversarial robot files (issue 13): bounded before the XML parsers see them ----
+add_test(NAME "wmr_sim refuses: adversarial URDFs (depth, elements, attributes, links, DTD, roots, tree) in bounded time"
+         COMMAND ${CMAKE_COMMAND} -E env WMR_SANITIZED=$<IF:$<BOOL:${rel_sanitized}>,1,0>
+                 ${rel_cli}/urdf_bounds.sh $<TARGET_FILE:wmr_sim> ${PROJECT_SOURCE_DIR}/data/wmr.urdf)
+set_tests_properties("wmr_sim refuses: adversarial URDFs (depth, elements, attributes, links, DTD, roots, tree) in bounded time"
+                     PROPERTIES TIMEOUT 300)
+
+# ---- closed standard descriptors (issue 13 c) --------------------------------
+add_test(NAME "wmr_sim, wmr_batch: with fd 0, 1 or 2 closed the CSV holds only CSV"
+         COMMAND ${rel_cli}/closed_fds.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>)
+
+# ---- where the output goes (issue 13 d; README, "Output files") ---------------
+add_test(NAME "wmr_sim, wmr_batch: output paths (/dev/null, /dev/stdout, symlinks, inputs, write-protected, traces, FIFO)"
+         COMMAND ${rel_cli}/output_paths.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch> ${PROJECT_SOURCE_DIR}/data/wmr.urdf)
+
+# ---- every terminating signal removes every temporary (issue 13 e) ------------
+add_test(NAME "wmr_sim, wmr_batch: 12 terminating signals mid-run (48 traces at once) leave no temporary"
+         COMMAND ${rel_cli}/signals.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>)
+set_tests_properties("wmr_sim, wmr_batch: 12 terminating signals mid-run (48 traces at once) leave no temporary"
+                     PROPERTIES TIMEOUT 400 RUN_SERIAL ON)
+
+# ---- the first failed write stops the run (issue 13 f) --------------------------
+add_test(NAME "wmr_sim, wmr_batch: the first failed write (/dev/full, ulimit -f, closed pipe) stops the run"
+         COMMAND ${rel_cli}/failed_write.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>)
+set_tests_properties("wmr_sim, wmr_batch: the first failed write (/dev/full, ulimit -f, closed pipe) stops the run"
+                     PROPERTIES TIMEOUT 120)
+
+# ---- plans of any size stream; values the machine cannot serve refused (issue 13 b)
+add_test(NAME "wmr_batch: memory independent of the plan size, rows in order; --jobs and --realtime bounded"
+         COMMAND ${CMAKE_COMMAND} -E env WMR_SANITIZED=$<IF:$<BOOL:${rel_sanitized}>,1,0>
+                 ${rel_cli}/batch_stream.sh $<TARGET_FILE:wmr_batch> $<TARGET_FILE:wmr_sim>)
+set_tests_properties("wmr_batch: memory independent of the plan size, rows in order; --jobs and --realtime bounded"
+                     PROPERTIES TIMEOUT 300)
+
+# ---- bounded messages: warning floods, progress rate, long quotes (issue 13 g) --
+add_test(NAME "wmr_sim, wmr_batch: repeated and distinct URDF warnings capped, progress at most 4 lines a second"
+         COMMAND ${rel_cli}/warning_floods.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch> ${PROJECT_SOURCE_DIR}/data/wmr.urdf)
+set_tests_properties("wmr_sim, wmr_batch: repeated and distinct URDF warnings capped, progress at most 4 lines a second"
+                     PROPERTIES TIMEOUT 120)
+
 # ---- output safety -------------------------------------------------------------
 add_test(NAME "wmr_sim refuses: output in a read-only directory (as nobody)"
          COMMAND ${rel_cli}/readonly_dir.sh $<TARGET_FILE:wmr_sim>)
@@ -93,7 +134,7 @@ add_test(NAME "wmr_sim output safety: SIGINT, SIGTERM, SIGKILL mid-run"
          COMMAND ${rel_cli}/kill_test.sh $<TARGET_FILE:wmr_sim>)
 set(rel_special
   "robot-fifo|robot is a FIFO: refused at once, no hang|load_urdf_file() opens a FIFO and blocks forever (no regular-file check)"
-  "out-fifo|output target is a FIFO: refused, never replaced|AtomicOutput::open() refuses only directories: commit() renames the CSV over a FIFO or device node (as root, -o /dev/null would replace /dev/null)"
+  "out-fifo|output target is a FIFO nobody reads: refused at once, never replaced|AtomicOutput::open() refused only directories: commit() renamed the CSV over a FIFO or device node (as root, -o /dev/null would replace /dev/null): now a FIFO with a reader is written directly (tests/cli/output_paths.sh)"
 )
 if(NOT rel_sanitized)
   list(APPEND rel_special
