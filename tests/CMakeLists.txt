@@ -13,7 +13,8 @@ function(wmr_unit_test name)
 endfunction()
 
 foreach(t robot_parameters rk4 plant motor slip trajectory srwnn tracking asmc feedback_linearization
-          feedback_linearization_integral backstepping boundary_layer_smc closed_loop metrics pose_rate_estimator)
+          feedback_linearization_integral backstepping boundary_layer_smc recovery closed_loop metrics
+          pose_rate_estimator)
   wmr_unit_test(${t})
 endforeach()
 
