@@ -8,19 +8,22 @@
 // does, and there the law asks for torques of hundreds of N m and diverges.
 //
 // The supervisor leaves the law untouched inside its domain and hands the robot
-// to a turn-toward-target law outside it, with a smooth blend between:
-//   alpha = atan2(zeta2, zeta1),  rho = |zeta|                  bearing and range of D
-//   w = S((zeta1 - z_lo)/(z_in - z_lo)) S((cos alpha - c_out)/(c_in - c_out))
-//       S(x) = 3x^2 - 2x^3 on [0, 1] (0 below, 1 above)        blend weight, C^1
-//   tau = tau_law                            when w = 1 (bit for bit: not computed)
-//   tau = w tau_law + (1 - w) tau_rec        otherwise
+// to a turn-toward-target law outside it (docs/MODEL.md 9.5a):
+//   alpha = atan2(zeta2, zeta1),  rho = |zeta|              bearing and range of D
+//   domain: |alpha| <= 46 deg and zeta1 >= 0.6 C             (the paper's Examples stay inside)
+//   leave the domain -> recovery; back inside with |e| <= C -> hand-over
+//   tau = tau_law                       while w = 1 (bit for bit: the law alone)
+//   tau = w tau_law + (1 - w) tau_rec   w ramps 0 -> 1 over 0.5 s at the hand-over,
+//                                       1 -> 0 over 50 ms on leaving the domain
 // The recovery law drives the wheels to the speeds of "turn toward D, drive
 // to C behind it":
-//   u_ref = max(cos alpha, 0) sat(RT_pD_dot_1 + Lambda_1 (zeta1 - C), u_cap)
-//   w_ref = sat(Lambda_2 alpha + w_D, u_cap / C),  w_D = bearing rate of the moving D
-//   u_cap = 2 |pD_dot| + Lambda_1 C                (catch up at twice the path's speed)
+//   u_ref = max(cos alpha, 0) sat(RT_pD_dot_1 + k (zeta1 - C), u_cap)
+//   w_ref = sat(k_alpha alpha + w_D, w_cap),   w_D: bearing rate of the moving D
+//   u_cap = 2 |pD_dot| + Lambda_1 C,  w_cap = u_cap / C,  k_alpha = 2 w_cap / pi,
+//   k = max(Lambda_1, k_alpha)
 //   v_ref = [(u_ref + b w_ref)/r, (u_ref - b w_ref)/r]
-//   tau_rec = Mhat diag(K) (v_ref - v)           a wheel-speed loop at the law's bandwidth K
+//   tau_rec = Mhat (K dv + K^2/4 int dv),  dv = v_ref - v   (PI wheel loop, critically
+//                                          damped; the integral stops while saturated)
 // Every gain comes from the law's own (K, Lambda, C, Mhat, r, b), so the
 // supervisor scales with the robot without settings of its own beyond the
 // domain's edges. While w < 1 the law is not in charge: the caller freezes
