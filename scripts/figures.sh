@@ -97,8 +97,9 @@ run_batch improved_encoders "${both[@]}" "${improved_batch[@]}" --zeta-dot encod
 run_batch improved_encoders_slips_off "${both[@]}" "${improved_batch[@]}" --zeta-dot encoders --slip none
 improved_except tau-max
 run_batch improved_no_limit "${both[@]}" "${improved[@]}" --tau-max inf
-run_batch paper_init --traj line,circle --init paper --seed 1..10
-run_batch improved_paper_init --traj line,circle --init paper --seed 1..10 "${improved_batch[@]}"
+run_batch paper_init --traj line,circle --controller asmc-paper,asmc --init paper --seed 1..200
+run_batch improved_paper_init --traj line,circle --controller asmc-paper,asmc --init paper --seed 1..200 \
+  "${improved_batch[@]}"
 improved_except input-scale
 run_batch wavelets --traj line,circle "${improved[@]}" --product-nodes 1,4,16 \
   --input-scale 1/1/0.01/0.01,0.1/0.1/0.01/0.01,0.1/0.1/0.1/0.1

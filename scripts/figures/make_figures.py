@@ -697,39 +697,51 @@ def main():
                                 metric_cells(one(B[name], traj=ex, controller=ctrl)))
         return table(["variant", "example", "controller"] + METRIC_HEADER, rows)
 
+    INIT_CONTROLLERS = (("asmc-paper", "the paper's law alone (asmc-paper)"),
+                        ("asmc", "with the any-start supervisor (asmc)"))
+
+    def seed_list(rows):
+        seeds = [r["seed"] for r in rows]
+        return ", ".join(seeds[:8]) + (", ..." if len(seeds) > 8 else "")
+
     def init_summary(name):
         out = {}
-        for ex, _ in EXAMPLES:
-            rows = pick(B[name], traj=ex)
-            div = [r for r in rows if r["status"] == "diverged"]
-            lost = [r for r in rows if r["status"] == "lost"]
-            ok = [r for r in rows if r["status"] != "diverged"]  # the survivors: ok or lost
-            out[ex] = {
-                "n": len(rows), "div": len(div), "lost": len(lost),
-                "div_seeds": ", ".join(r["seed"] for r in div),
-                "lost_seeds": ", ".join(r["seed"] for r in lost),
-                "div_t": (fmin(r["diverged_at#"] for r in div), fmax(r["diverged_at#"] for r in div)) if div else None,
-                "ok_e": sorted(finite(r["steady_error#"] for r in ok)),
-                "ok_peak": fmax(r["max_torque#"] for r in ok),
-                "ok_after": fmax(r["max_torque_after#"] for r in ok),
-            }
+        for ctrl, _ in INIT_CONTROLLERS:
+            for ex, _ in EXAMPLES:
+                rows = pick(B[name], traj=ex, controller=ctrl)
+                div = [r for r in rows if r["status"] == "diverged"]
+                lost = [r for r in rows if r["status"] == "lost"]
+                ok = [r for r in rows if r["status"] != "diverged"]  # the survivors: ok or lost
+                out[(ctrl, ex)] = {
+                    "n": len(rows), "div": len(div), "lost": len(lost),
+                    "div_seeds": seed_list(div),
+                    "lost_seeds": seed_list(lost),
+                    "div_t": (fmin(r["diverged_at#"] for r in div), fmax(r["diverged_at#"] for r in div)) if div else None,
+                    "ok_e": sorted(finite(r["steady_error#"] for r in ok)),
+                    "ok_peak": fmax(r["max_torque#"] for r in ok) if ok else float("nan"),
+                    "ok_after": fmax(r["max_torque_after#"] for r in ok) if ok else float("nan"),
+                }
         return out
 
     pinit = init_summary("paper_init")
     pinit_i = init_summary("improved_paper_init")
+    n_init = pinit[("asmc", "line")]["n"]
 
     def init_table():
         rows = []
         for label, s in (("paper settings", pinit), ("improved settings", pinit_i)):
-            for ex, title in EXAMPLES:
-                d = s[ex]
-                rows.append([
-                    label, title, "%d of %d" % (d["div"], d["n"]),
-                    ("seeds %s, at t = %.2f-%.2f s" % (d["div_seeds"], d["div_t"][0], d["div_t"][1])) if d["div"] else "-",
-                    ("%d (seed%s %s)" % (d["lost"], "s" if d["lost"] > 1 else "", d["lost_seeds"])) if d["lost"] else "0",
-                    ("%s-%s" % (mm(d["ok_e"][0]), mm(d["ok_e"][-1]))) if d["ok_e"] else "n/a",
-                    g3(d["ok_peak"]), g3(d["ok_after"])])
-        return table(["settings", "example", "diverged", "which / when", "of them lost (finite, never settled)",
+            for ctrl, ctitle in INIT_CONTROLLERS:
+                for ex, title in EXAMPLES:
+                    d = s[(ctrl, ex)]
+                    rows.append([
+                        label, ctitle, title, "%d of %d" % (d["div"], d["n"]),
+                        ("seeds %s, at t = %.2f-%.2f s" % (d["div_seeds"], d["div_t"][0], d["div_t"][1]))
+                        if d["div"] else "-",
+                        ("%d (seed%s %s)" % (d["lost"], "s" if d["lost"] > 1 else "", d["lost_seeds"])) if d["lost"] else "0",
+                        ("%s-%s" % (mm(d["ok_e"][0]), mm(d["ok_e"][-1]))) if d["ok_e"] else "n/a",
+                        g3(d["ok_peak"]), g3(d["ok_after"])])
+        return table(["settings", "controller", "example", "diverged", "which / when",
+                      "of them lost (finite, never settled)",
                       "survivors (ok or lost): " + STEADY + ", mm (min-max)", "survivors: max \\|τ\\| (N m)",
                       "survivors: max \\|τ\\| after 1 s (N m)"], rows)
 
@@ -956,16 +968,18 @@ def main():
            g3(max(I[("line", "asmc")]["max_torque#"], I[("circle", "asmc")]["max_torque#"])),
            "**met**" if aim_met else "**not met**",
            mm(I[("line", "fl")]["steady_error#"]), mm(I[("circle", "fl")]["steady_error#"])),
-        "- **`--init paper`** (every weight U[0, 1], as the paper says) over seeds 1-10: %d of 10 diverge on "
-        "the line and %d of 10 on the circle (paper settings)%s; the survivors peak at up to %s N m. Under the "
-        "improved settings (with the torque limit) %s."
-        % (pinit["line"]["div"], pinit["circle"]["div"],
-           "".join(", and %d more on the %s never %s (lost: |e| does not stay below 0.2 m over the last 5 s)" % (
-               pinit[ex]["lost"], ex, "settles" if pinit[ex]["lost"] == 1 else "settle")
-               for ex, _ in EXAMPLES if pinit[ex]["lost"]),
-           g3(fmax([pinit["line"]["ok_peak"], pinit["circle"]["ok_peak"]])),
-           "no seed diverges on either example" if pinit_i["line"]["div"] + pinit_i["circle"]["div"] == 0 else
-           "%d and %d of 10 diverge" % (pinit_i["line"]["div"], pinit_i["circle"]["div"])),
+        "- **`--init paper`** (every weight U[0, 1], as the paper says) over seeds 1-%d: with the paper's law "
+        "alone (`--controller asmc-paper`) %d of %d (%s%%) diverge on the line and %d (%s%%) on the circle, %d and %d "
+        "more are lost (|e| does not stay below 0.2 m over the last 5 s); with the any-start supervisor (the default "
+        "`asmc`) %d and %d diverge and %d and %d are lost. Under the improved settings (with the torque limit) "
+        "%d and %d diverge with the paper's law alone, %d and %d with the supervisor."
+        % (n_init, pinit[("asmc-paper", "line")]["div"], n_init, g3(100.0 * pinit[("asmc-paper", "line")]["div"] / n_init),
+           pinit[("asmc-paper", "circle")]["div"], g3(100.0 * pinit[("asmc-paper", "circle")]["div"] / n_init),
+           pinit[("asmc-paper", "line")]["lost"], pinit[("asmc-paper", "circle")]["lost"],
+           pinit[("asmc", "line")]["div"], pinit[("asmc", "circle")]["div"],
+           pinit[("asmc", "line")]["lost"], pinit[("asmc", "circle")]["lost"],
+           pinit_i[("asmc-paper", "line")]["div"], pinit_i[("asmc-paper", "circle")]["div"],
+           pinit_i[("asmc", "line")]["div"], pinit_i[("asmc", "circle")]["div"]),
     ]
 
     def supports_for(where):
@@ -1045,7 +1059,7 @@ def main():
         "",
         ablation_pivot(ablations + ablations_i),
         "",
-        "### The paper's initial weights (`--init paper`, seeds 1-10)",
+        "### The paper's initial weights (`--init paper`, seeds 1-%d)" % n_init,
         "",
         init_table(),
         "",
@@ -1119,7 +1133,7 @@ def main():
         "",
         ablation_full(ablations + ablations_i),
         "",
-        "## The paper's initial weights (`--init paper`, seeds 1-10)",
+        "## The paper's initial weights (`--init paper`, seeds 1-%d)" % n_init,
         "",
         init_table(),
         "",
