@@ -94,8 +94,8 @@ TEST_CASE("recovery: from 16 bearings of the target at 1 and 3 m the ASMC settle
         double x0, y0;
         start_for(traj, rho, beta, x0, y0);
         const Outcome3 o = run_from(Asmc<double>(paper_asmc()), traj, x0, y0, 0.0, 30.0);
-        INFO("rho " << rho << " bearing " << beta * 180 / kPi << " deg: steady " << o.m.steady_error << " m, settled at "
-                    << o.m.settle_time << " s, peak " << o.m.max_torque << " N m");
+        INFO("rho " << rho << " bearing " << beta * 180 / kPi << " deg: steady " << o.m.steady_error
+                    << " m, settled at " << o.m.settle_time << " s, peak " << o.m.max_torque << " N m");
         REQUIRE(o.finite);
         CHECK(o.outcome == Outcome::Ok);
         CHECK(o.m.steady_error < 0.12);  // measured at most 0.10 m (the paper's law at 30 s)
@@ -159,8 +159,7 @@ TEST_CASE("recovery: the hand-over ramps w from 0 to 1 and no learning happens b
   CHECK(recovering_steps >= static_cast<int>(cfg.recovery.ramp_time / cfg.dt) - 1);
 }
 
-TEST_CASE("recovery: the turn-toward-target reference turns toward D and drives only when D is ahead",
-          "[recovery]") {
+TEST_CASE("recovery: the turn-toward-target reference turns toward D and drives only when D is ahead", "[recovery]") {
   const TrackingConfig<double> tc = paper_asmc().tracking;
   TrackingState<double> ts;
   TrajectoryPoint<double> ref{Vector2<double>::Zero(), Vector2<double>(1, 0), Vector2<double>::Zero()};  // 1 m/s

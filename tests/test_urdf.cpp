@@ -669,6 +669,20 @@ TEST_CASE("wheel radius and collision", "[urdf][errors]") {
     spec.wheels[0].xyz = "0.2 0.3 0";
     require_error(spec, {"same lateral position", "b is 0"});
   }
+  SECTION("absurd but finite sizes are refused with the bound") {
+    RobotSpec spec;
+    for (auto& w : spec.wheels) w.radius = "1e-300";
+    require_error(spec, {"wheel radius r", "1e-300", "outside the 0.001 to 10 m"});
+    for (auto& w : spec.wheels) w.radius = "1e6";
+    require_error(spec, {"wheel radius r", "outside the 0.001 to 10 m"});
+    RobotSpec wide;
+    wide.wheels[0].xyz = "0 -1e5 0";
+    wide.wheels[1].xyz = "0 1e5 0";
+    require_error(wide, {"half wheel separation b", "outside the 0.001 to 50 m"});
+    RobotSpec heavy;
+    heavy.mass = "1e12";
+    require_error(heavy, {"platform mass m_G", "outside the 0.001 to 1e+06 kg"});
+  }
 }
 
 TEST_CASE("non-finite numbers", "[urdf][errors]") {

@@ -21,10 +21,15 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-constexpr double kLateralDot = 0.99;     // |axis . y| above this: lateral axis
-constexpr double kSymmetryTol = 1e-6;    // m: wheel placement / COM offsets
-constexpr double kAgreeTol = 1e-9;       // relative: wheel mass, radius, inertia
-constexpr double kMaxStallTorque = 1e4;  // N m: a plausible <limit effort> is in (0, this]
+constexpr double kLateralDot = 0.99;   // |axis . y| above this: lateral axis
+constexpr double kSymmetryTol = 1e-6;  // m: wheel placement / COM offsets
+constexpr double kAgreeTol = 1e-9;     // relative: wheel mass, radius, inertia
+// Physical sanity bounds (a toy robot to a mining truck): outside them the model's
+// numbers are meaningless (a 1e-300 m wheel), so the file is refused with the bound.
+constexpr double kMinWheelRadius = 1e-3, kMaxWheelRadius = 10;        // m
+constexpr double kMinHalfSeparation = 1e-3, kMaxHalfSeparation = 50;  // m
+constexpr double kMinMass = 1e-3, kMaxMass = 1e6;                     // kg
+constexpr double kMaxStallTorque = 1e4;                               // N m: a plausible <limit effort> is in (0, this]
 constexpr double kMaxNoLoadSpeed = 1e4;  // rad/s: a plausible <limit velocity> is in (0, this]
 
 std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
@@ -339,6 +344,9 @@ void wheel_radius(const Tree& tree, Wheel& w, const UrdfLoadOptions& options, st
   }
   if (!(w.r > 0))
     fail("the wheel radius r must be positive, but the cylinder collision radius of " + who + " is " + num(w.r) + " m");
+  if (!(w.r >= kMinWheelRadius && w.r <= kMaxWheelRadius))
+    fail("the wheel radius r of " + who + " is " + num(w.r) + " m, outside the " + num(kMinWheelRadius) + " to " +
+         num(kMaxWheelRadius) + " m a wheeled robot has");
 }
 
 /// The model has two equal wheels: radius and mass must agree, inertias are averaged.
@@ -407,6 +415,10 @@ Axle axle_geometry(const Wheel& right, const Wheel& left, std::vector<std::strin
   if (!(b > 0))
     fail("the two drive wheels " + squote(right.joint->name) + " and " + squote(left.joint->name) +
          " have the same lateral position, so the half wheel separation b is 0");
+  if (!(b >= kMinHalfSeparation && b <= kMaxHalfSeparation))
+    fail("the half wheel separation b of " + squote(right.joint->name) + " and " + squote(left.joint->name) + " is " +
+         num(b) + " m, outside the " + num(kMinHalfSeparation) + " to " + num(kMaxHalfSeparation) +
+         " m a wheeled robot has");
   axle.M = (pL + pR) / 2;
   const Vec3& M = axle.M;
   if (std::abs(pL.x() - pR.x()) > kSymmetryTol || std::abs(pL.z() - pR.z()) > kSymmetryTol)
@@ -437,6 +449,9 @@ Platform lump_platform(const Tree& tree, const Vec3& M, std::vector<std::string>
   if (!(m_G > 0))
     fail("the platform mass m_G must be positive, but the links other than the drive wheels have a total mass of " +
          num(m_G) + " kg");
+  if (!(m_G >= kMinMass && m_G <= kMaxMass))
+    fail("the platform mass m_G (the links other than the drive wheels) is " + num(m_G) + " kg, outside the " +
+         num(kMinMass) + " to " + num(kMaxMass) + " kg a wheeled robot has");
   const Vec3 G = first_moment / m_G;
   double I_G = 0;
   for (const Body& body : bodies) {
