@@ -128,6 +128,8 @@ else()
   list(APPEND WMR_LEFT_OUT "the tests (WMR_BUILD_TESTS=OFF)")
 endif()
 
+add_subdirectory(python)  # the Python module and wmr_plot: option WMR_BUILD_PYTHON (python/CMakeLists.txt)
+
 option(WMR_BUILD_BENCHMARKS "Build the Google Benchmark app in bench/ (needs libbenchmark-dev, libboost-dev)" OFF)
 if(WMR_BUILD_BENCHMARKS)
   add_subdirectory(bench)

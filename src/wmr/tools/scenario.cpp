@@ -1,6 +1,7 @@
 #include "wmr/tools/scenario.hpp"
 
 #include "wmr/tools/row_pipeline.hpp"
+#include "wmr/tools/row_sink.hpp"
 #include "wmr/tools/trace_rows.hpp"
 
 #ifdef __linux__
@@ -90,7 +91,8 @@ struct ActiveRun {
 };
 
 template <class Scalar, class Controller>
-ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::CsvWriter* csv, StopFn stop) {
+ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::CsvWriter* csv, tools::RowSink* rows,
+                        StopFn stop) {
   // A user's path: its spline in this arithmetic, alive for the whole run.
   std::unique_ptr<SplinePath<Scalar>> spline;
   Trajectory<Scalar> traj = Trajectory<Scalar>::of(s.trajectory, s.traj.cast<Scalar>());
@@ -101,7 +103,7 @@ ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::Csv
     traj = Trajectory<Scalar>::spline(spline->view(), s.traj.cast<Scalar>());
   }
   ClosedLoop<Scalar, Controller> loop(make_plant<Scalar>(s), controller, traj);
-  loop.set_log_true_f(csv != nullptr);
+  loop.set_log_true_f(csv != nullptr || rows != nullptr);
   // Sensors as a robot has them (sensors.hpp), only when an option asks for
   // them: the exact sensors take the loop's own step, bit for bit as before.
   std::unique_ptr<tools::SensorModel<Scalar>> sensors;
@@ -136,6 +138,10 @@ ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::Csv
     const double wn = static_cast<double>(r.weight_norm);
     if (wn > res.max_weight_norm) res.max_weight_norm = wn;
     res.final_weight_norm = wn;
+    if (rows && k % s.log_every == 0) {  // the numbers of the CSV row, unformatted (row_sink.hpp)
+      row.set(r);
+      rows->row(row);
+    }
     if (csv && k % s.log_every == 0) {
       if (pipeline) {
         pipeline->add(r);
@@ -165,7 +171,7 @@ ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::Csv
 }
 
 template <class Scalar, int PN>
-ScenarioResult run_asmc(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
+ScenarioResult run_asmc(const Scenario& s, io::CsvWriter* csv, tools::RowSink* rows, StopFn stop) {
   AsmcConfig<Scalar> c = AsmcConfig<Scalar>::from_robot(s.robot.cast<Scalar>(), Scalar(s.C), Scalar(s.mhat_ratio));
   fill_tracking(s, c.tracking);
   c.K << Scalar(s.K[0]), Scalar(s.K[1]);
@@ -178,11 +184,11 @@ ScenarioResult run_asmc(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
   c.recovery.enabled = s.controller != ControllerKind::AsmcPaper;
   c.wavelets = s.controller != ControllerKind::AsmcLinear;
   for (int i = 0; i < 4; ++i) c.input_scale[i] = Scalar(s.input_scale[i]);
-  return run_loop<Scalar>(s, Asmc<Scalar, PN>(c), csv, stop);
+  return run_loop<Scalar>(s, Asmc<Scalar, PN>(c), csv, rows, stop);
 }
 
 template <class Scalar>
-ScenarioResult run_scalar(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
+ScenarioResult run_scalar(const Scenario& s, io::CsvWriter* csv, tools::RowSink* rows, StopFn stop) {
   const RobotParameters<Scalar> robot = s.robot.cast<Scalar>();
   const Vector2<Scalar> K(Scalar(s.K[0]), Scalar(s.K[1]));
   switch (s.controller) {
@@ -192,7 +198,7 @@ ScenarioResult run_scalar(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
       c.K = K;
       c.tau_max = Scalar(s.tau_max);
       c.dt = Scalar(s.dt);
-      return run_loop<Scalar>(s, FeedbackLinearization<Scalar>(c), csv, stop);
+      return run_loop<Scalar>(s, FeedbackLinearization<Scalar>(c), csv, rows, stop);
     }
     case ControllerKind::FeedbackLinearizationIntegral: {
       auto c = FeedbackLinearizationIntegralConfig<Scalar>::from_robot(robot, Scalar(s.C), Scalar(s.mhat_ratio));
@@ -201,7 +207,7 @@ ScenarioResult run_scalar(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
       c.K_I = K.cwiseProduct(K) * Scalar(2.0 / 9.0);  // poles -K/3, -2K/3 of s: the paper's K = 6 gives K_I = 8
       c.tau_max = Scalar(s.tau_max);
       c.dt = Scalar(s.dt);
-      return run_loop<Scalar>(s, FeedbackLinearizationIntegral<Scalar>(c), csv, stop);
+      return run_loop<Scalar>(s, FeedbackLinearizationIntegral<Scalar>(c), csv, rows, stop);
     }
     case ControllerKind::BoundaryLayerSmc: {
       auto c = BoundaryLayerSmcConfig<Scalar>::from_robot(robot, Scalar(s.C), Scalar(s.mhat_ratio));
@@ -209,7 +215,7 @@ ScenarioResult run_scalar(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
       c.K = K;
       c.tau_max = Scalar(s.tau_max);
       c.dt = Scalar(s.dt);
-      return run_loop<Scalar>(s, BoundaryLayerSmc<Scalar>(c), csv, stop);
+      return run_loop<Scalar>(s, BoundaryLayerSmc<Scalar>(c), csv, rows, stop);
     }
     case ControllerKind::Backstepping: {
       // Kanayama gains and the wheel loop are the controller's own (backstepping.hpp): K does not apply.
@@ -217,18 +223,18 @@ ScenarioResult run_scalar(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
       fill_tracking(s, c.tracking);
       c.tau_max = Scalar(s.tau_max);
       c.dt = Scalar(s.dt);
-      return run_loop<Scalar>(s, Backstepping<Scalar>(c), csv, stop);
+      return run_loop<Scalar>(s, Backstepping<Scalar>(c), csv, rows, stop);
     }
     case ControllerKind::Asmc:
     case ControllerKind::AsmcPaper:
     case ControllerKind::AsmcLinear: break;
   }
   switch (s.product_nodes) {
-    case 2: return run_asmc<Scalar, 2>(s, csv, stop);
-    case 4: return run_asmc<Scalar, 4>(s, csv, stop);
-    case 8: return run_asmc<Scalar, 8>(s, csv, stop);
-    case 16: return run_asmc<Scalar, 16>(s, csv, stop);
-    default: return run_asmc<Scalar, 1>(s, csv, stop);
+    case 2: return run_asmc<Scalar, 2>(s, csv, rows, stop);
+    case 4: return run_asmc<Scalar, 4>(s, csv, rows, stop);
+    case 8: return run_asmc<Scalar, 8>(s, csv, rows, stop);
+    case 16: return run_asmc<Scalar, 16>(s, csv, rows, stop);
+    default: return run_asmc<Scalar, 1>(s, csv, rows, stop);
   }
 }
 
@@ -285,7 +291,15 @@ const std::vector<std::string>& csv_columns() {
 
 ScenarioResult run_scenario(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
   const ActiveRun active;
-  return s.scalar == ScalarKind::Float ? run_scalar<float>(s, csv, stop) : run_scalar<double>(s, csv, stop);
+  tools::RowSink* const rows = nullptr;
+  return s.scalar == ScalarKind::Float ? run_scalar<float>(s, csv, rows, stop) : run_scalar<double>(s, csv, rows, stop);
+}
+
+ScenarioResult run_scenario(const Scenario& s, tools::RowSink& sink, StopFn stop) {
+  const ActiveRun active;
+  io::CsvWriter* const csv = nullptr;
+  tools::RowSink* const rows = &sink;
+  return s.scalar == ScalarKind::Float ? run_scalar<float>(s, csv, rows, stop) : run_scalar<double>(s, csv, rows, stop);
 }
 
 }  // namespace wmr

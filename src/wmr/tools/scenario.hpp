@@ -19,6 +19,9 @@ namespace wmr {
 namespace io {
 class CsvWriter;
 }
+namespace tools {
+class RowSink;
+}
 
 /// --controller: asmc (the paper's law with the any-start supervisor of
 /// recovery.hpp), fl (feedback linearisation, with the same supervisor),
@@ -132,6 +135,9 @@ using StopFn = bool (*)();
 /// check it first, as the apps do; if it cannot be read this throws
 /// std::runtime_error with the loader's message.
 ScenarioResult run_scenario(const Scenario& s, io::CsvWriter* csv, StopFn stop = nullptr);
+/// The same run with every logged row's numbers handed to `rows` (row_sink.hpp)
+/// instead of formatted: the values the CSV would hold, bit for bit.
+ScenarioResult run_scenario(const Scenario& s, tools::RowSink& rows, StopFn stop = nullptr);
 
 const char* to_string(TrajectoryKind k);
 const char* to_string(ControllerKind k);

@@ -1,0 +1,62 @@
+# The Python parts (README, "Python"): the pybind11 module `wmr` and its pytest
+# suite. Included from the
+# top-level CMakeLists.txt; option WMR_BUILD_PYTHON (default: on when Debian's
+# pybind11-dev is found). Debian's /usr/bin/python3 is used, not another
+# python3 on PATH (pyenv, venv): its numpy, pytest and matplotlib are Debian's.
+if(NOT TARGET wmr_tools)
+  message(STATUS "wmr: not building the Python module, wmr_plot (need WMR_BUILD_APPS)")
+  return()
+endif()
+
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+
+# ---- the module ------------------------------------------------------------
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 CONFIG QUIET)
+if(pybind11_FOUND AND Python_Development.Module_FOUND)
+  set(wmr_python_default ON)
+else()
+  set(wmr_python_default OFF)
+endif()
+option(WMR_BUILD_PYTHON "Build the Python module wmr (pybind11-dev, python3-pybind11, python3-numpy)" ${wmr_python_default})
+if(NOT WMR_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(STATUS "wmr: not building the Python module (pybind11 not found: apt-get install pybind11-dev python3-pybind11 python3-numpy)")
+  else()
+    message(STATUS "wmr: not building the Python module (WMR_BUILD_PYTHON=OFF)")
+  endif()
+  return()
+endif()
+
+# The compiled libraries go into a shared object: position-independent code.
+set_target_properties(wmr_io wmr_urdf wmr_tools PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# NO_EXTRAS: no LTO (minutes of link time on 2 cores for no gain here).
+pybind11_add_module(wmr_python MODULE NO_EXTRAS wmr_module.cpp)
+set_target_properties(wmr_python PROPERTIES CXX_VISIBILITY_PRESET hidden)
+set_target_properties(wmr_python PROPERTIES OUTPUT_NAME wmr LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(wmr_python PRIVATE wmr::tools wmr::urdf wmr_warnings)
+# The robot of an option-less run: the build tree's copy of data/wmr.urdf (wmr_sim's default).
+target_compile_definitions(wmr_python PRIVATE
+  WMR_DEFAULT_ROBOT="${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/wmr/wmr.urdf")
+
+# One ctest test per pytest file: "python: <file>: <what it checks>".
+if(WMR_BUILD_TESTS)
+  foreach(case IN ITEMS
+      "test_run|wmr.run equals wmr_sim's CSV bit for bit, summary metrics, the size limit"
+      "test_errors|bad arguments raise ValueError with wmr_sim's messages"
+      "test_loop|Asmc and Plant stepped from Python equal the C++ closed loop"
+      "test_urdf|load_urdf: parameters, motors, the loader's errors")
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 file)
+    list(GET parts 1 what)
+    set(name "python: ${file}.py: ${what}")
+    add_test(NAME "${name}" COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/tests/${file}.py)
+    set_tests_properties("${name}" PROPERTIES LABELS python ENVIRONMENT
+      "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};WMR_SIM=$<TARGET_FILE:wmr_sim>;WMR_DATA=${PROJECT_SOURCE_DIR}/data;WMR_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

@@ -1,0 +1,43 @@
+"""wmr.load_urdf: the loader's parameters, motors and messages."""
+import subprocess
+
+import pytest
+
+from conftest import DATA, TEST_DATA, WMR_SIM
+
+TABLE1 = {"m_G": 10, "I_G": 4, "a": 0.2, "m_W": 2, "I_W": 0.1, "I_D": 0.05, "b": 0.3, "r": 0.15}
+
+
+def test_the_projects_robot_is_table_1(wmr):
+    r = wmr.load_urdf(DATA + "/wmr.urdf")
+    assert {k: r[k] for k in TABLE1} == TABLE1
+    assert r["motor_stall_torque"] is None and r["motor_no_load_speed"] is None
+    assert r["right_wheel_joint"] and r["left_wheel_joint"]
+    assert any("wheel inertia" in w for w in r["warnings"])
+
+
+def test_a_gallery_robot_has_motors_and_drives_a_plant(wmr):
+    r = wmr.load_urdf(DATA + "/robots/turtlebot3_burger.urdf")
+    assert r["motor_stall_torque"] > 0 and r["motor_no_load_speed"] > 0
+    assert 0 < r["r"] < 0.1
+    plant = wmr.Plant(robot=r)
+    asmc = wmr.Asmc(robot=r)
+    tau = asmc.step(plant.measure(), wmr.Trajectory("circle")(0.0))
+    plant.advance(tau)
+    assert plant.steps == 1
+
+
+@pytest.mark.parametrize("name", ["empty", "not_xml", "truncated", "xacro", "one_wheel"])
+def test_bad_files_raise_value_error_with_the_loaders_message(wmr, name):
+    path = f"{TEST_DATA}/urdf/{name}.urdf"
+    p = subprocess.run([WMR_SIM, "--dry-run", "--robot", path], capture_output=True, text=True)
+    assert p.returncode == 2
+    expected = p.stderr.strip().splitlines()[-1].removeprefix("wmr_sim: error: ")
+    with pytest.raises(ValueError) as e:
+        wmr.load_urdf(path)
+    assert str(e.value) == expected and name + ".urdf" in str(e.value)
+
+
+def test_missing_file(wmr):
+    with pytest.raises(ValueError, match="no-such-robot.urdf"):
+        wmr.load_urdf("/nonexistent/no-such-robot.urdf")

@@ -1,0 +1,478 @@
+// The Python module `wmr` (pybind11): run a scenario as wmr_sim does and get
+// its CSV columns as numpy arrays; step the ASMC and the slipping plant from
+// Python; load a URDF. The options, their checks and their error messages are
+// the option table's (src/wmr/tools/options.hpp), as for the command line.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "wmr/asmc.hpp"
+#include "wmr/paper.hpp"
+#include "wmr/simulator.hpp"
+#include "wmr/tools/fit_robot.hpp"
+#include "wmr/tools/options.hpp"
+#include "wmr/tools/path_file.hpp"
+#include "wmr/tools/row_sink.hpp"
+#include "wmr/tools/scenario.hpp"
+#include "wmr/tools/sim_cli.hpp"
+#include "wmr/urdf/loader.hpp"
+
+namespace py = pybind11;
+
+namespace {
+
+/// wmr.run() refuses a run whose arrays would take more than this.
+constexpr double kMaxArrayBytes = 2.0 * 1024 * 1024 * 1024;  // 2 GiB
+constexpr int kColumns = 27;                                 // csv_columns()
+
+[[noreturn]] void fail(const std::string& msg) { throw py::value_error(wmr::printable(msg)); }
+
+std::string flag_of(const std::string& key) {
+  std::string n = key;
+  for (char& c : n)
+    if (c == '_') c = '-';
+  return n;
+}
+
+/// One component of a value as the command line would give it: a text, a
+/// whole number in decimal, a real number in its shortest round-trip form.
+std::string component(const std::string& flag, py::handle h) {
+  if (py::isinstance<py::str>(h)) return h.cast<std::string>();
+  if (PyBool_Check(h.ptr())) fail("--" + flag + ": expects a number or a name, got " + std::string(py::repr(h)));
+  if (PyIndex_Check(h.ptr())) return py::str(py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr())));
+  if (PyFloat_Check(h.ptr()) || PyObject_HasAttrString(h.ptr(), "__float__"))
+    return wmr::options::number_text(py::cast<double>(py::float_(py::reinterpret_borrow<py::object>(h))));
+  fail("--" + flag + ": expects a number or a name, got " + std::string(py::repr(h)));
+}
+
+/// A keyword's value as the command line's arguments: a tuple or list gives
+/// one argument per element; a text of a numeric option may hold several
+/// ("6 12"), like a shell word split.
+std::vector<std::string> components(const wmr::options::Option& o, py::handle v) {
+  std::vector<std::string> out;
+  if ((py::isinstance<py::tuple>(v) || py::isinstance<py::list>(v) ||
+       (py::isinstance<py::array>(v) && py::reinterpret_borrow<py::array>(v).ndim() == 1))) {
+    for (py::handle e : py::reinterpret_borrow<py::iterable>(v)) out.push_back(component(o.name, e));
+    return out;
+  }
+  std::string one = component(o.name, v);
+  const bool numeric =
+      o.kind == wmr::options::Kind::Real || o.kind == wmr::options::Kind::Count || o.kind == wmr::options::Kind::Seed;
+  if (numeric && py::isinstance<py::str>(v) && one.find(' ') != std::string::npos) {
+    std::size_t i = 0;
+    while (i < one.size()) {
+      const std::size_t j = one.find(' ', i);
+      const std::size_t end = j == std::string::npos ? one.size() : j;
+      if (end > i) out.push_back(one.substr(i, end - i));
+      i = end + 1;
+    }
+    return out;
+  }
+  out.push_back(one);
+  return out;
+}
+
+wmr::RobotParameters<double> robot_of(py::handle robot) {
+  wmr::RobotParameters<double> p = wmr::RobotParameters<double>::table1();
+  if (robot.is_none()) return p;
+  if (!py::isinstance<py::dict>(robot)) fail("robot: expects a dict of the robot parameters (wmr.load_urdf gives one)");
+  const py::dict d = py::reinterpret_borrow<py::dict>(robot);
+  double* const fields[] = {&p.m_G, &p.I_G, &p.a, &p.m_W, &p.I_W, &p.I_D, &p.b, &p.r};
+  const char* const names[] = {"m_G", "I_G", "a", "m_W", "I_W", "I_D", "b", "r"};
+  for (int i = 0; i < 8; ++i) {
+    if (!d.contains(names[i])) fail(std::string("robot: no '") + names[i] + "' in the parameters");
+    *fields[i] = py::cast<double>(d[names[i]]);
+  }
+  if (const wmr::ConfigError e = p.check(); e != wmr::ConfigError::None)
+    fail(std::string("robot: ") + wmr::to_string(e));
+  return p;
+}
+
+py::dict robot_dict(const wmr::RobotParameters<double>& p) {
+  py::dict d;
+  d["m_G"] = p.m_G;
+  d["I_G"] = p.I_G;
+  d["a"] = p.a;
+  d["m_W"] = p.m_W;
+  d["I_W"] = p.I_W;
+  d["I_D"] = p.I_D;
+  d["b"] = p.b;
+  d["r"] = p.r;
+  return d;
+}
+
+// ---- wmr.run ---------------------------------------------------------------
+
+/// The rows of a run straight into numpy arrays (one array per CSV column,
+/// allocated once for the rows the run can log).
+template <class S>
+class ColumnSink final : public wmr::tools::RowSink {
+ public:
+  explicit ColumnSink(std::size_t rows) : cap_(rows) {
+    for (int i = 0; i < 26; ++i) {
+      real_.emplace_back(static_cast<py::ssize_t>(rows));
+      ptr_[i] = real_.back().mutable_data();
+    }
+    status_ = py::array_t<std::int64_t>(static_cast<py::ssize_t>(rows));
+    status_ptr_ = status_.mutable_data();
+  }
+  void row(const wmr::tools::RowValues<double>& r) override { put(r); }
+  void row(const wmr::tools::RowValues<float>& r) override { put(r); }
+
+  /// The columns in csv_columns() order, cut to the rows written.
+  py::dict columns() {
+    if (n_ < cap_) {
+      for (py::array& a : real_) a.resize({static_cast<py::ssize_t>(n_)}, false);
+      status_.resize({static_cast<py::ssize_t>(n_)}, false);
+    }
+    const std::vector<std::string>& names = wmr::csv_columns();
+    py::dict d;
+    for (int i = 0; i < 24; ++i) d[names[i].c_str()] = real_[i];
+    d[names[24].c_str()] = status_;
+    d[names[25].c_str()] = real_[24];
+    d[names[26].c_str()] = real_[25];
+    return d;
+  }
+
+ private:
+  template <class R>
+  void put(const wmr::tools::RowValues<R>& r) noexcept {
+    if constexpr (std::is_same_v<R, S>) {
+      if (n_ >= cap_) return;  // cannot happen: cap_ counts every logged step
+      for (int i = 0; i < 24; ++i) ptr_[i][n_] = r.v[i];
+      status_ptr_[n_] = r.status;
+      ptr_[24][n_] = r.wheel[0];
+      ptr_[25][n_] = r.wheel[1];
+      ++n_;
+    }
+  }
+
+  std::size_t cap_, n_ = 0;
+  std::vector<py::array_t<S>> real_;
+  S* ptr_[26]{};
+  py::array_t<std::int64_t> status_;
+  std::int64_t* status_ptr_ = nullptr;
+};
+
+/// Polled every step with the GIL released: every 4096 steps, Ctrl-C.
+bool g_signal_seen = false;
+bool check_signals() {
+  static thread_local unsigned k = 0;
+  if ((++k & 4095u) != 0) return false;
+  py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) {
+    g_signal_seen = true;
+    return true;
+  }
+  return false;
+}
+
+std::string gib(double bytes) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.3g GiB", bytes / (1024.0 * 1024 * 1024));
+  return b;
+}
+
+template <class S>
+py::dict run_and_collect(const wmr::Scenario& s, std::size_t rows, wmr::ScenarioResult& res) {
+  ColumnSink<S> sink(rows);
+  g_signal_seen = false;
+  {
+    py::gil_scoped_release release;
+    res = wmr::run_scenario(s, sink, &check_signals);
+  }
+  if (g_signal_seen && PyErr_Occurred()) throw py::error_already_set();
+  return sink.columns();
+}
+
+py::dict run(const std::string& traj, const std::string& controller, py::object duration, const py::kwargs& kw) {
+  wmr::Scenario s;
+  wmr::FitInputs given;
+  std::vector<std::pair<std::string, py::object>> items = {
+      {"traj", py::str(traj)}, {"controller", py::str(controller)}, {"duration", duration}};
+  for (auto kv : kw) items.emplace_back(py::cast<std::string>(kv.first), py::reinterpret_borrow<py::object>(kv.second));
+  for (const auto& [key, value] : items) {
+    const std::string name = flag_of(key);
+    const wmr::options::Option* o = wmr::options::find(name);
+    if (o == nullptr || key.find('-') != std::string::npos)
+      fail("unknown option '" + key +
+           "' (the scenario options of wmr_sim --help, '-' written as '_'; wmr.options() lists them)");
+    const wmr::Result<wmr::options::Value> v = wmr::options::parse(*o, components(*o, value));
+    if (!v.ok()) fail("--" + name + ": " + v.error().message());
+    o->set(s, v.value());
+    given.given.insert(name);
+  }
+  // What wmr_sim does between its command line and the run (apps/wmr_sim.cpp).
+  py::list warnings;
+  if (s.robot_file.empty()) s.robot_file = WMR_DEFAULT_ROBOT;
+  wmr::urdf::UrdfLoadOptions load;
+  if (s.wheel_radius > 0) load.wheel_radius = s.wheel_radius;
+  const wmr::Result<wmr::urdf::UrdfRobot> urdf = wmr::urdf::load_urdf_file(s.robot_file, load);
+  if (!urdf.ok()) fail(urdf.error().message());
+  for (const std::string& w : urdf.value().warnings) warnings.append(w);
+  s.robot = urdf.value().params;
+  const wmr::urdf::UrdfMotor& motor = urdf.value().motor;
+  if (!given.has("motor-stall-torque") && motor.stall_torque) s.motor_stall_torque = *motor.stall_torque;
+  if (!given.has("motor-no-load-speed") && motor.no_load_speed) s.motor_no_load_speed = *motor.no_load_speed;
+  std::string fit;
+  if (const wmr::FitReport f = wmr::fit_robot(s, given); f.applied) fit = f.summary;
+  if (const wmr::Error err = wmr::options::validate(s)) fail(err.message());
+  if (s.trajectory == wmr::TrajectoryKind::Spline)
+    if (const auto path = wmr::load_path_cached(s.traj_file); !path.ok()) fail(path.error().message());
+  if (s.init == wmr::WeightInit::Paper && wmr::is_asmc(s.controller))
+    warnings.append("--init paper (every weight U[0,1]) is known to diverge for most seeds (see README)");
+
+  // The arrays, refused up front when too large.
+  const long long steps = std::llround(s.duration / s.dt);
+  const long long rows = (steps + s.log_every - 1) / s.log_every;
+  const double row_bytes = 26.0 * (s.scalar == wmr::ScalarKind::Float ? 4 : 8) + 8;
+  const double bytes = static_cast<double>(rows) * row_bytes;
+  if (bytes > kMaxArrayBytes) {
+    const double every = std::ceil(static_cast<double>(s.log_every) * bytes / kMaxArrayBytes);
+    fail("the run's arrays would take " + gib(bytes) + " (" + std::to_string(rows) + " rows of " +
+         std::to_string(kColumns) + " columns), more than wmr.run's limit of " + gib(kMaxArrayBytes) +
+         ": keep fewer rows with log_every (one row every N control steps; log_every=" +
+         wmr::options::number_text(every) + " fits)");
+  }
+
+  wmr::ScenarioResult res;
+  py::dict d = s.scalar == wmr::ScalarKind::Float ? run_and_collect<float>(s, static_cast<std::size_t>(rows), res)
+                                                  : run_and_collect<double>(s, static_cast<std::size_t>(rows), res);
+  const wmr::TrackingMetrics& m = res.metrics;
+  d["outcome"] = wmr::to_string(res.outcome);
+  d["rms_error"] = m.rms_error;
+  d["steady_error"] = m.steady_error;
+  d["max_error_after"] = m.max_error_after;
+  d["settle_time"] = m.settle_time;
+  d["max_torque"] = m.max_torque;
+  d["max_torque_after"] = m.max_torque_after;
+  d["energy"] = m.energy;
+  d["steps"] = res.steps;
+  d["diverged"] = res.diverged;
+  d["diverged_at"] = res.diverged_at;
+  d["max_wheel_speed"] = res.max_wheel_speed;
+  d["faults_seen"] = res.faults_seen;
+  d["fault_steps"] = res.fault_steps;
+  d["max_weight_norm"] = res.max_weight_norm;
+  d["final_weight_norm"] = res.final_weight_norm;
+  d["fit_robot"] = fit;
+  d["warnings"] = warnings;
+  return d;
+}
+
+py::dict option_list() {
+  py::dict d;
+  for (const wmr::options::Option& o : wmr::options::table()) {
+    std::string key = o.name;
+    for (char& c : key)
+      if (c == '-') c = '_';
+    py::dict row;
+    row["flag"] = std::string("--") + o.name;
+    row["default"] = o.kind == wmr::options::Kind::Path ? std::string() : wmr::options::default_text(o);
+    row["help"] = wmr::options::help_text(o);
+    d[key.c_str()] = row;
+  }
+  return d;
+}
+
+// ---- wmr.load_urdf ---------------------------------------------------------
+
+py::dict load_urdf(const std::string& path, py::object wheel_radius) {
+  wmr::urdf::UrdfLoadOptions load;
+  if (!wheel_radius.is_none()) load.wheel_radius = py::cast<double>(wheel_radius);
+  const wmr::Result<wmr::urdf::UrdfRobot> r = wmr::urdf::load_urdf_file(path, load);
+  if (!r.ok()) fail(r.error().message());
+  py::dict d = robot_dict(r.value().params);
+  const wmr::urdf::UrdfMotor& m = r.value().motor;
+  d["motor_stall_torque"] = m.stall_torque ? py::cast(*m.stall_torque) : py::none();
+  d["motor_no_load_speed"] = m.no_load_speed ? py::cast(*m.no_load_speed) : py::none();
+  d["right_wheel_joint"] = r.value().right_wheel_joint;
+  d["left_wheel_joint"] = r.value().left_wheel_joint;
+  d["warnings"] = r.value().warnings;
+  return d;
+}
+
+// ---- one's own loop: the ASMC and the plant --------------------------------
+
+using Vec2 = Eigen::Matrix<double, 2, 1>;
+
+struct PyAsmc {
+  wmr::Asmc<double> asmc;
+  wmr::ControlOutput<double> out;
+  wmr::StepStatus status;
+};
+
+PyAsmc make_asmc(py::object robot, double mhat_ratio, bool supervisor, const py::kwargs& kw) {
+  wmr::AsmcConfig<double> c = wmr::paper::asmc_config<double>(mhat_ratio, robot_of(robot));
+  c.recovery.enabled = supervisor;
+  for (auto kv : kw) {
+    const std::string k = py::cast<std::string>(kv.first);
+    const py::handle v = kv.second;
+    if (k == "K")
+      c.K = py::cast<Vec2>(v);
+    else if (k == "Lambda")
+      c.tracking.Lambda = py::cast<Vec2>(v);
+    else if (k == "Gamma")
+      c.Gamma = py::cast<double>(v);
+    else if (k == "sigma")
+      c.sigma = py::cast<double>(v);
+    else if (k == "dt")
+      c.dt = py::cast<double>(v);
+    else if (k == "tau_max")
+      c.tau_max = py::cast<double>(v);
+    else if (k == "lookahead")
+      c.tracking.C = py::cast<double>(v);
+    else if (k == "seed")
+      c.seed = py::cast<std::uint64_t>(v);
+    else if (k == "input_scale")
+      c.input_scale = py::cast<Eigen::Matrix<double, 4, 1>>(v);
+    else if (k == "init") {
+      const std::string s = py::cast<std::string>(v);
+      if (s == "zero-output")
+        c.init = wmr::WeightInit::ZeroOutput;
+      else if (s == "paper")
+        c.init = wmr::WeightInit::Paper;
+      else
+        fail("init: zero-output or paper, got '" + s + "'");
+    } else
+      fail("Asmc: unknown setting '" + k +
+           "' (K, Lambda, Gamma, sigma, dt, tau_max, lookahead, seed, input_scale, init)");
+  }
+  PyAsmc a;
+  if (const wmr::ConfigError e = a.asmc.init(c); e != wmr::ConfigError::None)
+    fail(std::string("Asmc: ") + wmr::to_string(e));
+  return a;
+}
+
+py::list status_names(std::uint32_t flags) {
+  static const std::pair<wmr::Fault, const char*> names[] = {{wmr::Fault::NonFiniteInput, "non-finite-input"},
+                                                             {wmr::Fault::SingularH, "singular-h"},
+                                                             {wmr::Fault::NonFiniteOutput, "non-finite-output"},
+                                                             {wmr::Fault::DilationProjected, "dilation-projected"},
+                                                             {wmr::Fault::WeightReset, "weight-reset"},
+                                                             {wmr::Fault::WeightClamped, "weight-clamped"},
+                                                             {wmr::Fault::TorqueLimited, "torque-limited"},
+                                                             {wmr::Fault::StaleInput, "stale-input"},
+                                                             {wmr::Fault::Recovering, "recovering"}};
+  py::list l;
+  for (const auto& [f, n] : names)
+    if (flags & static_cast<std::uint32_t>(f)) l.append(n);
+  return l;
+}
+
+wmr::TrajectoryKind traj_kind(const std::string& name) {
+  if (name == "line") return wmr::TrajectoryKind::Line;
+  if (name == "circle") return wmr::TrajectoryKind::Circle;
+  if (name == "figure8") return wmr::TrajectoryKind::FigureEight;
+  fail("Trajectory: line, circle or figure8, got '" + name + "'");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(wmr, m) {
+  m.doc() =
+      "wmr-asmc from Python: run a scenario as wmr_sim does (wmr.run), step the SRWNN ASMC and the slipping "
+      "plant in one's own loop (wmr.Asmc, wmr.Plant, wmr.Trajectory), load a URDF (wmr.load_urdf).";
+  m.attr("MAX_ARRAY_BYTES") = kMaxArrayBytes;
+  m.attr("COLUMNS") = wmr::csv_columns();
+
+  m.def("run", &run, py::arg("traj") = "circle", py::arg("controller") = "asmc", py::arg("duration") = 40,
+        R"(Run one scenario as `wmr_sim` does and return a dict: every CSV column (wmr.COLUMNS) as a numpy
+array (float64; float32 with scalar="float"; status int64), the summary metrics (rms_error,
+steady_error, max_error_after, settle_time, max_torque, max_torque_after, energy: NaN when n/a),
+outcome ("ok", "lost", "diverged", "interrupted"), steps, diverged, diverged_at, max_wheel_speed,
+faults_seen, fault_steps, max_weight_norm, final_weight_norm, fit_robot (what --fit-robot auto
+scaled, or "") and warnings (a list of texts).
+
+Every scenario option of wmr_sim is a keyword, '-' written as '_' (gain_k=(24, 24), tau_max=20,
+robot="data/robots/kobuki.urdf"); values are numbers, texts or tuples of numbers, checked by the
+option table as on the command line: a bad value raises ValueError with wmr_sim's message.
+A run whose arrays would exceed wmr.MAX_ARRAY_BYTES (2 GiB) is refused; use log_every.)");
+  m.def("options", &option_list, "The scenario options: keyword -> {flag, default, help}.");
+  m.def("load_urdf", &load_urdf, py::arg("path"), py::arg("wheel_radius") = py::none(),
+        "Load a robot from a URDF: a dict of the model's parameters (m_G, I_G, a, m_W, I_W, I_D, b, r; it can be "
+        "passed as robot= to wmr.Asmc and wmr.Plant), the motors (motor_stall_torque, motor_no_load_speed, "
+        "None when the URDF has no <limit>), the wheel joints and the loader's warnings. A bad file raises "
+        "ValueError with the loader's message.");
+
+  py::class_<wmr::Measurement<double>>(m, "Measurement", "What the robot's sensors give at t_k.")
+      .def(py::init<>())
+      .def_readwrite("pose", &wmr::Measurement<double>::pose, "x_M, y_M (m), theta (rad)")
+      .def_readwrite("pose_rate", &wmr::Measurement<double>::pose_rate, "x_M', y_M' (m/s), theta' (rad/s)")
+      .def_readwrite("wheel_rates", &wmr::Measurement<double>::wheel_rates, "phidot_R, phidot_L (rad/s)");
+
+  py::class_<wmr::TrajectoryPoint<double>>(m, "Reference", "The target p_D and its first two derivatives.")
+      .def(py::init([](const Vec2& p, const Vec2& pd, const Vec2& pdd) {
+             return wmr::TrajectoryPoint<double>{p, pd, pdd};
+           }),
+           py::arg("p"), py::arg("pd") = Vec2::Zero(), py::arg("pdd") = Vec2::Zero())
+      .def_readwrite("p", &wmr::TrajectoryPoint<double>::p)
+      .def_readwrite("pd", &wmr::TrajectoryPoint<double>::pd)
+      .def_readwrite("pdd", &wmr::TrajectoryPoint<double>::pdd);
+
+  py::class_<wmr::Trajectory<double>>(m, "Trajectory",
+                                      "The paper's paths (default parameters): trajectory(t) -> Reference.")
+      .def(py::init([](const std::string& kind) { return wmr::Trajectory<double>::of(traj_kind(kind)); }),
+           py::arg("kind") = "circle")
+      .def(
+          "__call__", [](const wmr::Trajectory<double>& tr, double t) { return tr(t); }, py::arg("t"));
+
+  py::class_<PyAsmc>(m, "Asmc",
+                     "The SRWNN ASMC (wmr::Asmc<double>, one product node) with the paper's settings for a robot "
+                     "(paper::asmc_config: K = 6, Lambda = 2, Gamma = 0.005, sigma = 0.15, C = 0.5 m, dt = 1 ms) "
+                     "and the any-start supervisor; keywords K, Lambda, Gamma, sigma, dt, tau_max, lookahead, seed, "
+                     "input_scale, init override them. robot: a dict (wmr.load_urdf) or None for Table 1.")
+      .def(py::init(&make_asmc), py::arg("robot") = py::none(), py::arg("mhat_ratio") = 0.8,
+           py::arg("supervisor") = true)
+      .def(
+          "step",
+          [](PyAsmc& a, const wmr::Measurement<double>& meas, const wmr::TrajectoryPoint<double>& ref) {
+            a.status = a.asmc.step(meas, ref, a.out);
+            return Vec2(a.out.tau);
+          },
+          py::arg("measurement"), py::arg("ref"),
+          "One control period: the torque [tau_R, tau_L] (N m) to hold until the next step.")
+      .def(
+          "reset", [](PyAsmc& a) { a.asmc.reset(); }, "Back to the initial weights, zero torque.")
+      .def_property_readonly(
+          "status", [](const PyAsmc& a) { return a.status.flags; },
+          "the last step's status flags (the CSV's status column)")
+      .def_property_readonly("status_names", [](const PyAsmc& a) { return status_names(a.status.flags); })
+      .def_property_readonly("fhat", [](const PyAsmc& a) { return Vec2(a.out.fhat); })
+      .def_property_readonly("weight_norm", [](const PyAsmc& a) { return a.asmc.weight_norm(); });
+
+  using Sim = wmr::SlippingSimulator<double>;
+  py::class_<Sim>(m, "Plant",
+                  "The slipping robot (SlippingSimulator<double>, classic RK4 at dt): the paper's slips and "
+                  "disturbance by default; robot: a dict (wmr.load_urdf) or None for Table 1.")
+      .def(py::init([](py::object robot, bool slip, bool disturbance, double dt, const Eigen::Vector3d& start) {
+             if (!(dt > 0 && std::isfinite(dt)))
+               fail("Plant: dt must be positive, got " + wmr::options::number_text(dt));
+             wmr::SlippingWmr<double> model(
+                 robot_of(robot), slip ? wmr::SlipProfile<double>::paper() : wmr::SlipProfile<double>::none(),
+                 disturbance ? wmr::Disturbance<double>::paper() : wmr::Disturbance<double>::none());
+             wmr::StateVector<double> x0 = wmr::StateVector<double>::Zero();
+             x0.head<3>() = start;
+             return Sim(model, dt, x0);
+           }),
+           py::arg("robot") = py::none(), py::arg("slip") = true, py::arg("disturbance") = true,
+           py::arg("dt") = wmr::paper::kDt, py::arg("start") = Eigen::Vector3d::Zero())
+      .def("measure", &Sim::measure, "The sensors at t_k: a Measurement.")
+      .def(
+          "advance", [](Sim& p, const Vec2& tau) { p.advance(tau); }, py::arg("tau"),
+          "Hold tau = [tau_R, tau_L] (N m) over one RK4 step to t_{k+1}.")
+      .def_property_readonly(
+          "state", [](const Sim& p) { return wmr::StateVector<double>(p.state()); },
+          "x_M, y_M, theta, phidot_R, phidot_L, gamma_R, gamma_L, eta")
+      .def_property_readonly("time", &Sim::time)
+      .def_property_readonly("steps", &Sim::steps);
+}
