@@ -1,5 +1,5 @@
 # The Python parts (README, "Python"): the pybind11 module `wmr` and its pytest
-# suite. Included from the
+# suite, and the plotting program wmr_plot (apps/wmr_plot). Included from the
 # top-level CMakeLists.txt; option WMR_BUILD_PYTHON (default: on when Debian's
 # pybind11-dev is found). Debian's /usr/bin/python3 is used, not another
 # python3 on PATH (pyenv, venv): its numpy, pytest and matplotlib are Debian's.
@@ -12,6 +12,22 @@ if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3)
 endif()
 find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+
+# ---- wmr_plot: Python + matplotlib, no build step -------------------------
+if(Python_Interpreter_FOUND)
+  file(COPY ${PROJECT_SOURCE_DIR}/apps/wmr_plot DESTINATION ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+  install(PROGRAMS ${PROJECT_SOURCE_DIR}/apps/wmr_plot DESTINATION ${CMAKE_INSTALL_BINDIR})
+  if(WMR_BUILD_TESTS)
+    add_test(NAME "python: wmr_plot renders a run and a comparison (PNG of the expected size), refuses bad files"
+             COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_wmr_plot.py
+                     ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/wmr_plot $<TARGET_FILE:wmr_sim>
+                     ${CMAKE_CURRENT_BINARY_DIR}/plot_test)
+    set_tests_properties("python: wmr_plot renders a run and a comparison (PNG of the expected size), refuses bad files"
+                         PROPERTIES LABELS python SKIP_RETURN_CODE 77)
+  endif()
+else()
+  message(STATUS "wmr: not installing wmr_plot (no Python 3 interpreter found)")
+endif()
 
 # ---- the module ------------------------------------------------------------
 set(PYBIND11_FINDPYTHON ON)
