@@ -1,0 +1,711 @@
+#!/usr/bin/python3
+"""Tables, figures and text of the robustness study (scripts/robustness-study.sh).
+
+Reads the wmr_batch summaries in --data, writes the PNGs to --figures, the
+report to --doc, and --readme with its block between <!-- robustness:begin -->
+and <!-- robustness:end --> rewritten to --readme-out. Nothing is typed by hand:
+every number of the text comes from the runs.
+
+Statistics: a percentile is numpy's (linear interpolation); a fraction's 95%
+interval is Wilson's score interval; the steady error and the peak torque are
+taken over the runs that did not diverge, the settling time over the ok ones.
+"""
+import argparse
+import csv
+import math
+import os
+import re
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+BEGIN, END = "<!-- robustness:begin -->", "<!-- robustness:end -->"
+STATUSES = ("ok", "lost", "diverged")
+STATUS_COLORS = {"ok": "tab:green", "lost": "tab:orange", "diverged": "tab:red"}
+TRAJS = ("line", "circle", "figure8")
+CURVE_CTRL = ("asmc", "fl-i", "backstepping", "smc")
+NAMES = {
+    "asmc": "asmc (paper's law + any-start supervisor)",
+    "asmc-paper": "asmc-paper (the paper's law alone)",
+    "asmc-linear": "asmc-linear (asmc without the wavelet layer)",
+    "fl": "fl (feedback linearisation)",
+    "fl-i": "fl-i (fl + integral action)",
+    "backstepping": "backstepping (Kanayama, PI wheel loop)",
+    "smc": "smc (boundary-layer sliding mode)",
+}
+COLORS = {"asmc": "tab:blue", "asmc-improved": "tab:cyan", "fl-i": "tab:red", "backstepping": "tab:purple",
+          "smc": "tab:brown"}
+GOAL_LOST = 0.01   # at most 1% lost over the any-start set
+GOAL_NOISE_MM = 5  # 1 mm / 1 mrad raises the steady error by at most 5 mm
+DPI = 110
+
+plt.rcParams.update({"font.size": 10, "axes.titlesize": 10.5, "legend.fontsize": 8.5, "axes.grid": True,
+                     "grid.alpha": 0.3, "figure.dpi": DPI})
+
+
+def die(msg):
+    sys.stderr.write("robustness.py: error: %s\n" % msg)
+    sys.exit(1)
+
+
+# ---------------------------------------------------------------- reading --
+def num(v):
+    """A metric: an empty field (a metric that does not exist) is NaN."""
+    try:
+        return float(v) if v != "" else float("nan")
+    except ValueError:
+        return float("nan")
+
+
+def read_rows(path):
+    if not os.path.exists(path):
+        die("missing batch summary %s" % path)
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        die("%s has no rows" % path)
+    for r in rows:
+        if r["status"] not in STATUSES:
+            die("%s: row %s has status '%s'" % (path, r["index"], r["status"]))
+        for k in ("steady_error", "settle_time", "max_torque", "diverged_at", "pose_noise1", "delay"):
+            r[k + "#"] = num(r[k])
+    return rows
+
+
+def read_kv(path):
+    out = {}
+    with open(path) as f:
+        for line in f:
+            if "=" in line:
+                k, v = line.rstrip("\n").split("=", 1)
+                out[k] = v
+    return out
+
+
+def read_commands(path):
+    cmds = []
+    with open(path) as f:
+        for line in f:
+            name, cmd = line.rstrip("\n").split("\t", 1)
+            cmds.append((name, cmd.strip()))
+    return cmds
+
+
+# ------------------------------------------------------------- statistics --
+def finite(values):
+    return [v for v in values if v == v]
+
+
+def pct(values, q):
+    v = finite(values)
+    return float(np.percentile(v, q)) if v else float("nan")
+
+
+def wilson(k, n, z=1.959964):
+    """Wilson's 95% score interval of a binomial fraction k/n."""
+    if n == 0:
+        return float("nan"), float("nan")
+    p = k / n
+    d = 1 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return max(0.0, c - h), min(1.0, c + h)
+
+
+def stats(rows):
+    n = len(rows)
+    s = {"n": n}
+    for st in STATUSES:
+        s[st] = sum(1 for r in rows if r["status"] == st)
+    alive = [r for r in rows if r["status"] != "diverged"]
+    ok = [r for r in rows if r["status"] == "ok"]
+    steady = [r["steady_error#"] for r in alive]
+    settle = [r["settle_time#"] for r in ok]
+    torque = [r["max_torque#"] for r in alive]
+    for key, vals in (("steady", steady), ("settle", settle), ("torque", torque)):
+        s[key + "_med"] = pct(vals, 50)
+        s[key + "_p95"] = pct(vals, 95)
+    return s
+
+
+# -------------------------------------------------------------- formatting --
+def g3(x):
+    """Three significant digits; 'n/a' for a metric that does not exist."""
+    if x != x:
+        return "n/a"
+    if x == 0:
+        return "0"
+    if abs(x) >= 1000:
+        return "%.0f" % x
+    return "%g" % float("%.3g" % x)
+
+
+def mm(x):
+    return g3(x * 1000) if x == x else "n/a"
+
+
+def pc(k, n):
+    return "%.1f%%" % (100.0 * k / n) if n else "n/a"
+
+
+def frac_cell(k, n):
+    lo, hi = wilson(k, n)
+    return "%d (%s; %.2f–%.2f%%)" % (k, pc(k, n), 100 * lo, 100 * hi)
+
+
+def outcome_table(by_ctrl, controllers, long_names=True):
+    head = ("| controller | n | ok | lost (95% CI) | diverged (95% CI) | steady error median / 95th (mm) "
+            "| settling time median / 95th (s) | peak \\|τ\\| median / 95th (N m) |")
+    lines = [head, "|---|---|---|---|---|---|---|---|"]
+    for c in controllers:
+        s = by_ctrl[c]
+        name = NAMES[c] if long_names else c
+        lines.append("| %s | %d | %d (%s) | %s | %s | %s / %s | %s / %s | %s / %s |" % (
+            name, s["n"], s["ok"], pc(s["ok"], s["n"]), frac_cell(s["lost"], s["n"]),
+            frac_cell(s["diverged"], s["n"]), mm(s["steady_med"]), mm(s["steady_p95"]),
+            g3(s["settle_med"]), g3(s["settle_p95"]), g3(s["torque_med"]), g3(s["torque_p95"])))
+    return lines
+
+
+def compact_table(by_ctrl, controllers):
+    lines = ["| controller | ok / lost / diverged (of n) | steady error median / 95th (mm) "
+             "| settling median (s) | peak \\|τ\\| median (N m) |", "|---|---|---|---|---|"]
+    for c in controllers:
+        s = by_ctrl[c]
+        lines.append("| `%s` | %d / %d / %d (of %d) | %s / %s | %s | %s |" % (
+            c, s["ok"], s["lost"], s["diverged"], s["n"], mm(s["steady_med"]), mm(s["steady_p95"]),
+            g3(s["settle_med"]), g3(s["torque_med"])))
+    return lines
+
+
+# ------------------------------------------------------------------ ablation --
+def paired(rows_a, rows_b):
+    """asmc against asmc-linear, scenario by scenario (the same draws)."""
+    if len(rows_a) != len(rows_b):
+        die("ablation: %d against %d rows" % (len(rows_a), len(rows_b)))
+    diffs, identical, outcome_diff, keys_diff = [], 0, [], 0
+    for a, b in zip(rows_a, rows_b):
+        for k in ("index", "traj", "start_x", "start_y", "start_theta", "traj_scale", "delay", "noise_seed"):
+            if a[k] != b[k]:
+                keys_diff += 1
+                break
+        if a["status"] != b["status"]:
+            outcome_diff.append((a, b))
+        if a["status"] != "diverged" and b["status"] != "diverged":
+            d = a["steady_error#"] - b["steady_error#"]
+            if d == d:
+                diffs.append(d)
+                identical += a["steady_error"] == b["steady_error"]
+    if keys_diff:
+        die("ablation: %d scenarios are not the same draws" % keys_diff)
+    return {
+        "n": len(rows_a), "pairs": len(diffs), "identical": identical, "outcome_diff": outcome_diff,
+        "med": pct(diffs, 50), "p5": pct(diffs, 5), "p95": pct(diffs, 95),
+        "absmax": max((abs(d) for d in diffs), default=float("nan")),
+        "asmc_better": sum(1 for d in diffs if d < 0), "linear_better": sum(1 for d in diffs if d > 0),
+    }
+
+
+# ------------------------------------------------------------------ curves --
+def curve(rows, key, traj):
+    """x -> steady errors of the runs of one trajectory, by the value of key."""
+    out = {}
+    for r in rows:
+        if r["traj"] != traj:
+            continue
+        out.setdefault(r[key + "#"], []).append(r)
+    return dict(sorted(out.items()))
+
+
+def curve_series(data):
+    """{(label, traj): {x: rows}} for the noise and the delay runs."""
+    noise, delay = {}, {}
+    for name, store, key in (("noise", noise, "pose_noise1"), ("delay", delay, "delay")):
+        rows = read_rows(os.path.join(data, name + ".csv"))
+        imp = read_rows(os.path.join(data, name + "_improved.csv"))
+        for traj in ("line", "circle"):
+            for c in CURVE_CTRL:
+                store[(c, traj)] = curve([r for r in rows if r["controller"] == c], key, traj)
+            store[("asmc-improved", traj)] = curve(imp, key, traj)
+    return noise, delay
+
+
+def curve_stats(points):
+    xs = list(points)
+    med = [pct([r["steady_error#"] for r in points[x] if r["status"] != "diverged"], 50) for x in xs]
+    p95 = [pct([r["steady_error#"] for r in points[x] if r["status"] != "diverged"], 95) for x in xs]
+    bad = [sum(1 for r in points[x] if r["status"] != "ok") for x in xs]
+    n = [len(points[x]) for x in xs]
+    return xs, med, p95, bad, n
+
+
+def label(c):
+    return "asmc, improved settings" if c == "asmc-improved" else c
+
+
+def plot_curves(series, xkey, xlabel, path, xscale):
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for ax, traj in zip(axes, ("line", "circle")):
+        for c in CURVE_CTRL + ("asmc-improved",):
+            xs, med, p95, _, _ = curve_stats(series[(c, traj)])
+            x = [v * xscale for v in xs]
+            ax.plot(x, [m * 1000 for m in med], "o-", color=COLORS[c], label=label(c) + ", median")
+            ax.plot(x, [m * 1000 for m in p95], "^--", color=COLORS[c], alpha=0.6, ms=4, lw=0.9)
+        ax.set_yscale("log")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("steady error (mm, mean |e| over the last 5 s)")
+        ax.set_title("Example %s (%s), paper's start, 40 s" % ("1" if traj == "line" else "2", traj))
+    axes[0].legend(loc="upper left", title="solid: median; dashed: 95th percentile")
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+
+
+def plot_outcomes(tables, controllers, path):
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    for ax, (title, by_ctrl) in zip(axes, tables):
+        bottom = np.zeros(len(controllers))
+        for st in STATUSES:
+            vals = np.array([100.0 * by_ctrl[c][st] / by_ctrl[c]["n"] for c in controllers])
+            ax.bar(range(len(controllers)), vals, bottom=bottom, color=STATUS_COLORS[st], label=st)
+            for i, (v, b) in enumerate(zip(vals, bottom)):
+                if v >= 4:
+                    ax.text(i, b + v / 2, "%d" % by_ctrl[controllers[i]][st], ha="center", va="center",
+                            fontsize=8, color="white")
+            bottom += vals
+        ax.set_xticks(range(len(controllers)))
+        ax.set_xticklabels(controllers, rotation=30, ha="right")
+        ax.set_title(title + " (n = %d each)" % by_ctrl[controllers[0]]["n"])
+        ax.set_ylim(0, 100)
+    axes[0].set_ylabel("scenarios (%)")
+    axes[1].legend(loc="lower right", framealpha=0.9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+
+
+def plot_starts(rows_by_ctrl, path):
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.2), sharey=True)
+    for ax, c in zip(axes, ("asmc", "asmc-paper")):
+        for st in STATUSES:
+            sel = [r for r in rows_by_ctrl[c] if r["status"] == st]
+            if not sel:
+                continue
+            x = np.array([float(r["start_x"]) for r in sel])
+            y = np.array([float(r["start_y"]) for r in sel])
+            th = np.array([float(r["start_theta"]) for r in sel])
+            ax.quiver(x, y, np.cos(th), np.sin(th), color=STATUS_COLORS[st], scale=40, width=0.003,
+                      headwidth=3, label="%s (%d)" % (st, len(sel)))
+        ax.set_aspect("equal")
+        ax.set_xlim(-2.2, 2.2)
+        ax.set_ylim(-2.2, 2.2)
+        ax.set_xlabel("start x0 (m)")
+        ax.set_title("%s: start poses (arrow: heading) by outcome" % c)
+        ax.legend(loc="upper right", framealpha=0.9)
+    axes[0].set_ylabel("start y0 (m)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------- the text --
+def best(by_ctrl, controllers, key):
+    vals = [(by_ctrl[c][key], c) for c in controllers if by_ctrl[c][key] == by_ctrl[c][key]]
+    return min(vals) if vals else (float("nan"), "n/a")
+
+
+def what_it_shows(any_s, rnd_s, any_rows_g, rnd_rows_g, controllers, abl_any, abl_rnd, delay, noise):
+    """The paragraph of (e), every number from the runs."""
+    others = [c for c in controllers if c != "asmc"]
+    out = []
+    a = any_s["asmc"]
+    nodiv = [c for c in controllers if any_s[c]["diverged"] == 0]
+    allok = [c for c in controllers if any_s[c]["ok"] == any_s[c]["n"]]
+    out.append("**Any start.** `asmc` diverges in %d and is lost in %d of %d any-start scenarios; the paper's law "
+               "alone (`asmc-paper`) diverges in %d and is lost in %d%s. Controllers that never diverge here: %s; that settle in every scenario: %s." % (
+                   a["diverged"], a["lost"], a["n"], any_s["asmc-paper"]["diverged"], any_s["asmc-paper"]["lost"],
+                   ": the any-start supervisor is what keeps the ASMC from diverging"
+                   if a["diverged"] < any_s["asmc-paper"]["diverged"] else "",
+                   ", ".join("`%s`" % c for c in nodiv) or "none", ", ".join("`%s`" % c for c in allok) or "none"))
+    bv, bc = best(any_s, controllers, "steady_med")
+    rank = sorted(controllers, key=lambda c: any_s[c]["steady_med"] if any_s[c]["steady_med"] == any_s[c]["steady_med"]
+                  else 1e9)
+    worse = [c for c in others if any_s[c]["steady_med"] < a["steady_med"]]
+    out.append("**Accuracy.** The lowest median steady error over the any-start set is `%s`'s, %s mm; `asmc`'s is "
+               "%s mm (rank %d of %d)%s." % (
+                   bc, mm(bv), mm(a["steady_med"]), rank.index("asmc") + 1, len(controllers),
+                   (": lower than the ASMC's are " + ", ".join("`%s` (%s mm)" % (c, mm(any_s[c]["steady_med"]))
+                                                              for c in worse)) if worse else ": the best"))
+    r = rnd_s["asmc"]
+    bv, bc = best(rnd_s, controllers, "steady_med")
+    ok_best = max(controllers, key=lambda c: rnd_s[c]["ok"])
+    out.append("**Randomised (start, path and scale, disturbance, slips, Mhat, pose noise, delay).** `asmc`: %d ok, "
+               "%d lost, %d diverged of %d, median steady error %s mm; the most ok is `%s` (%d), the lowest median "
+               "steady error `%s`'s (%s mm)." % (
+                   r["ok"], r["lost"], r["diverged"], r["n"], mm(r["steady_med"]), ok_best, rnd_s[ok_best]["ok"], bc,
+                   mm(bv)))
+    tq = sorted(controllers, key=lambda c: any_s[c]["torque_med"])
+    out.append("**Peak torque** (median of `max_torque`, any start, N m): " +
+               ", ".join("`%s` %s" % (c, g3(any_s[c]["torque_med"])) for c in tq) + ".")
+    # Wins and losses, paired scenario by scenario (the same draws for every controller).
+    wins, losses, mixed = [], [], []
+    for c in others:
+        if c == "asmc-linear":
+            continue
+        cells, signs = [], []
+        for name, rows in (("any start", any_rows_g), ("randomised", rnd_rows_g)):
+            w = l_ = 0
+            for x, y in zip(rows["asmc"], rows[c]):
+                rx, ry = STATUSES.index(x["status"]), STATUSES.index(y["status"])
+                if rx != ry:
+                    w, l_ = w + (rx < ry), l_ + (rx > ry)
+                elif rx < 2:
+                    w, l_ = w + (x["steady_error#"] < y["steady_error#"]), l_ + (x["steady_error#"] > y["steady_error#"])
+            cells.append("%s better in %d, worse in %d of %d" % (name, w, l_, len(rows["asmc"])))
+            signs.append((w > l_) - (w < l_))
+        text = "`%s` (%s)" % (c, "; ".join(cells))
+        (wins if min(signs) > 0 else losses if max(signs) < 0 else mixed).append(text)
+    out.append("**Where the ASMC wins and loses**, scenario by scenario on the same draws (a better outcome class "
+               "wins; within a class, the lower steady error): `asmc` wins against " + (", ".join(wins) or "none") +
+               "; it loses against " + (", ".join(losses) or "none") +
+               ("; mixed against " + ", ".join(mixed) if mixed else "") + ".")
+    # Noise: the raise at 1 mm of each controller on the circle and the line.
+    parts = []
+    for c in CURVE_CTRL + ("asmc-improved",):
+        raises = []
+        for traj in ("line", "circle"):
+            pts = noise[(c, traj)]
+            if 0.0 in pts and 0.001 in pts:
+                base = pct([x["steady_error#"] for x in pts[0.0]], 50)
+                one = pct([x["steady_error#"] for x in pts[0.001]], 50)
+                raises.append("%s %+.3g" % (traj, (one - base) * 1000))
+        if raises:
+            parts.append("`%s` %s mm" % (label(c), ", ".join(raises)))
+    if parts:
+        out.append("**Pose noise** (estimated pose rate; median steady error at 1 mm / 1 mrad minus at 0): " +
+                   "; ".join(parts) + ".")
+    # Delay: the largest delay with every run ok.
+    parts = []
+    for c in CURVE_CTRL + ("asmc-improved",):
+        ok_up = []
+        for traj in ("line", "circle"):
+            pts = delay[(c, traj)]
+            good = [x for x in pts if all(r["status"] == "ok" for r in pts[x])]
+            last = max(good) if good else None
+            first_bad = min((x for x in pts if x not in good), default=None)
+            ok_up.append("%s %s" % (traj, ("ok up to %g" % last if first_bad is None else
+                                           "ok up to %s, not at %g" % ("%g" % last if last is not None else "none",
+                                                                      first_bad))))
+        parts.append("`%s` %s" % (label(c), ", ".join(ok_up)))
+    out.append("**Delay** (control periods of 1 ms, exact sensors otherwise): " + "; ".join(parts) + ".")
+    out.append("**The wavelet layer** (asmc against asmc-linear on the same draws): %s" % ablation_sentence(
+        abl_any, abl_rnd))
+    return out
+
+
+def ablation_sentence(abl_any, abl_rnd):
+    parts = []
+    for name, ab in (("any-start", abl_any), ("randomised", abl_rnd)):
+        parts.append("over the %s set the median paired difference of the steady error (asmc − asmc-linear) is "
+                     "%s mm (5th–95th percentile %s to %s mm, largest |difference| %s mm; %d of %d pairs identical to "
+                     "the last digit; asmc lower in %d, asmc-linear lower in %d), and %d of %d outcomes differ" % (
+                         name, g3(ab["med"] * 1000), g3(ab["p5"] * 1000), g3(ab["p95"] * 1000),
+                         g3(ab["absmax"] * 1000), ab["identical"], ab["pairs"], ab["asmc_better"],
+                         ab["linear_better"], len(ab["outcome_diff"]), ab["n"]))
+    worst = max(ab["absmax"] for ab in (abl_any, abl_rnd))
+    same_outcomes = not abl_any["outcome_diff"] and not abl_rnd["outcome_diff"]
+    if worst < 1e-6 and same_outcomes:
+        verdict = ("measured, the wavelet layer adds nothing: no outcome changes and no steady error moves by as "
+                   "much as %s mm (a micrometre is 1e-3 mm); the adaptive linear part of the law does all the work"
+                   % g3(worst * 1000))
+    elif all(abs(ab["med"]) < 1e-3 for ab in (abl_any, abl_rnd)):
+        verdict = ("measured, the wavelet layer changes the typical steady error by less than 1 mm (largest "
+                   "difference %s mm)%s" % (g3(worst * 1000), "" if same_outcomes else ", but some outcomes differ"))
+    else:
+        verdict = "measured, the wavelet layer changes the steady error by the amounts above"
+    return "; ".join(parts) + ". So, " + verdict + "."
+
+
+# ------------------------------------------------------------------- main --
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--data", required=True)
+    ap.add_argument("--figures", required=True)
+    ap.add_argument("--doc", required=True)
+    ap.add_argument("--readme", required=True)
+    ap.add_argument("--readme-out", required=True)
+    ap.add_argument("--controllers", required=True)
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args()
+    controllers = args.controllers.split()
+    data = args.data
+    prov = read_kv(os.path.join(data, "provenance.txt"))
+    cmds = read_commands(os.path.join(data, "commands.txt"))
+    improved = open(os.path.join(data, "improved.txt")).read().strip()
+
+    any_rows = {c: read_rows(os.path.join(data, "anystart_%s.csv" % c)) for c in controllers}
+    rnd_rows = {c: read_rows(os.path.join(data, "random_%s.csv" % c)) for c in controllers}
+    any_s = {c: stats(any_rows[c]) for c in controllers}
+    rnd_s = {c: stats(rnd_rows[c]) for c in controllers}
+    abl_any = paired(any_rows["asmc"], any_rows["asmc-linear"])
+    abl_rnd = paired(rnd_rows["asmc"], rnd_rows["asmc-linear"])
+    noise, delay = curve_series(data)
+    exact = read_rows(os.path.join(data, "exact.csv"))
+    exact_imp = read_rows(os.path.join(data, "exact_improved.csv"))
+
+    # Goals.
+    a = any_s["asmc"]
+    goal_any = a["diverged"] == 0 and a["lost"] <= GOAL_LOST * a["n"]
+    noise_goal = []  # (settings, traj, exact, estimated at 0, median at 1 mm, max at 1 mm, n, raise, met)
+    for settings, key, ex_rows in (("paper's", "asmc", exact), ("improved", "asmc-improved", exact_imp)):
+        for traj in ("line", "circle"):
+            ex = [r for r in ex_rows if r["traj"] == traj and r["controller"] == "asmc"]
+            if len(ex) != 1:
+                die("exact run of asmc on %s: %d rows" % (traj, len(ex)))
+            ref = ex[0]["steady_error#"]
+            pts = noise[(key, traj)]
+            if 0.001 not in pts:
+                die("no 1 mm noise level in the noise runs")
+            one = [r["steady_error#"] for r in pts[0.001]]
+            zero = pct([r["steady_error#"] for r in pts.get(0.0, [])], 50)
+            worst = max(one) if all(v == v for v in one) else float("nan")
+            raise_ = worst - ref
+            noise_goal.append((settings, traj, ref, zero, pct(one, 50), worst, len(one), raise_,
+                               raise_ == raise_ and raise_ <= GOAL_NOISE_MM / 1000))
+    goal_noise = all(g[-1] for g in noise_goal)
+
+    os.makedirs(args.figures, exist_ok=True)
+    plot_outcomes([("any start", any_s), ("randomised", rnd_s)], controllers,
+                  os.path.join(args.figures, "robustness_outcomes.png"))
+    plot_starts(any_rows, os.path.join(args.figures, "robustness_starts.png"))
+    plot_curves(noise, "pose_noise1", "pose noise σ (mm on x, y and mrad on θ; estimated pose rate)",
+                os.path.join(args.figures, "robustness_noise.png"), 1000)
+    plot_curves(delay, "delay", "measurement delay (control periods of 1 ms)",
+                os.path.join(args.figures, "robustness_delay.png"), 1)
+
+    fig_rel = os.path.relpath(args.figures, os.path.dirname(os.path.abspath(args.doc)))
+    n_any = a["n"]
+    L = []
+    L.append("# Robustness study: any start, noise, delay, baselines")
+    L.append("")
+    L.append("Generated by `scripts/robustness-study.sh`%s (with `scripts/figures/robustness.py`); do not edit by "
+             "hand: every number here comes from the run recorded below." % (" --quick" if args.quick else ""))
+    L.append("")
+    L.append("- commit: `%s` (%s tree)" % (prov.get("commit"), prov.get("tree")))
+    L.append("- compiler: `%s` (%s), build type %s, CMAKE_CXX_FLAGS_RELEASE `%s`; wmr_batch compiled with `%s`" % (
+        prov.get("cxx"), prov.get("cxx_version"), prov.get("build_type") or "n/a", prov.get("cxx_flags_release"),
+        prov.get("compile_flags")))
+    L.append("- machine: %s, %s, %s cores; wmr_batch on %s threads; the runs took %s s" % (
+        prov.get("machine"), prov.get("cpu"), prov.get("cores"), prov.get("jobs"), prov.get("runs_seconds")))
+    L.append("- robot: the paper's (Table 1), the paper's slips and disturbance, Mhat = 0.8 M, unless a table "
+             "draws them; outcome classes of `wmr_batch` (README, \"Metrics and outcomes\"): ok = |e| below "
+             "0.2 m (times `--traj-scale`) from at least 5 s before the end, lost = finite but not settled, "
+             "diverged = the state left its bounds (the run stops there)")
+    L.append("- statistics: steady error = mean |e| over the last 5 s, median and 95th percentile (numpy, linear "
+             "interpolation) over the runs that did not diverge; settling time over the ok runs; peak |τ| = "
+             "`max_torque` (whole run) over the runs that did not diverge; the interval of a fraction is Wilson's "
+             "95% score interval for a binomial proportion")
+    L.append("")
+    L.append("Contents: (a) any start · (b) randomised · (c) error vs noise and delay · (d) the wavelet ablation · "
+             "(e) what it shows, and the goals of issue 11 · the commands.")
+    L.append("")
+
+    # (a)
+    L.append("## (a) Any start: %d random starts per controller" % n_any)
+    L.append("")
+    L.append("Start uniform in x0, y0 ∈ [−2, 2] m, θ0 ∈ [−π, π); trajectory drawn from line, circle, figure-eight; "
+             "30 s; the defaults otherwise. The same %d draws (`--sample-seed 2011`) for every controller." % n_any)
+    L.append("")
+    L.extend(outcome_table(any_s, controllers))
+    L.append("")
+    L.append("Per trajectory, asmc against asmc-paper:")
+    L.append("")
+    L.append("| controller | trajectory | n | ok | lost | diverged | steady error median / 95th (mm) "
+             "| settling time median / 95th (s) | peak \\|τ\\| median / 95th (N m) |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
+    for c in ("asmc", "asmc-paper"):
+        for traj in TRAJS:
+            s = stats([r for r in any_rows[c] if r["traj"] == traj])
+            L.append("| %s | %s | %d | %d | %d | %d | %s / %s | %s / %s | %s / %s |" % (
+                c, traj, s["n"], s["ok"], s["lost"], s["diverged"], mm(s["steady_med"]), mm(s["steady_p95"]),
+                g3(s["settle_med"]), g3(s["settle_p95"]), g3(s["torque_med"]), g3(s["torque_p95"])))
+    L.append("")
+    L.append("![outcomes per controller](%s/robustness_outcomes.png)" % fig_rel)
+    L.append("")
+    L.append("![start poses by outcome, asmc and asmc-paper](%s/robustness_starts.png)" % fig_rel)
+    L.append("")
+
+    # (b)
+    n_rnd = rnd_s["asmc"]["n"]
+    L.append("## (b) Randomised: %d scenarios per controller, several factors at once" % n_rnd)
+    L.append("")
+    L.append("Each scenario draws (`--sample-seed 2012`, the same draws for every controller): the start as in (a); "
+             "the trajectory from line, circle, figure-eight and `--traj-scale` ∈ [0.5, 2]; `--disturbance-scale` "
+             "∈ [0, 2]; `--slip-scale` ∈ [0, 2]; `--mhat-ratio` ∈ [0.5, 1.2]; pose noise from 0, 1 mm / 1 mrad, "
+             "5 mm / 5 mrad (`--pose-rate estimated` throughout); `--delay` from 0, 1, 2, 5 control periods; "
+             "`--noise-seed` ∈ 1..10⁶. 30 s each.")
+    L.append("")
+    L.extend(outcome_table(rnd_s, controllers))
+    L.append("")
+    L.append("asmc by pose noise and by delay (randomised set):")
+    L.append("")
+    L.append("| factor | value | n | ok | lost | diverged | steady error median / 95th (mm) |")
+    L.append("|---|---|---|---|---|---|---|")
+    for key, name, fmt in (("pose_noise1", "pose noise σ (mm, mrad)", lambda v: g3(v * 1000)),
+                           ("delay", "delay (periods)", lambda v: "%g" % v)):
+        for v in sorted({r[key + "#"] for r in rnd_rows["asmc"]}):
+            s = stats([r for r in rnd_rows["asmc"] if r[key + "#"] == v])
+            L.append("| %s | %s | %d | %d | %d | %d | %s / %s |" % (
+                name, fmt(v), s["n"], s["ok"], s["lost"], s["diverged"], mm(s["steady_med"]), mm(s["steady_p95"])))
+    L.append("")
+
+    # (c)
+    n_seeds = max(len(v) for v in noise[("asmc", "line")].values())
+    L.append("## (c) Error vs noise and error vs delay")
+    L.append("")
+    L.append("The paper's start (0, 0, 0) on Example 1 (line) and Example 2 (circle), 40 s. Pose noise σ on x_M, "
+             "y_M (m) and the same number on θ (rad), with the estimated pose rate, %d noise seeds per point; "
+             "delay in control periods (1 ms) with exact sensors (deterministic: one run per point). `asmc, "
+             "improved` is asmc at the README's improved settings (`%s`)." % (n_seeds, improved))
+    L.append("")
+    for title, series, xname, xfmt in (("Steady error (mm), median / 95th over the noise seeds; "
+                                        "`*` marks a point where a run is not ok", noise, "σ (mm, mrad)",
+                                        lambda v: g3(v * 1000)),
+                                       ("Steady error (mm) against delay; `*` marks a run that is not ok",
+                                        delay, "delay (periods)", lambda v: "%g" % v)):
+        xs = list(series[("asmc", "line")])
+        L.append(title + ":")
+        L.append("")
+        L.append("| controller | trajectory | " + " | ".join("%s = %s" % (xname, xfmt(x)) for x in xs) + " |")
+        L.append("|---|---|" + "---|" * len(xs))
+        for c in CURVE_CTRL + ("asmc-improved",):
+            for traj in ("line", "circle"):
+                cx, med, p95, bad, n = curve_stats(series[(c, traj)])
+                cells = []
+                for m, p, b, k in zip(med, p95, bad, n):
+                    cell = mm(m) if k == 1 else "%s / %s" % (mm(m), mm(p))
+                    cells.append(cell + (" *" if b else ""))
+                L.append("| %s | %s | %s |" % (label(c), traj, " | ".join(cells)))
+        L.append("")
+    L.append("![steady error vs pose noise](%s/robustness_noise.png)" % fig_rel)
+    L.append("")
+    L.append("![steady error vs delay](%s/robustness_delay.png)" % fig_rel)
+    L.append("")
+
+    # (d)
+    L.append("## (d) The wavelet ablation: asmc against asmc-linear, paired")
+    L.append("")
+    L.append("`asmc-linear` is `asmc` without the wavelet layer; both ran the same draws of (a) and (b), so each "
+             "scenario gives one paired difference.")
+    L.append("")
+    L.append("| set | pairs (both not diverged) | median of asmc − asmc-linear (mm) | 5th / 95th percentile (mm) "
+             "| largest \\|difference\\| (mm) | identical pairs | asmc lower / asmc-linear lower | outcomes that differ |")
+    L.append("|---|---|---|---|---|---|---|---|")
+    for name, ab in (("any start", abl_any), ("randomised", abl_rnd)):
+        L.append("| %s | %d | %s | %s / %s | %s | %d | %d / %d | %d of %d |" % (
+            name, ab["pairs"], g3(ab["med"] * 1000), g3(ab["p5"] * 1000), g3(ab["p95"] * 1000),
+            g3(ab["absmax"] * 1000), ab["identical"], ab["asmc_better"], ab["linear_better"],
+            len(ab["outcome_diff"]), ab["n"]))
+    L.append("")
+    diff_rows = abl_any["outcome_diff"] + abl_rnd["outcome_diff"]
+    if diff_rows:
+        L.append("Scenarios whose outcome differs (index, trajectory, start; asmc → asmc-linear):")
+        L.append("")
+        for a_, b_ in diff_rows[:20]:
+            L.append("- %s %s at (%s, %s, %s): %s → %s" % (
+                a_["index"], a_["traj"], g3(float(a_["start_x"])), g3(float(a_["start_y"])),
+                g3(float(a_["start_theta"])), a_["status"], b_["status"]))
+        if len(diff_rows) > 20:
+            L.append("- … and %d more" % (len(diff_rows) - 20))
+        L.append("")
+    L.append("What the wavelet layer adds, measured: " + ablation_sentence(abl_any, abl_rnd))
+    L.append("")
+
+    # (e)
+    L.append("## (e) What it shows")
+    L.append("")
+    for p in what_it_shows(any_s, rnd_s, any_rows, rnd_rows, controllers, abl_any, abl_rnd, delay, noise):
+        L.append(p)
+        L.append("")
+    goal_lines = goals_text(a, goal_any, noise_goal, goal_noise)
+    L.append("### The goals of issue 11")
+    L.append("")
+    L.extend(goal_lines)
+    L.append("")
+
+    L.append("## The commands")
+    L.append("")
+    L.append("Run in the data directory (`$WMR_BUILD_DIR/robustness-data`), in this order; `wmr_batch` is "
+             "`$WMR_BUILD_DIR/bin/wmr_batch`.")
+    L.append("")
+    L.append("```")
+    for name, cmd in cmds:
+        L.append(cmd)
+    L.append("```")
+    L.append("")
+    with open(args.doc, "w") as f:
+        f.write("\n".join(L))
+
+    # README block.
+    with open(args.readme) as f:
+        text = f.read()
+    if BEGIN not in text or END not in text:
+        die("%s lacks %s and %s" % (args.readme, BEGIN, END))
+    doc_link = "docs/ROBUSTNESS.md"
+    figs = "docs/figures"
+    R = ["", "Generated by `scripts/robustness-study.sh` (%d seeded random scenarios per controller and table, "
+         "`wmr_batch`); do not edit by hand. Any start: x0, y0 ∈ [−2, 2] m, θ0 ∈ [−π, π), line / circle / "
+         "figure-eight, 30 s, defaults otherwise; steady error over the runs that did not diverge." % n_any, ""]
+    R.extend(compact_table(any_s, controllers))
+    R.append("")
+    R.extend(goal_lines)
+    R.append("")
+    R.append("- Wavelet ablation (asmc − asmc-linear, same draws): median paired difference of the steady error "
+             "%s mm (any start) and %s mm (randomised); outcomes that differ: %d and %d of %d." % (
+                 g3(abl_any["med"] * 1000), g3(abl_rnd["med"] * 1000), len(abl_any["outcome_diff"]),
+                 len(abl_rnd["outcome_diff"]), n_any))
+    R.append("")
+    R.append("![outcomes per controller](%s/robustness_outcomes.png)" % figs)
+    R.append("")
+    R.append("The randomised table (start, path scale, disturbance, slips, Mhat, pose noise, delay), the curves "
+             "([noise](%s/robustness_noise.png), [delay](%s/robustness_delay.png)), the [start poses by outcome]"
+             "(%s/robustness_starts.png), the ablation and the commands: [%s](%s)." % (
+                 figs, figs, figs, doc_link, doc_link))
+    R.append("")
+    new = text[:text.index(BEGIN) + len(BEGIN)] + "\n".join(R) + text[text.index(END):]
+    with open(args.readme_out, "w") as f:
+        f.write(new)
+    sys.stderr.write("robustness.py: wrote %s, %s, 4 figures in %s\n" % (args.doc, args.readme_out, args.figures))
+
+
+def goals_text(a, goal_any, noise_goal, goal_noise):
+    lo, hi = wilson(a["lost"], a["n"])
+    dlo, dhi = wilson(a["diverged"], a["n"])
+    lines = ["- **Goal: `asmc` 0 diverged and at most 1%% lost over the any-start set: %s.** %d diverged "
+             "(95%% CI %.2f–%.2f%%), %d lost of %d = %s (95%% CI %.2f–%.2f%%)%s." % (
+                 "met" if goal_any else "not met", a["diverged"], 100 * dlo, 100 * dhi, a["lost"], a["n"],
+                 pc(a["lost"], a["n"]), 100 * lo, 100 * hi,
+                 "" if goal_any else "; over the goal by %s" % ", ".join(filter(None, [
+                     ("%d diverged" % a["diverged"]) if a["diverged"] else "",
+                     ("%d lost (%s above 1%%)" % (a["lost"] - int(GOAL_LOST * a["n"]),
+                                                  "%.2f points" % (100.0 * a["lost"] / a["n"] - 100 * GOAL_LOST)))
+                     if a["lost"] > GOAL_LOST * a["n"] else ""])))]
+    cells = []
+    for settings, traj, ref, zero, med1, worst1, n, raise_, met in noise_goal:
+        cells.append("%s settings, %s: %s mm exact → %s mm median, %s mm worst of %d seeds at 1 mm / 1 mrad "
+                     "(%s mm with the estimated rate and no noise): raise %s mm, %s" % (
+                         settings, traj, mm(ref), mm(med1), mm(worst1), n, mm(zero), g3(raise_ * 1000),
+                         "met" if met else "not met, by %s mm" % g3(raise_ * 1000 - GOAL_NOISE_MM)))
+    lines.append("- **Goal: pose noise 1 mm / 1 mrad (`--pose-rate estimated`) raises `asmc`'s steady error on the "
+                 "paper's examples (line, circle, the paper's start, 40 s) by at most %d mm over the exact-sensor "
+                 "run, at the paper's and at the improved settings (worst seed counts): %s.** %s." % (
+                     GOAL_NOISE_MM, "met" if goal_noise else "not met", "; ".join(cells)))
+    return lines
+
+
+if __name__ == "__main__":
+    main()
