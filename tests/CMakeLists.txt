@@ -98,6 +98,6 @@ if(WMR_BUILD_APPS)
 endif()
 
 # Test groups kept in their own files (one owner each).
-foreach(group embedded batch reliability cluster)
+foreach(group embedded batch reliability cluster study)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${group}.cmake OPTIONAL)
 endforeach()
