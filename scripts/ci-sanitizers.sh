@@ -16,4 +16,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset asan-ubsan
 cmake --build --preset asan-ubsan
-ctest --preset asan-ubsan -E '^(firmware|embedded|package|determinism|python|slurm):' "$@"
+ctest --preset asan-ubsan -E '^(firmware|embedded|package|determinism|python|slurm|study):' "$@"
