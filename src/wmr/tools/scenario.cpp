@@ -103,7 +103,8 @@ ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::Csv
     traj = Trajectory<Scalar>::spline(spline->view(), s.traj.cast<Scalar>());
   }
   ClosedLoop<Scalar, Controller> loop(make_plant<Scalar>(s), controller, traj);
-  loop.set_log_true_f(csv != nullptr || rows != nullptr);
+  // The true f of eq. (23) is only logged: it is computed on the steps that make a row.
+  const bool logging = csv != nullptr || rows != nullptr;
   // Sensors as a robot has them (sensors.hpp), only when an option asks for
   // them: the exact sensors take the loop's own step, bit for bit as before.
   std::unique_ptr<tools::SensorModel<Scalar>> sensors;
@@ -130,6 +131,7 @@ ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::Csv
       res.interrupted = true;
       break;
     }
+    loop.set_log_true_f(logging && k % s.log_every == 0);
     const StepRecord<Scalar>& r =
         sensors ? loop.step([&](std::int64_t kk, Measurement<Scalar>& m) noexcept { (*sensors)(kk, m); }) : loop.step();
     acc.add(r.t, r.e, r.control.tau);
