@@ -62,6 +62,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
+#include "wmr/nominal.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
 #include "wmr/tracking.hpp"
@@ -108,12 +109,7 @@ struct BacksteppingConfig {
   static BacksteppingConfig from_robot(const RobotParameters<Scalar>& p, Scalar C = Scalar(0.5),
                                        Scalar mhat_ratio = Scalar(0.8)) noexcept {
     BacksteppingConfig c;
-    c.tracking.r = p.r;
-    c.tracking.b = p.b;
-    c.tracking.C = C;
-    const ReducedDynamics<Scalar> d = ReducedDynamics<Scalar>::from(p);
-    c.M_hat = mhat_ratio * d.M();
-    c.Bc_hat = mhat_ratio * d.Bc;
+    set_nominal_model(c, p, C, mhat_ratio);
     return c;
   }
 };
@@ -237,16 +233,7 @@ class Backstepping {
       const Scalar next = th_r_ + cfg_.dt * w_r;
       if (std::isfinite(next)) th_r_ = std::remainder(next, Scalar(6.283185307179586476925286766559));
     }
-    for (int i = 0; i < 2; ++i) {
-      if (!(tau[i] <= tau_limit_)) {
-        tau[i] = tau_limit_;
-        st.set(Fault::TorqueLimited);
-      }
-      if (!(tau[i] >= -tau_limit_)) {
-        tau[i] = -tau_limit_;
-        st.set(Fault::TorqueLimited);
-      }
-    }
+    limit_torque(tau, tau_limit_, st);
     last_tau_ = tau;
     out.tau = tau;
     out.status = st;

@@ -26,6 +26,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
+#include "wmr/nominal.hpp"
 #include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
@@ -71,12 +72,7 @@ struct BoundaryLayerSmcConfig {
   static BoundaryLayerSmcConfig from_robot(const RobotParameters<Scalar>& p, Scalar C = Scalar(0.5),
                                            Scalar mhat_ratio = Scalar(0.8)) noexcept {
     BoundaryLayerSmcConfig c;
-    c.tracking.r = p.r;
-    c.tracking.b = p.b;
-    c.tracking.C = C;
-    const ReducedDynamics<Scalar> d = ReducedDynamics<Scalar>::from(p);
-    c.M_hat = mhat_ratio * d.M();
-    c.Bc_hat = mhat_ratio * d.Bc;
+    set_nominal_model(c, p, C, mhat_ratio);
     return c;
   }
 };
@@ -131,16 +127,7 @@ class BoundaryLayerSmc {
       else
         st.set(Fault::NonFiniteOutput);
     }
-    for (int i = 0; i < 2; ++i) {
-      if (!(tau[i] <= tau_limit_)) {
-        tau[i] = tau_limit_;
-        st.set(Fault::TorqueLimited);
-      }
-      if (!(tau[i] >= -tau_limit_)) {
-        tau[i] = -tau_limit_;
-        st.set(Fault::TorqueLimited);
-      }
-    }
+    limit_torque(tau, tau_limit_, st);
     last_tau_ = tau;
     out.tau = tau;
     out.status = st;

@@ -10,6 +10,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
+#include "wmr/nominal.hpp"
 #include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
@@ -49,12 +50,7 @@ struct FeedbackLinearizationConfig {
   static FeedbackLinearizationConfig from_robot(const RobotParameters<Scalar>& p, Scalar C = Scalar(0.5),
                                                 Scalar mhat_ratio = Scalar(0.8)) noexcept {
     FeedbackLinearizationConfig c;
-    c.tracking.r = p.r;
-    c.tracking.b = p.b;
-    c.tracking.C = C;
-    const ReducedDynamics<Scalar> d = ReducedDynamics<Scalar>::from(p);
-    c.M_hat = mhat_ratio * d.M();
-    c.Bc_hat = mhat_ratio * d.Bc;
+    set_nominal_model(c, p, C, mhat_ratio);
     return c;
   }
 };
@@ -102,16 +98,7 @@ class FeedbackLinearization {
       else
         st.set(Fault::NonFiniteOutput);
     }
-    for (int i = 0; i < 2; ++i) {
-      if (!(tau[i] <= cfg_.tau_max)) {
-        tau[i] = cfg_.tau_max;
-        st.set(Fault::TorqueLimited);
-      }
-      if (!(tau[i] >= -cfg_.tau_max)) {
-        tau[i] = -cfg_.tau_max;
-        st.set(Fault::TorqueLimited);
-      }
-    }
+    limit_torque(tau, cfg_.tau_max, st);
     last_tau_ = tau;
     out.tau = tau;
     out.status = st;

@@ -33,6 +33,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
+#include "wmr/nominal.hpp"
 #include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
@@ -79,12 +80,7 @@ struct FeedbackLinearizationIntegralConfig {
   static FeedbackLinearizationIntegralConfig from_robot(const RobotParameters<Scalar>& p, Scalar C = Scalar(0.5),
                                                         Scalar mhat_ratio = Scalar(0.8)) noexcept {
     FeedbackLinearizationIntegralConfig c;
-    c.tracking.r = p.r;
-    c.tracking.b = p.b;
-    c.tracking.C = C;
-    const ReducedDynamics<Scalar> d = ReducedDynamics<Scalar>::from(p);
-    c.M_hat = mhat_ratio * d.M();
-    c.Bc_hat = mhat_ratio * d.Bc;
+    set_nominal_model(c, p, C, mhat_ratio);
     return c;
   }
 };
@@ -143,16 +139,7 @@ class FeedbackLinearizationIntegral {
         st.set(Fault::NonFiniteOutput);
       }
     }
-    for (int i = 0; i < 2; ++i) {
-      if (!(tau[i] <= tau_limit_)) {
-        tau[i] = tau_limit_;
-        st.set(Fault::TorqueLimited);
-      }
-      if (!(tau[i] >= -tau_limit_)) {
-        tau[i] = -tau_limit_;
-        st.set(Fault::TorqueLimited);
-      }
-    }
+    limit_torque(tau, tau_limit_, st);
     if (integrate) {
       // sigma_{k+1} = sigma_k + dt s_k, each component within +-integral_max.
       for (int i = 0; i < 2; ++i) {

@@ -1,0 +1,43 @@
+// What the model-based baselines share (feedback_linearization.hpp and the
+// baselines of docs/MODEL.md "Baselines"): the nominal model they cancel, and
+// the torque limit they apply with its status.
+//   Mhat = ratio M,  Bc_hat = ratio Bc          (eq. 13, the ASMC's Mhat of Section 4)
+//   tau_i <- clamp(tau_i, -tau_max, tau_max)   (a NaN is clipped to +tau_max: finite)
+#pragma once
+
+#include "wmr/robot_parameters.hpp"
+#include "wmr/status.hpp"
+#include "wmr/tracking.hpp"
+#include "wmr/types.hpp"
+
+namespace wmr {
+
+/// Fill a baseline configuration's tracking geometry (r, b of the robot, the
+/// look-ahead C) and its nominal model (M_hat, Bc_hat = ratio times the robot's).
+template <class Config, class Scalar>
+inline void set_nominal_model(Config& c, const RobotParameters<Scalar>& p, Scalar C, Scalar mhat_ratio) noexcept {
+  c.tracking.r = p.r;
+  c.tracking.b = p.b;
+  c.tracking.C = C;
+  const ReducedDynamics<Scalar> d = ReducedDynamics<Scalar>::from(p);
+  c.M_hat = mhat_ratio * d.M();
+  c.Bc_hat = mhat_ratio * d.Bc;
+}
+
+/// |tau_i| <= limit, Fault::TorqueLimited when it acted. A NaN component is
+/// set to +limit, so the result is finite for any finite limit.
+template <class Scalar>
+inline void limit_torque(ControlVector<Scalar>& tau, Scalar limit, StepStatus& st) noexcept {
+  for (int i = 0; i < 2; ++i) {
+    if (!(tau[i] <= limit)) {
+      tau[i] = limit;
+      st.set(Fault::TorqueLimited);
+    }
+    if (!(tau[i] >= -limit)) {
+      tau[i] = -limit;
+      st.set(Fault::TorqueLimited);
+    }
+  }
+}
+
+}  // namespace wmr
