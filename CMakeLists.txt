@@ -77,6 +77,34 @@ if(WMR_BUILD_APPS)
   target_include_directories(wmr_tools PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
   target_link_libraries(wmr_tools PUBLIC wmr::core wmr::io Threads::Threads PRIVATE CLI11::CLI11 tomlplusplus::tomlplusplus wmr_warnings)
 
+  # wmr::mujoco: the robot as a MuJoCo model (--plant mujoco), an optional
+  # dependency (Debian: libmujoco-dev, whose CMake package needs libqhull-dev).
+  # AUTO: on when find_package(mujoco) succeeds; ON: required; OFF: left out.
+  set(WMR_WITH_MUJOCO AUTO CACHE STRING "Build the MuJoCo plant wmr::mujoco (AUTO, ON or OFF)")
+  set_property(CACHE WMR_WITH_MUJOCO PROPERTY STRINGS AUTO ON OFF)
+  set(WMR_HAVE_MUJOCO OFF)
+  if(WMR_WITH_MUJOCO STREQUAL "ON")
+    find_package(mujoco CONFIG REQUIRED)
+    set(WMR_HAVE_MUJOCO ON)
+  elseif(WMR_WITH_MUJOCO STREQUAL "AUTO")
+    find_package(mujoco CONFIG QUIET)
+    if(mujoco_FOUND AND TARGET mujoco::mujoco)
+      set(WMR_HAVE_MUJOCO ON)
+    else()
+      list(APPEND WMR_LEFT_OUT "wmr::mujoco and --plant mujoco (MuJoCo not found: install libmujoco-dev libqhull-dev)")
+    endif()
+  else()
+    list(APPEND WMR_LEFT_OUT "wmr::mujoco and --plant mujoco (WMR_WITH_MUJOCO=OFF)")
+  endif()
+  if(WMR_HAVE_MUJOCO)
+    add_library(wmr_mujoco STATIC src/wmr/mujoco/mjcf.cpp src/wmr/mujoco/mujoco_plant.cpp)
+    add_library(wmr::mujoco ALIAS wmr_mujoco)
+    target_include_directories(wmr_mujoco PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+    target_link_libraries(wmr_mujoco PUBLIC wmr::core PRIVATE mujoco::mujoco wmr_warnings)
+    target_link_libraries(wmr_tools PUBLIC wmr::mujoco)
+    target_compile_definitions(wmr_tools PUBLIC WMR_HAVE_MUJOCO=1)
+  endif()
+
   install(TARGETS wmr_io wmr_urdf EXPORT wmrTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(FILES src/wmr/io/error.hpp src/wmr/io/number_format.hpp src/wmr/io/atomic_output.hpp
                 src/wmr/io/cleanup.hpp src/wmr/io/csv_writer.hpp

@@ -2,7 +2,7 @@
 # Install the Debian packages the project needs, skipping those already present.
 # Usage: scripts/install-deps.sh [extra-package ...]   (as root, or with sudo available)
 set -euo pipefail
-pkgs=(cmake make g++ libeigen3-dev liburdfdom-dev catch2 libcli11-dev libtomlplusplus-dev
+pkgs=(cmake make g++ libeigen3-dev liburdfdom-dev catch2 libcli11-dev libtomlplusplus-dev libmujoco-dev libqhull-dev
       gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm "$@")
 missing=()
 for p in "${pkgs[@]}"; do

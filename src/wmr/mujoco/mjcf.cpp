@@ -1,0 +1,78 @@
+#include "wmr/mujoco/mjcf.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+
+namespace wmr {
+namespace mujoco {
+namespace {
+
+/// A number in 17 significant digits: it reads back to the same double.
+std::string num(double x) {
+  std::ostringstream o;
+  o.precision(17);
+  o << x;
+  return o.str();
+}
+
+double floor_inertia(double x) { return std::max(x, 1e-6); }
+
+}  // namespace
+
+double default_caster_x(const RobotParameters<double>& p) noexcept {
+  const double d = std::max(2 * std::fabs(p.a) + 0.05, 0.2);
+  return p.a < 0 ? -d : d;
+}
+
+double caster_radius(const RobotParameters<double>& p) noexcept { return std::min(0.05, p.r / 2); }
+
+std::string mjcf(const World& w) {
+  const RobotParameters<double>& p = w.robot;
+  const double xc = w.caster_x != 0 ? w.caster_x : default_caster_x(p);
+  const double rc = caster_radius(p);
+  const double Iz = floor_inertia(p.I_G), Ixy = floor_inertia(0.6 * p.I_G);
+  const double Iw = floor_inertia(p.I_W), Id = floor_inertia(p.I_D);
+  std::ostringstream x;
+  x << "<mujoco model=\"wmr\">\n"
+    << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
+    << "  <option timestep=\"" << num(w.timestep) << "\" integrator=\"Euler\" cone=\"elliptic\" gravity=\"0 0 -9.81\"/>\n"
+    << "  <worldbody>\n"
+    << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" condim=\"3\" priority=\"1\" friction=\""
+    << num(w.floor_friction) << " 0 0\"/>\n";
+  if (w.has_patch()) {
+    x << "    <geom name=\"patch\" type=\"box\" pos=\"" << num(0.5 * (w.patch_x0 + w.patch_x1)) << " 0 "
+      << num(kPatchHalfHeight) << "\" size=\"" << num(0.5 * (w.patch_x1 - w.patch_x0)) << " " << num(kPatchHalfLength)
+      << " " << num(kPatchHalfHeight) << "\" condim=\"3\" priority=\"1\" friction=\"" << num(w.patch_friction)
+      << " 0 0\"/>\n";
+  }
+  x << "    <body name=\"platform\" pos=\"0 0 " << num(p.r) << "\">\n"
+    << "      <freejoint name=\"root\"/>\n"
+    << "      <inertial pos=\"" << num(p.a) << " 0 0\" mass=\"" << num(p.m_G) << "\" diaginertia=\"" << num(Ixy) << " "
+    << num(Ixy) << " " << num(Iz) << "\"/>\n"
+    << "      <geom name=\"caster\" type=\"sphere\" size=\"" << num(rc) << "\" pos=\"" << num(xc) << " 0 "
+    << num(rc - p.r) << "\" condim=\"1\" priority=\"2\" friction=\"0 0 0\"/>\n";
+  const char* side[2] = {"R", "L"};
+  for (int i = 0; i < 2; ++i) {
+    const double y = i == 0 ? -p.b : p.b;  // the right wheel on the -y side (theta' = r (v_R - v_L) / 2b)
+    x << "      <body name=\"wheel_" << side[i] << "\" pos=\"0 " << num(y) << " 0\">\n"
+      << "        <joint name=\"wheel_" << side[i] << "\" type=\"hinge\" axis=\"0 1 0\"/>\n"
+      << "        <inertial pos=\"0 0 0\" mass=\"" << num(p.m_W) << "\" diaginertia=\"" << num(Iw + Id) << " " << num(Iw)
+      << " " << num(Id) << "\"/>\n"
+      << "        <geom name=\"wheel_" << side[i] << "\" type=\"cylinder\" size=\"" << num(p.r) << " "
+      << num(kWheelHalfWidth) << "\" quat=\"0.70710678118654757 0.70710678118654757 0 0\" condim=\"3\" friction=\"0.01 0 0\"/>\n"
+      << "      </body>\n";
+  }
+  x << "    </body>\n"
+    << "  </worldbody>\n"
+    << "  <actuator>\n"
+    << "    <motor name=\"tau_R\" joint=\"wheel_R\" gear=\"1\" ctrllimited=\"false\"/>\n"
+    << "    <motor name=\"tau_L\" joint=\"wheel_L\" gear=\"1\" ctrllimited=\"false\"/>\n"
+    << "  </actuator>\n"
+    << "</mujoco>\n";
+  return x.str();
+}
+
+}  // namespace mujoco
+}  // namespace wmr

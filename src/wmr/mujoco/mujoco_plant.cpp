@@ -1,0 +1,221 @@
+#include "wmr/mujoco/mujoco_plant.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+namespace wmr {
+namespace mujoco {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Compile MJCF text from memory (a one-file VFS).
+mjModel* compile(const std::string& xml) {
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  const char* name = "wmr.xml";
+  if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(xml.size())) != 0)
+    throw std::runtime_error("MuJoCo: cannot hold the model in its virtual file system");
+  const int i = mj_findFileVFS(&vfs, name);
+  std::memcpy(vfs.filedata[i], xml.data(), xml.size());
+  char err[1000] = "";
+  mjModel* m = mj_loadXML(name, &vfs, err, sizeof err);
+  mj_deleteVFS(&vfs);
+  if (!m) throw std::runtime_error(std::string("MuJoCo: the robot's model does not compile: ") + err);
+  return m;
+}
+
+int id_of(const mjModel* m, int type, const char* name) {
+  const int id = mj_name2id(m, type, name);
+  if (id < 0) throw std::runtime_error(std::string("MuJoCo: the model lacks ") + name);
+  return id;
+}
+
+}  // namespace
+
+MujocoPlant::MujocoPlant(const Config& c, const State& x0) : cfg_(c), dt_(c.dt) {
+  n_sub_ = static_cast<int>(std::llround(c.dt / c.world.timestep));
+  if (n_sub_ < 1) n_sub_ = 1;
+  h_ = c.dt / n_sub_;
+  World w = c.world;
+  w.timestep = h_;
+  xml_ = mjcf(w);
+  mjModel* m = compile(xml_);
+  model_ = std::shared_ptr<const mjModel_>(m, [](const mjModel_* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  const int jR = id_of(m, mjOBJ_JOINT, "wheel_R"), jL = id_of(m, mjOBJ_JOINT, "wheel_L");
+  dof_R_ = m->jnt_dofadr[jR];
+  dof_L_ = m->jnt_dofadr[jL];
+  qpos_R_ = m->jnt_qposadr[jR];
+  qpos_L_ = m->jnt_qposadr[jL];
+  data_ = mj_makeData(m);
+  if (!data_) throw std::runtime_error("MuJoCo: out of memory for the model's data");
+  reset(x0);
+}
+
+MujocoPlant::MujocoPlant(const MujocoPlant& o)
+    : cfg_(o.cfg_),
+      xml_(o.xml_),
+      model_(o.model_),
+      n_sub_(o.n_sub_),
+      h_(o.h_),
+      dt_(o.dt_),
+      k_(o.k_),
+      dof_R_(o.dof_R_),
+      dof_L_(o.dof_L_),
+      qpos_R_(o.qpos_R_),
+      qpos_L_(o.qpos_L_),
+      x_(o.x_),
+      meas_(o.meas_),
+      exo_(o.exo_) {
+  const mjModel* m = model_.get();
+  data_ = mj_makeData(m);
+  if (!data_) throw std::runtime_error("MuJoCo: out of memory for the model's data");
+  mj_copyData(data_, m, o.data_);
+}
+
+MujocoPlant& MujocoPlant::operator=(const MujocoPlant& o) {
+  if (this != &o) {
+    MujocoPlant copy(o);
+    *this = std::move(copy);
+  }
+  return *this;
+}
+
+MujocoPlant::MujocoPlant(MujocoPlant&& o) noexcept
+    : cfg_(o.cfg_),
+      xml_(std::move(o.xml_)),
+      model_(std::move(o.model_)),
+      data_(o.data_),
+      n_sub_(o.n_sub_),
+      h_(o.h_),
+      dt_(o.dt_),
+      k_(o.k_),
+      dof_R_(o.dof_R_),
+      dof_L_(o.dof_L_),
+      qpos_R_(o.qpos_R_),
+      qpos_L_(o.qpos_L_),
+      x_(o.x_),
+      meas_(o.meas_),
+      exo_(o.exo_) {
+  o.data_ = nullptr;
+}
+
+MujocoPlant& MujocoPlant::operator=(MujocoPlant&& o) noexcept {
+  if (this != &o) {
+    if (data_) mj_deleteData(data_);
+    cfg_ = o.cfg_;
+    xml_ = std::move(o.xml_);
+    model_ = std::move(o.model_);
+    data_ = o.data_;
+    o.data_ = nullptr;
+    n_sub_ = o.n_sub_;
+    h_ = o.h_;
+    dt_ = o.dt_;
+    k_ = o.k_;
+    dof_R_ = o.dof_R_;
+    dof_L_ = o.dof_L_;
+    qpos_R_ = o.qpos_R_;
+    qpos_L_ = o.qpos_L_;
+    x_ = o.x_;
+    meas_ = o.meas_;
+    exo_ = o.exo_;
+  }
+  return *this;
+}
+
+MujocoPlant::~MujocoPlant() {
+  if (data_) mj_deleteData(data_);
+}
+
+void MujocoPlant::reset(const State& x0) noexcept {
+  const mjModel* m = model_.get();
+  mj_resetData(m, data_);
+  const RobotParameters<double>& p = cfg_.world.robot;
+  const double th = x0[state::kTheta];
+  const double c = std::cos(th), s = std::sin(th);
+  data_->qpos[0] = x0[state::kX];
+  data_->qpos[1] = x0[state::kY];
+  data_->qpos[2] = p.r;
+  data_->qpos[3] = std::cos(th / 2);  // yaw about z: (cos th/2, 0, 0, sin th/2)
+  data_->qpos[4] = 0;
+  data_->qpos[5] = 0;
+  data_->qpos[6] = std::sin(th / 2);
+  data_->qpos[qpos_R_] = 0;
+  data_->qpos[qpos_L_] = 0;
+  // Rolling without slip at the start wheel rates.
+  const double vR = x0[state::kPhidotR], vL = x0[state::kPhidotL];
+  const double Omega = p.r * (vR + vL) / 2, w = p.r * (vR - vL) / (2 * p.b);
+  data_->qvel[0] = Omega * c;
+  data_->qvel[1] = Omega * s;
+  data_->qvel[2] = 0;
+  data_->qvel[3] = 0;  // angular velocity in the body frame
+  data_->qvel[4] = 0;
+  data_->qvel[5] = w;
+  data_->qvel[dof_R_] = vR;
+  data_->qvel[dof_L_] = vL;
+  mj_forward(m, data_);
+  k_ = 0;
+  x_ = x0;
+  read_state();
+}
+
+void MujocoPlant::read_state() noexcept {
+  const RobotParameters<double>& p = cfg_.world.robot;
+  const mjtNum* q = data_->qpos;
+  const mjtNum* v = data_->qvel;
+  // Yaw of the platform's forward axis (its x axis) projected on the floor.
+  const double qw = q[3], qx = q[4], qy = q[5], qz = q[6];
+  const double fx = 1 - 2 * (qy * qy + qz * qz), fy = 2 * (qx * qy + qw * qz);
+  const double yaw = std::atan2(fy, fx);
+  double d = yaw - x_[state::kTheta];
+  d -= 2 * kPi * std::floor((d + kPi) / (2 * kPi));  // the change since the last read, in [-pi, pi)
+  const double th = x_[state::kTheta] + d;
+  // The body's angular velocity in the world frame: its z component is theta'.
+  mjtNum wl[3] = {v[3], v[4], v[5]}, ww[3];
+  const mjtNum quat[4] = {qw, qx, qy, qz};
+  mju_rotVecQuat(ww, wl, quat);
+  const double c = std::cos(th), s = std::sin(th);
+  const double Omega = v[0] * c + v[1] * s, etad = -v[0] * s + v[1] * c, w = ww[2];
+  const double vR = v[dof_R_], vL = v[dof_L_];
+  x_[state::kX] = q[0];
+  x_[state::kY] = q[1];
+  x_[state::kTheta] = th;
+  x_[state::kPhidotR] = vR;
+  x_[state::kPhidotL] = vL;
+  meas_.pose << q[0], q[1], th;
+  meas_.pose_rate << v[0], v[1], w;
+  meas_.wheel_rates << vR, vL;
+  exo_.slip.rate << Omega + w * p.b - p.r * vR, Omega - w * p.b - p.r * vL, etad;
+  exo_.slip.accel.setZero();
+  exo_.tau_d = cfg_.disturbance(time());
+}
+
+void MujocoPlant::advance(const ControlVector<double>& tau) noexcept {
+  const mjModel* m = model_.get();
+  const double t0 = time();
+  for (int i = 0; i < n_sub_; ++i) {
+    const Vector2<double> v(data_->qvel[dof_R_], data_->qvel[dof_L_]);
+    const ControlVector<double> tw = motor_torque(cfg_.motor, tau, v);
+    const Vector2<double> td = cfg_.disturbance(t0 + i * h_);
+    data_->ctrl[0] = tw[0] - td[0];
+    data_->ctrl[1] = tw[1] - td[1];
+    mj_step(m, data_);
+    // The slip coordinates: rectangle rule on the slip rates after each MuJoCo step.
+    read_state();
+    x_.tail<3>() += h_ * exo_.slip.rate;
+  }
+  ++k_;
+  exo_.tau_d = cfg_.disturbance(time());
+}
+
+Vector2<double> MujocoPlant::true_wheel_acceleration(const ControlVector<double>&) noexcept {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return Vector2<double>(nan, nan);
+}
+
+}  // namespace mujoco
+}  // namespace wmr

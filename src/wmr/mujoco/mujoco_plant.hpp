@@ -1,0 +1,114 @@
+// The robot in MuJoCo as a plant of plant_concept.hpp (--plant mujoco,
+// docs/MUJOCO.md): the MJCF world of mjcf.hpp, the controller's torque held
+// over the control period dt (zero-order hold) on the two wheel motors (gear
+// 1, no control range) minus the disturbance torque tau_d(t) of eq. (13)
+// (evaluated at every MuJoCo step), through the drive-motor envelope when one
+// is set (motor.hpp); MuJoCo steps n = round(dt / timestep) times inside one
+// period at timestep dt / n (semi-implicit Euler). The slip is not prescribed:
+// the wheels slip when the floor cannot carry the traction.
+//
+// What the loop sees is the analytic plant's layout (plant.hpp's StateVector):
+//   x, y       the axle midpoint M (the platform body's origin)
+//   theta      the platform's yaw, unwrapped (continuous over turns)
+//   phidot     the wheel hinges' rates
+//   gamma_R, gamma_L, eta  the slip, measured and integrated to metres:
+//     gammadot_i = (hub velocity . heading) - r phidot_i  (the velocity of the
+//                  wheel's material point at the contact, along the heading;
+//                  eq. 3: Omega = r (v_R + v_L)/2 + (gammadot_R + gammadot_L)/2)
+//     etadot     = lateral velocity of M (eq. 5)
+// true_exogenous() holds those slip rates (accelerations 0: not measured) and
+// tau_d; true_wheel_acceleration() is NaN: f of eq. (23) is the analytic
+// model's and does not apply here.
+//
+// Copies are independent runs: the compiled mjModel is shared (const), the
+// mjData copied (mj_copyData).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "wmr/disturbance.hpp"
+#include "wmr/motor.hpp"
+#include "wmr/mujoco/mjcf.hpp"
+#include "wmr/plant.hpp"
+#include "wmr/plant_concept.hpp"
+#include "wmr/tracking.hpp"
+
+struct mjModel_;
+struct mjData_;
+
+namespace wmr {
+namespace mujoco {
+
+class MujocoPlant {
+ public:
+  using Scalar = double;
+  using State = StateVector<double>;
+
+  struct Config {
+    World world{};
+    double dt = 1e-3;  ///< control period (s)
+    Disturbance<double> disturbance = Disturbance<double>::none();
+    MotorLimits<double> motor = MotorLimits<double>::none();
+  };
+
+  /// Compile the world; throws std::runtime_error with MuJoCo's message if it
+  /// does not compile.
+  explicit MujocoPlant(const Config& c, const State& x0 = State::Zero());
+  MujocoPlant(const MujocoPlant& o);
+  MujocoPlant& operator=(const MujocoPlant& o);
+  MujocoPlant(MujocoPlant&& o) noexcept;
+  MujocoPlant& operator=(MujocoPlant&& o) noexcept;
+  ~MujocoPlant();
+
+  /// Back to k = 0 with M at (x0[0], x0[1]) heading x0[2], wheels at rest
+  /// turning at x0[3], x0[4], the platform moving as they roll; slips x0[5..7].
+  void reset(const State& x0 = State::Zero()) noexcept;
+
+  Measurement<double> measure() noexcept { return meas_; }
+  void advance(const ControlVector<double>& tau) noexcept;
+  double time() const noexcept { return double(k_) * dt_; }
+  std::int64_t steps() const noexcept { return k_; }
+  double dt() const noexcept { return dt_; }
+
+  const State& state() const noexcept { return x_; }
+  Measurement<double> true_measurement() noexcept { return meas_; }
+  Vector2<double> true_heading() noexcept { return Vector2<double>(std::cos(x_[2]), std::sin(x_[2])); }
+  const ExogenousSample<double>& true_exogenous() noexcept { return exo_; }
+  Vector2<double> true_wheel_acceleration(const ControlVector<double>&) noexcept;
+  ControlVector<double> true_wheel_torque(const ControlVector<double>& tau) const noexcept {
+    return motor_torque(cfg_.motor, tau, Vector2<double>(x_[state::kPhidotR], x_[state::kPhidotL]));
+  }
+  const RobotParameters<double>& parameters() const noexcept { return cfg_.world.robot; }
+
+  /// The measured slip speeds [gammadot_R, gammadot_L, etadot] at t_k (m/s).
+  const Vector3<double>& slip_rate() const noexcept { return exo_.slip.rate; }
+  int substeps() const noexcept { return n_sub_; }
+  const Config& config() const noexcept { return cfg_; }
+  const mjModel_* model() const noexcept { return model_.get(); }
+  const mjData_* data() const noexcept { return data_; }
+  /// The MJCF text this plant was compiled from.
+  const std::string& xml() const noexcept { return xml_; }
+
+ private:
+  void read_state() noexcept;  // x_, meas_, exo_ from data_ (theta unwrapped from x_[2])
+
+  Config cfg_;
+  std::string xml_;
+  std::shared_ptr<const mjModel_> model_;
+  mjData_* data_ = nullptr;
+  int n_sub_ = 1;
+  double h_ = 1e-3;
+  double dt_ = 1e-3;
+  std::int64_t k_ = 0;
+  int dof_R_ = 0, dof_L_ = 0, qpos_R_ = 0, qpos_L_ = 0;
+  State x_ = State::Zero();
+  Measurement<double> meas_{};
+  ExogenousSample<double> exo_{};
+};
+
+static_assert(check_plant<MujocoPlant>(), "MujocoPlant implements the plant interface");
+
+}  // namespace mujoco
+}  // namespace wmr
