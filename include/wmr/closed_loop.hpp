@@ -40,6 +40,9 @@ struct StepRecord {
   /// for a plant without motors.
   ControlVector<Scalar> tau_wheel = ControlVector<Scalar>::Zero();
   Vector2<Scalar> f = Vector2<Scalar>::Zero();  ///< true f(x) (0 unless the controller estimates it)
+  /// The true slip speeds [gammadot_R, gammadot_L, etadot] at t_k (m/s): the
+  /// plant's true_exogenous() (prescribed, or measured by a physics plant).
+  Vector3<Scalar> slip_rate = Vector3<Scalar>::Zero();
   Scalar weight_norm{0};
 };
 
@@ -102,6 +105,7 @@ class ClosedLoop {
     rec_.p_P = truth_.p_P();
     rec_.e = truth_.e();
     rec_.s = truth_.s();
+    rec_.slip_rate = plant_.true_exogenous().slip.rate;
     rec_.weight_norm = controller_.weight_norm();
     if constexpr (Controller::kEstimatesF) {
       if (log_true_f_) rec_.f = truth_.f(plant_, rec_.control.tau, controller_.M_hat_inverse());

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <sstream>
 
-
 namespace wmr {
 namespace mujoco {
 namespace {
@@ -37,7 +36,8 @@ std::string mjcf(const World& w) {
   std::ostringstream x;
   x << "<mujoco model=\"wmr\">\n"
     << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
-    << "  <option timestep=\"" << num(w.timestep) << "\" integrator=\"Euler\" cone=\"elliptic\" gravity=\"0 0 -9.81\"/>\n"
+    << "  <option timestep=\"" << num(w.timestep)
+    << "\" integrator=\"Euler\" cone=\"elliptic\" gravity=\"0 0 -9.81\"/>\n"
     << "  <worldbody>\n"
     << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" condim=\"3\" priority=\"1\" friction=\""
     << num(w.floor_friction) << " 0 0\"/>\n";
@@ -58,10 +58,11 @@ std::string mjcf(const World& w) {
     const double y = i == 0 ? -p.b : p.b;  // the right wheel on the -y side (theta' = r (v_R - v_L) / 2b)
     x << "      <body name=\"wheel_" << side[i] << "\" pos=\"0 " << num(y) << " 0\">\n"
       << "        <joint name=\"wheel_" << side[i] << "\" type=\"hinge\" axis=\"0 1 0\"/>\n"
-      << "        <inertial pos=\"0 0 0\" mass=\"" << num(p.m_W) << "\" diaginertia=\"" << num(Iw + Id) << " " << num(Iw)
-      << " " << num(Id) << "\"/>\n"
+      << "        <inertial pos=\"0 0 0\" mass=\"" << num(p.m_W) << "\" diaginertia=\"" << num(Iw + Id) << " "
+      << num(Iw) << " " << num(Id) << "\"/>\n"
       << "        <geom name=\"wheel_" << side[i] << "\" type=\"cylinder\" size=\"" << num(p.r) << " "
-      << num(kWheelHalfWidth) << "\" quat=\"0.70710678118654757 0.70710678118654757 0 0\" condim=\"3\" friction=\"0.01 0 0\"/>\n"
+      << num(kWheelHalfWidth)
+      << "\" quat=\"0.70710678118654757 0.70710678118654757 0 0\" condim=\"3\" friction=\"0.01 0 0\"/>\n"
       << "      </body>\n";
   }
   x << "    </body>\n"

@@ -19,11 +19,11 @@ namespace mujoco {
 
 struct World {
   RobotParameters<double> robot = RobotParameters<double>::table1();
-  double caster_x = 0;           ///< caster contact ahead of M (m); 0: default_caster_x(robot)
-  double floor_friction = 0.8;   ///< sliding friction coefficient of the floor
-  double patch_friction = 0.15;  ///< of the low-friction band
+  double caster_x = 0;                ///< caster contact ahead of M (m); 0: default_caster_x(robot)
+  double floor_friction = 0.8;        ///< sliding friction coefficient of the floor
+  double patch_friction = 0.15;       ///< of the low-friction band
   double patch_x0 = 0, patch_x1 = 0;  ///< the band across the path; x0 == x1: no patch
-  double timestep = 2e-4;        ///< MuJoCo's step (s), Euler (semi-implicit)
+  double timestep = 2e-4;             ///< MuJoCo's step (s), Euler (semi-implicit)
   bool has_patch() const noexcept { return patch_x1 > patch_x0; }
 };
 

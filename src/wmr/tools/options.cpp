@@ -101,8 +101,15 @@ std::vector<Option> make_table() {
        {},
        {},
        true,
-       [](Scenario& s, const Value& v) { s.slip = v.text == "paper"; },
-       [](const Scenario& s) { return text(s.slip ? "paper" : "none"); }},
+       [](Scenario& s, const Value& v) {
+         s.slip = v.text == "paper";
+         s.slip_given = true;
+       },
+       [](const Scenario& s) {
+         // The MuJoCo plant has no prescribed slip: written as none unless given.
+         const bool on = s.slip && (s.plant == PlantKind::Paper || s.slip_given);
+         return text(on ? "paper" : "none");
+       }},
       {"slip-scale",
        "S",
        "multiply the slip profile by S (0 to 100)",
@@ -673,6 +680,69 @@ std::vector<Option> make_table() {
        true,
        [](Scenario& s, const Value& v) { s.pose_rate_bandwidth = v.num[0]; },
        [](const Scenario& s) { return num1(s.pose_rate_bandwidth); }},
+      // The plant (docs/MUJOCO.md).
+      {"plant",
+       "NAME",
+       "the plant: paper (the analytic model with the prescribed slip of --slip) or mujoco (the robot in MuJoCo: "
+       "the wheels slip where the floor's friction cannot carry the traction; --slip and --slip-scale do not apply; "
+       "only in a build with MuJoCo)",
+       Kind::Choice,
+       1,
+       {"paper", "mujoco"},
+       {},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.plant = v.text == "mujoco" ? PlantKind::Mujoco : PlantKind::Paper; },
+       [](const Scenario& s) { return text(s.plant == PlantKind::Mujoco ? "mujoco" : "paper"); }},
+      {"floor-friction",
+       "MU",
+       "mujoco: the floor's sliding friction coefficient (0 < MU <= 100)",
+       Kind::Real,
+       1,
+       {},
+       {0, 100, true},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.floor_friction = v.num[0]; },
+       [](const Scenario& s) { return num1(s.floor_friction); }},
+      {"patch-friction",
+       "MU",
+       "mujoco: the low-friction band's sliding friction coefficient (0 < MU <= 100)",
+       Kind::Real,
+       1,
+       {},
+       {0, 100, true},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.patch_friction = v.num[0]; },
+       [](const Scenario& s) { return num1(s.patch_friction); }},
+      {"patch-x",
+       "X0 X1",
+       "mujoco: the low-friction band x in [X0, X1] across the path (m, -1e4 to 1e4); inf: the target's x at 10 s "
+       "and 12 s (at least 0.2 m wide); X0 = X1: no patch",
+       Kind::Real,
+       2,
+       {},
+       {-1e4, 1e4, false, false, true},
+       {},
+       true,
+       [](Scenario& s, const Value& v) {
+         s.patch_x[0] = comp(v, 0);
+         s.patch_x[1] = comp(v, 1);
+       },
+       [](const Scenario& s) { return vec2(Vector2<double>(s.patch_x[0], s.patch_x[1])); }},
+      {"mujoco-timestep",
+       "SECONDS",
+       "mujoco: MuJoCo's own (semi-implicit Euler) step, round(dt / SECONDS) of them per control period (s, 1e-5 "
+       "to 0.01, at most --dt)",
+       Kind::Real,
+       1,
+       {},
+       {1e-5, 0.01},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.mujoco_timestep = v.num[0]; },
+       [](const Scenario& s) { return num1(s.mujoco_timestep); }},
   };
 }
 
@@ -887,6 +957,25 @@ Error validate(const Scenario& s) {
     return Error("--pose-rate-bandwidth times --dt must be at most 1, got " + number_text(s.pose_rate_bandwidth) +
                  " rad/s at " + number_text(s.dt) + " s");
   if (!s.robot.valid()) return Error("robot parameters must be finite with positive masses, radius and separation");
+  if (std::isinf(s.patch_x[0]) != std::isinf(s.patch_x[1]))
+    return Error("--patch-x takes two positions or inf (the trajectory's default band), got " +
+                 number_text(s.patch_x[0]) + " " + number_text(s.patch_x[1]));
+  if (s.patch_x[0] > s.patch_x[1] && std::isfinite(s.patch_x[0]))
+    return Error("--patch-x X0 X1 needs X0 <= X1, got " + number_text(s.patch_x[0]) + " " + number_text(s.patch_x[1]));
+  if (s.plant == PlantKind::Mujoco) {
+    if (!have_mujoco())
+      return Error("--plant mujoco: this build has no MuJoCo (install libmujoco-dev libqhull-dev and configure again)");
+    if (s.scalar == ScalarKind::Float) return Error("--plant mujoco runs in double only: --scalar float is refused");
+    if (s.slip_given && s.slip)
+      return Error(
+          "--slip paper is the analytic plant's prescribed slip and does not apply with --plant mujoco "
+          "(the slip comes from --floor-friction and --patch-friction)");
+    if (s.slip_scale != 1.0)
+      return Error("--slip-scale scales the analytic plant's prescribed slip and does not apply with --plant mujoco");
+    if (s.mujoco_timestep > s.dt * (1 + 1e-12))
+      return Error("--mujoco-timestep must be at most --dt, got " + number_text(s.mujoco_timestep) + " s at " +
+                   number_text(s.dt) + " s");
+  }
   return {};
 }
 

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -31,17 +32,16 @@
 #include "wmr/tools/path_file.hpp"
 #include "wmr/tools/sensors.hpp"
 #include "wmr/simulator.hpp"
+#ifdef WMR_HAVE_MUJOCO
+#include "wmr/mujoco/mujoco_plant.hpp"
+#endif
 
 namespace wmr {
 namespace {
 
-/// The scenario's robot, slips, tau_d and drive motors, simulated at its control period
-/// from its start pose (the plant of plant_concept.hpp; it configures its own
-/// RK4 stage caching).
+/// The scenario's disturbance torque tau_d (eq. 13).
 template <class Scalar>
-SlippingSimulator<Scalar> make_plant(const Scenario& s) {
-  SlipProfile<Scalar> slip =
-      s.slip ? SlipProfile<Scalar>::paper().scaled(Scalar(s.slip_scale)) : SlipProfile<Scalar>::none();
+Disturbance<Scalar> make_disturbance(const Scenario& s) {
   Disturbance<Scalar> dist = Disturbance<Scalar>::none();
   if (s.disturbance != DisturbanceKind::None) {
     double k = s.disturbance_scale;
@@ -52,14 +52,48 @@ SlippingSimulator<Scalar> make_plant(const Scenario& s) {
     dist = Disturbance<Scalar>::paper();
     if (k != 1.0) dist = dist.scaled(Scalar(k));  // k = 1: the paper's tau_d untouched (bit for bit)
   }
+  return dist;
+}
+
+template <class Scalar>
+StateVector<Scalar> start_state(const Scenario& s) {
   StateVector<Scalar> x0 = StateVector<Scalar>::Zero();
   x0[state::kX] = Scalar(s.start[0]);
   x0[state::kY] = Scalar(s.start[1]);
   x0[state::kTheta] = Scalar(s.start[2]);
+  return x0;
+}
+
+/// The scenario's robot, slips, tau_d and drive motors, simulated at its control period
+/// from its start pose (the plant of plant_concept.hpp; it configures its own
+/// RK4 stage caching).
+template <class Scalar>
+SlippingSimulator<Scalar> make_plant(const Scenario& s) {
+  SlipProfile<Scalar> slip =
+      s.slip ? SlipProfile<Scalar>::paper().scaled(Scalar(s.slip_scale)) : SlipProfile<Scalar>::none();
   // The drive motors (infinity: none, the paper's robot, bit for bit as without).
   const MotorLimits<Scalar> motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed}.cast<Scalar>();
-  return SlippingSimulator<Scalar>(SlippingWmr<Scalar>(s.robot.cast<Scalar>(), slip, dist, motor), Scalar(s.dt), x0);
+  return SlippingSimulator<Scalar>(
+      SlippingWmr<Scalar>(s.robot.cast<Scalar>(), slip, make_disturbance<Scalar>(s), motor), Scalar(s.dt),
+      start_state<Scalar>(s));
 }
+
+#ifdef WMR_HAVE_MUJOCO
+/// The scenario's robot in MuJoCo (docs/MUJOCO.md): no prescribed slip, the
+/// floor's friction with its low-friction band, the same tau_d and motors.
+mujoco::MujocoPlant make_mujoco_plant(const Scenario& s) {
+  mujoco::MujocoPlant::Config c;
+  c.world.robot = s.robot;
+  c.world.floor_friction = s.floor_friction;
+  c.world.patch_friction = s.patch_friction;
+  patch_band(s, c.world.patch_x0, c.world.patch_x1);
+  c.world.timestep = s.mujoco_timestep;
+  c.dt = s.dt;
+  c.disturbance = make_disturbance<double>(s);
+  c.motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed};
+  return mujoco::MujocoPlant(c, start_state<double>(s));
+}
+#endif
 
 template <class Scalar>
 void fill_tracking(const Scenario& s, TrackingConfig<Scalar>& t) {
@@ -89,8 +123,9 @@ struct ActiveRun {
   ActiveRun& operator=(const ActiveRun&) = delete;
 };
 
-template <class Scalar, class Controller>
-ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::CsvWriter* csv, StopFn stop) {
+template <class Scalar, class Controller, class Plant, class Row>
+ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, const Plant& plant, io::CsvWriter* csv,
+                           StopFn stop) {
   // A user's path: its spline in this arithmetic, alive for the whole run.
   std::unique_ptr<SplinePath<Scalar>> spline;
   Trajectory<Scalar> traj = Trajectory<Scalar>::of(s.trajectory, s.traj.cast<Scalar>());
@@ -100,8 +135,8 @@ ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::Csv
     spline = std::make_unique<SplinePath<Scalar>>(*samples.value());
     traj = Trajectory<Scalar>::spline(spline->view(), s.traj.cast<Scalar>());
   }
-  ClosedLoop<Scalar, Controller> loop(make_plant<Scalar>(s), controller, traj);
-  loop.set_log_true_f(csv != nullptr);
+  ClosedLoop<Scalar, Controller, Plant> loop(plant, controller, traj);
+  loop.set_log_true_f(csv != nullptr && Row::kLogsTrueF);
   // Sensors as a robot has them (sensors.hpp), only when an option asks for
   // them: the exact sensors take the loop's own step, bit for bit as before.
   std::unique_ptr<tools::SensorModel<Scalar>> sensors;
@@ -113,16 +148,16 @@ ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::Csv
   if (csv) csv->header(csv_columns());
   // Rows are formatted on a helper thread when that pays (see RowPipeline),
   // else right here; the CSV bytes are the same either way.
-  std::unique_ptr<tools::RowPipeline<tools::RowValues<Scalar>>> pipeline;
+  std::unique_ptr<tools::RowPipeline<Row>> pipeline;
   const bool alone = g_active_runs.load(std::memory_order_relaxed) == 1 && usable_cpus() >= 2;
-  if (csv && tools::RowPipeline<tools::RowValues<Scalar>>::worthwhile((n + s.log_every - 1) / s.log_every, alone)) {
+  if (csv && tools::RowPipeline<Row>::worthwhile((n + s.log_every - 1) / s.log_every, alone)) {
     try {
-      pipeline = std::make_unique<tools::RowPipeline<tools::RowValues<Scalar>>>(*csv);
+      pipeline = std::make_unique<tools::RowPipeline<Row>>(*csv);
     } catch (const std::exception&) {  // no thread (or memory) to be had: format in the loop
       pipeline.reset();
     }
   }
-  tools::RowValues<Scalar> row;
+  Row row;
   for (std::int64_t k = 0; k < n; ++k) {
     if (stop && stop()) {
       res.interrupted = true;
@@ -162,6 +197,21 @@ ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::Csv
   res.metrics = acc.result(res.diverged);
   res.outcome = res.interrupted ? Outcome::Interrupted : acc.outcome(res.diverged);
   return res;
+}
+
+/// The loop on the scenario's plant: the paper's (any scalar) or MuJoCo's (double).
+template <class Scalar, class Controller>
+ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::CsvWriter* csv, StopFn stop) {
+#ifdef WMR_HAVE_MUJOCO
+  if constexpr (std::is_same<Scalar, double>::value) {
+    if (s.plant == PlantKind::Mujoco)
+      return run_loop_on<double, Controller, mujoco::MujocoPlant, tools::RowValues<double, false>>(
+          s, controller, make_mujoco_plant(s), csv, stop);
+  }
+#endif
+  if (s.plant != PlantKind::Paper) throw std::runtime_error("--plant mujoco: this build has no MuJoCo");
+  return run_loop_on<Scalar, Controller, SlippingSimulator<Scalar>, tools::RowValues<Scalar>>(
+      s, controller, make_plant<Scalar>(s), csv, stop);
 }
 
 template <class Scalar, int PN>
@@ -277,10 +327,43 @@ bool controller_from_string(const std::string& name, ControllerKind& k) {
 
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> cols = {
-      "t",   "x_D",   "y_D",   "x_P",   "y_P",   "x_M",      "y_M",      "theta",       "e1",
-      "e2",  "s1",    "s2",    "tau_R", "tau_L", "phidot_R", "phidot_L", "gamma_R",     "gamma_L",
-      "eta", "fhat1", "fhat2", "f1",    "f2",    "w_norm",   "status",   "tau_R_wheel", "tau_L_wheel"};
+      "t",       "x_D",         "y_D",         "x_P",         "y_P",         "x_M",          "y_M",      "theta",
+      "e1",      "e2",          "s1",          "s2",          "tau_R",       "tau_L",        "phidot_R", "phidot_L",
+      "gamma_R", "gamma_L",     "eta",         "fhat1",       "fhat2",       "f1",           "f2",       "w_norm",
+      "status",  "tau_R_wheel", "tau_L_wheel", "slip_rate_R", "slip_rate_L", "slip_rate_lat"};
   return cols;
+}
+
+bool have_mujoco() noexcept {
+#ifdef WMR_HAVE_MUJOCO
+  return true;
+#else
+  return false;
+#endif
+}
+
+void patch_band(const Scenario& s, double& x0, double& x1) {
+  if (std::isfinite(s.patch_x[0]) && std::isfinite(s.patch_x[1])) {
+    x0 = s.patch_x[0];
+    x1 = s.patch_x[1];
+    return;
+  }
+  std::unique_ptr<SplinePath<double>> spline;
+  Trajectory<double> traj = Trajectory<double>::of(s.trajectory, s.traj);
+  if (s.trajectory == TrajectoryKind::Spline) {
+    const Result<std::shared_ptr<const PathSamples>> samples = load_path_cached(s.traj_file);
+    if (!samples.ok()) throw std::runtime_error(samples.error().message());
+    spline = std::make_unique<SplinePath<double>>(*samples.value());
+    traj = Trajectory<double>::spline(spline->view(), s.traj);
+  }
+  const double a = traj(10.0).p[0], b = traj(12.0).p[0];
+  x0 = std::min(a, b);
+  x1 = std::max(a, b);
+  if (x1 - x0 < 0.2) {
+    const double mid = 0.5 * (x0 + x1);
+    x0 = mid - 0.1;
+    x1 = mid + 0.1;
+  }
 }
 
 ScenarioResult run_scenario(const Scenario& s, io::CsvWriter* csv, StopFn stop) {

@@ -52,6 +52,10 @@ enum class FitRobot { Auto, Off };
 /// on the sensed (noisy, quantised, delayed) pose, with the encoders' rate as its
 /// known input (complementary) or from the pose alone.
 enum class PoseRateSource { Measured, Estimated, EstimatedPoseOnly };
+/// --plant: the paper's analytic plant with its prescribed slip (simulator.hpp),
+/// or the robot in MuJoCo, where the slip comes from the floor's friction
+/// (src/wmr/mujoco, docs/MUJOCO.md; only in a build with MuJoCo).
+enum class PlantKind { Paper, Mujoco };
 
 struct Scenario {
   TrajectoryKind trajectory = TrajectoryKind::Circle;
@@ -99,7 +103,26 @@ struct Scenario {
   long long delay = 0;              ///< measurement delay in control periods (0 .. tools::kMaxDelay)
   std::uint64_t noise_seed = 1;     ///< seed of the sensor noise (independent of `seed`)
   double pose_rate_bandwidth = 25;  ///< rad/s: the estimator's omega (pose_rate_estimator.hpp)
+  // The plant (docs/MUJOCO.md). The MuJoCo plant has no prescribed slip: --slip
+  // and --slip-scale are refused with it when given (slip_given).
+  PlantKind plant = PlantKind::Paper;
+  bool slip_given = false;       ///< --slip was set by a flag, a scenario file or a batch axis
+  double floor_friction = 0.8;   ///< MuJoCo: the floor's sliding friction coefficient
+  double patch_friction = 0.15;  ///< MuJoCo: the low-friction band's
+  double patch_x[2] = {
+      std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::infinity()};  ///< the band x in [X0, X1]; inf: per trajectory; X0 == X1: none
+  double mujoco_timestep = 2e-4;                 ///< MuJoCo's own step inside a control period (s)
 };
+
+/// The low-friction band [X0, X1] of a MuJoCo scenario: --patch-x, or by
+/// default the target's x at t = 10 s and 12 s (sorted, at least 0.2 m
+/// wide): a band the path crosses about 10 s in, like the paper's slippery
+/// interval. X0 == X1: no patch. A user's path is read (load_path_cached).
+void patch_band(const Scenario& s, double& x0, double& x1);
+
+/// True when this build has the MuJoCo plant (WMR_HAVE_MUJOCO).
+bool have_mujoco() noexcept;
 
 /// Supported numbers of SRWNN product nodes (template instances compiled here).
 inline constexpr int kSupportedProductNodes[] = {1, 2, 4, 8, 16};
@@ -120,7 +143,8 @@ struct ScenarioResult {
   double final_weight_norm = 0;
 };
 
-/// The CSV columns, in order (README, "The CSV").
+/// The CSV columns, in order (README, "The CSV"). The last three are the slip
+/// speeds (m/s): the plant's [gammadot_R, gammadot_L, etadot] at t_k.
 const std::vector<std::string>& csv_columns();
 
 /// Polled once per control step; returning true stops the run.

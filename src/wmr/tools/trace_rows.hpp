@@ -9,11 +9,14 @@ namespace wmr {
 namespace tools {
 
 /// The numbers of one CSV row (csv_columns() order), taken from a step record.
-template <class Scalar>
+/// kTrueF false: f1, f2 are empty fields (a plant where eq. (23) does not apply).
+template <class Scalar, bool kTrueF = true>
 struct RowValues {
+  static constexpr bool kLogsTrueF = kTrueF;
   Scalar v[24];
   long long status;
   Scalar wheel[2];  // tau_R_wheel, tau_L_wheel: after status
+  Scalar slip[3];   // slip_rate_R, slip_rate_L, slip_rate_lat: after the wheel torques
 
   void set(const StepRecord<Scalar>& r) noexcept {
     const auto& x = r.x;
@@ -45,12 +48,20 @@ struct RowValues {
     status = static_cast<long long>(r.control.status.flags);
     wheel[0] = r.tau_wheel[0];
     wheel[1] = r.tau_wheel[1];
+    for (int i = 0; i < 3; ++i) slip[i] = r.slip_rate[i];
   }
 
   void write(io::CsvWriter& csv) const {
-    for (Scalar x : v) csv.field(x);
+    for (int i = 0; i < 24; ++i) {
+      if (!kTrueF && (i == 21 || i == 22)) {
+        csv.text("");  // f1, f2: n/a
+      } else {
+        csv.field(v[i]);
+      }
+    }
     csv.field(status);
     for (Scalar x : wheel) csv.field(x);
+    for (Scalar x : slip) csv.field(x);
     csv.end_row();
   }
 };
