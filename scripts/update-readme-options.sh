@@ -4,6 +4,6 @@
 # test "README: its option table is the option table" checks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake --build build --target test_options >/dev/null
-WMR_WRITE_README=1 build/bin/test_options "README*" >/dev/null
+cmake --build "${WMR_BUILD_DIR:-build}" --target test_options >/dev/null
+WMR_WRITE_README=1 "${WMR_BUILD_DIR:-build}"/bin/test_options "README*" >/dev/null
 echo "README.md: option table rewritten"

@@ -27,6 +27,35 @@ if(WMR_BUILD_APPS)
   wmr_unit_test(fit_robot wmr::tools)
   wmr_unit_test(sensors wmr::tools)
 
+  # The MuJoCo plant (docs/MUJOCO.md): only in a build with MuJoCo; without,
+  # one test says so (and fails under CI=true, where MuJoCo must be there).
+  if(WMR_HAVE_MUJOCO)
+    wmr_unit_test(mujoco wmr::mujoco mujoco::mujoco)
+    add_test(NAME "mujoco: wmr_sim --plant mujoco tracks the circle (fl-i, tau-max 6), deterministic, f1 f2 empty"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mujoco.sh $<TARGET_FILE:wmr_sim>)
+    set(mujoco_cases
+      "mujoco: --slip paper with --plant mujoco|--slip paper .*--plant mujoco|--plant^mujoco^--slip^paper"
+      "mujoco: --slip-scale with --plant mujoco|--slip-scale .*--plant mujoco|--plant^mujoco^--slip-scale^2"
+      "mujoco: --scalar float with --plant mujoco|--scalar float|--plant^mujoco^--scalar^float"
+      "mujoco: a friction coefficient <= 0|--floor-friction: must be positive|--plant^mujoco^--floor-friction^0"
+      "mujoco: a patch outside the floor|--patch-x: must be in|--plant^mujoco^--patch-x^2e4^3e4"
+      "mujoco: a patch with X0 > X1|--patch-x X0 X1 needs X0 <= X1|--plant^mujoco^--patch-x^3^1"
+    )
+    foreach(c IN LISTS mujoco_cases)
+      string(REPLACE "|" ";" parts "${c}")
+      list(GET parts 0 name)
+      list(GET parts 1 regex)
+      list(GET parts 2 args)
+      string(REPLACE "^" ";" args "${args}")
+      add_test(NAME "${name} is refused"
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh "${regex}" -- $<TARGET_FILE:wmr_sim> -o @OUT@
+                       --duration 0.1 ${args})
+    endforeach()
+  else()
+    add_test(NAME "mujoco: skipped (built without MuJoCo)"
+             COMMAND sh -c "echo 'mujoco: skipped: this build has no MuJoCo (install libmujoco-dev libqhull-dev)'; [ \"$CI\" != true ]")
+  endif()
+
   # wmr_sim: successful runs, then every refused input.
   add_test(NAME "wmr_sim: runs, CSV layout, determinism"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_run.sh $<TARGET_FILE:wmr_sim>)

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# mujoco.sh WMR_SIM: the MuJoCo plant through wmr_sim (docs/MUJOCO.md).
+# 1. --plant mujoco --traj circle --controller fl-i --tau-max 6 tracks: ok,
+#    steady error (mean |e| over the last 5 s) below 0.05 m (measured 0.0102 m).
+# 2. Two runs are byte-identical.
+# 3. The CSV has its columns: f1, f2 empty (eq. 23 does not apply), the slip
+#    speeds at the end; the slip is measured (the floor's patch makes it move).
+set -eu
+sim=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+args="--plant mujoco --traj circle --controller fl-i --tau-max 6 --duration 20 --log-every 10"
+# shellcheck disable=SC2086
+"$sim" $args -o a.csv 2>a.err || fail "run failed: $(cat a.err)"
+# shellcheck disable=SC2086
+"$sim" $args -o b.csv 2>/dev/null || fail "second run failed"
+cmp -s a.csv b.csv || fail "two runs differ"
+grep -q ': ok' a.err || fail "not ok: $(cat a.err)"
+steady=$(sed -n 's/.*steady error \([0-9.e+-]*\) m.*/\1/p' a.err)
+echo "steady error $steady m"
+awk -v e="$steady" 'BEGIN { exit !(e < 0.05) }' || fail "steady error $steady m >= 0.05 m"
+head -1 a.csv | grep -q ',f1,f2,' || fail "header lost f1,f2"
+head -1 a.csv | grep -q ',slip_rate_R,slip_rate_L,slip_rate_lat$' || fail "header lacks the slip speeds at the end"
+# f1, f2 (columns 22, 23) are empty on every row.
+awk -F, 'NR > 1 && ($22 != "" || $23 != "") { bad = 1 } END { exit bad }' a.csv || fail "f1, f2 not empty"
+awk -F, 'NR > 1 && NF != 30 { bad = 1 } END { exit bad }' a.csv || fail "rows without 30 fields"
+# The patch (default band) makes the wheels slip: some |slip_rate| above 0.05 m/s.
+awk -F, 'NR > 1 && ($28 > 0.05 || $28 < -0.05 || $29 > 0.05 || $29 < -0.05) { s = 1 } END { exit !s }' a.csv ||
+  fail "no slip speed above 0.05 m/s"
+echo "mujoco.sh: passed"

@@ -1,0 +1,152 @@
+// The MuJoCo plant (src/wmr/mujoco, docs/MUJOCO.md): the MJCF read back from
+// the compiled model, the measurement mapping, the high-friction agreement
+// with the analytic plant (slip off), the low-friction patch, copies.
+#include <mujoco/mujoco.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <stdexcept>
+
+#include "wmr/closed_loop.hpp"
+#include "wmr/feedback_linearization.hpp"
+#include "wmr/mujoco/mujoco_plant.hpp"
+#include "wmr/simulator.hpp"
+
+using wmr::ControlVector;
+using wmr::mujoco::MujocoPlant;
+
+namespace {
+
+MujocoPlant::Config high_friction() {
+  MujocoPlant::Config c;
+  c.world.floor_friction = 3;  // no patch
+  return c;
+}
+
+ControlVector<double> open_loop_torque(double t) {
+  return ControlVector<double>(1.0 + 0.5 * std::sin(t), 0.8 + 0.3 * std::cos(0.7 * t));
+}
+
+}  // namespace
+
+TEST_CASE("the compiled model has the parameters' masses, inertias, radius and separation") {
+  MujocoPlant::Config c = high_friction();
+  c.world.robot.m_G = 7.5;
+  c.world.robot.I_G = 2.5;
+  c.world.robot.a = 0.12;
+  const MujocoPlant plant(c);
+  const mjModel* m = plant.model();
+  const wmr::RobotParameters<double>& p = c.world.robot;
+  const int platform = mj_name2id(m, mjOBJ_BODY, "platform");
+  const int wR = mj_name2id(m, mjOBJ_BODY, "wheel_R"), wL = mj_name2id(m, mjOBJ_BODY, "wheel_L");
+  REQUIRE(platform > 0);
+  REQUIRE(wR > 0);
+  REQUIRE(wL > 0);
+  CHECK(m->body_mass[platform] == Approx(p.m_G).epsilon(1e-12));
+  CHECK(m->body_inertia[3 * platform + 2] == Approx(p.I_G).epsilon(1e-12));  // yaw about G
+  CHECK(m->body_ipos[3 * platform + 0] == Approx(p.a).epsilon(1e-12));       // G ahead of M
+  for (int w : {wR, wL}) {
+    CHECK(m->body_mass[w] == Approx(p.m_W).epsilon(1e-12));
+    CHECK(m->body_inertia[3 * w + 1] == Approx(p.I_W).epsilon(1e-12));  // about the axle
+    CHECK(m->body_inertia[3 * w + 2] == Approx(p.I_D).epsilon(1e-12));  // about a diameter, vertical
+  }
+  CHECK(m->body_pos[3 * wR + 1] == Approx(-p.b));
+  CHECK(m->body_pos[3 * wL + 1] == Approx(p.b));
+  const int g = mj_name2id(m, mjOBJ_GEOM, "wheel_R");
+  CHECK(m->geom_size[3 * g] == Approx(p.r));
+  CHECK(m->nu == 2);
+  CHECK(mj_name2id(m, mjOBJ_GEOM, "patch") < 0);  // no patch asked for
+}
+
+TEST_CASE("the measurement is MuJoCo's state: pose, pose rate and wheel rates") {
+  MujocoPlant plant(high_friction());
+  for (int k = 0; k < 1500; ++k) plant.advance(open_loop_torque(plant.time()));
+  const mjData* d = plant.data();
+  const mjModel* m = plant.model();
+  const wmr::Measurement<double> me = plant.measure();
+  CHECK(me.pose[0] == d->qpos[0]);
+  CHECK(me.pose[1] == d->qpos[1]);
+  CHECK(std::cos(me.pose[2]) == Approx(1 - 2 * (d->qpos[5] * d->qpos[5] + d->qpos[6] * d->qpos[6])).margin(1e-9));
+  CHECK(me.pose_rate[0] == d->qvel[0]);
+  CHECK(me.pose_rate[1] == d->qvel[1]);
+  CHECK(me.pose_rate[2] == Approx(d->qvel[5]).margin(1e-6));  // planar: body z is world z
+  const int jR = mj_name2id(m, mjOBJ_JOINT, "wheel_R"), jL = mj_name2id(m, mjOBJ_JOINT, "wheel_L");
+  CHECK(me.wheel_rates[0] == d->qvel[m->jnt_dofadr[jR]]);
+  CHECK(me.wheel_rates[1] == d->qvel[m->jnt_dofadr[jL]]);
+  CHECK(plant.state()[wmr::state::kTheta] == me.pose[2]);
+  CHECK(plant.steps() == 1500);
+  CHECK(plant.time() == Approx(1.5));
+  CHECK(plant.substeps() == 5);
+}
+
+TEST_CASE("high friction, no disturbance: MuJoCo and the analytic plant (slip off) agree open loop within 1% over 5 s") {
+  MujocoPlant mj(high_friction());
+  wmr::SlippingSimulator<double> paper;  // Table 1, no slip, no disturbance
+  double worst = 0;
+  for (int k = 0; k < 5000; ++k) {
+    const ControlVector<double> tau = open_loop_torque(k * 1e-3);
+    mj.advance(tau);
+    paper.advance(tau);
+    const auto& a = paper.state();
+    const auto& b = mj.state();
+    const double travelled = std::hypot(a[0], a[1]);
+    if (travelled > 0.5) worst = std::max(worst, std::hypot(a[0] - b[0], a[1] - b[1]) / travelled);
+    CHECK(std::fabs(a[2] - b[2]) < 0.01);  // rad
+  }
+  INFO("worst position difference / distance " << worst);
+  CHECK(worst < 0.01);  // measured 0.50% (docs/MUJOCO.md)
+  CHECK(std::fabs(mj.state()[wmr::state::kGammaR]) < 0.01);  // m: the wheels hardly slip
+}
+
+TEST_CASE("the low-friction patch: a torque the floor carries spins the wheels only on the band") {
+  MujocoPlant::Config c;
+  c.world.floor_friction = 0.8;
+  c.world.patch_friction = 0.05;
+  c.world.patch_x0 = 1.0;
+  c.world.patch_x1 = 1.6;
+  MujocoPlant plant(c);
+  double before = 0, inside = 0;
+  while (plant.state()[0] < 1.5 && plant.time() < 10) {
+    plant.advance(ControlVector<double>(2, 2));
+    const double x = plant.state()[0];  // the wheels' x (the axle)
+    const double slip = std::max(std::fabs(plant.slip_rate()[0]), std::fabs(plant.slip_rate()[1]));
+    if (x < 0.95 && plant.time() > 0.05) before = std::max(before, slip);
+    if (x > 1.1) inside = std::max(inside, slip);
+  }
+  INFO("max slip speed before the band " << before << " m/s, on it " << inside << " m/s");
+  CHECK(plant.state()[0] >= 1.5);
+  CHECK(before < 0.05);  // measured 0.037 m/s: a jolt as the caster climbs the 1 mm band (0.0015 elsewhere)
+  CHECK(inside > 0.2);  // measured 0.73 m/s
+}
+
+TEST_CASE("copies are independent and deterministic, and the closed loop stores the plant") {
+  MujocoPlant a(high_friction());
+  for (int k = 0; k < 200; ++k) a.advance(open_loop_torque(k * 1e-3));
+  MujocoPlant b = a;  // mj_copyData
+  for (int k = 0; k < 300; ++k) {
+    a.advance(open_loop_torque(k * 1e-3));
+    b.advance(open_loop_torque(k * 1e-3));
+  }
+  CHECK(a.state() == b.state());
+  MujocoPlant moved = std::move(b);
+  CHECK(moved.state() == a.state());
+  a.reset();
+  CHECK(a.steps() == 0);
+  CHECK(a.state().isZero());
+
+  using Fl = wmr::FeedbackLinearization<double>;
+  const Fl fl(wmr::FeedbackLinearizationConfig<double>::from_robot(wmr::RobotParameters<double>::table1(), 0.5, 0.8));
+  const auto traj = wmr::Trajectory<double>::of(wmr::TrajectoryKind::Circle, {});
+  wmr::ClosedLoop<double, Fl, MujocoPlant> l1(MujocoPlant(high_friction()), fl, traj), l2 = l1;
+  for (int k = 0; k < 500; ++k) {
+    l1.step();
+    l2.step();
+  }
+  CHECK(l1.state() == l2.state());
+}
+
+TEST_CASE("a world that does not compile is refused with MuJoCo's message") {
+  MujocoPlant::Config c;
+  c.world.robot.m_G = -1;  // MuJoCo refuses a negative mass
+  CHECK_THROWS_AS(MujocoPlant(c), std::runtime_error);
+}
