@@ -32,7 +32,7 @@ namespace {
 
 /// wmr.run() refuses a run whose arrays would take more than this.
 constexpr double kMaxArrayBytes = 2.0 * 1024 * 1024 * 1024;  // 2 GiB
-constexpr int kColumns = 27;                                 // csv_columns()
+constexpr int kColumns = 30;                                 // csv_columns()
 
 [[noreturn]] void fail(const std::string& msg) { throw py::value_error(wmr::printable(msg)); }
 
@@ -118,7 +118,7 @@ template <class S>
 class ColumnSink final : public wmr::tools::RowSink {
  public:
   explicit ColumnSink(std::size_t rows) : cap_(rows) {
-    for (int i = 0; i < 26; ++i) {
+    for (int i = 0; i < kReal; ++i) {
       real_.emplace_back(static_cast<py::ssize_t>(rows));
       ptr_[i] = real_.back().mutable_data();
     }
@@ -127,6 +127,7 @@ class ColumnSink final : public wmr::tools::RowSink {
   }
   void row(const wmr::tools::RowValues<double>& r) override { put(r); }
   void row(const wmr::tools::RowValues<float>& r) override { put(r); }
+  void row(const wmr::tools::RowValues<double, false>& r) override { put(r); }
 
   /// The columns in csv_columns() order, cut to the rows written.
   py::dict columns() {
@@ -138,27 +139,31 @@ class ColumnSink final : public wmr::tools::RowSink {
     py::dict d;
     for (int i = 0; i < 24; ++i) d[names[i].c_str()] = real_[i];
     d[names[24].c_str()] = status_;
-    d[names[25].c_str()] = real_[24];
-    d[names[26].c_str()] = real_[25];
+    for (int i = 24; i < kReal; ++i) d[names[i + 1].c_str()] = real_[i];  // tau_*_wheel, slip_rate_*
     return d;
   }
 
  private:
-  template <class R>
-  void put(const wmr::tools::RowValues<R>& r) noexcept {
+  /// The CSV's real columns: 24 before status, the wheel torques and slip rates after it.
+  static constexpr int kReal = 29;
+
+  template <class R, bool kTrueF>
+  void put(const wmr::tools::RowValues<R, kTrueF>& r) noexcept {
     if constexpr (std::is_same_v<R, S>) {
       if (n_ >= cap_) return;  // cannot happen: cap_ counts every logged step
       for (int i = 0; i < 24; ++i) ptr_[i][n_] = r.v[i];
+      if (!kTrueF) ptr_[21][n_] = ptr_[22][n_] = std::numeric_limits<S>::quiet_NaN();  // f: n/a (empty in the CSV)
       status_ptr_[n_] = r.status;
       ptr_[24][n_] = r.wheel[0];
       ptr_[25][n_] = r.wheel[1];
+      for (int i = 0; i < 3; ++i) ptr_[26 + i][n_] = r.slip[i];
       ++n_;
     }
   }
 
   std::size_t cap_, n_ = 0;
   std::vector<py::array_t<S>> real_;
-  S* ptr_[26]{};
+  S* ptr_[kReal]{};
   py::array_t<std::int64_t> status_;
   std::int64_t* status_ptr_ = nullptr;
 };

@@ -15,6 +15,8 @@ class RowSink {
   /// One logged row (every log_every steps, from step 0), of a double or a float run.
   virtual void row(const RowValues<double>& r) = 0;
   virtual void row(const RowValues<float>& r) = 0;
+  /// A row of a plant where eq. (23) does not apply (f1, f2 n/a: MuJoCo's).
+  virtual void row(const RowValues<double, false>& r) = 0;
 };
 
 }  // namespace tools
