@@ -49,6 +49,9 @@ endif()
 
 # The compiled libraries go into a shared object: position-independent code.
 set_target_properties(wmr_io wmr_urdf wmr_tools PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(TARGET wmr_mujoco)
+  set_target_properties(wmr_mujoco PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # NO_EXTRAS: no LTO (minutes of link time on 2 cores for no gain here).
 pybind11_add_module(wmr_python MODULE NO_EXTRAS wmr_module.cpp)
