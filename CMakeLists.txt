@@ -1,31 +1,67 @@
 cmake_minimum_required(VERSION 3.25)
-project(wmr VERSION 0.1.0 DESCRIPTION "SRWNN adaptive sliding-mode control of a slipping wheeled mobile robot" LANGUAGES CXX)
+project(wmr VERSION 0.3.0 DESCRIPTION "SRWNN adaptive sliding-mode control of a slipping wheeled mobile robot" LANGUAGES CXX)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(WMR_BUILD_APPS "Build the compiled libraries wmr::io, wmr::urdf (needs urdfdom), wmr::tools and the apps wmr_sim, wmr_batch (need CLI11)" ON)
-option(WMR_BUILD_TESTS "Build the Catch2 test suite" ON)
+# What is built. The defaults build what `wmr_sim` needs and nothing else: the
+# tests (with the firmware cross build, fuzz replays, the -O0 copy of wmr_sim,
+# the -fno-exceptions check), the examples and the benchmarks are opt-in
+# (README, "Two commands": -DWMR_BUILD_TESTS=ON). Inside another project
+# (add_subdirectory) or when cross-compiling only the libraries are built: the
+# compiled ones (wmr::io, wmr::urdf, wmr::tools: urdfdom, CLI11, toml++) not
+# when cross-compiling, where only the header-only wmr::core is.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_CROSSCOMPILING)
+  set(_wmr_host_top ON)
+else()
+  set(_wmr_host_top OFF)
+endif()
+if(CMAKE_CROSSCOMPILING)
+  set(_wmr_libs_default OFF)
+else()
+  set(_wmr_libs_default ON)
+endif()
+option(WMR_BUILD_LIBRARIES "Build the compiled libraries wmr::io, wmr::urdf (needs urdfdom) and wmr::tools (needs CLI11, toml++)"
+       ${_wmr_libs_default})
+option(WMR_BUILD_APPS "Build the apps wmr_sim, wmr_batch (need WMR_BUILD_LIBRARIES)" ${_wmr_host_top})
+option(WMR_BUILD_TESTS "Build the Catch2 test suite (with the firmware cross build, fuzz replays, package tests)" OFF)
+# Empty (the default): follow WMR_BUILD_TESTS, also when a build tree made
+# without tests is reconfigured with -DWMR_BUILD_TESTS=ON.
+set(WMR_BUILD_EXAMPLES "" CACHE STRING "Build examples/ (run as ctest tests with WMR_BUILD_TESTS): ON, OFF, empty = as WMR_BUILD_TESTS")
+if("${WMR_BUILD_EXAMPLES}" STREQUAL "")
+  set(_wmr_examples ${WMR_BUILD_TESTS})
+else()
+  set(_wmr_examples ${WMR_BUILD_EXAMPLES})
+endif()
+option(WMR_INSTALL "Install rules, the CMake package, pkg-config files and CPack" ${PROJECT_IS_TOP_LEVEL})
+if(WMR_BUILD_APPS AND NOT WMR_BUILD_LIBRARIES)
+  message(FATAL_ERROR "WMR_BUILD_APPS needs WMR_BUILD_LIBRARIES=ON")
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-# Executables in build/bin, data in build/share/wmr: the same relative layout
+# Executables (apps, tests, examples) in build/bin, data in build/share/wmr: the same relative layout
 # as an install, so wmr_sim finds data/wmr.urdf from its own location.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# ---- the version: one project(VERSION), one generated header --------------
+# build/generated/wmr/version.hpp (installed as <wmr/version.hpp>):
+# WMR_VERSION_STRING, wmr::version(); the apps' --version prints it.
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/wmr/version.hpp @ONLY)
 
 # ---- wmr::core: the header-only core (Eigen only) -------------------------
 add_library(wmr_core INTERFACE)
 add_library(wmr::core ALIAS wmr_core)
 set_target_properties(wmr_core PROPERTIES EXPORT_NAME core)
 target_include_directories(wmr_core INTERFACE
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(wmr_core INTERFACE Eigen3::Eigen)
 target_compile_features(wmr_core INTERFACE cxx_std_17)
@@ -38,15 +74,14 @@ add_library(wmr_warnings INTERFACE)
 target_compile_options(wmr_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra -Wpedantic>)
 
-install(DIRECTORY include/wmr DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS wmr_core EXPORT wmrTargets)
-
-# ---- compiled parts: CSV output, URDF loading, the tools, the apps ----------
-# Only wmr::urdf links urdfdom, only wmr::tools (and the apps) CLI11.
-if(WMR_BUILD_APPS)
+# ---- compiled parts: CSV output, URDF loading, the tools --------------------
+# Only wmr::urdf links urdfdom, only wmr::tools (and the apps) CLI11 and toml++.
+if(WMR_BUILD_LIBRARIES)
   find_package(urdfdom REQUIRED)  # Debian's urdfdom config has no version file
   find_package(CLI11 REQUIRED)
   find_package(Threads REQUIRED)
+  # Scenario files (--config) are TOML, read with Debian's libtomlplusplus-dev.
+  find_package(tomlplusplus 3 REQUIRED)
 
   # wmr::io: number formatting, crash-safe output, temp-file cleanup on
   # signals, the CSV writer (POSIX only, no third-party dependency).
@@ -65,26 +100,29 @@ if(WMR_BUILD_APPS)
   set_target_properties(wmr_urdf PROPERTIES EXPORT_NAME urdf)
   target_include_directories(wmr_urdf PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(wmr_urdf PUBLIC wmr::core wmr::io PRIVATE urdfdom::urdfdom_model $<BUILD_INTERFACE:wmr_warnings>)
+  target_link_libraries(wmr_urdf PUBLIC wmr::core wmr::io PRIVATE urdfdom::urdfdom_model
+                                                                  $<BUILD_INTERFACE:wmr_warnings>)
 
-  # wmr::tools: the scenario runner, real-time pacing, batches, wmr_sim's
-  # command line (build tree only: its headers are the apps' own).
-  # Scenario files (--config) are TOML, read with Debian's libtomlplusplus-dev.
-  find_package(tomlplusplus 3 REQUIRED)
-  add_library(wmr_tools STATIC src/wmr/tools/scenario.cpp src/wmr/tools/realtime.cpp src/wmr/tools/batch.cpp src/wmr/tools/sim_cli.cpp
-                               src/wmr/tools/options.cpp src/wmr/tools/sensors.cpp src/wmr/tools/config_file.cpp src/wmr/tools/path_file.cpp src/wmr/tools/fit_robot.cpp)
+  # wmr::tools: the option table, scenario files and the scenario runner,
+  # simulated sensors, fit-robot, real-time pacing, batches, wmr_sim's command
+  # line. CLI11 is header-only and used inside the .cpp files only: a user of
+  # the installed library needs toml++ (a shared library), not CLI11.
+  add_library(wmr_tools STATIC src/wmr/tools/scenario.cpp src/wmr/tools/realtime.cpp src/wmr/tools/batch.cpp
+                               src/wmr/tools/sim_cli.cpp src/wmr/tools/options.cpp src/wmr/tools/sensors.cpp
+                               src/wmr/tools/config_file.cpp src/wmr/tools/path_file.cpp src/wmr/tools/fit_robot.cpp)
   add_library(wmr::tools ALIAS wmr_tools)
-  target_include_directories(wmr_tools PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
-  target_link_libraries(wmr_tools PUBLIC wmr::core wmr::io Threads::Threads PRIVATE CLI11::CLI11 tomlplusplus::tomlplusplus wmr_warnings)
+  set_target_properties(wmr_tools PROPERTIES EXPORT_NAME tools)
+  target_include_directories(wmr_tools PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(wmr_tools PUBLIC wmr::core wmr::io Threads::Threads
+                                  PRIVATE $<BUILD_INTERFACE:CLI11::CLI11> tomlplusplus::tomlplusplus
+                                          $<BUILD_INTERFACE:wmr_warnings>)
+else()
+  list(APPEND WMR_LEFT_OUT "wmr::io, wmr::urdf, wmr::tools (WMR_BUILD_LIBRARIES=OFF)")
+endif()
 
-  install(TARGETS wmr_io wmr_urdf EXPORT wmrTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(FILES src/wmr/io/error.hpp src/wmr/io/number_format.hpp src/wmr/io/atomic_output.hpp
-                src/wmr/io/cleanup.hpp src/wmr/io/csv_writer.hpp
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wmr/io)
-  # Only the API: preparse.hpp and interpret.hpp are the loader's insides.
-  install(FILES src/wmr/urdf/loader.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wmr/urdf)
-  set(WMR_INSTALLED_URDF ON)  # wmrConfig.cmake: find urdfdom for the static wmr::urdf
-
+# ---- the apps -----------------------------------------------------------------
+if(WMR_BUILD_APPS)
   configure_file(data/wmr.urdf ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/wmr/wmr.urdf COPYONLY)
 
   add_executable(wmr_sim apps/wmr_sim.cpp)
@@ -97,35 +135,19 @@ if(WMR_BUILD_APPS)
   # wmr_batch: grids or random samples of scenarios on all cores, shardable.
   add_executable(wmr_batch apps/wmr_batch.cpp)
   target_link_libraries(wmr_batch PRIVATE wmr::tools wmr::urdf CLI11::CLI11 wmr_warnings Threads::Threads)
-
-  install(TARGETS wmr_sim wmr_batch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  install(FILES data/wmr.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/wmr)
 else()
-  set(WMR_INSTALLED_URDF OFF)
-  list(APPEND WMR_LEFT_OUT "wmr::io, wmr::urdf, wmr::tools, wmr_sim, wmr_batch (WMR_BUILD_APPS=OFF)")
+  list(APPEND WMR_LEFT_OUT "the apps wmr_sim, wmr_batch (WMR_BUILD_APPS=OFF)")
 endif()
 
-# ---- package: find_package(wmr CONFIG REQUIRED) -> wmr::core, wmr::io, wmr::urdf
-set(WMR_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/wmr)
-install(EXPORT wmrTargets NAMESPACE wmr:: DESTINATION ${WMR_CMAKE_DIR})
-configure_package_config_file(cmake/wmrConfig.cmake.in ${PROJECT_BINARY_DIR}/wmrConfig.cmake
-  INSTALL_DESTINATION ${WMR_CMAKE_DIR})
-# The core alone is header-only and architecture independent; wmr::io and
-# wmr::urdf are compiled libraries, so their package is not.
-if(WMR_BUILD_APPS)
-  write_basic_package_version_file(${PROJECT_BINARY_DIR}/wmrConfigVersion.cmake COMPATIBILITY SameMinorVersion)
-else()
-  write_basic_package_version_file(${PROJECT_BINARY_DIR}/wmrConfigVersion.cmake
-    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+if(WMR_INSTALL)
+  include(cmake/install.cmake)
 endif()
-install(FILES ${PROJECT_BINARY_DIR}/wmrConfig.cmake ${PROJECT_BINARY_DIR}/wmrConfigVersion.cmake
-  DESTINATION ${WMR_CMAKE_DIR})
 
 if(WMR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 else()
-  list(APPEND WMR_LEFT_OUT "the tests (WMR_BUILD_TESTS=OFF)")
+  list(APPEND WMR_LEFT_OUT "the tests (WMR_BUILD_TESTS=OFF: the README's second command turns them on)")
 endif()
 
 option(WMR_BUILD_BENCHMARKS "Build the Google Benchmark app in bench/ (needs libbenchmark-dev, libboost-dev)" OFF)

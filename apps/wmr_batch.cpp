@@ -36,6 +36,7 @@
 #include "wmr/urdf/loader.hpp"
 #include "wmr/tools/scenario.hpp"
 #include "wmr/tools/sim_cli.hpp"
+#include "wmr/version.hpp"
 
 namespace {
 
@@ -125,33 +126,48 @@ int run_main(int argc, char** argv) {
   double progress = 2.0;
   bool dry_run = false, quiet = false, force = false;
 
-  app.add_option("-o,--out", out, "summary CSV file ('-' for stdout)")->capture_default_str();
-  app.add_option("--sample", sample, "draw N random scenarios instead of the grid")
-      ->transform(wmr::decimal<unsigned long long>())
+  // Readable metavars and every default (CLI11's own type names would be UINT:INT).
+  app.add_option("-o,--out", out, "summary CSV file ('-' for stdout)")->type_name("FILE")->capture_default_str();
+  app.add_option("--sample", sample, "draw N random scenarios instead of the grid (0: the grid)")
+      ->transform(wmr::decimal<unsigned long long>().description(""))
+      ->type_name("N")
       ->capture_default_str();
-  app.add_option("--sample-seed", sample_seed, "seed of the random sample")
-      ->transform(wmr::decimal<unsigned long long>())
+  app.add_option("--sample-seed", sample_seed, "seed of the random sample (0 to 2^64-1)")
+      ->transform(wmr::decimal<unsigned long long>().description(""))
+      ->type_name("SEED")
       ->capture_default_str();
-  app.add_option("--shard", shard_text, "run only the I-th of N disjoint slices, I/N")->capture_default_str();
-  app.add_option("--jobs", jobs, "worker threads (default: the machine's hardware threads)")
-      ->transform(wmr::decimal<unsigned>())
+  app.add_option("--shard", shard_text, "run only the I-th of N disjoint slices (1 <= I <= N)")
+      ->type_name("I/N")
+      ->capture_default_str();
+  app.add_option("--jobs", jobs, "worker threads, 1 to 1024 (default: the machine's hardware threads)")
+      ->transform(wmr::decimal<unsigned>().description(""))
+      ->type_name("N")
       ->capture_default_str();
   app.add_option("--header", header, "header line: auto (unless a shard other than 1), always, never")
-      ->check(CLI::IsMember({"auto", "always", "never"}))
+      ->check(CLI::IsMember({"auto", "always", "never"}).description(""))
+      ->type_name("auto|always|never")
       ->capture_default_str();
-  app.add_option("--tag", tag, "text written in the 'tag' column of every row");
-  app.add_option("--trace-dir", trace_dir, "also write each scenario's wmr_sim CSV to DIR/scenario_<index>.csv");
-  app.add_option("--log-every", log_every, "trace CSV: one row every N control steps")
-      ->transform(wmr::decimal<long long>())
+  app.add_option("--tag", tag, "text written in the 'tag' column of every row (default: empty)")->type_name("TEXT");
+  app.add_option("--trace-dir", trace_dir,
+                 "also write each scenario's wmr_sim CSV to DIR/scenario_<index>.csv (default: no traces)")
+      ->type_name("DIR");
+  app.add_option("--log-every", log_every, "trace CSV: one row every N control steps (N >= 1)")
+      ->transform(wmr::decimal<long long>().description(""))
+      ->type_name("N")
       ->capture_default_str();
-  app.add_option("--robot", robot, "robot URDF (default: the built-in Table 1 parameters)");
+  app.add_option("--robot", robot, "robot URDF (default: the built-in Table 1 parameters)")->type_name("URDF");
   std::string wheel_radius_text;
-  app.add_option("--wheel-radius", wheel_radius_text, wmr::options::help_text(*wmr::options::find("wheel-radius")))
-      ->type_name("R");
-  app.add_option("--progress", progress, "seconds between progress lines on stderr (0: none)")->capture_default_str();
+  const wmr::options::Option& wheel_radius_row = *wmr::options::find("wheel-radius");
+  app.add_option("--wheel-radius", wheel_radius_text, wmr::options::help_text(wheel_radius_row))
+      ->type_name(wheel_radius_row.metavar)
+      ->default_str(wmr::options::default_text(wheel_radius_row));
+  app.add_option("--progress", progress, "seconds between progress lines on stderr (s, >= 0; 0: none)")
+      ->type_name("SECONDS")
+      ->capture_default_str();
   app.add_flag("--dry-run", dry_run, "print how many scenarios the plan and the shard have, run nothing");
   app.add_flag("-q,--quiet", quiet, "no progress and no summary line");
   app.add_flag("--force", force, "replace an existing summary file even if it is write-protected");
+  app.set_version_flag("--version", std::string("wmr_batch ") + WMR_VERSION_STRING, "print the version and exit");
 
   if (const std::string r = wmr::repeated_flag(argc, argv); !r.empty())
     return fail(r + " is given more than once (one list per option; see wmr_batch --help)");
@@ -160,6 +176,8 @@ int run_main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     return fail(std::string(e.what()) + " (see wmr_batch --help)");

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh libbenchmark-dev libboost-dev
-cmake -S . -B build -DWMR_BUILD_BENCHMARKS=ON
+cmake -S . -B build -DWMR_BUILD_TESTS=ON -DWMR_BUILD_BENCHMARKS=ON
 cmake --build build -j2
 ctest --test-dir build -R '^bench: ' --output-on-failure
 build/bin/wmr_bench --benchmark_filter='BM_Rk4_Ours/|BM_Rk4_Odeint/|BM_ClosedLoop_Asmc1/' --benchmark_min_time=0.05

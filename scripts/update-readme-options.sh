@@ -4,6 +4,7 @@
 # test "README: its option table is the option table" checks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+cmake -S . -B build -DWMR_BUILD_TESTS=ON >/dev/null
 cmake --build build --target test_options >/dev/null
 WMR_WRITE_README=1 build/bin/test_options "README*" >/dev/null
 echo "README.md: option table rewritten"

@@ -97,6 +97,6 @@ if(WMR_BUILD_APPS)
 endif()
 
 # Test groups kept in their own files (one owner each).
-foreach(group embedded batch reliability)
+foreach(group embedded batch reliability package)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${group}.cmake OPTIONAL)
 endforeach()

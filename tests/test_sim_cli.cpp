@@ -10,6 +10,7 @@
 #include "test_files.hpp"
 #include "wmr/tools/options.hpp"
 #include "wmr/tools/sim_cli.hpp"
+#include "wmr/version.hpp"
 
 using namespace wmr;
 
@@ -178,6 +179,13 @@ TEST_CASE("sim cli: --help lists every option with its default") {
   CHECK(p.r.help.find("one of 1, 2, 4, 8, 16") != std::string::npos);
   CHECK(p.r.help.find("--config") != std::string::npos);
   CHECK(p.r.help.find("--write-config") != std::string::npos);
+}
+
+TEST_CASE("sim cli: --version prints the project's version") {
+  const Parsed p = parse({"--version"});
+  REQUIRE(p.r.action == SimCliAction::PrintHelp);
+  CHECK(p.r.help == std::string("wmr_sim ") + wmr::version() + "\n");
+  CHECK(std::string(wmr::version()) == WMR_VERSION_STRING);
 }
 
 TEST_CASE("sim cli: a scenario file sets options, the command line wins, errors name file, line and key") {

@@ -12,6 +12,7 @@
 
 #include "wmr/tools/config_file.hpp"
 #include "wmr/tools/options.hpp"
+#include "wmr/version.hpp"
 
 namespace wmr {
 namespace {
@@ -57,6 +58,7 @@ SimCliResult parse(int argc, const char* const* argv, Scenario& s, SimCliOptions
                  "write the complete effective scenario (every option, defaults included) to this TOML file; "
                  "--config FILE then reproduces the run byte for byte")
       ->type_name("FILE");
+  app.set_version_flag("--version", std::string("wmr_sim ") + WMR_VERSION_STRING, "print the version and exit");
   app.add_flag("--dry-run", o.dry_run, "check the scenario and load the robot (and write --write-config), do not run");
   app.add_flag("--force", o.force, "replace an existing output file even if it is write-protected");
   app.add_flag("--realtime", o.realtime,
@@ -76,6 +78,11 @@ SimCliResult parse(int argc, const char* const* argv, Scenario& s, SimCliOptions
     SimCliResult h;
     h.action = SimCliAction::PrintHelp;
     h.help = app.help("", CLI::AppFormatMode::All);
+    return h;
+  } catch (const CLI::CallForVersion& v) {
+    SimCliResult h;
+    h.action = SimCliAction::PrintHelp;
+    h.help = std::string(v.what()) + "\n";
     return h;
   } catch (const CLI::ParseError& e) {
     return fail(std::string(e.what()) + " (see wmr_sim --help)");

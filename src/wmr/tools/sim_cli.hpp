@@ -42,7 +42,7 @@ struct SimCliOptions {
 
 enum class SimCliAction {
   Run,        ///< the scenario and options are filled; s.robot is still the default
-  PrintHelp,  ///< print `help` to stdout, exit 0
+  PrintHelp,  ///< print `help` (the --help text, or --version's line) to stdout, exit 0
   Fail,       ///< `error` is the one-line error (without the "wmr_sim: error: " prefix), exit 2
 };
 
