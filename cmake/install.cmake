@@ -91,7 +91,8 @@ set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://example.invalid/wmr-asmc")
 if(WMR_BUILD_LIBRARIES)
   # -dev packages: the headers and CMake configs a user of the static libraries
   # needs (they bring the shared libraries the apps run with).
-  set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4), liburdfdom-dev, libtomlplusplus-dev (>= 3), pkg-config")
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS
+      "libeigen3-dev (>= 3.4), liburdfdom-dev, libtinyxml-dev, libtomlplusplus-dev (>= 3), pkg-config")
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS OFF)
 else()
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4)")

@@ -90,10 +90,6 @@ if(WMR_BUILD_APPS)
            COMMAND ${expect} "mesh_wheels.urdf: .*mesh has no radius.*give --wheel-radius" --
                    $<TARGET_FILE:wmr_sim> --duration 0.1 -o @OUT@ --robot ${urdf_dir}/xacro_shaped/mesh_wheels.urdf)
 
-  # An outside project finds the installed package and links wmr::core.
-  add_test(NAME "package: find_package(wmr) from an installed tree"
-           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 endif()
 
 # Test groups kept in their own files (one owner each).

@@ -10,3 +10,22 @@ add_test(NAME "wmr_sim, wmr_batch: --version, --help without CLI11 type names an
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/version_help.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>
                  ${PROJECT_VERSION})
 
+if(NOT WMR_INSTALL)
+  return()
+endif()
+set(_pkg_routes
+  "install|find_package(wmr CONFIG COMPONENTS core urdf tools) from an installed tree"
+  "pkgconfig|g++ with pkg-config --cflags --libs wmr, wmr-urdf, wmr-tools from an installed tree"
+  "subdirectory|add_subdirectory(wmr) builds only the libraries and links them"
+  "cross|add_subdirectory(wmr) with the arm-none-eabi toolchain builds a core-only consumer"
+  "deb|cpack -G DEB, dpkg-deb -x into a temporary root, a consumer and the apps from it")
+foreach(r IN LISTS _pkg_routes)
+  string(REPLACE "|" ";" r "${r}")
+  list(GET r 0 route)
+  list(GET r 1 what)
+  add_test(NAME "package: ${what}"
+           COMMAND ${CMAKE_COMMAND} -DROUTE=${route} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package/${route} -DVERSION=${PROJECT_VERSION}
+                   -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  set_tests_properties("package: ${what}" PROPERTIES LABELS package TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SKIP: ")
+endforeach()

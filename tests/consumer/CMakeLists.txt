@@ -1,11 +1,41 @@
-# A tiny outside project that uses an installed wmr-asmc, as firmware would
-# (wmr::core), and as a tool would (wmr::io, wmr::urdf), when installed.
+# A tiny outside project that uses wmr-asmc as its users do (tests/package.cmake
+# drives it, one ctest test per route):
+#   WMR_CONSUMER_MODE=package       find_package(wmr 0.3 CONFIG COMPONENTS ${WMR_CONSUMER_COMPONENTS})
+#                                   (an installed tree, or the unpacked .deb, on CMAKE_PREFIX_PATH)
+#   WMR_CONSUMER_MODE=subdirectory  add_subdirectory(${WMR_SOURCE_DIR}): the libraries only, no apps or tests
+# Targets: fw (wmr::core; a static library when cross-compiling: no board to
+# link for), tool (wmr::urdf + wmr::io), tools (wmr::tools).
 cmake_minimum_required(VERSION 3.25)
 project(wmr_consumer LANGUAGES CXX)
-find_package(wmr 0.1 CONFIG REQUIRED)
-add_executable(fw main.cpp)
+set(WMR_CONSUMER_MODE package CACHE STRING "package or subdirectory")
+set(WMR_CONSUMER_COMPONENTS "core;urdf;tools" CACHE STRING "components the consumer uses")
+
+if(WMR_CONSUMER_MODE STREQUAL "subdirectory")
+  add_subdirectory(${WMR_SOURCE_DIR} wmr)
+  # Inside another project wmr builds its libraries and nothing else.
+  foreach(t wmr_sim wmr_batch test_asmc wmr_fw_host example_02_closed_loop)
+    if(TARGET ${t})
+      message(FATAL_ERROR "add_subdirectory(wmr) made the target ${t}: apps, tests and examples must be off")
+    endif()
+  endforeach()
+  if(CMAKE_CROSSCOMPILING AND TARGET wmr::urdf)
+    message(FATAL_ERROR "cross-compiling: wmr must not build its host libraries (wmr::urdf needs urdfdom)")
+  endif()
+else()
+  find_package(wmr 0.3 CONFIG REQUIRED COMPONENTS ${WMR_CONSUMER_COMPONENTS})
+endif()
+
+if(CMAKE_CROSSCOMPILING)
+  add_library(fw STATIC step.cpp)
+else()
+  add_executable(fw main.cpp)
+endif()
 target_link_libraries(fw PRIVATE wmr::core)
-if(TARGET wmr::io AND TARGET wmr::urdf)
+if("urdf" IN_LIST WMR_CONSUMER_COMPONENTS)
   add_executable(tool tool.cpp)
-  target_link_libraries(tool PRIVATE wmr::io wmr::urdf)
+  target_link_libraries(tool PRIVATE wmr::urdf wmr::io)
+endif()
+if("tools" IN_LIST WMR_CONSUMER_COMPONENTS)
+  add_executable(tools tools.cpp)
+  target_link_libraries(tools PRIVATE wmr::tools)
 endif()

@@ -1,0 +1,16 @@
+// Runs two seconds of a scenario through an installed wmr::tools (the runner
+// wmr_sim uses), without a CSV: the compiled tools link from outside.
+#include <cmath>
+#include <cstdio>
+
+#include <wmr/tools/scenario.hpp>
+
+int main() {
+  wmr::Scenario s;  // the paper's settings, Table 1's robot
+  s.duration = 2.0;
+  s.trajectory = wmr::TrajectoryKind::Line;
+  const wmr::ScenarioResult r = wmr::run_scenario(s, nullptr);
+  std::printf("tools: %s %s, %lld steps, RMS |e| %g m\n", wmr::to_string(s.trajectory), wmr::to_string(s.controller),
+              static_cast<long long>(r.steps), r.metrics.rms_error);
+  return (r.steps == 2000 && std::isfinite(r.metrics.rms_error)) ? 0 : 1;
+}
