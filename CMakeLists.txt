@@ -150,6 +150,12 @@ else()
   list(APPEND WMR_LEFT_OUT "the tests (WMR_BUILD_TESTS=OFF: the README's second command turns them on)")
 endif()
 
+if(_wmr_examples)
+  add_subdirectory(examples)
+else()
+  list(APPEND WMR_LEFT_OUT "the examples (WMR_BUILD_EXAMPLES=OFF)")
+endif()
+
 option(WMR_BUILD_BENCHMARKS "Build the Google Benchmark app in bench/ (needs libbenchmark-dev, libboost-dev)" OFF)
 if(WMR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
