@@ -4,6 +4,8 @@
 # test "README: its option table is the option table" checks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake --build "${WMR_BUILD_DIR:-build}" --target test_options >/dev/null
-WMR_WRITE_README=1 "${WMR_BUILD_DIR:-build}"/bin/test_options "README*" >/dev/null
+b=${WMR_BUILD_DIR:-build}
+cmake -S . -B "$b" -DWMR_BUILD_TESTS=ON >/dev/null
+cmake --build "$b" --target test_options >/dev/null
+WMR_WRITE_README=1 "$b"/bin/test_options "README*" >/dev/null
 echo "README.md: option table rewritten"
