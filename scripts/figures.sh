@@ -4,8 +4,10 @@
 # between <!-- results:begin --> and <!-- results:end -->.
 #
 # It installs what it needs (Debian's python3-matplotlib and python3-numpy, for
-# /usr/bin/python3), builds wmr_sim and wmr_batch (Release), runs the wmr_sim
-# traces and the wmr_batch sweeps, then plots and writes the tables.
+# /usr/bin/python3, and libmujoco-dev libqhull-dev for the MuJoCo plant),
+# builds wmr_sim and wmr_batch (Release, with MuJoCo: it fails if MuJoCo is
+# not found), runs the wmr_sim traces and the wmr_batch sweeps (the MuJoCo
+# grid among them), then plots and writes the tables.
 # A few minutes on 2 cores (most of it the build).
 #
 # Environment: WMR_BUILD_DIR (default build-repro), WMR_JOBS (threads for the
@@ -29,12 +31,19 @@ grep -q '<!-- results:begin -->' "$readme" && grep -q '<!-- results:end -->' "$r
   die "$readme lacks the markers <!-- results:begin --> and <!-- results:end --> between which the results go"
 
 # 1. Packages (skips those present).
-"$root/scripts/install-deps.sh" python3-matplotlib python3-numpy
+"$root/scripts/install-deps.sh" python3-matplotlib python3-numpy libmujoco-dev libqhull-dev
 "$py" -c 'import matplotlib, numpy' || die "$py cannot import matplotlib and numpy"
 
 # 2. Build.
 say "building wmr_sim and wmr_batch in $build"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
+# WMR_WITH_MUJOCO=ON: the MuJoCo results are part of the evidence, so a build
+# without MuJoCo is an error here (not a silent skip).
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DWMR_WITH_MUJOCO=ON > "$build.configure.log" 2>&1 || {
+  cat "$build.configure.log" >&2
+  die "configuring with -DWMR_WITH_MUJOCO=ON failed: MuJoCo (libmujoco-dev, with libqhull-dev) is not found, and the MuJoCo results need it"
+}
+grep -q 'not building wmr::mujoco' "$build.configure.log" && die "the build leaves out wmr::mujoco (see $build.configure.log): the MuJoCo results need it"
+rm -f "$build.configure.log"
 cmake --build "$build" -j"$jobs" --target wmr_sim wmr_batch > /dev/null
 sim=$build/bin/wmr_sim
 batch=$build/bin/wmr_batch
@@ -145,6 +154,47 @@ for robot in "${gallery[@]}"; do
     done
   done
 done
+
+# MuJoCo (--plant mujoco): the slip comes from friction. Two floors: mu 0.8
+# with the default low-friction band (mu 0.15 across the path, per
+# trajectory, docs/MUJOCO.md) and mu 3 with no band (--patch-x 0 0: X0 = X1),
+# the high-friction reference. Three paths. The ASMC with the paper's
+# settings (no torque limit, and --tau-max 6) and the improved settings with
+# --tau-max 6 instead of 20 (20 N m is more than the floor carries at mu 0.8,
+# about 5.6 N m per wheel; one circle run with 20 shows what happens); every
+# baseline with --tau-max 6. 43 scenarios of 40 s (diverged ones stop early);
+# traces every 10 ms for the slip speeds and the figures.
+say "MuJoCo grid"
+mjtraj=(--plant mujoco --traj line,circle,figure8)
+floors=("mu08:--floor-friction 0.8 --patch-friction 0.15 --patch-x inf"
+        "mu3:--floor-friction 3 --patch-x 0/0")
+improved_except tau-max
+for floor in "${floors[@]}"; do
+  IFS=: read -r fname fopts <<< "$floor"
+  read -r -a fopts <<< "$fopts"
+  for part in paper:"--controller asmc --tau-max inf,6" \
+              improved:"--controller asmc --tau-max 6" \
+              baselines:"--controller fl,fl-i,backstepping,smc --tau-max 6"; do
+    IFS=: read -r pname popts <<< "$part"
+    read -r -a popts <<< "$popts"
+    extra=()
+    [ "$pname" = improved ] && extra=("${improved[@]}")
+    name=mujoco_${fname}_${pname}
+    mkdir -p "traces/$name"
+    run_batch "$name" "${mjtraj[@]}" "${fopts[@]}" "${popts[@]}" "${extra[@]}" \
+      --trace-dir "traces/$name" --log-every 10
+  done
+done
+mkdir -p traces/mujoco_mu08_improved_tau20
+run_batch mujoco_mu08_improved_tau20 --plant mujoco --traj circle --floor-friction 0.8 --patch-friction 0.15 \
+  --patch-x inf "${improved_batch[@]}" --trace-dir traces/mujoco_mu08_improved_tau20 --log-every 10
+# One wmr_sim trace at every control period (the slip speeds' spikes are brief):
+# the improved ASMC on the circle, mu 0.8 with the band.
+say "wmr_sim MuJoCo trace"
+"$sim" --plant mujoco --traj circle --floor-friction 0.8 --patch-friction 0.15 --controller asmc \
+  --gain-k "$K" --lambda "$LAMBDA" --gamma "$GAMMA" --sigma "$SIGMA" --input-scale $INPUT_SCALE --tau-max 6 \
+  --log-every 1 -o traces/mujoco_circle_improved6_asmc.csv 2>> sim.log
+echo "MUJOCO_TAU_MAX=6" >> settings.txt
 
 # 5. Figures, tables, docs/RESULTS.md and the README section.
 say "plotting"

@@ -478,6 +478,297 @@ def fig_gallery(robots, gtr, figdir):
     return save(fig, figdir, "gallery_paths.png")
 
 
+# ----------------------------------------------------------------- MuJoCo --
+# The runs of figures.sh's MuJoCo grid: batches mujoco_<floor>_<part>.csv with
+# their traces (every 10 ms) in traces/<batch>/, and one wmr_sim trace at every
+# control period (traces/mujoco_circle_improved6_asmc.csv).
+MJ_FLOORS = [("mu08", "μ 0.8, band μ 0.15"), ("mu3", "μ 3, no band")]
+MJ_TRAJ = [("line", "line"), ("circle", "circle"), ("figure8", "figure-eight")]
+# (key, label, batch part, controller, tau_max in the summary)
+MJ_VARIANTS = [
+    ("asmc_paper", "ASMC, paper settings (no limit)", "paper", "asmc", "inf"),
+    ("asmc_paper6", "ASMC, paper settings, τ_max 6", "paper", "asmc", "6"),
+    ("asmc_improved6", "ASMC, improved settings, τ_max 6", "improved", "asmc", "6"),
+    ("fl", "fl (the paper's baseline), τ_max 6", "baselines", "fl", "6"),
+    ("fl-i", "fl-i, τ_max 6", "baselines", "fl-i", "6"),
+    ("backstepping", "backstepping, τ_max 6", "baselines", "backstepping", "6"),
+    ("smc", "smc, τ_max 6", "baselines", "smc", "6"),
+]
+MJ_COLORS = {"asmc_paper6": "tab:blue", "asmc_improved6": "tab:green", "fl": "tab:orange", "fl-i": "tab:red",
+             "backstepping": "tab:purple", "smc": "tab:brown"}
+
+
+def mj_band(trace):
+    """The default low-friction band, as scenario.cpp's patch_band computes it:
+    the target's x at t = 10 s and 12 s, sorted, widened to at least 0.2 m."""
+    t = trace["t"]
+    xa = float(trace["x_D"][int(np.argmin(np.abs(t - 10.0)))])
+    xb = float(trace["x_D"][int(np.argmin(np.abs(t - 12.0)))])
+    x0, x1 = min(xa, xb), max(xa, xb)
+    if x1 - x0 < 0.2:
+        mid = 0.5 * (x0 + x1)
+        x0, x1 = mid - 0.1, mid + 0.1
+    return x0, x1
+
+
+def mj_on_band(trace, band):
+    """The time intervals in which the axle midpoint M is over the band."""
+    on = (trace["x_M"] >= band[0]) & (trace["x_M"] <= band[1])
+    t = trace["t"]
+    out, start = [], None
+    for i, v in enumerate(on):
+        if v and start is None:
+            start = t[i]
+        if not v and start is not None:
+            out.append((start, t[i]))
+            start = None
+    if start is not None:
+        out.append((start, t[-1]))
+    return out
+
+
+def mj_shade_intervals(ax, intervals, label):
+    for i, (a, b) in enumerate(intervals):
+        ax.axvspan(a, b, color="0.8", alpha=0.6, lw=0, label=label if i == 0 else None)
+
+
+def mj_slip_peaks(trace):
+    """Peak |slip speed| after the first second: longitudinal (either wheel) and lateral (m/s)."""
+    m = trace["t"] >= 1.0
+    if not m.any():
+        return float("nan"), float("nan")
+    lon = np.nanmax(np.maximum(np.abs(trace["slip_rate_R"][m]), np.abs(trace["slip_rate_L"][m])))
+    return float(lon), float(np.nanmax(np.abs(trace["slip_rate_lat"][m])))
+
+
+def mj_load(D):
+    """{(floor, traj, variant): {"row", "trace" (or None), "slip_lon", "slip_lat"}}, the τ_max 20 run, the band."""
+    out = {}
+    batches = {}
+    for floor, _ in MJ_FLOORS:
+        for part in ("paper", "improved", "baselines"):
+            name = "mujoco_%s_%s" % (floor, part)
+            batches[(floor, part)] = (name, read_rows(os.path.join(D, name + ".csv")))
+
+    def load(name, r):
+        path = os.path.join(D, "traces", name, "scenario_%06d.csv" % int(r["index"]))
+        tr = read_trace(path) if os.path.exists(path) and os.path.getsize(path) > 0 else None
+        lon, lat = mj_slip_peaks(tr) if tr is not None and len(tr["t"]) > 1 else (float("nan"), float("nan"))
+        return {"row": r, "trace": tr, "slip_lon": lon, "slip_lat": lat}
+
+    for floor, _ in MJ_FLOORS:
+        for ex, _ in MJ_TRAJ:
+            for key, _, part, ctrl, tau in MJ_VARIANTS:
+                name, rows = batches[(floor, part)]
+                rs = [r for r in pick(rows, traj=ex, controller=ctrl) if float(r["tau_max"]) == float(tau)]
+                if len(rs) != 1:
+                    die("%s: %d rows for %s %s tau_max %s, expected 1" % (name, len(rs), ex, ctrl, tau))
+                out[(floor, ex, key)] = load(name, rs[0])
+    t20 = load("mujoco_mu08_improved_tau20", one(read_rows(os.path.join(D, "mujoco_mu08_improved_tau20.csv")),
+                                                    traj="circle"))
+    bands = {}
+    for ex, _ in MJ_TRAJ:
+        tr = next((out[(f, ex, k)]["trace"] for f, _ in MJ_FLOORS for k, *_ in MJ_VARIANTS
+                   if out[(f, ex, k)]["trace"] is not None and out[(f, ex, k)]["trace"]["t"][-1] >= 12.0), None)
+        if tr is None:
+            die("no MuJoCo trace of the %s reaches t = 12 s (the band's default needs the target at 10 s and 12 s)" % ex)
+        bands[ex] = mj_band(tr)
+    return out, t20, bands
+
+
+def mj_short_outcome(r):
+    if r["status"] == "diverged":
+        return "diverged at %.1f s" % r["diverged_at#"]
+    return r["status"]
+
+
+def mj_rank(d):
+    """Order for 'better': ok before lost before diverged, then the steady error."""
+    r = d["row"]
+    s = r["steady_error#"]
+    return ({"ok": 0, "lost": 1}.get(r["status"], 2), s if s == s else float("inf"))
+
+
+def fig_mujoco_paths(M, bands, figdir):
+    fig, axs = plt.subplots(1, 2, figsize=(12, 5.6))
+    keys = ["asmc_paper6", "asmc_improved6", "fl-i", "backstepping"]
+    for ax, (floor, ftitle) in zip(axs, MJ_FLOORS):
+        ref = M[(floor, "circle", "asmc_improved6")]["trace"]
+        if floor == "mu08":
+            ax.axvspan(bands["circle"][0], bands["circle"][1], color="0.8", alpha=0.6, lw=0,
+                       label="band μ 0.15, x in [%.2f, %.2f] m" % bands["circle"])
+        ax.plot(ref["x_D"], ref["y_D"], "--", color=COLORS["D"], lw=1.4, label="target D")
+        for k in keys:
+            d = M[(floor, "circle", k)]
+            if d["trace"] is None:
+                continue
+            label = next(l for kk, l, *_ in MJ_VARIANTS if kk == k)
+            ax.plot(d["trace"]["x_P"], d["trace"]["y_P"], color=MJ_COLORS[k], lw=1.1,
+                    label="P, %s: %s mm" % (label, mm(d["row"]["steady_error#"])))
+        ax.plot(ref["x_P"][0], ref["y_P"][0], "s", color="0.3", ms=5, label="P at t = 0")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_title("MuJoCo, circle, floor %s (40 s; steady error in the legend)" % ftitle)
+        ax.legend(loc="lower left", fontsize=7)
+    fig.tight_layout()
+    return save(fig, figdir, "mujoco_paths.png")
+
+
+def fig_mujoco_errors(M, bands, figdir):
+    fig, axs = plt.subplots(3, 1, figsize=(10, 9), sharex=True)
+    keys = ["asmc_paper6", "asmc_improved6", "fl", "fl-i", "backstepping", "smc"]
+    for ax, (ex, title) in zip(axs, MJ_TRAJ):
+        ref = M[("mu08", ex, "asmc_improved6")]["trace"]
+        if ref is not None:
+            mj_shade_intervals(ax, mj_on_band(ref, bands[ex]), "M over the band (improved ASMC's run)")
+        for k in keys:
+            d = M[("mu08", ex, k)]
+            if d["trace"] is None:
+                continue
+            label = next(l for kk, l, *_ in MJ_VARIANTS if kk == k)
+            t = d["trace"]
+            ax.semilogy(t["t"], np.maximum(np.hypot(t["e1"], t["e2"]), 1e-6), color=MJ_COLORS[k], lw=1.0, label=label)
+        ax.set_ylabel("|e| (m)")
+        ax.set_title("MuJoCo, %s, floor μ 0.8 with the band μ 0.15 at x in [%.2f, %.2f] m" % ((title,) + bands[ex]))
+    axs[0].legend(loc="upper right", fontsize=7.5, ncol=2)
+    axs[-1].set_xlabel("time t (s)")
+    fig.tight_layout()
+    return save(fig, figdir, "mujoco_errors.png")
+
+
+def fig_mujoco_slip(tr, band, figdir):
+    fig, axs = plt.subplots(2, 1, figsize=(10, 6.4), sharex=True)
+    on = mj_on_band(tr, band)
+    m = tr["t"] >= 1.0
+    for ax in axs:
+        mj_shade_intervals(ax, on, "M over the band (x in [%.2f, %.2f] m)" % band)
+        for key, label in (("slip_rate_R", "slip_rate_R (right wheel, longitudinal)"),
+                           ("slip_rate_L", "slip_rate_L (left wheel, longitudinal)"),
+                           ("slip_rate_lat", "slip_rate_lat (lateral)")):
+            ax.plot(tr["t"], tr[key], lw=0.9, label=label)
+        ax.set_ylabel("slip speed (m/s)")
+    lim = 1.15 * max(np.nanmax(np.abs(tr[k][m])) for k in ("slip_rate_R", "slip_rate_L", "slip_rate_lat"))
+    axs[1].set_ylim(-lim, lim)
+    axs[1].set_xlim(0, tr["t"][-1])
+    axs[0].set_title("MuJoCo, circle, floor μ 0.8 with the band μ 0.15: the measured slip speeds "
+                     "(improved ASMC, τ_max 6; every 1 ms)")
+    axs[1].set_title("the same, y range of t ≥ 1 s")
+    axs[0].legend(loc="upper right", fontsize=7.5)
+    axs[1].set_xlabel("time t (s)")
+    fig.tight_layout()
+    return save(fig, figdir, "mujoco_slip.png")
+
+
+def mujoco_section(D, figdir, figs):
+    """The MuJoCo figures, and (README lines, RESULTS.md lines)."""
+    M, t20, bands = mj_load(D)
+    sim = read_trace(os.path.join(D, "traces", "mujoco_circle_improved6_asmc.csv"))
+    # Cross-check: the wmr_sim trace (1 kHz) and the batch row are the same run.
+    row = M[("mu08", "circle", "asmc_improved6")]["row"]
+    duration = float(row["duration"])
+    _, e5 = tail_means(sim, 5.0, duration)
+    sim_rel = abs(e5 - row["steady_error#"]) / row["steady_error#"]
+    if sim_rel > 0.05:
+        die("MuJoCo circle improved ASMC: mean |e| over the last 5 s is %.6g in the wmr_sim trace but %.6g in the "
+            "wmr_batch row" % (e5, row["steady_error#"]))
+    sim_lon, sim_lat = mj_slip_peaks(sim)
+    on = mj_on_band(sim, bands["circle"])
+    figs["mujoco_paths"] = fig_mujoco_paths(M, bands, figdir)
+    figs["mujoco_errors"] = fig_mujoco_errors(M, bands, figdir)
+    figs["mujoco_slip"] = fig_mujoco_slip(sim, bands["circle"], figdir)
+
+    def cell(d):
+        r = d["row"]
+        return "%s / %s / %s (%s), %s" % (mm(r["steady_error#"]), g3(r["max_torque_after#"]),
+                                          g3(d["slip_lon"]), g3(d["slip_lat"]), mj_short_outcome(r))
+
+    rows = []
+    for floor, ftitle in MJ_FLOORS:
+        for key, label, *_ in MJ_VARIANTS:
+            rows.append([ftitle, label] + [cell(M[(floor, ex, key)]) for ex, _ in MJ_TRAJ])
+    tab = table(["floor", "controller"] +
+                ["%s: steady error (mm) / max \\|τ\\| after 1 s (N m) / peak slip speed after 1 s, longitudinal "
+                 "(lateral) (m/s), outcome" % t for _, t in MJ_TRAJ], rows)
+
+    # The verdict, per (floor, path) case: 6 cases.
+    cases = [(f, ex) for f, _ in MJ_FLOORS for ex, _ in MJ_TRAJ]
+    n = len(cases)
+
+    def best_asmc(c):
+        return min((M[c + (k,)] for k in ("asmc_paper6", "asmc_improved6")), key=mj_rank)
+
+    def beats(a, b):
+        return mj_rank(a) < mj_rank(b)
+
+    def rng(key_or_fn):
+        v = [(key_or_fn(c) if callable(key_or_fn) else M[c + (key_or_fn,)])["row"]["steady_error#"] for c in cases]
+        v = finite(v)
+        return "%s-%s" % (mm(min(v)), mm(max(v))) if v else "n/a"
+
+    def n_ok(key):
+        return sum(M[c + (key,)]["row"]["status"] == "ok" for c in cases)
+
+    paper6_vs_fl = sum(beats(M[c + ("asmc_paper6",)], M[c + ("fl",)]) for c in cases)
+    best_vs_fl = sum(beats(best_asmc(c), M[c + ("fl",)]) for c in cases)
+    best_vs_fli = sum(beats(best_asmc(c), M[c + ("fl-i",)]) for c in cases)
+    best_vs_bs = sum(beats(best_asmc(c), M[c + ("backstepping",)]) for c in cases)
+    div_nolimit = sum(M[c + ("asmc_paper",)]["row"]["status"] == "diverged" for c in cases)
+    holds = ("holds" if paper6_vs_fl == n else "does not hold" if paper6_vs_fl == 0 else
+             "holds in %d of %d cases only" % (paper6_vs_fl, n))
+    verdict = (
+        "**Does the ASMC's advantage hold when the slip comes from friction?** Over the %d cases (3 paths x 2 "
+        "floors), with the same τ_max = 6 N m, the ASMC's advantage over the paper's baseline fl %s: the ASMC with "
+        "the paper's settings is better than fl in %d of %d cases (steady error %s mm against fl's %s mm; ok in %d "
+        "and %d of %d), the better of its two settings in %d of %d (improved settings: %s mm). Against the stronger "
+        "baselines it is not the better controller: the better ASMC beats fl-i (%s mm) in %d of %d cases and "
+        "backstepping (%s mm) in %d of %d. Without a torque limit the paper's settings diverge in %d of %d cases "
+        "(the start asks for more torque than the floor carries). \"Better\": settled before lost before "
+        "diverged, then the lower steady error."
+        % (n, holds, paper6_vs_fl, n, rng("asmc_paper6"), rng("fl"), n_ok("asmc_paper6"), n_ok("fl"), n,
+           best_vs_fl, n, rng("asmc_improved6"), rng("fl-i"), best_vs_fli, n, rng("backstepping"), best_vs_bs, n,
+           div_nolimit, n))
+    if best_vs_fli > 0 or best_vs_bs > 0:
+        verdict = verdict.replace("it is not the better controller", "it is the better one in some cases only")
+    if best_vs_fli == n and best_vs_bs == n:
+        verdict = verdict.replace("it is the better one in some cases only", "it is the better controller")
+    r20 = t20["row"]
+    r6 = M[("mu08", "circle", "asmc_improved6")]["row"]
+    tau_note = (
+        "The improved settings run here with τ_max = 6 N m, not their 20: the floor carries about mu N r = 5.6 N m "
+        "per wheel at μ 0.8 (docs/MUJOCO.md), so a limit of 20 lets the start spin the wheels. Measured on the "
+        "circle at μ 0.8: with τ_max 20 the improved ASMC is %s (steady error %s mm, max |τ| after 1 s %s N m, "
+        "peak longitudinal slip speed after 1 s %s m/s), with 6 %s (%s mm, %s N m, %s m/s)."
+        % (mj_short_outcome(r20), mm(r20["steady_error#"]), g3(r20["max_torque_after#"]), g3(t20["slip_lon"]),
+           mj_short_outcome(r6), mm(r6["steady_error#"]), g3(r6["max_torque_after#"]),
+           g3(M[("mu08", "circle", "asmc_improved6")]["slip_lon"])))
+    setup = (
+        "`wmr_batch --plant mujoco --traj line,circle,figure8` (40 s, the paper's disturbance τ_d at the wheels), "
+        "on two floors: μ 0.8 with the default low-friction band (μ 0.15, x in [%.2f, %.2f] m on the line, "
+        "[%.2f, %.2f] m on the circle, [%.2f, %.2f] m on the figure-eight: the target's x at 10 s and 12 s) and "
+        "μ 3 with no band (`--patch-x 0 0`), the high-friction reference. The ASMC with the paper's settings "
+        "(without and with `--tau-max 6`) and with the improved settings (τ_max 6); every baseline with its "
+        "default gains and `--tau-max 6`. Steady error = mean |e| over the last 5 s; the slip speeds are "
+        "MuJoCo's measured `slip_rate_R/L/lat` columns of the runs' traces (every 10 ms), their peak after "
+        "the first second (the start's wheel spin excluded)."
+        % (bands["line"] + bands["circle"] + bands["figure8"]))
+    slip_note = (
+        "The slip-speed figure is `wmr_sim` at every control period (the improved ASMC on the circle at μ 0.8; its "
+        "steady error agrees with `wmr_batch`'s to %.2g%%): peak slip speed after 1 s %s m/s longitudinal, %s m/s "
+        "lateral; the axle midpoint is over the band in %s."
+        % (100 * sim_rel, g3(sim_lon), g3(sim_lat),
+           ", ".join("%.1f-%.1f s" % iv for iv in on) if on else "no interval"))
+
+    def block(prefix, heading):
+        return [heading, "", setup, "", tab, "", verdict, "", tau_note, "", slip_note, "",
+                "![MuJoCo: paths on the circle](%s%s)" % (prefix, figs["mujoco_paths"]), "",
+                "![MuJoCo: position errors](%s%s)" % (prefix, figs["mujoco_errors"]), "",
+                "![MuJoCo: slip speeds](%s%s)" % (prefix, figs["mujoco_slip"]), ""]
+
+    return (block("docs/figures/", "### Results on MuJoCo (slip from friction)"),
+            block("figures/", "## Results on MuJoCo (slip from friction)"))
+
+
 # ------------------------------------------------------------------- main --
 def main():
     ap = argparse.ArgumentParser()
@@ -602,6 +893,7 @@ def main():
                     gworst = max(gworst, abs(e5 - row["steady_error#"]) / row["steady_error#"])
         gallery.append((robot, info))
     figs["gallery"] = fig_gallery(gallery, gtr, a.figures)
+    mujoco_readme, mujoco_results = mujoco_section(D, a.figures, figs)
 
     # ---- tables
     def gallery_table(ctrl):
@@ -1076,6 +1368,7 @@ def main():
     ] + gallery_block(False) + [
         img(figs["gallery"], "docs/figures/", "gallery: paths of every robot"),
         "",
+    ] + mujoco_readme + [
         "More (every metric of every ablation, the Γ and σ sweeps, the network's estimate of f, the wavelet "
         "layer, 200 random scenarios): [docs/RESULTS.md](docs/RESULTS.md).",
         "",
@@ -1184,6 +1477,7 @@ def main():
     ] + gallery_block(True) + [
         img(figs["gallery"], "figures/", "gallery: paths of every robot"),
         "",
+    ] + mujoco_results + [
         "## Robustness: 100 random scenarios per setting",
         "",
         "`wmr_batch --sample 100 --sample-seed 2024 --traj line,circle,figure8 --mhat-ratio 0.5:1.5 "
