@@ -704,7 +704,9 @@ def mujoco_section(D, figdir, figs):
     def rng(key_or_fn):
         v = [(key_or_fn(c) if callable(key_or_fn) else M[c + (key_or_fn,)])["row"]["steady_error#"] for c in cases]
         v = finite(v)
-        return "%s-%s" % (mm(min(v)), mm(max(v))) if v else "n/a"
+        if not v:
+            return "n/a"
+        return mm(min(v)) if mm(min(v)) == mm(max(v)) else "%s-%s" % (mm(min(v)), mm(max(v)))
 
     def n_ok(key):
         return sum(M[c + (key,)]["row"]["status"] == "ok" for c in cases)
@@ -713,35 +715,44 @@ def mujoco_section(D, figdir, figs):
     best_vs_fl = sum(beats(best_asmc(c), M[c + ("fl",)]) for c in cases)
     best_vs_fli = sum(beats(best_asmc(c), M[c + ("fl-i",)]) for c in cases)
     best_vs_bs = sum(beats(best_asmc(c), M[c + ("backstepping",)]) for c in cases)
+    improved_vs_fl = sum(beats(M[c + ("asmc_improved6",)], M[c + ("fl",)]) for c in cases)
+    improved_vs_fli = sum(beats(M[c + ("asmc_improved6",)], M[c + ("fl-i",)]) for c in cases)
+    improved_vs_bs = sum(beats(M[c + ("asmc_improved6",)], M[c + ("backstepping",)]) for c in cases)
+    paper6_vs_fli = sum(beats(M[c + ("asmc_paper6",)], M[c + ("fl-i",)]) for c in cases)
+    paper6_vs_bs = sum(beats(M[c + ("asmc_paper6",)], M[c + ("backstepping",)]) for c in cases)
     div_nolimit = sum(M[c + ("asmc_paper",)]["row"]["status"] == "diverged" for c in cases)
     holds = ("holds" if paper6_vs_fl == n else "does not hold" if paper6_vs_fl == 0 else
              "holds in %d of %d cases only" % (paper6_vs_fl, n))
     verdict = (
         "**Does the ASMC's advantage hold when the slip comes from friction?** Over the %d cases (3 paths x 2 "
-        "floors), with the same τ_max = 6 N m, the ASMC's advantage over the paper's baseline fl %s: the ASMC with "
-        "the paper's settings is better than fl in %d of %d cases (steady error %s mm against fl's %s mm; ok in %d "
-        "and %d of %d), the better of its two settings in %d of %d (improved settings: %s mm). Against the stronger "
-        "baselines it is not the better controller: the better ASMC beats fl-i (%s mm) in %d of %d cases and "
-        "backstepping (%s mm) in %d of %d. Without a torque limit the paper's settings diverge in %d of %d cases "
-        "(the start asks for more torque than the floor carries). \"Better\": settled before lost before "
-        "diverged, then the lower steady error."
-        % (n, holds, paper6_vs_fl, n, rng("asmc_paper6"), rng("fl"), n_ok("asmc_paper6"), n_ok("fl"), n,
-           best_vs_fl, n, rng("asmc_improved6"), rng("fl-i"), best_vs_fli, n, rng("backstepping"), best_vs_bs, n,
+        "floors), all with τ_max = 6 N m: against the paper's baseline fl, %s: the ASMC with the paper's settings "
+        "is better than fl in %d of %d cases (steady error %s mm against fl's %s mm), with the improved settings "
+        "(%s mm) in %d of %d. Against the stronger baselines fl-i (%s mm) and backstepping (%s mm), the paper's "
+        "settings beat them in %d and %d of %d cases; the improved settings beat fl-i in %d of %d and backstepping "
+        "in %d of %d. Without a torque limit the paper's settings diverge in %d of %d cases and are lost in "
+        "the others (the start asks for more torque than the floor carries). \"Better\": settled before lost "
+        "before diverged, then the lower steady error."
+        % (n, "the advantage holds" if paper6_vs_fl == n else "the advantage does not hold" if paper6_vs_fl == 0
+           else "the advantage holds in %d of %d cases only" % (paper6_vs_fl, n),
+           paper6_vs_fl, n, rng("asmc_paper6"), rng("fl"), rng("asmc_improved6"), improved_vs_fl, n,
+           rng("fl-i"), rng("backstepping"), paper6_vs_fli, paper6_vs_bs, n, improved_vs_fli, n, improved_vs_bs, n,
            div_nolimit, n))
-    if best_vs_fli > 0 or best_vs_bs > 0:
-        verdict = verdict.replace("it is not the better controller", "it is the better one in some cases only")
-    if best_vs_fli == n and best_vs_bs == n:
-        verdict = verdict.replace("it is the better one in some cases only", "it is the better controller")
+    if sum(M[c + ("asmc_paper",)]["row"]["status"] == "ok" for c in cases):
+        verdict = verdict.replace(" and are lost in the others", "")
     r20 = t20["row"]
     r6 = M[("mu08", "circle", "asmc_improved6")]["row"]
     tau_note = (
         "The improved settings run here with τ_max = 6 N m, not their 20: the floor carries about mu N r = 5.6 N m "
-        "per wheel at μ 0.8 (docs/MUJOCO.md), so a limit of 20 lets the start spin the wheels. Measured on the "
-        "circle at μ 0.8: with τ_max 20 the improved ASMC is %s (steady error %s mm, max |τ| after 1 s %s N m, "
-        "peak longitudinal slip speed after 1 s %s m/s), with 6 %s (%s mm, %s N m, %s m/s)."
+        "per wheel at μ 0.8 (docs/MUJOCO.md's estimate), so 20 N m asks for torque the floor cannot pass on, and "
+        "6 is the baselines' limit too. Measured on the circle at μ 0.8: with τ_max 20 the improved ASMC is %s "
+        "(steady error %s mm, max |τ| after 1 s %s N m, peak longitudinal slip speed after 1 s %s m/s), with 6 "
+        "%s (%s mm, %s N m, %s m/s)%s."
         % (mj_short_outcome(r20), mm(r20["steady_error#"]), g3(r20["max_torque_after#"]), g3(t20["slip_lon"]),
            mj_short_outcome(r6), mm(r6["steady_error#"]), g3(r6["max_torque_after#"]),
-           g3(M[("mu08", "circle", "asmc_improved6")]["slip_lon"])))
+           g3(M[("mu08", "circle", "asmc_improved6")]["slip_lon"]),
+           (": the same steady error" if mm(r20["steady_error#"]) == mm(r6["steady_error#"]) else "") +
+           (", a peak slip speed %s times lower" % g3(t20["slip_lon"] / M[("mu08", "circle", "asmc_improved6")]["slip_lon"])
+            if t20["slip_lon"] > M[("mu08", "circle", "asmc_improved6")]["slip_lon"] else "")))
     setup = (
         "`wmr_batch --plant mujoco --traj line,circle,figure8` (40 s, the paper's disturbance τ_d at the wheels), "
         "on two floors: μ 0.8 with the default low-friction band (μ 0.15, x in [%.2f, %.2f] m on the line, "
