@@ -63,6 +63,11 @@ install(FILES ${PROJECT_BINARY_DIR}/wmrConfig.cmake ${PROJECT_BINARY_DIR}/wmrCon
 set(WMR_PKGCONFIG_DIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 # prefix relative to the .pc file, so an unpacked or moved tree works too.
 file(RELATIVE_PATH WMR_PC_TO_PREFIX /prefix/${WMR_PKGCONFIG_DIR} /prefix)
+# Built with the MuJoCo plant: the static tools need wmr_mujoco and MuJoCo (no .pc of its own in Debian).
+set(WMR_PC_TOOLS_MUJOCO "")
+if(TARGET wmr_mujoco)
+  set(WMR_PC_TOOLS_MUJOCO " -lwmr_mujoco -lmujoco")
+endif()
 string(REGEX REPLACE "/$" "" WMR_PC_TO_PREFIX "${WMR_PC_TO_PREFIX}")
 set(_wmr_pcs wmr)
 if(WMR_BUILD_LIBRARIES)
@@ -96,6 +101,9 @@ if(WMR_BUILD_LIBRARIES)
   # needs (they bring the shared libraries the apps run with).
   set(CPACK_DEBIAN_PACKAGE_DEPENDS
       "libeigen3-dev (>= 3.4), liburdfdom-dev, libtinyxml-dev, libtomlplusplus-dev (>= 3), pkg-config")
+  if(TARGET wmr_mujoco)  # the static tools link the MuJoCo plant
+    string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libmujoco-dev, libqhull-dev")
+  endif()
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS OFF)
 else()
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4)")
