@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 namespace wmr {
@@ -15,16 +16,18 @@ constexpr double kPi = 3.14159265358979323846;
 
 /// Compile MJCF text from memory (a one-file VFS).
 mjModel* compile(const std::string& xml) {
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
+  // mjVFS holds its file names inline (about 2 MB in MuJoCo 2.2): on the heap, not the stack
+  // (a worker thread's stack, and valgrind's stack tracking, are not made for such a frame).
+  const std::unique_ptr<mjVFS> vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
   const char* name = "wmr.xml";
-  if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(xml.size())) != 0)
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
     throw std::runtime_error("MuJoCo: cannot hold the model in its virtual file system");
-  const int i = mj_findFileVFS(&vfs, name);
-  std::memcpy(vfs.filedata[i], xml.data(), xml.size());
+  const int i = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
   char err[1000] = "";
-  mjModel* m = mj_loadXML(name, &vfs, err, sizeof err);
-  mj_deleteVFS(&vfs);
+  mjModel* m = mj_loadXML(name, vfs.get(), err, sizeof err);
+  mj_deleteVFS(vfs.get());
   if (!m) throw std::runtime_error(std::string("MuJoCo: the robot's model does not compile: ") + err);
   return m;
 }
