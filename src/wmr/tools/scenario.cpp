@@ -241,42 +241,34 @@ ScenarioResult run_asmc(const Scenario& s, io::CsvWriter* csv, tools::RowSink* r
 
 template <class Scalar>
 ScenarioResult run_scalar(const Scenario& s, io::CsvWriter* csv, tools::RowSink* rows, StopFn stop) {
-  const RobotParameters<Scalar> robot = s.robot.cast<Scalar>();
   const Vector2<Scalar> K(Scalar(s.K[0]), Scalar(s.K[1]));
+  // What every baseline takes from the scenario: robot, look-ahead, Mhat, Lambda, torque limit, period.
+  auto base = [&s](auto tag) {
+    auto c = decltype(tag)::from_robot(s.robot.cast<Scalar>(), Scalar(s.C), Scalar(s.mhat_ratio));
+    fill_tracking(s, c.tracking);
+    c.tau_max = Scalar(s.tau_max);
+    c.dt = Scalar(s.dt);
+    return c;
+  };
   switch (s.controller) {
     case ControllerKind::FeedbackLinearization: {
-      auto c = FeedbackLinearizationConfig<Scalar>::from_robot(robot, Scalar(s.C), Scalar(s.mhat_ratio));
-      fill_tracking(s, c.tracking);
+      auto c = base(FeedbackLinearizationConfig<Scalar>{});
       c.K = K;
-      c.tau_max = Scalar(s.tau_max);
-      c.dt = Scalar(s.dt);
       return run_loop<Scalar>(s, FeedbackLinearization<Scalar>(c), csv, rows, stop);
     }
     case ControllerKind::FeedbackLinearizationIntegral: {
-      auto c = FeedbackLinearizationIntegralConfig<Scalar>::from_robot(robot, Scalar(s.C), Scalar(s.mhat_ratio));
-      fill_tracking(s, c.tracking);
+      auto c = base(FeedbackLinearizationIntegralConfig<Scalar>{});
       c.K = K;
       c.K_I = K.cwiseProduct(K) * Scalar(2.0 / 9.0);  // poles -K/3, -2K/3 of s: the paper's K = 6 gives K_I = 8
-      c.tau_max = Scalar(s.tau_max);
-      c.dt = Scalar(s.dt);
       return run_loop<Scalar>(s, FeedbackLinearizationIntegral<Scalar>(c), csv, rows, stop);
     }
     case ControllerKind::BoundaryLayerSmc: {
-      auto c = BoundaryLayerSmcConfig<Scalar>::from_robot(robot, Scalar(s.C), Scalar(s.mhat_ratio));
-      fill_tracking(s, c.tracking);
+      auto c = base(BoundaryLayerSmcConfig<Scalar>{});
       c.K = K;
-      c.tau_max = Scalar(s.tau_max);
-      c.dt = Scalar(s.dt);
       return run_loop<Scalar>(s, BoundaryLayerSmc<Scalar>(c), csv, rows, stop);
     }
-    case ControllerKind::Backstepping: {
-      // Kanayama gains and the wheel loop are the controller's own (backstepping.hpp): K does not apply.
-      auto c = BacksteppingConfig<Scalar>::from_robot(robot, Scalar(s.C), Scalar(s.mhat_ratio));
-      fill_tracking(s, c.tracking);
-      c.tau_max = Scalar(s.tau_max);
-      c.dt = Scalar(s.dt);
-      return run_loop<Scalar>(s, Backstepping<Scalar>(c), csv, rows, stop);
-    }
+    case ControllerKind::Backstepping:  // Kanayama gains and the wheel loop are its own (backstepping.hpp): no K
+      return run_loop<Scalar>(s, Backstepping<Scalar>(base(BacksteppingConfig<Scalar>{})), csv, rows, stop);
     case ControllerKind::Asmc:
     case ControllerKind::AsmcPaper:
     case ControllerKind::AsmcLinear: break;
