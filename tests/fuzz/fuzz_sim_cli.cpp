@@ -48,7 +48,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const wmr::SimCliResult r = wmr::parse_sim_cli(static_cast<int>(args.size()), argv.data(), s, o);
   switch (r.action) {
     case wmr::SimCliAction::PrintHelp:
-      if (r.help.find("--duration") == std::string::npos) contract("help without --duration", r.help);
+      // --help's text names every option; --version's is the one line "wmr_sim X.Y.Z".
+      if (r.help.find("--duration") == std::string::npos && r.help.rfind("wmr_sim ", 0) != 0)
+        contract("help without --duration", r.help);
       return 0;
     case wmr::SimCliAction::Fail: {
       const std::string& text = r.error.message();
