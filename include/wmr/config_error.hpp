@@ -23,6 +23,8 @@ enum class ConfigError : std::uint8_t {
   NonPositiveBound,     ///< a projection bound or a limit (dilation floor, ||w|| bound, tau_max, zeta1 floor) <= 0
   BadRecoveryDomain,    ///< the any-start supervisor's domain edges are out of range (recovery.hpp)
   BandwidthOutOfRange,  ///< a filter bandwidth <= 0 or above 1/dt (pose_rate_estimator.hpp)
+  CasterSide,           ///< caster_front < 0 or caster_back > 0 (robot_parameters.hpp)
+  BadTraction,          ///< traction control's thresholds or rates out of range (traction.hpp)
 };
 
 /// One line naming the problem (never null).
@@ -44,6 +46,9 @@ inline constexpr const char* to_string(ConfigError e) noexcept {
       return "the recovery domain needs 0 < cos_bearing_in <= 1, 0 < zeta1_in <= 1, handover_radius > 0 and ramp and "
              "release times >= 0";
     case ConfigError::BandwidthOutOfRange: return "the estimator bandwidth must be positive and at most 1/dt";
+    case ConfigError::CasterSide: return "caster_front must be >= 0 (ahead of the axle) and caster_back <= 0 (behind)";
+    case ConfigError::BadTraction:
+      return "traction control needs 0 < slip_on < slip_hard, positive rates and limits, 0 < tip_margin <= 1 and g > 0";
   }
   return "unknown configuration error";
 }

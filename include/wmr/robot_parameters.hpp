@@ -23,25 +23,44 @@ struct RobotParameters {
   Scalar I_D{0.05};  ///< wheel inertia about a diameter (kg m^2)
   Scalar b{0.3};     ///< half of the wheel separation (m)
   Scalar r{0.15};    ///< wheel radius (m)
+  /// Where the platform rests besides its wheels (not in the paper's planar
+  /// model; used by the plants with normal loads, --plant friction|mujoco,
+  /// and by traction control, docs/MODEL.md 7): the contact point of the
+  /// foremost caster ahead of M (m, >= 0) and of the rearmost behind it
+  /// (m, <= 0); 0 = no caster on that side. Table 1 has none: one ball
+  /// caster 0.45 m ahead (2a + 0.05, data/wmr.urdf's caster_link).
+  Scalar caster_front{0.45};
+  Scalar caster_back{0};  ///< rearmost caster contact, behind M (m, <= 0; 0: none)
 
   /// Table 1 of the paper.
   static RobotParameters table1() noexcept { return RobotParameters{}; }
 
   template <class T>
   RobotParameters<T> cast() const noexcept {
-    return RobotParameters<T>{T(m_G), T(I_G), T(a), T(m_W), T(I_W), T(I_D), T(b), T(r)};
+    return RobotParameters<T>{T(m_G), T(I_G), T(a), T(m_W),          T(I_W),
+                              T(I_D), T(b),   T(r), T(caster_front), T(caster_back)};
   }
 
   /// The first problem of the parameters, or ConfigError::None: every
   /// parameter finite, masses, radius and separation positive, inertias >= 0.
   ConfigError check() const noexcept {
-    const Scalar all[] = {m_G, I_G, a, m_W, I_W, I_D, b, r};
+    const Scalar all[] = {m_G, I_G, a, m_W, I_W, I_D, b, r, caster_front, caster_back};
     for (Scalar p : all)
       if (!std::isfinite(p)) return ConfigError::NonFinite;
     if (!(m_G > 0 && m_W > 0)) return ConfigError::NonPositiveMass;
     if (!(b > 0 && r > 0)) return ConfigError::NonPositiveLength;
     if (!(I_G >= 0 && I_W >= 0 && I_D >= 0)) return ConfigError::NegativeInertia;
+    if (!(caster_front >= 0 && caster_back <= 0)) return ConfigError::CasterSide;
     return ConfigError::None;
+  }
+
+  /// True when the platform rests on its wheels and casters with every load
+  /// positive at standstill: G strictly between the axle and a caster on its
+  /// side (or on the axle with a caster on either side).
+  bool statically_stable() const noexcept {
+    if (a > 0) return caster_front > a;
+    if (a < 0) return caster_back < a;
+    return caster_front > 0 || caster_back < 0;
   }
 
   /// True when check() finds nothing.
