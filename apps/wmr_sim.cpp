@@ -161,7 +161,7 @@ int run_main(int argc, char** argv) {
   auto g = [](double v, const char* unit) { return std::isnan(v) ? std::string("n/a") : fmt(v) + unit; };
   std::string outcome = wmr::to_string(res.outcome);
   if (res.diverged)
-    outcome = "DIVERGED at t = " + fmt(res.diverged_at) + " s";
+    outcome = "DIVERGED at t = " + fmt(res.diverged_at) + " s" + (res.failure ? std::string(": ") + res.failure : "");
   else if (res.outcome == wmr::Outcome::Ok)
     outcome = "ok (settled at " + fmt(m.settle_time) + " s)";
   std::fprintf(stderr,
@@ -171,6 +171,10 @@ int run_main(int argc, char** argv) {
                g(m.rms_error, " m").c_str(), g(m.steady_error, " m").c_str(), g(m.max_torque, " N m").c_str(),
                g(m.max_torque_after, "").c_str(), g(res.max_wheel_speed, " rad/s").c_str(),
                static_cast<long long>(res.steps), wall * 1e3);
+  if (s.plant != wmr::PlantKind::Paper)  // where slip comes from friction: how the wheels and loads fared
+    std::fprintf(stderr, "wmr_sim: slip speed after 1 s: max %s, mean %s; min normal load %s; traction control %s\n",
+                 g(res.max_slip_after_1s, " m/s").c_str(), g(res.mean_slip_after_1s, " m/s").c_str(),
+                 g(res.min_normal_load, " N").c_str(), s.traction_on() ? "on" : "off");
   return res.diverged ? 3 : 0;
 }
 

@@ -139,13 +139,13 @@ class ColumnSink final : public wmr::tools::RowSink {
     py::dict d;
     for (int i = 0; i < 24; ++i) d[names[i].c_str()] = real_[i];
     d[names[24].c_str()] = status_;
-    for (int i = 24; i < kReal; ++i) d[names[i + 1].c_str()] = real_[i];  // tau_*_wheel, slip_rate_*
+    for (int i = 24; i < kReal; ++i) d[names[i + 1].c_str()] = real_[i];  // tau_*_wheel, slip_rate_*, load_*
     return d;
   }
 
  private:
-  /// The CSV's real columns: 24 before status, the wheel torques and slip rates after it.
-  static constexpr int kReal = 29;
+  /// The CSV's real columns: 24 before status, the wheel torques, slip rates and normal loads after it.
+  static constexpr int kReal = 32;
 
   template <class R, bool kTrueF>
   void put(const wmr::tools::RowValues<R, kTrueF>& r) noexcept {
@@ -157,6 +157,7 @@ class ColumnSink final : public wmr::tools::RowSink {
       ptr_[24][n_] = r.wheel[0];
       ptr_[25][n_] = r.wheel[1];
       for (int i = 0; i < 3; ++i) ptr_[26 + i][n_] = r.slip[i];
+      for (int i = 0; i < 3; ++i) ptr_[29 + i][n_] = r.load[i];  // NaN where the plant has no loads
       ++n_;
     }
   }
@@ -367,7 +368,9 @@ py::list status_names(std::uint32_t flags) {
                                                              {wmr::Fault::WeightClamped, "weight-clamped"},
                                                              {wmr::Fault::TorqueLimited, "torque-limited"},
                                                              {wmr::Fault::StaleInput, "stale-input"},
-                                                             {wmr::Fault::Recovering, "recovering"}};
+                                                             {wmr::Fault::Recovering, "recovering"},
+                                                             {wmr::Fault::TractionLimited, "traction-limited"},
+                                                             {wmr::Fault::TipLimited, "tip-limited"}};
   py::list l;
   for (const auto& [f, n] : names)
     if (flags & static_cast<std::uint32_t>(f)) l.append(n);

@@ -17,6 +17,7 @@
 #include "wmr/srwnn.hpp"
 #include "wmr/status.hpp"
 #include "wmr/tracking.hpp"
+#include "wmr/traction.hpp"
 #include "wmr/types.hpp"
 
 namespace wmr {
@@ -36,6 +37,7 @@ struct AsmcConfig {
   Scalar weight_norm_max{1e4};                              ///< ||w_i|| bound (projection; not in the paper)
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp); enabled = false: the paper's law only
+  TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
   /// false: the ablation without the wavelet layer: the output weights v are
   /// held at 0 and only the linear weights a of eq. (14) are tuned, so each
   /// network is the adaptive linear regressor a^T x (--controller asmc-linear).
@@ -50,6 +52,8 @@ struct AsmcConfig {
     if (t != ConfigError::None) return t;
     const ConfigError rc = recovery.check();
     if (rc != ConfigError::None) return rc;
+    const ConfigError tc = traction.check();
+    if (tc != ConfigError::None) return tc;
     const Scalar all[] = {K[0],           K[1],           Gamma,          sigma,         dt,
                           M_hat(0, 0),    M_hat(0, 1),    M_hat(1, 0),    M_hat(1, 1),   input_scale[0],
                           input_scale[1], input_scale[2], input_scale[3], dilation_floor};
@@ -117,11 +121,14 @@ class Asmc {
     last_tau_.setZero();
     has_prev_ = false;
     supervisor_.reset();
+    traction_.reset();
   }
 
   /// One control period: measurement and reference at t_k in, torque out.
-  StepStatus step(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
+  StepStatus step(const Measurement<Scalar>& measured, const TrajectoryPoint<Scalar>& ref,
                   ControlOutput<Scalar>& out) noexcept {
+    // A slipping wheel's rate is latched out (traction.hpp): it must not feed the networks.
+    const Measurement<Scalar> m = traction_.view(cfg_.traction, measured);
     StepStatus st;
     if (!all_finite(m, ref)) {  // hold the last good torque; learn nothing
       st.set(Fault::NonFiniteInput);
@@ -154,6 +161,7 @@ class Asmc {
       return finish(out, last_tau_, st);
     }
     out.fhat = fhat;
+    traction_.limit(cfg_.traction, tau, st);
 
     // No learning when the law is not in charge of the plant: saturated torque
     // (anti-windup: the weights would integrate an error they cannot act on),
@@ -161,7 +169,8 @@ class Asmc {
     // meaningless), the recovery law blended in, or a stale measurement. The
     // memory still advances.
     const bool saturated = !(tau.cwiseAbs().maxCoeff() <= cfg_.tau_max);
-    if (saturated || st.has(Fault::SingularH) || st.has(Fault::StaleInput) || st.has(Fault::Recovering)) {
+    if (saturated || st.has(Fault::SingularH) || st.has(Fault::StaleInput) || st.has(Fault::Recovering) ||
+        st.has(Fault::TractionLimited) || st.has(Fault::TipLimited)) {
       for (Network& n : nets_) n.commit_memory();
       return finish(out, tau, st);
     }
@@ -212,6 +221,7 @@ class Asmc {
       }
     }
     last_tau_ = tau;
+    traction_.commit(tau);
     out.tau = tau;
     out.status = st;
     return st;
@@ -237,6 +247,7 @@ class Asmc {
   Vector2<Scalar> prev_ref_p_ = Vector2<Scalar>::Zero();
   bool has_prev_{false};
   RecoverySupervisor<Scalar> supervisor_{};
+  TractionControl<Scalar> traction_{};
 };
 
 }  // namespace wmr

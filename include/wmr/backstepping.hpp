@@ -66,6 +66,7 @@
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
 #include "wmr/tracking.hpp"
+#include "wmr/traction.hpp"
 
 namespace wmr {
 
@@ -83,6 +84,7 @@ struct BacksteppingConfig {
   Scalar dt{0.001};                                         ///< control period (s): integrators' step
   Scalar integral_max{2};                                   ///< |iota_i| bound (rad); the paper needs ~0.15
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
+  TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
 
   /// The first problem, or ConfigError::None (in this order): the tracking
   /// output, every number finite (tau_max may be +inf), dt > 0, k_x, k_y,
@@ -90,6 +92,8 @@ struct BacksteppingConfig {
   ConfigError check() const noexcept {
     const ConfigError t = tracking.check();
     if (t != ConfigError::None) return t;
+    const ConfigError tc = traction.check();
+    if (tc != ConfigError::None) return tc;
     const Scalar all[] = {k_x,         k_y,         k_theta,     K_p[0],      K_p[1], K_i[0], K_i[1],
                           M_hat(0, 0), M_hat(0, 1), M_hat(1, 0), M_hat(1, 1), Bc_hat, dt,     integral_max};
     for (Scalar p : all)
@@ -148,14 +152,17 @@ class Backstepping {
     err_.setZero();
     th_r_ = Scalar(0);
     has_ref_ = false;
+    traction_.reset();
   }
 
-  StepStatus step(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
+  StepStatus step(const Measurement<Scalar>& measured, const TrajectoryPoint<Scalar>& ref,
                   ControlOutput<Scalar>& out) noexcept {
+    const Measurement<Scalar> m = traction_.view(cfg_.traction, measured);  // a slipping wheel's rate latched out
     StepStatus st;
     out.fhat.setZero();
     ControlVector<Scalar> tau = last_tau_;
     bool integrate = false;
+    Vector2<Scalar> e_v = Vector2<Scalar>::Zero();
     if (!all_finite(m, ref)) {
       st.set(Fault::NonFiniteInput);
     } else {
@@ -211,7 +218,7 @@ class Backstepping {
 
       // tau = Mhat (v_d' + K_p e_v + K_i iota) + Bhat(mu) v
       const Vector2<Scalar> v(m.wheel_rates);
-      const Vector2<Scalar> e_v = v_d_ - v;
+      e_v = v_d_ - v;
       const Scalar mu = r * (v[0] - v[1]) / (Scalar(2) * b);
       const ControlVector<Scalar> cand =
           cfg_.M_hat * (a_d_ + cfg_.K_p.cwiseProduct(e_v) + cfg_.K_i.cwiseProduct(iota_)) +
@@ -219,13 +226,6 @@ class Backstepping {
       if (cand.allFinite()) {
         tau = cand;
         integrate = cand.cwiseAbs().maxCoeff() <= tau_limit_;  // conditional integration (anti-windup)
-        if (integrate) {
-          for (int i = 0; i < 2; ++i) {
-            const Scalar x = iota_[i] + cfg_.dt * e_v[i];
-            if (!std::isfinite(x)) continue;  // only with a bad dt: keep the last finite state
-            iota_[i] = x > cfg_.integral_max ? cfg_.integral_max : (x < -cfg_.integral_max ? -cfg_.integral_max : x);
-          }
-        }
       } else {
         st.set(Fault::NonFiniteOutput);
       }
@@ -233,7 +233,16 @@ class Backstepping {
       const Scalar next = th_r_ + cfg_.dt * w_r;
       if (std::isfinite(next)) th_r_ = std::remainder(next, Scalar(6.283185307179586476925286766559));
     }
+    traction_.limit(cfg_.traction, tau, st);
     limit_torque(tau, tau_limit_, st);
+    traction_.commit(tau);
+    if (integrate && !st.has(Fault::TractionLimited) && !st.has(Fault::TipLimited)) {
+      for (int i = 0; i < 2; ++i) {
+        const Scalar x = iota_[i] + cfg_.dt * e_v[i];
+        if (!std::isfinite(x)) continue;  // only with a bad dt: keep the last finite state
+        iota_[i] = x > cfg_.integral_max ? cfg_.integral_max : (x < -cfg_.integral_max ? -cfg_.integral_max : x);
+      }
+    }
     last_tau_ = tau;
     out.tau = tau;
     out.status = st;
@@ -263,6 +272,7 @@ class Backstepping {
   Vector3<Scalar> err_ = Vector3<Scalar>::Zero();
   Scalar th_r_{0};
   bool has_ref_{false};
+  TractionControl<Scalar> traction_{};
 };
 
 }  // namespace wmr

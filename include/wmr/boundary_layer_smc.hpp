@@ -31,6 +31,7 @@
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
 #include "wmr/tracking.hpp"
+#include "wmr/traction.hpp"
 
 namespace wmr {
 
@@ -45,6 +46,7 @@ struct BoundaryLayerSmcConfig {
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
   Scalar dt{0.001};                                         ///< control period (s): the supervisor's hand-over ramp
   RecoveryConfig<Scalar> recovery{};                        ///< any-start supervisor (recovery.hpp), as the ASMC's
+  TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
 
   /// The first problem, or ConfigError::None (in this order): the tracking
   /// output, the supervisor, every number finite (tau_max may be +inf), dt > 0, K > 0, eta >= 0,
@@ -54,6 +56,8 @@ struct BoundaryLayerSmcConfig {
     if (t != ConfigError::None) return t;
     const ConfigError rc = recovery.check();
     if (rc != ConfigError::None) return rc;
+    const ConfigError tc = traction.check();
+    if (tc != ConfigError::None) return tc;
     const Scalar all[] = {K[0],        K[1],        eta[0],      eta[1],      phi[0], phi[1],
                           M_hat(0, 0), M_hat(0, 1), M_hat(1, 0), M_hat(1, 1), Bc_hat, dt};
     for (Scalar p : all)
@@ -103,10 +107,12 @@ class BoundaryLayerSmc {
   void reset() noexcept {
     last_tau_.setZero();
     supervisor_.reset();
+    traction_.reset();
   }
 
-  StepStatus step(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
+  StepStatus step(const Measurement<Scalar>& measured, const TrajectoryPoint<Scalar>& ref,
                   ControlOutput<Scalar>& out) noexcept {
+    const Measurement<Scalar> m = traction_.view(cfg_.traction, measured);  // a slipping wheel's rate latched out
     StepStatus st;
     out.fhat.setZero();
     ControlVector<Scalar> tau = last_tau_;
@@ -127,7 +133,9 @@ class BoundaryLayerSmc {
       else
         st.set(Fault::NonFiniteOutput);
     }
+    traction_.limit(cfg_.traction, tau, st);
     limit_torque(tau, tau_limit_, st);
+    traction_.commit(tau);
     last_tau_ = tau;
     out.tau = tau;
     out.status = st;
@@ -145,6 +153,7 @@ class BoundaryLayerSmc {
   TrackingState<Scalar> ts_{};
   ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
   RecoverySupervisor<Scalar> supervisor_{};
+  TractionControl<Scalar> traction_{};
 };
 
 }  // namespace wmr

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 
 #include "wmr/control_output.hpp"
 #include "wmr/controller_concept.hpp"
@@ -43,6 +44,9 @@ struct StepRecord {
   /// The true slip speeds [gammadot_R, gammadot_L, etadot] at t_k (m/s): the
   /// plant's true_exogenous() (prescribed, or measured by a physics plant).
   Vector3<Scalar> slip_rate = Vector3<Scalar>::Zero();
+  /// The normal loads [N_R, N_L, N_caster] at t_k under tau_k (N): the
+  /// plant's normal_loads() where it has them (friction_plant.hpp), NaN otherwise.
+  Vector3<Scalar> normal_load = Vector3<Scalar>::Constant(std::numeric_limits<Scalar>::quiet_NaN());
   Scalar weight_norm{0};
 };
 
@@ -116,6 +120,7 @@ class ClosedLoop {
     } else {
       rec_.tau_wheel = rec_.control.tau;
     }
+    if constexpr (has_normal_loads_v<Plant>) rec_.normal_load = plant_.normal_loads(rec_.control.tau);
     plant_.advance(rec_.control.tau);
     return rec_;
   }

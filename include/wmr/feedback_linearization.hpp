@@ -15,6 +15,7 @@
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
 #include "wmr/tracking.hpp"
+#include "wmr/traction.hpp"
 
 namespace wmr {
 
@@ -27,6 +28,7 @@ struct FeedbackLinearizationConfig {
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};
   Scalar dt{0.001};                   ///< control period (s): the supervisor's hand-over ramp
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's
+  TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
 
   /// The first problem, or ConfigError::None: the tracking output, the supervisor, every
   /// number finite (tau_max may be +inf), K > 0, Mhat invertible, tau_max > 0.
@@ -35,6 +37,8 @@ struct FeedbackLinearizationConfig {
     if (t != ConfigError::None) return t;
     const ConfigError rc = recovery.check();
     if (rc != ConfigError::None) return rc;
+    const ConfigError tc = traction.check();
+    if (tc != ConfigError::None) return tc;
     const Scalar all[] = {K[0], K[1], M_hat(0, 0), M_hat(0, 1), M_hat(1, 0), M_hat(1, 1), Bc_hat, dt};
     for (Scalar p : all)
       if (!std::isfinite(p)) return ConfigError::NonFinite;
@@ -79,10 +83,12 @@ class FeedbackLinearization {
   void reset() noexcept {
     last_tau_.setZero();
     supervisor_.reset();
+    traction_.reset();
   }
 
-  StepStatus step(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
+  StepStatus step(const Measurement<Scalar>& measured, const TrajectoryPoint<Scalar>& ref,
                   ControlOutput<Scalar>& out) noexcept {
+    const Measurement<Scalar> m = traction_.view(cfg_.traction, measured);  // a slipping wheel's rate latched out
     StepStatus st;
     out.fhat.setZero();
     ControlVector<Scalar> tau = last_tau_;
@@ -98,7 +104,9 @@ class FeedbackLinearization {
       else
         st.set(Fault::NonFiniteOutput);
     }
+    traction_.limit(cfg_.traction, tau, st);
     limit_torque(tau, cfg_.tau_max, st);
+    traction_.commit(tau);
     last_tau_ = tau;
     out.tau = tau;
     out.status = st;
@@ -115,6 +123,7 @@ class FeedbackLinearization {
   TrackingState<Scalar> ts_{};
   ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
   RecoverySupervisor<Scalar> supervisor_{};
+  TractionControl<Scalar> traction_{};
 };
 
 }  // namespace wmr

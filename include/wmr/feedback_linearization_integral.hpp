@@ -38,6 +38,7 @@
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
 #include "wmr/tracking.hpp"
+#include "wmr/traction.hpp"
 
 namespace wmr {
 
@@ -52,6 +53,7 @@ struct FeedbackLinearizationIntegralConfig {
   Scalar integral_max{2};                                   ///< |sigma_i| bound (m); the paper needs ~0.3
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
   RecoveryConfig<Scalar> recovery{};                        ///< any-start supervisor (recovery.hpp), as the ASMC's
+  TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
 
   /// The first problem, or ConfigError::None (in this order): the tracking
   /// output, the supervisor, every number finite (tau_max may be +inf), dt > 0, K > 0,
@@ -61,6 +63,8 @@ struct FeedbackLinearizationIntegralConfig {
     if (t != ConfigError::None) return t;
     const ConfigError rc = recovery.check();
     if (rc != ConfigError::None) return rc;
+    const ConfigError tc = traction.check();
+    if (tc != ConfigError::None) return tc;
     const Scalar all[] = {K[0],        K[1],        K_I[0], K_I[1], M_hat(0, 0), M_hat(0, 1),
                           M_hat(1, 0), M_hat(1, 1), Bc_hat, dt,     integral_max};
     for (Scalar p : all)
@@ -114,10 +118,12 @@ class FeedbackLinearizationIntegral {
     last_tau_.setZero();
     sigma_.setZero();
     supervisor_.reset();
+    traction_.reset();
   }
 
-  StepStatus step(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
+  StepStatus step(const Measurement<Scalar>& measured, const TrajectoryPoint<Scalar>& ref,
                   ControlOutput<Scalar>& out) noexcept {
+    const Measurement<Scalar> m = traction_.view(cfg_.traction, measured);  // a slipping wheel's rate latched out
     StepStatus st;
     out.fhat.setZero();
     ControlVector<Scalar> tau = last_tau_;
@@ -139,8 +145,10 @@ class FeedbackLinearizationIntegral {
         st.set(Fault::NonFiniteOutput);
       }
     }
+    traction_.limit(cfg_.traction, tau, st);
     limit_torque(tau, tau_limit_, st);
-    if (integrate) {
+    traction_.commit(tau);
+    if (integrate && !st.has(Fault::TractionLimited) && !st.has(Fault::TipLimited)) {
       // sigma_{k+1} = sigma_k + dt s_k, each component within +-integral_max.
       for (int i = 0; i < 2; ++i) {
         const Scalar x = sigma_[i] + cfg_.dt * ts_.s[i];
@@ -168,6 +176,7 @@ class FeedbackLinearizationIntegral {
   ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
   Vector2<Scalar> sigma_ = Vector2<Scalar>::Zero();
   RecoverySupervisor<Scalar> supervisor_{};
+  TractionControl<Scalar> traction_{};
 };
 
 }  // namespace wmr

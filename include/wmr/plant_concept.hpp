@@ -34,6 +34,11 @@
 //                                                 command tau (a motor model's envelope at the
 //                                                 state of t_k); a plant without it passes tau
 //                                                 unchanged, and ClosedLoop logs tau itself
+//     Vector3<Scalar> normal_loads(tau) const     [N_R, N_L, N_caster] at t_k under tau (N), for
+//                                                 plants with loads (has_normal_loads_v<P>)
+//     SupportFailure failure() const              the first time the robot stopped standing on
+//                                                 its wheels and casters (has_support_failure_v<P>):
+//                                                 loops end the run as diverged
 #pragma once
 
 #include <cstdint>
@@ -45,6 +50,27 @@
 #include "wmr/types.hpp"
 
 namespace wmr {
+
+/// Why a plant with normal loads stopped carrying the robot.
+enum class SupportFailure : std::uint8_t {
+  None = 0,
+  RearUp,     ///< the platform pitched nose-up with no caster behind (the drive torques' reaction)
+  PitchDown,  ///< the platform pitched nose-down with no caster ahead (braking)
+  NoseOver,   ///< the casters carry the whole weight: both wheels lift
+  WheelLift,  ///< one wheel's load reached zero (cornering)
+};
+
+inline constexpr const char* to_string(SupportFailure f) noexcept {
+  switch (f) {
+    case SupportFailure::None: return "none";
+    case SupportFailure::RearUp: return "the robot reared up (the wheel torques' reaction lifted the caster)";
+    case SupportFailure::PitchDown: return "the robot pitched forward (no caster ahead to carry the braking)";
+    case SupportFailure::NoseOver: return "the robot nosed over onto its caster (both wheel loads reached zero)";
+    case SupportFailure::WheelLift: return "a wheel lifted (its normal load reached zero in a turn)";
+  }
+  return "unknown";
+}
+
 namespace plant_detail {
 
 using std::void_t;
@@ -73,6 +99,9 @@ WMR_PLANT_TRAIT(has_true_wheel_acceleration,
 WMR_PLANT_TRAIT(has_parameters, std::declval<const P&>().parameters(), const RobotParameters<S<P>>&)
 WMR_PLANT_TRAIT(has_true_wheel_torque, std::declval<P&>().true_wheel_torque(std::declval<const ControlVector<S<P>>&>()),
                 ControlVector<S<P>>)
+WMR_PLANT_TRAIT(has_normal_loads, std::declval<const P&>().normal_loads(std::declval<const ControlVector<S<P>>&>()),
+                Vector3<S<P>>)
+WMR_PLANT_TRAIT(has_support_failure, std::declval<const P&>().failure(), SupportFailure)
 #undef WMR_PLANT_TRAIT
 
 template <class P, class = void>
@@ -99,6 +128,12 @@ inline constexpr bool is_plant_v = plant_detail::all<P>::value;
 /// True when P reports the torque its wheels get (optional, see above).
 template <class P>
 inline constexpr bool has_true_wheel_torque_v = plant_detail::has_true_wheel_torque<P>::value;
+
+/// True when P reports normal loads / support failures (optional, see above).
+template <class P>
+inline constexpr bool has_normal_loads_v = plant_detail::has_normal_loads<P>::value;
+template <class P>
+inline constexpr bool has_support_failure_v = plant_detail::has_support_failure<P>::value;
 
 /// static_assert each part of the plant interface, one message per missing
 /// member (use: static_assert(check_plant<P>())).

@@ -18,6 +18,8 @@ enum class Fault : std::uint32_t {
   StaleInput = 1u << 7,         ///< measurement bit-identical to the previous one while the target moves: no learning
   Recovering = 1u << 8,  ///< outside the law's domain (target abeam, behind or too near): recovery law blended in, no
                          ///< learning (recovery.hpp)
+  TractionLimited = 1u << 9,  ///< a wheel slips or its torque window acts: no learning (traction.hpp)
+  TipLimited = 1u << 10,      ///< the wheel torques' sum clamped to keep every normal load positive (traction.hpp)
 };
 
 struct StepStatus {

@@ -28,12 +28,15 @@ def sim_error(*args):
 
 
 def column_as_read(texts, dtype):
-    """A CSV column parsed as the shortest round-trip texts it holds ('nan', 'inf' too)."""
+    """A CSV column parsed as the shortest round-trip texts it holds ('nan', 'inf' too; an empty field,
+    a quantity the plant does not have, is NaN as in the module's arrays)."""
+    def real(x):
+        return float(x) if x != "" else float("nan")
     if dtype == np.float32:
-        return np.array([np.float32(float(x)) for x in texts], dtype=np.float32)
+        return np.array([np.float32(real(x)) for x in texts], dtype=np.float32)
     if dtype == np.int64:
         return np.array([int(x) for x in texts], dtype=np.int64)
-    return np.array([float(x) for x in texts], dtype=np.float64)
+    return np.array([real(x) for x in texts], dtype=np.float64)
 
 
 def same_bits(a, b):

@@ -683,20 +683,43 @@ std::vector<Option> make_table() {
       // The plant (docs/MUJOCO.md).
       {"plant",
        "NAME",
-       "the plant: paper (the analytic model with the prescribed slip of --slip) or mujoco (the robot in MuJoCo: "
-       "the wheels slip where the floor's friction cannot carry the traction; --slip and --slip-scale do not apply; "
-       "only in a build with MuJoCo)",
+       "the plant: paper (the analytic model with the prescribed slip of --slip), friction (the analytic robot "
+       "with friction-limited wheels and normal loads: slip grows with torque, it can rear up) or mujoco (the robot "
+       "in MuJoCo, only in a build with MuJoCo); on friction and mujoco the wheels slip where the floor's friction "
+       "cannot carry the traction, and --slip and --slip-scale do not apply",
        Kind::Choice,
        1,
-       {"paper", "mujoco"},
+       {"paper", "friction", "mujoco"},
        {},
        {},
        true,
-       [](Scenario& s, const Value& v) { s.plant = v.text == "mujoco" ? PlantKind::Mujoco : PlantKind::Paper; },
-       [](const Scenario& s) { return text(s.plant == PlantKind::Mujoco ? "mujoco" : "paper"); }},
+       [](Scenario& s, const Value& v) {
+         s.plant = v.text == "mujoco"     ? PlantKind::Mujoco
+                   : v.text == "friction" ? PlantKind::Friction
+                                          : PlantKind::Paper;
+       },
+       [](const Scenario& s) {
+         return text(s.plant == PlantKind::Mujoco ? "mujoco" : s.plant == PlantKind::Friction ? "friction" : "paper");
+       }},
+      {"traction",
+       "MODE",
+       "traction and tipping control in every controller (docs/MODEL.md 7): on, off, or auto (on with --plant "
+       "friction or mujoco, off on the paper's plant, which has neither friction limits nor normal loads)",
+       Kind::Choice,
+       1,
+       {"auto", "on", "off"},
+       {},
+       {},
+       true,
+       [](Scenario& s, const Value& v) {
+         s.traction = v.text == "on" ? TractionMode::On : v.text == "off" ? TractionMode::Off : TractionMode::Auto;
+       },
+       [](const Scenario& s) {
+         return text(s.traction == TractionMode::On ? "on" : s.traction == TractionMode::Off ? "off" : "auto");
+       }},
       {"floor-friction",
        "MU",
-       "mujoco: the floor's sliding friction coefficient (0 < MU <= 100)",
+       "friction, mujoco: the floor's sliding friction coefficient (0 < MU <= 100)",
        Kind::Real,
        1,
        {},
@@ -707,7 +730,7 @@ std::vector<Option> make_table() {
        [](const Scenario& s) { return num1(s.floor_friction); }},
       {"patch-friction",
        "MU",
-       "mujoco: the low-friction band's sliding friction coefficient (0 < MU <= 100)",
+       "friction, mujoco: the low-friction band's sliding friction coefficient (0 < MU <= 100)",
        Kind::Real,
        1,
        {},
@@ -718,7 +741,8 @@ std::vector<Option> make_table() {
        [](const Scenario& s) { return num1(s.patch_friction); }},
       {"patch-x",
        "X0 X1",
-       "mujoco: the low-friction band x in [X0, X1] across the path (m, -1e4 to 1e4); inf: the target's x at 10 s "
+       "friction, mujoco: the low-friction band x in [X0, X1] across the path (m, -1e4 to 1e4); inf: the target's x at "
+       "10 s "
        "and 12 s (at least 0.2 m wide); X0 = X1: no patch",
        Kind::Real,
        2,
@@ -962,6 +986,22 @@ Error validate(const Scenario& s) {
                  number_text(s.patch_x[0]) + " " + number_text(s.patch_x[1]));
   if (s.patch_x[0] > s.patch_x[1] && std::isfinite(s.patch_x[0]))
     return Error("--patch-x X0 X1 needs X0 <= X1, got " + number_text(s.patch_x[0]) + " " + number_text(s.patch_x[1]));
+  if (s.plant == PlantKind::Friction) {
+    if (s.scalar == ScalarKind::Float) return Error("--plant friction runs in double only: --scalar float is refused");
+    if (s.slip_given && s.slip)
+      return Error(
+          "--slip paper is the analytic plant's prescribed slip and does not apply with --plant friction "
+          "(the slip comes from --floor-friction and --patch-friction)");
+    if (s.slip_scale != 1.0)
+      return Error("--slip-scale scales the analytic plant's prescribed slip and does not apply with --plant friction");
+    if (!(s.robot.I_W > 0))
+      return Error("--plant friction needs a wheel spin inertia I_W > 0 (the robot's is " + number_text(s.robot.I_W) +
+                   " kg m^2)");
+    if (!s.robot.statically_stable())
+      return Error("--plant friction needs the robot to stand on its casters: G at a = " + number_text(s.robot.a) +
+                   " m is not between the axle and a caster (caster_front " + number_text(s.robot.caster_front) +
+                   " m, caster_back " + number_text(s.robot.caster_back) + " m)");
+  }
   if (s.plant == PlantKind::Mujoco) {
     if (!have_mujoco())
       return Error("--plant mujoco: this build has no MuJoCo (install libmujoco-dev libqhull-dev and configure again)");

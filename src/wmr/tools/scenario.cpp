@@ -28,6 +28,7 @@
 #include "wmr/boundary_layer_smc.hpp"
 #include "wmr/feedback_linearization.hpp"
 #include "wmr/feedback_linearization_integral.hpp"
+#include "wmr/friction_plant.hpp"
 #include "wmr/io/csv_writer.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/tools/path_file.hpp"
@@ -79,6 +80,23 @@ SlippingSimulator<Scalar> make_plant(const Scenario& s) {
       start_state<Scalar>(s));
 }
 
+/// The scenario's robot on the friction-limited plant (friction_plant.hpp):
+/// no prescribed slip, the floor's friction with its low-friction band, the
+/// same tau_d and motors.
+FrictionPlant<double> make_friction_plant(const Scenario& s) {
+  FrictionPlantConfig<double> c;
+  c.robot = s.robot;
+  c.floor.floor_friction = s.floor_friction;
+  c.floor.patch_friction = s.patch_friction;
+  patch_band(s, c.floor.patch_x0, c.floor.patch_x1);
+  c.dt = s.dt;
+  c.disturbance = make_disturbance<double>(s);
+  c.motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed};
+  if (const ConfigError e = c.check(); e != ConfigError::None)
+    throw std::runtime_error(std::string("--plant friction: ") + to_string(e));
+  return FrictionPlant<double>(c, start_state<double>(s));
+}
+
 #ifdef WMR_HAVE_MUJOCO
 /// The scenario's robot in MuJoCo (docs/MUJOCO.md): no prescribed slip, the
 /// floor's friction with its low-friction band, the same tau_d and motors.
@@ -100,6 +118,13 @@ template <class Scalar>
 void fill_tracking(const Scenario& s, TrackingConfig<Scalar>& t) {
   t.Lambda << Scalar(s.Lambda[0]), Scalar(s.Lambda[1]);
   t.zeta_dot_source = s.zeta_dot;
+}
+
+/// Traction and tipping control from the robot's geometry (traction.hpp), when the scenario has it on.
+template <class Scalar>
+TractionConfig<Scalar> traction_config(const Scenario& s) {
+  if (!s.traction_on()) return TractionConfig<Scalar>{};
+  return TractionConfig<Scalar>::from_robot(s.robot.cast<Scalar>(), Scalar(s.dt));
 }
 
 /// CPUs this process may run on (its affinity mask on Linux: `taskset -c 0`
@@ -160,6 +185,8 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
     }
   }
   Row row;
+  double slip_sum = 0;
+  std::int64_t slip_n = 0;
   for (std::int64_t k = 0; k < n; ++k) {
     if (stop && stop()) {
       res.interrupted = true;
@@ -169,6 +196,18 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
     const StepRecord<Scalar>& r =
         sensors ? loop.step([&](std::int64_t kk, Measurement<Scalar>& m) noexcept { (*sensors)(kk, m); }) : loop.step();
     acc.add(r.t, r.e, r.control.tau);
+    res.max_abs_torque = std::max(res.max_abs_torque, static_cast<double>(r.control.tau.cwiseAbs().maxCoeff()));
+    if (r.t >= Scalar(1)) {
+      const double sr = std::fabs(static_cast<double>(r.slip_rate[0])),
+                   sl = std::fabs(static_cast<double>(r.slip_rate[1]));
+      res.max_slip_after_1s = std::max({res.max_slip_after_1s, sr, sl});
+      slip_sum += 0.5 * (sr + sl);
+      ++slip_n;
+    }
+    if constexpr (has_normal_loads_v<Plant>) {
+      const double lo = static_cast<double>(r.normal_load.minCoeff());
+      if (!(res.min_normal_load <= lo)) res.min_normal_load = lo;  // the first, then the least
+    }
     res.faults_seen |= r.control.status.flags;
     if (r.control.status.degraded()) ++res.fault_steps;
     const double wn = static_cast<double>(r.weight_norm);
@@ -188,9 +227,14 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
     }
     ++res.steps;
     const StateVector<Scalar>& xn = loop.state();
-    const bool blown = !xn.allFinite() || !(r.e.norm() < Scalar(1e3)) ||
-                       !(std::fabs(xn[state::kPhidotR]) < Scalar(1e4)) ||
-                       !(std::fabs(xn[state::kPhidotL]) < Scalar(1e4));
+    bool blown = !xn.allFinite() || !(r.e.norm() < Scalar(1e3)) || !(std::fabs(xn[state::kPhidotR]) < Scalar(1e4)) ||
+                 !(std::fabs(xn[state::kPhidotL]) < Scalar(1e4));
+    if constexpr (has_support_failure_v<Plant>) {
+      if (loop.plant().failure() != SupportFailure::None) {  // the robot no longer stands: it tipped
+        res.failure = to_string(loop.plant().failure());
+        blown = true;
+      }
+    }
     if (blown) {
       res.diverged = true;
       res.diverged_at = static_cast<double>(loop.time());
@@ -201,6 +245,8 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
                  static_cast<double>(std::max(std::fabs(xn[state::kPhidotR]), std::fabs(xn[state::kPhidotL]))));
   }
   if (pipeline) pipeline->finish();  // every row is in the writer before we return
+  res.mean_slip_after_1s = slip_n > 0 ? slip_sum / double(slip_n) : TrackingMetrics::kNa;
+  if (slip_n == 0) res.max_slip_after_1s = TrackingMetrics::kNa;
   res.metrics = acc.result(res.diverged);
   res.outcome = res.interrupted ? Outcome::Interrupted : acc.outcome(res.diverged);
   return res;
@@ -210,14 +256,18 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
 template <class Scalar, class Controller>
 ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::CsvWriter* csv, tools::RowSink* rows,
                         StopFn stop) {
-#ifdef WMR_HAVE_MUJOCO
   if constexpr (std::is_same<Scalar, double>::value) {
+    if (s.plant == PlantKind::Friction)
+      return run_loop_on<double, Controller, FrictionPlant<double>, tools::RowValues<double, false>>(
+          s, controller, make_friction_plant(s), csv, rows, stop);
+#ifdef WMR_HAVE_MUJOCO
     if (s.plant == PlantKind::Mujoco)
       return run_loop_on<double, Controller, mujoco::MujocoPlant, tools::RowValues<double, false>>(
           s, controller, make_mujoco_plant(s), csv, rows, stop);
-  }
 #endif
-  if (s.plant != PlantKind::Paper) throw std::runtime_error("--plant mujoco: this build has no MuJoCo");
+  }
+  if (s.plant == PlantKind::Mujoco) throw std::runtime_error("--plant mujoco: this build has no MuJoCo");
+  if (s.plant != PlantKind::Paper) throw std::runtime_error("--plant friction runs in double only");
   return run_loop_on<Scalar, Controller, SlippingSimulator<Scalar>, tools::RowValues<Scalar>>(
       s, controller, make_plant<Scalar>(s), csv, rows, stop);
 }
@@ -235,6 +285,7 @@ ScenarioResult run_asmc(const Scenario& s, io::CsvWriter* csv, tools::RowSink* r
   c.tau_max = Scalar(s.tau_max);
   c.recovery.enabled = s.controller != ControllerKind::AsmcPaper;
   c.wavelets = s.controller != ControllerKind::AsmcLinear;
+  c.traction = traction_config<Scalar>(s);
   for (int i = 0; i < 4; ++i) c.input_scale[i] = Scalar(s.input_scale[i]);
   return run_loop<Scalar>(s, Asmc<Scalar, PN>(c), csv, rows, stop);
 }
@@ -248,6 +299,7 @@ ScenarioResult run_scalar(const Scenario& s, io::CsvWriter* csv, tools::RowSink*
     fill_tracking(s, c.tracking);
     c.tau_max = Scalar(s.tau_max);
     c.dt = Scalar(s.dt);
+    c.traction = traction_config<Scalar>(s);
     return c;
   };
   switch (s.controller) {
@@ -327,10 +379,12 @@ bool controller_from_string(const std::string& name, ControllerKind& k) {
 
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> cols = {
-      "t",       "x_D",         "y_D",         "x_P",         "y_P",         "x_M",          "y_M",      "theta",
-      "e1",      "e2",          "s1",          "s2",          "tau_R",       "tau_L",        "phidot_R", "phidot_L",
-      "gamma_R", "gamma_L",     "eta",         "fhat1",       "fhat2",       "f1",           "f2",       "w_norm",
-      "status",  "tau_R_wheel", "tau_L_wheel", "slip_rate_R", "slip_rate_L", "slip_rate_lat"};
+      "t",      "x_D",         "y_D",         "x_P",         "y_P",         "x_M",
+      "y_M",    "theta",       "e1",          "e2",          "s1",          "s2",
+      "tau_R",  "tau_L",       "phidot_R",    "phidot_L",    "gamma_R",     "gamma_L",
+      "eta",    "fhat1",       "fhat2",       "f1",          "f2",          "w_norm",
+      "status", "tau_R_wheel", "tau_L_wheel", "slip_rate_R", "slip_rate_L", "slip_rate_lat",
+      "load_R", "load_L",      "load_caster"};
   return cols;
 }
 

@@ -56,9 +56,14 @@ enum class FitRobot { Auto, Off };
 /// known input (complementary) or from the pose alone.
 enum class PoseRateSource { Measured, Estimated, EstimatedPoseOnly };
 /// --plant: the paper's analytic plant with its prescribed slip (simulator.hpp),
-/// or the robot in MuJoCo, where the slip comes from the floor's friction
-/// (src/wmr/mujoco, docs/MUJOCO.md; only in a build with MuJoCo).
-enum class PlantKind { Paper, Mujoco };
+/// the robot in MuJoCo, where the slip comes from the floor's friction
+/// (src/wmr/mujoco, docs/MUJOCO.md; only in a build with MuJoCo), or the
+/// friction-limited analytic plant (friction_plant.hpp, docs/MODEL.md 7).
+enum class PlantKind { Paper, Mujoco, Friction };
+/// --traction: traction and tipping control in every controller (traction.hpp):
+/// auto = on where the plant is friction-limited (friction, mujoco), off on the
+/// paper's plant (no loads, prescribed slip: the paper's law, bit for bit).
+enum class TractionMode { Auto, On, Off };
 
 struct Scenario {
   TrajectoryKind trajectory = TrajectoryKind::Circle;
@@ -116,6 +121,11 @@ struct Scenario {
       std::numeric_limits<double>::infinity(),
       std::numeric_limits<double>::infinity()};  ///< the band x in [X0, X1]; inf: per trajectory; X0 == X1: none
   double mujoco_timestep = 2e-4;                 ///< MuJoCo's own step inside a control period (s)
+  TractionMode traction = TractionMode::Auto;    ///< --traction
+  /// True when the controllers run traction control in this scenario.
+  bool traction_on() const noexcept {
+    return traction == TractionMode::On || (traction == TractionMode::Auto && plant != PlantKind::Paper);
+  }
 };
 
 /// The low-friction band [X0, X1] of a MuJoCo scenario: --patch-x, or by
@@ -144,10 +154,21 @@ struct ScenarioResult {
   std::int64_t fault_steps = 0;               ///< steps with a degraded status (input/output faults, weight resets)
   double max_weight_norm = 0;
   double final_weight_norm = 0;
+  /// Why the plant stopped carrying the robot (a support failure: the run is
+  /// diverged), or nullptr.
+  const char* failure = nullptr;
+  // Traction (issue 16's table): over t >= 1 s, the largest and the mean
+  // |slip speed| of the two wheels (m/s); over the run, the largest |tau_i|
+  // (N m) and the smallest normal load (N; n/a where the plant has none).
+  double max_slip_after_1s = 0;
+  double mean_slip_after_1s = 0;
+  double max_abs_torque = 0;
+  double min_normal_load = TrackingMetrics::kNa;
 };
 
-/// The CSV columns, in order (README, "The CSV"). The last three are the slip
-/// speeds (m/s): the plant's [gammadot_R, gammadot_L, etadot] at t_k.
+/// The CSV columns, in order (README, "The CSV"). After the wheel torques, the
+/// slip speeds (m/s): the plant's [gammadot_R, gammadot_L, etadot] at t_k;
+/// last, the normal loads (N) of plants that have them (empty otherwise).
 const std::vector<std::string>& csv_columns();
 
 /// Polled once per control step; returning true stops the run.

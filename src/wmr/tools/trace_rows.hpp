@@ -2,6 +2,8 @@
 // columns"): the numbers of one control step, taken from its StepRecord.
 #pragma once
 
+#include <cmath>
+
 #include "wmr/closed_loop.hpp"
 #include "wmr/io/csv_writer.hpp"
 
@@ -17,6 +19,7 @@ struct RowValues {
   long long status;
   Scalar wheel[2];  // tau_R_wheel, tau_L_wheel: after status
   Scalar slip[3];   // slip_rate_R, slip_rate_L, slip_rate_lat: after the wheel torques
+  Scalar load[3];   // load_R, load_L, load_caster: after the slip speeds; NaN (empty) without loads
 
   void set(const StepRecord<Scalar>& r) noexcept {
     const auto& x = r.x;
@@ -49,6 +52,7 @@ struct RowValues {
     wheel[0] = r.tau_wheel[0];
     wheel[1] = r.tau_wheel[1];
     for (int i = 0; i < 3; ++i) slip[i] = r.slip_rate[i];
+    for (int i = 0; i < 3; ++i) load[i] = r.normal_load[i];
   }
 
   void write(io::CsvWriter& csv) const {
@@ -62,6 +66,13 @@ struct RowValues {
     csv.field(status);
     for (Scalar x : wheel) csv.field(x);
     for (Scalar x : slip) csv.field(x);
+    for (Scalar x : load) {
+      if (std::isnan(x)) {
+        csv.text("");  // a plant without normal loads (the paper's)
+      } else {
+        csv.field(x);
+      }
+    }
     csv.end_row();
   }
 };

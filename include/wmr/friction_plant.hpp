@@ -1,0 +1,342 @@
+// A friction-limited plant (--plant friction, docs/MODEL.md 7): the robot as a
+// planar rigid body whose wheels slip because the floor cannot carry the
+// traction, not because a signal says so. Fast and deterministic (RK4 at a
+// fixed substep), for tests and Monte Carlo; the physics engine beside it is
+// the MuJoCo plant (src/wmr/mujoco).
+//
+// Bodies: the platform (m_G at G, a ahead of the axle midpoint M, yaw inertia
+// I_G) and the two drive wheels (m_W at (0, -+b), spin inertia I_W about the
+// axle, I_D about a diameter), one rigid body in the plane with velocity
+// (u, v) of M in the body frame (v, the lateral velocity, is a state, not a
+// constraint) and yaw rate w; each wheel spins at phidot_i. With
+//   m = m_G + 2 m_W,  x_c = m_G a / m,  I_M = I_G + m_G a^2 + 2 (I_D + m_W b^2):
+//   m (u' - v w - x_c w^2)      = F_xR + F_xL
+//   m v' + m x_c w'             = F_yR + F_yL - m u w
+//   m x_c v' + I_M w'           = b (F_xR - F_xL) - m x_c u w
+//   I_W phidot_i'               = tau_i - tau_d,i - r F_xi           (tau_d as in eq. 13)
+// (with no slip this is eq. (13)'s robot: I_w = m_W r^2 + I_W, yaw I_G + 2 I_D).
+// Contact: wheel i's contact point slides at c_i = (u_i - r phidot_i, v),
+// u_R = u + b w, u_L = u - b w (the right wheel on the -y side). The ground
+// force opposes it with a regularised Coulomb law (isotropic, combined slip):
+//   F_i = -mu_i N_i tanh(|c_i| / s0) c_i / |c_i|        (saturates at mu_i N_i)
+// s0 (m/s) is the slip speed at which the force reaches tanh(1) = 76% of mu N.
+// Normal loads (quasi-static; the centre of mass at axle height, h = r, so
+// the acceleration gives no pitch moment about the axle): the supports
+// besides the wheels are the robot's casters at caster_front (> 0) and
+// caster_back (< 0); the wheel torques' reaction T = tau_R + tau_L pitches the
+// platform nose-up, so the moment the casters must carry about the axle is
+//   P = m_G g a - T:   P >= 0: N_front = P / caster_front,  P < 0: N_back = P / caster_back,
+// the wheels carry the rest, W = m g - N_front - N_back, shifted by the
+// lateral load transfer of the cornering acceleration u w:
+//   N_R = W/2 + m u w h / (2b),  N_L = W/2 - m u w h / (2b).
+// A load that reaches zero (P > 0 with no front caster or P < 0 with no back
+// caster: the robot pitches onto nothing; W <= 0: it noses over onto a caster
+// and lifts its wheels; one wheel's load <= 0: it lifts) is a failure: the
+// plant reports it (failure()) and the run ends as diverged.
+// Friction per floor region: mu = floor_friction, or patch_friction where the
+// wheel's contact point is inside the band patch_x0 <= x <= patch_x1.
+//
+// The plant state (plant.hpp's layout, what loops log): x, y, theta of M,
+// phidot_R, phidot_L, and the slip integrated to metres with the MuJoCo
+// plant's convention gammadot_i = u_i - r phidot_i (ground minus rim),
+// etadot = v. Integration: RK4 with n substeps per control period, n from
+// the stiffest contact mode (the slip dynamics, rate mu N / s0 times
+// r^2 / I_W + 1/m + 2 b^2 / I_M): h * rate <= 1 (RK4 is stable to 2.78);
+// at most kMaxSubsteps, beyond which s0 is raised until it holds (reported by
+// slip_scale()).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "wmr/config_error.hpp"
+#include "wmr/disturbance.hpp"
+#include "wmr/motor.hpp"
+#include "wmr/plant.hpp"
+#include "wmr/plant_concept.hpp"
+#include "wmr/robot_parameters.hpp"
+#include "wmr/tracking.hpp"
+#include "wmr/types.hpp"
+
+namespace wmr {
+
+/// The floor: friction per region and the contact law's slip scale.
+template <class Scalar>
+struct FrictionFloor {
+  Scalar floor_friction{0.8};  ///< mu of the floor
+  Scalar patch_friction{0.15};  ///< mu of the band
+  Scalar patch_x0{0}, patch_x1{0};  ///< the band across the path; x0 == x1: none
+  Scalar slip_scale{0.02};  ///< s0 of the friction law (m/s)
+  Scalar g{9.81};           ///< gravity (m/s^2)
+  bool has_patch() const noexcept { return patch_x1 > patch_x0; }
+  Scalar mu_at(Scalar x) const noexcept {
+    return (has_patch() && x >= patch_x0 && x <= patch_x1) ? patch_friction : floor_friction;
+  }
+};
+
+/// Quasi-static normal loads (N) of the two wheels and the casters.
+template <class Scalar>
+struct NormalLoads {
+  Scalar right{0}, left{0}, caster{0};
+  SupportFailure failure{SupportFailure::None};
+};
+
+/// The loads of the comment at the top for wheel torques T = tau_R + tau_L
+/// and cornering acceleration a_y = u w.
+template <class Scalar>
+NormalLoads<Scalar> normal_loads(const RobotParameters<Scalar>& p, Scalar g, Scalar T, Scalar a_y) noexcept {
+  NormalLoads<Scalar> n;
+  const Scalar m = p.m_G + Scalar(2) * p.m_W;
+  const Scalar P = p.m_G * g * p.a - T;
+  if (P > 0) {
+    if (p.caster_front > 0) {
+      n.caster = P / p.caster_front;
+    } else {
+      n.failure = SupportFailure::PitchDown;
+    }
+  } else if (P < 0) {
+    if (p.caster_back < 0) {
+      n.caster = P / p.caster_back;
+    } else {
+      n.failure = SupportFailure::RearUp;
+    }
+  }
+  const Scalar W = m * g - n.caster;
+  const Scalar dN = m * a_y * p.r / (Scalar(2) * p.b);
+  n.right = W / 2 + dN;
+  n.left = W / 2 - dN;
+  if (n.failure == SupportFailure::None) {
+    if (!(W > 0)) {
+      n.failure = SupportFailure::NoseOver;
+    } else if (!(n.right > 0 && n.left > 0)) {
+      n.failure = SupportFailure::WheelLift;
+    }
+  }
+  return n;
+}
+
+/// The regularised Coulomb law: the force (per unit mu N) along the sliding
+/// velocity for a sliding speed q >= 0, divided by q: tanh(q / s0) / q
+/// (1 / s0 at q = 0). F = -mu N * friction_gain(|c|) * c.
+template <class Scalar>
+Scalar friction_gain(Scalar q, Scalar s0) noexcept {
+  const Scalar z = q / s0;
+  if (z < Scalar(1e-4)) return (Scalar(1) - z * z / 3) / s0;  // tanh(z)/z, to round-off
+  return std::tanh(z) / q;
+}
+
+template <class Scalar>
+struct FrictionPlantConfig {
+  RobotParameters<Scalar> robot = RobotParameters<Scalar>::table1();
+  FrictionFloor<Scalar> floor{};
+  Scalar dt{0.001};  ///< control period (s)
+  Disturbance<Scalar> disturbance = Disturbance<Scalar>::none();
+  MotorLimits<Scalar> motor = MotorLimits<Scalar>::none();
+
+  /// The first problem, or ConfigError::None: the robot valid with I_W > 0
+  /// (a wheel without spin inertia has no slip dynamics) and statically
+  /// stable on its casters, frictions > 0, slip scale > 0, dt > 0, g > 0.
+  ConfigError check() const noexcept {
+    const ConfigError e = robot.check();
+    if (e != ConfigError::None) return e;
+    const Scalar all[] = {floor.floor_friction, floor.patch_friction, floor.patch_x0, floor.patch_x1,
+                          floor.slip_scale,     floor.g,              dt};
+    for (Scalar v : all)
+      if (!std::isfinite(v)) return ConfigError::NonFinite;
+    if (!(dt > 0)) return ConfigError::NonPositiveDt;
+    if (!(robot.I_W > 0)) return ConfigError::NegativeInertia;
+    if (!robot.statically_stable()) return ConfigError::CasterSide;
+    if (!(floor.floor_friction > 0 && floor.patch_friction > 0 && floor.slip_scale > 0 && floor.g > 0))
+      return ConfigError::NonPositiveBound;
+    return ConfigError::None;
+  }
+};
+
+template <class Scalar_>
+class FrictionPlant {
+ public:
+  using Scalar = Scalar_;
+  using State = StateVector<Scalar>;
+  using Config = FrictionPlantConfig<Scalar>;
+  static constexpr int kMaxSubsteps = 256;
+
+  FrictionPlant() noexcept : FrictionPlant(Config{}) {}
+  /// The plant at x0 (plant.hpp's layout; wheels rolling at x0[3], x0[4], the
+  /// body moving as they roll). A bad configuration (check()) still gives a
+  /// plant that steps finitely; callers check config().check() first.
+  explicit FrictionPlant(const Config& c, const State& x0 = State::Zero()) noexcept : cfg_(c) {
+    const RobotParameters<Scalar>& p = cfg_.robot;
+    m_ = p.m_G + Scalar(2) * p.m_W;
+    x_c_ = p.m_G * p.a / m_;
+    I_M_ = p.I_G + p.m_G * p.a * p.a + Scalar(2) * (p.I_D + p.m_W * p.b * p.b);
+    const Scalar det = m_ * I_M_ - m_ * x_c_ * m_ * x_c_;  // > 0: I_M > m x_c^2 (parallel axes)
+    inv_det_ = Scalar(1) / det;
+    I_W_ = std::max(p.I_W, std::numeric_limits<Scalar>::min());
+    // The stiffest contact mode, at the largest mu and the whole weight on one wheel.
+    const Scalar mu = std::max(cfg_.floor.floor_friction, cfg_.floor.has_patch() ? cfg_.floor.patch_friction : 0);
+    const Scalar rate_per_s0 = mu * m_ * cfg_.floor.g *
+                               (p.r * p.r / I_W_ + Scalar(1) / m_ + Scalar(2) * p.b * p.b / I_M_ + Scalar(2) / m_);
+    s0_ = cfg_.floor.slip_scale;
+    const Scalar need = cfg_.dt * rate_per_s0 / s0_;  // substeps for h * rate <= 1
+    if (!(need <= Scalar(kMaxSubsteps))) {
+      n_sub_ = kMaxSubsteps;
+      if (std::isfinite(need)) s0_ = cfg_.dt * rate_per_s0 / Scalar(kMaxSubsteps);
+    } else {
+      n_sub_ = std::max(1, static_cast<int>(std::ceil(need)));
+    }
+    h_ = cfg_.dt / Scalar(n_sub_);
+    reset(x0);
+  }
+
+  void reset(const State& x0 = State::Zero()) noexcept {
+    const RobotParameters<Scalar>& p = cfg_.robot;
+    y_.setZero();
+    y_[0] = x0[state::kX];
+    y_[1] = x0[state::kY];
+    y_[2] = x0[state::kTheta];
+    y_[6] = x0[state::kPhidotR];
+    y_[7] = x0[state::kPhidotL];
+    y_[3] = p.r * (y_[6] + y_[7]) / 2;
+    y_[5] = p.r * (y_[6] - y_[7]) / (Scalar(2) * p.b);
+    y_[8] = x0[state::kGammaR];
+    y_[9] = x0[state::kGammaL];
+    y_[10] = x0[state::kEta];
+    k_ = 0;
+    failure_ = SupportFailure::None;
+    failed_at_ = std::numeric_limits<Scalar>::quiet_NaN();
+    tau_.setZero();
+    refresh();
+  }
+
+  Measurement<Scalar> measure() noexcept { return meas_; }
+  Measurement<Scalar> true_measurement() noexcept { return meas_; }
+
+  /// Hold tau over one control period (zero-order hold; the motor envelope
+  /// and tau_d at every RK4 stage), n substeps of RK4.
+  void advance(const ControlVector<Scalar>& tau) noexcept {
+    tau_ = tau;
+    const Scalar t0 = time();
+    for (int i = 0; i < n_sub_; ++i) {
+      const Scalar t = t0 + Scalar(i) * h_;
+      rhs(y_, t, k1_);
+      tmp_ = y_ + (h_ / 2) * k1_;
+      rhs(tmp_, t + h_ / 2, k2_);
+      tmp_ = y_ + (h_ / 2) * k2_;
+      rhs(tmp_, t + h_ / 2, k3_);
+      tmp_ = y_ + h_ * k3_;
+      rhs(tmp_, t + h_, k4_);
+      y_ += (h_ / 6) * (k1_ + Scalar(2) * k2_ + Scalar(2) * k3_ + k4_);
+      if (failure_ == SupportFailure::None) {
+        const NormalLoads<Scalar> n = loads_at(y_, tau_);
+        if (n.failure != SupportFailure::None) {
+          failure_ = n.failure;
+          failed_at_ = t + h_;
+        }
+      }
+    }
+    ++k_;
+    refresh();
+  }
+
+  Scalar time() const noexcept { return Scalar(k_) * cfg_.dt; }
+  std::int64_t steps() const noexcept { return k_; }
+  Scalar dt() const noexcept { return cfg_.dt; }
+  const State& state() const noexcept { return x_; }
+  Vector2<Scalar> true_heading() noexcept { return Vector2<Scalar>(std::cos(y_[2]), std::sin(y_[2])); }
+  const ExogenousSample<Scalar>& true_exogenous() noexcept { return exo_; }
+  /// NaN: f of eq. (23) is the analytic model's and does not apply here.
+  Vector2<Scalar> true_wheel_acceleration(const ControlVector<Scalar>&) noexcept {
+    return Vector2<Scalar>::Constant(std::numeric_limits<Scalar>::quiet_NaN());
+  }
+  ControlVector<Scalar> true_wheel_torque(const ControlVector<Scalar>& tau) const noexcept {
+    return motor_torque(cfg_.motor, tau, Vector2<Scalar>(y_[6], y_[7]));
+  }
+  const RobotParameters<Scalar>& parameters() const noexcept { return cfg_.robot; }
+  const Config& config() const noexcept { return cfg_; }
+
+  /// The loads at t_k under the torque held over the last period (N).
+  NormalLoads<Scalar> normal_loads_now() const noexcept { return loads_at(y_, tau_); }
+  /// [N_R, N_L, N_caster] at t_k under the command tau (plant_concept's optional normal_loads()).
+  Vector3<Scalar> normal_loads(const ControlVector<Scalar>& tau) const noexcept {
+    const NormalLoads<Scalar> n = loads_at(y_, tau);
+    return Vector3<Scalar>(n.right, n.left, n.caster);
+  }
+  /// The first support failure since reset (None while the robot stands).
+  SupportFailure failure() const noexcept { return failure_; }
+  Scalar failed_at() const noexcept { return failed_at_; }
+  /// Lateral velocity of M in the body frame (m/s).
+  Scalar lateral_velocity() const noexcept { return y_[4]; }
+  int substeps() const noexcept { return n_sub_; }
+  /// The slip scale s0 in use (the floor's, or raised for stability, see the top).
+  Scalar slip_scale() const noexcept { return s0_; }
+
+ private:
+  using Y = Eigen::Matrix<Scalar, 11, 1>;  // x y theta u v w phidot_R phidot_L gamma_R gamma_L eta
+
+  NormalLoads<Scalar> loads_at(const Y& y, const ControlVector<Scalar>& tau) const noexcept {
+    const ControlVector<Scalar> tw = motor_torque(cfg_.motor, tau, Vector2<Scalar>(y[6], y[7]));
+    return wmr::normal_loads(cfg_.robot, cfg_.floor.g, tw[0] + tw[1], y[3] * y[5]);
+  }
+
+  void rhs(const Y& y, Scalar t, Y& d) const noexcept {
+    const RobotParameters<Scalar>& p = cfg_.robot;
+    const Scalar c = std::cos(y[2]), s = std::sin(y[2]);
+    const Scalar u = y[3], v = y[4], w = y[5];
+    const ControlVector<Scalar> tw = motor_torque(cfg_.motor, tau_, Vector2<Scalar>(y[6], y[7]));
+    const Vector2<Scalar> td = cfg_.disturbance(t);
+    const NormalLoads<Scalar> n = wmr::normal_loads(p, cfg_.floor.g, tw[0] + tw[1], u * w);
+    const Scalar N[2] = {std::max(n.right, Scalar(0)), std::max(n.left, Scalar(0))};
+    // Contact points in the world: the right wheel at (0, -b) in the body frame.
+    const Scalar xc[2] = {y[0] + p.b * s, y[0] - p.b * s};
+    const Scalar ui[2] = {u + p.b * w, u - p.b * w};
+    Scalar Fx[2], Fy[2];
+    for (int i = 0; i < 2; ++i) {
+      const Scalar sx = p.r * y[6 + i] - ui[i];  // rim minus ground
+      const Scalar q = std::sqrt(sx * sx + v * v);
+      const Scalar k = cfg_.floor.mu_at(xc[i]) * N[i] * friction_gain(q, s0_);
+      Fx[i] = k * sx;  // along the heading, on the robot
+      Fy[i] = -k * v;
+      d[6 + i] = (tw[i] - td[i] - p.r * Fx[i]) / I_W_;
+      d[8 + i] = -sx;
+    }
+    d[0] = u * c - v * s;
+    d[1] = u * s + v * c;
+    d[2] = w;
+    d[3] = (Fx[0] + Fx[1]) / m_ + v * w + x_c_ * w * w;
+    const Scalar rhs_v = Fy[0] + Fy[1] - m_ * u * w;
+    const Scalar rhs_w = p.b * (Fx[0] - Fx[1]) - m_ * x_c_ * u * w;
+    d[4] = (I_M_ * rhs_v - m_ * x_c_ * rhs_w) * inv_det_;
+    d[5] = (m_ * rhs_w - m_ * x_c_ * rhs_v) * inv_det_;
+    d[10] = v;
+  }
+
+  void refresh() noexcept {
+    const RobotParameters<Scalar>& p = cfg_.robot;
+    const Scalar c = std::cos(y_[2]), s = std::sin(y_[2]);
+    x_ << y_[0], y_[1], y_[2], y_[6], y_[7], y_[8], y_[9], y_[10];
+    meas_.pose << y_[0], y_[1], y_[2];
+    meas_.pose_rate << y_[3] * c - y_[4] * s, y_[3] * s + y_[4] * c, y_[5];
+    meas_.wheel_rates << y_[6], y_[7];
+    exo_.slip.rate << y_[3] + p.b * y_[5] - p.r * y_[6], y_[3] - p.b * y_[5] - p.r * y_[7], y_[4];
+    exo_.slip.accel.setZero();
+    exo_.tau_d = cfg_.disturbance(time());
+  }
+
+  Config cfg_;
+  Scalar m_{}, x_c_{}, I_M_{}, inv_det_{}, I_W_{}, s0_{}, h_{};
+  int n_sub_{1};
+  std::int64_t k_{0};
+  Y y_ = Y::Zero(), k1_ = Y::Zero(), k2_ = Y::Zero(), k3_ = Y::Zero(), k4_ = Y::Zero(), tmp_ = Y::Zero();
+  State x_ = State::Zero();
+  ControlVector<Scalar> tau_ = ControlVector<Scalar>::Zero();
+  Measurement<Scalar> meas_{};
+  ExogenousSample<Scalar> exo_{};
+  SupportFailure failure_{SupportFailure::None};
+  Scalar failed_at_{};
+};
+
+static_assert(check_plant<FrictionPlant<double>>(), "FrictionPlant implements the plant interface");
+
+}  // namespace wmr
