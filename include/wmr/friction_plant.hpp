@@ -65,11 +65,11 @@ namespace wmr {
 /// The floor: friction per region and the contact law's slip scale.
 template <class Scalar>
 struct FrictionFloor {
-  Scalar floor_friction{0.8};  ///< mu of the floor
-  Scalar patch_friction{0.15};  ///< mu of the band
+  Scalar floor_friction{0.8};       ///< mu of the floor
+  Scalar patch_friction{0.15};      ///< mu of the band
   Scalar patch_x0{0}, patch_x1{0};  ///< the band across the path; x0 == x1: none
-  Scalar slip_scale{0.02};  ///< s0 of the friction law (m/s)
-  Scalar g{9.81};           ///< gravity (m/s^2)
+  Scalar slip_scale{0.02};          ///< s0 of the friction law (m/s)
+  Scalar g{9.81};                   ///< gravity (m/s^2)
   bool has_patch() const noexcept { return patch_x1 > patch_x0; }
   Scalar mu_at(Scalar x) const noexcept {
     return (has_patch() && x >= patch_x0 && x <= patch_x1) ? patch_friction : floor_friction;
@@ -84,9 +84,12 @@ struct NormalLoads {
 };
 
 /// The loads of the comment at the top for wheel torques T = tau_R + tau_L
-/// and cornering acceleration a_y = u w.
+/// and cornering acceleration a_y = u w, which the ground can give only up
+/// to mu W / m (the lateral forces sum to at most mu W): |a_y| is clamped
+/// there, mu the larger of the wheels' (a skidding robot does not tip).
 template <class Scalar>
-NormalLoads<Scalar> normal_loads(const RobotParameters<Scalar>& p, Scalar g, Scalar T, Scalar a_y) noexcept {
+NormalLoads<Scalar> normal_loads(const RobotParameters<Scalar>& p, Scalar g, Scalar T, Scalar a_y,
+                                 Scalar mu = std::numeric_limits<Scalar>::infinity()) noexcept {
   NormalLoads<Scalar> n;
   const Scalar m = p.m_G + Scalar(2) * p.m_W;
   const Scalar P = p.m_G * g * p.a - T;
@@ -104,7 +107,9 @@ NormalLoads<Scalar> normal_loads(const RobotParameters<Scalar>& p, Scalar g, Sca
     }
   }
   const Scalar W = m * g - n.caster;
-  const Scalar dN = m * a_y * p.r / (Scalar(2) * p.b);
+  const Scalar a_max = W > 0 ? mu * W / m : Scalar(0);
+  const Scalar ay = a_y > a_max ? a_max : (a_y < -a_max ? -a_max : a_y);
+  const Scalar dN = m * ay * p.r / (Scalar(2) * p.b);
   n.right = W / 2 + dN;
   n.left = W / 2 - dN;
   if (n.failure == SupportFailure::None) {
@@ -141,8 +146,8 @@ struct FrictionPlantConfig {
   ConfigError check() const noexcept {
     const ConfigError e = robot.check();
     if (e != ConfigError::None) return e;
-    const Scalar all[] = {floor.floor_friction, floor.patch_friction, floor.patch_x0, floor.patch_x1,
-                          floor.slip_scale,     floor.g,              dt};
+    const Scalar all[] = {
+        floor.floor_friction, floor.patch_friction, floor.patch_x0, floor.patch_x1, floor.slip_scale, floor.g, dt};
     for (Scalar v : all)
       if (!std::isfinite(v)) return ConfigError::NonFinite;
     if (!(dt > 0)) return ConfigError::NonPositiveDt;
@@ -176,8 +181,8 @@ class FrictionPlant {
     I_W_ = std::max(p.I_W, std::numeric_limits<Scalar>::min());
     // The stiffest contact mode, at the largest mu and the whole weight on one wheel.
     const Scalar mu = std::max(cfg_.floor.floor_friction, cfg_.floor.has_patch() ? cfg_.floor.patch_friction : 0);
-    const Scalar rate_per_s0 = mu * m_ * cfg_.floor.g *
-                               (p.r * p.r / I_W_ + Scalar(1) / m_ + Scalar(2) * p.b * p.b / I_M_ + Scalar(2) / m_);
+    const Scalar rate_per_s0 =
+        mu * m_ * cfg_.floor.g * (p.r * p.r / I_W_ + Scalar(1) / m_ + Scalar(2) * p.b * p.b / I_M_ + Scalar(2) / m_);
     s0_ = cfg_.floor.slip_scale;
     const Scalar need = cfg_.dt * rate_per_s0 / s0_;  // substeps for h * rate <= 1
     if (!(need <= Scalar(kMaxSubsteps))) {
@@ -277,7 +282,13 @@ class FrictionPlant {
 
   NormalLoads<Scalar> loads_at(const Y& y, const ControlVector<Scalar>& tau) const noexcept {
     const ControlVector<Scalar> tw = motor_torque(cfg_.motor, tau, Vector2<Scalar>(y[6], y[7]));
-    return wmr::normal_loads(cfg_.robot, cfg_.floor.g, tw[0] + tw[1], y[3] * y[5]);
+    return wmr::normal_loads(cfg_.robot, cfg_.floor.g, tw[0] + tw[1], y[3] * y[5], contact_mu(y));
+  }
+
+  /// The larger friction coefficient under the two wheels at y.
+  Scalar contact_mu(const Y& y) const noexcept {
+    const Scalar s = std::sin(y[2]) * cfg_.robot.b;
+    return std::max(cfg_.floor.mu_at(y[0] + s), cfg_.floor.mu_at(y[0] - s));
   }
 
   void rhs(const Y& y, Scalar t, Y& d) const noexcept {
@@ -286,16 +297,17 @@ class FrictionPlant {
     const Scalar u = y[3], v = y[4], w = y[5];
     const ControlVector<Scalar> tw = motor_torque(cfg_.motor, tau_, Vector2<Scalar>(y[6], y[7]));
     const Vector2<Scalar> td = cfg_.disturbance(t);
-    const NormalLoads<Scalar> n = wmr::normal_loads(p, cfg_.floor.g, tw[0] + tw[1], u * w);
-    const Scalar N[2] = {std::max(n.right, Scalar(0)), std::max(n.left, Scalar(0))};
     // Contact points in the world: the right wheel at (0, -b) in the body frame.
     const Scalar xc[2] = {y[0] + p.b * s, y[0] - p.b * s};
+    const Scalar mu[2] = {cfg_.floor.mu_at(xc[0]), cfg_.floor.mu_at(xc[1])};
+    const NormalLoads<Scalar> n = wmr::normal_loads(p, cfg_.floor.g, tw[0] + tw[1], u * w, std::max(mu[0], mu[1]));
+    const Scalar N[2] = {std::max(n.right, Scalar(0)), std::max(n.left, Scalar(0))};
     const Scalar ui[2] = {u + p.b * w, u - p.b * w};
     Scalar Fx[2], Fy[2];
     for (int i = 0; i < 2; ++i) {
       const Scalar sx = p.r * y[6 + i] - ui[i];  // rim minus ground
       const Scalar q = std::sqrt(sx * sx + v * v);
-      const Scalar k = cfg_.floor.mu_at(xc[i]) * N[i] * friction_gain(q, s0_);
+      const Scalar k = mu[i] * N[i] * friction_gain(q, s0_);
       Fx[i] = k * sx;  // along the heading, on the robot
       Fy[i] = -k * v;
       d[6 + i] = (tw[i] - td[i] - p.r * Fx[i]) / I_W_;

@@ -54,16 +54,16 @@ namespace wmr {
 
 template <class Scalar>
 struct TractionConfig {
-  bool enabled{false};              ///< off: the controllers are the paper's (no effect at all)
-  Scalar slip_on{0.15};             ///< |s| above: the wheel slips (m/s)
-  Scalar slip_off{0.05};            ///< |s| below: it grips again (m/s)
-  Scalar slip_target{0.08};         ///< the PI loop's slip speed while the window acts (m/s)
-  Scalar bandwidth{30};             ///< w_n of the slip loop (rad/s)
-  Scalar release_time{0.2};         ///< gripping and inside the window this long: window released (s)
-  Scalar wheel_inertia{0.1};        ///< I_W, the wheel's spin inertia (kg m^2)
-  Scalar r{0.15};                   ///< wheel radius (m)
-  Scalar b{0.3};                    ///< half the wheel separation (m)
-  Scalar dt{0.001};                 ///< control period (s)
+  bool enabled{false};        ///< off: the controllers are the paper's (no effect at all)
+  Scalar slip_on{0.15};       ///< |s| above: the wheel slips (m/s)
+  Scalar slip_off{0.05};      ///< |s| below: it grips again (m/s)
+  Scalar slip_target{0.08};   ///< the PI loop's slip speed while the window acts (m/s)
+  Scalar bandwidth{30};       ///< w_n of the slip loop (rad/s)
+  Scalar release_time{0.2};   ///< gripping and inside the window this long: window released (s)
+  Scalar wheel_inertia{0.1};  ///< I_W, the wheel's spin inertia (kg m^2)
+  Scalar r{0.15};             ///< wheel radius (m)
+  Scalar b{0.3};              ///< half the wheel separation (m)
+  Scalar dt{0.001};           ///< control period (s)
   Scalar tip_low{-std::numeric_limits<Scalar>::infinity()};  ///< smallest torque sum allowed (N m)
   Scalar tip_high{std::numeric_limits<Scalar>::infinity()};  ///< largest (N m)
 
