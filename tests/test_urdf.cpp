@@ -71,6 +71,13 @@ struct RobotSpec {
   std::string com = "0.2 0 0";
   std::string inertia = R"(ixx="1.2" ixy="0" ixz="0" iyy="2.9" iyz="0" izz="4")";
   std::vector<WheelSpec> wheels{right_wheel(), left_wheel()};
+  // data/wmr.urdf's massless ball caster 0.45 m ahead (docs/URDF.md "Casters"):
+  // without one the loader warns that it assumed one.
+  std::string caster =
+      R"(  <link name="caster_link"><collision><geometry><sphere radius="0.05"/></geometry></collision></link>
+  <joint name="caster_joint" type="fixed"><parent link="base_link"/><child link="caster_link"/>
+    <origin xyz="0.45 0 -0.1"/></joint>
+)";
   std::string extra;  // more XML inside <robot>
 };
 
@@ -98,6 +105,7 @@ std::string urdf(const RobotSpec& r) {
          "/></inertial>\n";
   s += "  </link>\n";
   for (const WheelSpec& w : r.wheels) s += wheel_xml(w);
+  s += r.caster;
   s += r.extra;
   s += "</robot>\n";
   return s;
@@ -276,6 +284,7 @@ TEST_CASE("an extra fixed child link with mass is lumped into the platform", "[u
 
 TEST_CASE("a swivel caster (with a lateral-axis caster wheel) belongs to the platform", "[urdf]") {
   RobotSpec spec;
+  spec.caster.clear();  // the swivel is the only caster
   spec.extra = R"(
   <link name="caster_swivel"><inertial><origin xyz="0 0 0"/><mass value="0.5"/>
     <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.002"/></inertial></link>
@@ -301,6 +310,10 @@ TEST_CASE("a swivel caster (with a lateral-axis caster wheel) belongs to the pla
   CHECK(std::abs(p.a - gx) <= kTol);
   CHECK(std::abs(p.I_G - ig) <= kTol);
   CHECK(std::abs(p.r - 0.15) <= kTol);
+  // Its ground contact is its wheel's (the trailing wheel at 0.45 - 0.03), not the swivel axis.
+  CHECK(std::abs(p.caster_front - 0.42) <= kTol);
+  CHECK(p.caster_back == 0);
+  CHECK(other_warnings(r.value().warnings).empty());
 }
 
 TEST_CASE("rotated wheel frames (axis 0 0 1 turned lateral by the joint origin) are found", "[urdf]") {
@@ -1046,4 +1059,131 @@ TEST_CASE("xacro output: a <limit> on one wheel joint gives both motors", "[urdf
   REQUIRE(r.value().motor.no_load_speed);
   CHECK(*r.value().motor.stall_torque == 1.5);
   CHECK(*r.value().motor.no_load_speed == 6.5);
+}
+
+// ============================================================ casters
+
+TEST_CASE("casters: data/wmr.urdf's caster_link is 0.45 m ahead of M, none behind (Table 1's default)",
+          "[urdf][caster]") {
+  const UrdfLoadResult r = load_urdf_file(WMR_DATA_DIR "wmr.urdf");
+  REQUIRE(r.ok());
+  const auto& p = r.value().params;
+  CHECK(p.caster_front == 0.45);  // the same double as RobotParameters::table1()'s: MuJoCo's world is unchanged
+  CHECK(p.caster_back == 0);
+  CHECK(p.caster_front == wmr::RobotParameters<double>::table1().caster_front);
+  CHECK(p.statically_stable());
+}
+
+TEST_CASE("casters of the gallery robots: fixed links, front and back, swivels with their wheels", "[urdf][caster]") {
+  struct Case {
+    const char* file;
+    double front, back;  // contact x relative to M (m), from the files' joint origins
+  };
+  const Case cases[] = {
+      {"turtlebot3_burger.urdf", 0, -0.081},                   // caster_back_link, fixed
+      {"kobuki.urdf", 0.115, -0.135},                          // caster_front_link and caster_back_link, fixed
+      {"pioneer3dx.urdf", 0, -0.185 - 0.026},                  // swivel at -0.185, its wheel 0.026 behind it
+      {"mir100.urdf", 0.341346 - 0.0382, -0.270154 - 0.0382},  // four swivels: wheels 0.0382 behind the axes
+  };
+  for (const Case& c : cases) {
+    INFO(c.file);
+    const UrdfLoadResult r = load_urdf_file(std::string(WMR_DATA_DIR "robots/") + c.file);
+    REQUIRE(r.ok());
+    const auto& p = r.value().params;
+    CHECK(p.caster_front == Approx(c.front).margin(1e-12));
+    CHECK(p.caster_back == Approx(c.back).margin(1e-12));
+    CHECK(p.statically_stable());
+    CHECK(r.value().warnings.empty());
+  }
+}
+
+TEST_CASE("casters: a URDF without any gets the fallback rule, and a warning says so", "[urdf][caster]") {
+  struct Case {
+    const char* com;
+    double front, back;
+    const char* says;
+  };
+  const Case cases[] = {
+      {"0.2 0 0", 0.45, 0, "assumed one 0.45 m ahead of the axle midpoint M"},  // Table 1: 2 a + 0.05
+      {"-0.1 0 0", 0, -0.25, "assumed one 0.25 m behind the axle midpoint M"},  // G behind: behind
+      {"0.01 0 0", 0.2, 0, "assumed one 0.2 m ahead"},                          // at least 0.2 m
+  };
+  for (const Case& c : cases) {
+    RobotSpec spec;
+    spec.caster.clear();
+    spec.com = c.com;
+    const UrdfLoadResult r = load(spec);
+    INFO(c.com << ": " << r.error().message());
+    REQUIRE(r.ok());
+    const auto& p = r.value().params;
+    CHECK(p.caster_front == Approx(c.front).margin(1e-12));
+    CHECK(p.caster_back == Approx(c.back).margin(1e-12));
+    CHECK(wmr::urdf::fallback_caster_x(p) == Approx(c.front + c.back).margin(1e-12));
+    CHECK(p.statically_stable());
+    const std::vector<std::string> w = other_warnings(r.value().warnings);
+    REQUIRE(w.size() == 1);
+    INFO(w[0]);
+    CHECK(w[0].rfind("robot.urdf: no caster found", 0) == 0);
+    CHECK(contains(w[0], c.says));
+    CHECK(contains(w[0], "2|a| + 0.05 m on the side of G, at least 0.2 m"));
+    CHECK(contains(w[0], "--caster-front"));
+  }
+}
+
+TEST_CASE("casters: a ball on the floor counts without the name, a sphere above it does not", "[urdf][caster]") {
+  RobotSpec spec;
+  spec.caster =
+      R"(  <link name="ball"><collision><origin xyz="0 0 0.01"/><geometry><sphere radius="0.04"/></geometry></collision></link>
+  <joint name="ball_joint" type="fixed"><parent link="base_link"/><child link="ball"/><origin xyz="-0.3 0 -0.12"/></joint>
+  <link name="dome"><collision><geometry><sphere radius="0.05"/></geometry></collision></link>
+  <joint name="dome_joint" type="fixed"><parent link="base_link"/><child link="dome"/><origin xyz="0.7 0 0.3"/></joint>
+)";
+  const UrdfLoadResult r = load(spec);
+  INFO(r.error().message());
+  REQUIRE(r.ok());
+  CHECK(r.value().params.caster_back == Approx(-0.3).margin(1e-12));  // its centre, 0.04 above the floor at -0.15
+  CHECK(r.value().params.caster_front == 0);                          // the dome is no caster
+  // G (a = 0.2) ahead of the axle with the only caster behind: loaded, with a warning.
+  CHECK_FALSE(r.value().params.statically_stable());
+  CHECK(any_contains(r.value().warnings, "is not inside its support"));
+}
+
+TEST_CASE("casters: of a mount and its ball (fixed, both named caster) the ball is the contact", "[urdf][caster]") {
+  RobotSpec spec;
+  spec.caster = R"(  <link name="caster_mount"/>
+  <joint name="caster_mount_joint" type="fixed"><parent link="base_link"/><child link="caster_mount"/><origin xyz="0.5 0 -0.05"/></joint>
+  <link name="caster_ball"/>
+  <joint name="caster_ball_joint" type="fixed"><parent link="caster_mount"/><child link="caster_ball"/><origin xyz="-0.05 0 -0.05"/></joint>
+  <link name="castor_rear"/>
+  <joint name="castor_rear_joint" type="fixed"><parent link="base_link"/><child link="castor_rear"/><origin xyz="-0.2 0 -0.1"/></joint>
+)";
+  const UrdfLoadResult r = load(spec);
+  INFO(r.error().message());
+  REQUIRE(r.ok());
+  CHECK(r.value().params.caster_front == Approx(0.45).margin(1e-12));  // not the mount's 0.5
+  CHECK(r.value().params.caster_back == Approx(-0.2).margin(1e-12));   // "castor" counts too
+  CHECK(other_warnings(r.value().warnings).empty());
+}
+
+TEST_CASE("casters: G outside the support loads (the paper plant does not care), with a warning", "[urdf][caster]") {
+  RobotSpec spec;
+  spec.com = "0.6 0 0";  // ahead of the caster at 0.45
+  const UrdfLoadResult r = load(spec);
+  INFO(r.error().message());
+  REQUIRE(r.ok());
+  CHECK_FALSE(r.value().params.statically_stable());
+  const std::vector<std::string> w = other_warnings(r.value().warnings);
+  REQUIRE(w.size() == 1);
+  INFO(w[0]);
+  CHECK(contains(w[0], "centre of mass G (a = 0.6 m) is not inside its support"));
+  CHECK(contains(w[0], "caster_front = 0.45 m and caster_back = 0 m"));
+  CHECK(contains(w[0], "--plant mujoco refuses it"));
+}
+
+TEST_CASE("casters: a contact farther than 100 m from M is refused", "[urdf][caster]") {
+  RobotSpec spec;
+  spec.caster = R"(  <link name="caster_link"/>
+  <joint name="caster_joint" type="fixed"><parent link="base_link"/><child link="caster_link"/><origin xyz="150 0 -0.1"/></joint>
+)";
+  require_error(spec, {"caster 'caster_link'", "150 m from the axle midpoint M", "100 m"});
 }

@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -30,7 +31,9 @@ constexpr double kMinWheelRadius = 1e-3, kMaxWheelRadius = 10;        // m
 constexpr double kMinHalfSeparation = 1e-3, kMaxHalfSeparation = 50;  // m
 constexpr double kMinMass = 1e-3, kMaxMass = 1e6;                     // kg
 constexpr double kMaxStallTorque = 1e4;                               // N m: a plausible <limit effort> is in (0, this]
-constexpr double kMaxNoLoadSpeed = 1e4;  // rad/s: a plausible <limit velocity> is in (0, this]
+constexpr double kMaxNoLoadSpeed = 1e4;     // rad/s: a plausible <limit velocity> is in (0, this]
+constexpr double kMaxCasterDistance = 100;  // m: a caster contact farther from M than this is refused
+constexpr double kVerticalDot = 0.99;       // |axis . z| above this: a caster's swivel axis
 
 std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 
@@ -69,6 +72,11 @@ std::vector<::urdf::CollisionSharedPtr> collisions(const ::urdf::Link& link) {
 const ::urdf::Cylinder* as_cylinder(const ::urdf::CollisionSharedPtr& c) {
   if (!c || !c->geometry || c->geometry->type != ::urdf::Geometry::CYLINDER) return nullptr;
   return dynamic_cast<const ::urdf::Cylinder*>(c->geometry.get());
+}
+
+const ::urdf::Sphere* as_sphere(const ::urdf::CollisionSharedPtr& c) {
+  if (!c || !c->geometry || c->geometry->type != ::urdf::Geometry::SPHERE) return nullptr;
+  return dynamic_cast<const ::urdf::Sphere*>(c->geometry.get());
 }
 
 // Warns about an inertia tensor no rigid body can have.
@@ -466,6 +474,84 @@ Platform lump_platform(const Tree& tree, const Vec3& M, std::vector<std::string>
   return platform;
 }
 
+bool names_a_caster(const std::string& name) {
+  std::string lower = name;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower.find("caster") != std::string::npos || lower.find("castor") != std::string::npos;
+}
+
+/// The centre (base frame) of a <sphere> collision of the node's link that
+/// reaches the floor (its lowest point within max(0.1 r, 1 mm) of the drive
+/// wheels' lowest point, z_M - r), if any: a ball caster.
+std::optional<Vec3> ball_on_floor(const LinkNode& n, double floor_z, double r) {
+  for (const auto& c : collisions(*n.link)) {
+    const ::urdf::Sphere* s = as_sphere(c);
+    if (!s) continue;
+    const Vec3 centre = n.T.R * vector(c->origin.position) + n.T.p;
+    if (std::abs(centre.z() - s->radius - floor_z) <= std::max(0.1 * r, 1e-3)) return centre;
+  }
+  return std::nullopt;
+}
+
+/// The casters' ground contacts ahead of and behind M (docs/URDF.md,
+/// "Casters"): x in the base frame relative to M of
+///   * every swivel caster: a continuous/revolute joint with a vertical axis
+///     (|axis . z| > 0.99) mounted on the platform through fixed joints only;
+///     its contact is the first link below it on a continuous/revolute joint
+///     (its wheel, the wheel's centre at joint angle 0), else the swivel's origin;
+///   * every fixed caster: a link on fixed joints only (not the root) whose
+///     name or joint name contains "caster"/"castor", or with a <sphere>
+///     collision reaching the floor; its contact is that sphere's centre, else
+///     the link's origin. Of a chain of such links only the lowest in the tree
+///     counts (a mount and its ball are one caster).
+/// A contact within 1e-6 m of the axle supports neither side.
+std::vector<std::pair<std::string, double>> caster_contacts(const Tree& tree, const Vec3& M, double r) {
+  const std::vector<LinkNode>& nodes = tree.nodes;
+  const double floor_z = M.z() - r;
+  std::vector<int> kind(nodes.size(), 0);  // 1: swivel, 2: fixed caster
+  for (std::size_t k = 1; k < nodes.size(); ++k) {
+    const LinkNode& n = nodes[k];
+    if (n.wheel >= 0) continue;
+    const ::urdf::Joint& j = *n.link->parent_joint;
+    const LinkNode& parent = nodes[tree.index.at(j.parent_link_name)];
+    if (!parent.movable_above.empty()) continue;  // below a swivel, a suspension, ...: its own caster counts
+    if (j.type == ::urdf::Joint::CONTINUOUS || j.type == ::urdf::Joint::REVOLUTE) {
+      const Vec3 axis = vector(j.axis);
+      if (axis.norm() > 0 && std::abs((n.T.R * axis).normalized().z()) > kVerticalDot) kind[k] = 1;
+    } else if (j.type == ::urdf::Joint::FIXED) {
+      if (names_a_caster(n.link->name) || names_a_caster(j.name) || ball_on_floor(n, floor_z, r)) kind[k] = 2;
+    }
+  }
+  std::vector<std::pair<std::string, double>> out;
+  for (std::size_t k = 1; k < nodes.size(); ++k) {
+    if (kind[k] == 0) continue;
+    const std::vector<std::size_t> below = subtree(tree, k);
+    Vec3 contact = nodes[k].T.p;
+    if (kind[k] == 2) {
+      bool lower_caster = false;
+      for (std::size_t i = 1; i < below.size(); ++i) lower_caster = lower_caster || kind[below[i]] != 0;
+      if (lower_caster) continue;
+      if (const std::optional<Vec3> ball = ball_on_floor(nodes[k], floor_z, r)) contact = *ball;
+    } else {
+      for (std::size_t i = 1; i < below.size(); ++i) {
+        const ::urdf::Joint& j = *nodes[below[i]].link->parent_joint;
+        if (j.type == ::urdf::Joint::CONTINUOUS || j.type == ::urdf::Joint::REVOLUTE) {
+          contact = nodes[below[i]].T.p;
+          break;
+        }
+      }
+    }
+    const double x = contact.x() - M.x();
+    if (!(std::abs(x) <= kMaxCasterDistance))
+      fail("the caster " + squote(nodes[k].link->name) + " touches the floor " + num(x) +
+           " m from the axle midpoint M, "
+           "more than the " +
+           num(kMaxCasterDistance) + " m a wheeled robot has");
+    out.emplace_back(nodes[k].link->name, x);
+  }
+  return out;
+}
+
 }  // namespace
 
 // NaN/Inf in any number the loader uses (urdfdom may let some through).
@@ -531,7 +617,32 @@ UrdfRobot interpret(const ::urdf::ModelInterface& model, const UrdfLoadOptions& 
   if (p.I_W < 0 || p.I_D < 0)
     fail("the wheel inertia is negative (I_W = " + num(p.I_W) + ", I_D = " + num(p.I_D) +
          " kg m^2); check the wheels' <inertia> values");
+  // The casters (docs/URDF.md, "Casters"): the foremost contact ahead of M and
+  // the rearmost behind it; none at all: the fallback rule, with a warning.
+  const std::vector<std::pair<std::string, double>> casters = caster_contacts(tree, axle.M, p.r);
+  p.caster_front = 0;
+  p.caster_back = 0;
+  for (const auto& [name, x] : casters) {
+    if (x > kSymmetryTol) p.caster_front = std::max(p.caster_front, x);
+    if (x < -kSymmetryTol) p.caster_back = std::min(p.caster_back, x);
+  }
+  if (casters.empty()) {
+    const double x = fallback_caster_x(p);
+    (x > 0 ? p.caster_front : p.caster_back) = x;
+    warnings.push_back(
+        "no caster found (a fixed link named caster or castor, a <sphere> collision on the floor, or a "
+        "swivel: a vertical-axis joint with a wheel below it); assumed one " +
+        num(std::abs(x)) + " m " + (x > 0 ? "ahead of" : "behind") +
+        " the axle midpoint M (the fallback rule: 2|a| + 0.05 m on the side of G, at least 0.2 m; "
+        "give --caster-front / --caster-back)");
+  }
   if (!p.valid()) fail("the resulting parameters are not valid (non-finite or out of range)");
+  if (!p.statically_stable())
+    warnings.push_back("the platform's centre of mass G (a = " + num(p.a) +
+                       " m) is not inside its support: the casters touch the floor at caster_front = " +
+                       num(p.caster_front) + " m and caster_back = " + num(p.caster_back) +
+                       " m from M, and G must lie between the axle and a caster on its side; the paper's plant "
+                       "runs it, --plant mujoco refuses it");
 
   const double mr2 = p.m_W * p.r * p.r;
   if (p.I_W > mr2 * (1 + kAgreeTol)) {
@@ -546,3 +657,12 @@ UrdfRobot interpret(const ::urdf::ModelInterface& model, const UrdfLoadOptions& 
 }
 
 }  // namespace wmr::urdf::detail
+
+namespace wmr::urdf {
+
+double fallback_caster_x(const RobotParameters<double>& p) noexcept {
+  const double d = std::max(2 * std::abs(p.a) + 0.05, 0.2);
+  return p.a < 0 ? -d : d;
+}
+
+}  // namespace wmr::urdf

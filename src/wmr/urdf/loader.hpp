@@ -7,7 +7,8 @@
 // from a <cylinder> collision (or UrdfLoadOptions::wheel_radius), mass and
 // inertia from the wheel links, everything else lumped into the platform;
 // the drive motors' stall torque and no-load speed from the wheel joints'
-// <limit effort="..." velocity="...">.
+// <limit effort="..." velocity="...">; the casters' contacts ahead of and
+// behind the axle as caster_front / caster_back.
 // They never throw and never print: a failure is ONE line
 //     "<file or source name>: <what is wrong>"
 // in the Error of the Result, a doubt a line "<file>: <what>" in `warnings`.
@@ -50,6 +51,12 @@ struct UrdfLoadOptions {
   /// for robots whose wheel collisions are meshes. Must be finite and > 0.
   std::optional<double> wheel_radius;
 };
+
+/// Where the loader puts the caster of a URDF that has none (docs/URDF.md,
+/// "Casters"): 2|a| + 0.05 m from M on the side of G (ahead for a >= 0), at
+/// least 0.2 m: 0.45 m ahead for Table 1, where data/wmr.urdf has its
+/// caster_link; the support then holds G well inside. Positive: ahead of M.
+double fallback_caster_x(const RobotParameters<double>& p) noexcept;
 
 /// Reads and interprets the URDF file at `path` (the path, as given, names the
 /// file in messages).

@@ -43,4 +43,14 @@
     <axis xyz="0 1 0"/>
     <limit effort="1.5" velocity="6.7"/>
   </joint>
+  <!-- Ball caster behind the axle (massless; docs/URDF.md "Casters"): its
+       contact 0.07 m behind M, so the loader needs no fallback caster. -->
+  <link name="caster_link">
+    <collision><geometry><sphere radius="0.01"/></geometry></collision>
+  </link>
+  <joint name="caster_joint" type="fixed">
+    <parent link="base_link"/>
+    <child link="caster_link"/>
+    <origin xyz="-0.07 0 0.01"/>
+  </joint>
 </robot>
