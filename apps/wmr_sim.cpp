@@ -87,8 +87,12 @@ int run_main(int argc, char** argv) {
   if (!urdf.ok()) return fail(urdf.error().message());
   for (const std::string& w : urdf.value().warnings)
     std::fprintf(stderr, "wmr_sim: warning: %s\n", wmr::printable(w).c_str());
+  const double caster_front = s.robot.caster_front, caster_back = s.robot.caster_back;  // as the options set them
   s.robot = urdf.value().params;
   const wmr::FitInputs given = wmr::fit_inputs_from_command_line(argc, argv, opt.config);
+  // The casters: a flag (or the scenario file) wins, else the URDF's.
+  if (given.has("caster-front")) s.robot.caster_front = caster_front;
+  if (given.has("caster-back")) s.robot.caster_back = caster_back;
   // The motors: a flag (or the scenario file) wins, else the URDF's <limit effort velocity>.
   const wmr::urdf::UrdfMotor& motor = urdf.value().motor;
   if (!given.has("motor-stall-torque") && motor.stall_torque) s.motor_stall_torque = *motor.stall_torque;

@@ -40,6 +40,8 @@ if(WMR_BUILD_APPS)
       "mujoco: a friction coefficient <= 0|--floor-friction: must be positive|--plant^mujoco^--floor-friction^0"
       "mujoco: a patch outside the floor|--patch-x: must be in|--plant^mujoco^--patch-x^2e4^3e4"
       "mujoco: a patch with X0 > X1|--patch-x X0 X1 needs X0 <= X1|--plant^mujoco^--patch-x^3^1"
+      "mujoco: G not inside the support (caster behind G)|--plant mujoco: .*G .*not inside its support: casters at --caster-front 0.1 and --caster-back 0|--plant^mujoco^--caster-front^0.1"
+      "mujoco: a robot with no caster|not inside its support: casters at --caster-front 0 and --caster-back 0|--plant^mujoco^--caster-front^0"
     )
     foreach(c IN LISTS mujoco_cases)
       string(REPLACE "|" ";" parts "${c}")

@@ -198,6 +198,16 @@ TEST_CASE("option table: ranges refuse what would make the model meaningless, wi
       {"seed", "-1", "is not a whole number"},
       {"traj", "square", "'square' is not one of line, circle, figure8"},
       {"robot", "", "empty file name"},
+      {"caster-front", "0", ""},
+      {"caster-front", "0.45", ""},
+      {"caster-front", "-0.1", "must be a number from 0 to 100, got -0.1"},
+      {"caster-front", "101", "from 0 to 100"},
+      {"caster-front", "nan", "got nan"},
+      {"caster-front", "inf", "got inf"},
+      {"caster-back", "-0.2", ""},
+      {"caster-back", "0", ""},
+      {"caster-back", "0.1", "must be in [-100, 0], got 0.1"},
+      {"caster-back", "-inf", "got -inf"},
   };
   for (const Case& c : cases) {
     const Option& o = *options::find(c.name);
@@ -228,6 +238,9 @@ TEST_CASE("option table: validate names the option of the first bad value") {
   s = Scenario{};
   s.robot.r = -1;
   CHECK(options::validate(s).message().find("robot parameters") != std::string::npos);
+  s = Scenario{};
+  s.robot.caster_back = 0.2;  // a scenario file or a batch axis sets the robot's caster too
+  CHECK(options::validate(s).message() == "--caster-back: must be in [-100, 0], got 0.2");
 }
 
 TEST_CASE("scenario files: a written scenario reads back bit for bit, defaults included") {

@@ -743,6 +743,32 @@ std::vector<Option> make_table() {
        true,
        [](Scenario& s, const Value& v) { s.mujoco_timestep = v.num[0]; },
        [](const Scenario& s) { return num1(s.mujoco_timestep); }},
+      // Where the platform rests besides its wheels (RobotParameters::caster_front,
+      // caster_back; docs/URDF.md "Casters"): the robot's own value is the default.
+      {"caster-front",
+       "X",
+       "the foremost caster's ground contact ahead of the axle midpoint M (m, 0 to 100; 0: none); default: the "
+       "URDF's casters (Table 1: 0.45); the MuJoCo plant puts a ball there",
+       Kind::Real,
+       1,
+       {},
+       {0, 100},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.robot.caster_front = v.num[0]; },
+       [](const Scenario& s) { return num1(s.robot.caster_front); }},
+      {"caster-back",
+       "X",
+       "the rearmost caster's ground contact behind M, as a negative x (m, -100 to 0; 0: none); default: the "
+       "URDF's casters (Table 1: 0)",
+       Kind::Real,
+       1,
+       {},
+       {-100, 0},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.robot.caster_back = v.num[0]; },
+       [](const Scenario& s) { return num1(s.robot.caster_back); }},
   };
 }
 
@@ -972,6 +998,11 @@ Error validate(const Scenario& s) {
           "(the slip comes from --floor-friction and --patch-friction)");
     if (s.slip_scale != 1.0)
       return Error("--slip-scale scales the analytic plant's prescribed slip and does not apply with --plant mujoco");
+    if (!s.robot.statically_stable())
+      return Error("--plant mujoco: the robot's centre of mass G (a = " + number_text(s.robot.a) +
+                   " m) is not inside its support: casters at --caster-front " + number_text(s.robot.caster_front) +
+                   " and --caster-back " + number_text(s.robot.caster_back) +
+                   " m (0: none); G must lie between the axle and a caster on its side");
     if (s.mujoco_timestep > s.dt * (1 + 1e-12))
       return Error("--mujoco-timestep must be at most --dt, got " + number_text(s.mujoco_timestep) + " s at " +
                    number_text(s.dt) + " s");
