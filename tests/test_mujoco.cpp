@@ -151,3 +151,70 @@ TEST_CASE("a world that does not compile is refused with MuJoCo's message") {
   c.world.robot.m_G = -1;  // MuJoCo refuses a negative mass
   CHECK_THROWS_AS(MujocoPlant(c), std::runtime_error);
 }
+
+TEST_CASE("the casters: a frictionless ball at each of the robot's caster_front and caster_back that is not 0") {
+  const auto caster = [](const mjModel* m, const char* name) { return mj_name2id(m, mjOBJ_GEOM, name); };
+  SECTION("Table 1: one, 0.45 m ahead of M") {
+    const MujocoPlant plant(high_friction());
+    const mjModel* m = plant.model();
+    const int f = caster(m, "caster_front");
+    REQUIRE(f >= 0);
+    CHECK(caster(m, "caster_back") < 0);
+    CHECK(m->geom_pos[3 * f + 0] == 0.45);
+    CHECK(m->geom_pos[3 * f + 1] == 0);
+    CHECK(m->geom_pos[3 * f + 2] == Approx(wmr::mujoco::caster_radius(high_friction().world.robot) - 0.15));
+    CHECK(m->geom_friction[3 * f] == 0);
+    CHECK(m->geom_condim[f] == 1);
+  }
+  SECTION("two, ahead and behind (Kobuki-like), and one behind only (TurtleBot-like)") {
+    struct Case {
+      double a, front, back;
+    };
+    for (const Case& k : {Case{-0.01, 0.3, -0.25}, Case{-0.05, 0, -0.2}}) {
+      MujocoPlant::Config c = high_friction();
+      c.world.robot.a = k.a;
+      c.world.robot.caster_front = k.front;
+      c.world.robot.caster_back = k.back;
+      const MujocoPlant plant(c);
+      const mjModel* m = plant.model();
+      const int f = caster(m, "caster_front"), b = caster(m, "caster_back");
+      INFO("front " << k.front << ", back " << k.back);
+      REQUIRE(b >= 0);
+      CHECK(m->geom_pos[3 * b] == k.back);
+      if (k.front != 0) {
+        REQUIRE(f >= 0);
+        CHECK(m->geom_pos[3 * f] == k.front);
+      } else {
+        CHECK(f < 0);
+      }
+    }
+  }
+  SECTION("the robot stands on them: 1 s at rest, the platform stays level") {
+    MujocoPlant::Config c = high_friction();
+    c.world.robot.a = -0.05;
+    c.world.robot.caster_front = 0.3;
+    c.world.robot.caster_back = -0.25;
+    MujocoPlant plant(c);
+    for (int k = 0; k < 1000; ++k) plant.advance(ControlVector<double>(0, 0));
+    const mjData* d = plant.data();
+    CHECK(std::fabs(d->qpos[2] - 0.15) < 1e-3);  // platform origin (M) still at wheel height
+    CHECK(std::fabs(d->qpos[4]) < 1e-3);         // no roll (quaternion x)
+    CHECK(std::fabs(d->qpos[5]) < 1e-3);         // no pitch (quaternion y)
+  }
+}
+
+TEST_CASE("a robot whose centre of mass is not inside its support is refused before MuJoCo runs") {
+  struct Case {
+    double a, front, back;
+  };
+  for (const Case& k : {Case{0.2, 0.1, 0}, Case{0.2, 0, -0.3}, Case{-0.1, 0.45, 0}, Case{0, 0, 0}}) {
+    MujocoPlant::Config c;
+    c.world.robot.a = k.a;
+    c.world.robot.caster_front = k.front;
+    c.world.robot.caster_back = k.back;
+    INFO("a " << k.a << ", front " << k.front << ", back " << k.back);
+    REQUIRE_FALSE(c.world.robot.statically_stable());
+    CHECK_THROWS_WITH(MujocoPlant(c), Catch::Contains("not inside its support") && Catch::Contains("caster_front") &&
+                                          Catch::Contains("caster_back"));
+  }
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
 
 namespace wmr {
 namespace mujoco {
@@ -20,16 +21,18 @@ double floor_inertia(double x) { return std::max(x, 1e-6); }
 
 }  // namespace
 
-double default_caster_x(const RobotParameters<double>& p) noexcept {
-  const double d = std::max(2 * std::fabs(p.a) + 0.05, 0.2);
-  return p.a < 0 ? -d : d;
+std::string support_problem(const RobotParameters<double>& p) {
+  if (p.statically_stable()) return {};
+  return "the robot's centre of mass G (a = " + num(p.a) +
+         " m ahead of the axle midpoint M) is not inside its support: casters at caster_front = " +
+         num(p.caster_front) + " m and caster_back = " + num(p.caster_back) +
+         " m (0: none), and G must lie between the axle and a caster on its side (--caster-front, --caster-back)";
 }
 
 double caster_radius(const RobotParameters<double>& p) noexcept { return std::min(0.05, p.r / 2); }
 
 std::string mjcf(const World& w) {
   const RobotParameters<double>& p = w.robot;
-  const double xc = w.caster_x != 0 ? w.caster_x : default_caster_x(p);
   const double rc = caster_radius(p);
   const double Iz = floor_inertia(p.I_G), Ixy = floor_inertia(0.6 * p.I_G);
   const double Iw = floor_inertia(p.I_W), Id = floor_inertia(p.I_D);
@@ -50,9 +53,16 @@ std::string mjcf(const World& w) {
   x << "    <body name=\"platform\" pos=\"0 0 " << num(p.r) << "\">\n"
     << "      <freejoint name=\"root\"/>\n"
     << "      <inertial pos=\"" << num(p.a) << " 0 0\" mass=\"" << num(p.m_G) << "\" diaginertia=\"" << num(Ixy) << " "
-    << num(Ixy) << " " << num(Iz) << "\"/>\n"
-    << "      <geom name=\"caster\" type=\"sphere\" size=\"" << num(rc) << "\" pos=\"" << num(xc) << " 0 "
-    << num(rc - p.r) << "\" condim=\"1\" priority=\"2\" friction=\"0 0 0\"/>\n";
+    << num(Ixy) << " " << num(Iz) << "\"/>\n";
+  // One frictionless ball per caster side: its lowest point on the floor at
+  // the robot's contact x (RobotParameters::caster_front / caster_back).
+  const double casters[2] = {p.caster_front, p.caster_back};
+  const char* caster_name[2] = {"caster_front", "caster_back"};
+  for (int i = 0; i < 2; ++i) {
+    if (casters[i] == 0) continue;
+    x << "      <geom name=\"" << caster_name[i] << "\" type=\"sphere\" size=\"" << num(rc) << "\" pos=\""
+      << num(casters[i]) << " 0 " << num(rc - p.r) << "\" condim=\"1\" priority=\"2\" friction=\"0 0 0\"/>\n";
+  }
   const char* side[2] = {"R", "L"};
   for (int i = 0; i < 2; ++i) {
     const double y = i == 0 ? -p.b : p.b;  // the right wheel on the -y side (theta' = r (v_R - v_L) / 2b)

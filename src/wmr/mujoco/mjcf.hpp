@@ -3,7 +3,8 @@
 // G, a ahead of the axle midpoint M, the body's origin), two thin cylinder
 // wheels (mass m_W, inertia I_W about the axle, I_D about a diameter, radius
 // r) on hinges at +-b, a frictionless ball caster (condim 1, the highest
-// contact priority) carrying the rest of the weight, and a floor plane whose
+// contact priority) at each of the robot's caster_front and caster_back that
+// is not 0, carrying the rest of the weight, and a floor plane whose
 // friction is floor_friction except on a band x in [patch_x0, patch_x1]
 // across the path: a 1 mm thick box lying on the floor with patch_friction.
 // The wheels take the floor's (or the patch's) friction: the ground geoms have
@@ -19,7 +20,6 @@ namespace mujoco {
 
 struct World {
   RobotParameters<double> robot = RobotParameters<double>::table1();
-  double caster_x = 0;                ///< caster contact ahead of M (m); 0: default_caster_x(robot)
   double floor_friction = 0.8;        ///< sliding friction coefficient of the floor
   double patch_friction = 0.15;       ///< of the low-friction band
   double patch_x0 = 0, patch_x1 = 0;  ///< the band across the path; x0 == x1: no patch
@@ -35,15 +35,16 @@ inline constexpr double kPatchHalfHeight = 5e-4;
 /// Half-extent of the patch band across the path (m).
 inline constexpr double kPatchHalfLength = 1e4;
 
-/// The caster's default place when the robot does not name one: 2|a| + 0.05 m
-/// ahead of M on the side of G (0.45 m for Table 1, where data/wmr.urdf has its
-/// caster_link), at least 0.2 m: the support triangle then holds G well inside.
-double default_caster_x(const RobotParameters<double>& p) noexcept;
-
-/// Radius of the caster ball (m): min(0.05, r / 2).
+/// Radius of the caster balls (m): min(0.05, r / 2).
 double caster_radius(const RobotParameters<double>& p) noexcept;
 
-/// The MJCF text of the world. The platform's roll and pitch inertias (which
+/// Empty when the robot rests on its wheels and casters (RobotParameters::
+/// statically_stable()), else the one-line reason, naming the casters: the
+/// MuJoCo plant refuses such a robot (it would tip onto its platform).
+std::string support_problem(const RobotParameters<double>& p);
+
+/// The MJCF text of the world (the robot statically stable: support_problem()
+/// empty). The caster geoms are named caster_front and caster_back. The platform's roll and pitch inertias (which
 /// a planar model leaves free) are 0.6 I_G each, the wheel's inertia about
 /// the forward axis I_W + I_D: both satisfy MuJoCo's triangle inequality;
 /// every inertia is at least 1e-6 kg m^2.

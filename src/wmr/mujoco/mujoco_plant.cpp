@@ -41,6 +41,9 @@ int id_of(const mjModel* m, int type, const char* name) {
 }  // namespace
 
 MujocoPlant::MujocoPlant(const Config& c, const State& x0) : cfg_(c), dt_(c.dt) {
+  // A robot that would tip onto its platform is no robot to simulate (docs/MUJOCO.md).
+  if (const std::string why = support_problem(c.world.robot); !why.empty())
+    throw std::runtime_error("MuJoCo plant: " + why);
   n_sub_ = static_cast<int>(std::llround(c.dt / c.world.timestep));
   if (n_sub_ < 1) n_sub_ = 1;
   h_ = c.dt / n_sub_;

@@ -54,7 +54,8 @@ class MujocoPlant {
   };
 
   /// Compile the world; throws std::runtime_error with MuJoCo's message if it
-  /// does not compile.
+  /// does not compile, and with support_problem()'s (mjcf.hpp) before
+  /// compiling if the robot does not rest on its wheels and casters.
   explicit MujocoPlant(const Config& c, const State& x0 = State::Zero());
   MujocoPlant(const MujocoPlant& o);
   MujocoPlant& operator=(const MujocoPlant& o);
