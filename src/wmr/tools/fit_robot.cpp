@@ -134,7 +134,9 @@ FitReport fit_robot(Scenario& s, const FitInputs& given) {
       add("x" + g3(speed_factor) + " in speed (no motor speed known: the paper's time scale)");
     }
   }
-  if (s.slip && !given.has("slip-scale") && speed_factor != 1.0) {
+  // The prescribed slip is the paper plant's only: on MuJoCo the slip comes
+  // from the floor (and --slip-scale is refused there).
+  if (s.slip && s.plant == PlantKind::Paper && !given.has("slip-scale") && speed_factor != 1.0) {
     s.slip_scale *= speed_factor;
     add("slips x" + g3(speed_factor));
   }
