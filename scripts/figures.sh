@@ -196,6 +196,23 @@ say "wmr_sim MuJoCo trace"
   --log-every 1 -o traces/mujoco_circle_improved6_asmc.csv 2>> sim.log
 echo "MUJOCO_TAU_MAX=6" >> settings.txt
 
+# MuJoCo on the gallery robots: each robot of data/robots/ on --plant mujoco
+# (a frictionless ball at each of its casters, from the URDF: docs/URDF.md
+# "Casters"), the circle scaled to it by --fit-robot auto (as the gallery
+# above), the default floor (mu 0.8 with the default low-friction band), the
+# ASMC and every baseline, each with the robot's stall torque as --tau-max (the
+# URDF's <limit effort>, as the loader reads it) and without (inf). 10
+# scenarios of 40 s per robot.
+say "MuJoCo gallery"
+for robot in "${gallery[@]}"; do
+  urdf=$root/data/robots/$robot.urdf
+  "$sim" --robot "$urdf" --dry-run --write-config "mujoco_gallery_$robot.toml" 2> /dev/null
+  stall=$(sed -n 's/^motor-stall-torque = //p' "mujoco_gallery_$robot.toml")
+  [ -n "$stall" ] && [ "$stall" != inf ] || die "$urdf: no stall torque (<limit effort>) for --tau-max"
+  run_batch "mujoco_gallery_$robot" --robot "$urdf" --plant mujoco --traj circle \
+    --controller asmc,fl,fl-i,backstepping,smc --tau-max "$stall,inf"
+done
+
 # 5. Figures, tables, docs/RESULTS.md and the README section.
 say "plotting"
 "$py" "$root/scripts/figures/make_figures.py" --data "$data" --figures "$root/docs/figures" \

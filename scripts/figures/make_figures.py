@@ -780,6 +780,59 @@ def mujoco_section(D, figdir, figs):
             block("figures/", "## Results on MuJoCo (slip from friction)"))
 
 
+# ------------------------------------------------------- MuJoCo gallery --
+# figures.sh's batches mujoco_gallery_<robot>.csv: each gallery robot on
+# --plant mujoco, circle (scaled by --fit-robot auto), every controller, with
+# the stall torque as --tau-max and without.
+MJG_CONTROLLERS = [("asmc", "SRWNN-ASMC"), ("fl", "fl"), ("fl-i", "fl-i"), ("backstepping", "backstepping"),
+                   ("smc", "smc")]
+
+
+def mujoco_gallery_section(D, robots_dir, robots):
+    """(README lines, RESULTS.md lines) of the gallery robots on MuJoCo."""
+    rows = []
+    for robot in robots:
+        info = read_urdf(os.path.join(robots_dir, robot + ".urdf"))
+        runs = read_rows(os.path.join(D, "mujoco_gallery_%s.csv" % robot))
+        for ctrl, label in MJG_CONTROLLERS:
+            limited = [r for r in pick(runs, controller=ctrl) if r["tau_max"] != "inf"]
+            if len(limited) != 1 or not close(limited[0]["tau_max#"], info["stall"], 1e-9):
+                die("mujoco_gallery_%s: %s: no single run with --tau-max = the stall torque %g N m" %
+                    (robot, ctrl, info["stall"]))
+            free = one(runs, controller=ctrl, tau_max="inf")
+            cells = [ROBOT_NAMES.get(robot, robot) + " (stall %s N m)" % g3(info["stall"]), label]
+            for r in (limited[0], free):
+                cells.append("%s, %s" % (mm(r["steady_error#"]), mj_short_outcome(r)))
+            rows.append(cells)
+    tab = table(["robot", "controller", "τ_max = stall torque: steady error (mm), outcome",
+                 "no torque limit (`--tau-max inf`): steady error (mm), outcome"], rows)
+    same = sum(r[2] == r[3] for r in rows)
+    lost = [r for r in rows if ", ok" not in r[2] or ", ok" not in r[3]]
+    note = (
+        "The two columns agree in %d of %d runs: the drive motors (the URDF's `<limit>`, a torque falling from "
+        "the stall torque at rest to 0 at the no-load speed) cap the wheels' torque in both, so the controller's "
+        "own limit matters only where a controller asks for more than the motor gives. %s"
+        % (same, len(rows),
+           "Every run settles." if not lost else
+           "Not ok: %s. The circle crosses the default band once per lap: at the paper's rate from about 10 s to "
+           "15 s and again at 35-40 s, the last 5 s, in which a run must stay below the settle threshold and the "
+           "steady error is measured (docs/MUJOCO.md, \"The gallery robots\")." % ", ".join(sorted({"%s %s" % (r[0].split(" (")[0], r[1])
+                                                                              for r in lost}))))
+    setup = (
+        "Each robot of `data/robots/` on MuJoCo: `wmr_batch --robot data/robots/X.urdf --plant mujoco --traj circle "
+        "--controller asmc,fl,fl-i,backstepping,smc --tau-max STALL,inf` (40 s; `--fit-robot auto` scales the "
+        "circle, the disturbance, the look-ahead and the gains to the robot as in the gallery above; the drive "
+        "motors are the URDF's `<limit>`; a frictionless ball at each of the robot's casters, from the URDF, "
+        "docs/URDF.md \"Casters\"; the default floor: μ 0.8 with the low-friction band μ 0.15 across the path). "
+        "STALL is the robot's stall torque (the URDF's `<limit effort>`, data/robots/README.md). Steady error = "
+        "mean |e| over the last 5 s.")
+
+    def block(heading):
+        return [heading, "", setup, "", tab, "", note, ""]
+
+    return (block("#### The gallery robots on MuJoCo"), block("### The gallery robots on MuJoCo"))
+
+
 # ------------------------------------------------------------------- main --
 def main():
     ap = argparse.ArgumentParser()
@@ -905,6 +958,7 @@ def main():
         gallery.append((robot, info))
     figs["gallery"] = fig_gallery(gallery, gtr, a.figures)
     mujoco_readme, mujoco_results = mujoco_section(D, a.figures, figs)
+    mjg_readme, mjg_results = mujoco_gallery_section(D, a.robots, [robot for robot, _ in gallery])
 
     # ---- tables
     def gallery_table(ctrl):
@@ -1379,7 +1433,7 @@ def main():
     ] + gallery_block(False) + [
         img(figs["gallery"], "docs/figures/", "gallery: paths of every robot"),
         "",
-    ] + mujoco_readme + [
+    ] + mujoco_readme + mjg_readme + [
         "More (every metric of every ablation, the Γ and σ sweeps, the network's estimate of f, the wavelet "
         "layer, 200 random scenarios): [docs/RESULTS.md](docs/RESULTS.md).",
         "",
@@ -1488,7 +1542,7 @@ def main():
     ] + gallery_block(True) + [
         img(figs["gallery"], "figures/", "gallery: paths of every robot"),
         "",
-    ] + mujoco_results + [
+    ] + mujoco_results + mjg_results + [
         "## Robustness: 100 random scenarios per setting",
         "",
         "`wmr_batch --sample 100 --sample-seed 2024 --traj line,circle,figure8 --mhat-ratio 0.5:1.5 "
