@@ -223,6 +223,21 @@ TEST_CASE("values: bad lists are refused with a line naming the flag") {
   CHECK(g.check().ok());
 }
 
+TEST_CASE("check: a --plant list with caster lists is refused if one combination does not stand on its casters") {
+  if (!wmr::have_mujoco()) return;  // --plant mujoco is refused on its own without MuJoCo
+  // Each value is valid alone (set() passes); paper with 0.1 runs, mujoco with 0.1 would tip over (a = 0.2).
+  Plan p = plan_of({{"plant", "paper,mujoco"}, {"caster-front", "0.45,0.1"}});
+  const std::string err = p.check().message();
+  INFO(err);
+  CHECK(err.rfind("--plant mujoco: ", 0) == 0);
+  CHECK(err.find("--caster-front 0.1") != std::string::npos);
+  CHECK(plan_of({{"plant", "paper,mujoco"}, {"caster-front", "0.45,0.6"}}).check().ok());
+  CHECK(plan_of({{"plant", "paper"}, {"caster-front", "0.45,0.1"}}).check().ok());
+  Plan r = plan_of({{"plant", "mujoco"}, {"caster-front", "0.1:0.6"}});  // a sample's range: its ends
+  r.sample = 5;
+  CHECK(r.check().message().find("--caster-front 0.1") != std::string::npos);
+}
+
 TEST_CASE("sample: scenario i depends on (seed, i) only, stays in its ranges, covers its lists") {
   Plan p = plan_of({{"traj", "line,circle"},
                     {"gain-k", "2:50:log"},

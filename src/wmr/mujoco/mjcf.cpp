@@ -19,13 +19,21 @@ std::string num(double x) {
 
 double floor_inertia(double x) { return std::max(x, 1e-6); }
 
+/// A number for a message: 6 significant digits.
+std::string short_num(double x) {
+  std::ostringstream o;
+  o.precision(6);
+  o << x;
+  return o.str();
+}
+
 }  // namespace
 
 std::string support_problem(const RobotParameters<double>& p) {
   if (p.statically_stable()) return {};
-  return "the robot's centre of mass G (a = " + num(p.a) +
+  return "the robot's centre of mass G (a = " + short_num(p.a) +
          " m ahead of the axle midpoint M) is not inside its support: casters at caster_front = " +
-         num(p.caster_front) + " m and caster_back = " + num(p.caster_back) +
+         short_num(p.caster_front) + " m and caster_back = " + short_num(p.caster_back) +
          " m (0: none), and G must lie between the axle and a caster on its side (--caster-front, --caster-back)";
 }
 

@@ -10,6 +10,7 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <string_view>
 #include <thread>
 
 #include "wmr/io/atomic_output.hpp"
@@ -253,6 +254,29 @@ Error Plan::check() const {
   }
   if (size() > kMaxScenarios) return Error("the batch has more than 1e8 scenarios");
   if (const Error err = options::validate(base)) return err;
+  // The MuJoCo plant refuses a robot that does not stand on its casters
+  // (options::validate, docs/MUJOCO.md): set() checks each value on its own,
+  // so a --plant list with --caster-front / --caster-back lists is checked
+  // here in every combination (a range: its ends), before anything runs.
+  std::vector<Scenario> combos{base};
+  for (const char* name : {"plant", "caster-front", "caster-back"}) {
+    const auto it = std::find_if(axes.begin(), axes.end(),
+                                 [name](const Axis& a) { return std::string_view(row(a.option).name) == name; });
+    if (it == axes.end()) continue;
+    std::vector<Scenario> next;
+    for (const Scenario& c : combos)
+      for (const Value& v : it->values)
+        for (double u : {0.0, 1.0}) {
+          Scenario t = c;
+          apply(row(it->option), v, u, u > 0 ? v.count() - 1 : 0, t);
+          next.push_back(t);
+          if (!v.range && !v.int_range) break;
+        }
+    if (next.size() > 100000) return {};  // too many to list: each scenario is still refused when it runs
+    combos.swap(next);
+  }
+  for (const Scenario& t : combos)
+    if (const Error err = options::validate(t)) return err;
   return {};
 }
 
