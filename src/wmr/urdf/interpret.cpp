@@ -522,17 +522,22 @@ std::vector<std::pair<std::string, double>> caster_contacts(const Tree& tree, co
       if (names_a_caster(n.link->name) || names_a_caster(j.name) || ball_on_floor(n, floor_z, r)) kind[k] = 2;
     }
   }
+  // A caster somewhere below each node: bottom-up over the breadth-first order
+  // (a child after its parent), linear in the links however deep the tree.
+  std::vector<char> caster_below(nodes.size(), 0);
+  for (std::size_t k = nodes.size() - 1; k >= 1; --k) {
+    const std::size_t parent = tree.index.at(nodes[k].link->parent_joint->parent_link_name);
+    if (kind[k] != 0 || caster_below[k]) caster_below[parent] = 1;
+  }
   std::vector<std::pair<std::string, double>> out;
   for (std::size_t k = 1; k < nodes.size(); ++k) {
     if (kind[k] == 0) continue;
-    const std::vector<std::size_t> below = subtree(tree, k);
     Vec3 contact = nodes[k].T.p;
     if (kind[k] == 2) {
-      bool lower_caster = false;
-      for (std::size_t i = 1; i < below.size(); ++i) lower_caster = lower_caster || kind[below[i]] != 0;
-      if (lower_caster) continue;
+      if (caster_below[k]) continue;
       if (const std::optional<Vec3> ball = ball_on_floor(nodes[k], floor_z, r)) contact = *ball;
     } else {
+      const std::vector<std::size_t> below = subtree(tree, k);  // disjoint for the swivels on the platform
       for (std::size_t i = 1; i < below.size(); ++i) {
         const ::urdf::Joint& j = *nodes[below[i]].link->parent_joint;
         if (j.type == ::urdf::Joint::CONTINUOUS || j.type == ::urdf::Joint::REVOLUTE) {
