@@ -703,8 +703,9 @@ std::vector<Option> make_table() {
        }},
       {"traction",
        "MODE",
-       "traction and tipping control in every controller (docs/MODEL.md 7): on, off, or auto (on with --plant "
-       "friction or mujoco, off on the paper's plant, which has neither friction limits nor normal loads)",
+       "traction and tipping control in every controller but asmc-paper (docs/MODEL.md 7): on, off, or auto (on "
+       "with --plant friction or mujoco, off on the paper's plant, which has neither friction limits nor normal "
+       "loads)",
        Kind::Choice,
        1,
        {"auto", "on", "off"},

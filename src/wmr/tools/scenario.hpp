@@ -122,8 +122,10 @@ struct Scenario {
       std::numeric_limits<double>::infinity()};  ///< the band x in [X0, X1]; inf: per trajectory; X0 == X1: none
   double mujoco_timestep = 2e-4;                 ///< MuJoCo's own step inside a control period (s)
   TractionMode traction = TractionMode::Auto;    ///< --traction
-  /// True when the controllers run traction control in this scenario.
+  /// True when the controller runs traction control in this scenario: never
+  /// for asmc-paper (the paper's law, unchanged everywhere, whatever --traction says).
   bool traction_on() const noexcept {
+    if (controller == ControllerKind::AsmcPaper) return false;
     return traction == TractionMode::On || (traction == TractionMode::Auto && plant != PlantKind::Paper);
   }
 };
