@@ -14,7 +14,7 @@ endfunction()
 
 foreach(t robot_parameters rk4 plant motor slip trajectory srwnn tracking asmc feedback_linearization
           feedback_linearization_integral backstepping boundary_layer_smc recovery closed_loop metrics
-          pose_rate_estimator)
+          pose_rate_estimator friction_plant)
   wmr_unit_test(${t})
 endforeach()
 
@@ -57,6 +57,27 @@ if(WMR_BUILD_APPS)
     add_test(NAME "mujoco: skipped (built without MuJoCo)"
              COMMAND sh -c "echo 'mujoco: skipped: this build has no MuJoCo (install libmujoco-dev libqhull-dev)'; [ \"$CI\" != true ]")
   endif()
+
+  # The friction-limited plant (docs/MODEL.md 7): always built (header-only core).
+  add_test(NAME "friction: wmr_sim --plant friction tracks the circle with traction control, rears up without"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/friction.sh $<TARGET_FILE:wmr_sim>)
+  set(friction_cases
+    "friction: --slip paper with --plant friction|--slip paper .*--plant friction|--plant^friction^--slip^paper"
+    "friction: --slip-scale with --plant friction|--slip-scale .*--plant friction|--plant^friction^--slip-scale^2"
+    "friction: --scalar float with --plant friction|--plant friction runs in double only|--plant^friction^--scalar^float"
+    "friction: a friction coefficient <= 0|--patch-friction: must be positive|--plant^friction^--patch-friction^-1"
+    "friction: G not inside the support|--plant friction: .*not inside its support|--plant^friction^--caster-front^0.1"
+  )
+  foreach(c IN LISTS friction_cases)
+    string(REPLACE "|" ";" parts "${c}")
+    list(GET parts 0 name)
+    list(GET parts 1 regex)
+    list(GET parts 2 args)
+    string(REPLACE "^" ";" args "${args}")
+    add_test(NAME "${name} is refused"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh "${regex}" -- $<TARGET_FILE:wmr_sim> -o @OUT@
+                     --duration 0.1 ${args})
+  endforeach()
 
   # wmr_sim: successful runs, then every refused input.
   add_test(NAME "wmr_sim: runs, CSV layout, determinism"

@@ -172,7 +172,8 @@ class TractionControl {
       bool clamped = false;
       if (wh.upper_on) {
         const Scalar err = s_[i] - c.slip_target;
-        const Scalar edge = std::max(wh.U - kp * err, Scalar(0));  // no reverse torque: friction spins it down
+        // A reverse torque brakes the spinning rim, at most kp slip_on (the loop's push at slip_on).
+        const Scalar edge = std::max(wh.U - kp * err, -kp * c.slip_on);
         if (tau[i] > edge) {
           tau[i] = edge;
           clamped = true;
@@ -181,7 +182,7 @@ class TractionControl {
       }
       if (wh.lower_on) {
         const Scalar err = s_[i] + c.slip_target;
-        const Scalar edge = std::min(wh.L - kp * err, Scalar(0));
+        const Scalar edge = std::min(wh.L - kp * err, kp * c.slip_on);
         if (tau[i] < edge) {
           tau[i] = edge;
           clamped = true;

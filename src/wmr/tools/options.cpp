@@ -1013,37 +1013,26 @@ Error validate(const Scenario& s) {
                  number_text(s.patch_x[0]) + " " + number_text(s.patch_x[1]));
   if (s.patch_x[0] > s.patch_x[1] && std::isfinite(s.patch_x[0]))
     return Error("--patch-x X0 X1 needs X0 <= X1, got " + number_text(s.patch_x[0]) + " " + number_text(s.patch_x[1]));
-  if (s.plant == PlantKind::Friction) {
-    if (s.scalar == ScalarKind::Float) return Error("--plant friction runs in double only: --scalar float is refused");
-    if (s.slip_given && s.slip)
-      return Error(
-          "--slip paper is the analytic plant's prescribed slip and does not apply with --plant friction "
-          "(the slip comes from --floor-friction and --patch-friction)");
-    if (s.slip_scale != 1.0)
-      return Error("--slip-scale scales the analytic plant's prescribed slip and does not apply with --plant friction");
-    if (!(s.robot.I_W > 0))
-      return Error("--plant friction needs a wheel spin inertia I_W > 0 (the robot's is " + number_text(s.robot.I_W) +
-                   " kg m^2)");
-    if (!s.robot.statically_stable())
-      return Error("--plant friction needs the robot to stand on its casters: G at a = " + number_text(s.robot.a) +
-                   " m is not between the axle and a caster (caster_front " + number_text(s.robot.caster_front) +
-                   " m, caster_back " + number_text(s.robot.caster_back) + " m)");
-  }
-  if (s.plant == PlantKind::Mujoco) {
-    if (!have_mujoco())
+  if (s.plant != PlantKind::Paper) {  // the plants where the slip comes from friction
+    const std::string plant = s.plant == PlantKind::Mujoco ? "--plant mujoco" : "--plant friction";
+    if (s.plant == PlantKind::Mujoco && !have_mujoco())
       return Error("--plant mujoco: this build has no MuJoCo (install libmujoco-dev libqhull-dev and configure again)");
-    if (s.scalar == ScalarKind::Float) return Error("--plant mujoco runs in double only: --scalar float is refused");
+    if (s.scalar == ScalarKind::Float) return Error(plant + " runs in double only: --scalar float is refused");
     if (s.slip_given && s.slip)
-      return Error(
-          "--slip paper is the analytic plant's prescribed slip and does not apply with --plant mujoco "
-          "(the slip comes from --floor-friction and --patch-friction)");
+      return Error("--slip paper is the analytic plant's prescribed slip and does not apply with " + plant +
+                   " (the slip comes from --floor-friction and --patch-friction)");
     if (s.slip_scale != 1.0)
-      return Error("--slip-scale scales the analytic plant's prescribed slip and does not apply with --plant mujoco");
+      return Error("--slip-scale scales the analytic plant's prescribed slip and does not apply with " + plant);
     if (!s.robot.statically_stable())
-      return Error("--plant mujoco: the robot's centre of mass G (a = " + number_text(s.robot.a) +
+      return Error(plant + ": the robot's centre of mass G (a = " + number_text(s.robot.a) +
                    " m) is not inside its support: casters at --caster-front " + number_text(s.robot.caster_front) +
                    " and --caster-back " + number_text(s.robot.caster_back) +
                    " m (0: none); G must lie between the axle and a caster on its side");
+    if (s.plant == PlantKind::Friction && !(s.robot.I_W > 0))
+      return Error("--plant friction needs a wheel spin inertia I_W > 0 (the robot's is " + number_text(s.robot.I_W) +
+                   " kg m^2): without it a wheel has no slip dynamics");
+  }
+  if (s.plant == PlantKind::Mujoco) {
     if (s.mujoco_timestep > s.dt * (1 + 1e-12))
       return Error("--mujoco-timestep must be at most --dt, got " + number_text(s.mujoco_timestep) + " s at " +
                    number_text(s.dt) + " s");

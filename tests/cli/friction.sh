@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# friction.sh WMR_SIM: the friction-limited plant through wmr_sim (docs/MODEL.md 7).
+# 1. --plant friction --traj circle (traction control on by default there)
+#    tracks: ok, steady error below 0.04 m (measured 0.024 m), slip speed after
+#    1 s below 0.5 m/s, every normal load positive; two runs byte-identical.
+# 2. The CSV: f1, f2 empty, the normal loads in the last three columns, all > 0.
+# 3. --traction off: the paper's first torques (62 N m) rear the robot up:
+#    diverged (exit 3) at the first step, and the message says why; so does
+#    --controller asmc-paper, which never runs traction control.
+set -eu
+sim=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+args="--plant friction --traj circle --log-every 10"
+# shellcheck disable=SC2086
+"$sim" $args -o a.csv 2>a.err || fail "run failed: $(cat a.err)"
+# shellcheck disable=SC2086
+"$sim" $args -o b.csv 2>/dev/null || fail "second run failed"
+cmp -s a.csv b.csv || fail "two runs differ"
+grep -q 'circle asmc: ok' a.err || fail "not ok: $(cat a.err)"
+steady=$(sed -n 's/.*steady error \([0-9.e+-]*\) m.*/\1/p' a.err)
+slip=$(sed -n 's/.*slip speed after 1 s: max \([0-9.e+-]*\) m\/s.*/\1/p' a.err)
+load=$(sed -n 's/.*min normal load \([0-9.e+-]*\) N.*/\1/p' a.err)
+echo "steady error $steady m, max slip speed after 1 s $slip m/s, min normal load $load N"
+awk -v e="$steady" 'BEGIN { exit !(e < 0.04) }' || fail "steady error $steady m >= 0.04 m"
+awk -v e="$slip" 'BEGIN { exit !(e < 0.5) }' || fail "slip speed $slip m/s >= 0.5 m/s after 1 s"
+awk -v e="$load" 'BEGIN { exit !(e > 0) }' || fail "a normal load reached $load N"
+grep -q 'traction control on' a.err || fail "traction control not reported on"
+awk -F, 'NR > 1 && ($22 != "" || $23 != "") { bad = 1 } END { exit bad }' a.csv || fail "f1, f2 not empty"
+awk -F, 'NR > 1 && (NF != 33 || !($31 > 0) || !($32 > 0) || !($33 > 0)) { bad = 1 } END { exit bad }' a.csv ||
+  fail "a row without 33 fields or with a normal load <= 0"
+for extra in "--traction off" "--controller asmc-paper"; do
+  rc=0
+  # shellcheck disable=SC2086
+  "$sim" $args $extra -o c.csv 2>c.err || rc=$?
+  [ "$rc" = 3 ] || fail "$extra: exit $rc, expected 3 (diverged): $(cat c.err)"
+  grep -q 'DIVERGED at t = 0.001 s: the robot reared up' c.err || fail "$extra: no rear-up message: $(cat c.err)"
+done
+echo "friction.sh: passed"
