@@ -58,7 +58,7 @@ if(WMR_BUILD_APPS)
              COMMAND sh -c "echo 'mujoco: skipped: this build has no MuJoCo (install libmujoco-dev libqhull-dev)'; [ \"$CI\" != true ]")
   endif()
 
-  # The friction-limited plant (docs/MODEL.md 7): always built (header-only core).
+  # The friction-limited plant (docs/MODEL.md 13): always built (header-only core).
   add_test(NAME "friction: wmr_sim --plant friction tracks the circle with traction control, rears up without"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/friction.sh $<TARGET_FILE:wmr_sim>)
   set(friction_cases

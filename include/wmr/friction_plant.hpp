@@ -1,4 +1,4 @@
-// A friction-limited plant (--plant friction, docs/MODEL.md 7): the robot as a
+// A friction-limited plant (--plant friction, docs/MODEL.md 13): the robot as a
 // planar rigid body whose wheels slip because the floor cannot carry the
 // traction, not because a signal says so. Fast and deterministic (RK4 at a
 // fixed substep), for tests and Monte Carlo; the physics engine beside it is

@@ -25,7 +25,7 @@ struct RobotParameters {
   Scalar r{0.15};    ///< wheel radius (m)
   /// Where the platform rests besides its wheels (not in the paper's planar
   /// model; used by the plants with normal loads, --plant friction|mujoco,
-  /// and by traction control, docs/MODEL.md 7): the contact point of the
+  /// and by traction control, docs/MODEL.md 13): the contact point of the
   /// foremost caster ahead of M (m, >= 0) and of the rearmost behind it
   /// (m, <= 0); 0 = no caster on that side. Table 1 has none: one ball
   /// caster 0.45 m ahead (2a + 0.05, data/wmr.urdf's caster_link).

@@ -1,4 +1,4 @@
-// Traction and tipping control (docs/MODEL.md 7.3), shared by the ASMC and
+// Traction and tipping control (docs/MODEL.md 13.3), shared by the ASMC and
 // every baseline: what keeps a controller from spinning its wheels or rearing
 // the robot up when the floor, not a prescribed signal, decides the slip.
 //

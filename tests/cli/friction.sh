@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# friction.sh WMR_SIM: the friction-limited plant through wmr_sim (docs/MODEL.md 7).
+# friction.sh WMR_SIM: the friction-limited plant through wmr_sim (docs/MODEL.md 13).
 # 1. --plant friction --traj circle (traction control on by default there)
 #    tracks: ok, steady error below 0.04 m (measured 0.024 m), slip speed after
 #    1 s below 0.5 m/s, every normal load positive; two runs byte-identical.

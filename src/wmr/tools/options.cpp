@@ -703,7 +703,7 @@ std::vector<Option> make_table() {
        }},
       {"traction",
        "MODE",
-       "traction and tipping control in every controller but asmc-paper (docs/MODEL.md 7): on, off, or auto (on "
+       "traction and tipping control in every controller but asmc-paper (docs/MODEL.md 13): on, off, or auto (on "
        "with --plant friction or mujoco, off on the paper's plant, which has neither friction limits nor normal "
        "loads)",
        Kind::Choice,

@@ -58,7 +58,7 @@ enum class PoseRateSource { Measured, Estimated, EstimatedPoseOnly };
 /// --plant: the paper's analytic plant with its prescribed slip (simulator.hpp),
 /// the robot in MuJoCo, where the slip comes from the floor's friction
 /// (src/wmr/mujoco, docs/MUJOCO.md; only in a build with MuJoCo), or the
-/// friction-limited analytic plant (friction_plant.hpp, docs/MODEL.md 7).
+/// friction-limited analytic plant (friction_plant.hpp, docs/MODEL.md 13).
 enum class PlantKind { Paper, Mujoco, Friction };
 /// --traction: traction and tipping control in every controller (traction.hpp):
 /// auto = on where the plant is friction-limited (friction, mujoco), off on the
