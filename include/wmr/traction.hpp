@@ -57,7 +57,7 @@ struct TractionConfig {
   bool enabled{false};        ///< off: the controllers are the paper's (no effect at all)
   Scalar slip_on{0.15};       ///< |s| above: the wheel slips (m/s)
   Scalar slip_off{0.05};      ///< |s| below: it grips again (m/s)
-  Scalar slip_target{0.08};   ///< the PI loop's slip speed while the window acts (m/s)
+  Scalar slip_target{0.03};   ///< the PI loop's slip speed while the window acts (m/s), < slip_off
   Scalar bandwidth{30};       ///< w_n of the slip loop (rad/s)
   Scalar release_time{0.2};   ///< gripping and inside the window this long: window released (s)
   Scalar wheel_inertia{0.1};  ///< I_W, the wheel's spin inertia (kg m^2)
@@ -97,7 +97,7 @@ struct TractionConfig {
     for (Scalar v : all)
       if (!std::isfinite(v)) return ConfigError::NonFinite;
     if (std::isnan(tip_low) || std::isnan(tip_high)) return ConfigError::NonFinite;
-    if (!(slip_off > 0 && slip_off < slip_on && slip_target > 0 && slip_target < slip_on && bandwidth > 0 &&
+    if (!(slip_off > 0 && slip_off < slip_on && slip_target > 0 && slip_target < slip_off && bandwidth > 0 &&
           release_time >= 0 && wheel_inertia > 0 && r > 0 && b > 0 && dt > 0 && tip_low < tip_high))
       return ConfigError::BadTraction;
     return ConfigError::None;
