@@ -48,7 +48,8 @@ inline constexpr const char* to_string(ConfigError e) noexcept {
     case ConfigError::BandwidthOutOfRange: return "the estimator bandwidth must be positive and at most 1/dt";
     case ConfigError::CasterSide: return "caster_front must be >= 0 (ahead of the axle) and caster_back <= 0 (behind)";
     case ConfigError::BadTraction:
-      return "traction control needs 0 < slip_target < slip_off < slip_on, positive rates and limits, 0 < tip_margin <= 1 and g > 0";
+      return "traction control needs 0 < slip_target < slip_off < slip_on, positive rates and limits, 0 < tip_margin "
+             "<= 1 and g > 0";
   }
   return "unknown configuration error";
 }

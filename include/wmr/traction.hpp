@@ -28,7 +28,7 @@
 // geometry (friction_plant.hpp's load model):
 //   T_hi = m_G g a - m g caster_back  (no back caster: m_G g a, where the front caster unloads)
 //   T_lo = m_G g a - m g caster_front (no front caster: m_G g a)
-// The sum is kept inside that interval shrunk about its middle by
+// The sum is kept inside that interval with each end scaled towards 0 by
 // tip_margin; the differential torque (steering) is kept. The lateral load
 // transfer of cornering is not limited here.
 //
@@ -68,7 +68,7 @@ struct TractionConfig {
   Scalar tip_high{std::numeric_limits<Scalar>::infinity()};  ///< largest (N m)
 
   /// Enabled, with the robot's geometry: I_W, r, b, and the tipping interval
-  /// from the casters, shrunk by tip_margin (0 < margin <= 1) about its middle.
+  /// from the casters, each end scaled by tip_margin (0 < margin <= 1) towards 0.
   /// A robot that does not stand on its casters (!statically_stable()) gets
   /// no tipping limit.
   static TractionConfig from_robot(const RobotParameters<Scalar>& p, Scalar dt, Scalar g = Scalar(9.81),
@@ -84,9 +84,10 @@ struct TractionConfig {
       const Scalar P0 = p.m_G * g * p.a;
       const Scalar hi = p.caster_back < 0 ? P0 - m * g * p.caster_back : P0;
       const Scalar lo = p.caster_front > 0 ? P0 - m * g * p.caster_front : P0;
-      const Scalar mid = (hi + lo) / 2, half = (hi - lo) / 2 * tip_margin;
-      c.tip_low = mid - half;
-      c.tip_high = mid + half;
+      // Shrunk towards 0 (standing still, which statically_stable() puts inside), not
+      // towards the middle: a robot with G near its axle keeps some braking.
+      c.tip_low = lo * tip_margin;
+      c.tip_high = hi * tip_margin;
     }
     return c;
   }

@@ -205,7 +205,11 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
       ++slip_n;
     }
     if constexpr (has_normal_loads_v<Plant>) {
-      const double lo = static_cast<double>(r.normal_load.minCoeff());
+      // The wheels, and the caster where it is the only support on its side: with casters
+      // ahead and behind, a caster load through zero is the hand-over from one to the other.
+      const bool both_sides = s.robot.caster_front > 0 && s.robot.caster_back < 0;
+      const double lo =
+          static_cast<double>(both_sides ? r.normal_load.template head<2>().minCoeff() : r.normal_load.minCoeff());
       if (!(res.min_normal_load <= lo)) res.min_normal_load = lo;  // the first, then the least
     }
     res.faults_seen |= r.control.status.flags;
