@@ -218,3 +218,60 @@ TEST_CASE("a robot whose centre of mass is not inside its support is refused bef
                                           Catch::Contains("caster_back"));
   }
 }
+
+TEST_CASE("normal loads at rest: the weight, split as the geometry says, the platform level") {
+  MujocoPlant::Config c = high_friction();
+  MujocoPlant plant(c);
+  const wmr::RobotParameters<double>& p = c.world.robot;
+  const double g = 9.81, W = (p.m_G + 2 * p.m_W) * g;
+  for (int k = 0; k < 500; ++k) plant.advance(ControlVector<double>(0, 0));  // 0.5 s at rest: settled
+  const wmr::Vector3<double> n = plant.normal_loads(ControlVector<double>(0, 0));
+  INFO("loads " << n.transpose() << " N, weight " << W << " N");
+  CHECK(n.sum() == Approx(W).epsilon(0.01));
+  // Moments about the axle: the caster carries m_G g a / caster_front, the wheels the rest, equally.
+  const double caster = p.m_G * g * p.a / p.caster_front;
+  CHECK(n[2] == Approx(caster).epsilon(0.03));
+  CHECK(n[0] == Approx(n[1]).epsilon(0.01));
+  CHECK(n[0] == Approx((W - caster) / 2).epsilon(0.03));
+  CHECK(std::fabs(plant.pitch()) < 1e-3);
+  // The loop logs them: ClosedLoop records the plant's loads (has_normal_loads_v).
+  static_assert(wmr::has_normal_loads_v<MujocoPlant>, "the MuJoCo plant reports normal loads");
+  // Two casters (Kobuki-like): both carry, the sum is still the weight.
+  MujocoPlant::Config c2 = high_friction();
+  c2.world.robot.a = -0.05;
+  c2.world.robot.caster_front = 0.3;
+  c2.world.robot.caster_back = -0.25;
+  MujocoPlant two(c2);
+  for (int k = 0; k < 500; ++k) two.advance(ControlVector<double>(0, 0));
+  const wmr::Vector3<double> n2 = two.normal_loads(ControlVector<double>(0, 0));
+  INFO("two casters: loads " << n2.transpose() << " N");
+  CHECK(n2.sum() == Approx(W).epsilon(0.01));
+  CHECK(n2[2] > 0.05 * W);
+}
+
+TEST_CASE("a big positive torque sum pitches the platform nose-up and unloads the caster") {
+  // 40 N m per wheel (80 N m > m_G g a = 19.6 N m) open loop for 0.3 s on Table 1: the wheels' reaction
+  // lifts the nose; pitch() > 0 is nose-up. The opposite torque noses the platform over onto the caster
+  // ahead (pitch < 0, the wheels lifting) and presses the caster.
+  MujocoPlant up(high_friction());
+  double peak = 0, least_caster = 1e9;
+  for (int k = 0; k < 300; ++k) {
+    up.advance(ControlVector<double>(40, 40));
+    peak = std::max(peak, up.pitch());
+    least_caster = std::min(least_caster, up.normal_loads(ControlVector<double>(40, 40))[2]);
+  }
+  INFO("peak pitch " << peak << " rad, least caster load " << least_caster << " N");
+  CHECK(peak > 0.1);           // nose-up, clearly
+  CHECK(least_caster < 1e-6);  // the caster left the floor
+  MujocoPlant down(high_friction());
+  double least = 0, caster_max = 0;
+  for (int k = 0; k < 300; ++k) {
+    down.advance(ControlVector<double>(-40, -40));
+    least = std::min(least, down.pitch());
+    caster_max = std::max(caster_max, down.normal_loads(ControlVector<double>(0, 0))[2]);
+  }
+  INFO("reverse: least pitch " << least << " rad, caster max " << caster_max << " N");
+  CHECK(least < -0.1);  // nose-down: the platform pivots on the caster, the wheels lift
+  const wmr::RobotParameters<double> p = wmr::RobotParameters<double>::table1();
+  CHECK(caster_max > 1.5 * p.m_G * 9.81 * p.a / p.caster_front);  // pressed harder than at rest
+}

@@ -4,7 +4,8 @@
 #    steady error (mean |e| over the last 5 s) below 0.05 m (measured 0.0102 m).
 # 2. Two runs are byte-identical.
 # 3. The CSV has its columns: f1, f2 empty (eq. 23 does not apply), the slip
-#    speeds at the end; the slip is measured (the floor's patch makes it move).
+#    speeds at the end; the slip is measured (the floor's patch makes it move);
+#    the normal loads fill (mean sum ~ the weight), the peak pitch is printed.
 set -eu
 sim=$1
 work=$(mktemp -d)
@@ -29,4 +30,12 @@ awk -F, 'NR > 1 && NF != 33 { bad = 1 } END { exit bad }' a.csv || fail "rows wi
 # The patch (default band) makes the wheels slip: some |slip_rate| above 0.05 m/s.
 awk -F, 'NR > 1 && ($28 > 0.05 || $28 < -0.05 || $29 > 0.05 || $29 < -0.05) { s = 1 } END { exit !s }' a.csv ||
   fail "no slip speed above 0.05 m/s"
+# The normal loads fill on MuJoCo (empty at t = 0, before any MuJoCo step), and sum to about the weight
+# (137.3 N for Table 1: 14 kg) on average; the second stderr line has the peak pitch, a small one here.
+awk -F, 'NR == 2 && ($31 != "" || $32 != "" || $33 != "") { bad = 1 } NR > 2 && ($31 == "" || $32 == "" || $33 == "") { bad = 1 }
+  NR > 2 { s += $31 + $32 + $33; n++ } END { exit bad || !(s / n > 133 && s / n < 142) }' a.csv ||
+  fail "load columns not filled on MuJoCo, or their mean sum is not the weight"
+pitch=$(sed -n 's/.*max |pitch| \([0-9.e+-]*\) rad.*/\1/p' a.err)
+[ -n "$pitch" ] || fail "no max |pitch| in: $(cat a.err)"
+awk -v p="$pitch" 'BEGIN { exit !(p > 0 && p < 0.05) }' || fail "max |pitch| $pitch rad not in (0, 0.05)"
 echo "mujoco.sh: passed"

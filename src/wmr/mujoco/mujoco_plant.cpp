@@ -57,6 +57,10 @@ MujocoPlant::MujocoPlant(const Config& c, const State& x0) : cfg_(c), dt_(c.dt) 
   dof_L_ = m->jnt_dofadr[jL];
   qpos_R_ = m->jnt_qposadr[jR];
   qpos_L_ = m->jnt_qposadr[jL];
+  geom_R_ = id_of(m, mjOBJ_GEOM, "wheel_R");
+  geom_L_ = id_of(m, mjOBJ_GEOM, "wheel_L");
+  geom_cf_ = mj_name2id(m, mjOBJ_GEOM, "caster_front");  // -1 where the robot has no caster on that side
+  geom_cb_ = mj_name2id(m, mjOBJ_GEOM, "caster_back");
   data_ = mj_makeData(m);
   if (!data_) throw std::runtime_error("MuJoCo: out of memory for the model's data");
   reset(x0);
@@ -74,9 +78,14 @@ MujocoPlant::MujocoPlant(const MujocoPlant& o)
       dof_L_(o.dof_L_),
       qpos_R_(o.qpos_R_),
       qpos_L_(o.qpos_L_),
+      geom_R_(o.geom_R_),
+      geom_L_(o.geom_L_),
+      geom_cf_(o.geom_cf_),
+      geom_cb_(o.geom_cb_),
       x_(o.x_),
       meas_(o.meas_),
-      exo_(o.exo_) {
+      exo_(o.exo_),
+      loads_(o.loads_) {
   const mjModel* m = model_.get();
   data_ = mj_makeData(m);
   if (!data_) throw std::runtime_error("MuJoCo: out of memory for the model's data");
@@ -104,9 +113,14 @@ MujocoPlant::MujocoPlant(MujocoPlant&& o) noexcept
       dof_L_(o.dof_L_),
       qpos_R_(o.qpos_R_),
       qpos_L_(o.qpos_L_),
+      geom_R_(o.geom_R_),
+      geom_L_(o.geom_L_),
+      geom_cf_(o.geom_cf_),
+      geom_cb_(o.geom_cb_),
       x_(o.x_),
       meas_(o.meas_),
-      exo_(o.exo_) {
+      exo_(o.exo_),
+      loads_(o.loads_) {
   o.data_ = nullptr;
 }
 
@@ -126,9 +140,14 @@ MujocoPlant& MujocoPlant::operator=(MujocoPlant&& o) noexcept {
     dof_L_ = o.dof_L_;
     qpos_R_ = o.qpos_R_;
     qpos_L_ = o.qpos_L_;
+    geom_R_ = o.geom_R_;
+    geom_L_ = o.geom_L_;
+    geom_cf_ = o.geom_cf_;
+    geom_cb_ = o.geom_cb_;
     x_ = o.x_;
     meas_ = o.meas_;
     exo_ = o.exo_;
+    loads_ = o.loads_;
   }
   return *this;
 }
@@ -165,6 +184,7 @@ void MujocoPlant::reset(const State& x0) noexcept {
   data_->qvel[dof_L_] = vL;
   mj_forward(m, data_);
   k_ = 0;
+  loads_.setConstant(std::numeric_limits<double>::quiet_NaN());
   x_ = x0;
   read_state();
 }
@@ -203,6 +223,7 @@ void MujocoPlant::read_state() noexcept {
 void MujocoPlant::advance(const ControlVector<double>& tau) noexcept {
   const mjModel* m = model_.get();
   const double t0 = time();
+  Vector3<double> loads = Vector3<double>::Zero();
   for (int i = 0; i < n_sub_; ++i) {
     const Vector2<double> v(data_->qvel[dof_R_], data_->qvel[dof_L_]);
     const ControlVector<double> tw = motor_torque(cfg_.motor, tau, v);
@@ -210,12 +231,47 @@ void MujocoPlant::advance(const ControlVector<double>& tau) noexcept {
     data_->ctrl[0] = tw[0] - td[0];
     data_->ctrl[1] = tw[1] - td[1];
     mj_step(m, data_);
+    loads += contact_loads();
     // The slip coordinates: rectangle rule on the slip rates after each MuJoCo step.
     read_state();
     x_.tail<3>() += h_ * exo_.slip.rate;
   }
   ++k_;
+  loads_ = loads / n_sub_;
   exo_.tau_d = cfg_.disturbance(time());
+}
+
+Vector3<double> MujocoPlant::normal_loads(const ControlVector<double>&) const noexcept { return loads_; }
+
+Vector3<double> MujocoPlant::contact_loads() const noexcept {
+  const mjModel* m = model_.get();
+  Vector3<double> n = Vector3<double>::Zero();
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    // The robot's geom of this contact (the other is the floor or the patch).
+    int slot = -1;
+    for (const int g : {c.geom1, c.geom2}) {
+      if (g == geom_R_)
+        slot = 0;
+      else if (g == geom_L_)
+        slot = 1;
+      else if (g >= 0 && (g == geom_cf_ || g == geom_cb_))
+        slot = 2;
+    }
+    if (slot < 0) continue;
+    mjtNum f[6];
+    mj_contactForce(m, data_, i, f);  // in the contact frame: f[0] is the normal force (>= 0)
+    n[slot] += f[0];
+  }
+  return n;
+}
+
+double MujocoPlant::pitch() const noexcept {
+  const mjtNum* q = data_->qpos;
+  const double qw = q[3], qx = q[4], qy = q[5], qz = q[6];
+  // The platform's forward axis in the world: its z component is sin(pitch), nose-up positive.
+  const double fx = 1 - 2 * (qy * qy + qz * qz), fy = 2 * (qx * qy + qw * qz), fz = 2 * (qx * qz - qw * qy);
+  return std::atan2(fz, std::hypot(fx, fy));
 }
 
 Vector2<double> MujocoPlant::true_wheel_acceleration(const ControlVector<double>&) noexcept {

@@ -20,11 +20,23 @@
 // tau_d; true_wheel_acceleration() is NaN: f of eq. (23) is the analytic
 // model's and does not apply here.
 //
+// Beyond the planar state: normal_loads() (plant_concept.hpp's optional
+// method), the floor's normal contact forces on the right wheel, the left
+// wheel and the casters (front and back summed), from MuJoCo's constraint
+// forces (mj_contactForce, summed over each geom's contacts) averaged over
+// the MuJoCo steps of the last control period (the normal impulse over dt:
+// a single step's force chatters between a wheel's contact points and 0 as
+// the platform rocks on the stiff contacts); NaN at k = 0, before any step;
+// and pitch(), the platform's pitch from the free joint's quaternion,
+// positive nose-up (the forward axis rising: what the drive torques'
+// reaction does when the wheels push forward).
+//
 // Copies are independent runs: the compiled mjModel is shared (const), the
 // mjData copied (mj_copyData).
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -82,6 +94,14 @@ class MujocoPlant {
     return motor_torque(cfg_.motor, tau, Vector2<double>(x_[state::kPhidotR], x_[state::kPhidotL]));
   }
   const RobotParameters<double>& parameters() const noexcept { return cfg_.world.robot; }
+  /// [N_R, N_L, N_caster] (N) at t_k: the normal forces of the floor (and the
+  /// patch) on each wheel and on the casters (front + back), averaged over the
+  /// MuJoCo steps of the control period that ended at t_k (NaN at k = 0: no
+  /// step yet). `tau` is ignored: MuJoCo's forces are those its steps solved for.
+  Vector3<double> normal_loads(const ControlVector<double>& tau) const noexcept;
+  /// The platform's pitch at t_k (rad): the angle of its forward (x) axis
+  /// above the floor, positive nose-up, in [-pi/2, pi/2].
+  double pitch() const noexcept;
 
   /// The measured slip speeds [gammadot_R, gammadot_L, etadot] at t_k (m/s).
   const Vector3<double>& slip_rate() const noexcept { return exo_.slip.rate; }
@@ -93,7 +113,8 @@ class MujocoPlant {
   const std::string& xml() const noexcept { return xml_; }
 
  private:
-  void read_state() noexcept;  // x_, meas_, exo_ from data_ (theta unwrapped from x_[2])
+  void read_state() noexcept;                      // x_, meas_, exo_ from data_ (theta unwrapped from x_[2])
+  Vector3<double> contact_loads() const noexcept;  // the normal forces of data_'s contacts, per robot geom
 
   Config cfg_;
   std::string xml_;
@@ -104,9 +125,11 @@ class MujocoPlant {
   double dt_ = 1e-3;
   std::int64_t k_ = 0;
   int dof_R_ = 0, dof_L_ = 0, qpos_R_ = 0, qpos_L_ = 0;
+  int geom_R_ = -1, geom_L_ = -1, geom_cf_ = -1, geom_cb_ = -1;  // the wheels' and casters' geoms (-1: none)
   State x_ = State::Zero();
   Measurement<double> meas_{};
   ExogenousSample<double> exo_{};
+  Vector3<double> loads_ = Vector3<double>::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 static_assert(check_plant<MujocoPlant>(), "MujocoPlant implements the plant interface");
