@@ -176,9 +176,12 @@ int run_main(int argc, char** argv) {
                g(m.max_torque_after, "").c_str(), g(res.max_wheel_speed, " rad/s").c_str(),
                static_cast<long long>(res.steps), wall * 1e3);
   if (s.plant != wmr::PlantKind::Paper)  // where slip comes from friction: how the wheels and loads fared
-    std::fprintf(stderr, "wmr_sim: slip speed after 1 s: max %s, mean %s; min normal load %s; traction control %s\n",
+    std::fprintf(stderr,
+                 "wmr_sim: slip speed after 1 s: max %s, mean %s; min normal load %s; max |pitch| %s; "
+                 "traction control %s\n",
                  g(res.max_slip_after_1s, " m/s").c_str(), g(res.mean_slip_after_1s, " m/s").c_str(),
-                 g(res.min_normal_load, " N").c_str(), s.traction_on() ? "on" : "off");
+                 g(res.min_normal_load, " N").c_str(), g(res.max_abs_pitch, " rad").c_str(),
+                 s.traction_on() ? "on" : "off");
   return res.diverged ? 3 : 0;
 }
 

@@ -457,8 +457,53 @@ TEST_CASE("summary CSV: every field is the scenario's parameter or metric, exact
   CHECK(num("energy") == m.energy);
   CHECK(num("max_weight_norm") == r.result.max_weight_norm);
   CHECK(num("final_weight_norm") == r.result.final_weight_norm);
+  // The traction columns come last (after the older ones, whose order is kept).
+  REQUIRE(names.size() >= 7);
+  CHECK(names[names.size() - 7] == "final_weight_norm");
+  CHECK(names[names.size() - 6] == "max_slip_after_1s");
+  CHECK(names.back() == "failure");
+  CHECK(num("max_slip_after_1s") == r.result.max_slip_after_1s);
+  CHECK(num("mean_slip_after_1s") == r.result.mean_slip_after_1s);
+  CHECK(num("max_abs_torque") == r.result.max_abs_torque);
+  CHECK(num("max_abs_torque") == m.max_torque);
+  CHECK(col("min_normal_load").empty());  // the paper's plant has no loads: empty, not 0
+  CHECK(col("max_abs_pitch").empty());    // nor a pitch
+  CHECK(col("failure").empty());
   CHECK(num("max_torque") <= 25.0);
   CHECK(m.max_torque > 0.0);
+}
+
+TEST_CASE("summary CSV: the traction columns on the friction plant: loads and slip, no pitch") {
+  Plan p = plan_of({{"plant", "friction"}, {"traj", "circle"}, {"controller", "fl"}, {"duration", "1.5"}});
+  RunOptions opts;
+  const std::vector<Row> rows = run(p, 0, 1, opts);
+  REQUIRE(rows.size() == 1);
+  const ScenarioResult& r = rows[0].result;
+  TempDir dir;
+  const std::string path = dir.path + "/friction.csv";
+  REQUIRE(write_summary(path, rows, "f", true).ok());
+  std::istringstream in(read_file(path));
+  std::string h, v;
+  std::getline(in, h);
+  std::getline(in, v);
+  const std::vector<std::string> names = split_csv_line(h), vals = split_csv_line(v);
+  REQUIRE(names.size() == vals.size());
+  auto col = [&](const std::string& name) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return vals[i];
+    FAIL("no column " << name);
+    return std::string();
+  };
+  auto num = [&](const std::string& name) { return std::strtod(col(name).c_str(), nullptr); };
+  // Table 1 carries (m_G + 2 m_W) g = 137.3 N; the least load (the caster under the first torques) is well above 0.
+  REQUIRE_FALSE(col("min_normal_load").empty());
+  CHECK(num("min_normal_load") == r.min_normal_load);
+  CHECK(r.min_normal_load > 0.0);
+  CHECK(r.min_normal_load < 60.0);
+  CHECK(num("max_slip_after_1s") == r.max_slip_after_1s);
+  CHECK(r.max_slip_after_1s >= r.mean_slip_after_1s);
+  CHECK(col("max_abs_pitch").empty());  // planar: no pitch
+  CHECK(col("failure") == (r.failure ? r.failure : ""));
 }
 
 // With the true model (Mhat = M), no slip and no disturbance, the baseline's

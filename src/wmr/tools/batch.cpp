@@ -516,9 +516,14 @@ const std::vector<std::string>& summary_columns() {
     for (const Option& o : options::table())
       if (in_summary(o))
         for (const std::string& name : options::columns(o)) c.push_back(name);
-    for (const char* m : {"status", "settle_time", "diverged_at", "steps", "rms_error", "steady_error",
-                          "max_error_after", "max_torque", "max_torque_after", "max_wheel_speed", "energy",
-                          "faults_seen", "fault_steps", "max_weight_norm", "final_weight_norm"})
+    for (const char* m :
+         {"status", "settle_time", "diverged_at", "steps", "rms_error", "steady_error", "max_error_after", "max_torque",
+          "max_torque_after", "max_wheel_speed", "energy", "faults_seen", "fault_steps", "max_weight_norm",
+          "final_weight_norm",
+          // Traction (issue 16), after the older columns: slip speeds after 1 s (m/s), the
+          // largest |tau_i| (N m), the least normal load (N), the largest |pitch| (rad; the
+          // last two empty where the plant has none), the support failure ("" if none).
+          "max_slip_after_1s", "mean_slip_after_1s", "max_abs_torque", "min_normal_load", "max_abs_pitch", "failure"})
       c.push_back(m);
     return c;
   }();
@@ -583,6 +588,12 @@ void write_row(io::CsvWriter& csv, const Row& row, std::string_view tag) {
   csv.field(static_cast<long long>(r.fault_steps));
   csv.field(r.max_weight_norm);
   csv.field(r.final_weight_norm);
+  metric(r.max_slip_after_1s);
+  metric(r.mean_slip_after_1s);
+  csv.field(r.max_abs_torque);
+  metric(r.min_normal_load);
+  metric(r.max_abs_pitch);
+  csv.text(r.failure ? r.failure : "");
   csv.end_row();
 }
 

@@ -114,6 +114,16 @@ mujoco::MujocoPlant make_mujoco_plant(const Scenario& s) {
 }
 #endif
 
+/// True when the plant reports the platform's pitch (a double pitch() const
+/// noexcept, as the MuJoCo plant does): detected like plant_concept.hpp's
+/// optional methods.
+template <class P, class = void>
+struct has_pitch : std::false_type {};
+template <class P>
+struct has_pitch<P, std::void_t<decltype(std::declval<const P&>().pitch())>>
+    : std::integral_constant<bool, std::is_convertible<decltype(std::declval<const P&>().pitch()),
+                                                       double>::value&& noexcept(std::declval<const P&>().pitch())> {};
+
 template <class Scalar>
 void fill_tracking(const Scenario& s, TrackingConfig<Scalar>& t) {
   t.Lambda << Scalar(s.Lambda[0]), Scalar(s.Lambda[1]);
@@ -204,8 +214,8 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
       slip_sum += 0.5 * (sr + sl);
       ++slip_n;
     }
-    if constexpr (has_normal_loads_v<Plant>) {
-      const double lo = static_cast<double>(r.normal_load.minCoeff());
+    if constexpr (has_normal_loads_v<Plant>) {  // NaN: not measured yet (MuJoCo at k = 0)
+      const double lo = r.normal_load.allFinite() ? static_cast<double>(r.normal_load.minCoeff()) : res.min_normal_load;
       if (!(res.min_normal_load <= lo)) res.min_normal_load = lo;  // the first, then the least
     }
     res.faults_seen |= r.control.status.flags;
@@ -234,6 +244,10 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
         res.failure = to_string(loop.plant().failure());
         blown = true;
       }
+    }
+    if constexpr (has_pitch<Plant>::value) {  // the pitch at t_{k+1}, after the step
+      const double p = std::fabs(static_cast<double>(loop.plant().pitch()));
+      if (!(res.max_abs_pitch >= p)) res.max_abs_pitch = p;  // the first, then the largest
     }
     if (blown) {
       res.diverged = true;

@@ -166,6 +166,9 @@ struct ScenarioResult {
   double mean_slip_after_1s = 0;
   double max_abs_torque = 0;
   double min_normal_load = TrackingMetrics::kNa;
+  /// The largest |pitch| of the platform over the run (rad; n/a where the
+  /// plant has no pitch: the paper's and the friction plant are planar).
+  double max_abs_pitch = TrackingMetrics::kNa;
 };
 
 /// The CSV columns, in order (README, "The CSV"). After the wheel torques, the
