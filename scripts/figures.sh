@@ -48,7 +48,13 @@ cmake --build "$build" -j"$jobs" --target wmr_sim wmr_batch > /dev/null
 sim=$build/bin/wmr_sim
 batch=$build/bin/wmr_batch
 
-rm -rf "$data"
+only=${WMR_FIGURES_ONLY:-}
+[ -z "$only" ] || [ "$only" = traction ] || die "WMR_FIGURES_ONLY=$only: the only part that runs alone is traction"
+if [ -z "$only" ]; then
+  rm -rf "$data"
+else
+  rm -rf "$data"/traction_*.csv "$data/traces/traction"
+fi
 mkdir -p "$data/traces"
 cd "$data"
 
@@ -75,6 +81,71 @@ improved_fl_sim=(--gain-k "$K" --lambda "$LAMBDA" --tau-max "$TAU_MAX")
 printf '%s\n' "K=$K" "LAMBDA=$LAMBDA" "GAMMA=$GAMMA" "SIGMA=$SIGMA" "TAU_MAX=$TAU_MAX" "INPUT_SCALE=$INPUT_SCALE" \
   > settings.txt
 
+# wmr_batch, on $jobs threads: NAME.csv, tagged NAME.
+run_batch() {  # name args...
+  local name=$1
+  shift
+  say "wmr_batch $name"
+  "$batch" --jobs "$jobs" --tag "$name" -o "$name.csv" "$@"
+}
+
+# Traction and tipping (issue 16): the friction-limited analytic plant
+# (--plant friction) and MuJoCo, the default floor (mu 0.8 with the mu 0.15
+# band across the path: --patch-x inf, per trajectory), the paper's
+# disturbance, no torque limit, line, circle and figure-eight; every
+# controller (asmc-paper never runs traction control: its two rows are the
+# same law) and the improved ASMC without its torque limit, each with
+# --traction on and off. 84 scenarios of 40 s (diverged ones stop early).
+# The improved ASMC's runs keep their traces (every 10 ms: why a run fails).
+# Then the traces of the figure (the ASMC on the circle, traction on and off,
+# both plants, every 10 ms) and the agreement runs: the friction plant at
+# mu 3 with no band and no disturbance against the paper's plant with slip
+# and disturbance off (10 s): without a torque limit (traction control off:
+# the same law as on the paper's plant; and on) and with --tau-max 6
+# (torques the floor carries, traction control off).
+traction_runs() {
+  local plant ex ctrl lim rc on
+  say "traction grid"
+  mkdir -p traces/traction
+  improved_except tau-max
+  for plant in friction mujoco; do
+    tr=(--plant "$plant" --traj line,circle,figure8 --floor-friction 0.8 --patch-friction 0.15 --patch-x inf
+        --disturbance paper --tau-max inf --traction on,off)
+    run_batch "traction_${plant}" "${tr[@]}" --controller asmc,asmc-paper,fl,fl-i,backstepping,smc
+    mkdir -p "traces/traction/${plant}_improved"
+    run_batch "traction_${plant}_improved" "${tr[@]}" --controller asmc "${improved[@]}" \
+      --trace-dir "traces/traction/${plant}_improved" --log-every 10
+    for on in on off; do
+      rc=0
+      "$sim" --plant "$plant" --traj circle --controller asmc --traction $on --log-every 10 \
+        -o "traces/traction/${plant}_circle_asmc_$on.csv" 2> "traces/traction/${plant}_circle_asmc_$on.log" || rc=$?
+      [ "$rc" = 0 ] || [ "$rc" = 3 ] || die "wmr_sim --plant $plant --traction $on failed (exit $rc)"
+    done
+  done
+  say "traction: agreement of the friction plant with the paper's (slip off, mu 3)"
+  # Variants: no torque limit with traction control off on the friction plant (the same law as on the paper's
+  # plant) and on (the friction plant's default), and --tau-max 6 with it off. A run that diverges (exit 3,
+  # the robot rearing up) keeps its trace up to there.
+  for ex in line circle figure8; do
+    for ctrl in asmc fl; do
+      for v in inf:off inf:on 6:off; do
+        IFS=: read -r lim on <<< "$v"
+        rc=0
+        "$sim" --plant friction --floor-friction 3 --patch-x 0 0 --disturbance none --traction $on --duration 10 \
+          --traj $ex --controller $ctrl --tau-max $lim -o "traces/traction/agree_friction_${ex}_${ctrl}_${lim}_$on.csv" \
+          2>> traces/traction/agree.log || rc=$?
+        [ "$rc" = 0 ] || [ "$rc" = 3 ] || die "wmr_sim --plant friction (agreement, $ex $ctrl) failed (exit $rc)"
+      done
+      for lim in inf 6; do
+        "$sim" --plant paper --slip none --disturbance none --duration 10 \
+          --traj $ex --controller $ctrl --tau-max $lim -o "traces/traction/agree_paper_${ex}_${ctrl}_$lim.csv" \
+          2>> traces/traction/agree.log
+      done
+    done
+  done
+}
+
+if [ -z "$only" ]; then
 # 3. Time series for the figures: wmr_sim, one CSV row every 10 ms.
 say "wmr_sim traces"
 for ex in line circle; do
@@ -86,12 +157,6 @@ done
 
 # 4. Tables: wmr_batch, on $jobs threads. Each sweep also keeps its traces
 # (every 10 ms) for the metrics over the last 10 s (|s| and |e|).
-run_batch() {  # name args...
-  local name=$1
-  shift
-  say "wmr_batch $name"
-  "$batch" --jobs "$jobs" --tag "$name" -o "$name.csv" "$@"
-}
 both=(--traj line,circle --controller asmc,fl)
 run_batch paper "${both[@]}"
 run_batch improved "${both[@]}" "${improved_batch[@]}"
@@ -213,7 +278,17 @@ for robot in "${gallery[@]}"; do
     --controller asmc,fl,fl-i,backstepping,smc --tau-max "$stall,inf"
 done
 
+fi
+traction_runs
+
 # 5. Figures, tables, docs/RESULTS.md and the README section.
+if [ "$only" = traction ]; then
+  say "plotting the traction section only (WMR_FIGURES_ONLY=traction)"
+  "$py" "$root/scripts/figures/make_figures.py" --data "$data" --figures "$root/docs/figures" \
+    --robots "$root/data/robots" --results "$root/docs/RESULTS.md" --readme "$readme" --only-traction "$data/traction.md"
+  say "done: docs/figures/traction_*.png, $data/traction.md (docs/RESULTS.md and $readme untouched)"
+  exit 0
+fi
 say "plotting"
 "$py" "$root/scripts/figures/make_figures.py" --data "$data" --figures "$root/docs/figures" \
   --robots "$root/data/robots" --results "$root/docs/RESULTS.md" --readme "$readme"

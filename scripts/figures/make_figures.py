@@ -44,14 +44,15 @@ def read_trace(path):
     if not os.path.exists(path):
         die("missing trace %s" % path)
     data = np.genfromtxt(path, delimiter=",", names=True)
-    return {n: np.asarray(data[n], dtype=float) for n in data.dtype.names}
+    return {n: np.atleast_1d(np.asarray(data[n], dtype=float)) for n in data.dtype.names}  # one row: arrays too
 
 
 # The metrics of a wmr_batch summary: an empty field is a metric that does not
 # exist (a diverged run, a run shorter than the metric's window), read as NaN,
 # printed "n/a" and left out of every average, minimum and maximum.
 METRICS = ("settle_time", "diverged_at", "rms_error", "steady_error", "max_error_after", "max_torque",
-           "max_torque_after", "max_wheel_speed", "energy", "max_weight_norm", "final_weight_norm")
+           "max_torque_after", "max_wheel_speed", "energy", "max_weight_norm", "final_weight_norm",
+           "max_slip_after_1s", "mean_slip_after_1s", "max_abs_torque", "min_normal_load", "max_abs_pitch")
 
 
 def read_rows(path):
@@ -833,6 +834,319 @@ def mujoco_gallery_section(D, robots_dir, robots):
     return (block("#### The gallery robots on MuJoCo"), block("### The gallery robots on MuJoCo"))
 
 
+# ---------------------------------------------------------------- traction --
+# figures.sh's traction runs (issue 16): batches traction_<plant>.csv and
+# traction_<plant>_improved.csv (friction, mujoco; line, circle, figure-eight;
+# the default floor mu 0.8 with the mu 0.15 band; the paper's tau_d; no torque
+# limit; --traction on,off), the wmr_sim traces of the ASMC on the circle
+# (traces/traction/<plant>_circle_asmc_<on|off>.csv) and the agreement runs
+# (traces/traction/agree_<plant>_<traj>_<ctrl>_<tau_max>.csv, 10 s).
+TR_PLANTS = [("friction", "friction-limited plant (`--plant friction`)"), ("mujoco", "MuJoCo (`--plant mujoco`)")]
+TR_TRAJ = MJ_TRAJ
+# (key, label, batch suffix, controller)
+TR_CTRL = [
+    ("asmc", "asmc (paper gains)", "", "asmc"),
+    ("asmc_improved", "asmc, improved settings without τ_max", "_improved", "asmc"),
+    ("asmc-paper", "asmc-paper (never traction control)", "", "asmc-paper"),
+    ("fl", "fl", "", "fl"),
+    ("fl-i", "fl-i", "", "fl-i"),
+    ("backstepping", "backstepping", "", "backstepping"),
+    ("smc", "smc", "", "smc"),
+]
+TR_BASELINES = ("fl", "fl-i", "backstepping", "smc")
+
+
+def tr_load(D):
+    """{(plant, traj, ctrl key, "on"/"off"): summary row}."""
+    out = {}
+    for plant, _ in TR_PLANTS:
+        for suffix in ("", "_improved"):
+            rows = read_rows(os.path.join(D, "traction_%s%s.csv" % (plant, suffix)))
+            for key, _, suf, ctrl in TR_CTRL:
+                if suf != suffix:
+                    continue
+                for ex, _ in TR_TRAJ:
+                    for on in ("on", "off"):
+                        out[(plant, ex, key, on)] = one(rows, traj=ex, controller=ctrl, traction=on)
+    return out
+
+
+def tr_outcome(r):
+    if r["status"] == "diverged":
+        why = r.get("failure", "")
+        return "**diverged** at %.3f s%s" % (r["diverged_at#"], (": " + why) if why else "")
+    return r["status"] if r["status"] == "ok" else "**%s**" % r["status"]
+
+
+def tr_cell(plant, r):
+    support = ("pitch %s°" % g3(math.degrees(r["max_abs_pitch#"])) if plant == "mujoco"
+               else "min load %s N" % g3(r["min_normal_load#"]))
+    if plant == "mujoco":
+        support += ", min load %s N" % g3(r["min_normal_load#"])
+    return "%s / %s, %s / %s / %s, %s" % (mm(r["steady_error#"]), g3(r["max_slip_after_1s#"]),
+                                          g3(r["mean_slip_after_1s#"]), support, g3(r["max_abs_torque#"]),
+                                          tr_outcome(r))
+
+
+def fig_traction(plant, title, on, off, figdir, why=("", "")):
+    """why: wmr_sim's DIVERGED text of each run (or "")."""
+    fig, axs = plt.subplots(3, 2, figsize=(12, 8.6), sharex=True)
+    for col, (name, tr) in enumerate((("traction control on", on), ("traction control off", off))):
+        t = tr["t"]
+        mk = dict(marker="o", ms=3) if len(t) < 50 else {}  # a run that ended at once: its few samples as dots
+        ax = axs[0][col]
+        ax.plot(t, tr["slip_rate_R"], lw=0.9, label="slip_rate_R", **mk)
+        ax.plot(t, tr["slip_rate_L"], lw=0.9, label="slip_rate_L", **mk)
+        ax.plot(t, tr["slip_rate_lat"], lw=0.9, label="slip_rate_lat", **mk)
+        ax.axhline(0.5, color="0.4", ls=":", lw=0.9, label="±0.5 m/s (the goal after 1 s)")
+        ax.axhline(-0.5, color="0.4", ls=":", lw=0.9)
+        ax.set_ylabel("slip speed (m/s)")
+        ax.set_title("%s, circle, ASMC, %s (ends at %.2f s)%s" % (title, name, t[-1], ("\n" + why[col]) if why[col] else ""),
+                     fontsize=9)
+        ax = axs[1][col]
+        ax.plot(t, tr["tau_R"], lw=0.9, label="τ_R", **mk)
+        ax.plot(t, tr["tau_L"], lw=0.9, label="τ_L", **mk)
+        ax.set_ylabel("torque (N m)")
+        ax = axs[2][col]
+        for k, lab in (("load_R", "N_R"), ("load_L", "N_L"), ("load_caster", "N_caster")):
+            if k in tr and np.isfinite(tr[k]).any():
+                ax.plot(t, tr[k], lw=0.9, label=lab, **mk)
+        ax.axhline(0, color="black", lw=0.8)
+        ax.set_ylabel("normal load (N)")
+        ax.set_xlabel("time t (s)")
+        for a in axs[:, col]:
+            a.legend(loc="upper right", fontsize=7)
+    # The y range of the slip speeds: that of t >= 1 s, so the start's spin does not flatten the rest.
+    for col, tr in enumerate((on, off)):
+        m = tr["t"] >= 1.0
+        if m.any():
+            lim = max(0.6, 1.15 * max(np.nanmax(np.abs(tr[k][m])) for k in ("slip_rate_R", "slip_rate_L", "slip_rate_lat")))
+            axs[0][col].set_ylim(-lim, lim)
+    fig.tight_layout()
+    return save(fig, figdir, "traction_%s.png" % plant)
+
+
+def tr_pose_diff(D, ex, ctrl, lim, on):
+    """|Δp_M| (m), |Δθ| (rad) between the friction and the paper's plant at the last row, and the
+    friction run's last time (shorter: it diverged)."""
+    a = read_trace(os.path.join(D, "traces", "traction", "agree_friction_%s_%s_%s_%s.csv" % (ex, ctrl, lim, on)))
+    b = read_trace(os.path.join(D, "traces", "traction", "agree_paper_%s_%s_%s.csv" % (ex, ctrl, lim)))
+    ta = np.atleast_1d(a["t"])
+    if len(ta) != len(np.atleast_1d(b["t"])):
+        return float("nan"), float("nan"), float(ta[-1])
+    dp = math.hypot(a["x_M"][-1] - b["x_M"][-1], a["y_M"][-1] - b["y_M"][-1])
+    dth = abs(a["theta"][-1] - b["theta"][-1])
+    return dp, dth, float(ta[-1])
+
+
+def traction_section(D, figdir, figs):
+    """The traction figures, and (README lines, RESULTS.md lines)."""
+    T = tr_load(D)
+    for plant, title in TR_PLANTS:
+        on = read_trace(os.path.join(D, "traces", "traction", "%s_circle_asmc_on.csv" % plant))
+        off = read_trace(os.path.join(D, "traces", "traction", "%s_circle_asmc_off.csv" % plant))
+        why = []
+        for v in ("on", "off"):
+            log = os.path.join(D, "traces", "traction", "%s_circle_asmc_%s.log" % (plant, v))
+            m = re.search(r"(DIVERGED at t = [^,]*)", open(log).read()) if os.path.exists(log) else None
+            why.append(m.group(1) if m else "")
+        figs["traction_" + plant] = fig_traction(plant, title.split(" (")[0], on, off, figdir, why)
+
+    tabs = {}
+    for plant, title in TR_PLANTS:
+        rows = []
+        for key, label, *_ in TR_CTRL:
+            for on in ("on", "off"):
+                rows.append([label, on] + [tr_cell(plant, T[(plant, ex, key, on)]) for ex, _ in TR_TRAJ])
+        support = "peak \\|pitch\\| (°), min normal load (N)" if plant == "mujoco" else "min normal load (N)"
+        tabs[plant] = table(["controller", "traction"] +
+                            ["%s: steady error (mm) / slip speed after 1 s, peak, mean (m/s) / %s / peak \\|τ\\| "
+                             "(N m), outcome" % (t, support) for _, t in TR_TRAJ], rows)
+
+    # The goals, with traction control on (asmc-paper never has it: left out of the goals).
+    with_tc = [k for k, *_ in TR_CTRL if k != "asmc-paper"]
+    cases = [(p, ex) for p, _ in TR_PLANTS for ex, _ in TR_TRAJ]
+    runs_on = [(p, ex, k, T[(p, ex, k, "on")]) for p, ex in cases for k in with_tc]
+    bad = [(p, ex, k, r) for p, ex, k, r in runs_on if r["status"] != "ok"]
+
+    def name(p, ex, k):
+        return "%s %s %s" % (p, dict(TR_TRAJ)[ex], k)
+
+    def diagnose(p, ex, k, r):
+        """What the run's trace (the improved ASMC's batch keeps them) shows: the share of t >= 1 s with a
+        wheel off the floor (load 0), the peak wheel speed, the peak pitch."""
+        if k != "asmc_improved":
+            return ""
+        path = os.path.join(D, "traces", "traction", "%s_improved" % p, "scenario_%06d.csv" % int(r["index"]))
+        if not os.path.exists(path) or os.path.getsize(path) == 0:
+            return ""
+        t = read_trace(path)
+        m = t["t"] >= 1.0
+        lift = (np.minimum(t["load_R"], t["load_L"]) <= 0)[m]
+        first = t["t"][m][np.argmax(lift)] if lift.any() else float("nan")
+        return (" (its trace: a wheel's normal load is 0 in %.0f%% of t ≥ 1 s, first at %.1f s; wheel speed up to "
+                "%s rad/s, the lifted wheel spun by τ_d while traction control holds its command near 0; peak "
+                "pitch %s°)" % (100.0 * lift.mean(), first, g3(float(np.nanmax(np.abs(np.concatenate(
+                    [t["phidot_R"], t["phidot_L"]]))))), g3(math.degrees(r["max_abs_pitch#"]))))
+
+    g1 = ("**Goal 1, no controller diverges or loses the path with traction control: %s.** %d of %d runs "
+          "(2 plants x 3 paths x %d controllers with traction control) settle%s."
+          % ("met" if not bad else "missed", len(runs_on) - len(bad), len(runs_on), len(with_tc),
+             "" if not bad else "; not ok: " + "; ".join(
+                 "%s: %s%s" % (name(p, ex, k), tr_outcome(r).replace("**", ""), diagnose(p, ex, k, r))
+                 for p, ex, k, r in bad)))
+    off_bad = sum(T[(p, ex, k, "off")]["status"] != "ok" for p, ex in cases for k in with_tc)
+    g1 += " Without traction control %d of %d of the same runs are not ok." % (off_bad, len(runs_on))
+
+    g2_rows = []
+    g2_met = 0
+    for p, ex in cases:
+        a = T[(p, ex, "asmc", "on")]
+        ai = T[(p, ex, "asmc_improved", "on")]
+        best_base = min((T[(p, ex, b, "on")] for b in TR_BASELINES),
+                        key=lambda r: (r["status"] != "ok", r["steady_error#"] if r["steady_error#"] == r["steady_error#"] else float("inf")))
+        bb = next(b for b in TR_BASELINES if T[(p, ex, b, "on")] is best_base)
+        ok = a["status"] == "ok" and best_base["steady_error#"] == best_base["steady_error#"] and \
+            a["steady_error#"] < best_base["steady_error#"] or (a["status"] == "ok" and best_base["status"] != "ok")
+        g2_met += ok
+        g2_rows.append("%s %s: asmc %s mm (improved %s mm) against the best baseline %s %s mm%s" % (
+            p, dict(TR_TRAJ)[ex], mm(a["steady_error#"]), mm(ai["steady_error#"]), bb, mm(best_base["steady_error#"]),
+            "" if ok or not (a["steady_error#"] == a["steady_error#"] and best_base["steady_error#"] == best_base["steady_error#"])
+            else " (%.1fx)" % (a["steady_error#"] / best_base["steady_error#"])))
+    imp_met = 0
+    for p, ex in cases:
+        ai = T[(p, ex, "asmc_improved", "on")]
+        imp_met += ai["status"] == "ok" and all(
+            T[(p, ex, b, "on")]["status"] != "ok" or ai["steady_error#"] < T[(p, ex, b, "on")]["steady_error#"]
+            for b in TR_BASELINES)
+    g2 = ("**Goal 2, the ASMC's steady error below every baseline's (traction on): %s (%d of %d cases).** %s."
+          % ("met" if g2_met == len(cases) else "missed", g2_met, len(cases), "; ".join(g2_rows)))
+    g2 += (" The improved settings (without τ_max) beat every baseline in %d of %d cases; the paper's gains "
+           "(K = 6, Γ = 0.005) have not learned the disturbance in 40 s (the slow adaptation of the paper's "
+           "settings, as on the paper's plant), and backstepping's own gains are much stiffer." % (imp_met, len(cases)))
+
+    slips = [(r["max_slip_after_1s#"], name(p, ex, k)) for p, ex, k, r in runs_on if r["max_slip_after_1s#"] == r["max_slip_after_1s#"]]
+    over = sorted([s for s in slips if s[0] >= 0.5], reverse=True)
+    g3_ = ("**Goal 3, slip speed under 0.5 m/s after the first second (traction on): %s.** Peak over the runs "
+           "%s m/s (%s); %d of %d runs stay under 0.5 m/s%s."
+           % ("met" if not over else "missed", g3(max(slips)[0]) if slips else "n/a", max(slips)[1] if slips else "",
+              len(slips) - len(over), len(slips),
+              "" if not over else "; over: " + ", ".join("%s %s m/s" % (n_, g3(v)) for v, n_ in over)))
+    g3_ += (" Without traction control the peak is %s m/s." %
+            g3(fmax([T[(p, ex, k, "off")]["max_slip_after_1s#"] for p, ex in cases for k in with_tc])))
+
+    def loads(p, on):
+        v = [(T[(p, ex, k, on)]["min_normal_load#"], name(p, ex, k)) for ex, _ in TR_TRAJ for k in with_tc]
+        return [x for x in v if x[0] == x[0]]
+
+    fl_on, mj_on = loads("friction", "on"), loads("mujoco", "on")
+    zero = [x for x in fl_on + mj_on if x[0] <= 0]
+    tipped = [(p, ex, k, r) for p, ex, k, r in runs_on if r.get("failure")]
+    pitch_on = fmax([T[(p, ex, k, "on")]["max_abs_pitch#"] for p, ex in cases if p == "mujoco" for k in with_tc])
+    pitch_off = fmax([T[(p, ex, k, "off")]["max_abs_pitch#"] for p, ex in cases if p == "mujoco" for k in with_tc])
+    g4 = ("**Goal 4, no normal load reaching zero (traction on): %s.** Least load on the friction plant %s N "
+          "(%s), on MuJoCo %s N (%s; MuJoCo's contact forces, averaged over each control period); %d support "
+          "failures; peak "
+          "|pitch| on MuJoCo %s° (without traction control %s°)."
+          % ("met" if not zero and not tipped else "missed", g3(min(fl_on)[0]) if fl_on else "n/a",
+             min(fl_on)[1] if fl_on else "", g3(min(mj_on)[0]) if mj_on else "n/a", min(mj_on)[1] if mj_on else "",
+             len(tipped), g3(math.degrees(pitch_on)), g3(math.degrees(pitch_off))))
+    mjt = read_trace(os.path.join(D, "traces", "traction", "mujoco_circle_asmc_on.csv"))
+    mm_ = mjt["t"] >= 1.0
+    zero_share = float((np.minimum(np.minimum(mjt["load_R"], mjt["load_L"]), mjt["load_caster"])[mm_] <= 0).mean())
+    g4 += (" On MuJoCo a zero is not a tip: in the ASMC's circle run with traction control (pitch under %s°) "
+           "some load is 0 in %.1f%% of the 10 ms samples after 1 s, a wheel or the caster hopping off MuJoCo's "
+           "contact for a control period while the others carry more (the load is the mean over the period's "
+           "MuJoCo steps), mostly where they cross the edges of the band (a box 1 mm thick on the floor; the "
+           "spikes of the figure); the friction plant's quasi-static loads have no such hops."
+           % (g3(math.degrees(T[("mujoco", "circle", "asmc", "on")]["max_abs_pitch#"])), 100.0 * zero_share))
+    tipped_off = [(p, ex, k) for p, ex in cases for k in with_tc if T[(p, ex, k, "off")].get("failure")]
+    g4 += " Without traction control %d runs end in a support failure." % len(tipped_off)
+
+    # Agreement 1: friction plant against MuJoCo, the same runs.
+    agree_rows = []
+    ratios = []
+    for key, label, *_ in TR_CTRL:
+        for on in ("on", "off"):
+            cells = [label, on]
+            for ex, _ in TR_TRAJ:
+                a, b = T[("friction", ex, key, on)], T[("mujoco", ex, key, on)]
+                cells.append("%s (%s) / %s (%s)" % (mm(a["steady_error#"]), a["status"], mm(b["steady_error#"]),
+                                                    b["status"]))
+                if a["status"] == "ok" and b["status"] == "ok":
+                    ratios.append(a["steady_error#"] / b["steady_error#"])
+            agree_rows.append(cells)
+    agree_tab = table(["controller", "traction"] + ["%s: steady error (mm), friction / MuJoCo" % t for _, t in TR_TRAJ],
+                      agree_rows)
+    both_ok = len(ratios)
+    agree_note = ("Where both runs settle (%d pairs), the friction plant's steady error over MuJoCo's: median "
+                  "%s, range %s-%s." % (both_ok, g3(float(np.median(ratios))) if ratios else "n/a",
+                                        g3(min(ratios)) if ratios else "n/a", g3(max(ratios)) if ratios else "n/a"))
+
+    # Agreement 2: friction plant at mu 3 against the paper's plant with slip off.
+    rows2 = []
+    variants = [("inf", "off"), ("inf", "on"), ("6", "off")]
+    worst = {v: 0.0 for v in variants}
+    ended = {v: 0 for v in variants}
+    for ex, t in TR_TRAJ:
+        for ctrl in ("asmc", "fl"):
+            cells = [t, ctrl]
+            for v in variants:
+                dp, dth, tend = tr_pose_diff(D, ex, ctrl, *v)
+                if dp == dp:
+                    worst[v] = max(worst[v], dp)
+                    cells.append("%s mm, %s mrad" % (mm(dp), g3(1e3 * dth)))
+                else:
+                    ended[v] += 1
+                    cells.append("n/a: the friction run diverged at %.3f s" % (tend + 1e-3))
+            rows2.append(cells)
+    agree2_tab = table(["path", "controller", "no torque limit, traction off: \\|Δp_M\\|, \\|Δθ\\| at t = 10 s",
+                        "no torque limit, traction on (friction plant): \\|Δp_M\\|, \\|Δθ\\|",
+                        "`--tau-max 6`, traction off: \\|Δp_M\\|, \\|Δθ\\|"], rows2)
+
+    def worst_text(v):
+        n_ = len(TR_TRAJ) * 2
+        if ended[v] == n_:
+            return "every friction run diverged"
+        return "largest %s mm%s" % (mm(worst[v]), "" if not ended[v] else " (%d of %d friction runs diverged)" % (ended[v], n_))
+
+    setup = (
+        "`wmr_batch --plant friction,mujoco --traj line,circle,figure8 --floor-friction 0.8 --patch-friction 0.15 "
+        "--patch-x inf --disturbance paper --tau-max inf --traction on,off --controller "
+        "asmc,asmc-paper,fl,fl-i,backstepping,smc` (40 s; one batch per plant), and the improved ASMC without "
+        "its torque limit (the improved settings with `--tau-max inf`). The floor: μ 0.8 with the band μ 0.15 "
+        "across the path (the target's x at 10 s and 12 s, as on MuJoCo above). `asmc-paper` never runs "
+        "traction control (its on and off rows are the same law) and is left out of the goals. Steady error = "
+        "mean |e| over the last 5 s; slip speed = the larger |slip_rate_R/L| at every 1 ms step after the "
+        "first second (peak and mean); min normal load over the run (the friction plant's quasi-static loads, "
+        "MuJoCo's contact forces); pitch (MuJoCo): the platform's forward axis above the floor; peak |τ| over "
+        "the run.")
+    agree2_setup = (
+        "`wmr_sim --plant friction --floor-friction 3 --patch-x 0 0 --disturbance none` against "
+        "`wmr_sim --plant paper --slip none --disturbance none` (10 s, the same controller), the pose of the axle "
+        "midpoint M at the last step. Without a torque limit and traction control off (the same law on both): %s "
+        "(the first torques, 60-90 N m, exceed the tipping limit m_G g a = 19.6 N m: the friction plant rears up, "
+        "the slip-free plant has no loads). With traction control on the friction plant (the tipping window holds "
+        "the torque sum): %s, the difference being the law's. With `--tau-max 6` (traction off on both, torques "
+        "the floor carries): %s."
+        % (worst_text(("inf", "off")), worst_text(("inf", "on")), worst_text(("6", "off"))))
+
+    def block(prefix, h2, h3):
+        out = [h2, "", setup, ""]
+        for plant, title in TR_PLANTS:
+            out += [h3 + " " + title, "", tabs[plant], ""]
+        out += [g1, "", g2, "", g3_, "", g4, ""]
+        out += [h3 + " The friction plant against MuJoCo (the same runs)", "", agree_tab, "", agree_note, "",
+                h3 + " The friction plant at high μ against the paper's plant with slip off", "", agree2_setup, "",
+                agree2_tab, ""]
+        for plant, title in TR_PLANTS:
+            out += ["![traction: %s](%s%s)" % (plant, prefix, figs["traction_" + plant]), ""]
+        return out
+
+    return (block("docs/figures/", "### Traction and tipping control (issue 16)", "####"),
+            block("figures/", "## Traction and tipping control (issue 16)", "###"))
+
+
 # ------------------------------------------------------------------- main --
 def main():
     ap = argparse.ArgumentParser()
@@ -841,9 +1155,19 @@ def main():
     ap.add_argument("--results", required=True)
     ap.add_argument("--readme", required=True)
     ap.add_argument("--robots", required=True, help="the gallery's URDF directory (data/robots)")
+    ap.add_argument("--only-traction", metavar="OUT.md",
+                    help="only the traction section: its figures, and its RESULTS.md text to OUT.md "
+                         "(--results and --readme untouched)")
     a = ap.parse_args()
     D = a.data
     os.makedirs(a.figures, exist_ok=True)
+    if a.only_traction:
+        figs = {}
+        _, tr_results = traction_section(D, a.figures, figs)
+        with open(a.only_traction, "w") as f:
+            f.write("\n".join(tr_results))
+        print("make_figures: %d figures in %s, %s" % (len(figs), a.figures, a.only_traction))
+        return
 
     with open(a.readme) as f:
         readme = f.read()
@@ -959,6 +1283,7 @@ def main():
     figs["gallery"] = fig_gallery(gallery, gtr, a.figures)
     mujoco_readme, mujoco_results = mujoco_section(D, a.figures, figs)
     mjg_readme, mjg_results = mujoco_gallery_section(D, a.robots, [robot for robot, _ in gallery])
+    tr_readme, tr_results = traction_section(D, a.figures, figs)
 
     # ---- tables
     def gallery_table(ctrl):
@@ -1433,7 +1758,7 @@ def main():
     ] + gallery_block(False) + [
         img(figs["gallery"], "docs/figures/", "gallery: paths of every robot"),
         "",
-    ] + mujoco_readme + mjg_readme + [
+    ] + mujoco_readme + mjg_readme + tr_readme + [
         "More (every metric of every ablation, the Γ and σ sweeps, the network's estimate of f, the wavelet "
         "layer, 200 random scenarios): [docs/RESULTS.md](docs/RESULTS.md).",
         "",
@@ -1542,7 +1867,7 @@ def main():
     ] + gallery_block(True) + [
         img(figs["gallery"], "figures/", "gallery: paths of every robot"),
         "",
-    ] + mujoco_results + mjg_results + [
+    ] + mujoco_results + mjg_results + tr_results + [
         "## Robustness: 100 random scenarios per setting",
         "",
         "`wmr_batch --sample 100 --sample-seed 2024 --traj line,circle,figure8 --mhat-ratio 0.5:1.5 "
