@@ -12,7 +12,10 @@
 #
 # Environment: WMR_BUILD_DIR (default build-repro), WMR_JOBS (threads for the
 # build and the batches; default 2), WMR_README (default README.md),
-# WMR_FIGURES_DATA (where the runs go; default $WMR_BUILD_DIR/figures-data).
+# WMR_FIGURES_DATA (where the runs go; default $WMR_BUILD_DIR/figures-data),
+# WMR_FIGURES_ONLY=traction (only the traction runs and their figures; the
+# section's text goes to $WMR_FIGURES_DATA/traction.md, docs/RESULTS.md and
+# the README are left as they are: for checking that part alone).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
