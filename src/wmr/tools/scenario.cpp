@@ -114,6 +114,16 @@ mujoco::MujocoPlant make_mujoco_plant(const Scenario& s) {
 }
 #endif
 
+/// True when the plant reports the platform's pitch (a double pitch() const
+/// noexcept, as the MuJoCo plant does): detected like plant_concept.hpp's
+/// optional methods.
+template <class P, class = void>
+struct has_pitch : std::false_type {};
+template <class P>
+struct has_pitch<P, std::void_t<decltype(std::declval<const P&>().pitch())>>
+    : std::integral_constant<bool, std::is_convertible<decltype(std::declval<const P&>().pitch()),
+                                                       double>::value&& noexcept(std::declval<const P&>().pitch())> {};
+
 template <class Scalar>
 void fill_tracking(const Scenario& s, TrackingConfig<Scalar>& t) {
   t.Lambda << Scalar(s.Lambda[0]), Scalar(s.Lambda[1]);
@@ -187,6 +197,10 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
   Row row;
   double slip_sum = 0;
   std::int64_t slip_n = 0;
+  Eigen::Vector3d load_sum = Eigen::Vector3d::Zero();
+  std::int64_t load_n = 0;
+  const std::int64_t load_block = std::max<std::int64_t>(1, std::llround(0.01 / s.dt));
+  const bool both_sides = s.robot.caster_front > 0 && s.robot.caster_back < 0;
   for (std::int64_t k = 0; k < n; ++k) {
     if (stop && stop()) {
       res.interrupted = true;
@@ -205,12 +219,20 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
       ++slip_n;
     }
     if constexpr (has_normal_loads_v<Plant>) {
-      // The wheels, and the caster where it is the only support on its side: with casters
-      // ahead and behind, a caster load through zero is the hand-over from one to the other.
-      const bool both_sides = s.robot.caster_front > 0 && s.robot.caster_back < 0;
-      const double lo =
-          static_cast<double>(both_sides ? r.normal_load.template head<2>().minCoeff() : r.normal_load.minCoeff());
-      if (!(res.min_normal_load <= lo)) res.min_normal_load = lo;  // the first, then the least
+      // The least of 10 ms means (a MuJoCo contact force jumps within a period and at the band's
+      // 1 mm edge; the friction plant's loads are smooth), of the wheels, and of the caster
+      // where it is the only support on its side: with casters ahead and behind, a caster load
+      // through zero is the hand-over from one to the other. NaN: not measured yet (MuJoCo, k = 0).
+      if (r.normal_load.allFinite()) {
+        load_sum += r.normal_load.template cast<double>();
+        if (++load_n == load_block) {
+          const Eigen::Vector3d mean = load_sum / double(load_n);
+          const double lo = both_sides ? mean.head<2>().minCoeff() : mean.minCoeff();
+          if (!(res.min_normal_load <= lo)) res.min_normal_load = lo;  // the first, then the least
+          load_sum.setZero();
+          load_n = 0;
+        }
+      }
     }
     res.faults_seen |= r.control.status.flags;
     if (r.control.status.degraded()) ++res.fault_steps;
@@ -238,6 +260,10 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
         res.failure = to_string(loop.plant().failure());
         blown = true;
       }
+    }
+    if constexpr (has_pitch<Plant>::value) {  // the pitch at t_{k+1}, after the step
+      const double p = std::fabs(static_cast<double>(loop.plant().pitch()));
+      if (!(res.max_abs_pitch >= p)) res.max_abs_pitch = p;  // the first, then the largest
     }
     if (blown) {
       res.diverged = true;
