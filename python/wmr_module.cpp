@@ -107,6 +107,8 @@ py::dict robot_dict(const wmr::RobotParameters<double>& p) {
   d["I_D"] = p.I_D;
   d["b"] = p.b;
   d["r"] = p.r;
+  d["caster_front"] = p.caster_front;
+  d["caster_back"] = p.caster_back;
   return d;
 }
 
@@ -270,6 +272,13 @@ py::dict run(const std::string& traj, const std::string& controller, py::object 
   d["fault_steps"] = res.fault_steps;
   d["max_weight_norm"] = res.max_weight_norm;
   d["final_weight_norm"] = res.final_weight_norm;
+  // Where the slip comes from friction (--plant friction, mujoco): wheels, loads, pitch, why it ended.
+  d["max_slip_after_1s"] = res.max_slip_after_1s;
+  d["mean_slip_after_1s"] = res.mean_slip_after_1s;
+  d["max_abs_torque"] = res.max_abs_torque;
+  d["min_normal_load"] = res.min_normal_load;
+  d["max_abs_pitch"] = res.max_abs_pitch;
+  d["failure"] = res.failure ? py::cast(std::string(res.failure)) : py::none();
   d["fit_robot"] = fit;
   d["warnings"] = warnings;
   return d;

@@ -23,6 +23,10 @@
 // has stayed inside it for release_time: the window then does not act, and
 // letting it go changes nothing (no torque step).
 //
+// A priori (always, so before any slip is seen too): |tau_i| <= wheel_torque_max = 1.5 m g r,
+// what the whole weight on one wheel carries at mu = 1.5 (more spins the
+// wheel on any floor; rubber on dry concrete is about 0.8-1).
+//
 // Tipping: the drive torques' reaction T = tau_R + tau_L pitches the
 // platform; every normal load stays positive for T in (T_lo, T_hi) from the
 // geometry (friction_plant.hpp's load model):
@@ -64,6 +68,9 @@ struct TractionConfig {
   Scalar r{0.15};             ///< wheel radius (m)
   Scalar b{0.3};              ///< half the wheel separation (m)
   Scalar dt{0.001};           ///< control period (s)
+  /// |tau_i| above this spins the wheel on any floor: mu_max m g r with mu_max = 1.5 (rubber on
+  /// dry concrete is about 0.8-1; the whole weight on one wheel). N m.
+  Scalar wheel_torque_max{std::numeric_limits<Scalar>::infinity()};
   Scalar tip_low{-std::numeric_limits<Scalar>::infinity()};  ///< smallest torque sum allowed (N m)
   Scalar tip_high{std::numeric_limits<Scalar>::infinity()};  ///< largest (N m)
 
@@ -79,6 +86,7 @@ struct TractionConfig {
     c.r = p.r;
     c.b = p.b;
     c.dt = dt;
+    c.wheel_torque_max = Scalar(1.5) * (p.m_G + Scalar(2) * p.m_W) * g * p.r;
     if (p.statically_stable()) {
       const Scalar m = p.m_G + Scalar(2) * p.m_W;
       const Scalar P0 = p.m_G * g * p.a;
@@ -97,9 +105,10 @@ struct TractionConfig {
     const Scalar all[] = {slip_on, slip_off, slip_target, bandwidth, release_time, wheel_inertia, r, b, dt};
     for (Scalar v : all)
       if (!std::isfinite(v)) return ConfigError::NonFinite;
-    if (std::isnan(tip_low) || std::isnan(tip_high)) return ConfigError::NonFinite;
+    if (std::isnan(tip_low) || std::isnan(tip_high) || std::isnan(wheel_torque_max)) return ConfigError::NonFinite;
     if (!(slip_off > 0 && slip_off < slip_on && slip_target > 0 && slip_target < slip_off && bandwidth > 0 &&
-          release_time >= 0 && wheel_inertia > 0 && r > 0 && b > 0 && dt > 0 && tip_low < tip_high))
+          release_time >= 0 && wheel_inertia > 0 && r > 0 && b > 0 && dt > 0 && tip_low < tip_high &&
+          wheel_torque_max > 0))
       return ConfigError::BadTraction;
     return ConfigError::None;
   }
@@ -171,6 +180,10 @@ class TractionControl {
     for (int i = 0; i < 2; ++i) {
       Wheel& wh = wheel_[i];
       bool clamped = false;
+      if (!(std::fabs(tau[i]) <= c.wheel_torque_max)) {  // more than any floor carries
+        tau[i] = tau[i] > 0 ? c.wheel_torque_max : -c.wheel_torque_max;
+        clamped = true;
+      }
       if (wh.upper_on) {
         const Scalar err = s_[i] - c.slip_target;
         // A reverse torque brakes the spinning rim, at most kp slip_on (the loop's push at slip_on).

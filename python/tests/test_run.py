@@ -77,3 +77,13 @@ def test_options_lists_every_scenario_option(wmr):
     opts = wmr.options()
     assert opts["gain_k"]["flag"] == "--gain-k" and opts["gain_k"]["default"] == "6 6"
     assert "tau_max" in opts and "log_every" in opts and "robot" in opts
+
+
+def test_friction_plant_reports_traction_and_loads(wmr):
+    r = wmr.run(plant="friction", duration=3)
+    assert r["outcome"] != "diverged" and r["failure"] is None
+    assert 0 < r["max_slip_after_1s"] < 0.5 and r["min_normal_load"] > 0
+    assert len(r["load_R"]) == 3000 and (r["load_caster"][1:] > 0).all()
+    off = wmr.run(plant="friction", duration=3, traction="off")
+    assert off["diverged"] and "reared up" in off["failure"]
+    assert np.isnan(wmr.run(duration=0.1)["load_R"]).all()  # the paper's plant has no loads

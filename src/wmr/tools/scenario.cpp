@@ -219,11 +219,11 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
       ++slip_n;
     }
     if constexpr (has_normal_loads_v<Plant>) {
-      // The least of 10 ms means (a MuJoCo contact force jumps within a period and at the band's
-      // 1 mm edge; the friction plant's loads are smooth), of the wheels, and of the caster
+      // The least of 10 ms means after the first second (MuJoCo's contacts settle at the start and
+      // their forces jump within a period; the friction plant's loads are smooth), of the wheels, and of the caster
       // where it is the only support on its side: with casters ahead and behind, a caster load
       // through zero is the hand-over from one to the other. NaN: not measured yet (MuJoCo, k = 0).
-      if (r.normal_load.allFinite()) {
+      if (r.normal_load.allFinite() && r.t >= Scalar(1)) {  // after the start, as the slip speeds
         load_sum += r.normal_load.template cast<double>();
         if (++load_n == load_block) {
           const Eigen::Vector3d mean = load_sum / double(load_n);

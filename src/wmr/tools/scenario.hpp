@@ -161,8 +161,9 @@ struct ScenarioResult {
   const char* failure = nullptr;
   // Traction (issue 16's table): over t >= 1 s, the largest and the mean
   // |slip speed| of the two wheels (m/s); over the run, the largest |tau_i|
-  // (N m) and the smallest normal load (N; n/a where the plant has none): of the
-  // wheels, and of the caster unless the robot has casters both ahead and behind.
+  // (N m) and the smallest normal load (N; n/a where the plant has none): of 10 ms
+  // means over t >= 1 s, of the wheels, and of the caster unless the robot has
+  // casters both ahead and behind.
   double max_slip_after_1s = 0;
   double mean_slip_after_1s = 0;
   double max_abs_torque = 0;
