@@ -213,15 +213,23 @@ TEST_CASE("the tipping limit keeps the torque sum inside the interval and the st
   CHECK(tc.tip_low > down);
   CHECK(tc.tip_high - tc.tip_low == Approx(0.8 * (up - down)));
   TractionControl<double> tcs;
-  ControlVector<double> tau(40, 20);
+  ControlVector<double> tau(25, 5);  // under the a-priori cap, 1.5 m g r = 30.9 N m
   StepStatus st;
   tcs.limit(tc, tau, st);
   CHECK(st.has(Fault::TipLimited));
+  CHECK(!st.has(Fault::TractionLimited));
   CHECK(tau.sum() == Approx(tc.tip_high));
   CHECK(tau[0] - tau[1] == Approx(20));
+  // More than any floor carries is capped at once, before any slip is seen.
+  ControlVector<double> spin(400, -400);
+  StepStatus st3;
+  tcs.limit(tc, spin, st3);
+  CHECK(tc.wheel_torque_max == Approx(1.5 * total_mass(p) * g * p.r));
+  CHECK(spin == ControlVector<double>(tc.wheel_torque_max, -tc.wheel_torque_max));
+  CHECK(st3.has(Fault::TractionLimited));
   CHECK(normal_loads(p, g, tau.sum(), 0.0).failure == SupportFailure::None);
   StepStatus st2;
-  ControlVector<double> brake(-60, -60);
+  ControlVector<double> brake(-25, -25);
   tcs.limit(tc, brake, st2);
   CHECK(brake.sum() == Approx(tc.tip_low));
   CHECK(normal_loads(p, g, brake.sum(), 0.0).failure == SupportFailure::None);
