@@ -150,3 +150,35 @@ TEST_CASE("wrap_heading: untouched within 16 turns, wrapped beyond with the same
   }
   CHECK(std::fabs(wrap_heading(12566.37f)) <= 3.1416f);
 }
+
+TEST_CASE("a measurement's own cos/sin of the heading are used only for its exact heading bits", "[tracking]") {
+  const TrackingConfig<double> c = config();
+  TrajectoryPoint<double> ref;
+  ref.p << 1.0, 2.0;
+  ref.pd << 0.3, -0.2;
+  ref.pdd << 0.01, 0.02;
+  Measurement<double> m;
+  m.pose << 0.1, -0.3, 0.7;
+  m.pose_rate << 0.2, 0.1, -0.05;
+  m.wheel_rates << 1.0, 0.5;
+  TrackingState<double> plain, cached, stale;
+  StepStatus st;
+  compute_tracking(c, m, ref, plain, st);
+  m.heading_of = 0.7;
+  m.heading_cs << std::cos(0.7), std::sin(0.7);
+  m.has_heading = true;
+  compute_tracking(c, m, ref, cached, st);
+  CHECK(cached.s == plain.s);
+  CHECK(cached.kappa == plain.kappa);
+  CHECK(cached.h_inv == plain.h_inv);
+  // A filter moved the heading: the stale cos/sin (here deliberately wrong) must not be used.
+  m.heading_cs << 0.0, 1.0;
+  m.pose[2] = std::nextafter(0.7, 1.0);
+  compute_tracking(c, m, ref, stale, st);
+  Measurement<double> fresh = m;
+  fresh.has_heading = false;
+  TrackingState<double> expect;
+  compute_tracking(c, fresh, ref, expect, st);
+  CHECK(stale.s == expect.s);
+  CHECK(stale.zeta == expect.zeta);
+}

@@ -64,12 +64,16 @@ class SlippingSimulator {
 
   /// What the robot's sensors give at t_k: the pose of M, its rate (eq. 5,
   /// with the slip), the wheel rates. Exact here: a noisy sensor is a filter
-  /// of the loop (ClosedLoop::step) or another plant.
+  /// of the loop (ClosedLoop::step) or another plant. It carries the cos/sin
+  /// of its heading (Measurement::heading_cs), which compute_tracking reuses.
   Measurement<Scalar> measure() noexcept {
     Measurement<Scalar> m;
     m.pose = x_.template head<3>();
     m.pose_rate = model_.pose_rate(x_, time());
     m.wheel_rates = x_.template segment<2>(state::kPhidotR);
+    m.heading_of = x_[state::kTheta];
+    m.heading_cs = model_.heading(m.heading_of);  // cached by pose_rate(): the controller needs no sincos
+    m.has_heading = true;
     return m;
   }
 

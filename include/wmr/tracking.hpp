@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 
 #include "wmr/config_error.hpp"
 #include "wmr/status.hpp"
@@ -25,6 +26,13 @@ struct Measurement {
   Vector3<Scalar> pose = Vector3<Scalar>::Zero();       ///< x_M, y_M, theta
   Vector3<Scalar> pose_rate = Vector3<Scalar>::Zero();  ///< x_M', y_M', theta'
   WheelRates<Scalar> wheel_rates = WheelRates<Scalar>::Zero();
+  /// Optional: (cos, sin) of the heading `heading_of`, from a producer that has
+  /// them already (SlippingSimulator::measure()). compute_tracking() takes them
+  /// only while pose[2] has exactly the bits of heading_of (a filter that
+  /// changes the heading makes it compute its own), so they never change a result.
+  Vector2<Scalar> heading_cs = Vector2<Scalar>(Scalar(1), Scalar(0));
+  Scalar heading_of{0};
+  bool has_heading{false};
 };
 
 /// Where the controller takes zeta_dot from.
@@ -146,6 +154,10 @@ inline void compute_tracking(const TrackingConfig<Scalar>& cfg, const Measuremen
                              const TrajectoryPoint<Scalar>& ref, TrackingState<Scalar>& ts,
                              StepStatus& status) noexcept {
   const Scalar th = wrap_heading(m.pose[2]);
+  if (m.has_heading && std::memcmp(&th, &m.heading_of, sizeof(Scalar)) == 0) {  // the producer's cos/sin of th
+    compute_tracking(cfg, m, ref, ts, status, m.heading_cs[0], m.heading_cs[1]);
+    return;
+  }
   compute_tracking(cfg, m, ref, ts, status, Scalar(std::cos(th)), Scalar(std::sin(th)));
 }
 
