@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 
 #include "wmr/plant.hpp"
 #include "wmr/random.hpp"
@@ -110,6 +111,29 @@ TEST_CASE("the exogenous cache never changes values", "[plant]") {
   CHECK(a.slip.accel == b.slip.accel);
   CHECK(a.tau_d == b.tau_d);
   CHECK(a.tau_d == Disturbance<double>::paper()(7.25));
+}
+
+TEST_CASE("direct exogenous evaluation equals the profile and the disturbance evaluated alone, bit for bit",
+          "[plant]") {
+  Disturbance<double> odd = Disturbance<double>::paper().scaled(0.7);  // shares the slips' 0.5 and 0.4
+  const SlipProfile<double> slips[] = {SlipProfile<double>::paper(), SlipProfile<double>::paper().scaled(0.5),
+                                       SlipProfile<double>::paper().scaled(0.0),
+                                       SlipProfile<double>::paper().repeating(20.0), SlipProfile<double>::none()};
+  const Disturbance<double> dists[] = {Disturbance<double>::paper(), odd, Disturbance<double>::none(),
+                                       Disturbance<double>::paper().with_step(3.0, Eigen::Vector2d(1, -1))};
+  for (const SlipProfile<double>& sl : slips)
+    for (const Disturbance<double>& d : dists) {
+      SlippingWmr<double> plant(P, sl, d);
+      for (int k = 0; k < 4000; k += 7) {
+        const double t = 0.01 * k;
+        const ExogenousSample<double> ex = plant.exogenous(t);
+        const SlipSample<double> want = sl(t);
+        CHECK(std::memcmp(ex.slip.rate.data(), want.rate.data(), sizeof(double) * 3) == 0);
+        CHECK(std::memcmp(ex.slip.accel.data(), want.accel.data(), sizeof(double) * 3) == 0);
+        const Eigen::Vector2d td = d(t);
+        CHECK(std::memcmp(ex.tau_d.data(), td.data(), sizeof(double) * 2) == 0);
+      }
+    }
 }
 
 TEST_CASE("the stage shift: t + h from the cached t by the addition theorems, else directly", "[plant]") {

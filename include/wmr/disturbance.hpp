@@ -58,6 +58,9 @@ class Disturbance {
   }
 
   bool active() const noexcept { return active_; }
+  /// Channel i's frequency, and whether it has a sine or cosine term at all.
+  Scalar omega(int i) const noexcept { return omega_[i]; }
+  bool oscillates(int i) const noexcept { return sin_amp_[i] != Scalar(0) || cos_amp_[i] != Scalar(0); }
 
   Vector2<Scalar> operator()(Scalar t) const noexcept { return sample(phase<1>(t, nullptr), t); }
 
@@ -80,6 +83,28 @@ class Disturbance {
       const int j = memo ? memo->find(wt) : -1;
       p.s[i] = j >= 0 ? memo->sine[j] : std::sin(wt);
       p.c[i] = j >= 0 ? memo->cosine[j] : std::cos(wt);
+    }
+    return p;
+  }
+
+  /// The same as phase(t) with channel i's pair taken from (*sine[i], *cosine[i])
+  /// where those pointers are given: the caller's sin/cos of an argument with
+  /// the bits of omega_i t (SlippingWmr: a slip phase of the same frequency,
+  /// matched once at construction instead of a memo search per evaluation).
+  DisturbancePhase<Scalar> phase(Scalar t, const Scalar* const (&sine)[2],
+                                 const Scalar* const (&cosine)[2]) const noexcept {
+    DisturbancePhase<Scalar> p;
+    if (!active_) return p;
+    for (int i = 0; i < 2; ++i) {
+      if (!oscillates(i)) continue;
+      if (sine[i]) {
+        p.s[i] = *sine[i];
+        p.c[i] = *cosine[i];
+      } else {
+        const Scalar wt = omega_[i] * t;
+        p.s[i] = std::sin(wt);
+        p.c[i] = std::cos(wt);
+      }
     }
     return p;
   }

@@ -62,6 +62,7 @@ class SlippingWmr {
     half_r_ = p.r / Scalar(2);
     r_over_2b_ = p.r / (Scalar(2) * p.b);
     inv_2b_ = Scalar(1) / (Scalar(2) * p.b);
+    match_disturbance_to_slip();
   }
 
   /// The torque held over the next integration step (zero-order hold): the
@@ -180,13 +181,45 @@ class SlippingWmr {
     if (shifted && slip_.advance(slip_phase_, cache_t_, slip_shift_)) {
       Disturbance<Scalar>::advance(dist_phase_, dist_shift_);
     } else {
-      SinCosMemo<Scalar, 6> memo;
-      slip_phase_ = slip_.template phase<6>(t, &memo);
-      dist_phase_ = dist_.template phase<6>(t, &memo);
+      slip_phase_ = slip_.phase(t);
+      const Scalar* sine[2] = {nullptr, nullptr};
+      const Scalar* cosine[2] = {nullptr, nullptr};
+      for (int i = 0; i < 2; ++i) {
+        const int j = dist_src_[i];
+        if (j >= 3) {
+          sine[i] = &slip_phase_.s1[j - 3];
+          cosine[i] = &slip_phase_.c1[j - 3];
+        } else if (j >= 0) {
+          sine[i] = &slip_phase_.s0[j];
+          cosine[i] = &slip_phase_.c0[j];
+        }
+      }
+      dist_phase_ = dist_.phase(t, sine, cosine);
     }
     cache_.slip = slip_.sample(slip_phase_);
     cache_.tau_d = dist_.sample(dist_phase_, t);
     cache_t_ = t;
+  }
+
+  /// Which slip phase holds tau_d channel i's sin/cos (omega_i t): 0-2 the
+  /// slip channel's w0 t, 3-5 its w1 t (a window that does not repeat: tw = t),
+  /// -1 none. Matched by the frequencies' bits once, so the products have the
+  /// same bits at every t and so do their sin/cos (what the per-evaluation memo
+  /// search of SinCosMemo found; where it found an unrelated argument with the
+  /// same bits, sin/cos of omega_i t computed directly are those values too).
+  void match_disturbance_to_slip() noexcept {
+    for (int i = 0; i < 2; ++i) {
+      dist_src_[i] = -1;
+      if (!slip_.active() || !dist_.active() || !dist_.oscillates(i)) continue;
+      const Scalar w = dist_.omega(i);
+      for (int j = 0; j < 3 && dist_src_[i] < 0; ++j) {
+        const Scalar w0 = slip_.channel(j).w0, w1 = slip_.channel(j).w1;
+        if (std::memcmp(&w, &w0, sizeof(Scalar)) == 0)
+          dist_src_[i] = j;
+        else if (!(slip_.period() > Scalar(0)) && std::memcmp(&w, &w1, sizeof(Scalar)) == 0)
+          dist_src_[i] = 3 + j;
+      }
+    }
   }
 
   RobotParameters<Scalar> params_;
@@ -204,6 +237,7 @@ class SlippingWmr {
   DisturbancePhase<Scalar> dist_phase_{};
   SlipShift<Scalar> slip_shift_{};  // h == 0: no stage shift
   DisturbanceShift<Scalar> dist_shift_{};
+  int dist_src_[2] = {-1, -1};  // match_disturbance_to_slip()
   Vector2<Scalar> heading_ = Vector2<Scalar>(Scalar(1), Scalar(0));
   Scalar heading_theta_{0};  // (cos 0, sin 0) = (1, 0): +0 only, -0 has other bits
 };

@@ -94,6 +94,7 @@ class SlipProfile {
   }
   bool active() const noexcept { return active_ && scale_ != Scalar(0); }
   Scalar scale() const noexcept { return scale_; }
+  Scalar period() const noexcept { return period_; }
 
   SlipSample<Scalar> operator()(Scalar t) const noexcept { return sample(phase<1>(t, nullptr)); }
 
@@ -176,6 +177,7 @@ class SlipProfile {
   SlipSample<Scalar> sample(const SlipPhase<Scalar>& p) const noexcept {
     SlipSample<Scalar> out;
     if (!active()) return out;
+    if (scale_ == Scalar(1)) return sample_unscaled(p, out);  // x * 1 = x: the same bits without the products
     const Scalar W = Scalar(0.5) * (p.u1 - p.u2);
     // dW/dt = 0.5/width [(1 - u1^2) - (1 - u2^2)] = 0.5/width (u2^2 - u1^2)
     const Scalar Wd = Scalar(0.5) * inv_width_ * (p.u2 * p.u2 - p.u1 * p.u1);
@@ -189,6 +191,18 @@ class SlipProfile {
   }
 
  private:
+  SlipSample<Scalar>& sample_unscaled(const SlipPhase<Scalar>& p, SlipSample<Scalar>& out) const noexcept {
+    const Scalar W = Scalar(0.5) * (p.u1 - p.u2);
+    const Scalar Wd = Scalar(0.5) * inv_width_ * (p.u2 * p.u2 - p.u1 * p.u1);
+    for (int i = 0; i < 3; ++i) {
+      const SlipChannel<Scalar>& c = channel_[i];
+      const Scalar patch = c.A + c.B * p.s1[i];
+      out.rate[i] = c.A0 * p.s0[i] + W * patch;
+      out.accel[i] = c.A0 * c.w0 * p.c0[i] + Wd * patch + W * c.B * c.w1 * p.c1[i];
+    }
+    return out;
+  }
+
   SlipChannel<Scalar> channel_[3]{};
   Scalar scale_{1};
   Scalar t_on_{5}, t_off_{15}, inv_width_{2};
