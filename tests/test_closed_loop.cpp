@@ -266,3 +266,22 @@ TEST_CASE("the truth takes b and r from the plant, C and Lambda from the control
     REQUIRE(r.s[1] == zd[1] + 2 * r.e[1]);
   }
 }
+
+TEST_CASE("RK4's first stage is the true wheel acceleration at t_k, bit for bit, with and without motors",
+          "[closed_loop]") {
+  MotorLimits<double> motor;
+  motor.stall_torque = 4.0;
+  motor.no_load_speed = 20.0;
+  for (const MotorLimits<double>& m : {MotorLimits<double>::none(), motor}) {
+    SlippingWmr<double> model(RobotParameters<double>::table1(), SlipProfile<double>::paper(),
+                              Disturbance<double>::paper(), m);
+    SlippingSimulator<double> sim(model, 0.001);
+    for (int k = 0; k < 3000; ++k) {
+      const ControlVector<double> tau(6.0 * std::sin(0.01 * k), 5.0 * std::cos(0.013 * k));
+      const Vector2<double> want = sim.true_wheel_acceleration(tau);
+      sim.advance(tau);
+      const Vector2<double> got = sim.first_stage_wheel_acceleration();
+      REQUIRE(std::memcmp(want.data(), got.data(), sizeof(double) * 2) == 0);
+    }
+  }
+}

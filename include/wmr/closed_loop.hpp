@@ -12,6 +12,8 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #include "wmr/control_output.hpp"
 #include "wmr/controller_concept.hpp"
@@ -45,6 +47,14 @@ struct StepRecord {
   Vector3<Scalar> slip_rate = Vector3<Scalar>::Zero();
   Scalar weight_norm{0};
 };
+
+namespace closed_loop_detail {
+template <class P, class = void>
+struct has_first_stage : std::false_type {};
+template <class P>
+struct has_first_stage<P, std::void_t<decltype(std::declval<const P&>().first_stage_wheel_acceleration())>>
+    : std::true_type {};
+}  // namespace closed_loop_detail
 
 /// Identity measurement filter (the default of ClosedLoop::step).
 struct ExactMeasurement {
@@ -107,8 +117,18 @@ class ClosedLoop {
     rec_.s = truth_.s();
     rec_.slip_rate = plant_.true_exogenous().slip.rate;
     rec_.weight_norm = controller_.weight_norm();
+    // True f: a plant that integrates by RK4 gives its wheel accelerations at
+    // t_k as the step's first stage (SlippingSimulator), so f is completed
+    // after advance() from them instead of evaluating eq. (13) again.
+    constexpr bool kFirstStage = closed_loop_detail::has_first_stage<Plant>::value;
+    ExogenousSample<Scalar> ex_k;
     if constexpr (Controller::kEstimatesF) {
-      if (log_true_f_) rec_.f = truth_.f(plant_, rec_.control.tau, controller_.M_hat_inverse());
+      if (log_true_f_) {
+        if constexpr (kFirstStage)
+          ex_k = plant_.true_exogenous();
+        else
+          rec_.f = truth_.f(plant_, rec_.control.tau, controller_.M_hat_inverse());
+      }
     }
 
     if constexpr (has_true_wheel_torque_v<Plant>) {
@@ -117,6 +137,10 @@ class ClosedLoop {
       rec_.tau_wheel = rec_.control.tau;
     }
     plant_.advance(rec_.control.tau);
+    if constexpr (Controller::kEstimatesF && kFirstStage) {
+      if (log_true_f_)
+        rec_.f = truth_.f(ex_k, plant_.first_stage_wheel_acceleration(), rec_.control.tau, controller_.M_hat_inverse());
+    }
     return rec_;
   }
 

@@ -103,6 +103,12 @@ class SlippingSimulator {
   Vector2<Scalar> true_wheel_acceleration(const ControlVector<Scalar>& tau) noexcept {
     return model_.wheel_acceleration(x_, model_.exogenous(time()), model_.wheel_torque(x_, tau));
   }
+  /// After advance(tau): the wheel accelerations at the start of that step,
+  /// RK4's first stage, which is true_wheel_acceleration(tau) at the state
+  /// before the step, bit for bit (the same function of the same values).
+  Vector2<Scalar> first_stage_wheel_acceleration() const noexcept {
+    return stepper_.last_derivative().template segment<2>(state::kPhidotR);
+  }
   /// The torque the wheels get at t_k for the command tau: the motor envelope
   /// at the wheel rates of the state at t_k (the start of the step; tau itself
   /// without motors).

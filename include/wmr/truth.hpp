@@ -50,8 +50,13 @@ class Truth {
   /// the state of the last track() (call it first, at the same step).
   template <class Plant>
   Vector2<Scalar> f(Plant& plant, const ControlVector<Scalar>& tau, const Matrix2<Scalar>& M_hat_inv) noexcept {
-    const ExogenousSample<Scalar>& ex = plant.true_exogenous();
-    const Vector2<Scalar> vdot = plant.true_wheel_acceleration(tau);
+    return f(plant.true_exogenous(), plant.true_wheel_acceleration(tau), tau, M_hat_inv);
+  }
+
+  /// The same from the exogenous signals `ex` and the wheel accelerations
+  /// `vdot` at t_k under tau (a plant's first RK4 stage: ClosedLoop).
+  Vector2<Scalar> f(const ExogenousSample<Scalar>& ex, const Vector2<Scalar>& vdot, const ControlVector<Scalar>& tau,
+                    const Matrix2<Scalar>& M_hat_inv) const noexcept {
     const Scalar inv_2b = Scalar(1) / (Scalar(2) * cfg_.b);
     const Scalar vt = (ex.slip.rate[0] - ex.slip.rate[1]) * inv_2b;
     const Scalar vt_dot = (ex.slip.accel[0] - ex.slip.accel[1]) * inv_2b;
