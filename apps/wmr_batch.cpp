@@ -124,7 +124,7 @@ int run_main(int argc, char** argv) {
   unsigned long long sample = 0, sample_seed = 1;
   long long log_every = 10;
   double progress = 2.0;
-  bool dry_run = false, quiet = false, force = false;
+  bool dry_run = false, quiet = false, force = false, fsync = false;
 
   // Readable metavars and every default (CLI11's own type names would be UINT:INT).
   app.add_option("-o,--out", out, "summary CSV file ('-' for stdout)")->type_name("FILE")->capture_default_str();
@@ -167,6 +167,9 @@ int run_main(int argc, char** argv) {
   app.add_flag("--dry-run", dry_run, "print how many scenarios the plan and the shard have, run nothing");
   app.add_flag("-q,--quiet", quiet, "no progress and no summary line");
   app.add_flag("--force", force, "replace an existing summary file even if it is write-protected");
+  app.add_flag("--fsync", fsync,
+               "fsync the summary file before renaming it into place (durable when wmr_batch exits; slower); "
+               "without it the summary is still never partial, but a power loss soon after may lose it");
   app.set_version_flag("--version", std::string("wmr_batch ") + WMR_VERSION_STRING, "print the version and exit");
 
   if (const std::string r = wmr::repeated_flag(argc, argv); !r.empty())
@@ -282,7 +285,10 @@ int run_main(int argc, char** argv) {
   if (const std::string in = input_named_by(out, plan, config_path, trace_dir, range); !in.empty())
     return fail("cannot write '" + out + "': it is " + in + "; choose another output file");
   wmr::io::AtomicOutput summary;
-  if (const wmr::Error err = summary.open(out, wmr::io::OpenOptions{force})) return fail(err.message());
+  wmr::io::OpenOptions summary_options;
+  summary_options.force = force;
+  summary_options.fsync = fsync;
+  if (const wmr::Error err = summary.open(out, summary_options)) return fail(err.message());
   const wmr::batch::Header hmode = header == "always"  ? wmr::batch::Header::Always
                                    : header == "never" ? wmr::batch::Header::Never
                                                        : wmr::batch::Header::Auto;

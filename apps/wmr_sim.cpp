@@ -104,11 +104,14 @@ int run_main(int argc, char** argv) {
                  "wmr_sim: warning: --init paper (every weight U[0,1]) is known to diverge for most seeds "
                  "(see README)\n");
 
+  wmr::io::OpenOptions open_options;
+  open_options.force = opt.force;
+  open_options.fsync = opt.fsync;
   if (!opt.write_config.empty()) {
     wmr::io::AtomicOutput cfg;
     if (const std::string in = input_named_by(opt.write_config, s, opt.config); !in.empty())
       return fail("--write-config: cannot write '" + opt.write_config + "': it is " + in);
-    if (const wmr::Error err = cfg.open(opt.write_config, wmr::io::OpenOptions{opt.force}))
+    if (const wmr::Error err = cfg.open(opt.write_config, open_options))
       return fail("--write-config: " + err.message());
     cfg.write(wmr::config::write(s,
                                  "wmr_sim scenario: wmr_sim --config FILE reproduces this run\n"
@@ -124,7 +127,7 @@ int run_main(int argc, char** argv) {
   // An output that is one of the run's inputs would destroy it.
   if (const std::string in = input_named_by(out, s, opt.config); !in.empty())
     return fail("cannot write '" + out + "': it is " + in + "; choose another output file");
-  if (const wmr::Error err = file.open(out, wmr::io::OpenOptions{opt.force})) return fail(err.message());
+  if (const wmr::Error err = file.open(out, open_options)) return fail(err.message());
 
   wmr::rt::Pacer pacer;
   if (realtime) {

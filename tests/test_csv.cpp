@@ -493,6 +493,26 @@ TEST_CASE("AtomicOutput: target absent until commit, then complete", "[csv][atom
   CHECK_FALSE(err.empty());
 }
 
+TEST_CASE("AtomicOutput: with OpenOptions::fsync the same write-then-rename", "[csv][atomic]") {
+  TempDir d;
+  const std::string target = d / "out.csv";
+  write_file(target, "old\n");
+  const std::string payload = big_payload(1 << 18);
+  for (const bool sync : {false, true}) {
+    wmr::io::OpenOptions o;
+    o.fsync = sync;
+    AtomicOutput out;
+    std::string err;
+    REQUIRE(succeeded(err, out.open(target, o)));
+    REQUIRE(out.write(payload));
+    CHECK(read_file(target) != payload);  // the old file until the rename
+    REQUIRE(succeeded(err, out.commit()));
+    CHECK(read_file(target) == payload);
+    CHECK(list_dir(d.path) == std::vector<std::string>{"out.csv"});
+    write_file(target, "old\n");
+  }
+}
+
 TEST_CASE("AtomicOutput: large single writes bypass the buffer correctly", "[csv][atomic]") {
   TempDir d;
   const std::string target = d / "x.bin";

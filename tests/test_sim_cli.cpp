@@ -222,3 +222,15 @@ TEST_CASE("sim cli: a scenario file sets options, the command line wins, errors 
   p = parse({"--config", dir / "bad.toml", "--gain-k", "6"});
   CHECK(p.r.action == SimCliAction::Run);
 }
+
+TEST_CASE("sim cli: --fsync is off by default, on when given, once only") {
+  const Parsed d = parse({});
+  REQUIRE(d.r.action == SimCliAction::Run);
+  CHECK(!d.o.fsync);
+  const Parsed p = parse({"--fsync", "-o", "x.csv"});
+  REQUIRE(p.r.action == SimCliAction::Run);
+  CHECK(p.o.fsync);
+  CHECK(p.o.out == "x.csv");
+  CHECK(parse({"--fsync", "--fsync"}).r.action == SimCliAction::Fail);
+  CHECK(parse({"--help"}).r.help.find("--fsync") != std::string::npos);
+}

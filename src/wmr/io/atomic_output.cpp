@@ -91,6 +91,7 @@ void AtomicOutput::take(AtomicOutput& o) noexcept {
   to_stdout_ = std::exchange(o.to_stdout_, false);
   direct_ = std::exchange(o.direct_, false);
   committed_ = std::exchange(o.committed_, false);
+  fsync_ = std::exchange(o.fsync_, false);
   target_ = std::move(o.target_);
   dir_ = std::move(o.dir_);
   temp_path_ = std::move(o.temp_path_);
@@ -108,6 +109,7 @@ Error AtomicOutput::open(const std::string& target, const OpenOptions& options) 
   abort();
   error_ = 0;
   committed_ = false;
+  fsync_ = options.fsync;
   to_stdout_ = false;
   direct_ = false;
   target_ = target;
@@ -313,7 +315,7 @@ Error AtomicOutput::commit() {
   const std::string interrupted_msg = "interrupted by signal; temporary file removed";
   if (temp_file_removed_by_signal(slot_)) return fail(interrupted_msg);
 
-  while (::fsync(fd_) != 0) {
+  while (fsync_ && ::fsync(fd_) != 0) {  // durability only on request (--fsync); the rename is atomic anyway
     const int e = errno;
     if (e == EINTR) continue;
     return fail("fsync failed: " + errstr(e));
@@ -335,8 +337,8 @@ Error AtomicOutput::commit() {
   temp_path_.clear();
   buf_.reset();
 
-  // Make the rename durable (best effort; some file systems refuse).
-  const int dfd = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  // With --fsync, make the rename durable (best effort; some file systems refuse).
+  const int dfd = fsync_ ? ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC) : -1;
   if (dfd >= 0) {
     (void)::fsync(dfd);
     ::close(dfd);

@@ -50,6 +50,11 @@ bool same_file(const std::string& a, const std::string& b) noexcept;
 
 struct OpenOptions {
   bool force = false;  ///< replace an existing write-protected file (--force)
+  /// fsync the file before the rename and its directory after (--fsync). Off:
+  /// write-then-rename still never leaves a partial file at the target, but
+  /// after a power loss or kernel crash the target may hold the old file or
+  /// a new one whose data had not reached the disk (empty or truncated).
+  bool fsync = false;
 };
 
 class AtomicOutput {
@@ -78,8 +83,8 @@ class AtomicOutput {
   bool write(const char* data, std::size_t n);
   bool write(std::string_view s) { return write(s.data(), s.size()); }
 
-  // flush, fsync, close, rename(temp, target) (then best-effort fsync of the
-  // directory).  On any failure the temp file is removed and the Error is
+  // flush, fsync (only with OpenOptions::fsync), close, rename(temp, target)
+  // (then, with fsync, a best-effort fsync of the directory).  On any failure the temp file is removed and the Error is
   // one readable line; the target is left untouched.
   Error commit();
 
@@ -110,6 +115,7 @@ class AtomicOutput {
   bool to_stdout_ = false;
   bool direct_ = false;  // a device or FIFO written in place
   bool committed_ = false;
+  bool fsync_ = false;  // OpenOptions::fsync
   std::string target_;
   std::string dir_;
   std::string temp_path_;

@@ -61,6 +61,10 @@ SimCliResult parse(int argc, const char* const* argv, Scenario& s, SimCliOptions
   app.set_version_flag("--version", std::string("wmr_sim ") + WMR_VERSION_STRING, "print the version and exit");
   app.add_flag("--dry-run", o.dry_run, "check the scenario and load the robot (and write --write-config), do not run");
   app.add_flag("--force", o.force, "replace an existing output file even if it is write-protected");
+  app.add_flag("--fsync", o.fsync,
+               "fsync each output file before renaming it into place (and its directory after): the file is on "
+               "disk when wmr_sim exits, at the cost of waiting for the disk (tens of ms for an 18 MB CSV); "
+               "without it the output is still never partial, but a power loss soon after the run may lose it");
   app.add_flag("--realtime", o.realtime,
                "pace the loop on absolute deadlines of CLOCK_MONOTONIC, one control step per period "
                "(same CSV); report lateness at the end");

@@ -38,6 +38,7 @@ struct SimCliOptions {
   bool dry_run = false;      ///< --dry-run: check (and write the config), do not run
   bool realtime = false;     ///< --realtime: pace the loop on CLOCK_MONOTONIC deadlines
   bool force = false;        ///< --force: replace a write-protected output file
+  bool fsync = false;        ///< --fsync: fsync the output before its rename (durable; slower)
 };
 
 enum class SimCliAction {
