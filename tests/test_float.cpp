@@ -115,3 +115,53 @@ TEST_CASE("float vs double, baseline, line (Example 1)", "[float]") {
   check("baseline line", compare<FeedbackLinearization>(paper_fl<float>(), paper_fl<double>(),
                                                         Trajectory<float>::line(), Trajectory<double>::line()));
 }
+
+TEST_CASE("float: no subnormal weight or wavelet on the hot path (the core's flush, whatever the FTZ mode)",
+          "[float]") {
+  // Before the flush, sigma-modification left 2.8 % of the weights and 3.1 % of the wavelet values
+  // of this run subnormal (measured, issue 14).
+  ClosedLoop<float, Asmc<float, 1>> loop(paper_plant<float>(), Asmc<float, 1>(paper_asmc<float>()),
+                                         paper::example2<float>());
+  long subnormal = 0, tiny = 0;
+  for (long k = 0; k < 40000; ++k) {
+    loop.step();
+    for (int i = 0; i < 2; ++i) {
+      const auto& net = loop.controller().network(i);
+      for (int j = 0; j < net.weights().size(); ++j) {
+        const float v = net.weights()[j];
+        subnormal += std::fpclassify(v) == FP_SUBNORMAL;
+        tiny += v != 0.0f && std::fabs(v) < kFlushTinyFloat;
+      }
+      for (int j = 0; j < net.wavelets().size(); ++j) {
+        const float v = net.wavelets()(j);
+        subnormal += std::fpclassify(v) == FP_SUBNORMAL;
+        tiny += v != 0.0f && std::fabs(v) < kFlushTinyFloat;
+      }
+    }
+  }
+  CHECK(subnormal == 0);
+  CHECK(tiny == 0);
+}
+
+TEST_CASE("flush_tiny: float values below 2^-96 to 0, everything else and every double untouched", "[float]") {
+  CHECK(flush_tiny(0x1p-97f) == 0.0f);
+  CHECK(flush_tiny(-0x1p-100f) == 0.0f);
+  CHECK(flush_tiny(std::numeric_limits<float>::denorm_min()) == 0.0f);
+  CHECK(flush_tiny(0x1p-96f) == 0x1p-96f);
+  CHECK(flush_tiny(-1.5f) == -1.5f);
+  CHECK(std::isnan(flush_tiny(std::numeric_limits<float>::quiet_NaN())));
+  CHECK(flush_tiny(std::numeric_limits<float>::infinity()) == std::numeric_limits<float>::infinity());
+  const double d = std::numeric_limits<double>::denorm_min();
+  CHECK(flush_tiny(d) == d);
+  CHECK(flush_tiny(1e-300) == 1e-300);
+  Srwnn<double, 4, 1> nd;
+  nd.weights().setConstant(1e-310);
+  nd.flush_tiny_weights();
+  CHECK((nd.weights().array() == 1e-310).all());
+  Srwnn<float, 4, 1> nf;
+  nf.weights().setConstant(1e-35f);
+  nf.weights()[3] = 0.25f;
+  nf.flush_tiny_weights();
+  CHECK(nf.weights()[3] == 0.25f);
+  CHECK(nf.weights().cwiseAbs().sum() == 0.25f);
+}

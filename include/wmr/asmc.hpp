@@ -173,6 +173,7 @@ class Asmc {
       if (!cfg_.wavelets) grad_.template tail<Network::kWeights - 4>().setZero();  // only a is tuned
       typename Network::WeightVector& w = nets_[i].weights();
       w += (cfg_.dt * cfg_.Gamma) * (ts_.s[i] * grad_ - (cfg_.sigma * s_norm) * w);
+      nets_[i].flush_tiny_weights();  // float: no subnormal weights (srwnn.hpp); double: nothing
       if (nets_[i].project_dilations(cfg_.dilation_floor)) st.set(Fault::DilationProjected);
       const Scalar n = w.norm();
       if (!(n <= cfg_.weight_norm_max)) {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -22,6 +23,28 @@ enum class WeightInit {
   /// The paper's choice: every weight U[0,1] except rho = 0. Known to diverge.
   Paper,
 };
+
+/// In float, values of magnitude below kFlushTinyFloat = 2^-96 (about 1.3e-29)
+/// are set to 0 on the network's hot path (the wavelets, their products, the
+/// Jacobian's products and, after each update, the weights): the
+/// sigma-modification of eq. (30) drives unused weights toward 0 and the
+/// wavelet products of far inputs underflow, and arithmetic on subnormals
+/// (below 2^-126) is slow on many CPUs. 2^-96 leaves 30 bits of margin, so the
+/// weight update's products (dt Gamma sigma |s| w, about 2^-20 w) stay normal
+/// too; such values are below the resolution of any output of order 1e-22 or
+/// more. Done in the core, not by the CPU's flush-to-zero mode, so the results
+/// are the same on every platform (host and firmware) whatever that mode is.
+/// A no-op in double: its results stay bit for bit as before.
+constexpr float kFlushTinyFloat = 0x1p-96f;
+
+template <class Scalar>
+inline Scalar flush_tiny(Scalar v) noexcept {
+  if constexpr (std::is_same<Scalar, float>::value) {
+    return (v < kFlushTinyFloat && v > -kFlushTinyFloat) ? 0.0f : v;
+  } else {
+    return v;
+  }
+}
 
 template <class Scalar, int Inputs, int ProductNodes>
 class Srwnn {
@@ -78,11 +101,13 @@ class Srwnn {
       for (int k = 0; k < Inputs; ++k) {
         const int i = j * Inputs + k;
         const Scalar z = (x[k] + weights_[kRho + i] * phi_prev_(j, k) - weights_[kBeta + i]) / weights_[kDilation + i];
-        const Scalar g = std::exp(Scalar(-0.5) * z * z);
+        const Scalar g = flush_tiny(Scalar(std::exp(Scalar(-0.5) * z * z)));
         z_(j, k) = z;
+        // With g flushed, phi and phi' need none: g >= 2^-96 makes |phi| = |z| g >= 2^-96 unless
+        // |z| < 1 (then g > 0.6 and phi is tiny only for a tiny z), and z^2 - 1 is 0 or >= 2^-24.
         phi_(j, k) = -z * g;                    // mother wavelet phi(z) = -z exp(-z^2/2)
         dphi_(j, k) = (z * z - Scalar(1)) * g;  // phi'(z)
-        prod *= phi_(j, k);
+        prod = flush_tiny(Scalar(prod * phi_(j, k)));
       }
       P_[j] = prod;
       y += weights_[kV + j] * prod;
@@ -103,19 +128,26 @@ class Srwnn {
       Scalar run = Scalar(1);
       for (int k = 0; k < Inputs; ++k) {
         prefix[k] = run;
-        run *= phi_(j, k);
+        run = flush_tiny(Scalar(run * phi_(j, k)));
       }
       Scalar suffix = Scalar(1);
       for (int k = Inputs - 1; k >= 0; --k) {
         const int i = j * Inputs + k;
         const Scalar inv_vs = Scalar(1) / weights_[kDilation + i];
-        const Scalar D = weights_[kV + j] * prefix[k] * suffix * dphi_(j, k);
+        const Scalar D = flush_tiny(Scalar(weights_[kV + j] * prefix[k] * suffix * dphi_(j, k)));
         g[kBeta + i] = -D * inv_vs;
         g[kDilation + i] = -D * z_(j, k) * inv_vs;
         g[kRho + i] = D * phi_prev_(j, k) * inv_vs;
-        suffix *= phi_(j, k);
+        suffix = flush_tiny(Scalar(suffix * phi_(j, k)));
       }
     }
+  }
+
+  /// Float: every weight below kFlushTinyFloat in magnitude to 0 (flush_tiny; call it
+  /// after a weight update). Double: nothing.
+  void flush_tiny_weights() noexcept {
+    if constexpr (std::is_same<Scalar, float>::value)
+      for (int i = 0; i < kWeights; ++i) weights_[i] = flush_tiny(weights_[i]);
   }
 
   /// End of a control step: the wavelet values become the self-feedback memory.
