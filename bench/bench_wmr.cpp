@@ -252,15 +252,15 @@ void BM_ClosedLoop_AsmcN(benchmark::State& st) {
 }
 void BM_ClosedLoop_Asmc16(benchmark::State& st) { loop_steps(st, asmc_loop<double, 16>(), true); }
 void BM_ClosedLoop_Fl(benchmark::State& st) { loop_steps(st, fl_loop<double>(), true); }
-BENCHMARK(BM_ClosedLoop_Asmc1)->Arg(2000);
-BENCHMARK(BM_ClosedLoop_Asmc1_NoTrueF)->Arg(2000);
-BENCHMARK(BM_ClosedLoop_Asmc1_Float)->Arg(2000);
-BENCHMARK(BM_ClosedLoop_Asmc4_Figure8)->Arg(2000);
-BENCHMARK(BM_ClosedLoop_Asmc16)->Arg(2000);
-BENCHMARK(BM_ClosedLoop_AsmcN<2>)->Arg(2000);
-BENCHMARK(BM_ClosedLoop_AsmcN<4>)->Arg(2000);
-BENCHMARK(BM_ClosedLoop_AsmcN<8>)->Arg(2000);
-BENCHMARK(BM_ClosedLoop_Fl)->Arg(2000);
+BENCHMARK(BM_ClosedLoop_Asmc1)->Arg(40000);
+BENCHMARK(BM_ClosedLoop_Asmc1_NoTrueF)->Arg(40000);
+BENCHMARK(BM_ClosedLoop_Asmc1_Float)->Arg(40000);
+BENCHMARK(BM_ClosedLoop_Asmc4_Figure8)->Arg(40000);
+BENCHMARK(BM_ClosedLoop_Asmc16)->Arg(40000);
+BENCHMARK(BM_ClosedLoop_AsmcN<2>)->Arg(40000);
+BENCHMARK(BM_ClosedLoop_AsmcN<4>)->Arg(40000);
+BENCHMARK(BM_ClosedLoop_AsmcN<8>)->Arg(40000);
+BENCHMARK(BM_ClosedLoop_Fl)->Arg(40000);
 
 // ---- the libm floor ------------------------------------------------------------------------
 

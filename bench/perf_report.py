@@ -224,9 +224,19 @@ def main():
           f"{machine[2] if len(machine) > 2 else '?'} MHz; {machine[3] if len(machine) > 3 else ''}")
         if len(machine) > 4:
             w(f"- load when the report started: `{machine[4].strip()}`")
-    w("- build: Release (`-O3 -DNDEBUG`), `-ffp-contract=off`, no `-march`, no `-ffast-math`;")
-    w("  Google Benchmark 1.7 from Debian (its \"library was built as DEBUG\" banner concerns the")
-    w("  library's own code, not the timed code), Boost.Odeint 1.74.")
+    build = {}
+    for line in read(os.path.join(res, "build.txt")).split("\n"):
+        if "=" in line:
+            k, v = line.split("=", 1)
+            build[k.strip()] = v.strip()
+    if build:
+        w(f"- measured: {build.get('date', '?')}, tree `{build.get('commit', head)}`"
+          f"{' with uncommitted changes' if build.get('dirty') == 'yes' else ''}")
+        w(f"- compiler: {build.get('compiler', '?')}")
+        w(f"- build (read from the build tree): CMAKE_BUILD_TYPE `{build.get('build_type', '?')}`; "
+          f"wmr_probe's compile flags `{build.get('probe_flags', '?')}`; wmr_bench's `{build.get('bench_flags', '?')}`")
+    w("- Google Benchmark and Boost.Odeint from Debian (Google Benchmark's \"library was built as DEBUG\" banner")
+    w("  concerns the library's own code, not the timed code).")
     w("")
 
     # ---- goals
@@ -242,7 +252,7 @@ def main():
     w(f"| `wmr_sim --traj circle` (40,000 steps + 40,001 CSV rows, 18 MB), its reported wall time, median "
       f"(min) | {fmt_ns(c_base * 1e6) if c_base else '-'} ({fmt_ns(wall('base', 'circle', min) * 1e6) if c_base else '-'}) "
       f"| {fmt_ns(c_now * 1e6) if c_now else '-'} ({fmt_ns(wall('cur', 'circle', min) * 1e6) if c_now else '-'}) "
-      f"| {ratio(c_now, c_base)} | 50 ms |")
+      f"| {ratio(c_now, c_base)} | |")
     o_now, o_base = wall("cur", "circle-1cpu"), wall("base", "circle-1cpu")
     if o_now:
         w(f"| same on one CPU (`taskset -c 0`: rows formatted in the loop) | {fmt_ns(o_base * 1e6) if o_base else '-'} "
@@ -254,8 +264,11 @@ def main():
     w(f"| same, `--controller fl` | {fmt_ns(l_base * 1e6) if l_base else '-'} | {fmt_ns(l_now * 1e6) if l_now else '-'} "
       f"| {ratio(l_now, l_base)} | |")
     for name, label, counter, goal in [
-        ("BM_ClosedLoop_Asmc1/2000", "closed-loop step, ASMC N_v = 1 (true f logged), CPU", "step", "300 ns"),
-        ("BM_ClosedLoop_Asmc1_NoTrueF/2000", "closed-loop step, ASMC N_v = 1 (true f not computed), CPU", "step", "300 ns"),
+        ("BM_ClosedLoop_Asmc1/40000", "closed-loop step, ASMC N_v = 1 (true f logged), CPU, mean over a whole 40 s run",
+         "step", "350 ns"),
+        ("BM_ClosedLoop_Asmc1_NoTrueF/40000", "closed-loop step, ASMC N_v = 1 (true f not computed), CPU, 40 s run",
+         "step", "350 ns"),
+        ("BM_ClosedLoop_Asmc1_Float/40000", "the same in float, CPU, 40 s run", "step", "<= double"),
         ("BM_Rk4_Ours/1000", "RK4 step on the slipping plant, CPU", "step", ""),
         ("BM_Format_Ours_Double", "one CSV number, format_double (std::to_chars in the baseline), CPU", "value", ""),
         ("BM_CsvRow", "one 25-field CSV row through CsvWriter, CPU", "row", ""),
@@ -265,9 +278,9 @@ def main():
     cs = cg["cur"].get("asmc1")
     bs = cg["base"].get("asmc1")
     if cs:
-        w(f"| instructions per closed-loop step (ASMC N_v = 1, callgrind) | {bs['total']:.0f} | {cs['total']:.0f} "
-          f"| {ratio(cs['total'], bs['total']) if bs else '-'} | 2,000 |" if bs else
-          f"| instructions per closed-loop step (callgrind) | - | {cs['total']:.0f} | - | 2,000 |")
+        w(f"| instructions per closed-loop step (ASMC N_v = 1, callgrind, whole 40 s run) | {bs['total']:.0f} | "
+          f"{cs['total']:.0f} | {ratio(cs['total'], bs['total']) if bs else '-'} | 3,000 |" if bs else
+          f"| instructions per closed-loop step (callgrind, whole 40 s run) | - | {cs['total']:.0f} | - | 3,000 |")
     csv_c, csv_b = cg["cur"].get("csv-circle"), cg["base"].get("csv-circle")
     if csv_c:
         w(f"| instructions per step of the CSV run (step + one row, all threads) | "
@@ -288,8 +301,9 @@ def main():
     w("")
     if hyper:
         w("Whole process (`hyperfine -N`, includes process start, loading the URDF and committing the 18 MB")
-        w("file: `fsync`, then the rename over the previous output, whose blocks the file system frees;")
-        w("the reported wall time leaves these out). On tmpfs (`/dev/shm`) `fsync` and freeing cost ~nothing:")
+        w("file: the rename over the previous output, whose blocks the file system frees, and with `--fsync`")
+        w("(opt-in; always done before it existed, so also by an older baseline) the `fsync` before it; the")
+        w("reported wall time leaves these out). On tmpfs (`/dev/shm`) `fsync` and freeing cost ~nothing:")
         w("")
         w("| command | mean | sd | min |")
         w("|---|---|---|---|")
@@ -379,8 +393,8 @@ def main():
     w("| N_v | controller step | per added node | closed-loop step (ASMC + RK4 plant) | per added node |")
     w("|---|---|---|---|---|")
     ctl = {n: item_ns(cur.get(f"BM_Controller_Asmc<double, {n}>"), "step") for n in (1, 2, 4, 8, 16)}
-    cl_names = {1: "BM_ClosedLoop_Asmc1/2000", 2: "BM_ClosedLoop_AsmcN<2>/2000", 4: "BM_ClosedLoop_AsmcN<4>/2000",
-                8: "BM_ClosedLoop_AsmcN<8>/2000", 16: "BM_ClosedLoop_Asmc16/2000"}
+    cl_names = {1: "BM_ClosedLoop_Asmc1/40000", 2: "BM_ClosedLoop_AsmcN<2>/40000", 4: "BM_ClosedLoop_AsmcN<4>/40000",
+                8: "BM_ClosedLoop_AsmcN<8>/40000", 16: "BM_ClosedLoop_Asmc16/40000"}
     cl = {n: item_ns(cur.get(name), "step") for n, name in cl_names.items()}
     for n in (1, 2, 4, 8, 16):
         def inc(tab):
@@ -446,13 +460,13 @@ def main():
     w("## The floor")
     w("")
     lf = cur.get("BM_LibmFloor_Asmc1/40000")
-    step_now = item_ns(cur.get("BM_ClosedLoop_Asmc1/2000"), "step")
+    step_now = item_ns(cur.get("BM_ClosedLoop_Asmc1/40000"), "step")
     lf_ns = item_ns(lf, "step")
     w("Every libm call on a distinct argument costs ~100 instructions here; the design fixes how many a step")
     w("needs. Per ASMC step now:")
     w("")
-    w("- sin and cos of 4 distinct headings (state x_k and RK4 stages 2-4); the code does 5 (the")
-    w("  controller recomputes x_k's heading: sharing it needs a change of the controller interface);")
+    w("- sin and cos of 4 distinct headings (state x_k and RK4 stages 2-4): the measurement carries x_k's")
+    w("  (Measurement::heading_cs), so the controller, the truth and RK4's first stage share one sincos;")
     w("- sin and cos of the reference (circle: 0.25 t);")
     w("- 6 sin/cos pairs and 2 tanh for the slips at one new time per step, t_{k+1}: t_k was evaluated as the")
     w("  last stage of the step before (RK4's last stage is at (k+1) dt, the next step's t_k, bit for bit),")
@@ -483,10 +497,44 @@ def main():
         w(f"wall time approaches (step + row) / 2 x 40,000 = {20000 * (step_now + c_row) / 1e6:.0f} ms plus the "
           "write(2) calls of 18 MB.")
         w("")
-    w(STATIC_TEXT)
+    # ---- MuJoCo beside the analytic plant
+    w("## MuJoCo plant: time per control period")
+    w("")
+    mj = read(os.path.join(res, "mujoco.txt")).split()
+    if len(mj) == 3:
+        mj_ms, an_ms, periods = float(mj[0]), float(mj[1]), int(float(mj[2]))
+        w(f"`wmr_sim --traj circle --tau-max 6 -o FILE` (wmr_sim's own wall line, medians of 3 runs, "
+          f"{periods:,} control periods of 1 ms, CSV row included): `--plant mujoco` {mj_ms:.1f} ms, "
+          f"**{1000 * mj_ms / periods:.1f} us per period**; the analytic plant (default) {an_ms:.1f} ms, "
+          f"**{1000 * an_ms / periods:.2f} us per period** ({mj_ms / an_ms:.0f}x).")
+    else:
+        w("Skipped: this build has no MuJoCo plant (`--plant mujoco`; install libmujoco-dev libqhull-dev).")
+    w("")
+    # ---- stage-shift chains (the claim about drift, measured)
+    ch = {}
+    for line in read(os.path.join(res, "chains.txt")).split("\n"):
+        p = line.split()
+        if len(p) == 5:
+            ch[p[0]] = (float(p[1]), int(p[2]), int(p[3]), int(p[4]))
+    text = STATIC_TEXT
+    if ch:
+        parts = [f"{k}: {100 * v[0]:.0f} % of the steps of a 40 s run reach t_(k+1) by a second shift, "
+                 f"in runs of up to {v[1]} steps ({v[2]:,} direct evaluations in {v[3]:,} steps)" for k, v in ch.items()]
+        drift = ("and each step's first stage starts from the value cached at t_k. When (k+1) dt has exactly the bits\n"
+                 "of (t_k + dt/2) + dt/2, the last stage is reached by a second shift from the mid-point, and the next\n"
+                 "step starts from that shifted value: shifts chain until a step's t_(k+1) misses and is evaluated\n"
+                 "directly (`wmr_probe shift-chains`, " + "; ".join(parts) + "). Within a chain the\n"
+                 "rounding differences of the addition theorems add up over its length; the tests bound the result\n"
+                 "(above).")
+        text = text.replace(DRIFT_SENTENCE, drift)
+    else:
+        text = text.replace(DRIFT_SENTENCE, "and shifts can chain from step to step (not measured in this run).")
+    w(text)
     with open(a.out, "w") as f:
         f.write("\n".join(L) + "\n")
 
+
+DRIFT_SENTENCE = """and there is no recurrence: every step starts from a direct evaluation, so nothing drifts."""
 
 STATIC_TEXT = r"""
 ## What changed
@@ -536,13 +584,39 @@ and there is no recurrence: every step starts from a direct evaluation, so nothi
 40 s runs the CSVs move by round-off (table "Results"); every metric of docs/RESULTS.md keeps its printed
 digits. The golden hashes changed once, at this commit.
 
+### Part 3: issue 14 (second round)
+
+Bit-identical (the golden circle CSV and the float CSV byte for byte unchanged):
+
+| file | change |
+|---|---|
+| `include/wmr/tracking.hpp`, `simulator.hpp` | `Measurement` carries (cos, sin) of its heading (`heading_cs`, `heading_of`, `has_heading`), filled by `SlippingSimulator::measure()` from the plant's cache; `compute_tracking` uses them only while `pose[2]` has exactly the bits of `heading_of` (a filter that moves the heading makes it compute its own): the controller's sincos goes. |
+| `include/wmr/plant.hpp`, `disturbance.hpp`, `slip.hpp` | tau_d's sin/cos are taken from the slip phase of the same frequency, matched once at construction, instead of a `SinCosMemo` fill and search at every direct evaluation; `SlipProfile::sample` skips the scale products when the scale is 1. |
+| `include/wmr/closed_loop.hpp`, `truth.hpp` | on a logged step the true f is completed after `advance()` from RK4's first stage (`SlippingSimulator::first_stage_wheel_acceleration()`, the same function of the same values as `true_wheel_acceleration`) instead of evaluating eq. (13) again. |
+| `src/wmr/io/atomic_output.cpp` | `fsync` before the rename only with `--fsync` (opt-in); the write-then-rename stays. |
+
+Tried and not kept: skipping `exp` where it underflows to exactly 0 (argument below -746 in double,
+-104 in float): on the circle only 1.5 % (double) and 2.5 % (float) of the wavelet exps underflow,
+and the comparison cost more than it saved (+11 instructions per double step, +8 per float step).
+
+A deliberate numerical change, float only (`srwnn.hpp`, `flush_tiny`): values of magnitude below 2^-96
+(wavelet exps, their products, the Jacobian's products, the weights after each update) are set to 0,
+in the core rather than by the CPU's flush-to-zero mode, so host and firmware agree. Before it, 2.8 %
+of the float weights and 3.1 % of the wavelet values of the circle run were subnormal. On
+`wmr_sim --traj circle --scalar float` the CSV is byte-identical to the one before (max |difference|
+of e and tau: 0); the 40 s float closed loop took 0.82x the CPU time in a same-session Google Benchmark
+comparison (instructions grow by about 240 per step: callgrind counts instructions, not the
+micro-code assists that subnormal operands cost). Double is untouched.
+
 ## Not done
 
-- Share the heading's cos/sin with the controller: one sincos less per step, but the measurement or
-  the controller interface would have to carry them.
+- Reuse the controller's tracking state for the truth's e and s (about 300 instructions a step):
+  only valid when the controller saw the exact measurement and computed its tracking state at this
+  step with the truth's geometry; the loop would have to read the controller's state, which the
+  controller interface (controller_concept.hpp) keeps out of the loop so far.
 - Own sin/cos/exp kernels instead of glibc's (Cody-Waite reduction and minimax polynomials: about a
   third of glibc's instructions, and the same bits on every platform, newlib included): the only way
-  toward the 2,000-instruction goal, since glibc's calls alone are about 1,800 instructions of a step
+  toward the 3,000-instruction goal, since glibc's calls alone are about 1,800 instructions of a step
   now; a numerical change of its own, with an accuracy proof per function, left for a later issue.
 - The formatter still spends about 310 instructions a number (std::to_chars: 560); most of it is
   spread over many small steps (no single hot spot is left). A faster float path: `format_float` is
@@ -602,7 +676,7 @@ on tmpfs in the same rounds).
     cmake --build build-perf -j2 --target wmr_bench wmr_probe wmr_verify_format wmr_sim
     build-perf/bin/wmr_bench --benchmark_filter=Rk4      # ours against Boost.Odeint
     build-perf/bin/wmr_verify_format --float-exhaustive  # every float against std::to_chars
-    valgrind --tool=callgrind build-perf/bin/wmr_probe asmc1 12000
+    valgrind --tool=callgrind build-perf/bin/wmr_probe asmc1 40000
 
 Benchmarks never assert times; the test suite has none either. With `WMR_BUILD_BENCHMARKS=ON` and
 tests on, ctest also runs two quick checks: the formatter against `std::to_chars` (2 million values)

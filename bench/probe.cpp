@@ -6,9 +6,13 @@
 // Cases: asmc1 asmc1-notruef asmc1-float asmc4-figure8 asmc16 fl  (closed loop, circle
 // unless named), rk4-ours rk4-odeint (open-loop plant steps), csv-circle (run_scenario
 // with CSV rows, STEPS = steps of the run; the file is discarded, never fsync'ed),
-// csv-circle-float (the same in float).
+// csv-circle-float (the same in float), shift-chains (no simulation: for double and float,
+// how often RK4's last stage t_{k+1} = (k+1) dt is reached by a second stage shift from the
+// mid-point t_k + dt/2 instead of a direct evaluation, as SlippingSimulator steps; prints
+// "scalar fraction-chained longest-run direct-evaluations steps").
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -67,6 +71,23 @@ double run_csv(long n, wmr::ScalarKind scalar = wmr::ScalarKind::Double) {
   return res.metrics.rms_error + static_cast<double>(res.steps);
 }
 
+template <class Scalar>
+[[gnu::noinline]] void shift_chains(const char* name, long n) {  // out of line: main's other cases stay as they were
+  const Scalar dt = Scalar(0.001), h = dt / Scalar(2);           // SlippingSimulator: stage shift dt/2
+  long chained = 0, direct = 0, run = 0, longest = 0;
+  for (long k = 0; k < n; ++k) {
+    const Scalar t = Scalar(k) * dt, mid = t + h, next = Scalar(k + 1) * dt;
+    if (next == mid + h) {  // SlippingWmr::refresh: t == cache_t_ + h, cache_t_ = the mid-point
+      ++chained;
+      longest = std::max(longest, ++run);
+    } else {
+      ++direct;
+      run = 0;
+    }
+  }
+  std::printf("%s %.4f %ld %ld %ld\n", name, static_cast<double>(chained) / static_cast<double>(n), longest, direct, n);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -97,7 +118,11 @@ int main(int argc, char** argv) {
     r = run_csv(n);
   else if (c == "csv-circle-float")
     r = run_csv(n, wmr::ScalarKind::Float);
-  else {
+  else if (c == "shift-chains") {
+    shift_chains<double>("double", n);
+    shift_chains<float>("float", n);
+    return 0;
+  } else {
     std::fprintf(stderr, "wmr_probe: unknown case '%s'\n", c.c_str());
     return 2;
   }

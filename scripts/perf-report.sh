@@ -3,7 +3,9 @@
 # directory), check that the fast number formatting equals std::to_chars, check
 # that the CSVs are bit-identical to the baseline's, time wmr_sim and the Google
 # Benchmark suite for this tree and the baseline in the same session, count
-# instructions per step with callgrind, and write the document.
+# instructions per step with callgrind (averaged over a whole 40 s run), time the
+# MuJoCo plant beside the analytic one when built, count chained stage shifts,
+# record commit, compiler and flags read from the build, and write the document.
 #
 #   scripts/perf-report.sh [--build DIR] [--baseline REF | --no-baseline]
 #                          [--repetitions N] [--out FILE] [--keep]
@@ -37,7 +39,7 @@ while [ $# -gt 0 ]; do
     --repetitions) reps=$2; shift 2 ;;
     --out) out=$(realpath -m "$2"); shift 2 ;;
     --keep) keep=1; shift ;;
-    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
     *) echo "perf-report: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -80,6 +82,20 @@ if [ -n "$baseline_ref" ]; then
   git -C "$root" rev-parse --short "$baseline_ref" >"$res/baseline.ref"
 fi
 git -C "$root" rev-parse --short HEAD >"$res/head.ref" 2>/dev/null || echo "?" >"$res/head.ref"
+# What was measured, read from the tree and the build (not typed): commit, compiler, flags.
+flags_of() {  # the CXX_FLAGS, CXX_DEFINES of a target's flags.make
+  local f="$build/$1/flags.make"
+  [ -f "$f" ] && sed -n 's/^CXX_FLAGS = //p; s/^CXX_DEFINES = //p' "$f" | tr '\n' ' ' | sed 's/ *$//' || echo "?"
+}
+{ echo "date = $(date -u '+%Y-%m-%d %H:%M UTC')"
+  echo "commit = $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo '?')"
+  if [ -n "$(git -C "$root" status --porcelain --untracked-files=no 2>/dev/null)" ]; then echo "dirty = yes"; else echo "dirty = no"; fi
+  cxx=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")
+  echo "compiler = $cxx: $("$cxx" --version | head -1)"
+  echo "build_type = $(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$build/CMakeCache.txt")"
+  echo "probe_flags = $(flags_of bench/CMakeFiles/wmr_probe.dir)"
+  echo "bench_flags = $(flags_of bench/CMakeFiles/wmr_bench.dir)"
+} >"$res/build.txt"
 { grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//'; nproc; grep -m1 MHz /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//';
   g++ --version | head -1; uptime; } >"$res/machine.txt"
 # Is the second CPU free? Two copies of a fixed loop, one after the other and side by side.
@@ -156,7 +172,8 @@ for i in $(seq 1 9); do
 done
 if command -v hyperfine >/dev/null; then
   hf=(hyperfine -N -w 2 -r 10 --export-json "$res/hyperfine.json"
-      -n current "$cur/wmr_sim --traj circle --robot $robot -o $tmp/h.csv")
+      -n current "$cur/wmr_sim --traj circle --robot $robot -o $tmp/h.csv"
+      -n "current, --fsync" "$cur/wmr_sim --traj circle --robot $robot --fsync -o $tmp/h.csv")
   [ -n "$base" ] && hf+=(-n baseline "$base/wmr_sim --traj circle --robot $robot -o $tmp/h.csv")
   if [ -d /dev/shm ] && [ -w /dev/shm ]; then
     hf+=(-n "current, output on tmpfs" "$cur/wmr_sim --traj circle --robot $robot -o /dev/shm/wmr-perf-h.csv")
@@ -181,7 +198,7 @@ fi
 
 # ---- callgrind: instructions per step = (I(n2) - I(n1)) / (n2 - n1) ----------------------------
 log "callgrind"
-n1=2000; n2=12000
+n1=2000; n2=40000  # (I(40000) - I(2000)) / 38000: the whole 40 s run, start-up cancelled
 probe_cases=(asmc1 asmc1-notruef asmc1-float asmc4-figure8 fl rk4-ours rk4-odeint csv-circle csv-circle-float)
 for which in cur base; do
   [ "$which" = base ] && [ -z "$base" ] && continue
@@ -193,6 +210,25 @@ for which in cur base; do
     done
   done
 done
+
+# ---- stage-shift chains (how often RK4's last stage is a second shift from the mid-point) --------
+"$cur/wmr_probe" shift-chains 40000 >"$res/chains.txt"
+
+# ---- MuJoCo beside the analytic plant (optional) -----------------------------------------------
+: >"$res/mujoco.txt"
+if "$cur/wmr_sim" --plant mujoco --duration 0.01 --tau-max 6 --robot "$robot" -o "$tmp/m.csv" >/dev/null 2>&1; then
+  log "MuJoCo plant"
+  walls_of() {  # median of 3 of wmr_sim's own wall line, args...
+    for i in 1 2 3; do
+      "$cur/wmr_sim" "$@" --robot "$robot" -o "$tmp/m.csv" 2>&1 | sed -n 's/.*wall \([0-9.]*\) ms.*/\1/p'
+    done | sort -n | sed -n 2p
+  }
+  mj=$(walls_of --plant mujoco --traj circle --tau-max 6)
+  an=$(walls_of --traj circle --tau-max 6)
+  echo "$mj $an 40000" >"$res/mujoco.txt"
+else
+  log "MuJoCo plant not built: skipped"
+fi
 
 # ---- the document -------------------------------------------------------------------------------
 log "writing $out"
