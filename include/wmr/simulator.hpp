@@ -64,12 +64,16 @@ class SlippingSimulator {
 
   /// What the robot's sensors give at t_k: the pose of M, its rate (eq. 5,
   /// with the slip), the wheel rates. Exact here: a noisy sensor is a filter
-  /// of the loop (ClosedLoop::step) or another plant.
+  /// of the loop (ClosedLoop::step) or another plant. It carries the cos/sin
+  /// of its heading (Measurement::heading_cs), which compute_tracking reuses.
   Measurement<Scalar> measure() noexcept {
     Measurement<Scalar> m;
     m.pose = x_.template head<3>();
     m.pose_rate = model_.pose_rate(x_, time());
     m.wheel_rates = x_.template segment<2>(state::kPhidotR);
+    m.heading_of = x_[state::kTheta];
+    m.heading_cs = model_.heading(m.heading_of);  // cached by pose_rate(): the controller needs no sincos
+    m.has_heading = true;
     return m;
   }
 
@@ -98,6 +102,12 @@ class SlippingSimulator {
   /// the torque the wheels get (true_wheel_torque).
   Vector2<Scalar> true_wheel_acceleration(const ControlVector<Scalar>& tau) noexcept {
     return model_.wheel_acceleration(x_, model_.exogenous(time()), model_.wheel_torque(x_, tau));
+  }
+  /// After advance(tau): the wheel accelerations at the start of that step,
+  /// RK4's first stage, which is true_wheel_acceleration(tau) at the state
+  /// before the step, bit for bit (the same function of the same values).
+  Vector2<Scalar> first_stage_wheel_acceleration() const noexcept {
+    return stepper_.last_derivative().template segment<2>(state::kPhidotR);
   }
   /// The torque the wheels get at t_k for the command tau: the motor envelope
   /// at the wheel rates of the state at t_k (the start of the step; tau itself
