@@ -27,71 +27,6 @@ if(WMR_BUILD_APPS)
   wmr_unit_test(fit_robot wmr::tools)
   wmr_unit_test(sensors wmr::tools)
 
-  # The MuJoCo plant (docs/MUJOCO.md): only in a build with MuJoCo; without,
-  # one test says so (and fails under CI=true, where MuJoCo must be there).
-  if(WMR_HAVE_MUJOCO)
-    wmr_unit_test(mujoco wmr::mujoco mujoco::mujoco)
-    add_test(NAME "mujoco: wmr_sim --plant mujoco tracks the circle (fl-i, tau-max 6), deterministic, f1 f2 empty"
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mujoco.sh $<TARGET_FILE:wmr_sim>)
-    set(mujoco_cases
-      "mujoco: --slip paper with --plant mujoco|--slip paper .*--plant mujoco|--plant^mujoco^--slip^paper"
-      "mujoco: --slip-scale with --plant mujoco|--slip-scale .*--plant mujoco|--plant^mujoco^--slip-scale^2"
-      "mujoco: --scalar float with --plant mujoco|--scalar float|--plant^mujoco^--scalar^float"
-      "mujoco: a friction coefficient <= 0|--floor-friction: must be positive|--plant^mujoco^--floor-friction^0"
-      "mujoco: a patch outside the floor|--patch-x: must be in|--plant^mujoco^--patch-x^2e4^3e4"
-      "mujoco: a patch with X0 > X1|--patch-x X0 X1 needs X0 <= X1|--plant^mujoco^--patch-x^3^1"
-      "mujoco: G not inside the support (caster behind G)|--plant mujoco: .*G .*not inside its support: casters at --caster-front 0.1 and --caster-back 0|--plant^mujoco^--caster-front^0.1"
-      "mujoco: a robot with no caster|not inside its support: casters at --caster-front 0 and --caster-back 0|--plant^mujoco^--caster-front^0"
-    )
-    foreach(c IN LISTS mujoco_cases)
-      string(REPLACE "|" ";" parts "${c}")
-      list(GET parts 0 name)
-      list(GET parts 1 regex)
-      list(GET parts 2 args)
-      string(REPLACE "^" ";" args "${args}")
-      add_test(NAME "${name} is refused"
-               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh "${regex}" -- $<TARGET_FILE:wmr_sim> -o @OUT@
-                       --duration 0.1 ${args})
-    endforeach()
-  else()
-    add_test(NAME "mujoco: skipped (built without MuJoCo)"
-             COMMAND sh -c "echo 'mujoco: skipped: this build has no MuJoCo (install libmujoco-dev libqhull-dev)'; [ \"$CI\" != true ]")
-  endif()
-
-  # The friction-limited plant (docs/MODEL.md 13): always built (header-only core).
-  add_test(NAME "friction: wmr_sim --plant friction tracks the circle with traction control, rears up without"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/friction.sh $<TARGET_FILE:wmr_sim>)
-  set(friction_cases
-    "friction: --slip paper with --plant friction|--slip paper .*--plant friction|--plant^friction^--slip^paper"
-    "friction: --slip-scale with --plant friction|--slip-scale .*--plant friction|--plant^friction^--slip-scale^2"
-    "friction: --scalar float with --plant friction|--plant friction runs in double only|--plant^friction^--scalar^float"
-    "friction: a friction coefficient <= 0|--patch-friction: must be positive|--plant^friction^--patch-friction^-1"
-    "friction: G not inside the support|--plant friction: .*not inside its support|--plant^friction^--caster-front^0.1"
-  )
-  foreach(c IN LISTS friction_cases)
-    string(REPLACE "|" ";" parts "${c}")
-    list(GET parts 0 name)
-    list(GET parts 1 regex)
-    list(GET parts 2 args)
-    string(REPLACE "^" ";" args "${args}")
-    add_test(NAME "${name} is refused"
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh "${regex}" -- $<TARGET_FILE:wmr_sim> -o @OUT@
-                     --duration 0.1 ${args})
-  endforeach()
-
-  # wmr_sim: successful runs, then every refused input.
-  add_test(NAME "wmr_sim: runs, CSV layout, determinism"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_run.sh $<TARGET_FILE:wmr_sim>)
-  add_test(NAME "wmr_sim: the paper's Example 2 (golden circle CSV, sha256) and --write-config / --config round trip"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden_and_config.sh $<TARGET_FILE:wmr_sim>)
-  add_test(NAME "wmr_sim: scenario options (neutral values bit-identical, start pose, scale, a user's path)"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/scenario_options.sh $<TARGET_FILE:wmr_sim>)
-  add_test(NAME "wmr_sim: the gallery robots track line, circle and figure8 within their motors' limits"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/gallery.sh $<TARGET_FILE:wmr_sim> ${PROJECT_SOURCE_DIR}/data
-                   ${CMAKE_CURRENT_SOURCE_DIR}/data)
-  add_test(NAME "wmr_sim: the CSV with a helper thread is the CSV formatted in the loop"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/threaded_csv.sh $<TARGET_FILE:wmr_sim>)
-
   set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)
   # One ctest test per "name|regex|args" case (args ^-separated): wmr_sim must
   # refuse with one error line matching regex and write nothing; `-o @OUT@` and
@@ -115,6 +50,54 @@ if(WMR_BUILD_APPS)
                COMMAND ${expect} "${regex}" -- $<TARGET_FILE:wmr_sim> ${extra} ${args})
     endforeach()
   endfunction()
+
+  # The MuJoCo plant (docs/MUJOCO.md): only in a build with MuJoCo; without,
+  # one test says so (and fails under CI=true, where MuJoCo must be there).
+  if(WMR_HAVE_MUJOCO)
+    wmr_unit_test(mujoco wmr::mujoco mujoco::mujoco)
+    add_test(NAME "mujoco: wmr_sim --plant mujoco tracks the circle (fl-i, tau-max 6), deterministic, f1 f2 empty"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mujoco.sh $<TARGET_FILE:wmr_sim>)
+    set(mujoco_cases
+      "mujoco: --slip paper with --plant mujoco|--slip paper .*--plant mujoco|--plant^mujoco^--slip^paper"
+      "mujoco: --slip-scale with --plant mujoco|--slip-scale .*--plant mujoco|--plant^mujoco^--slip-scale^2"
+      "mujoco: --scalar float with --plant mujoco|--scalar float|--plant^mujoco^--scalar^float"
+      "mujoco: a friction coefficient <= 0|--floor-friction: must be positive|--plant^mujoco^--floor-friction^0"
+      "mujoco: a patch outside the floor|--patch-x: must be in|--plant^mujoco^--patch-x^2e4^3e4"
+      "mujoco: a patch with X0 > X1|--patch-x X0 X1 needs X0 <= X1|--plant^mujoco^--patch-x^3^1"
+      "mujoco: G not inside the support (caster behind G)|--plant mujoco: .*G .*not inside its support: casters at --caster-front 0.1 and --caster-back 0|--plant^mujoco^--caster-front^0.1"
+      "mujoco: a robot with no caster|not inside its support: casters at --caster-front 0 and --caster-back 0|--plant^mujoco^--caster-front^0"
+    )
+    wmr_sim_refusals(mujoco_cases)
+  else()
+    add_test(NAME "mujoco: skipped (built without MuJoCo)"
+             COMMAND sh -c "echo 'mujoco: skipped: this build has no MuJoCo (install libmujoco-dev libqhull-dev)'; [ \"$CI\" != true ]")
+  endif()
+
+  # The friction-limited plant (docs/MODEL.md 13): always built (header-only core).
+  add_test(NAME "friction: wmr_sim --plant friction tracks the circle with traction control, rears up without"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/friction.sh $<TARGET_FILE:wmr_sim>)
+  set(friction_cases
+    "friction: --slip paper with --plant friction|--slip paper .*--plant friction|--plant^friction^--slip^paper"
+    "friction: --slip-scale with --plant friction|--slip-scale .*--plant friction|--plant^friction^--slip-scale^2"
+    "friction: --scalar float with --plant friction|--plant friction runs in double only|--plant^friction^--scalar^float"
+    "friction: a friction coefficient <= 0|--patch-friction: must be positive|--plant^friction^--patch-friction^-1"
+    "friction: G not inside the support|--plant friction: .*not inside its support|--plant^friction^--caster-front^0.1"
+  )
+  wmr_sim_refusals(friction_cases)
+
+  # wmr_sim: successful runs, then every refused input.
+  add_test(NAME "wmr_sim: runs, CSV layout, determinism"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_run.sh $<TARGET_FILE:wmr_sim>)
+  add_test(NAME "wmr_sim: the paper's Example 2 (golden circle CSV, sha256) and --write-config / --config round trip"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden_and_config.sh $<TARGET_FILE:wmr_sim>)
+  add_test(NAME "wmr_sim: scenario options (neutral values bit-identical, start pose, scale, a user's path)"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/scenario_options.sh $<TARGET_FILE:wmr_sim>)
+  add_test(NAME "wmr_sim: the gallery robots track line, circle and figure8 within their motors' limits"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/gallery.sh $<TARGET_FILE:wmr_sim> ${PROJECT_SOURCE_DIR}/data
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  add_test(NAME "wmr_sim: the CSV with a helper thread is the CSV formatted in the loop"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/threaded_csv.sh $<TARGET_FILE:wmr_sim>)
+
   set(urdf_dir ${CMAKE_CURRENT_SOURCE_DIR}/data/urdf)
   # name | regex the single error line must match | arguments, ^-separated (-o @OUT@ is added)
   set(cli_cases
