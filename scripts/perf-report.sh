@@ -11,8 +11,8 @@
 #                          [--repetitions N] [--out FILE] [--keep]
 #
 #   --build DIR      build directory of this tree (default build-perf)
-#   --baseline REF   git ref to compare with (default 3c56659, the last commit
-#                    before the performance work); it is exported with
+#   --baseline REF   git ref to compare with (default 49e65d5, the last commit
+#                    before performance round 2, issue 14); it is exported with
 #                    `git archive` into a temporary directory (no git state
 #                    changes) and built with this tree's bench/
 #   --no-baseline    only this tree
@@ -27,7 +27,7 @@ set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build-perf"
-baseline_ref=3c56659
+baseline_ref=49e65d5
 reps=5
 out="$root/docs/PERFORMANCE.md"
 keep=0
@@ -134,16 +134,19 @@ for c in "${cases[@]}"; do
     diff=$(python3 - "$tmp/cur-$name.csv" "$tmp/base-$name.csv" <<'PY'
 import csv, sys
 a, b = (list(csv.reader(open(f))) for f in sys.argv[1:3])
-if len(a) != len(b) or a[0] != b[0]:
+if len(a) != len(b) or a[0][:len(b[0])] != b[0]:
     print("different layout"); sys.exit()
+# Columns added at the end since the baseline (README: later columns come after the first 25)
+# are left out: the comparison is over the baseline's columns.
+note = f" over the baseline's {len(b[0])} of {len(a[0])} columns" if len(a[0]) > len(b[0]) else ""
 worst, where = 0.0, ""
-for j, col in enumerate(a[0]):
+for j, col in enumerate(b[0]):
     x = [float(r[j]) for r in a[1:]]; y = [float(r[j]) for r in b[1:]]
     scale = max(max(abs(v) for v in x), 1e-300)
     d = max(abs(u - v) for u, v in zip(x, y))
     if d / scale > worst:
         worst, where = d / scale, f"{d:.2g} in {col} ({d / scale:.2g})"
-print(where or "0")
+print((where or "0") + note)
 PY
 )
   fi
