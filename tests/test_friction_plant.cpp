@@ -271,3 +271,21 @@ TEST_CASE("closed loop on the friction plant: every controller tracks the circle
   run(paper_asmc(), 0.04);  // 24 mm measured
   run(paper_fli(), 0.015);  // 10 mm
 }
+
+TEST_CASE("NoTractionControl compiles traction out and changes nothing else") {
+  using Compact = Asmc<double, 1, NoTractionControl<double>>;
+  Asmc<double> full(paper_asmc());
+  Compact compact(paper_asmc());
+  REQUIRE(compact.init_status() == ConfigError::None);
+  ClosedLoop<double, Asmc<double>> a(paper::plant<double>(), full, paper::example2<double>());
+  ClosedLoop<double, Compact> b(paper::plant<double>(), compact, paper::example2<double>());
+  for (int k = 0; k < 3000; ++k) REQUIRE(a.step().control.tau == b.step().control.tau);  // bit for bit
+  // Asking it for traction control is a configuration error, not a silent no-op.
+  AsmcConfig<double> c = paper_asmc();
+  c.traction = TractionConfig<double>::from_robot(RobotParameters<double>::table1(), c.dt);
+  CHECK(Compact(c).init_status() == ConfigError::BadTraction);
+  CHECK(Asmc<double>(c).init_status() == ConfigError::None);
+  FeedbackLinearizationConfig<double> f = paper_fl();
+  f.traction = c.traction;
+  CHECK(FeedbackLinearization<double, NoTractionControl<double>>(f).init_status() == ConfigError::BadTraction);
+}

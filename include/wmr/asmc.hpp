@@ -81,7 +81,9 @@ struct AsmcConfig {
   }
 };
 
-template <class Scalar, int ProductNodes = 1>
+/// Traction: the traction and tipping control of traction.hpp (default), or
+/// NoTractionControl<Scalar> to compile it out.
+template <class Scalar, int ProductNodes = 1, class Traction = TractionControl<Scalar>>
 class Asmc {
  public:
   using Network = Srwnn<Scalar, 4, ProductNodes>;
@@ -100,6 +102,8 @@ class Asmc {
   ConfigError init(const Config& cfg) noexcept {
     cfg_ = cfg;
     init_status_ = cfg_.check();
+    if (!Traction::kAvailable && cfg_.traction.enabled && init_status_ == ConfigError::None)
+      init_status_ = ConfigError::BadTraction;  // asked for what this instance compiled out
     M_hat_inv_.setIdentity();
     if (!invert2(cfg_.M_hat, M_hat_inv_) && init_status_ == ConfigError::None) init_status_ = ConfigError::SingularMhat;
     reset();
@@ -128,7 +132,7 @@ class Asmc {
   StepStatus step(const Measurement<Scalar>& measured, const TrajectoryPoint<Scalar>& ref,
                   ControlOutput<Scalar>& out) noexcept {
     // A slipping wheel's rate is latched out (traction.hpp): it must not feed the networks.
-    const Measurement<Scalar> m = traction_.view(cfg_.traction, measured);
+    const Measurement<Scalar>& m = traction_.view(cfg_.traction, measured);
     StepStatus st;
     if (!all_finite(m, ref)) {  // hold the last good torque; learn nothing
       st.set(Fault::NonFiniteInput);
@@ -248,7 +252,7 @@ class Asmc {
   Vector2<Scalar> prev_ref_p_ = Vector2<Scalar>::Zero();
   bool has_prev_{false};
   RecoverySupervisor<Scalar> supervisor_{};
-  TractionControl<Scalar> traction_{};
+  Traction traction_{};
 };
 
 }  // namespace wmr

@@ -157,7 +157,7 @@ class Backstepping {
 
   StepStatus step(const Measurement<Scalar>& measured, const TrajectoryPoint<Scalar>& ref,
                   ControlOutput<Scalar>& out) noexcept {
-    const Measurement<Scalar> m = traction_.view(cfg_.traction, measured);  // a slipping wheel's rate latched out
+    const Measurement<Scalar>& m = traction_.view(cfg_.traction, measured);  // a slipping wheel's rate latched out
     StepStatus st;
     out.fhat.setZero();
     ControlVector<Scalar> tau = last_tau_;

@@ -59,7 +59,8 @@ struct FeedbackLinearizationConfig {
   }
 };
 
-template <class Scalar>
+/// Traction: traction.hpp's control (default) or NoTractionControl<Scalar> (compiled out).
+template <class Scalar, class Traction = TractionControl<Scalar>>
 class FeedbackLinearization {
  public:
   using Config = FeedbackLinearizationConfig<Scalar>;
@@ -74,6 +75,8 @@ class FeedbackLinearization {
   ConfigError init(const Config& cfg) noexcept {
     cfg_ = cfg;
     init_status_ = cfg_.check();
+    if (!Traction::kAvailable && cfg_.traction.enabled && init_status_ == ConfigError::None)
+      init_status_ = ConfigError::BadTraction;  // asked for what this instance compiled out
     reset();
     return init_status_;
   }
@@ -88,7 +91,7 @@ class FeedbackLinearization {
 
   StepStatus step(const Measurement<Scalar>& measured, const TrajectoryPoint<Scalar>& ref,
                   ControlOutput<Scalar>& out) noexcept {
-    const Measurement<Scalar> m = traction_.view(cfg_.traction, measured);  // a slipping wheel's rate latched out
+    const Measurement<Scalar>& m = traction_.view(cfg_.traction, measured);  // a slipping wheel's rate latched out
     StepStatus st;
     out.fhat.setZero();
     ControlVector<Scalar> tau = last_tau_;
@@ -123,7 +126,7 @@ class FeedbackLinearization {
   TrackingState<Scalar> ts_{};
   ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
   RecoverySupervisor<Scalar> supervisor_{};
-  TractionControl<Scalar> traction_{};
+  Traction traction_{};
 };
 
 }  // namespace wmr

@@ -117,6 +117,8 @@ struct TractionConfig {
 template <class Scalar>
 class TractionControl {
  public:
+  static constexpr bool kAvailable = true;
+
   void reset() noexcept {
     for (int i = 0; i < 2; ++i) {
       wheel_[i] = Wheel{};
@@ -155,11 +157,13 @@ class TractionControl {
   }
 
   /// observe() (on a finite measurement) and effective(): what a controller's
-  /// step does first. m itself, untouched, when traction control is off.
-  Measurement<Scalar> view(const TractionConfig<Scalar>& c, const Measurement<Scalar>& m) noexcept {
+  /// step does first. m itself (no copy) when traction control is off; else
+  /// this object's copy, valid until the next view().
+  const Measurement<Scalar>& view(const TractionConfig<Scalar>& c, const Measurement<Scalar>& m) noexcept {
     if (!c.enabled) return m;
     if (m.pose.allFinite() && m.pose_rate.allFinite() && m.wheel_rates.allFinite()) observe(c, m);
-    return effective(c, m);
+    eff_ = effective(c, m);
+    return eff_;
   }
 
   /// The measurement the law should use: a slipping wheel's rate replaced by
@@ -248,6 +252,21 @@ class TractionControl {
   ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
   Vector2<Scalar> s_ = Vector2<Scalar>::Zero();
   Vector2<Scalar> ground_ = Vector2<Scalar>::Zero();
+  Measurement<Scalar> eff_{};
+};
+
+/// The controllers' traction policy without traction control: every call a
+/// no-op, nothing compiled in (firmware that does not drive on friction-limited
+/// floors: firmware/src/app.hpp). A config with traction.enabled is refused by
+/// the controller's init() (ConfigError::BadTraction).
+template <class Scalar>
+class NoTractionControl {
+ public:
+  static constexpr bool kAvailable = false;
+  void reset() noexcept {}
+  const Measurement<Scalar>& view(const TractionConfig<Scalar>&, const Measurement<Scalar>& m) noexcept { return m; }
+  void limit(const TractionConfig<Scalar>&, ControlVector<Scalar>&, StepStatus&) noexcept {}
+  void commit(const ControlVector<Scalar>&) noexcept {}
 };
 
 }  // namespace wmr
