@@ -83,6 +83,8 @@ improved_except() {
 improved_fl_sim=(--gain-k "$K" --lambda "$LAMBDA" --tau-max "$TAU_MAX")
 printf '%s\n' "K=$K" "LAMBDA=$LAMBDA" "GAMMA=$GAMMA" "SIGMA=$SIGMA" "TAU_MAX=$TAU_MAX" "INPUT_SCALE=$INPUT_SCALE" \
   > settings.txt
+# Where these results come from (commit, compiler, flags read from the build, machine): RESULTS.md's head.
+"$root/scripts/provenance.sh" "$root" "$build" > provenance.txt
 
 # wmr_batch, on $jobs threads: NAME.csv, tagged NAME.
 run_batch() {  # name args...
