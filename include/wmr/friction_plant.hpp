@@ -210,7 +210,6 @@ class FrictionPlant {
     y_[10] = x0[state::kEta];
     k_ = 0;
     failure_ = SupportFailure::None;
-    failed_at_ = std::numeric_limits<Scalar>::quiet_NaN();
     tau_.setZero();
     refresh();
   }
@@ -237,7 +236,6 @@ class FrictionPlant {
         const NormalLoads<Scalar> n = loads_at(y_, tau_);
         if (n.failure != SupportFailure::None) {
           failure_ = n.failure;
-          failed_at_ = t + h_;
         }
       }
     }
@@ -249,7 +247,7 @@ class FrictionPlant {
   std::int64_t steps() const noexcept { return k_; }
   Scalar dt() const noexcept { return cfg_.dt; }
   const State& state() const noexcept { return x_; }
-  Vector2<Scalar> true_heading() noexcept { return Vector2<Scalar>(std::cos(y_[2]), std::sin(y_[2])); }
+  Vector2<Scalar> true_heading() noexcept { return meas_.heading_cs; }
   const ExogenousSample<Scalar>& true_exogenous() noexcept { return exo_; }
   /// NaN: f of eq. (23) is the analytic model's and does not apply here.
   Vector2<Scalar> true_wheel_acceleration(const ControlVector<Scalar>&) noexcept {
@@ -261,8 +259,6 @@ class FrictionPlant {
   const RobotParameters<Scalar>& parameters() const noexcept { return cfg_.robot; }
   const Config& config() const noexcept { return cfg_; }
 
-  /// The loads at t_k under the torque held over the last period (N).
-  NormalLoads<Scalar> normal_loads_now() const noexcept { return loads_at(y_, tau_); }
   /// [N_R, N_L, N_caster] at t_k under the command tau (plant_concept's optional normal_loads()).
   Vector3<Scalar> normal_loads(const ControlVector<Scalar>& tau) const noexcept {
     const NormalLoads<Scalar> n = loads_at(y_, tau);
@@ -270,9 +266,6 @@ class FrictionPlant {
   }
   /// The first support failure since reset (None while the robot stands).
   SupportFailure failure() const noexcept { return failure_; }
-  Scalar failed_at() const noexcept { return failed_at_; }
-  /// Lateral velocity of M in the body frame (m/s).
-  Scalar lateral_velocity() const noexcept { return y_[4]; }
   int substeps() const noexcept { return n_sub_; }
   /// The slip scale s0 in use (the floor's, or raised for stability, see the top).
   Scalar slip_scale() const noexcept { return s0_; }
@@ -331,6 +324,9 @@ class FrictionPlant {
     meas_.pose << y_[0], y_[1], y_[2];
     meas_.pose_rate << y_[3] * c - y_[4] * s, y_[3] * s + y_[4] * c, y_[5];
     meas_.wheel_rates << y_[6], y_[7];
+    meas_.heading_cs << c, s;  // reused by compute_tracking while the heading needs no wrap
+    meas_.heading_of = y_[2];
+    meas_.has_heading = true;
     exo_.slip.rate << y_[3] + p.b * y_[5] - p.r * y_[6], y_[3] - p.b * y_[5] - p.r * y_[7], y_[4];
     exo_.slip.accel.setZero();
     exo_.tau_d = cfg_.disturbance(time());
@@ -346,7 +342,6 @@ class FrictionPlant {
   Measurement<Scalar> meas_{};
   ExogenousSample<Scalar> exo_{};
   SupportFailure failure_{SupportFailure::None};
-  Scalar failed_at_{};
 };
 
 static_assert(check_plant<FrictionPlant<double>>(), "FrictionPlant implements the plant interface");

@@ -229,17 +229,10 @@ class TractionControl {
   /// The torque actually sent (after every other limit): where a new window opens.
   void commit(const ControlVector<Scalar>& tau) noexcept { last_tau_ = tau; }
 
-  /// True while wheel i slips (its rate is then not the robot's).
-  bool slipping(int i) const noexcept { return wheel_[i].slipping; }
-  bool any_slipping() const noexcept { return wheel_[0].slipping || wheel_[1].slipping; }
   /// True while a window bounds wheel i.
   bool window_active(int i) const noexcept { return wheel_[i].upper_on || wheel_[i].lower_on; }
-  /// The observed slip speeds (m/s) and the ground-consistent wheel rates u_i / r.
+  /// The observed slip speeds (m/s).
   const Vector2<Scalar>& slip() const noexcept { return s_; }
-  Scalar ground_rate(const TractionConfig<Scalar>& c, int i) const noexcept { return ground_[i] / c.r; }
-  /// The window edges' integrators (N m): upper U_i, lower L_i.
-  Scalar upper(int i) const noexcept { return wheel_[i].U; }
-  Scalar lower(int i) const noexcept { return wheel_[i].L; }
 
  private:
   struct Wheel {
