@@ -147,3 +147,21 @@ TEST_CASE("dilation projection keeps vs away from zero with its sign", "[srwnn]"
   CHECK(net.project_dilations(1e-3));
   CHECK(net.weights()[Net::kDilation] == 1e-3);
 }
+
+TEST_CASE("float initial weights are drawn without double arithmetic and equal the float of the double draw",
+          "[srwnn]") {
+  SplitMix64 a(0x5EEDu), b(0x5EEDu);
+  for (int i = 0; i < 200000; ++i) {
+    const float f = a.uniform01<float>();
+    const double d = b.uniform01();
+    REQUIRE(f == static_cast<float>(d));
+    REQUIRE(f >= 0.0f);
+    REQUIRE(f <= 1.0f);  // a draw within 2^-25 of 1 rounds to 1 in float, as the double's float did
+  }
+  Srwnn<float, 4, 2> nf;
+  Srwnn<double, 4, 2> nd;
+  SplitMix64 ra(7), rb(7);
+  nf.initialise(WeightInit::Paper, ra);
+  nd.initialise(WeightInit::Paper, rb);
+  CHECK(nf.weights() == nd.weights().cast<float>());
+}

@@ -3,7 +3,10 @@
 // and the encoder-only zeta_dot.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include <Eigen/LU>
 
@@ -149,6 +152,34 @@ TEST_CASE("wrap_heading: untouched within 16 turns, wrapped beyond with the same
     CHECK(std::sin(w) == Approx(std::sin(th)).margin(1e-9));
   }
   CHECK(std::fabs(wrap_heading(12566.37f)) <= 3.1416f);
+}
+
+TEST_CASE("wrap_heading in float: std::remainder bit for bit up to FLT_MAX, in bounded time; NaN stays NaN",
+          "[tracking]") {
+  // Every exponent the far path sees (|x| > 32 pi up to FLT_MAX), 2,049
+  // mantissas each (both ends included), both signs.
+  std::size_t n = 0, differ = 0;
+  for (std::uint32_t e = 133; e <= 254; ++e) {
+    for (std::uint32_t f = 0; f <= 0x7FFFFFu;
+         f = (f == 0x7FFFFFu) ? f + 1 : std::min<std::uint32_t>(f + 4093, 0x7FFFFFu)) {
+      for (std::uint32_t sign : {0u, 1u}) {
+        const std::uint32_t bits = (sign << 31) | (e << 23) | f;
+        float x;
+        std::memcpy(&x, &bits, sizeof x);
+        if (!(std::fabs(x) > 16 * 6.28318548f)) continue;
+        const float got = wrap_heading(x), want = std::remainder(x, 6.28318548f);
+        ++n;
+        if (std::memcmp(&got, &want, sizeof got) != 0) ++differ;
+        if (e == 254 && f == 0x7FFFFFu) CHECK(std::fabs(got) <= 3.14159275f);  // +-FLT_MAX
+      }
+    }
+  }
+  CHECK(n > 400000);
+  CHECK(differ == 0);
+  CHECK(std::isnan(wrap_heading(std::nanf(""))));
+  CHECK(std::isnan(wrap_heading(INFINITY)));
+  CHECK(std::isnan(wrap_heading(-INFINITY)));
+  CHECK(wrap_heading(100.0f) == 100.0f);  // inside 16 turns: untouched
 }
 
 TEST_CASE("a measurement's own cos/sin of the heading are used only for its exact heading bits", "[tracking]") {

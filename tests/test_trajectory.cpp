@@ -1,10 +1,13 @@
 // Trajectories: eqs. (40), (41), and velocity/acceleration against finite differences.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <vector>
 
+#include "wmr/reference_generator.hpp"
 #include "wmr/trajectory.hpp"
 
 using namespace wmr;
@@ -136,4 +139,125 @@ TEST_CASE("spline path: interpolates the samples, C2, converges to a smooth path
     CHECK((lv.eval(q).p - Trajectory<double>::line()(q).p).norm() < 1e-12);
     CHECK((lv.eval(q).pd - Vector2<double>(1, 0.5)).norm() < 1e-12);
   }
+}
+
+// ---- ReferenceGenerator: integer step time, fixed-point phase -------------------
+
+namespace {
+// The exact circle (41) at step k, for the generator's own float parameters
+// (w, R, the centre and dt are the float values, taken exactly).
+Vector2<long double> exact_circle(const TrajectoryParams<float>& prm, float dt, std::uint64_t k) {
+  const long double two_pi = 6.283185307179586476925286766559L;
+  const long double ph = std::fmod(
+      static_cast<long double>(prm.circle_rate) * static_cast<long double>(dt) * static_cast<long double>(k), two_pi);
+  return {static_cast<long double>(prm.circle_center[0]) - prm.circle_radius * std::cos(ph),
+          static_cast<long double>(prm.circle_center[1]) - prm.circle_radius * std::sin(ph)};
+}
+double error_of(const Vector2<float>& p, const Vector2<long double>& e) {
+  return static_cast<double>(std::hypot(static_cast<long double>(p[0]) - e[0], static_cast<long double>(p[1]) - e[1]));
+}
+}  // namespace
+
+TEST_CASE(
+    "reference generator: stepped through 24 h at 1 kHz, the float circle is as accurate at the end as at "
+    "the start; a float time is not",
+    "[trajectory][reference_generator]") {
+  const float dt = 0.001f;
+  const Trajectory<float> circle = Trajectory<float>::circle();
+  ReferenceGenerator<float> gen;
+  REQUIRE(gen.init(circle, dt) == ConfigError::None);
+  const std::uint64_t hour = 3600000, day = 24 * hour;
+  double first_hour = 0, last_hour = 0, float_time_last_hour = 0;
+  ReferenceGenerator<float> jumped;
+  REQUIRE(jumped.init(circle, dt) == ConfigError::None);
+  for (std::uint64_t k = 0; k <= day; ++k, gen.advance()) {
+    if (k % 100003 != 0 && k != day) continue;
+    REQUIRE(gen.step() == k);
+    const TrajectoryPoint<float> q = gen.point();
+    const double err = error_of(q.p, exact_circle(circle.params(), dt, k));
+    if (k < hour) first_hour = std::max(first_hour, err);
+    if (k >= day - hour) {
+      last_hour = std::max(last_hour, err);
+      const float t = static_cast<float>(k) * dt;  // the loop's old clock
+      float_time_last_hour =
+          std::max(float_time_last_hour, error_of(circle(t).p, exact_circle(circle.params(), dt, k)));
+    }
+    // Velocity and acceleration belong to the same phase: |pd| = R w, pdd = -w^2 (p - c).
+    CHECK(std::fabs(q.pd.norm() - 0.75f) < 1e-6f);
+    CHECK((q.pdd + 0.0625f * (q.p - circle.params().circle_center)).norm() < 1e-6f);
+    jumped.seek(k);  // a jump lands on the same phase, bit for bit
+    CHECK(jumped.point().p == q.p);
+    CHECK(jumped.phase() == gen.phase());
+  }
+  INFO("max position error, first hour " << first_hour << " m, last hour " << last_hour << " m, float time "
+                                         << float_time_last_hour << " m");
+  CHECK(first_hour < 2e-6);
+  CHECK(last_hour < 2e-6);
+  CHECK(last_hour < 2 * first_hour + 1e-7);       // no growth with time
+  CHECK(float_time_last_hour > 100 * last_hour);  // what it replaces: a float t of 86,400 s has 7.8 ms spacing
+}
+
+TEST_CASE("reference generator: the figure-eight's two phases, jumps equal steps, double agrees with Trajectory(t)",
+          "[trajectory][reference_generator]") {
+  for (const Trajectory<double>& tr :
+       {Trajectory<double>::line(), Trajectory<double>::circle(), Trajectory<double>::figure_eight()}) {
+    ReferenceGenerator<double> gen;
+    REQUIRE(gen.init(tr, 0.001) == ConfigError::None);
+    for (int k = 0; k <= 40000; ++k, gen.advance()) {
+      if (k % 997 != 0) continue;
+      const TrajectoryPoint<double> a = gen.point(), b = tr(k * 0.001);
+      CHECK((a.p - b.p).norm() < 1e-12);
+      CHECK((a.pd - b.pd).norm() < 1e-12);
+      CHECK((a.pdd - b.pdd).norm() < 1e-12);
+    }
+  }
+  // Scaled in size and time: the phase rate is R w, the point S p0(R t).
+  TrajectoryParams<double> prm;
+  prm.scale = 0.5;
+  prm.rate = 3;
+  const Trajectory<double> fast = Trajectory<double>::of(TrajectoryKind::FigureEight, prm);
+  CHECK(fast.phase_rate() == 3 * 0.2);
+  ReferenceGenerator<double> g;
+  REQUIRE(g.init(fast, 0.002) == ConfigError::None);
+  g.seek(12345);
+  CHECK((g.point().p - fast(12345 * 0.002).p).norm() < 1e-12);
+  CHECK((g.point().pdd - fast(12345 * 0.002).pdd).norm() < 1e-11);
+  // A float figure-eight far out: both phases wrapped, jumps equal steps.
+  ReferenceGenerator<float> f, h;
+  REQUIRE(f.init(Trajectory<float>::figure_eight(), 0.001f) == ConfigError::None);
+  REQUIRE(h.init(Trajectory<float>::figure_eight(), 0.001f) == ConfigError::None);
+  f.seek(86400000);
+  for (int i = 0; i < 1000; ++i) f.advance();
+  h.seek(86401000);
+  CHECK(f.point().p == h.point().p);
+  CHECK(std::fabs(f.phase()) <= 3.14159275f);
+  const long double ph = std::fmod(static_cast<long double>(0.2f) * static_cast<long double>(0.001f) * 86401000.0L,
+                                   6.283185307179586476925L);
+  CHECK(std::fabs(static_cast<long double>(f.point().p[0]) - (4 + 3 * std::sin(ph))) < 2e-6L);
+  CHECK(std::fabs(static_cast<long double>(f.point().p[1]) - 1.5L * std::sin(2 * ph)) < 2e-6L);
+}
+
+TEST_CASE("reference generator: refuses a bad period or an aliasing phase step, and stays as it was",
+          "[trajectory][reference_generator]") {
+  ReferenceGenerator<float> g;
+  REQUIRE(g.init(Trajectory<float>::circle(), 0.001f) == ConfigError::None);
+  g.seek(777);
+  const Vector2<float> before = g.point().p;
+  CHECK(g.init(Trajectory<float>::circle(), 0.0f) == ConfigError::NonPositiveDt);
+  CHECK(g.init(Trajectory<float>::circle(), -1e-3f) == ConfigError::NonPositiveDt);
+  CHECK(g.init(Trajectory<float>::circle(), std::nanf("")) == ConfigError::NonFinite);
+  CHECK(g.init(Trajectory<float>::circle(), INFINITY) == ConfigError::NonFinite);
+  TrajectoryParams<float> prm;
+  prm.circle_rate = 3.2e3f;  // 3.2 rad per 1 ms step: aliases
+  CHECK(g.init(Trajectory<float>::of(TrajectoryKind::Circle, prm), 0.001f) == ConfigError::PhaseStepTooLarge);
+  prm.circle_rate = 1e38f;  // finite, but w dt overflows
+  CHECK(g.init(Trajectory<float>::of(TrajectoryKind::Circle, prm), 1e3f) == ConfigError::PhaseStepTooLarge);
+  prm.circle_rate = INFINITY;
+  CHECK(g.init(Trajectory<float>::of(TrajectoryKind::Circle, prm), 0.001f) == ConfigError::NonFinite);
+  CHECK(g.step() == 777);  // every refusal left it as it was
+  CHECK(g.point().p == before);
+  prm.circle_rate = -3000;  // clockwise, just under half a turn per step: accepted, wraps correctly
+  REQUIRE(g.init(Trajectory<float>::of(TrajectoryKind::Circle, prm), 0.001f) == ConfigError::None);
+  g.seek(5);
+  CHECK(std::fabs(g.phase() - std::remainder(-15.0f, 6.28318548f)) < 1e-5f);
 }

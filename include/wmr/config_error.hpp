@@ -25,6 +25,7 @@ enum class ConfigError : std::uint8_t {
   BandwidthOutOfRange,  ///< a filter bandwidth <= 0 or above 1/dt (pose_rate_estimator.hpp)
   CasterSide,           ///< caster_front < 0 or caster_back > 0 (robot_parameters.hpp)
   BadTraction,          ///< traction control's thresholds or rates out of range (traction.hpp)
+  PhaseStepTooLarge,    ///< a reference's phase advances half a turn or more per period (reference_generator.hpp)
 };
 
 /// One line naming the problem (never null).
@@ -50,6 +51,8 @@ inline constexpr const char* to_string(ConfigError e) noexcept {
     case ConfigError::BadTraction:
       return "traction control needs 0 < slip_target < slip_off < slip_on, positive rates and limits, 0 < tip_margin "
              "<= 1 and g > 0";
+    case ConfigError::PhaseStepTooLarge:
+      return "the reference's phase must advance less than half a turn per control period (rate x dt < pi)";
   }
   return "unknown configuration error";
 }

@@ -21,7 +21,15 @@ class SplitMix64 {
   }
 
   /// Uniform in [0, 1): the top 53 bits scaled by 2^-53 (exact in double).
-  constexpr double uniform01() noexcept { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
+  /// uniform01<float>() converts those 53 bits to float directly (one
+  /// rounding, then an exact scaling): bit for bit the float of the double
+  /// draw, without double arithmetic (no soft-float double on a
+  /// single-precision FPU). The 53-bit integer fits int64, so the conversion
+  /// is the signed one every target rounds to nearest.
+  template <class Scalar = double>
+  constexpr Scalar uniform01() noexcept {
+    return static_cast<Scalar>(static_cast<std::int64_t>(next() >> 11)) * static_cast<Scalar>(0x1p-53);
+  }
 
  private:
   std::uint64_t state_;

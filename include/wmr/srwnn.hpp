@@ -78,10 +78,10 @@ class Srwnn {
   /// Draw the initial weights from `rng` (in weight-vector order) and clear the memory.
   void initialise(WeightInit scheme, SplitMix64& rng) noexcept {
     weights_.setZero();
-    for (int i = kBeta; i < kRho; ++i) weights_[i] = Scalar(rng.uniform01());  // beta, vs
+    for (int i = kBeta; i < kRho; ++i) weights_[i] = rng.template uniform01<Scalar>();  // beta, vs
     if (scheme == WeightInit::Paper) {
-      for (int k = 0; k < Inputs; ++k) weights_[kA + k] = Scalar(rng.uniform01());
-      for (int j = 0; j < ProductNodes; ++j) weights_[kV + j] = Scalar(rng.uniform01());
+      for (int k = 0; k < Inputs; ++k) weights_[kA + k] = rng.template uniform01<Scalar>();
+      for (int j = 0; j < ProductNodes; ++j) weights_[kV + j] = rng.template uniform01<Scalar>();
     }
     reset_memory();
   }

@@ -9,7 +9,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "wmr/config_error.hpp"
 #include "wmr/status.hpp"
@@ -79,16 +81,73 @@ struct TrackingState {
   Scalar mu{};  ///< r (v1 - v2)/(2b)
 };
 
+namespace detail {
+
+/// float(2 pi) = kTwoPiMantissa * 2^-21 (6.28318548f); the mantissa is odd, so
+/// no float lies exactly half-way between two multiples of it (no ties).
+inline constexpr std::uint32_t kTwoPiMantissa = 0xC90FDBu;
+
+/// 2^d mod kTwoPiMantissa for d = 0..127 (every exponent difference a finite
+/// float can have from float(2 pi)).
+struct Pow2ModTwoPi {
+  std::uint32_t v[128];
+};
+constexpr Pow2ModTwoPi make_pow2_mod_two_pi() noexcept {
+  Pow2ModTwoPi t{};
+  std::uint64_t p = 1;
+  for (int d = 0; d < 128; ++d) {
+    t.v[d] = static_cast<std::uint32_t>(p);
+    p = (p * 2) % kTwoPiMantissa;
+  }
+  return t;
+}
+inline constexpr Pow2ModTwoPi kPow2ModTwoPi = make_pow2_mod_two_pi();
+
+/// std::remainder(x, float(2 pi)) bit for bit, for finite |x| >= 64, in a
+/// bounded number of operations whatever x is: x = m 2^e with m < 2^24, so
+/// x mod (M 2^-21) = ((m * (2^(e+21) mod M)) mod M) 2^-21 in integers
+/// (M = kTwoPiMantissa), the modulo of the < 2^49 product by 25 fixed
+/// shift-and-subtract steps. newlib's remainderf instead loops over the
+/// exponent difference: ~2,850 instructions for a heading of FLT_MAX on a
+/// Cortex-M4F against ~200 here (docs/EMBEDDED.md).
+inline float remainder_two_pi_far(float x) noexcept {
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  const std::uint32_t biased = (bits >> 23) & 0xFFu;  // 133..254 here
+  const std::uint64_t m = (bits & 0x7FFFFFu) | 0x800000u;
+  const int d = static_cast<int>(biased) - 150 + 21;  // x = m 2^(biased-150), 2 pi = M 2^-21
+  std::uint64_t r = m * kPow2ModTwoPi.v[d & 127];
+  for (int i = 24; i >= 0; --i) {  // r < 2^49 = 2^25 M at most: 25 conditional subtractions
+    const std::uint64_t t = static_cast<std::uint64_t>(kTwoPiMantissa) << i;
+    r -= t & (std::uint64_t(0) - static_cast<std::uint64_t>(r >= t));
+  }
+  // The nearest multiple: r in [0, M); beyond M/2 the next one is nearer.
+  const std::int32_t n =
+      static_cast<std::int32_t>(r) - (2 * r > kTwoPiMantissa ? static_cast<std::int32_t>(kTwoPiMantissa) : 0);
+  const float y = static_cast<float>(n) * 0x1p-21f;  // |n| < 2^23: exact
+  return (bits >> 31) ? -y : y;
+}
+
+}  // namespace detail
+
 /// An unwrapped heading far from 0 (a robot that has turned many times) makes
 /// sin/cos slow on a microcontroller (newlib's float sinf/cosf switch to the
 /// long argument reduction above ~201 rad: ~5,900 instead of ~1,800
 /// instructions per controller step, see docs/EMBEDDED.md). Headings beyond
-/// 32 pi are brought back to [-pi, pi]; smaller ones are left untouched, bit
-/// for bit, so results within 16 turns do not change.
+/// 32 pi are brought back to [-pi, pi] (the exact remainder by the Scalar's 2 pi,
+/// std::remainder's result); smaller ones are left untouched, bit for bit, so
+/// results within 16 turns do not change. In float the remainder takes a
+/// bounded number of operations for any finite heading, up to FLT_MAX
+/// (detail::remainder_two_pi_far); a non-finite heading gives NaN.
 template <class Scalar>
 inline Scalar wrap_heading(Scalar th) noexcept {
   const Scalar two_pi = Scalar(6.283185307179586476925286766559);
-  if (th > Scalar(16) * two_pi || th < Scalar(-16) * two_pi) return std::remainder(th, two_pi);
+  if (th > Scalar(16) * two_pi || th < Scalar(-16) * two_pi) {
+    if constexpr (std::is_same<Scalar, float>::value) {
+      if (std::isfinite(th)) return detail::remainder_two_pi_far(th);
+    }
+    return std::remainder(th, two_pi);
+  }
   return th;
 }
 

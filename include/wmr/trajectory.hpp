@@ -85,10 +85,39 @@ class Trajectory {
   TrajectoryKind kind() const noexcept { return kind_; }
   const TrajectoryParams<Scalar>& params() const noexcept { return prm_; }
 
-  TrajectoryPoint<Scalar> operator()(Scalar t) const noexcept {
-    const bool scaled = !(prm_.scale == Scalar(1) && prm_.rate == Scalar(1));
-    TrajectoryPoint<Scalar> q = shape(scaled ? prm_.rate * t : t);
-    if (scaled) {
+  TrajectoryPoint<Scalar> operator()(Scalar t) const noexcept { return scaled(shape(is_scaled() ? prm_.rate * t : t)); }
+
+  /// Circle and figure-eight: the angular rate of their phase in the scaled
+  /// time, R w (rad/s); 0 for the line and a spline (not periodic).
+  Scalar phase_rate() const noexcept {
+    switch (kind_) {
+      case TrajectoryKind::Circle: return prm_.rate * prm_.circle_rate;
+      case TrajectoryKind::FigureEight: return prm_.rate * prm_.figure8_rate;
+      default: return Scalar(0);
+    }
+  }
+
+  /// Circle and figure-eight at a given phase: operator()(t) is
+  /// at_phase(R w t, 2 R w t); the phases may be wrapped by any multiple of
+  /// 2 pi (ReferenceGenerator keeps them in [-pi, pi]). Other shapes: the
+  /// point at t = 0.
+  TrajectoryPoint<Scalar> at_phase(Scalar phase, Scalar phase2) const noexcept {
+    switch (kind_) {
+      case TrajectoryKind::Circle: return scaled(circle_at(phase));
+      case TrajectoryKind::FigureEight: return scaled(figure_eight_at(phase, phase2));
+      default: return (*this)(Scalar(0));
+    }
+  }
+
+ private:
+  explicit Trajectory(TrajectoryKind k, const TrajectoryParams<Scalar>& params = {}) noexcept
+      : kind_(k), prm_(params) {}
+
+  bool is_scaled() const noexcept { return !(prm_.scale == Scalar(1) && prm_.rate == Scalar(1)); }
+
+  /// S p0, S R p0', S R^2 p0'' (nothing multiplied when S = R = 1).
+  TrajectoryPoint<Scalar> scaled(TrajectoryPoint<Scalar> q) const noexcept {
+    if (is_scaled()) {
       const Scalar sr = prm_.scale * prm_.rate;
       q.p *= prm_.scale;
       q.pd *= sr;
@@ -97,9 +126,28 @@ class Trajectory {
     return q;
   }
 
- private:
-  explicit Trajectory(TrajectoryKind k, const TrajectoryParams<Scalar>& params = {}) noexcept
-      : kind_(k), prm_(params) {}
+  /// Eq. (41) at phase wt.
+  TrajectoryPoint<Scalar> circle_at(Scalar wt) const noexcept {
+    TrajectoryPoint<Scalar> q;
+    const Scalar w = prm_.circle_rate, R = prm_.circle_radius;
+    const Scalar c = std::cos(wt), s = std::sin(wt);
+    q.p << prm_.circle_center[0] - R * c, prm_.circle_center[1] - R * s;
+    q.pd << R * w * s, -R * w * c;
+    q.pdd << R * w * w * c, R * w * w * s;
+    return q;
+  }
+
+  /// The figure-eight at phases wt and 2wt.
+  TrajectoryPoint<Scalar> figure_eight_at(Scalar wt, Scalar w2t) const noexcept {
+    TrajectoryPoint<Scalar> q;
+    const Scalar w = prm_.figure8_rate, Ax = prm_.figure8_size[0], Ay = prm_.figure8_size[1];
+    const Scalar s1 = std::sin(wt), c1 = std::cos(wt);
+    const Scalar s2 = std::sin(w2t), c2 = std::cos(w2t);
+    q.p << prm_.figure8_center[0] + Ax * s1, prm_.figure8_center[1] + Ay * s2;
+    q.pd << Ax * w * c1, 2 * Ay * w * c2;
+    q.pdd << -Ax * w * w * s1, -4 * Ay * w * w * s2;
+    return q;
+  }
 
   /// The unscaled shape at time t.
   TrajectoryPoint<Scalar> shape(Scalar t) const noexcept {
@@ -110,23 +158,8 @@ class Trajectory {
         q.pd = prm_.line_velocity;
         q.pdd.setZero();
         break;
-      case TrajectoryKind::Circle: {
-        const Scalar w = prm_.circle_rate, R = prm_.circle_radius;
-        const Scalar c = std::cos(w * t), s = std::sin(w * t);
-        q.p << prm_.circle_center[0] - R * c, prm_.circle_center[1] - R * s;
-        q.pd << R * w * s, -R * w * c;
-        q.pdd << R * w * w * c, R * w * w * s;
-        break;
-      }
-      case TrajectoryKind::FigureEight: {
-        const Scalar w = prm_.figure8_rate, Ax = prm_.figure8_size[0], Ay = prm_.figure8_size[1];
-        const Scalar s1 = std::sin(w * t), c1 = std::cos(w * t);
-        const Scalar s2 = std::sin(2 * w * t), c2 = std::cos(2 * w * t);
-        q.p << prm_.figure8_center[0] + Ax * s1, prm_.figure8_center[1] + Ay * s2;
-        q.pd << Ax * w * c1, 2 * Ay * w * c2;
-        q.pdd << -Ax * w * w * s1, -4 * Ay * w * w * s2;
-        break;
-      }
+      case TrajectoryKind::Circle: q = circle_at(prm_.circle_rate * t); break;
+      case TrajectoryKind::FigureEight: q = figure_eight_at(prm_.figure8_rate * t, 2 * prm_.figure8_rate * t); break;
       case TrajectoryKind::Spline: {
         const SplineSample<Scalar> a = spline_.eval(t);
         q.p = a.p;
