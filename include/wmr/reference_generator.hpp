@@ -50,8 +50,7 @@ class ReferenceGenerator {
     f_lo += p_hi * kInvTwoPiLo + p_lo * kInvTwoPiHi;
     if (!(std::fabs(f_hi) < Scalar(0.5))) return ConfigError::PhaseStepTooLarge;
     // In 2^-64 turns; truncating each term loses < 2 units.
-    const std::int64_t inc =
-        static_cast<std::int64_t>(f_hi * kTwoPow64) + static_cast<std::int64_t>(f_lo * kTwoPow64);
+    const std::int64_t inc = static_cast<std::int64_t>(f_hi * kTwoPow64) + static_cast<std::int64_t>(f_lo * kTwoPow64);
     trajectory_ = trajectory;
     dt_ = dt;
     increment_ = static_cast<std::uint64_t>(inc);
@@ -111,7 +110,9 @@ class ReferenceGenerator {
   }
 
   /// A fixed-point phase (2^-64 turns, two's complement) in radians, [-pi, pi].
-  static Scalar angle(std::uint64_t u) noexcept { return static_cast<Scalar>(static_cast<std::int64_t>(u)) * kRadPerUnit; }
+  static Scalar angle(std::uint64_t u) noexcept {
+    return static_cast<Scalar>(static_cast<std::int64_t>(u)) * kRadPerUnit;
+  }
 
   Trajectory<Scalar> trajectory_ = Trajectory<Scalar>::circle();
   Scalar dt_{1};

@@ -87,15 +87,15 @@ namespace detail {
 /// no float lies exactly half-way between two multiples of it (no ties).
 inline constexpr std::uint32_t kTwoPiMantissa = 0xC90FDBu;
 
-/// 2^d mod kTwoPiMantissa for d = 0..127 (every exponent difference a finite
-/// float can have from float(2 pi)).
+/// 2^d mod kTwoPiMantissa for d = 0..143 (every exponent difference a finite
+/// float can have from float(2 pi), plus the 8 and 16 of the byte split below).
 struct Pow2ModTwoPi {
-  std::uint32_t v[128];
+  std::uint32_t v[144];
 };
 constexpr Pow2ModTwoPi make_pow2_mod_two_pi() noexcept {
   Pow2ModTwoPi t{};
   std::uint64_t p = 1;
-  for (int d = 0; d < 128; ++d) {
+  for (int d = 0; d < 144; ++d) {
     t.v[d] = static_cast<std::uint32_t>(p);
     p = (p * 2) % kTwoPiMantissa;
   }
@@ -103,24 +103,23 @@ constexpr Pow2ModTwoPi make_pow2_mod_two_pi() noexcept {
 }
 inline constexpr Pow2ModTwoPi kPow2ModTwoPi = make_pow2_mod_two_pi();
 
-/// std::remainder(x, float(2 pi)) bit for bit, for finite |x| >= 64, in a
-/// bounded number of operations whatever x is: x = m 2^e with m < 2^24, so
-/// x mod (M 2^-21) = ((m * (2^(e+21) mod M)) mod M) 2^-21 in integers
-/// (M = kTwoPiMantissa), the modulo of the < 2^49 product by 25 fixed
-/// shift-and-subtract steps. newlib's remainderf instead loops over the
-/// exponent difference: ~2,850 instructions for a heading of FLT_MAX on a
-/// Cortex-M4F against ~200 here (docs/EMBEDDED.md).
+/// std::remainder(x, float(2 pi)) bit for bit, for finite |x| >= 64, in the
+/// same dozen integer operations whatever x is: x = m 2^e with m < 2^24, so
+/// x mod (M 2^-21) = ((m 2^(e+21)) mod M) 2^-21 (M = kTwoPiMantissa), with m
+/// split into bytes so that every product fits 32 bits:
+///   m 2^d mod M = sum_i ((m_i (2^(d+8i) mod M)) mod M), i = 0, 1, 2.
+/// newlib's remainderf instead loops over the exponent difference: ~2,850
+/// instructions for a heading of FLT_MAX on a Cortex-M4F (docs/EMBEDDED.md).
 inline float remainder_two_pi_far(float x) noexcept {
   std::uint32_t bits;
   std::memcpy(&bits, &x, sizeof bits);
   const std::uint32_t biased = (bits >> 23) & 0xFFu;  // 133..254 here
-  const std::uint64_t m = (bits & 0x7FFFFFu) | 0x800000u;
-  const int d = static_cast<int>(biased) - 150 + 21;  // x = m 2^(biased-150), 2 pi = M 2^-21
-  std::uint64_t r = m * kPow2ModTwoPi.v[d & 127];
-  for (int i = 24; i >= 0; --i) {  // r < 2^49 = 2^25 M at most: 25 conditional subtractions
-    const std::uint64_t t = static_cast<std::uint64_t>(kTwoPiMantissa) << i;
-    r -= t & (std::uint64_t(0) - static_cast<std::uint64_t>(r >= t));
-  }
+  const std::uint32_t m = (bits & 0x7FFFFFu) | 0x800000u;
+  const int d = (static_cast<int>(biased) - 150 + 21) & 127;  // x = m 2^(biased-150), 2 pi = M 2^-21
+  const std::uint32_t* p = kPow2ModTwoPi.v + d;
+  std::uint32_t r = (m & 0xFFu) * p[0] % kTwoPiMantissa + ((m >> 8) & 0xFFu) * p[8] % kTwoPiMantissa +
+                    (m >> 16) * p[16] % kTwoPiMantissa;  // each product < 2^8 M < 2^32, the sum < 3 M
+  r %= kTwoPiMantissa;
   // The nearest multiple: r in [0, M); beyond M/2 the next one is nearer.
   const std::int32_t n =
       static_cast<std::int32_t>(r) - (2 * r > kTwoPiMantissa ? static_cast<std::int32_t>(kTwoPiMantissa) : 0);
@@ -144,9 +143,10 @@ inline Scalar wrap_heading(Scalar th) noexcept {
   const Scalar two_pi = Scalar(6.283185307179586476925286766559);
   if (th > Scalar(16) * two_pi || th < Scalar(-16) * two_pi) {
     if constexpr (std::is_same<Scalar, float>::value) {
-      if (std::isfinite(th)) return detail::remainder_two_pi_far(th);
+      return std::isfinite(th) ? detail::remainder_two_pi_far(th) : th - th;  // inf - inf = NaN, as remainder gives
+    } else {
+      return std::remainder(th, two_pi);
     }
-    return std::remainder(th, two_pi);
   }
   return th;
 }

@@ -28,6 +28,7 @@
 #include "wmr/status.hpp"
 #include "wmr/tracking.hpp"
 #include "wmr/traction.hpp"
+#include "wmr/reference_generator.hpp"
 #include "wmr/trajectory.hpp"
 #include "wmr/truth.hpp"
 #include "wmr/types.hpp"
