@@ -44,23 +44,30 @@ int main() {
     std::fprintf(stderr, "01_controller_step: config refused: %s\n", wmr::to_string(err));
     return 1;
   }
-  const wmr::Trajectory<Scalar> target = wmr::paper::example2<Scalar>();  // the circle of eq. (41)
-  const Scalar dt = Scalar(wmr::paper::kDt);                              // 1 ms: 1 kHz
+  // The circle of eq. (41) at step k (t = k dt), its phase held as an integer:
+  // as accurate and as cheap after days as at k = 0 (reference_generator.hpp);
+  // target(Scalar(k) * dt) would lose the float time's resolution within hours.
+  wmr::ReferenceGenerator<Scalar> reference;
+  if (const wmr::ConfigError err = reference.init(wmr::paper::example2<Scalar>(), Scalar(wmr::paper::kDt));
+      err != wmr::ConfigError::None) {
+    std::fprintf(stderr, "01_controller_step: reference refused: %s\n", wmr::to_string(err));
+    return 1;
+  }
 
   wmr::Measurement<Scalar> m;      // caller-owned, reused every period
   wmr::ControlOutput<Scalar> out;  // caller-owned, reused every period
   long faults = 0;
   const long before = g_allocations.load();
   for (long k = 0; k < 20000; ++k) {  // 20 s; on hardware: one iteration per timer tick
-    const Scalar t = Scalar(k) * dt;
     read_sensors(m);
-    const wmr::StepStatus st = asmc.step(m, target(t), out);  // noexcept
-    if (!st.ok()) ++faults;                                   // a safeguard acted (status.hpp)
-    apply_torque(out.tau);                                    // always finite
+    const wmr::StepStatus st = asmc.step(m, reference.point(), out);  // noexcept
+    if (!st.ok()) ++faults;                                           // a safeguard acted (status.hpp)
+    apply_torque(out.tau);                                            // always finite
+    reference.advance();                                              // the next period's t
   }
   const long allocated = g_allocations.load() - before;
 
-  const wmr::Vector2<Scalar> p_D = target(Scalar(20)).p;
+  const wmr::Vector2<Scalar> p_D = reference.point().p;  // at k = 20000: t = 20 s
   const wmr::Vector3<Scalar> pose = g_robot.measure().pose;
   const Scalar C = Scalar(wmr::paper::kC);
   const Scalar ex = p_D[0] - (pose[0] + C * std::cos(pose[2]));
