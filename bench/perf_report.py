@@ -26,6 +26,56 @@ CASES = {
 }
 
 
+# The figures callgrind makes the same on every run of the same binary, libm and
+# inputs (single-threaded cases: the CSV cases' second thread waits, so their
+# counts vary by a few instructions and are not checked). The document carries
+# them in a comment line that --verify compares with a fresh run.
+DETERMINISTIC = ["asmc1", "asmc1-notruef", "asmc1-float", "asmc4-figure8", "fl", "rk4-ours", "rk4-odeint"]
+MARK = "<!-- perf-report:deterministic "
+
+
+def libm_variants(res, which="cur", case="asmc1-notruef", n1=2000, n2=40000):
+    """The libm functions the ASMC steps run (between step n1 and n2): glibc picks the variants
+    of sin/cos/exp by CPU feature, so they name the code the counts were made with."""
+    p1, p2 = (os.path.join(res, f"cg.{which}.{case}.{n}") for n in (n1, n2))
+    if not (os.path.exists(p1) and os.path.exists(p2)):
+        return []
+    s1, _, _ = parse_callgrind(p1)
+    s2, _, _ = parse_callgrind(p2)
+    return sorted({fn for (o, fn), v in s2.items() if o and "libm.so" in o and v > s1.get((o, fn), 0)})
+
+
+def deterministic_block(cg_cur, res, n2):
+    data = {"cases": {c: round(cg_cur[c]["total"], 2) for c in DETERMINISTIC if cg_cur.get(c)},
+            "libm": libm_variants(res, n2=n2)}
+    return MARK + json.dumps(data, sort_keys=True) + " -->"
+
+
+def verify(doc, cg_cur, res):
+    """Exit status 0 when every stated deterministic figure equals this run's, 1 when one differs."""
+    text = read(doc)
+    line = next((l for l in text.split("\n") if l.startswith(MARK)), None)
+    if line is None:
+        print(f"perf-report --verify: {doc} has no deterministic figures (regenerate it: scripts/perf-report.sh)")
+        return 1
+    stated = json.loads(line[len(MARK):-len(" -->")])
+    libm_now = libm_variants(res)
+    if libm_now != stated["libm"]:
+        print(f"perf-report --verify: not comparable here: this machine's libm runs {libm_now}, the document's "
+              f"ran {stated['libm']} (glibc chooses by CPU); nothing checked")
+        return 0
+    bad = 0
+    for c, v in sorted(stated["cases"].items()):
+        now = cg_cur.get(c)
+        got = round(now["total"], 2) if now else None
+        ok = got is not None and abs(got - v) <= 0.01
+        bad += not ok
+        print(f"perf-report --verify: {c}: stated {v} instructions per step, measured {got}: {'ok' if ok else 'DIFFERS'}")
+    if bad:
+        print(f"perf-report --verify: {bad} figure(s) of {doc} are not this tree's: regenerate it (scripts/perf-report.sh)")
+    return 1 if bad else 0
+
+
 def read(path, default=""):
     try:
         with open(path) as f:
@@ -171,8 +221,11 @@ def main():
     ap.add_argument("--results", required=True)
     ap.add_argument("--n1", type=int, required=True)
     ap.add_argument("--n2", type=int, required=True)
-    ap.add_argument("--out", required=True)
+    ap.add_argument("--out")
+    ap.add_argument("--verify", metavar="DOC", help="compare the deterministic figures DOC states with these results")
     a = ap.parse_args()
+    if not a.out and not a.verify:
+        ap.error("--out or --verify is needed")
     res = a.results
 
     machine = read(os.path.join(res, "machine.txt")).strip().split("\n")
@@ -203,6 +256,8 @@ def main():
     rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", read(os.path.join(res, "time_v.txt")))
 
     cg = {w: {c: per_step(res, w, c, a.n1, a.n2) for c in CASES} for w in ("cur", "base")}
+    if a.verify:
+        return verify(a.verify, cg["cur"], res)
 
     L = []
     w = L.append
@@ -530,6 +585,8 @@ def main():
     else:
         text = text.replace(DRIFT_SENTENCE, "and shifts can chain from step to step (not measured in this run).")
     w(text)
+    w("")
+    w(deterministic_block(cg["cur"], res, a.n2))
     with open(a.out, "w") as f:
         f.write("\n".join(L) + "\n")
 
@@ -684,4 +741,4 @@ and our RK4 against Boost.Odeint's on the same grid (agreement to round-off).
 """
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

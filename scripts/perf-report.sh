@@ -19,6 +19,12 @@
 #   --repetitions N  benchmark repetitions (default 5; medians are reported)
 #   --out FILE       default docs/PERFORMANCE.md
 #   --keep           keep the temporary directory (raw results) and say where
+#   --verify         no timing and no baseline: count the single-threaded cases'
+#                    instructions again (callgrind, ~1 minute) and exit 1 when one
+#                    differs from the figure docs/PERFORMANCE.md states (the
+#                    comment line perf-report:deterministic at its end), 0 when all
+#                    agree or when this machine's libm runs other variants than
+#                    the document's (glibc picks them by CPU: not comparable)
 #
 # Needs (installed through scripts/install-deps.sh when missing): cmake, g++,
 # libbenchmark-dev, libboost-dev, valgrind, python3, hyperfine, git (for the baseline). Builds with -j2 only:
@@ -31,6 +37,7 @@ baseline_ref=49e65d5
 reps=5
 out="$root/docs/PERFORMANCE.md"
 keep=0
+verify=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build=$(realpath -m "$2"); shift 2 ;;
@@ -39,7 +46,8 @@ while [ $# -gt 0 ]; do
     --repetitions) reps=$2; shift 2 ;;
     --out) out=$(realpath -m "$2"); shift 2 ;;
     --keep) keep=1; shift ;;
-    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
+    --verify) verify=1; baseline_ref=""; shift ;;
+    -h|--help) sed -n '2,30p' "$0"; exit 0 ;;
     *) echo "perf-report: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -69,6 +77,19 @@ build_tree() {  # src build cmake-option targets...
 log "building this tree in $build"
 build_tree "$root" "$build" -DWMR_BUILD_APPS=ON "${targets[@]}"
 cur="$build/bin"
+
+if [ "$verify" -eq 1 ]; then
+  log "verify: callgrind of the deterministic cases"
+  n1=2000; n2=40000
+  for c in asmc1 asmc1-notruef asmc1-float asmc4-figure8 fl rk4-ours rk4-odeint; do
+    for n in $n1 $n2; do
+      valgrind --tool=callgrind --callgrind-out-file="$res/cg.cur.$c.$n" "$cur/wmr_probe" "$c" "$n" \
+        >/dev/null 2>"$res/cg.cur.$c.$n.log" || { cat "$res/cg.cur.$c.$n.log" >&2; exit 1; }
+    done
+  done
+  python3 "$root/bench/perf_report.py" --results "$res" --n1 $n1 --n2 $n2 --verify "$out"
+  exit $?
+fi
 
 base=""
 if [ -n "$baseline_ref" ]; then
