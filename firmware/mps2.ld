@@ -1,6 +1,11 @@
-/* Linker script for the Cortex-M4F of the Arm MPS2 AN386 image as QEMU models
-   it (qemu-system-arm -M mps2-an386): 4 MB of SSRAM at 0x00000000 used as the
-   code memory ("FLASH", the vector table at 0), 4 MB of RAM at 0x20000000.
+/* Linker script for the Arm MPS2 images as QEMU models them: mps2-an386
+   (Cortex-M4F), mps2-an500 (Cortex-M7) and mps2-an385 (Cortex-M3); the
+   Cortex-M0+ build (no QEMU board) links with it too. On all three QEMU maps
+   4 MB of ZBT SSRAM1 at 0x00000000 (the code memory, "FLASH", the vector
+   table at 0) and 4 MB of ZBT SSRAM2/3 at 0x20000000 (RAM); they differ only
+   beyond what this image uses (the AN500's 16 MB PSRAM is at 0x60000000 and
+   it has no block RAM; the AN385/AN386 have PSRAM at 0x21000000 and 16 KB of
+   block RAM at 0x01000000: QEMU 7.2's `info mtree -f`).
    No heap: the image defines no heap region and no `end` symbol, so anything
    that pulls malloc (newlib's _sbrk) fails to link. */
 

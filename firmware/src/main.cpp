@@ -71,15 +71,39 @@ inline void probed(std::uint32_t& deepest, F&& call) {
   if (sp > low && sp - low > deepest) deepest = static_cast<std::uint32_t>(sp - low);
 }
 
+// SysTick ticks of a window holding 1000 nops, read the way counter_now()
+// reads (one load from a register holding the SysTick address, so the window
+// is the nops plus the same one instruction as the empty window). All in one
+// asm block with its own literal pool ahead of the window: 1000 nops are 2000
+// bytes, beyond the reach (1020 bytes) of a Thumb-1 (Cortex-M0+) literal load
+// across them, and the compiler, counting the .rept as one line, would place
+// its pool out of range.
+[[gnu::noinline]] std::uint32_t ticks_of_1000_nops() {
+#if defined(FW_TARGET_MPS2)
+  std::uint32_t a, b, addr;
+  asm volatile(
+      "ldr %2, =0xE000E018\n\t"
+      "b 1f\n\t"
+      ".ltorg\n"
+      "1:\n\t"
+      "ldr %0, [%2]\n\t"
+      ".rept 1000\n\tnop\n\t.endr\n\t"
+      "ldr %1, [%2]"
+      : "=&l"(a), "=&l"(b), "=&l"(addr)
+      :
+      : "memory");
+  return fw::ticks_between(a, b);
+#else
+  return 0;
+#endif
+}
+
 bool calibrate_counter(fw::Line& line) {
   if (!fw::has_counter()) return true;
   std::uint32_t a = fw::counter_now();
   std::uint32_t b = fw::counter_now();
   window_overhead = fw::ticks_to_instructions(fw::ticks_between(a, b));
-  a = fw::counter_now();
-  asm volatile(".rept 1000\n\tnop\n\t.endr" ::: "memory");
-  b = fw::counter_now();
-  const std::uint32_t nops = fw::ticks_to_instructions(fw::ticks_between(a, b)) - window_overhead;
+  const std::uint32_t nops = fw::ticks_to_instructions(ticks_of_1000_nops()) - window_overhead;
   line.str("counter: SysTick at 1024/40 ticks per instruction, empty window ")
       .u(window_overhead)
       .str(" instructions, 1000 nops measured as ")

@@ -1,5 +1,7 @@
-// Board layer of the emulated Cortex-M4F (QEMU mps2-an386): Arm semihosting for
-// the console and the exit status, SysTick as the instruction counter.
+// Board layer of the emulated Cortex-M (QEMU mps2-an386 Cortex-M4F, mps2-an500
+// Cortex-M7, mps2-an385 Cortex-M3; the Cortex-M0+ image is built only): Arm
+// semihosting for the console and the exit status, SysTick as the instruction
+// counter.
 //
 // Semihosting: r0 = operation, r1 = parameter, `bkpt 0xab` (Thumb). QEMU
 // serves it with -semihosting; on real hardware without a debugger attached
@@ -57,7 +59,10 @@ void board_init() noexcept {
   syst_csr = (1u << 2) | (1u << 0);
 }
 
-const char* platform_name() noexcept { return "Cortex-M4F (QEMU mps2-an386)"; }
+#ifndef FW_PLATFORM_NAME
+#define FW_PLATFORM_NAME "Cortex-M (QEMU mps2)"
+#endif
+const char* platform_name() noexcept { return FW_PLATFORM_NAME; }
 bool has_counter() noexcept { return true; }
 
 }  // namespace fw

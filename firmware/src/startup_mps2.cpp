@@ -1,5 +1,6 @@
-// Startup code for the Cortex-M4F of the mps2-an386 board: the vector table,
-// the reset handler (FPU on, .data copied from flash, .bss zeroed, static
+// Startup code for the Cortex-M of the MPS2 boards (an386 M4F, an500 M7, an385
+// M3; the M0+ build uses it too): the vector table, the reset handler (FPU on
+// where there is one, .data copied from flash, .bss zeroed, static
 // constructors run, then main) and fault handlers that report over
 // semihosting and exit with a failure status.
 #include <cstdint>
@@ -28,7 +29,18 @@ void fault_exit(const char* what) noexcept {
 }
 }  // namespace
 
+// Armv7-M/Armv7E-M (M3, M4, M7) have the configurable fault status registers,
+// divide-by-zero trapping and separate fault handlers; Armv6-M (M0+) has none.
+#if defined(__ARM_ARCH_7M__) || defined(__ARM_ARCH_7EM__)
+#define FW_ARMV7M 1
+#else
+#define FW_ARMV7M 0
+#endif
+
 extern "C" void Fault_Handler() {
+#if !FW_ARMV7M
+  fault_exit("FAULT: HardFault\n");
+#else
   // CFSR and HFSR tell which fault; printed raw for a post-mortem.
   const std::uint32_t cfsr = *reinterpret_cast<volatile std::uint32_t*>(0xE000ED28u);
   const std::uint32_t hfsr = *reinterpret_cast<volatile std::uint32_t*>(0xE000ED2Cu);
@@ -39,15 +51,19 @@ extern "C" void Fault_Handler() {
     msg[30 + k] = hex[(hfsr >> (28 - 4 * k)) & 0xFu];
   }
   fault_exit(msg);
+#endif
 }
 
 extern "C" void Default_Handler() { fault_exit("FAULT: unexpected interrupt\n"); }
 
 extern "C" __attribute__((noreturn)) void Reset_Handler() {
+#if defined(__ARM_FP)
   // Enable CP10/CP11 (the FPU) before any floating-point instruction runs.
   volatile std::uint32_t& cpacr = *reinterpret_cast<volatile std::uint32_t*>(0xE000ED88u);
   cpacr = cpacr | (0xFu << 20);
   asm volatile("dsb\n\tisb" ::: "memory");
+#endif
+#if FW_ARMV7M
   // Trap integer divide by zero as UsageFault (unaligned accesses stay allowed:
   // GCC uses them on Armv7-M).
   volatile std::uint32_t& ccr = *reinterpret_cast<volatile std::uint32_t*>(0xE000ED14u);
@@ -55,6 +71,7 @@ extern "C" __attribute__((noreturn)) void Reset_Handler() {
   // Separate handlers for MemManage, BusFault and UsageFault.
   volatile std::uint32_t& shcsr = *reinterpret_cast<volatile std::uint32_t*>(0xE000ED24u);
   shcsr = shcsr | (7u << 16);
+#endif
 
   for (std::uint32_t *src = __data_load, *dst = __data_start; dst < __data_end;) *dst++ = *src++;
   for (std::uint32_t* dst = __bss_start; dst < __bss_end;) *dst++ = 0;
@@ -63,8 +80,9 @@ extern "C" __attribute__((noreturn)) void Reset_Handler() {
   fw::exit(application_main());
 }
 
-// The vector table (Armv7-M: initial SP, then 15 system exceptions; the
-// board's 32 external interrupts all go to the default handler).
+// The vector table (initial SP, then 15 system exceptions; the board's 32
+// external interrupts all go to the default handler). Armv6-M has no
+// MemManage, BusFault, UsageFault or DebugMonitor: those slots are unused there.
 using Vector = void (*)();
 extern "C" __attribute__((section(".isr_vector"), used)) const Vector __isr_vector[16 + 32] = {
     reinterpret_cast<Vector>(__stack_top),
