@@ -10,6 +10,7 @@
 // the circle and every self-check passed.
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include "app.hpp"
 #include "format.hpp"
@@ -157,6 +158,167 @@ void measure_libm(fw::Line& line) {
       .emit();
 }
 
+// ---- worst case: controller_step on adversarial inputs --------------------
+// Every fault path the paper's configuration can take (wmr::Fault, status.hpp;
+// with tau_max infinite, recovery off and traction compiled out the reachable
+// ones are NonFiniteInput, SingularH, NonFiniteOutput, DilationProjected,
+// WeightReset, WeightClamped and StaleInput): a non-finite or extreme entry in
+// each field of the measurement and the reference, headings over the whole
+// turn and far beyond it (12566 rad, 1e10, 1e30, +-FLT_MAX: wmr::wrap_heading's
+// remainderf), huge but finite rates, subnormals, the target abeam of M
+// (zeta1 = 0 and around the floor: h regularised), behind it, on it, a stale
+// (repeated) measurement. Each probe starts from a snapshot of the controller
+// (after the normal run, and freshly initialised) and the controller is put
+// back afterwards: the probes never change the normal run's state.
+struct Worst {
+  std::uint32_t max = 0, n = 0, stack = 0, flags_seen = 0, flags = 0;
+  char input[72] = {0};
+};
+Worst worst;
+fw::Controller snapshot;  // static storage: 1 KB, not on the stack
+
+void copy_label(char* dst, const char* a, const char* b, std::size_t cap) {
+  std::size_t k = 0;
+  for (const char* p = a; *p && k + 1 < cap; ++p) dst[k++] = *p;
+  for (const char* p = b; *p && k + 1 < cap; ++p) dst[k++] = *p;
+  dst[k] = '\0';
+}
+
+// One probe: restore the snapshot, optionally step once unmeasured (`pre`),
+// then time and stack-probe the step on (m, r).
+void probe_one(const fw::Measurement& m, const fw::Reference& r, const char* what, const char* value,
+               const fw::Measurement* pre = nullptr, const fw::Reference* pre_r = nullptr) {
+  fw::Output o;
+  Cost c;
+  fw::controller = snapshot;
+  if (pre) fw::controller_step(*pre, *pre_r, o);
+  measured(c, [&] { fw::controller_step(m, r, o); });
+  const std::uint32_t flags = o.status.flags;
+  fw::controller = snapshot;
+  if (pre) fw::controller_step(*pre, *pre_r, o);
+  std::uint32_t st = 0;
+  probed(st, [&] { fw::controller_step(m, r, o); });
+  ++worst.n;
+  worst.flags_seen |= flags;
+  if (st > worst.stack) worst.stack = st;
+  if (c.max > worst.max) {
+    worst.max = c.max;
+    worst.flags = flags;
+    copy_label(worst.input, what, value, sizeof(worst.input));
+  }
+}
+
+void probe_worst_case(const fw::Measurement& base_m, const fw::Reference& base_r) {
+  using L = std::numeric_limits<Scalar>;
+  const Scalar nan = L::quiet_NaN(), inf = L::infinity(), big = L::max(), sub = Scalar(1e-40f);
+  static const char* const field[14] = {
+      "pose x=",       "pose y=",  "heading=", "pose rate x=", "pose rate y=", "heading rate=", "wheel rate R=",
+      "wheel rate L=", "ref p x=", "ref p y=", "ref pd x=",    "ref pd y=",    "ref pdd x=",    "ref pdd y="};
+  const Scalar values[] = {
+      nan,           inf,          -inf,         big,           -big, Scalar(1e30f), Scalar(-1e30f),
+      Scalar(1e15f), Scalar(1e6f), Scalar(1e3f), Scalar(-1e3f), sub,  -sub,          Scalar(0)};
+  static const char* const value_name[] = {"NaN",  "inf", "-inf", "FLT_MAX", "-FLT_MAX", "1e30",   "-1e30",
+                                           "1e15", "1e6", "1e3",  "-1e3",    "1e-40",    "-1e-40", "0"};
+  constexpr int kValues = sizeof(values) / sizeof(values[0]);
+  auto slot = [](fw::Measurement& m, fw::Reference& r, int f) -> Scalar& {
+    switch (f) {
+      case 0:
+      case 1:
+      case 2: return m.pose[f];
+      case 3:
+      case 4:
+      case 5: return m.pose_rate[f - 3];
+      case 6:
+      case 7: return m.wheel_rates[f - 6];
+      case 8:
+      case 9: return r.p[f - 8];
+      case 10:
+      case 11: return r.pd[f - 10];
+      default: return r.pdd[f - 12];
+    }
+  };
+  for (int f = 0; f < 14; ++f)
+    for (int v = 0; v < kValues; ++v) {
+      fw::Measurement m = base_m;
+      fw::Reference r = base_r;
+      slot(m, r, f) = values[v];
+      probe_one(m, r, field[f], value_name[v]);
+    }
+  // Every rate huge at once, both signs.
+  for (int v = 3; v <= 8; ++v) {
+    fw::Measurement m = base_m;
+    for (int i = 0; i < 3; ++i) m.pose_rate[i] = values[v];
+    for (int i = 0; i < 2; ++i) m.wheel_rates[i] = values[v];
+    probe_one(m, base_r, "every rate=", value_name[v]);
+  }
+  // Any heading: 256 headings over the turn, each also 2000 turns on (12566 rad,
+  // unwrapped) and 1e4 turns back.
+  for (int i = 0; i < 256; ++i) {
+    const Scalar th = Scalar(-3.14159265358979323846 + 6.28318530717958647692 * (i + 0.5) / 256);
+    static const Scalar turns[3] = {Scalar(0), Scalar(2000 * 6.28318530717958647692),
+                                    Scalar(-1e4 * 6.28318530717958647692)};
+    static const char* const turn_name[3] = {"in [-pi, pi]", "+2000 turns", "-1e4 turns"};
+    for (int k = 0; k < 3; ++k) {
+      fw::Measurement m = base_m;
+      m.pose[2] = th + turns[k];
+      m.has_heading = false;
+      probe_one(m, base_r, "heading grid of 256, ", turn_name[k]);
+    }
+  }
+  // Headings far out: wrap_heading's remainderf on the largest exponents.
+  {
+    const Scalar far[] = {Scalar(1e10f), Scalar(-1e10f), Scalar(1e20f), Scalar(3e38f), Scalar(1.7e38f)};
+    static const char* const far_name[] = {"1e10", "-1e10", "1e20", "3e38", "1.7e38"};
+    for (int i = 0; i < 5; ++i) {
+      fw::Measurement m = base_m;
+      m.pose[2] = far[i];
+      m.has_heading = false;
+      probe_one(m, base_r, "heading=", far_name[i]);
+    }
+  }
+  // The target abeam of M (zeta1 = 0: h singular, regularised), near the
+  // floor (|zeta1| = 0.05), behind M, on M.
+  {
+    static const Scalar z1[] = {Scalar(0),     Scalar(1e-30f),   Scalar(-1e-30f), Scalar(0.0499f),
+                                Scalar(0.05f), Scalar(-0.0499f), Scalar(-1),      Scalar(0.5f)};
+    static const Scalar z2[] = {Scalar(1),    Scalar(1), Scalar(-1), Scalar(0.3f),
+                                Scalar(0.3f), Scalar(0), Scalar(0),  Scalar(0)};
+    static const char* const name[] = {"0 (abeam)", "1e-30",   "-1e-30",      "0.0499",
+                                       "0.05",      "-0.0499", "-1 (behind)", "0.5, zeta2 0 (on target)"};
+    for (int i = 0; i < 8; ++i) {
+      fw::Measurement m = base_m;
+      fw::Reference r = base_r;
+      const Scalar th = m.pose[2];
+      const Scalar c = std::cos(th), s = std::sin(th);
+      r.p[0] = m.pose[0] + c * z1[i] - s * z2[i];
+      r.p[1] = m.pose[1] + s * z1[i] + c * z2[i];
+      probe_one(m, r, "target at zeta1=", name[i]);
+    }
+    fw::Measurement m = base_m;
+    fw::Reference r = base_r;
+    r.p[0] = m.pose[0];
+    r.p[1] = m.pose[1];
+    probe_one(m, r, "target on M (zeta = 0)", "");
+  }
+  // Far targets: huge but finite errors (the learning step overflows the weights).
+  {
+    static const Scalar d[] = {Scalar(1e3f), Scalar(1e10f), Scalar(1e19f), Scalar(1e30f)};
+    static const char* const name[] = {"1e3", "1e10", "1e19", "1e30"};
+    for (int i = 0; i < 4; ++i) {
+      fw::Reference r = base_r;
+      r.p[0] += d[i];
+      r.pd[1] = d[i];
+      probe_one(base_m, r, "target and its velocity off by ", name[i]);
+    }
+  }
+  // Stale input: the same measurement twice while the target moves on.
+  {
+    fw::Reference r2 = base_r;
+    r2.p[0] += Scalar(1e-3f);
+    probe_one(base_m, r2, "stale (repeated) measurement", "", &base_m, &base_r);
+  }
+}
+
 void print_cost(fw::Line& line, const char* what, const Cost& c) {
   line.str("cost ")
       .str(what)
@@ -297,6 +459,21 @@ int main() {
     probed(stack_far, [&] { fw::controller_step(far, ref, far_out); });
   }
 
+  // The worst case over the adversarial probes, from the state after the run
+  // and from a freshly initialised controller; the controller is restored.
+  if (fw::has_counter()) {
+    static fw::Controller after_run;
+    after_run = fw::controller;
+    snapshot = after_run;
+    probe_worst_case(meas, ref);
+    fw::controller_init();
+    snapshot = fw::controller;
+    fw::Measurement m0;
+    fw::plant_measure(m0);
+    probe_worst_case(m0, ref);
+    fw::controller = after_run;
+  }
+
   const double rms = __builtin_sqrt(sum_e2 / double(kSteps));
   const double mean_last = sum_e_last / double(n_last);
   line.str("summary rms_e ")
@@ -321,6 +498,17 @@ int main() {
     print_cost(line, "reference", cost_reference);
     measure_libm(line);
     print_cost(line, "controller_step_unwrapped_heading", cost_far);
+    line.str("worst controller_step instructions ")
+        .u(worst.max)
+        .str(" over ")
+        .u(worst.n)
+        .str(" probes flags ")
+        .hex(worst.flags)
+        .str(" input ")
+        .str(worst.input)
+        .emit();
+    line.str("worst controller_step fault flags exercised ").hex(worst.flags_seen).emit();
+    line.str("stack controller_step_worst_case bytes ").u(worst.stack).emit();
     line.str("stack controller_step bytes ").u(stack_controller).emit();
     line.str("stack controller_step_unwrapped_heading bytes ").u(stack_far).emit();
     line.str("stack baseline_step bytes ").u(stack_baseline).emit();
