@@ -4,7 +4,9 @@
 #   float        float vs double on both examples, ASMC and baseline, with a stated bound
 #   realtime     the host pacer's lateness statistics (injected samples)
 #   noexcept     the core compiles with -fno-exceptions -fno-rtti -Werror (float and double)
-#   firmware     cross-build for the Cortex-M4F, run under QEMU, compare with the host float build
+#   firmware     cross-build for the Cortex-M4F, M7 and M3, run each under QEMU (mps2-an386,
+#                mps2-an500, mps2-an385), compare each with the host float build; cross-build
+#                the Cortex-M0+ (no QEMU board)
 #   determinism  bit-identical CSV: two Release runs and a -O0 (Debug-flags) build of wmr_sim
 set(_emb ${CMAKE_CURRENT_SOURCE_DIR}/embedded)
 
@@ -48,46 +50,108 @@ add_test(NAME "firmware: host float build equals wmr::ClosedLoop<float> bit for 
 set_tests_properties("firmware: host float build equals wmr::ClosedLoop<float> bit for bit" PROPERTIES
                      FAIL_REGULAR_EXPRESSION "FAIL")
 
-# The cross build: a separate CMake project (firmware/) configured with
-# cmake/arm-none-eabi.cmake, built as part of `all` when the cross compiler is
-# installed. Without it (or without QEMU) the tests below skip on a developer
-# machine and fail under CI.
+# The cross builds: a separate CMake project (firmware/) configured with
+# cmake/arm-none-eabi.cmake, one build directory per CPU (WMR_ARM_CPU), each
+# built as part of `all` when the cross compiler is installed. Without it (or
+# without QEMU) the tests below skip on a developer machine and fail under CI.
+#   CPU            build dir            board       host comparison
+#   cortex-m4f     firmware/            mps2-an386  within the measured bound (newlib's float libm, with FMA)
+#   cortex-m7      firmware-m7/         mps2-an500  bit for bit (newlib's double-based float libm, as glibc's)
+#   cortex-m3      firmware-m3/         mps2-an385  within the measured bound (newlib's float libm, soft float)
+#   cortex-m0plus  firmware-m0plus/     none        built only (the build is the test)
+# (tests/embedded/compare_host_qemu.sh says what each comparison checks.)
 find_program(WMR_ARM_NONE_EABI_GCC arm-none-eabi-gcc)
 find_program(WMR_QEMU_SYSTEM_ARM qemu-system-arm)
-set(_fw_bin ${PROJECT_BINARY_DIR}/firmware)
-set(_t_qemu "firmware: float ASMC at 1 kHz on the emulated Cortex-M4F (QEMU mps2-an386)")
-set(_t_cmp "firmware: QEMU results match the host float build")
+set(_fw_cpus cortex-m4f cortex-m7 cortex-m3 cortex-m0plus)
+set(_fw_dir_cortex-m4f firmware)
+set(_fw_dir_cortex-m7 firmware-m7)
+set(_fw_dir_cortex-m3 firmware-m3)
+set(_fw_dir_cortex-m0plus firmware-m0plus)
+set(_fw_board_cortex-m4f mps2-an386)
+set(_fw_board_cortex-m7 mps2-an500)
+set(_fw_board_cortex-m3 mps2-an385)
+set(_fw_name_cortex-m4f "Cortex-M4F")
+set(_fw_name_cortex-m7 "Cortex-M7")
+set(_fw_name_cortex-m3 "Cortex-M3")
+set(_fw_name_cortex-m0plus "Cortex-M0+")
+set(_fw_cmp_cortex-m4f bound)
+set(_fw_cmp_cortex-m7 exact)
+set(_fw_cmp_cortex-m3 bound)
+set(_fw_tests)
+foreach(_cpu IN LISTS _fw_cpus)
+  set(_n "${_fw_name_${_cpu}}")
+  set(_b "${_fw_board_${_cpu}}")
+  if(_b)
+    set(_t_qemu_${_cpu} "firmware: float ASMC at 1 kHz on the emulated ${_n} (QEMU ${_b})")
+    if(_fw_cmp_${_cpu} STREQUAL "exact")
+      set(_t_cmp_${_cpu} "firmware: QEMU ${_b} (${_n}) results equal the host float build bit for bit")
+    else()
+      set(_t_cmp_${_cpu} "firmware: QEMU ${_b} (${_n}) results match the host float build within the measured bound")
+    endif()
+    list(APPEND _fw_tests "${_t_qemu_${_cpu}}" "${_t_cmp_${_cpu}}")
+  else()
+    set(_t_build_${_cpu} "firmware: cross-builds for the ${_n} (no QEMU board: built only)")
+    list(APPEND _fw_tests "${_t_build_${_cpu}}")
+  endif()
+endforeach()
 if(WMR_ARM_NONE_EABI_GCC)
   include(ExternalProject)
   set(_fw_qemu_arg)
   if(WMR_QEMU_SYSTEM_ARM)
     set(_fw_qemu_arg -DWMR_QEMU_SYSTEM_ARM=${WMR_QEMU_SYSTEM_ARM})
   endif()
-  ExternalProject_Add(wmr_firmware
-    SOURCE_DIR ${_fw}
-    BINARY_DIR ${_fw_bin}
-    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake -DCMAKE_BUILD_TYPE=Release
-               -DEigen3_DIR=${Eigen3_DIR} ${_fw_qemu_arg}
-    INSTALL_COMMAND ""
-    BUILD_ALWAYS ON  # the sub-build decides what is out of date (sources, core headers)
-    USES_TERMINAL_BUILD ON)
-  if(WMR_QEMU_SYSTEM_ARM)
-    # The firmware project's own test (CMAKE_CROSSCOMPILING_EMULATOR = QEMU).
-    add_test(NAME "${_t_qemu}" COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${_fw_bin} --output-on-failure --no-tests=error)
-    add_test(NAME "${_t_cmp}" COMMAND ${_emb}/compare_host_qemu.sh ${WMR_QEMU_SYSTEM_ARM} ${_fw_bin}/wmr_fw.elf
-                                      $<TARGET_FILE:wmr_fw_host>)
-    set_tests_properties("${_t_qemu}" "${_t_cmp}" PROPERTIES TIMEOUT 180)
-  else()
-    set(_why "qemu-system-arm not found: install Debian's qemu-system-arm to run the firmware")
-  endif()
+  foreach(_cpu IN LISTS _fw_cpus)
+    set(_fw_bin ${PROJECT_BINARY_DIR}/${_fw_dir_${_cpu}})
+    if(_cpu STREQUAL "cortex-m4f")
+      set(_ep wmr_firmware)
+    else()
+      string(REPLACE "cortex-" "" _ep "${_cpu}")
+      set(_ep wmr_firmware_${_ep})
+    endif()
+    ExternalProject_Add(${_ep}
+      SOURCE_DIR ${_fw}
+      BINARY_DIR ${_fw_bin}
+      CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake -DCMAKE_BUILD_TYPE=Release
+                 -DWMR_ARM_CPU=${_cpu} -DEigen3_DIR=${Eigen3_DIR} ${_fw_qemu_arg}
+      INSTALL_COMMAND ""
+      BUILD_ALWAYS ON  # the sub-build decides what is out of date (sources, core headers)
+      USES_TERMINAL_BUILD ON)
+    if(DEFINED _t_build_${_cpu})
+      # Built only: the test rebuilds the image (up to date after `all`: a no-op)
+      # and checks it linked; a compile or link error fails it.
+      add_test(NAME "${_t_build_${_cpu}}" COMMAND ${CMAKE_COMMAND} --build ${_fw_bin})
+      set_tests_properties("${_t_build_${_cpu}}" PROPERTIES TIMEOUT 300)
+    elseif(WMR_QEMU_SYSTEM_ARM)
+      # The firmware project's own test (CMAKE_CROSSCOMPILING_EMULATOR = QEMU).
+      add_test(NAME "${_t_qemu_${_cpu}}" COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${_fw_bin} --output-on-failure
+                                                --no-tests=error)
+      add_test(NAME "${_t_cmp_${_cpu}}" COMMAND ${_emb}/compare_host_qemu.sh ${WMR_QEMU_SYSTEM_ARM} ${_fw_bin}/wmr_fw.elf
+                                                $<TARGET_FILE:wmr_fw_host> ${_fw_board_${_cpu}} "${_fw_name_${_cpu}}"
+                                                ${_fw_cmp_${_cpu}})
+      set_tests_properties("${_t_qemu_${_cpu}}" "${_t_cmp_${_cpu}}" PROPERTIES TIMEOUT 180)
+    else()
+      set(_why "qemu-system-arm not found: install Debian's qemu-system-arm to run the firmware")
+      set(_skip_${_cpu} ON)
+    endif()
+  endforeach()
 else()
   set(_why "arm-none-eabi-gcc not found: install Debian's gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib (and qemu-system-arm) to cross-build and run the firmware")
+  foreach(_cpu IN LISTS _fw_cpus)
+    set(_skip_${_cpu} ON)
+  endforeach()
 endif()
 if(DEFINED _why)
   message(STATUS "wmr firmware tests: ${_why}")
-  foreach(_t "${_t_qemu}" "${_t_cmp}")
-    add_test(NAME "${_t}" COMMAND ${_emb}/missing_tool.sh "SKIP: ${_why}")
-    set_tests_properties("${_t}" PROPERTIES SKIP_RETURN_CODE 77)
+  foreach(_cpu IN LISTS _fw_cpus)
+    if(NOT _skip_${_cpu})
+      continue()
+    endif()
+    foreach(_t "${_t_qemu_${_cpu}}" "${_t_cmp_${_cpu}}" "${_t_build_${_cpu}}")
+      if(_t)
+        add_test(NAME "${_t}" COMMAND ${_emb}/missing_tool.sh "SKIP: ${_why}")
+        set_tests_properties("${_t}" PROPERTIES SKIP_RETURN_CODE 77)
+      endif()
+    endforeach()
   endforeach()
 endif()
 

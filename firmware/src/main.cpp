@@ -449,6 +449,10 @@ int main() {
   // (12566 rad, as a robot that has circled for hours reports it unwrapped).
   // The core brings it back to [-pi, pi] (wmr::wrap_heading) before sin/cos,
   // which would otherwise take newlib's long argument reduction: its cost and stack.
+  // The controller as the run left it: the probes below step it, then it is
+  // put back (the summary's w_norm is the run's, as on the host).
+  static fw::Controller after_run;
+  after_run = fw::controller;
   Cost cost_far;
   std::uint32_t stack_far = 0;
   if (fw::has_counter()) {
@@ -462,8 +466,6 @@ int main() {
   // The worst case over the adversarial probes, from the state after the run
   // and from a freshly initialised controller; the controller is restored.
   if (fw::has_counter()) {
-    static fw::Controller after_run;
-    after_run = fw::controller;
     snapshot = after_run;
     probe_worst_case(meas, ref);
     fw::controller_init();
@@ -471,8 +473,8 @@ int main() {
     fw::Measurement m0;
     fw::plant_measure(m0);
     probe_worst_case(m0, ref);
-    fw::controller = after_run;
   }
+  fw::controller = after_run;
 
   const double rms = __builtin_sqrt(sum_e2 / double(kSteps));
   const double mean_last = sum_e_last / double(n_last);
