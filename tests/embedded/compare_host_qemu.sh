@@ -24,7 +24,7 @@
 #   * w_norm, the norm of the weights: the host's Eigen sums it with SSE, in
 #     another order than the target's scalar code (a build with
 #     -DEIGEN_DONT_VECTORIZE equals the M7 on every line): relative difference
-#     measured 6.9e-7.
+#     measured 1.0e-7.
 # MODE exact (the M7): every field bit for bit except w_norm (relative <= 1e-5).
 # MODE bound (default; the M4F, the M3), 40 ulps of a coordinate below 8 m:
 #   t, k, status     identical (exact in float on both)
