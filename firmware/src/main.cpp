@@ -15,6 +15,7 @@
 #include "app.hpp"
 #include "format.hpp"
 #include "port.hpp"
+#include "wmr/reference_generator.hpp"
 #include "wmr/truth.hpp"
 
 #if defined(FW_HOST_CROSSCHECK)
@@ -319,6 +320,88 @@ void probe_worst_case(const fw::Measurement& base_m, const fw::Reference& base_r
   }
 }
 
+// ---- the reference for long runs: wmr::ReferenceGenerator --------------------
+// The circle's reference at k = 0, 12 h and 24 h at 1 kHz (seek), compared
+// with the reference computed here in double from the exact k: w dt k is
+// exact in double (w = 0.25, dt = the float 1 ms: 24 bits, k < 2^27), fmod is
+// exact, 2 pi's rounding adds < 1e-12 rad. Timing: point()'s cost depends on
+// the phase through sinf/cosf (phase 0 returns at once, |phase| < pi/4 skips
+// the argument reduction), so each start k0 is timed at 64 steps spread over
+// one turn from it (k0 + 393 j, 393 x 64 steps = 25.2 s, the circle's period
+// 25.1 s): the maxima at 0, 12 h and 24 h must agree within 10 %, and every
+// one of the 192 points must be within 2e-6 m of the double reference.
+// The loop above keeps Trajectory<float>(t_k), as wmr::ClosedLoop does: the
+// generator's phase rounds differently (1919 of the 6000 points differ, by up
+// to 9.5e-7 m), so it would break the bit-for-bit check against ClosedLoop.
+// Static storage: the measured window must reload the generator and store
+// the point (no computation hoisted out of it).
+wmr::ReferenceGenerator<Scalar> refgen;
+fw::Reference refgen_point;
+
+bool check_reference_generator(fw::Line& line) {
+  const wmr::Trajectory<Scalar> circle = wmr::paper::example2<Scalar>();
+  if (refgen.init(circle, kDt) != wmr::ConfigError::None) {
+    line.str("FAIL: ReferenceGenerator refused the circle at dt 1 ms").emit();
+    return false;
+  }
+  const wmr::TrajectoryParams<Scalar>& prm = circle.params();
+  static const std::uint64_t ks[3] = {0, 43200000u, 86400000u};
+  static const char* const names[3] = {"0", "43200000 (12 h)", "86400000 (24 h)"};
+  bool ok = true;
+  std::uint32_t lo = 0xFFFFFFFFu, hi = 0;
+  for (int i = 0; i < 3; ++i) {
+    Cost c;
+    double worst_err = 0, err_at_k0 = 0;
+    for (std::uint64_t j = 0; j < 64; ++j) {
+      const std::uint64_t k = ks[i] + 393u * j;
+      refgen.seek(k);
+      measured(c, [&] { refgen_point = refgen.point(); });
+      const double two_pi = 6.283185307179586476925286766559;
+      const double ph = __builtin_fmod(double(prm.circle_rate) * double(kDt) * double(k), two_pi);
+      const double ex = double(prm.circle_center[0]) - double(prm.circle_radius) * __builtin_cos(ph);
+      const double ey = double(prm.circle_center[1]) - double(prm.circle_radius) * __builtin_sin(ph);
+      const double dx = double(refgen_point.p[0]) - ex, dy = double(refgen_point.p[1]) - ey;
+      const double err = __builtin_sqrt(dx * dx + dy * dy);
+      if (j == 0) err_at_k0 = err;
+      if (!(err <= worst_err)) worst_err = err;
+    }
+    if (fw::has_counter()) {
+      if (c.max < lo) lo = c.max;
+      if (c.max > hi) hi = c.max;
+    }
+    line.str("refgen circle k ")
+        .str(names[i])
+        .str(" error ")
+        .sci(err_at_k0)
+        .str(" m, over the turn from it: max error ")
+        .sci(worst_err)
+        .str(" m, point() instructions min ")
+        .u(fw::has_counter() ? c.min : 0)
+        .str(" max ")
+        .u(c.max)
+        .emit();
+    if (!(worst_err < 2e-6)) {
+      line.str("FAIL: ReferenceGenerator point near k ")
+          .str(names[i])
+          .str(" is ")
+          .sci(worst_err)
+          .str(" m off (limit 2e-06 m)")
+          .emit();
+      ok = false;
+    }
+  }
+  if (fw::has_counter() && !(hi * 10u <= lo * 11u)) {
+    line.str("FAIL: ReferenceGenerator point() costs at most ")
+        .u(lo)
+        .str(" to ")
+        .u(hi)
+        .str(" instructions at 0, 12 h, 24 h (limit: within 10 %)")
+        .emit();
+    ok = false;
+  }
+  return ok;
+}
+
 void print_cost(fw::Line& line, const char* what, const Cost& c) {
   line.str("cost ")
       .str(what)
@@ -525,6 +608,8 @@ int main() {
         .u(sizeof(truth))
         .emit();
   }
+  // On the host too (no instruction counts there): the same points, glibc's double cos/sin.
+  if (!check_reference_generator(line)) ok = false;
 #if defined(FW_HOST_CROSSCHECK)
   if (crosscheck_mismatch >= 0) {
     line.str("FAIL: the firmware loop differs from wmr::ClosedLoop<float> at step ").i(crosscheck_mismatch).emit();
