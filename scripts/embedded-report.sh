@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
 # embedded-report.sh [--check] [BUILD_DIR]
 #
-# Cross-builds the firmware example (firmware/, cmake/arm-none-eabi.cmake),
-# runs it on the emulated Cortex-M4F (qemu-system-arm -M mps2-an386
+# Cross-builds the firmware example (firmware/, cmake/arm-none-eabi.cmake,
+# Release) for the Cortex-M4F, M7, M3 and M0+ (WMR_ARM_CPU; build dirs
+# BUILD_DIR, BUILD_DIR-m7, BUILD_DIR-m3, BUILD_DIR-m0plus), runs the first
+# three under QEMU (qemu-system-arm -M mps2-an386 / mps2-an500 / mps2-an385
 # -semihosting -icount shift=10) and regenerates the measured section of
-# docs/EMBEDDED.md (between the embedded-report markers):
+# docs/EMBEDDED.md (between the embedded-report markers). At its head: the
+# commit (and whether the tree is dirty), the compiler, the flags read from
+# the build (flags.make), CPU, board and the machine. The main report is the
+# Cortex-M4F's:
 #   * flash and RAM of the image (arm-none-eabi-size), split by object file
 #     from the linker map: the controller's own code, the baseline, the plant,
 #     the application, startup, libm, newlib-nano's libc, libgcc; and the
@@ -14,7 +19,11 @@
 #     (-fcallgraph-info=su) of the controller and plant steps, and the depth
 #     measured on the target with a painted stack;
 #   * zero heap: no malloc/free/_sbrk in the image (and no heap region);
-#   * instructions per call, read from SysTick around each call.
+#   * instructions per call, read from SysTick around each call, and the
+#     worst case of the controller step over the adversarial probes (every
+#     fault path, any heading);
+# then a table of the M7, M3 (same measurements) and M0+ (code size only:
+# no QEMU board).
 # --check: print the report, leave docs/EMBEDDED.md alone.
 # Environment: WMR_CORE_INCLUDE_DIR=<dir> measures a patched copy of the core
 # headers instead of include/ (to try a proposed core change).
@@ -34,21 +43,40 @@ for t in arm-none-eabi-gcc arm-none-eabi-size arm-none-eabi-nm qemu-system-arm c
 done
 
 core=${WMR_CORE_INCLUDE_DIR:-$root/include}
-mkdir -p "$build"
-cmake -S "$root/firmware" -B "$build" -DCMAKE_TOOLCHAIN_FILE="$root/cmake/arm-none-eabi.cmake" \
-  -DCMAKE_BUILD_TYPE=Release -DWMR_CORE_INCLUDE_DIR="$core" >"$build/report-configure.log" 2>&1 ||
-  { cat "$build/report-configure.log"; exit 1; }
-cmake --build "$build" --parallel 2 >"$build/report-build.log" 2>&1 || { cat "$build/report-build.log"; exit 1; }
+build_fw() {  # cpu dir
+  mkdir -p "$2"
+  cmake -S "$root/firmware" -B "$2" -DCMAKE_TOOLCHAIN_FILE="$root/cmake/arm-none-eabi.cmake" \
+    -DCMAKE_BUILD_TYPE=Release -DWMR_ARM_CPU="$1" -DWMR_CORE_INCLUDE_DIR="$core" >"$2/report-configure.log" 2>&1 ||
+    { cat "$2/report-configure.log"; exit 1; }
+  cmake --build "$2" --parallel 2 >"$2/report-build.log" 2>&1 || { cat "$2/report-build.log"; exit 1; }
+}
+run_fw() {  # board dir
+  qemu-system-arm -M "$1" -nographic -semihosting -icount shift=10 -kernel "$2/wmr_fw.elf" </dev/null >"$2/qemu-output.txt" 2>&1 ||
+    { cat "$2/qemu-output.txt"; echo "embedded-report: the firmware failed under QEMU $1" >&2; exit 1; }
+  grep -q '^PASS$' "$2/qemu-output.txt" || { cat "$2/qemu-output.txt"; exit 1; }
+}
+build_fw cortex-m4f "$build"
+build_fw cortex-m7 "$build-m7"
+build_fw cortex-m3 "$build-m3"
+build_fw cortex-m0plus "$build-m0plus"
+run_fw mps2-an386 "$build"
+run_fw mps2-an500 "$build-m7"
+run_fw mps2-an385 "$build-m3"
 elf=$build/wmr_fw.elf
 map=$build/wmr_fw.map
 objdir=$build/CMakeFiles/wmr_fw.dir/src
 out=$build/qemu-output.txt
-qemu-system-arm -M mps2-an386 -nographic -semihosting -icount shift=10 -kernel "$elf" </dev/null >"$out" 2>&1 ||
-  { cat "$out"; echo "embedded-report: the firmware failed under QEMU" >&2; exit 1; }
-grep -q '^PASS$' "$out" || { cat "$out"; exit 1; }
+
+# ---- provenance: commit, compiler, flags as the build wrote them, machine
+commit=$(git -C "$root" rev-parse HEAD 2>/dev/null || echo unknown)
+tree=clean
+[ -z "$(git -C "$root" status --porcelain --untracked-files=no 2>/dev/null)" ] || tree="dirty (uncommitted changes)"
+flags_of() { sed -n 's/^CXX_FLAGS = //p' "$1/CMakeFiles/wmr_fw.dir/flags.make"; }
+cache_of() { sed -n "s/^$2:[A-Z]*=//p" "$1/CMakeCache.txt"; }
+machine="$(uname -m), $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo 2>/dev/null | head -n1), $(nproc) cores"
 
 # ---- footprint: sizes by object from the map, closures from the cross reference
-footprint=$(awk '
+footprint_of() { awk '
   function hex(s,   i, v) { v = 0; s = tolower(substr(s, 3)); for (i = 1; i <= length(s); i++) v = v * 16 + index("0123456789abcdef", substr(s, i, 1)) - 1; return v }
   function base(p) { sub(/.*\//, "", p); return p }
   /^Linker script and memory map/ { inmap = 1; next }
@@ -109,7 +137,8 @@ footprint=$(awk '
     libs = ""; for (k in in_set) if (k ~ /\(/) { m = k; sub(/.*\(lib_a-/, "", m); sub(/.*\(/, "", m); sub(/\.o\)$/, "", m); libs = libs " " m }
     printf "plant_libs %s\n", libs
     printf "both_closure %d 0\n", closure("controller.cpp.obj plant.cpp.obj")
-  }' "$map")
+  }' "$1"; }
+footprint=$(footprint_of "$map")
 fp() { echo "$footprint" | awk -v k="$1" -v c="$2" '$1 == k { print $c }'; }
 read -r text data bss < <(arm-none-eabi-size "$elf" | awk 'NR == 2 { print $1, $2, $3 }')
 stack_reserved=$(awk '/^ *0x[0-9a-f]+ +STACK_SIZE = 0x/ { print $NF; exit }' "$map")
@@ -156,12 +185,17 @@ done
 su_frame() { cat "$objdir"/*.su | grep -F "$1" | awk -F'\t' '{ print $2 }' | sort -n | tail -1; }
 
 val() { awk -v k="$1" -v f="$2" '$0 ~ "^" k " " { n = split($0, a, " "); for (i = 1; i < n; i++) if (a[i] == f) { print a[i + 1]; exit } }' "$out"; }
-cost() { awk -v w="$1" -v f="$2" '$1 == "cost" && $2 == w { for (i = 3; i < NF; i++) if ($i == f) { print $(i + 1); exit } }' "$out"; }
-stackv() { awk -v w="$1" '$1 == "stack" && $2 == w { print $4; exit }' "$out"; }
-ok() { if [ "$1" -lt "$2" ]; then echo "met"; else echo "**missed**"; fi; }
+cost() { awk -v w="$1" -v f="$2" '$1 == "cost" && $2 == w { for (i = 3; i < NF; i++) if ($i == f) { print $(i + 1); exit } }' "${3:-$out}"; }
+stackv() { awk -v w="$1" '$1 == "stack" && $2 == w { print $4; exit }' "${2:-$out}"; }
+worst() { awk '$1 == "worst" && $3 == "instructions" { print $4; exit }' "${1:-$out}"; }
+worst_input() { awk '$1 == "worst" && $3 == "instructions" { sub(/.* input /, ""); print; exit }' "${1:-$out}"; }
+worst_flags() { awk '$1 == "worst" && $3 == "instructions" { for (i = 1; i < NF; i++) if ($i == "flags") { print $(i + 1); exit } }' "${1:-$out}"; }
+ok() { if [ "$1" -le "$2" ]; then echo "met"; else awk -v v="$1" -v l="$2" 'BEGIN { printf "**missed** by %d (%.0f %%)", v - l, 100 * (v - l) / l }'; fi; }
 
 ctl_mean=$(cost controller_step mean); ctl_max=$(cost controller_step max); ctl_min=$(cost controller_step min)
 ctl_stack=$(stackv controller_step)
+ctl_worst=$(worst); ctl_worst_input=$(worst_input); ctl_worst_stack=$(stackv controller_step_worst_case)
+ctl_stack_any=$((ctl_stack > ctl_worst_stack ? ctl_stack : ctl_worst_stack))
 ctl_far=$(cost controller_step_unwrapped_heading mean); ctl_far_stack=$(stackv controller_step_unwrapped_heading)
 code_ctl=$(fp controller 2); code_plant=$(fp plant 2)
 code_both=$((code_ctl + code_plant))
@@ -172,22 +206,58 @@ budget_168=$(awk -v i="$ctl_max" 'BEGIN { printf "%.1f %%", 100 * i / 168000 }')
 gcc_v=$(arm-none-eabi-gcc -dumpversion)
 qemu_v=$(qemu-system-arm --version | head -1 | sed 's/QEMU emulator version //')
 
+# ---- the other CPUs: the same step, its worst case, stack, code
+cpu_row() {  # dir label
+  local d=$1 o=$1/qemu-output.txt fpt c p size st sw
+  fpt=$(footprint_of "$d/wmr_fw.map")
+  c=$(echo "$fpt" | awk '$1 == "controller" { print $2 }'); p=$(echo "$fpt" | awk '$1 == "plant" { print $2 }')
+  size=$(arm-none-eabi-size "$d/wmr_fw.elf" | awk 'NR == 2 { print $1 + $2 }')
+  if [ -f "$o" ]; then
+    st=$(stackv controller_step "$o"); sw=$(stackv controller_step_worst_case "$o")
+    echo "| $2 | $(cost controller_step mean "$o") | $(cost controller_step max "$o") | $(worst "$o") ($(worst_input "$o")) | $((st > sw ? st : sw)) | $(kb $((c + p))) ($c B + $p B) | $size |"
+  else
+    echo "| $2 | built only | | | | $(kb $((c + p))) ($c B + $p B) | $size |"
+  fi
+}
+refgen_lines=$(awk '/^refgen circle/ { sub(/^refgen circle /, ""); printf "* %s\n", $0 }' "$out")
+
 report=$(cat <<EOF
 <!-- embedded-report:begin (generated by scripts/embedded-report.sh; do not edit by hand) -->
-Measured on $(date -u +%Y-%m-%d) with arm-none-eabi-gcc $gcc_v (-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16
--mfloat-abi=hard -Os, newlib-nano) and QEMU $qemu_v (-M mps2-an386 -icount shift=10), core headers
-${WMR_CORE_INCLUDE_DIR:-include/ of the work tree}. The run: $(awk '/^wmr-fw:/ { sub(/^wmr-fw: /, ""); print; exit }' "$out").
+Measured on $(date -u +%Y-%m-%d) at commit \`$commit\` ($tree), core headers
+${WMR_CORE_INCLUDE_DIR:-include/ of the work tree}, on $machine.
+Compiler: arm-none-eabi-gcc $gcc_v, newlib-nano; QEMU $qemu_v (-icount shift=10).
+Build type $(cache_of "$build" CMAKE_BUILD_TYPE); CPU \`WMR_ARM_CPU=$(cache_of "$build" WMR_ARM_CPU)\`, board mps2-an386; the flags
+the firmware's objects were compiled with (read from the build, CMakeFiles/wmr_fw.dir/flags.make):
+\`$(flags_of "$build")\`.
+The run: $(awk '/^wmr-fw:/ { sub(/^wmr-fw: /, ""); print; exit }' "$out").
 Counter self-check: $(awk '/^counter:/ { sub(/^counter: /, ""); print; exit }' "$out").
 
-**Against the goals**
+**Against the goals** (Cortex-M4F)
 
 | goal | measured | |
 | --- | --- | --- |
-| ASMC controller step under 3,000 instructions | mean $ctl_mean, max $ctl_max (min $ctl_min) instructions; max = $budget_168 of a 1 ms step at 168 MHz if 1 instruction took 1 cycle | $(ok "$ctl_max" 3000) |
-| its stack under 512 B | $ctl_stack B measured (painted stack, every 10th step); static $(echo "$ctl_static" | cut -d'|' -f1) B own frames + libm | $(ok "$ctl_stack" 512) |
-| controller's and plant's code under 16 KB | $(kb "$code_both") ($(kb "$code_ctl") controller + $(kb "$code_plant") plant, their own objects: flash incl. constants); with every libm/libc/libgcc member either pulls in, $(kb "$code_both_libs") | $(ok "$code_both" 16384) |
+| ASMC controller step: mean <= 1,500 instructions | mean $ctl_mean, max $ctl_max (min $ctl_min) instructions over the 6 s run; max = $budget_168 of a 1 ms step at 168 MHz if 1 instruction took 1 cycle | $(ok "$ctl_mean" 1500) |
+| worst case (any fault path, any heading) <= 2,000 instructions | $ctl_worst instructions over $(awk '$1 == "worst" && $3 == "instructions" { print $6; exit }' "$out") adversarial probes, at: $ctl_worst_input (status $(worst_flags)); fault bits exercised by the probes: $(awk '/^worst controller_step fault flags exercised/ { print $NF; exit }' "$out") | $(ok "$ctl_worst" 2000) |
+| its stack <= 512 B | $ctl_stack B measured in the run (painted stack, every 10th step), $ctl_worst_stack B over the probes; static $(echo "$ctl_static" | cut -d'|' -f1) B own frames + libm | $(ok "$ctl_stack_any" 512) |
+| controller's and plant's code <= 12 KB | $(kb "$code_both") ($(kb "$code_ctl") controller + $(kb "$code_plant") plant, their own objects: flash incl. constants); with every libm/libc/libgcc member either pulls in, $(kb "$code_both_libs") | $(ok "$code_both" 12288) |
 | zero heap | $heap | met |
-| (robustness) the same step with an unwrapped heading of 12,566 rad (2,000 turns) | $ctl_far instructions, $ctl_far_stack B stack: the core's wmr::wrap_heading keeps sinf/cosf off newlib's long argument reduction (see "The heading") | $(ok "$ctl_far" 3000) / $(ok "$ctl_far_stack" 512) |
+| (robustness) the same step with an unwrapped heading of 12,566 rad (2,000 turns) | $ctl_far instructions, $ctl_far_stack B stack (see "The heading") | |
+
+**Other CPUs** (same sources, Release; controller_step instructions over the 6 s run, the worst case over the same probes, the deepest stack of both, code of the controller's and plant's own objects, image flash = text + data)
+
+| CPU (board) | mean | max | worst case (any fault path, any heading) | stack (B) | controller + plant code | image flash (B) |
+| --- | ---: | ---: | --- | ---: | --- | ---: |
+$(cpu_row "$build" "Cortex-M4F (mps2-an386)")
+$(cpu_row "$build-m7" "Cortex-M7 (mps2-an500)")
+$(cpu_row "$build-m3" "Cortex-M3 (mps2-an385, soft float)")
+$(cpu_row "$build-m0plus" "Cortex-M0+ (no QEMU board, soft float)")
+
+Flags: M7 \`$(flags_of "$build-m7" | awk '{ print $1, $2, $3, $4 }')\`, M3 \`$(flags_of "$build-m3" | awk '{ print $1, $2, $3 }')\`,
+M0+ \`$(flags_of "$build-m0plus" | awk '{ print $1, $2, $3 }')\`, the rest as the M4F's.
+
+**The reference for long runs** (wmr::ReferenceGenerator<float>, circle, dt 1 ms, seek to k; 64 points over one turn from each; error against a double reference from the exact k; M4F instructions of point()):
+
+$refgen_lines
 
 **Flash and RAM** (\`arm-none-eabi-size\`: text $text, data $data, bss $bss; flash = text + data = $((text + data)) B,
 RAM = data + bss = $((data + bss)) B of which $stack_reserved B is the reserved main stack)
@@ -228,6 +298,7 @@ measured, every 10th probed the stack instead)
 | --- | ---: | ---: | ---: |
 $(awk '$1 == "cost" && $2 !~ /^libm$/ { printf "| %s | %s | %s | %s |\n", $2, $5, $7, $9 }
        $1 == "cost" && $2 == "libm" { printf "| libm %s (4 typical arguments, incl. ~4 instructions of volatile load/store) | %s | | %s |\n", $3, $6, $8 }' "$out")
+| controller_step, worst case (any fault path, any heading; $(awk '$1 == "worst" && $3 == "instructions" { print $6; exit }' "$out") probes) | | | $ctl_worst |
 <!-- embedded-report:end -->
 EOF
 )
