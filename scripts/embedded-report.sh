@@ -25,6 +25,12 @@
 # then a table of the M7, M3 (same measurements) and M0+ (code size only:
 # no QEMU board).
 # --check: print the report, leave docs/EMBEDDED.md alone.
+# --verify: build and measure again and exit 1 when any figure of the measured
+#   section differs from docs/EMBEDDED.md's (QEMU's -icount counts, sizes and
+#   stack depths are deterministic for a given toolchain): every line but the
+#   provenance (date, commit, machine) must be equal. Exit 0 when they are, or
+#   when this machine's cross compiler or QEMU is another version than the
+#   document's (not comparable: said). CI runs it.
 # Environment: WMR_CORE_INCLUDE_DIR=<dir> measures a patched copy of the core
 # headers instead of include/ (to try a proposed core change).
 # Needs: cmake, gcc-arm-none-eabi, libnewlib-arm-none-eabi,
@@ -32,8 +38,13 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 check=0
+verify=0
 if [ "${1:-}" = "--check" ]; then
   check=1
+  shift
+elif [ "${1:-}" = "--verify" ]; then
+  check=1
+  verify=1
   shift
 fi
 build=${1:-$root/build-emb-report}
@@ -302,6 +313,28 @@ $(awk '$1 == "cost" && $2 !~ /^libm$/ { printf "| %s | %s | %s | %s |\n", $2, $5
 <!-- embedded-report:end -->
 EOF
 )
+
+if [ "$verify" -eq 1 ]; then
+  section() {  # the measured section without its provenance lines (the first two)
+    awk '/<!-- embedded-report:begin/ { on = 1; n = 0; next } /<!-- embedded-report:end/ { on = 0 }
+         on { if (++n > 2) print }'
+  }
+  stated=$(section <"$doc")
+  now=$(printf '%s\n<!-- embedded-report:end -->\n' "$report" | section)
+  tools_line() { grep -m1 '^Compiler: ' || true; }
+  if [ "$(printf '%s\n' "$stated" | tools_line)" != "$(printf '%s\n' "$now" | tools_line)" ]; then
+    echo "embedded-report --verify: not comparable here: $(printf '%s\n' "$now" | tools_line) vs the document's $(printf '%s\n' "$stated" | tools_line); nothing checked"
+    exit 0
+  fi
+  if [ "$stated" = "$now" ]; then
+    echo "embedded-report --verify: every figure of $doc's measured section is this tree's ($(printf '%s\n' "$now" | wc -l) lines)"
+    exit 0
+  fi
+  echo "embedded-report --verify: $doc's measured section is not this tree's (< stated, > measured now):"
+  diff <(printf '%s\n' "$stated") <(printf '%s\n' "$now") || true
+  echo "embedded-report --verify: regenerate it with scripts/embedded-report.sh"
+  exit 1
+fi
 
 echo "$report"
 if [ "$check" -eq 0 ]; then
