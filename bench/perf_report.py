@@ -184,6 +184,27 @@ def load_bench(path):
     return out
 
 
+def bench_context(path):
+    """The "context" object of a Google Benchmark JSON file ({} when missing)."""
+    try:
+        with open(path) as f:
+            return json.load(f).get("context", {})
+    except (OSError, ValueError, AttributeError):
+        return {}
+
+
+def csv_size(res, name="circle"):
+    """(data rows, bytes) of a CSV of bits.txt, or None."""
+    for line in read(os.path.join(res, "bits.txt")).strip().split("\n"):
+        p = line.split("|")
+        if len(p) >= 6 and p[0] == name:
+            try:
+                return int(p[4]) - 1, int(p[5])
+            except ValueError:
+                return None
+    return None
+
+
 def unit_ns(b):
     scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
     return scale
@@ -290,8 +311,9 @@ def main():
         w(f"- compiler: {build.get('compiler', '?')}")
         w(f"- build (read from the build tree): CMAKE_BUILD_TYPE `{build.get('build_type', '?')}`; "
           f"wmr_probe's compile flags `{build.get('probe_flags', '?')}`; wmr_bench's `{build.get('bench_flags', '?')}`")
-    w("- Google Benchmark and Boost.Odeint from Debian (Google Benchmark's \"library was built as DEBUG\" banner")
-    w("  concerns the library's own code, not the timed code).")
+    w("- Google Benchmark and Boost.Odeint: the Debian packages (scripts/install-deps.sh).")
+    if bench_context(os.path.join(res, "bench.cur.json")).get("library_build_type") == "debug":
+        w("  Google Benchmark reports its own library as built as DEBUG; the timed code is built as listed above.")
     w("")
 
     # ---- goals
@@ -304,7 +326,10 @@ def main():
     def ratio(x, y):
         return f"{x / y:.2f}x" if x and y else "-"
 
-    w(f"| `wmr_sim --traj circle` (40,000 steps + 40,001 CSV rows, 18 MB), its reported wall time, median "
+    size = csv_size(res)
+    mb = f"{size[1] / 1e6:.0f} MB" if size else "? MB"
+    rows_txt = f"{size[0]:,} CSV rows and a header, {mb}" if size else "CSV rows"
+    w(f"| `wmr_sim --traj circle` (40,000 steps, {rows_txt}), its reported wall time, median "
       f"(min) | {fmt_ns(c_base * 1e6) if c_base else '-'} ({fmt_ns(wall('base', 'circle', min) * 1e6) if c_base else '-'}) "
       f"| {fmt_ns(c_now * 1e6) if c_now else '-'} ({fmt_ns(wall('cur', 'circle', min) * 1e6) if c_now else '-'}) "
       f"| {ratio(c_now, c_base)} | |")
@@ -325,7 +350,7 @@ def main():
          "step", "350 ns"),
         ("BM_ClosedLoop_Asmc1_Float/40000", "the same in float, CPU, 40 s run", "step", "<= double"),
         ("BM_Rk4_Ours/1000", "RK4 step on the slipping plant, CPU", "step", ""),
-        ("BM_Format_Ours_Double", "one CSV number, format_double (std::to_chars in the baseline), CPU", "value", ""),
+        ("BM_Format_Ours_Double", "one CSV number, format_double, CPU", "value", ""),
         ("BM_CsvRow", "one 25-field CSV row through CsvWriter, CPU", "row", ""),
     ]:
         now_v, base_v = item_ns(cur.get(name), counter), item_ns(base.get(name), counter)
@@ -333,9 +358,10 @@ def main():
     cs = cg["cur"].get("asmc1")
     bs = cg["base"].get("asmc1")
     if cs:
-        w(f"| instructions per closed-loop step (ASMC N_v = 1, callgrind, whole 40 s run) | {bs['total']:.0f} | "
+        span = f"steps {a.n1:,}-{a.n2:,} of the 40 s run"
+        w(f"| instructions per closed-loop step (ASMC N_v = 1, callgrind, {span}) | {bs['total']:.0f} | "
           f"{cs['total']:.0f} | {ratio(cs['total'], bs['total']) if bs else '-'} | 3,000 |" if bs else
-          f"| instructions per closed-loop step (callgrind, whole 40 s run) | - | {cs['total']:.0f} | - | 3,000 |")
+          f"| instructions per closed-loop step (callgrind, {span}) | - | {cs['total']:.0f} | - | 3,000 |")
     csv_c, csv_b = cg["cur"].get("csv-circle"), cg["base"].get("csv-circle")
     if csv_c:
         w(f"| instructions per step of the CSV run (step + one row, all threads) | "
@@ -355,10 +381,10 @@ def main():
           f"| {ratio(ro['total'], rp['total'])} | <= 1 |")
     w("")
     if hyper:
-        w("Whole process (`hyperfine -N`, includes process start, loading the URDF and committing the 18 MB")
-        w("file: the rename over the previous output, whose blocks the file system frees, and with `--fsync`")
-        w("(opt-in; always done before it existed, so also by an older baseline) the `fsync` before it; the")
-        w("reported wall time leaves these out). On tmpfs (`/dev/shm`) `fsync` and freeing cost ~nothing:")
+        w(f"Whole process (`hyperfine -N`, includes process start, loading the URDF and committing the {mb}")
+        w("file: the rename over the previous output, and with `--fsync` the `fsync` before it; wmr_sim's")
+        w("reported wall time stops before the commit (apps/wmr_sim.cpp). `--fsync` is opt-in since 9132d3a;")
+        w("a baseline older than that always calls `fsync`. The last row writes to tmpfs (`/dev/shm`):")
         w("")
         w("| command | mean | sd | min |")
         w("|---|---|---|---|")
@@ -372,28 +398,34 @@ def main():
     # ---- correctness
     w("## Results")
     w("")
-    w("Every optimisation but one keeps the CSV bit-identical. The exception is deliberate (see \"What")
-    w("changed\", part 2): RK4's last stage at (k+1) dt and the mid-point slips and tau_d by the addition")
-    w("theorems move every value by round-off. SHA-256 of the CSVs (`--robot data/wmr.urdf`) and the largest")
+    bits = [line.split("|") for line in read(os.path.join(res, "bits.txt")).strip().split("\n")]
+    bits = [p for p in bits if len(p) >= 6]
+    compared = [p for p in bits if p[3]]
+    if compared:
+        n_same = sum(p[2] == p[3] for p in compared)
+        n_zero = sum(p[2] != p[3] and len(p) > 6 and p[6].split(" ")[0] == "0" for p in compared)
+        w(f"Of {len(compared)} CSVs, {n_same} are byte-identical to the baseline's"
+          + (f"; {n_zero} differ in bytes but not in any value of the baseline's columns (columns were appended)"
+             if n_zero else "") + ".")
+    w("SHA-256 of the CSVs (`--robot data/wmr.urdf`) and the largest")
     w("difference of any CSV value from the baseline's (relative to the largest |value| of its column):")
     w("")
     w("| case | arguments | rows | bytes | sha256 (now) | = baseline | max difference (relative) |")
     w("|---|---|---|---|---|---|---|")
-    for line in read(os.path.join(res, "bits.txt")).strip().split("\n"):
-        p = line.split("|")
-        if len(p) < 6:
-            continue
+    for p in bits:
         same = "-" if not p[3] else ("yes" if p[2] == p[3] else "no")
         diff = p[6] if len(p) > 6 and p[6] else "-"
         w(f"| {p[0]} | `{p[1]}` | {int(p[4]) - 1} + header | {p[5]} | `{p[2][:16]}...` | {same} | {diff} |")
     w("")
     vf = read(os.path.join(res, "verify_format.txt")).strip().split("\n")
-    w(f"- Number formatting: `wmr_verify_format`: {vf[-1] if vf else '?'} (format_double / format_float against")
+    w(f"- Number formatting: {vf[-1] if vf and vf[-1] else '`wmr_verify_format`: not run'} (format_double / format_float against")
     w("  std::to_chars byte for byte: random bit patterns, magnitudes 1e-30..1e17, the CSV range, integers,")
     w("  dyadic fractions, powers of 2 and 10 and their neighbours, subnormals, extremes, the buffer-size")
-    w("  contract). `wmr_verify_format --float-exhaustive` checks all 2^32 floats (about 9 minutes here; it found 0 mismatches when this change was made).")
+    w("  contract; bench/verify_format.cpp, also ctest \"bench: format_double/format_float equal std::to_chars\").")
+    w("  `wmr_verify_format --float-exhaustive` checks all 2^32 floats; this script does not run it (at ea22d9e")
+    w("  it took about 9 minutes and found 0 mismatches).")
     pc = read(os.path.join(res, "peer_check.txt")).strip()
-    w(f"- Integrator peer: {pc}")
+    w(f"- Integrator peer (ctest \"bench: ours and odeint RK4 agree\"): {pc if pc else 'not run'}")
     w("")
 
     # ---- benchmarks table
@@ -427,16 +459,18 @@ def main():
                             ("plant without slip and tau_d", "BM_Rk4_Ours_NoSlip/1000", "BM_Rk4_Odeint_NoSlip/1000"),
                             ("cheap linear system (stepper overhead)", "BM_Rk4_Ours_Linear/1000",
                              "BM_Rk4_Odeint_Linear/1000")]) + ".")
-    w("Both steppers reach the plant through the same out-of-line wrapper: handed the plant itself, GCC")
-    w("inlines all four evaluations into our `do_step` inside the benchmark loop and spills (about 6 % slower")
-    w("there), while odeint's layers keep it out of line; in `ClosedLoop` the plant is not inlined either.")
-    w("The state after 40,000 steps agrees to round-off (see above): only the final weighted sum is")
-    w("associated differently (odeint: x + dt/6 k1 + dt/3 k2 + dt/3 k3 + dt/6 k4).")
-    w("In time the slipping plant comes out even although odeint's loop executes a quarter more")
-    w("instructions (callgrind, above): what it does again is the slips at (k+1) dt where t_k + dt missed")
-    w("the cache, work that does not depend on the state, so the out-of-order core runs it beside the")
-    w("state's chain of dependent RHS evaluations, which sets the time. The noise floor of these rows:")
-    w("in the baseline column `BM_Rk4_Ours` and `BM_Rk4_Ours_OdeintCalls` are the same code.")
+    w("Both steppers reach the plant through the same out-of-line wrapper (`PlantSystem`, bench/bench_common.hpp):")
+    w("handed the plant itself, GCC inlined all four evaluations into our `do_step` inside the benchmark loop")
+    w("and spilled (about 6 % slower there, measured at ea22d9e), while odeint's layers kept it out of line.")
+    w("The state after 40,000 steps agrees to round-off (the peer check above): our final weighted sum is")
+    w("x + dt/6 (k1 + 2 (k2 + k3) + k4) (include/wmr/rk4.hpp), odeint's x + dt/6 k1 + dt/3 k2 + dt/3 k3 + dt/6 k4.")
+    rt = ratio(item_ns(cur.get("BM_Rk4_Ours/1000"), "step"), item_ns(cur.get("BM_Rk4_Odeint/1000"), "step"))
+    if ro and rp:
+        more = rp["total"] / ro["total"]
+        w(f"Odeint's loop executes {more:.2f}x our instructions per step on the slipping plant (callgrind, above);")
+        w(f"in time ours / odeint is {rt}. Odeint's last stage is at t_k + dt, not at (k+1) dt: where the two")
+        w("differ in the last bit, the next step's first stage misses the plant's cache and evaluates the slips")
+        w("directly.")
     w("")
 
     # ---- scaling
@@ -482,7 +516,8 @@ def main():
     w("## Instructions per step (callgrind)")
     w("")
     w(f"`wmr_probe CASE N` runs N steps; instructions per step = (I({a.n2}) - I({a.n1})) / {a.n2 - a.n1}, so")
-    w("start-up cancels. libm = instructions spent inside libm (sin, cos, sincos, tanh, exp).")
+    w(f"start-up cancels; the figures are over steps {a.n1:,}-{a.n2:,}. libm = instructions spent in libm.so (the")
+    w("functions are named below).")
     w("")
     w("| case | baseline | now | now: libm | now: rest |" if has_base else "| case | now | libm | rest |")
     w("|---|---|---|---|---|" if has_base else "|---|---|---|---|")
@@ -502,7 +537,7 @@ def main():
           (("; baseline: " + ", ".join(f"{k} {v:.2f}" for k, v in sorted(bs["libm_calls"].items(), key=lambda kv: -kv[1])
                                        if v >= 0.01)) if bs else "") + ".")
         w("")
-        w("Where the ASMC step's instructions go now (self cost per step, functions above 20):")
+        w("Where the ASMC step's instructions go now (self cost per step, the 12 largest functions above 20):")
         w("")
         w("| instructions | function |")
         w("|---|---|")
@@ -517,29 +552,40 @@ def main():
     lf = cur.get("BM_LibmFloor_Asmc1/40000")
     step_now = item_ns(cur.get("BM_ClosedLoop_Asmc1/40000"), "step")
     lf_ns = item_ns(lf, "step")
-    w("Every libm call on a distinct argument costs ~100 instructions here; the design fixes how many a step")
-    w("needs. Per ASMC step now:")
+    ch = {}  # stage-shift chains: scalar -> (fraction chained, longest run, direct evaluations, steps)
+    for line in read(os.path.join(res, "chains.txt")).split("\n"):
+        p = line.split()
+        if len(p) == 5:
+            ch[p[0]] = (float(p[1]), int(p[2]), int(p[3]), int(p[4]))
+    if cs and sum(cs["libm_calls"].values()) > 0:
+        w(f"A libm call costs {cs['libm'] / sum(cs['libm_calls'].values()):.0f} instructions on average here "
+          "(libm instructions over libm calls per ASMC step, above); the design fixes how many a step")
+        w("makes. Per ASMC step now:")
+    else:
+        w("The design fixes how many libm calls a step makes. Per ASMC step now:")
     w("")
     w("- sin and cos of 4 distinct headings (state x_k and RK4 stages 2-4): the measurement carries x_k's")
     w("  (Measurement::heading_cs), so the controller, the truth and RK4's first stage share one sincos;")
     w("- sin and cos of the reference (circle: 0.25 t);")
-    w("- 6 sin/cos pairs and 2 tanh for the slips at one new time per step, t_{k+1}: t_k was evaluated as the")
-    w("  last stage of the step before (RK4's last stage is at (k+1) dt, the next step's t_k, bit for bit),")
-    w("  and the mid-point t_k + dt/2 comes from t_k by the addition theorems with no libm call;")
+    direct = (f"{ch['double'][2] / ch['double'][3]:.2f} direct evaluations per step (`wmr_probe shift-chains`, "
+              "below)") if "double" in ch else "at most one direct evaluation per step"
+    w(f"- 6 sin/cos pairs and 2 tanh per direct evaluation of the slips, {direct}: RK4's last stage is at")
+    w("  (k+1) dt, the next step's t_k, bit for bit, and the mid-point t_k + dt/2 comes from t_k by the addition")
+    w("  theorems with no libm call, as does t_(k+1) when it is the mid-point plus dt/2 exactly;")
     w("- tau_d's sin(0.5 t) and cos(0.4 t) are the slip's own sin/cos of the same bits, so they cost nothing;")
     w("- 8 exp (2 networks x 4 wavelets).")
     w("")
-    w("Before the deliberate change the slips needed 2.33 direct evaluations per step (t_k, t_k + dt/2,")
-    w("t_k + dt, and (k+1) dt when it differs from t_k + dt in the last bit): 8 sin/cos pairs and 2.65 tanh more.")
-    w("Below this count only a different libm would go: our own sin/cos/exp kernels (fewer instructions than")
-    w("glibc's, same results on every platform), not done (see \"Not done\").")
+    w("Before the deliberate change of 166e25f the slips needed 2.33 direct evaluations per step (t_k, t_k + dt/2,")
+    w("t_k + dt, and (k+1) dt when it differs from t_k + dt in the last bit). Own sin/cos/exp kernels: see")
+    w("\"Not done\".")
     w("")
     if lf_ns and step_now:
-        w(f"`BM_LibmFloor_Asmc1` makes these calls on arguments of the same kind: **{fmt_ns(lf_ns)} per step**, "
+        w(f"`BM_LibmFloor_Asmc1` makes the calls of this list with one direct slip evaluation every step "
+          f"(bench/bench_wmr.cpp): **{fmt_ns(lf_ns)} per step**, "
           f"against {fmt_ns(step_now)} for the whole closed-loop step ({100 * lf_ns / step_now:.0f} %). "
           f"The rest, {fmt_ns(step_now - lf_ns)}, is the arithmetic of the plant (4 RHS evaluations), the two")
-        w("networks (forward pass, Jacobian, weight update, projections), the tracking output (twice: controller and")
-        w("true f) and the bookkeeping; in instructions it is the \"rest\" column above.")
+        w("networks (forward pass, Jacobian, weight update, projections), the tracking output (twice: the")
+        w("controller's and the truth's) and the bookkeeping; in instructions it is the \"rest\" column above.")
     if cs:
         w(f"In instructions: libm is {cs['libm']:.0f} of {cs['total']:.0f} per step ({100 * cs['libm'] / cs['total']:.0f} %).")
     w("")
@@ -547,10 +593,10 @@ def main():
     if c_row and step_now:
         w(f"A CSV run does one step and one row per millisecond of simulated time: {fmt_ns(step_now)} + "
           f"{fmt_ns(c_row)} = {fmt_ns(step_now + c_row)} of CPU per step, {40000 * (step_now + c_row) / 1e6:.0f} ms of "
-          "CPU for the 40 s circle run. On one core that is the floor of this design; with a second CPU,")
-        w("run_scenario splits the rows between the loop and a helper thread (see \"What changed\"), so the")
-        w(f"wall time approaches (step + row) / 2 x 40,000 = {20000 * (step_now + c_row) / 1e6:.0f} ms plus the "
-          "write(2) calls of 18 MB.")
+          "CPU for the 40 s circle run. With a second CPU,")
+        w("run_scenario splits the rows between the loop and a helper thread (see \"What changed\"); split evenly,")
+        w(f"the wall time would be (step + row) / 2 x 40,000 = {20000 * (step_now + c_row) / 1e6:.0f} ms plus the "
+          f"write(2) calls of {mb} (the measured wall times are in the first table).")
         w("")
     # ---- MuJoCo beside the analytic plant
     w("## MuJoCo plant: time per control period")
@@ -566,12 +612,13 @@ def main():
         w("Skipped: this build has no MuJoCo plant (`--plant mujoco`; install libmujoco-dev libqhull-dev).")
     w("")
     # ---- stage-shift chains (the claim about drift, measured)
-    ch = {}
-    for line in read(os.path.join(res, "chains.txt")).split("\n"):
-        p = line.split()
-        if len(p) == 5:
-            ch[p[0]] = (float(p[1]), int(p[2]), int(p[3]), int(p[4]))
     text = STATIC_TEXT
+    miss = sum((k * 0.001) + 0.001 != (k + 1) * 0.001 for k in range(40000))  # same IEEE double arithmetic
+    text = text.replace("KDT_MISS", f"for {miss:,} of the 40,000 steps of a 40 s run at dt = 1 ms")
+    text = text.replace("LIBM_NOW", f"{cs['libm']:.0f}" if cs else "(not measured in this run)")
+    fo, fs = item_ns(cur.get("BM_Format_Ours_Float"), "value"), item_ns(cur.get("BM_Format_StdToChars_Float"), "value")
+    text = text.replace("FLOAT_FMT", f"`format_float` takes {ratio(fo, fs)} the time of `std::to_chars(float)` in this run"
+                        if fo and fs else "`format_float` against `std::to_chars(float)`: not measured in this run")
     if ch:
         parts = [f"{k}: {100 * v[0]:.0f} % of the steps of a 40 s run reach t_(k+1) by a second shift, "
                  f"in runs of up to {v[1]} steps ({v[2]:,} direct evaluations in {v[3]:,} steps)" for k, v in ch.items()]
@@ -596,92 +643,88 @@ DRIFT_SENTENCE = """and there is no recurrence: every step starts from a direct 
 STATIC_TEXT = r"""
 ## What changed
 
-### Part 1: bit-identical
+### Part 1: bit-identical (commit `ea22d9e`)
 
-Measured first with callgrind (`valgrind --tool=callgrind` on `wmr_sim --traj circle --duration 10`):
+Measured for ea22d9e, on the tree before it, with callgrind (`valgrind --tool=callgrind` on `wmr_sim --traj circle --duration 10`):
 57 % of the baseline's instructions were `std::to_chars(double)` (about 560 per number, 24 numbers
 a row), 12 % `sincos`, the rest the plant, the two networks and the tracking output.
 
 | file | change |
 |---|---|
 | `src/wmr/io/number_format.cpp` | `format_double` / `format_float` take a fast path (the Schubfach method: one 64x128-bit product, the interval ends by exact addition, round-to-odd comparisons; digits 16 at a time in SSE2 lanes; the result laid out in registers and stored without reloads) for finite normal values below 2^53 (float 2^24) that are not non-integral powers of two; everything else, and any case the fast path cannot decide exactly (an endpoint within 2^-69 of an integer that is not one), goes to `std::to_chars`. The output is byte-for-byte `std::to_chars`' (shortest round trip, shorter of fixed and scientific, ties to fixed), checked by `wmr_verify_format`. `CsvWriter::field` formats straight into its buffer (`format_double_in_field`: it reserves `kMaxNumberChars` per field). Build with `-DWMR_CSV_STD_TO_CHARS_ONLY` to use `std::to_chars` alone. |
-| `src/wmr/tools/scenario.cpp` | the CSV row values are handed in chunks of 512 rows to a helper thread that formats them into the writer while the loop runs (4 chunks in rotation, one mutex lock per chunk), when the run writes at least 1,024 rows, the process may run on at least 2 CPUs (its affinity mask) and no other `run_scenario` runs in the process (a batch already fills the cores); otherwise, and if no thread can be started, the rows are formatted in the loop as before. With the second CPU busy with other work the two threads share one CPU and the run is about 7 % slower than formatting in the loop; with it free, the run takes about half the time. A row costs more than a step, so the helper alone would be the bottleneck (max(step, row) x 40,000): when it already has a filled chunk waiting, the loop formats the chunk it just filled itself, into memory (a `CsvWriter` over a string), and the helper writes those bytes in their turn; the work splits about evenly and the run approaches (step + row) / 2 x 40,000. The writer is only touched by one thread at a time and every row is written, in order, before `run_scenario` returns: the bytes are the same (ctest: the CSV of runs with 2 CPUs against the same runs pinned to one). The stop hook (SIGINT, `--realtime` pacing) is still polled before every step by the loop itself. |
+| `src/wmr/tools/scenario.cpp` | the CSV row values are handed in chunks of 512 rows to a helper thread that formats them into the writer while the loop runs (4 chunks in rotation, one mutex lock per chunk), when the run writes at least 1,024 rows, the process may run on at least 2 CPUs (its affinity mask) and no other `run_scenario` runs in the process (a batch already fills the cores); otherwise, and if no thread can be started, the rows are formatted in the loop as before. Measured at ea22d9e: with the second CPU busy with other work the two threads share one CPU and the run was about 7 % slower than formatting in the loop; with it free, the run took about half the time. A row costs more than a step, so the helper alone would be the bottleneck (max(step, row) x 40,000): when it already has a filled chunk waiting, the loop formats the chunk it just filled itself, into memory (a `CsvWriter` over a string), and the helper writes those bytes in their turn (`src/wmr/tools/row_pipeline.hpp`). The writer is only touched by one thread at a time and every row is written, in order, before `run_scenario` returns: the bytes are the same (ctest "wmr_sim: the CSV with a helper thread is the CSV formatted in the loop", tests/cli/threaded_csv.sh: runs with 2 CPUs against the same runs pinned to one). The stop hook (SIGINT, `--realtime` pacing) is still polled before every step by the loop itself. |
 | `src/wmr/io/csv_writer.hpp` | `CsvWriter(std::string&)`: the same rows into memory; `rows_formatted_elsewhere()` hands such bytes to the file writer in order. |
-| `include/wmr/plant.hpp` | `SlippingWmr::heading(theta)`: (cos, sin) of the last heading, cached by its bit pattern; used by the measurement, RK4's first stage (same state), `ClosedLoop`'s p_P and true f. `exogenous(t)` lets tau_d reuse the slip profile's sin/cos of arguments with the same bits. |
+| `include/wmr/plant.hpp` | `SlippingWmr::heading(theta)`: (cos, sin) of the last heading, cached by its bit pattern; used by the measurement, RK4's first stage (same state) and the truth's p_P, e and f (`truth.hpp`). `exogenous(t)` lets tau_d reuse the slip profile's sin/cos of arguments with the same bits. |
 | `include/wmr/types.hpp` | `SinCosMemo<Scalar, N>`: sin/cos pairs of one instant, found again by the argument's bit pattern. |
 | `include/wmr/slip.hpp` | `SlipProfile::operator()(t, memo)`: the same evaluation, also recording its 6 sin/cos pairs. |
 | `include/wmr/disturbance.hpp` | `Disturbance::operator()(t, memo)`: takes sin/cos of an argument found in the memo from there. |
 | `include/wmr/tracking.hpp` | `compute_tracking(cfg, m, ref, ts, status, c, s)` overload taking cos/sin of the heading; the old signature forwards to it. |
-| `include/wmr/closed_loop.hpp` | p_P and `true_f` use `plant().heading(theta)` instead of recomputing cos/sin of the same heading. |
+| `include/wmr/closed_loop.hpp` (now `truth.hpp`) | p_P and the true f use the plant's cached heading instead of recomputing cos/sin of the same heading. |
 
 Why the shared sin/cos are the same bits: a cached value is only reused for an argument with the same
 bit pattern (so -0 and +0, or NaNs, never mix), and libm is a pure function. GCC turns a sin/cos pair
-of one argument into one `sincos` call; glibc's `sincos` gives exactly `sin` and `cos` (checked here
+of one argument into one `sincos` call; glibc's `sincos` gave exactly `sin` and `cos` when checked at ea22d9e
 for 520 million double arguments, including every slip and tau_d argument of 20,000 s of simulation,
-and for every float), which the baseline already relied on. No change reorders a floating-point
-operation, and `asmc.hpp` / `srwnn.hpp` are untouched.
+and for every float (no test repeats this check).
 
-The public API only grew: `SlippingWmr::heading`, the memo overloads of the slip profile and the
+At ea22d9e the public API only grew: `SlippingWmr::heading`, the memo overloads of the slip profile and the
 disturbance, the `compute_tracking` overload and `SinCosMemo`; every existing call compiles as before.
 
 ### Part 2: a deliberate numerical change (commit `166e25f`)
 
-The profile after part 1 showed the slip profile's libm calls as the largest item left: 14 of the
-20 sincos and all tanh of a step, for 2.33 direct evaluations per step. Two changes remove 1.33 of them:
+The profile after part 1 (measured at 166e25f's parent, recorded in 9df0709) showed the slip profile's libm
+calls as the largest item left: 14 of the 20 sincos and all tanh of a step, for 2.33 direct evaluations
+per step. Two changes remove most of them (the count now: "The floor"):
 
 | file | change |
 |---|---|
-| `include/wmr/rk4.hpp` | `do_step(sys, x, t, dt, t_next)`: the last stage at `t_next`; `do_step(sys, x, t, dt)` is `t_next = t + dt`, bit for bit as before. `ClosedLoop` passes (k+1) dt from its integer step count, which is the next step's t_k exactly (k dt + dt is not, a third of the time), so the next step's first stage and measurement hit the plant's cache. |
+| `include/wmr/rk4.hpp` | `do_step(sys, x, t, dt, t_next)`: the last stage at `t_next`; `do_step(sys, x, t, dt)` is `t_next = t + dt`, bit for bit as before. `SlippingSimulator` passes (k+1) dt from its integer step count, which is the next step's t_k exactly (k dt + dt is not, KDT_MISS), so the next step's first stage and measurement hit the plant's cache. |
 | `include/wmr/slip.hpp`, `disturbance.hpp` | the evaluation split into `phase(t)` (the sin, cos and tanh), `sample(phase)` (arithmetic), and `shift(h)` / `advance(phase, t, shift)`: the phases at t + h from those at t by sin(a+b) = sin a cos b + cos a sin b, cos(a+b) = cos a cos b - sin a sin b, tanh(a+b) = (tanh a + tanh b)/(1 + tanh a tanh b), with no libm call. A repeating window that wraps within the shift is evaluated directly. `operator()(t)` is `sample(phase(t))`, bit for bit as before. |
-| `include/wmr/plant.hpp` | `set_stage_shift(h)`: a time equal to the cached one plus h is reached by `advance()`; `ClosedLoop` sets h = dt/2 (RK4's mid-point), the firmware example too. Off by default: a plant stepped by hand behaves as before. |
+| `include/wmr/plant.hpp` | `set_stage_shift(h)`: a time equal to the cached one plus h is reached by `advance()`; `SlippingSimulator` sets h = dt/2 (RK4's mid-point), so the firmware example (`examples/01_controller_step`, a `SlippingSimulator`) does too. Off by default: a plant stepped by hand behaves as before. |
 
 What it changes: each mid-point value is within a few ulp of direct evaluation (the arguments w(t + h)
-and wt + wh round differently; tests bound it: slip rates 5e-13, accelerations 5e-12 over 1 h of time),
-and there is no recurrence: every step starts from a direct evaluation, so nothing drifts. Over the
-40 s runs the CSVs move by round-off (table "Results"); every metric of docs/RESULTS.md keeps its printed
-digits. The golden hashes changed once, at this commit.
+and wt + wh round differently; tests/test_slip.cpp, "phases advanced by the addition theorems agree with direct evaluation", bounds it: slip rates 5e-13, accelerations 5e-12 over 1 h of time),
+and there is no recurrence: every step starts from a direct evaluation, so nothing drifts. At 166e25f the
+40 s CSVs moved by at most 2e-13 and every metric of docs/RESULTS.md kept its printed digits.
 
 ### Part 3: issue 14 (second round)
 
-Bit-identical (the golden circle CSV and the float CSV byte for byte unchanged):
+Bit-identical (the golden circle CSV: ctest "wmr_sim: the paper's Example 2 (golden circle CSV, sha256) and --write-config / --config round trip"):
 
 | file | change |
 |---|---|
-| `include/wmr/tracking.hpp`, `simulator.hpp` | `Measurement` carries (cos, sin) of its heading (`heading_cs`, `heading_of`, `has_heading`), filled by `SlippingSimulator::measure()` from the plant's cache; `compute_tracking` uses them only while `pose[2]` has exactly the bits of `heading_of` (a filter that moves the heading makes it compute its own): the controller's sincos goes. |
+| `include/wmr/tracking.hpp`, `simulator.hpp` | `Measurement` carries (cos, sin) of its heading (`heading_cs`, `heading_of`, `has_heading`), filled by `SlippingSimulator::measure()` from the plant's cache; `compute_tracking` uses them only while `wrap_heading(pose[2])` has exactly the bits of `heading_of` (a filter that moves the heading makes it compute its own): the controller's sincos goes. |
 | `include/wmr/plant.hpp`, `disturbance.hpp`, `slip.hpp` | tau_d's sin/cos are taken from the slip phase of the same frequency, matched once at construction, instead of a `SinCosMemo` fill and search at every direct evaluation; `SlipProfile::sample` skips the scale products when the scale is 1. |
 | `include/wmr/closed_loop.hpp`, `truth.hpp` | on a logged step the true f is completed after `advance()` from RK4's first stage (`SlippingSimulator::first_stage_wheel_acceleration()`, the same function of the same values as `true_wheel_acceleration`) instead of evaluating eq. (13) again. |
 | `src/wmr/io/atomic_output.cpp` | `fsync` before the rename only with `--fsync` (opt-in); the write-then-rename stays. |
 
-Tried and not kept: skipping `exp` where it underflows to exactly 0 (argument below -746 in double,
+Tried and not kept (measured at eb1073f): skipping `exp` where it underflows to exactly 0 (argument below -746 in double,
 -104 in float): on the circle only 1.5 % (double) and 2.5 % (float) of the wavelet exps underflow,
 and the comparison cost more than it saved (+11 instructions per double step, +8 per float step).
 
 A deliberate numerical change, float only (`srwnn.hpp`, `flush_tiny`): values of magnitude below 2^-96
 (wavelet exps, their products, the Jacobian's products, the weights after each update) are set to 0,
-in the core rather than by the CPU's flush-to-zero mode, so host and firmware agree. Before it, 2.8 %
+in the core rather than by the CPU's flush-to-zero mode (tests/test_float.cpp, "float: no subnormal weight or wavelet on the hot path (the core's flush, whatever the FTZ mode)"). Measured at f50161a: before it, 2.8 %
 of the float weights and 3.1 % of the wavelet values of the circle run were subnormal. On
-`wmr_sim --traj circle --scalar float` the CSV is byte-identical to the one before (max |difference|
-of e and tau: 0); the 40 s float closed loop took 0.82x the CPU time in a same-session Google Benchmark
+`wmr_sim --traj circle --scalar float` the CSV was byte-identical to the one before (max |difference|
+of e and tau: 0); measured at eb1073f, the 40 s float closed loop took 0.82x the CPU time in a same-session Google Benchmark
 comparison (instructions grow by about 240 per step: callgrind counts instructions, not the
 micro-code assists that subnormal operands cost). Double is untouched.
 
 ## Not done
 
-- Reuse the controller's tracking state for the truth's e and s (about 300 instructions a step):
+- Reuse the controller's tracking state for the truth's e and s (about 300 instructions a step, measured at eb1073f):
   only valid when the controller saw the exact measurement and computed its tracking state at this
   step with the truth's geometry; the loop would have to read the controller's state, which the
   controller interface (controller_concept.hpp) keeps out of the loop so far.
-- Own sin/cos/exp kernels instead of glibc's (Cody-Waite reduction and minimax polynomials: about a
-  third of glibc's instructions, and the same bits on every platform, newlib included): the only way
-  toward the 3,000-instruction goal, since glibc's calls alone are about 1,800 instructions of a step
-  now; a numerical change of its own, with an accuracy proof per function, left for a later issue.
-- The formatter still spends about 310 instructions a number (std::to_chars: 560); most of it is
-  spread over many small steps (no single hot spot is left). A faster float path: `format_float` is
-  only about as fast as `std::to_chars(float)`.
-- The heading cache costs about 60 instructions per step where nothing hits it (an open-loop plant
+- Own sin/cos/exp kernels instead of glibc's (Cody-Waite reduction and minimax polynomials, the same bits on every platform, newlib included):
+  glibc's calls are LIBM_NOW instructions of a step now; a numerical change of its own, with an accuracy proof per function, left for a later issue.
+- The formatter spent about 310 instructions a number at ea22d9e (std::to_chars: 560), spread over many
+  small steps. A faster float path: FLOAT_FMT.
+- The heading cache cost about 60 instructions per step (measured at ea22d9e) where nothing hits it (an open-loop plant
   without slip); in the closed loop it saves a sincos and more.
 - Start the disk write-out during the run (`sync_file_range`) so the final `fsync` waits for less:
-  tried, the `fsync` fell from 32 to 20 ms but the run itself slowed by 10-20 ms on this 2-CPU
+  tried at 9df0709, the `fsync` fell from 32 to 20 ms but the run itself slowed by 10-20 ms on this 2-CPU
   machine (the kernel's write-out competes for the CPUs), so the whole process was no faster.
 - Other numerical changes: the RK4 sum as Boost.Odeint associates it, FMA contraction
   (`-ffp-contract=fast`) and `-march=native` (machine-dependent results), or a CSV form other than the
@@ -692,7 +735,7 @@ micro-code assists that subnormal operands cost). Double is untouched.
 Issue #9 asked whether `src/wmr/io/number_format.cpp`'s hand-written shortest-digit formatter
 (~500 lines, plus `wmr_verify_format` and its tests) is worth keeping over plain
 `std::to_chars`, which writes the same bytes: keep it only if a whole process is more than
-10 % faster with it. Measured by hand (this script does not rerun it), 2026-12-16:
+10 % faster with it. Measured by hand for 04020c0 (this script does not rerun it), 2026-12-16:
 
 - command: `wmr_sim --robot data/wmr.urdf --traj circle -o FILE`, FILE on disk (ext4 on
   `/dev/vda`, so the commit's `fsync` is real) and on tmpfs (`/dev/shm`); whole processes
@@ -719,8 +762,7 @@ time roughly doubled) gave ratios 1.08-1.20 on disk and 1.09-1.19 on tmpfs.
 
 Decision: **kept**. `std::to_chars` makes the double run 6-10 % slower with the output on
 disk and 13-16 % slower on tmpfs, so the formatter is worth more than the 10 % bar at least
-where the write itself costs little; for `--scalar float` it is worth nothing (as the
-micro-benchmarks above say). It moved unchanged from `csv.cpp` to `number_format.cpp`;
+where the write itself costs little; for `--scalar float` it is worth nothing. At 04020c0 it moved unchanged from `csv.cpp` to `number_format.cpp`;
 `CsvWriter` calls it through `format_double_in_field` so the fast path keeps storing whole
 words into the row buffer (the split build's wall time equals the old one's: ratio 0.98-1.00
 on tmpfs in the same rounds).
@@ -735,9 +777,9 @@ on tmpfs in the same rounds).
     build-perf/bin/wmr_verify_format --float-exhaustive  # every float against std::to_chars
     valgrind --tool=callgrind build-perf/bin/wmr_probe asmc1 40000
 
-Benchmarks never assert times; the test suite has none either. With `WMR_BUILD_BENCHMARKS=ON` and
-tests on, ctest also runs two quick checks: the formatter against `std::to_chars` (2 million values)
-and our RK4 against Boost.Odeint's on the same grid (agreement to round-off).
+Benchmarks never assert times. With `WMR_BUILD_BENCHMARKS=ON` and tests on, ctest also runs two quick
+checks (bench/CMakeLists.txt): "bench: format_double/format_float equal std::to_chars" (`--count 2000000`)
+and "bench: ours and odeint RK4 agree" (agreement to round-off on the same grid).
 """
 
 if __name__ == "__main__":
