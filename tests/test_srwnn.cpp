@@ -3,7 +3,10 @@
 // initial-weight schemes and the dilation projection.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "wmr/srwnn.hpp"
 
@@ -164,4 +167,31 @@ TEST_CASE("float initial weights are drawn without double arithmetic and equal t
   nf.initialise(WeightInit::Paper, ra);
   nd.initialise(WeightInit::Paper, rb);
   CHECK(nf.weights() == nd.weights().cast<float>());
+}
+
+TEST_CASE("float wavelet exp: within 2 ulp of e^x over [-96 ln 2, 0], 0 below, NaN stays NaN", "[srwnn]") {
+  double worst = 0;
+  std::size_t n = 0;
+  // Every 61st float from -0 down to -96 ln 2 (about 17 million arguments), and the ends.
+  for (std::uint32_t b = 0x80000000u; b <= 0xC2851592u; b += 61) {
+    float x;
+    std::memcpy(&x, &b, sizeof x);
+    const double want = std::exp(static_cast<double>(x));
+    if (want < 0x1p-96) continue;
+    const float got = exp_nonpositive_flushed(x);
+    const double ulp = std::ldexp(1.0, std::ilogb(static_cast<float>(want)) - 23);
+    worst = std::max(worst, std::fabs(static_cast<double>(got) - want) / ulp);
+    ++n;
+  }
+  INFO(n << " arguments, worst " << worst << " ulp");
+  CHECK(n > 15000000);
+  CHECK(worst <= 2.0);
+  CHECK(exp_nonpositive_flushed(0.0f) == 1.0f);
+  CHECK(exp_nonpositive_flushed(-0.0f) == 1.0f);
+  CHECK(exp_nonpositive_flushed(-1e-40f) == 1.0f);  // a subnormal argument
+  CHECK(exp_nonpositive_flushed(-66.6f) == 0.0f);   // e^x < 2^-96: flushed, as flush_tiny does
+  CHECK(exp_nonpositive_flushed(-INFINITY) == 0.0f);
+  CHECK(std::isnan(exp_nonpositive_flushed(std::nanf(""))));
+  CHECK(exp_nonpositive_flushed(1.0f) == std::exp(1.0f));  // outside its range: libm's
+  CHECK(exp_nonpositive_flushed(-1.0f) == Approx(0.36787944117144233).epsilon(2.4e-7));
 }

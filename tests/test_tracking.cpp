@@ -154,7 +154,7 @@ TEST_CASE("wrap_heading: untouched within 16 turns, wrapped beyond with the same
   CHECK(std::fabs(wrap_heading(12566.37f)) <= 3.1416f);
 }
 
-TEST_CASE("wrap_heading in float: std::remainder bit for bit up to FLT_MAX, in bounded time; NaN stays NaN",
+TEST_CASE("wrap_heading in float: std::remainder bit for bit up to FLT_MAX, in bounded time, NaN stays NaN",
           "[tracking]") {
   // Every exponent the far path sees (|x| > 32 pi up to FLT_MAX), 2,049
   // mantissas each (both ends included), both signs.

@@ -160,7 +160,7 @@ double error_of(const Vector2<float>& p, const Vector2<long double>& e) {
 
 TEST_CASE(
     "reference generator: stepped through 24 h at 1 kHz, the float circle is as accurate at the end as at "
-    "the start; a float time is not",
+    "the start, and a float time is not",
     "[trajectory][reference_generator]") {
   const float dt = 0.001f;
   const Trajectory<float> circle = Trajectory<float>::circle();

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include <Eigen/Core>
@@ -36,6 +38,32 @@ enum class WeightInit {
 /// are the same on every platform (host and firmware) whatever that mode is.
 /// A no-op in double: its results stay bit for bit as before.
 constexpr float kFlushTinyFloat = 0x1p-96f;
+
+/// e^x for float x <= 0, in the float core's own arithmetic (no libm): 0 where
+/// e^x < 2^-96 (x < -96 ln 2), as flush_tiny would make it. x = k ln 2 + r
+/// with k = round(x log2 e) (to nearest even, by the 1.5 2^23 shift) and
+/// ln 2 in two parts (the first has 9 significant bits, so k ln2_hi is exact
+/// for the |k| <= 96 here): |r| <= ln 2 / 2; e^r by its Taylor polynomial to
+/// r^7 (truncation below 0.1 ulp), times 2^k built in the exponent bits.
+/// Only +, -, * and bit moves, so the bits are the same on every IEEE float
+/// platform (host, Cortex-M with or without FPU); about 30 instructions on a
+/// Cortex-M4F against newlib's expf's 61-85. Error: within 2 ulp of e^x
+/// (tests/test_srwnn.cpp). NaN gives NaN; x > 0 is passed to std::exp.
+inline float exp_nonpositive_flushed(float x) noexcept {
+  if (!(x <= 0.0f)) return x > 0.0f ? std::exp(x) : x;  // NaN stays NaN
+  if (x < -66.542129f) return 0.0f;                     // e^x < 2^-96 (also -inf)
+  constexpr float kShift = 12582912.0f;                 // 1.5 2^23: adding it rounds to an integer
+  const float kf = (x * 1.44269504088896341f + kShift) - kShift;
+  const float r = (x - kf * 0.693359375f) - kf * -2.12194440e-4f;
+  const float p =
+      1.0f + r * (1.0f + r * (0.5f + r * (1.0f / 6 +
+                                          r * (1.0f / 24 + r * (1.0f / 120 + r * (1.0f / 720 + r * (1.0f / 5040)))))));
+  const std::int32_t k = static_cast<std::int32_t>(kf);  // -96..0
+  const std::uint32_t bits = static_cast<std::uint32_t>(k + 127) << 23;
+  float two_k;
+  std::memcpy(&two_k, &bits, sizeof two_k);
+  return p * two_k;
+}
 
 template <class Scalar>
 inline Scalar flush_tiny(Scalar v) noexcept {
@@ -101,7 +129,11 @@ class Srwnn {
       for (int k = 0; k < Inputs; ++k) {
         const int i = j * Inputs + k;
         const Scalar z = (x[k] + weights_[kRho + i] * phi_prev_(j, k) - weights_[kBeta + i]) / weights_[kDilation + i];
-        const Scalar g = flush_tiny(Scalar(std::exp(Scalar(-0.5) * z * z)));
+        Scalar g;
+        if constexpr (std::is_same<Scalar, float>::value)
+          g = flush_tiny(exp_nonpositive_flushed(-0.5f * z * z));  // the core's own float exp (above)
+        else
+          g = std::exp(Scalar(-0.5) * z * z);
         z_(j, k) = z;
         // With g flushed, phi and phi' need none: g >= 2^-96 makes |phi| = |z| g >= 2^-96 unless
         // |z| < 1 (then g > 0.6 and phi is tiny only for a tiny z), and z^2 - 1 is 0 or >= 2^-24.

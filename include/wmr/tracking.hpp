@@ -87,27 +87,29 @@ namespace detail {
 /// no float lies exactly half-way between two multiples of it (no ties).
 inline constexpr std::uint32_t kTwoPiMantissa = 0xC90FDBu;
 
-/// 2^d mod kTwoPiMantissa for d = 0..143 (every exponent difference a finite
-/// float can have from float(2 pi), plus the 8 and 16 of the byte split below).
-struct Pow2ModTwoPi {
-  std::uint32_t v[144];
+/// 2^(8a) mod kTwoPiMantissa for a = 0..17: with a shift of at most 7 bits
+/// (a product below 2^31) they give 2^d mod M for every exponent difference
+/// d + 8 i (d <= 125, i <= 2) the reduction below needs (72 bytes of table).
+struct Pow256ModTwoPi {
+  std::uint32_t v[18];
 };
-constexpr Pow2ModTwoPi make_pow2_mod_two_pi() noexcept {
-  Pow2ModTwoPi t{};
+constexpr Pow256ModTwoPi make_pow256_mod_two_pi() noexcept {
+  Pow256ModTwoPi t{};
   std::uint64_t p = 1;
-  for (int d = 0; d < 144; ++d) {
-    t.v[d] = static_cast<std::uint32_t>(p);
-    p = (p * 2) % kTwoPiMantissa;
+  for (int a = 0; a < 18; ++a) {
+    t.v[a] = static_cast<std::uint32_t>(p);
+    p = (p * 256) % kTwoPiMantissa;
   }
   return t;
 }
-inline constexpr Pow2ModTwoPi kPow2ModTwoPi = make_pow2_mod_two_pi();
+inline constexpr Pow256ModTwoPi kPow256ModTwoPi = make_pow256_mod_two_pi();
 
 /// std::remainder(x, float(2 pi)) bit for bit, for finite |x| >= 64, in the
 /// same dozen integer operations whatever x is: x = m 2^e with m < 2^24, so
 /// x mod (M 2^-21) = ((m 2^(e+21)) mod M) 2^-21 (M = kTwoPiMantissa), with m
 /// split into bytes so that every product fits 32 bits:
-///   m 2^d mod M = sum_i ((m_i (2^(d+8i) mod M)) mod M), i = 0, 1, 2.
+///   m 2^d mod M = sum_i ((m_i (2^(d+8i) mod M)) mod M), i = 0, 1, 2,
+/// and 2^(d+8i) mod M from the 18-entry table of 2^(8a) mod M and a shift.
 /// newlib's remainderf instead loops over the exponent difference: ~2,850
 /// instructions for a heading of FLT_MAX on a Cortex-M4F (docs/EMBEDDED.md).
 inline float remainder_two_pi_far(float x) noexcept {
@@ -115,10 +117,13 @@ inline float remainder_two_pi_far(float x) noexcept {
   std::memcpy(&bits, &x, sizeof bits);
   const std::uint32_t biased = (bits >> 23) & 0xFFu;  // 133..254 here
   const std::uint32_t m = (bits & 0x7FFFFFu) | 0x800000u;
-  const int d = (static_cast<int>(biased) - 150 + 21) & 127;  // x = m 2^(biased-150), 2 pi = M 2^-21
-  const std::uint32_t* p = kPow2ModTwoPi.v + d;
-  std::uint32_t r = (m & 0xFFu) * p[0] % kTwoPiMantissa + ((m >> 8) & 0xFFu) * p[8] % kTwoPiMantissa +
-                    (m >> 16) * p[16] % kTwoPiMantissa;  // each product < 2^8 M < 2^32, the sum < 3 M
+  const int d = static_cast<int>(biased) - 150 + 21;  // 4..125: x = m 2^(biased-150), 2 pi = M 2^-21
+  const std::uint32_t* t = kPow256ModTwoPi.v + ((d >> 3) & 15);
+  const unsigned sh = static_cast<unsigned>(d) & 7u;
+  const std::uint32_t p0 = (t[0] << sh) % kTwoPiMantissa, p1 = (t[1] << sh) % kTwoPiMantissa,
+                      p2 = (t[2] << sh) % kTwoPiMantissa;  // 2^d, 2^(d+8), 2^(d+16) mod M
+  std::uint32_t r = (m & 0xFFu) * p0 % kTwoPiMantissa + ((m >> 8) & 0xFFu) * p1 % kTwoPiMantissa +
+                    (m >> 16) * p2 % kTwoPiMantissa;  // each product < 2^8 M < 2^32, the sum < 3 M
   r %= kTwoPiMantissa;
   // The nearest multiple: r in [0, M); beyond M/2 the next one is nearer.
   const std::int32_t n =
