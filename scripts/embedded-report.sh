@@ -56,6 +56,7 @@ done
 core=${WMR_CORE_INCLUDE_DIR:-$root/include}
 build_fw() {  # cpu dir
   mkdir -p "$2"
+  rm -f "$2/CMakeCache.txt"  # a fresh configuration: the flags are the toolchain file's of this tree, not a cached older one's
   cmake -S "$root/firmware" -B "$2" -DCMAKE_TOOLCHAIN_FILE="$root/cmake/arm-none-eabi.cmake" \
     -DCMAKE_BUILD_TYPE=Release -DWMR_ARM_CPU="$1" -DWMR_CORE_INCLUDE_DIR="$core" >"$2/report-configure.log" 2>&1 ||
     { cat "$2/report-configure.log"; exit 1; }
