@@ -40,6 +40,23 @@ ClosedLoop<Scalar, Asmc<Scalar, PN>> asmc_loop(const Trajectory<Scalar>& traj = 
   return ClosedLoop<Scalar, Asmc<Scalar, PN>>(paper::plant<Scalar>(), Asmc<Scalar, PN>(paper_asmc<Scalar>()), traj);
 }
 
+// The paper's law alone: no any-start supervisor, traction control compiled out
+// (issue 14's goals are stated with the later issues' additions off and on).
+#if __has_include("wmr/traction.hpp")
+template <class Scalar>
+using PaperLawAsmc = Asmc<Scalar, 1, NoTractionControl<Scalar>>;
+#else
+template <class Scalar>
+using PaperLawAsmc = Asmc<Scalar, 1>;
+#endif
+template <class Scalar>
+ClosedLoop<Scalar, PaperLawAsmc<Scalar>> asmc_paper_law_loop() {
+  AsmcConfig<Scalar> c = paper_asmc<Scalar>();
+  c.recovery.enabled = false;
+  return ClosedLoop<Scalar, PaperLawAsmc<Scalar>>(paper::plant<Scalar>(), PaperLawAsmc<Scalar>(c),
+                                                  paper::example2<Scalar>());
+}
+
 template <class Scalar>
 ClosedLoop<Scalar, FeedbackLinearization<Scalar>> fl_loop(const Trajectory<Scalar>& traj = paper::example2<Scalar>()) {
   return ClosedLoop<Scalar, FeedbackLinearization<Scalar>>(paper::plant<Scalar>(),
@@ -67,6 +84,16 @@ template <class Scalar, int PN = 1>
 ClosedLoop<Scalar, Asmc<Scalar, PN>> asmc_loop(const Trajectory<Scalar>& traj = Trajectory<Scalar>::circle()) {
   return ClosedLoop<Scalar, Asmc<Scalar, PN>>(paper_plant<Scalar>(), Asmc<Scalar, PN>(paper_asmc<Scalar>()), traj,
                                               Scalar(0.001));
+}
+
+template <class Scalar>
+ClosedLoop<Scalar, Asmc<Scalar, 1>> asmc_paper_law_loop() {
+  AsmcConfig<Scalar> c = paper_asmc<Scalar>();
+#if __has_include("wmr/recovery.hpp")
+  c.recovery.enabled = false;
+#endif
+  return ClosedLoop<Scalar, Asmc<Scalar, 1>>(paper_plant<Scalar>(), Asmc<Scalar, 1>(c), Trajectory<Scalar>::circle(),
+                                             Scalar(0.001));
 }
 
 template <class Scalar>

@@ -16,6 +16,7 @@ from collections import defaultdict
 CASES = {
     "asmc1": "ASMC N_v = 1, circle, true f logged (the CSV run's loop)",
     "asmc1-notruef": "ASMC N_v = 1, circle, true f not computed",
+    "asmc1-paper-law": "the same, the paper's law alone (no supervisor, traction control compiled out)",
     "asmc1-float": "ASMC N_v = 1, circle, float",
     "asmc4-figure8": "ASMC N_v = 4, figure-eight",
     "fl": "feedback linearisation, circle",
@@ -30,7 +31,7 @@ CASES = {
 # inputs (single-threaded cases: the CSV cases' second thread waits, so their
 # counts vary by a few instructions and are not checked). The document carries
 # them in a comment line that --verify compares with a fresh run.
-DETERMINISTIC = ["asmc1", "asmc1-notruef", "asmc1-float", "asmc4-figure8", "fl", "rk4-ours", "rk4-odeint"]
+DETERMINISTIC = ["asmc1", "asmc1-notruef", "asmc1-paper-law", "asmc1-float", "asmc4-figure8", "fl", "rk4-ours", "rk4-odeint"]
 MARK = "<!-- perf-report:deterministic "
 
 
@@ -362,6 +363,12 @@ def main():
         w(f"| instructions per closed-loop step (ASMC N_v = 1, callgrind, {span}) | {bs['total']:.0f} | "
           f"{cs['total']:.0f} | {ratio(cs['total'], bs['total']) if bs else '-'} | 3,000 |" if bs else
           f"| instructions per closed-loop step (callgrind, {span}) | - | {cs['total']:.0f} | - | 3,000 |")
+    pl_c, pl_b = cg["cur"].get("asmc1-paper-law"), cg["base"].get("asmc1-paper-law")
+    if pl_c:
+        w(f"| the same, the paper's law alone (later issues' additions off: no supervisor, traction control compiled "
+          f"out; true f not computed) | {pl_b['total']:.0f} | {pl_c['total']:.0f} | "
+          f"{ratio(pl_c['total'], pl_b['total'])} | 3,000 |" if pl_b else
+          f"| the same, the paper's law alone (additions off, true f not computed) | - | {pl_c['total']:.0f} | - | 3,000 |")
     csv_c, csv_b = cg["cur"].get("csv-circle"), cg["base"].get("csv-circle")
     if csv_c:
         w(f"| instructions per step of the CSV run (step + one row, all threads) | "

@@ -4,7 +4,8 @@
 // (I(n2) - I(n1)) / (n2 - n1) from two runs, so start-up cancels out
 // (scripts/perf-report.sh does this).
 // Cases: asmc1 asmc1-notruef asmc1-float asmc4-figure8 asmc16 fl  (closed loop, circle
-// unless named), rk4-ours rk4-odeint (open-loop plant steps), csv-circle (run_scenario
+// unless named), asmc1-paper-law (the paper's law alone, true f not computed: no
+// supervisor, traction control compiled out), rk4-ours rk4-odeint (open-loop plant steps), csv-circle (run_scenario
 // with CSV rows, STEPS = steps of the run; the file is discarded, never fsync'ed),
 // csv-circle-float (the same in float), shift-chains (no simulation: for double and float,
 // how often RK4's last stage t_{k+1} = (k+1) dt is reached by a second stage shift from the
@@ -102,6 +103,8 @@ int main(int argc, char** argv) {
     r = run_loop(asmc_loop<double, 1>(), n);
   else if (c == "asmc1-notruef")
     r = run_loop(asmc_loop<double, 1>(), n, false);
+  else if (c == "asmc1-paper-law")
+    r = run_loop(asmc_paper_law_loop<double>(), n, false);
   else if (c == "asmc1-float")
     r = run_loop(asmc_loop<float, 1>(), n);
   else if (c == "asmc4-figure8")

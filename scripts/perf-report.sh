@@ -81,7 +81,7 @@ cur="$build/bin"
 if [ "$verify" -eq 1 ]; then
   log "verify: callgrind of the deterministic cases"
   n1=2000; n2=40000
-  for c in asmc1 asmc1-notruef asmc1-float asmc4-figure8 fl rk4-ours rk4-odeint; do
+  for c in asmc1 asmc1-notruef asmc1-paper-law asmc1-float asmc4-figure8 fl rk4-ours rk4-odeint; do
     for n in $n1 $n2; do
       valgrind --tool=callgrind --callgrind-out-file="$res/cg.cur.$c.$n" "$cur/wmr_probe" "$c" "$n" \
         >/dev/null 2>"$res/cg.cur.$c.$n.log" || { cat "$res/cg.cur.$c.$n.log" >&2; exit 1; }
@@ -223,7 +223,7 @@ fi
 # ---- callgrind: instructions per step = (I(n2) - I(n1)) / (n2 - n1) ----------------------------
 log "callgrind"
 n1=2000; n2=40000  # (I(40000) - I(2000)) / 38000: the whole 40 s run, start-up cancelled
-probe_cases=(asmc1 asmc1-notruef asmc1-float asmc4-figure8 fl rk4-ours rk4-odeint csv-circle csv-circle-float)
+probe_cases=(asmc1 asmc1-notruef asmc1-paper-law asmc1-float asmc4-figure8 fl rk4-ours rk4-odeint csv-circle csv-circle-float)
 for which in cur base; do
   [ "$which" = base ] && [ -z "$base" ] && continue
   bin=$cur; [ "$which" = base ] && bin=$base
