@@ -81,7 +81,8 @@ cur="$build/bin"
 if [ "$verify" -eq 1 ]; then
   log "verify: callgrind of the deterministic cases"
   n1=2000; n2=40000
-  for c in asmc1 asmc1-notruef asmc1-paper-law asmc1-float asmc4-figure8 fl rk4-ours rk4-odeint; do
+  # The cases perf_report.py checks (its DETERMINISTIC list: one list, read here).
+  for c in $(cd "$root/bench" && python3 -B -c 'import perf_report; print(" ".join(perf_report.DETERMINISTIC))'); do
     for n in $n1 $n2; do
       valgrind --tool=callgrind --callgrind-out-file="$res/cg.cur.$c.$n" "$cur/wmr_probe" "$c" "$n" \
         >/dev/null 2>"$res/cg.cur.$c.$n.log" || { cat "$res/cg.cur.$c.$n.log" >&2; exit 1; }

@@ -166,7 +166,7 @@ void measure_libm(fw::Line& line) {
 // WeightReset, WeightClamped and StaleInput): a non-finite or extreme entry in
 // each field of the measurement and the reference, headings over the whole
 // turn and far beyond it (12566 rad, 1e10, 1e30, +-FLT_MAX: wmr::wrap_heading's
-// remainderf), huge but finite rates, subnormals, the target abeam of M
+// integer remainder), huge but finite rates, subnormals, the target abeam of M
 // (zeta1 = 0 and around the floor: h regularised), behind it, on it, a stale
 // (repeated) measurement. Each probe starts from a snapshot of the controller
 // (after the normal run, and freshly initialised) and the controller is put
@@ -266,7 +266,7 @@ void probe_worst_case(const fw::Measurement& base_m, const fw::Reference& base_r
       probe_one(m, base_r, "heading grid of 256, ", turn_name[k]);
     }
   }
-  // Headings far out: wrap_heading's remainderf on the largest exponents.
+  // Headings far out: wrap_heading's integer remainder on the largest exponents.
   {
     const Scalar far[] = {Scalar(1e10f), Scalar(-1e10f), Scalar(1e20f), Scalar(3e38f), Scalar(1.7e38f)};
     static const char* const far_name[] = {"1e10", "-1e10", "1e20", "3e38", "1.7e38"};

@@ -39,8 +39,9 @@ enum class WeightInit {
 /// A no-op in double: its results stay bit for bit as before.
 constexpr float kFlushTinyFloat = 0x1p-96f;
 
-/// e^x for float x <= 0, in the float core's own arithmetic (no libm): 0 where
-/// e^x < 2^-96 (x < -96 ln 2), as flush_tiny would make it. x = k ln 2 + r
+/// e^x for float x <= 0, in the float core's own arithmetic (no libm): 0 below
+/// x = -96 ln 2 (e^x < 2^-96; the caller's flush_tiny zeroes the few results
+/// just above it that round below 2^-96). x = k ln 2 + r
 /// with k = round(x log2 e) (to nearest even, by the 1.5 2^23 shift) and
 /// ln 2 in two parts (the first has 9 significant bits, so k ln2_hi is exact
 /// for the |k| <= 96 here): |r| <= ln 2 / 2; e^r by its Taylor polynomial to

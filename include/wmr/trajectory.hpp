@@ -99,8 +99,8 @@ class Trajectory {
 
   /// Circle and figure-eight at a given phase: operator()(t) is
   /// at_phase(R w t, 2 R w t); the phases may be wrapped by any multiple of
-  /// 2 pi (ReferenceGenerator keeps them in [-pi, pi]). Other shapes: the
-  /// point at t = 0.
+  /// 2 pi (ReferenceGenerator keeps them in [-pi, pi]). The circle ignores
+  /// phase2. Other shapes: the point at t = 0.
   TrajectoryPoint<Scalar> at_phase(Scalar phase, Scalar phase2) const noexcept {
     switch (kind_) {
       case TrajectoryKind::Circle: return scaled(circle_at(phase));
