@@ -1,7 +1,7 @@
 // No heap after construction: thousands of closed-loop steps of the ASMC and
-// the baseline, in float and double, on both examples (and with faults
-// injected, so the recovery paths run too) allocate nothing. Two independent
-// guards watch:
+// every baseline (traction control compiled in, on, and out), in float and
+// double, on the examples (and with faults injected, so the recovery paths
+// run too) allocate nothing. Two independent guards watch:
 //  * Eigen's runtime guard (EIGEN_RUNTIME_NO_MALLOC + set_is_malloc_allowed(false)):
 //    any Eigen heap allocation trips eigen_assert, which this file redefines to
 //    count (it is compiled out under NDEBUG otherwise);
@@ -210,7 +210,7 @@ void run_loop(ClosedLoop<Scalar, Controller>& loop, long steps, bool faults, dou
 
 template <class Scalar, class Controller, class Config>
 void check_loop(const char* what, const Config& cfg, const Trajectory<Scalar>& traj, bool faults,
-                const SlippingWmr<Scalar>& model = paper_plant<Scalar>()) {
+                const SlippingWmr<Scalar>& model = paper_plant<Scalar>(), bool output_faults = true) {
   // Construction (may allocate in principle) happens before the window.
   ClosedLoop<Scalar, Controller> loop(model, Controller(cfg), traj);
   loop.set_log_true_f(Controller::kEstimatesF);
@@ -226,8 +226,10 @@ void check_loop(const char* what, const Config& cfg, const Trajectory<Scalar>& t
   if (faults) {  // the recovery paths really ran inside the window
     StepStatus seen{flags};
     CHECK(seen.has(Fault::NonFiniteInput));
-    CHECK(seen.has(Fault::NonFiniteOutput));
-    if (Controller::kEstimatesF) CHECK(seen.has(Fault::WeightReset));
+    if (output_faults) {  // traction control latches the huge wheel rate out: no output fault then
+      CHECK(seen.has(Fault::NonFiniteOutput));
+      if (Controller::kEstimatesF) CHECK(seen.has(Fault::WeightReset));
+    }
   }
 }
 
@@ -327,6 +329,96 @@ TEST_CASE("controller steps alone, init and reset allocate nothing", "[no_alloc]
   });
   CHECK(w.allocations == 0);
   CHECK(w.eigen_trips == 0);
+}
+
+/// The configuration with traction and tipping control on (traction.hpp) and a torque limit.
+template <class Config>
+Config with_traction(Config c) {
+  using Scalar = decltype(c.tau_max);
+  c.traction = TractionConfig<Scalar>::from_robot(paper::robot<Scalar>(), Scalar(paper::kDt));
+  c.tau_max = Scalar(30);
+  return c;
+}
+
+TEST_CASE("every controller's closed loop allocates nothing, traction compiled in, on, or out", "[no_alloc]") {
+  const Trajectory<double> circle = Trajectory<double>::circle(), eight = Trajectory<double>::figure_eight();
+  const Trajectory<float> line_f = Trajectory<float>::line(), circle_f = Trajectory<float>::circle();
+  check_loop<double, FeedbackLinearizationIntegral<double>>("fl-i circle double", paper_fli<double>(), circle, true);
+  check_loop<float, FeedbackLinearizationIntegral<float>>("fl-i line float", paper_fli<float>(), line_f, true);
+  check_loop<double, Backstepping<double>>("backstepping figure-eight double", paper_backstepping<double>(), eight,
+                                           true);
+  check_loop<float, Backstepping<float>>("backstepping circle float", paper_backstepping<float>(), circle_f, true);
+  check_loop<double, BoundaryLayerSmc<double>>("smc circle double", paper_smc<double>(), circle, true);
+  check_loop<float, BoundaryLayerSmc<float>>("smc line float", paper_smc<float>(), line_f, true);
+  // Traction control on (it latches the injected huge wheel rate out: no output fault).
+  const SlippingWmr<double> plant = paper_plant<double>();
+  const SlippingWmr<float> plant_f = paper_plant<float>();
+  check_loop<double, Asmc<double>>("ASMC circle double, traction", with_traction(paper_asmc<double>()), circle, true,
+                                   plant, false);
+  check_loop<float, FeedbackLinearization<float>>("fl line float, traction", with_traction(paper_fl<float>()), line_f,
+                                                  true, plant_f, false);
+  check_loop<double, FeedbackLinearizationIntegral<double>>(
+      "fl-i figure-eight double, traction", with_traction(paper_fli<double>()), eight, true, plant, false);
+  check_loop<float, Backstepping<float>>("backstepping circle float, traction",
+                                         with_traction(paper_backstepping<float>()), circle_f, true, plant_f, false);
+  check_loop<double, BoundaryLayerSmc<double>>("smc circle double, traction", with_traction(paper_smc<double>()),
+                                               circle, true, plant, false);
+  // Traction compiled out (NoTractionControl).
+  check_loop<float, Asmc<float, 1, NoTractionControl<float>>>("ASMC line float, no traction", paper_asmc<float>(),
+                                                              line_f, true);
+  check_loop<double, FeedbackLinearization<double, NoTractionControl<double>>>("fl circle double, no traction",
+                                                                               paper_fl<double>(), circle, true);
+  check_loop<float, FeedbackLinearizationIntegral<float, NoTractionControl<float>>>("fl-i circle float, no traction",
+                                                                                    paper_fli<float>(), circle_f, true);
+  check_loop<double, Backstepping<double, NoTractionControl<double>>>(
+      "backstepping line double, no traction", paper_backstepping<double>(), Trajectory<double>::line(), true);
+  check_loop<float, BoundaryLayerSmc<float, NoTractionControl<float>>>(
+      "smc figure-eight float, no traction", paper_smc<float>(), Trajectory<float>::figure_eight(), true);
+}
+
+namespace {
+/// Steps on made-up and poisoned measurements, reset(), init() and more steps, all in the window.
+template <class Controller, class Config>
+void check_steps_alone(const char* what, const Config& cfg) {
+  using Scalar = decltype(cfg.tau_max);
+  Controller c(cfg);
+  Measurement<Scalar> m;
+  ControlOutput<Scalar> out;
+  const Trajectory<Scalar> traj = Trajectory<Scalar>::circle();
+  const Window w = guarded([&] {
+    for (int round = 0; round < 2; ++round) {
+      for (int k = 0; k < 1500; ++k) {
+        m.pose << Scalar(0.001) * Scalar(k), Scalar(0.05), Scalar(0.01);
+        m.pose_rate << Scalar(0.5), Scalar(0.1), Scalar(0.02);
+        m.wheel_rates << Scalar(1), Scalar(0.5);
+        if (k % 301 == 100) m.pose_rate[1] = std::numeric_limits<Scalar>::quiet_NaN();
+        if (k % 499 == 200) m.wheel_rates[1] = std::numeric_limits<Scalar>::max();
+        c.step(m, traj(Scalar(0.001) * Scalar(k)), out);
+      }
+      c.reset();
+      c.init(cfg);
+    }
+  });
+  INFO(what << ": " << w.allocations << " allocation calls, " << w.eigen_trips << " Eigen guard trips");
+  CHECK(w.allocations == 0);
+  CHECK(w.eigen_trips == 0);
+  CHECK(out.tau.allFinite());
+}
+}  // namespace
+
+TEST_CASE("every controller's steps alone, init and reset allocate nothing", "[no_alloc]") {
+  check_steps_alone<Asmc<double, 4>>("ASMC 4 nodes double", with_traction(paper_asmc<double>()));
+  check_steps_alone<Asmc<float, 1, NoTractionControl<float>>>("ASMC float, no traction", paper_asmc<float>());
+  check_steps_alone<FeedbackLinearization<float>>("fl float, traction", with_traction(paper_fl<float>()));
+  check_steps_alone<FeedbackLinearizationIntegral<double>>("fl-i double", paper_fli<double>());
+  check_steps_alone<FeedbackLinearizationIntegral<float, NoTractionControl<float>>>("fl-i float, no traction",
+                                                                                    paper_fli<float>());
+  check_steps_alone<Backstepping<double>>("backstepping double, traction", with_traction(paper_backstepping<double>()));
+  check_steps_alone<Backstepping<float, NoTractionControl<float>>>("backstepping float, no traction",
+                                                                   paper_backstepping<float>());
+  check_steps_alone<BoundaryLayerSmc<float>>("smc float, traction", with_traction(paper_smc<float>()));
+  check_steps_alone<BoundaryLayerSmc<double, NoTractionControl<double>>>("smc double, no traction",
+                                                                         paper_smc<double>());
 }
 
 TEST_CASE("the real-time pacer allocates nothing after start()", "[no_alloc][realtime]") {

@@ -12,6 +12,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
+#include "wmr/controller_shell.hpp"
 #include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/srwnn.hpp"
@@ -82,9 +83,16 @@ struct AsmcConfig {
 };
 
 /// Traction: the traction and tipping control of traction.hpp (default), or
-/// NoTractionControl<Scalar> to compile it out.
+/// NoTractionControl<Scalar> to compile it out. init(), init_status(), reset(),
+/// step() and config() are the shell's (controller_shell.hpp): init() sets the
+/// configuration and draws the initial weights (CMSIS-style init) and returns
+/// cfg.check(); with a bad configuration the controller is set up anyway (a
+/// singular Mhat leaves Mhat^-1 at the identity) but its torque is meaningless.
 template <class Scalar, int ProductNodes = 1, class Traction = TractionControl<Scalar>>
-class Asmc {
+class Asmc : public ControllerShell<Asmc<Scalar, ProductNodes, Traction>, AsmcConfig<Scalar>, Scalar, Traction> {
+  using Shell = ControllerShell<Asmc<Scalar, ProductNodes, Traction>, AsmcConfig<Scalar>, Scalar, Traction>;
+  friend Shell;
+
  public:
   using Network = Srwnn<Scalar, 4, ProductNodes>;
   using Config = AsmcConfig<Scalar>;
@@ -92,29 +100,28 @@ class Asmc {
 
   Asmc() noexcept = default;
   /// init(cfg); its result stays available as init_status().
-  explicit Asmc(const Config& cfg) noexcept { init(cfg); }
+  explicit Asmc(const Config& cfg) noexcept { this->init(cfg); }
 
-  /// Set the configuration and draw the initial weights (CMSIS-style init).
-  /// Returns cfg.check() (also kept as init_status()). The controller is set
-  /// up even with a bad configuration (steps stay noexcept and finite: a
-  /// singular Mhat leaves Mhat^-1 at the identity), but its torque is then
-  /// meaningless: callers must check the result.
-  ConfigError init(const Config& cfg) noexcept {
-    cfg_ = cfg;
-    init_status_ = cfg_.check();
-    if (!Traction::kAvailable && cfg_.traction.enabled && init_status_ == ConfigError::None)
-      init_status_ = ConfigError::BadTraction;  // asked for what this instance compiled out
-    M_hat_inv_.setIdentity();
-    if (!invert2(cfg_.M_hat, M_hat_inv_) && init_status_ == ConfigError::None) init_status_ = ConfigError::SingularMhat;
-    reset();
-    return init_status_;
+  const TrackingState<Scalar>& tracking() const noexcept { return ts_; }
+  const Matrix2<Scalar>& M_hat_inverse() const noexcept { return M_hat_inv_; }
+  const Network& network(int i) const noexcept { return nets_[i]; }
+  Network& network(int i) noexcept { return nets_[i]; }
+
+  /// Norm of all weights of both networks.
+  Scalar weight_norm() const noexcept {
+    return std::sqrt(nets_[0].weights().squaredNorm() + nets_[1].weights().squaredNorm());
   }
 
-  /// What the last init() returned (NotInitialised before the first).
-  ConfigError init_status() const noexcept { return init_status_; }
+ private:
+  using Shell::cfg_;
 
-  /// Back to the initial weights (same seed), empty memory, zero torque.
-  void reset() noexcept {
+  void on_init() noexcept {
+    M_hat_inv_.setIdentity();
+    invert2(cfg_.M_hat, M_hat_inv_);  // a singular Mhat (check(): SingularMhat) leaves the identity
+  }
+
+  /// Back to the initial weights (same seed), empty memory.
+  void on_reset() noexcept {
     SplitMix64 rng(cfg_.seed);
     for (Network& n : nets_) {
       n.initialise(cfg_.init, rng);
@@ -122,22 +129,12 @@ class Asmc {
       if (!cfg_.wavelets) n.weights().template tail<ProductNodes>().setZero();  // v = 0: no wavelet output
     }
     for (int i = 0; i < 2; ++i) initial_[i] = nets_[i].weights();
-    last_tau_.setZero();
     has_prev_ = false;
-    supervisor_.reset();
-    traction_.reset();
   }
 
-  /// One control period: measurement and reference at t_k in, torque out.
-  StepStatus step(const Measurement<Scalar>& measured, const TrajectoryPoint<Scalar>& ref,
-                  ControlOutput<Scalar>& out) noexcept {
-    // A slipping wheel's rate is latched out (traction.hpp): it must not feed the networks.
-    const Measurement<Scalar>& m = traction_.view(cfg_.traction, measured);
-    StepStatus st;
-    if (!all_finite(m, ref)) {  // hold the last good torque; learn nothing
-      st.set(Fault::NonFiniteInput);
-      return finish(out, last_tau_, st);
-    }
+  // eq. (29) with the networks' fhat, then the any-start supervisor; false when fhat is not finite.
+  bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref, ControlVector<Scalar>& cand,
+                   ControlOutput<Scalar>& out, StepStatus& st) noexcept {
     // A frozen sensor repeats its last sample exactly; the law still acts on it
     // but the networks must not learn from a stale error.
     if (has_prev_ && m.pose == prev_.pose && m.pose_rate == prev_.pose_rate && m.wheel_rates == prev_.wheel_rates &&
@@ -151,34 +148,30 @@ class Asmc {
     typename Network::InputVector x;
     x << m.wheel_rates[0], m.wheel_rates[1], ts_.kappa[0], ts_.kappa[1];
     x = x.cwiseProduct(cfg_.input_scale);
-    Vector2<Scalar> fhat(nets_[0].forward(x), nets_[1].forward(x));
+    const Vector2<Scalar> fhat(nets_[0].forward(x), nets_[1].forward(x));
 
     // eq. (29): tau = Mhat h^-1 (-K s - fhat)
     const Vector2<Scalar> u = -cfg_.K.cwiseProduct(ts_.s) - fhat;
-    ControlVector<Scalar> tau = cfg_.M_hat * (ts_.h_inv * u);
+    cand = cfg_.M_hat * (ts_.h_inv * u);
     // Outside the law's domain (Remark 2) the any-start supervisor blends in its recovery law.
-    supervisor_.apply(cfg_.recovery, cfg_.tracking, ts_, m, ref, cfg_.K, cfg_.M_hat, cfg_.dt, cfg_.tau_max, tau, st);
-    if (!tau.allFinite() || !fhat.allFinite()) {
-      st.set(Fault::NonFiniteOutput);
-      restore_initial_weights(st);
-      out.fhat.setZero();
-      return finish(out, last_tau_, st);
-    }
+    this->supervise(ts_, m, ref, cand, st);
     out.fhat = fhat;
-    traction_.limit(cfg_.traction, tau, st);
+    return fhat.allFinite();
+  }
 
-    // No learning when the law is not in charge of the plant: saturated torque
-    // (anti-windup: the weights would integrate an error they cannot act on),
-    // a regularised h (target abeam or behind: the gradient direction is
-    // meaningless), the recovery law blended in, or a stale measurement. The
-    // memory still advances.
-    const bool saturated = !(tau.cwiseAbs().maxCoeff() <= cfg_.tau_max);
-    if (saturated || st.has(Fault::SingularH) || st.has(Fault::StaleInput) || st.has(Fault::Recovering) ||
-        st.has(Fault::TractionLimited) || st.has(Fault::TipLimited)) {
+  /// A non-finite torque or estimate: the networks back to their initial weights.
+  void on_nonfinite_output(StepStatus& st) noexcept { restore_initial_weights(st); }
+
+  // No learning when the law is not in charge of the plant: saturated torque
+  // (anti-windup: the weights would integrate an error they cannot act on),
+  // traction or tipping limited, a regularised h (target abeam or behind: the
+  // gradient direction is meaningless), the recovery law blended in, or a stale
+  // measurement. The memory still advances.
+  void adapt(bool in_charge, StepStatus& st) noexcept {
+    if (!in_charge || st.has(Fault::SingularH) || st.has(Fault::StaleInput) || st.has(Fault::Recovering)) {
       for (Network& n : nets_) n.commit_memory();
-      return finish(out, tau, st);
+      return;
     }
-
     // eq. (30): online tuning with sigma-modification, forward Euler over dt.
     const Scalar s_norm = ts_.s.norm();
     for (int i = 0; i < 2; ++i) {
@@ -200,36 +193,6 @@ class Asmc {
       }
       nets_[i].commit_memory();
     }
-    return finish(out, tau, st);
-  }
-
-  const Config& config() const noexcept { return cfg_; }
-  const TrackingState<Scalar>& tracking() const noexcept { return ts_; }
-  const Matrix2<Scalar>& M_hat_inverse() const noexcept { return M_hat_inv_; }
-  const Network& network(int i) const noexcept { return nets_[i]; }
-  Network& network(int i) noexcept { return nets_[i]; }
-
-  /// Norm of all weights of both networks.
-  Scalar weight_norm() const noexcept {
-    return std::sqrt(nets_[0].weights().squaredNorm() + nets_[1].weights().squaredNorm());
-  }
-
- private:
-  StepStatus finish(ControlOutput<Scalar>& out, ControlVector<Scalar> tau, StepStatus st) noexcept {
-    for (int i = 0; i < 2; ++i) {
-      if (tau[i] > cfg_.tau_max) {
-        tau[i] = cfg_.tau_max;
-        st.set(Fault::TorqueLimited);
-      } else if (tau[i] < -cfg_.tau_max) {
-        tau[i] = -cfg_.tau_max;
-        st.set(Fault::TorqueLimited);
-      }
-    }
-    last_tau_ = tau;
-    traction_.commit(tau);
-    out.tau = tau;
-    out.status = st;
-    return st;
   }
 
   void restore_initial_weights(StepStatus& st) noexcept {
@@ -240,19 +203,14 @@ class Asmc {
     st.set(Fault::WeightReset);
   }
 
-  Config cfg_{};
-  ConfigError init_status_{ConfigError::NotInitialised};
   Matrix2<Scalar> M_hat_inv_ = Matrix2<Scalar>::Identity();
   Network nets_[2];
   typename Network::WeightVector initial_[2];
   typename Network::WeightVector grad_;
   TrackingState<Scalar> ts_{};
-  ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
   Measurement<Scalar> prev_{};
   Vector2<Scalar> prev_ref_p_ = Vector2<Scalar>::Zero();
   bool has_prev_{false};
-  RecoverySupervisor<Scalar> supervisor_{};
-  Traction traction_{};
 };
 
 }  // namespace wmr

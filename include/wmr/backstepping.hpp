@@ -62,6 +62,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
+#include "wmr/controller_shell.hpp"
 #include "wmr/nominal.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
@@ -118,138 +119,23 @@ struct BacksteppingConfig {
   }
 };
 
-template <class Scalar>
-class Backstepping {
+/// Traction: traction.hpp's control (default) or NoTractionControl<Scalar> (compiled out).
+/// init(), init_status(), reset(), step() and config() are the shell's (controller_shell.hpp);
+/// this law has no sliding surface and so no any-start supervisor.
+template <class Scalar, class Traction = TractionControl<Scalar>>
+class Backstepping
+    : public ControllerShell<Backstepping<Scalar, Traction>, BacksteppingConfig<Scalar>, Scalar, Traction> {
+  using Shell = ControllerShell<Backstepping<Scalar, Traction>, BacksteppingConfig<Scalar>, Scalar, Traction>;
+  friend Shell;
+
  public:
   using Config = BacksteppingConfig<Scalar>;
   static constexpr bool kEstimatesF = false;
 
   Backstepping() noexcept = default;
   /// init(cfg); its result stays available as init_status().
-  explicit Backstepping(const Config& cfg) noexcept { init(cfg); }
+  explicit Backstepping(const Config& cfg) noexcept { this->init(cfg); }
 
-  /// Set the configuration; returns cfg.check() (also kept as init_status()).
-  /// A bad configuration is reported, not refused (steps stay finite).
-  ConfigError init(const Config& cfg) noexcept {
-    cfg_ = cfg;
-    init_status_ = cfg_.check();
-    // A NaN limit (reported as NonFinite) clips nothing, so the torque stays finite.
-    tau_limit_ = std::isnan(cfg_.tau_max) ? std::numeric_limits<Scalar>::infinity() : cfg_.tau_max;
-    reset();
-    return init_status_;
-  }
-
-  /// What the last init() returned (NotInitialised before the first).
-  ConfigError init_status() const noexcept { return init_status_; }
-
-  /// Zero torque held, wheel integrator emptied, reference heading restarted
-  /// from the path's tangent at the next step.
-  void reset() noexcept {
-    last_tau_.setZero();
-    iota_.setZero();
-    v_d_.setZero();
-    a_d_.setZero();
-    err_.setZero();
-    th_r_ = Scalar(0);
-    has_ref_ = false;
-    traction_.reset();
-  }
-
-  StepStatus step(const Measurement<Scalar>& measured, const TrajectoryPoint<Scalar>& ref,
-                  ControlOutput<Scalar>& out) noexcept {
-    const Measurement<Scalar>& m = traction_.view(cfg_.traction, measured);  // a slipping wheel's rate latched out
-    StepStatus st;
-    out.fhat.setZero();
-    ControlVector<Scalar> tau = last_tau_;
-    bool integrate = false;
-    Vector2<Scalar> e_v = Vector2<Scalar>::Zero();
-    if (!all_finite(m, ref)) {
-      st.set(Fault::NonFiniteInput);
-    } else {
-      const Scalar th = wrap_heading(m.pose[2]);
-      const Scalar c = std::cos(th), s = std::sin(th);
-      const Scalar C = cfg_.tracking.C, r = cfg_.tracking.r, b = cfg_.tracking.b;
-      if (!has_ref_) {  // start the hitch heading on the path's tangent
-        const Scalar sp = ref.pd.norm();
-        th_r_ = sp > Scalar(0) ? Scalar(std::atan2(ref.pd[1], ref.pd[0])) : th;
-        has_ref_ = true;
-      }
-      const Scalar cr = std::cos(th_r_), sr = std::sin(th_r_);
-      // Hitch-point reference: p_r = p_D - C t(th_r), v_r = t . p_D', w_r = n . p_D' / C.
-      const Scalar pd_t = cr * ref.pd[0] + sr * ref.pd[1], pd_n = -sr * ref.pd[0] + cr * ref.pd[1];
-      const Scalar pdd_t = cr * ref.pdd[0] + sr * ref.pdd[1], pdd_n = -sr * ref.pdd[0] + cr * ref.pdd[1];
-      const Scalar v_r = pd_t, w_r = pd_n / C;
-      const Vector2<Scalar> dp(ref.p[0] - C * cr - m.pose[0], ref.p[1] - C * sr - m.pose[1]);
-      // Kanayama posture error in M's frame.
-      const Scalar ex = c * dp[0] + s * dp[1], ey = -s * dp[0] + c * dp[1];
-      const Scalar eth = std::remainder(th_r_ - th, Scalar(6.283185307179586476925286766559));
-      const Scalar ce = std::cos(eth), se = std::sin(eth);
-      const Scalar lat = cfg_.k_y * ey + cfg_.k_theta * se;
-      const Scalar v_c = v_r * ce + cfg_.k_x * ex;
-      const Scalar w_c = w_r + v_r * lat;
-      v_d_ << (v_c + b * w_c) / r, (v_c - b * w_c) / r;
-      err_ << ex, ey, eth;
-
-      if (cfg_.feedforward) {
-        // The measured motion of M: world velocity and yaw rate.
-        Scalar vx, vy, w;
-        if (cfg_.tracking.zeta_dot_source == ZetaDotSource::PoseRate) {
-          vx = m.pose_rate[0];
-          vy = m.pose_rate[1];
-          w = m.pose_rate[2];
-        } else {
-          const Scalar fwd = r * (m.wheel_rates[0] + m.wheel_rates[1]) / Scalar(2);
-          vx = fwd * c;
-          vy = fwd * s;
-          w = r * (m.wheel_rates[0] - m.wheel_rates[1]) / (Scalar(2) * b);
-        }
-        const Vector2<Scalar> ddp(v_r * cr - vx, v_r * sr - vy);  // p_r' - p_M'
-        const Scalar ex_d = w * ey + c * ddp[0] + s * ddp[1];
-        const Scalar ey_d = -w * ex - s * ddp[0] + c * ddp[1];
-        const Scalar eth_d = w_r - w;
-        const Scalar v_r_d = w_r * pd_n + pdd_t;
-        const Scalar w_r_d = (pdd_n - w_r * v_r) / C;
-        const Scalar v_c_d = v_r_d * ce - v_r * se * eth_d + cfg_.k_x * ex_d;
-        const Scalar w_c_d = w_r_d + v_r_d * lat + v_r * (cfg_.k_y * ey_d + cfg_.k_theta * ce * eth_d);
-        a_d_ << (v_c_d + b * w_c_d) / r, (v_c_d - b * w_c_d) / r;
-      } else {
-        a_d_.setZero();
-      }
-
-      // tau = Mhat (v_d' + K_p e_v + K_i iota) + Bhat(mu) v
-      const Vector2<Scalar> v(m.wheel_rates);
-      e_v = v_d_ - v;
-      const Scalar mu = r * (v[0] - v[1]) / (Scalar(2) * b);
-      const ControlVector<Scalar> cand =
-          cfg_.M_hat * (a_d_ + cfg_.K_p.cwiseProduct(e_v) + cfg_.K_i.cwiseProduct(iota_)) +
-          (cfg_.Bc_hat * mu) * apply_J(v);
-      if (cand.allFinite()) {
-        tau = cand;
-        integrate = cand.cwiseAbs().maxCoeff() <= tau_limit_;  // conditional integration (anti-windup)
-      } else {
-        st.set(Fault::NonFiniteOutput);
-      }
-      // Advance the reference heading (forward Euler), kept within [-pi, pi].
-      const Scalar next = th_r_ + cfg_.dt * w_r;
-      if (std::isfinite(next)) th_r_ = std::remainder(next, Scalar(6.283185307179586476925286766559));
-    }
-    traction_.limit(cfg_.traction, tau, st);
-    limit_torque(tau, tau_limit_, st);
-    traction_.commit(tau);
-    if (integrate && !st.has(Fault::TractionLimited) && !st.has(Fault::TipLimited)) {
-      for (int i = 0; i < 2; ++i) {
-        const Scalar x = iota_[i] + cfg_.dt * e_v[i];
-        if (!std::isfinite(x)) continue;  // only with a bad dt: keep the last finite state
-        iota_[i] = x > cfg_.integral_max ? cfg_.integral_max : (x < -cfg_.integral_max ? -cfg_.integral_max : x);
-      }
-    }
-    last_tau_ = tau;
-    out.tau = tau;
-    out.status = st;
-    return st;
-  }
-
-  const Config& config() const noexcept { return cfg_; }
   Scalar weight_norm() const noexcept { return Scalar(0); }
   /// The wheel-rate integrator iota = int (v_d - v) dt (rad), the value the next step uses.
   const Vector2<Scalar>& integral() const noexcept { return iota_; }
@@ -262,17 +148,103 @@ class Backstepping {
   Scalar reference_heading() const noexcept { return th_r_; }
 
  private:
-  Config cfg_{};
-  ConfigError init_status_{ConfigError::NotInitialised};
-  Scalar tau_limit_{std::numeric_limits<Scalar>::infinity()};
-  ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
+  using Shell::cfg_;
+
+  /// Wheel integrator emptied, reference heading restarted from the path's
+  /// tangent at the next step.
+  void on_reset() noexcept {
+    iota_.setZero();
+    v_d_.setZero();
+    a_d_.setZero();
+    e_v_.setZero();
+    err_.setZero();
+    th_r_ = Scalar(0);
+    has_ref_ = false;
+  }
+
+  // Hitch-point reference, Kanayama's law, the PI wheel-rate loop (header comment, 1-3).
+  bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref, ControlVector<Scalar>& cand,
+                   ControlOutput<Scalar>&, StepStatus&) noexcept {
+    const Scalar th = wrap_heading(m.pose[2]);
+    const Scalar c = std::cos(th), s = std::sin(th);
+    const Scalar C = cfg_.tracking.C, r = cfg_.tracking.r, b = cfg_.tracking.b;
+    if (!has_ref_) {  // start the hitch heading on the path's tangent
+      const Scalar sp = ref.pd.norm();
+      th_r_ = sp > Scalar(0) ? Scalar(std::atan2(ref.pd[1], ref.pd[0])) : th;
+      has_ref_ = true;
+    }
+    const Scalar cr = std::cos(th_r_), sr = std::sin(th_r_);
+    // Hitch-point reference: p_r = p_D - C t(th_r), v_r = t . p_D', w_r = n . p_D' / C.
+    const Scalar pd_t = cr * ref.pd[0] + sr * ref.pd[1], pd_n = -sr * ref.pd[0] + cr * ref.pd[1];
+    const Scalar pdd_t = cr * ref.pdd[0] + sr * ref.pdd[1], pdd_n = -sr * ref.pdd[0] + cr * ref.pdd[1];
+    const Scalar v_r = pd_t, w_r = pd_n / C;
+    const Vector2<Scalar> dp(ref.p[0] - C * cr - m.pose[0], ref.p[1] - C * sr - m.pose[1]);
+    // Kanayama posture error in M's frame.
+    const Scalar ex = c * dp[0] + s * dp[1], ey = -s * dp[0] + c * dp[1];
+    const Scalar eth = std::remainder(th_r_ - th, Scalar(6.283185307179586476925286766559));
+    const Scalar ce = std::cos(eth), se = std::sin(eth);
+    const Scalar lat = cfg_.k_y * ey + cfg_.k_theta * se;
+    const Scalar v_c = v_r * ce + cfg_.k_x * ex;
+    const Scalar w_c = w_r + v_r * lat;
+    v_d_ << (v_c + b * w_c) / r, (v_c - b * w_c) / r;
+    err_ << ex, ey, eth;
+
+    if (cfg_.feedforward) {
+      // The measured motion of M: world velocity and yaw rate.
+      Scalar vx, vy, w;
+      if (cfg_.tracking.zeta_dot_source == ZetaDotSource::PoseRate) {
+        vx = m.pose_rate[0];
+        vy = m.pose_rate[1];
+        w = m.pose_rate[2];
+      } else {
+        const Scalar fwd = r * (m.wheel_rates[0] + m.wheel_rates[1]) / Scalar(2);
+        vx = fwd * c;
+        vy = fwd * s;
+        w = r * (m.wheel_rates[0] - m.wheel_rates[1]) / (Scalar(2) * b);
+      }
+      const Vector2<Scalar> ddp(v_r * cr - vx, v_r * sr - vy);  // p_r' - p_M'
+      const Scalar ex_d = w * ey + c * ddp[0] + s * ddp[1];
+      const Scalar ey_d = -w * ex - s * ddp[0] + c * ddp[1];
+      const Scalar eth_d = w_r - w;
+      const Scalar v_r_d = w_r * pd_n + pdd_t;
+      const Scalar w_r_d = (pdd_n - w_r * v_r) / C;
+      const Scalar v_c_d = v_r_d * ce - v_r * se * eth_d + cfg_.k_x * ex_d;
+      const Scalar w_c_d = w_r_d + v_r_d * lat + v_r * (cfg_.k_y * ey_d + cfg_.k_theta * ce * eth_d);
+      a_d_ << (v_c_d + b * w_c_d) / r, (v_c_d - b * w_c_d) / r;
+    } else {
+      a_d_.setZero();
+    }
+
+    // tau = Mhat (v_d' + K_p e_v + K_i iota) + Bhat(mu) v
+    const Vector2<Scalar> v(m.wheel_rates);
+    e_v_ = v_d_ - v;
+    const Scalar mu = r * (v[0] - v[1]) / (Scalar(2) * b);
+    cand = cfg_.M_hat * (a_d_ + cfg_.K_p.cwiseProduct(e_v_) + cfg_.K_i.cwiseProduct(iota_)) +
+           (cfg_.Bc_hat * mu) * apply_J(v);
+    // Advance the reference heading (forward Euler), kept within [-pi, pi].
+    const Scalar next = th_r_ + cfg_.dt * w_r;
+    if (std::isfinite(next)) th_r_ = std::remainder(next, Scalar(6.283185307179586476925286766559));
+    return true;
+  }
+
+  // Conditional integration (anti-windup): only while the unclipped torque is within
+  // tau_max and no traction or tipping limit acts.
+  void adapt(bool in_charge, StepStatus&) noexcept {
+    if (!in_charge) return;
+    for (int i = 0; i < 2; ++i) {
+      const Scalar x = iota_[i] + cfg_.dt * e_v_[i];
+      if (!std::isfinite(x)) continue;  // only with a bad dt: keep the last finite state
+      iota_[i] = x > cfg_.integral_max ? cfg_.integral_max : (x < -cfg_.integral_max ? -cfg_.integral_max : x);
+    }
+  }
+
   Vector2<Scalar> iota_ = Vector2<Scalar>::Zero();
   Vector2<Scalar> v_d_ = Vector2<Scalar>::Zero();
   Vector2<Scalar> a_d_ = Vector2<Scalar>::Zero();
+  Vector2<Scalar> e_v_ = Vector2<Scalar>::Zero();  ///< v_d - v of the last step
   Vector3<Scalar> err_ = Vector3<Scalar>::Zero();
   Scalar th_r_{0};
   bool has_ref_{false};
-  TractionControl<Scalar> traction_{};
 };
 
 }  // namespace wmr

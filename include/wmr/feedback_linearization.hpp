@@ -10,6 +10,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
+#include "wmr/controller_shell.hpp"
 #include "wmr/nominal.hpp"
 #include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
@@ -60,73 +61,39 @@ struct FeedbackLinearizationConfig {
 };
 
 /// Traction: traction.hpp's control (default) or NoTractionControl<Scalar> (compiled out).
+/// init(), init_status(), reset(), step() and config() are the shell's (controller_shell.hpp).
 template <class Scalar, class Traction = TractionControl<Scalar>>
-class FeedbackLinearization {
+class FeedbackLinearization : public ControllerShell<FeedbackLinearization<Scalar, Traction>,
+                                                     FeedbackLinearizationConfig<Scalar>, Scalar, Traction> {
+  using Shell =
+      ControllerShell<FeedbackLinearization<Scalar, Traction>, FeedbackLinearizationConfig<Scalar>, Scalar, Traction>;
+  friend Shell;
+
  public:
   using Config = FeedbackLinearizationConfig<Scalar>;
   static constexpr bool kEstimatesF = false;
 
   FeedbackLinearization() noexcept = default;
   /// init(cfg); its result stays available as init_status().
-  explicit FeedbackLinearization(const Config& cfg) noexcept { init(cfg); }
+  explicit FeedbackLinearization(const Config& cfg) noexcept { this->init(cfg); }
 
-  /// Set the configuration; returns cfg.check() (also kept as init_status()).
-  /// As for the ASMC, a bad configuration is reported, not refused.
-  ConfigError init(const Config& cfg) noexcept {
-    cfg_ = cfg;
-    init_status_ = cfg_.check();
-    if (!Traction::kAvailable && cfg_.traction.enabled && init_status_ == ConfigError::None)
-      init_status_ = ConfigError::BadTraction;  // asked for what this instance compiled out
-    reset();
-    return init_status_;
-  }
-
-  /// What the last init() returned (NotInitialised before the first).
-  ConfigError init_status() const noexcept { return init_status_; }
-  void reset() noexcept {
-    last_tau_.setZero();
-    supervisor_.reset();
-    traction_.reset();
-  }
-
-  StepStatus step(const Measurement<Scalar>& measured, const TrajectoryPoint<Scalar>& ref,
-                  ControlOutput<Scalar>& out) noexcept {
-    const Measurement<Scalar>& m = traction_.view(cfg_.traction, measured);  // a slipping wheel's rate latched out
-    StepStatus st;
-    out.fhat.setZero();
-    ControlVector<Scalar> tau = last_tau_;
-    if (!all_finite(m, ref)) {
-      st.set(Fault::NonFiniteInput);
-    } else {
-      compute_tracking(cfg_.tracking, m, ref, ts_, st);
-      const Vector2<Scalar> u = ts_.h_inv * (-cfg_.K.cwiseProduct(ts_.s)) - ts_.kappa;
-      ControlVector<Scalar> cand = cfg_.M_hat * u + (cfg_.Bc_hat * ts_.mu) * apply_J(Vector2<Scalar>(m.wheel_rates));
-      supervisor_.apply(cfg_.recovery, cfg_.tracking, ts_, m, ref, cfg_.K, cfg_.M_hat, cfg_.dt, cfg_.tau_max, cand, st);
-      if (cand.allFinite())
-        tau = cand;
-      else
-        st.set(Fault::NonFiniteOutput);
-    }
-    traction_.limit(cfg_.traction, tau, st);
-    limit_torque(tau, cfg_.tau_max, st);
-    traction_.commit(tau);
-    last_tau_ = tau;
-    out.tau = tau;
-    out.status = st;
-    return st;
-  }
-
-  const Config& config() const noexcept { return cfg_; }
   const TrackingState<Scalar>& tracking() const noexcept { return ts_; }
   Scalar weight_norm() const noexcept { return Scalar(0); }
 
  private:
-  Config cfg_{};
-  ConfigError init_status_{ConfigError::NotInitialised};
+  using Shell::cfg_;
+
+  // tau = Mhat [h^-1 (-K s) - kappa] + Bhat(mu) v, then the any-start supervisor.
+  bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref, ControlVector<Scalar>& cand,
+                   ControlOutput<Scalar>&, StepStatus& st) noexcept {
+    compute_tracking(cfg_.tracking, m, ref, ts_, st);
+    const Vector2<Scalar> u = ts_.h_inv * (-cfg_.K.cwiseProduct(ts_.s)) - ts_.kappa;
+    cand = cfg_.M_hat * u + (cfg_.Bc_hat * ts_.mu) * apply_J(Vector2<Scalar>(m.wheel_rates));
+    this->supervise(ts_, m, ref, cand, st);
+    return true;
+  }
+
   TrackingState<Scalar> ts_{};
-  ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
-  RecoverySupervisor<Scalar> supervisor_{};
-  Traction traction_{};
 };
 
 }  // namespace wmr

@@ -33,6 +33,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
+#include "wmr/controller_shell.hpp"
 #include "wmr/nominal.hpp"
 #include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
@@ -89,94 +90,58 @@ struct FeedbackLinearizationIntegralConfig {
   }
 };
 
-template <class Scalar>
-class FeedbackLinearizationIntegral {
+/// Traction: traction.hpp's control (default) or NoTractionControl<Scalar> (compiled out).
+/// init(), init_status(), reset(), step() and config() are the shell's (controller_shell.hpp).
+template <class Scalar, class Traction = TractionControl<Scalar>>
+class FeedbackLinearizationIntegral
+    : public ControllerShell<FeedbackLinearizationIntegral<Scalar, Traction>,
+                             FeedbackLinearizationIntegralConfig<Scalar>, Scalar, Traction> {
+  using Shell = ControllerShell<FeedbackLinearizationIntegral<Scalar, Traction>,
+                                FeedbackLinearizationIntegralConfig<Scalar>, Scalar, Traction>;
+  friend Shell;
+
  public:
   using Config = FeedbackLinearizationIntegralConfig<Scalar>;
   static constexpr bool kEstimatesF = false;
 
   FeedbackLinearizationIntegral() noexcept = default;
   /// init(cfg); its result stays available as init_status().
-  explicit FeedbackLinearizationIntegral(const Config& cfg) noexcept { init(cfg); }
+  explicit FeedbackLinearizationIntegral(const Config& cfg) noexcept { this->init(cfg); }
 
-  /// Set the configuration; returns cfg.check() (also kept as init_status()).
-  /// A bad configuration is reported, not refused (steps stay finite).
-  ConfigError init(const Config& cfg) noexcept {
-    cfg_ = cfg;
-    init_status_ = cfg_.check();
-    // A NaN limit (reported as NonFinite) clips nothing, so the torque stays finite.
-    tau_limit_ = std::isnan(cfg_.tau_max) ? std::numeric_limits<Scalar>::infinity() : cfg_.tau_max;
-    reset();
-    return init_status_;
-  }
-
-  /// What the last init() returned (NotInitialised before the first).
-  ConfigError init_status() const noexcept { return init_status_; }
-
-  /// Zero torque held, integrator emptied.
-  void reset() noexcept {
-    last_tau_.setZero();
-    sigma_.setZero();
-    supervisor_.reset();
-    traction_.reset();
-  }
-
-  StepStatus step(const Measurement<Scalar>& measured, const TrajectoryPoint<Scalar>& ref,
-                  ControlOutput<Scalar>& out) noexcept {
-    const Measurement<Scalar>& m = traction_.view(cfg_.traction, measured);  // a slipping wheel's rate latched out
-    StepStatus st;
-    out.fhat.setZero();
-    ControlVector<Scalar> tau = last_tau_;
-    bool integrate = false;
-    if (!all_finite(m, ref)) {
-      st.set(Fault::NonFiniteInput);
-    } else {
-      compute_tracking(cfg_.tracking, m, ref, ts_, st);
-      // tau = Mhat [h^-1 (-K s - K_I sigma) - kappa] + Bhat(mu) v
-      const Vector2<Scalar> u = ts_.h_inv * (-cfg_.K.cwiseProduct(ts_.s) - cfg_.K_I.cwiseProduct(sigma_)) - ts_.kappa;
-      ControlVector<Scalar> cand = cfg_.M_hat * u + (cfg_.Bc_hat * ts_.mu) * apply_J(Vector2<Scalar>(m.wheel_rates));
-      supervisor_.apply(cfg_.recovery, cfg_.tracking, ts_, m, ref, cfg_.K, cfg_.M_hat, cfg_.dt, tau_limit_, cand, st);
-      if (cand.allFinite()) {
-        tau = cand;
-        // Conditional integration (anti-windup): not while the law is clipped, h regularised
-        // or the recovery law blended in.
-        integrate = cand.cwiseAbs().maxCoeff() <= tau_limit_ && !st.has(Fault::SingularH) && !st.has(Fault::Recovering);
-      } else {
-        st.set(Fault::NonFiniteOutput);
-      }
-    }
-    traction_.limit(cfg_.traction, tau, st);
-    limit_torque(tau, tau_limit_, st);
-    traction_.commit(tau);
-    if (integrate && !st.has(Fault::TractionLimited) && !st.has(Fault::TipLimited)) {
-      // sigma_{k+1} = sigma_k + dt s_k, each component within +-integral_max.
-      for (int i = 0; i < 2; ++i) {
-        const Scalar x = sigma_[i] + cfg_.dt * ts_.s[i];
-        if (!std::isfinite(x)) continue;  // only with a bad dt: keep the last finite state
-        sigma_[i] = x > cfg_.integral_max ? cfg_.integral_max : (x < -cfg_.integral_max ? -cfg_.integral_max : x);
-      }
-    }
-    last_tau_ = tau;
-    out.tau = tau;
-    out.status = st;
-    return st;
-  }
-
-  const Config& config() const noexcept { return cfg_; }
   const TrackingState<Scalar>& tracking() const noexcept { return ts_; }
   /// The integrator state sigma = int s dt (m), the value the next step uses.
   const Vector2<Scalar>& integral() const noexcept { return sigma_; }
   Scalar weight_norm() const noexcept { return Scalar(0); }
 
  private:
-  Config cfg_{};
-  ConfigError init_status_{ConfigError::NotInitialised};
+  using Shell::cfg_;
+
+  void on_reset() noexcept { sigma_.setZero(); }  // integrator emptied
+
+  // tau = Mhat [h^-1 (-K s - K_I sigma) - kappa] + Bhat(mu) v, then the any-start supervisor.
+  bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref, ControlVector<Scalar>& cand,
+                   ControlOutput<Scalar>&, StepStatus& st) noexcept {
+    compute_tracking(cfg_.tracking, m, ref, ts_, st);
+    const Vector2<Scalar> u = ts_.h_inv * (-cfg_.K.cwiseProduct(ts_.s) - cfg_.K_I.cwiseProduct(sigma_)) - ts_.kappa;
+    cand = cfg_.M_hat * u + (cfg_.Bc_hat * ts_.mu) * apply_J(Vector2<Scalar>(m.wheel_rates));
+    this->supervise(ts_, m, ref, cand, st);
+    return true;
+  }
+
+  // Conditional integration (anti-windup): not while the law is clipped or limited,
+  // h regularised or the recovery law blended in.
+  void adapt(bool in_charge, StepStatus& st) noexcept {
+    if (!in_charge || st.has(Fault::SingularH) || st.has(Fault::Recovering)) return;
+    // sigma_{k+1} = sigma_k + dt s_k, each component within +-integral_max.
+    for (int i = 0; i < 2; ++i) {
+      const Scalar x = sigma_[i] + cfg_.dt * ts_.s[i];
+      if (!std::isfinite(x)) continue;  // only with a bad dt: keep the last finite state
+      sigma_[i] = x > cfg_.integral_max ? cfg_.integral_max : (x < -cfg_.integral_max ? -cfg_.integral_max : x);
+    }
+  }
+
   TrackingState<Scalar> ts_{};
-  Scalar tau_limit_{std::numeric_limits<Scalar>::infinity()};
-  ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
   Vector2<Scalar> sigma_ = Vector2<Scalar>::Zero();
-  RecoverySupervisor<Scalar> supervisor_{};
-  TractionControl<Scalar> traction_{};
 };
 
 }  // namespace wmr

@@ -1,6 +1,14 @@
 // Step status: what a controller step detected and how it was handled.
 // Steps never throw; they return these flags (Ruckig-style result) and the
-// torque they return is always finite.
+// torque they return is always finite, for any input and any configuration
+// (one that check() refuses included). Every controller runs its law inside
+// the one shell of controller_shell.hpp, which guarantees it:
+//  * a non-finite input or law output holds the last torque sent (finite,
+//    within every limit when it was sent);
+//  * the torque limit is tau_max for tau_max >= 0 (+inf: no limit); a tau_max
+//    that check() refuses as NaN (ConfigError::NonFinite) or as negative
+//    (NonPositiveBound) limits the torque to 0: no torque rather than an
+//    unlimited one, and init() reports the error.
 #pragma once
 
 #include <cstdint>
