@@ -109,14 +109,20 @@ if(WMR_BUILD_LIBRARIES)
   # the installed library needs toml++ (a shared library), not CLI11.
   add_library(wmr_tools STATIC src/wmr/tools/scenario.cpp src/wmr/tools/realtime.cpp src/wmr/tools/batch.cpp
                                src/wmr/tools/sim_cli.cpp src/wmr/tools/options.cpp src/wmr/tools/sensors.cpp
-                               src/wmr/tools/config_file.cpp src/wmr/tools/path_file.cpp src/wmr/tools/fit_robot.cpp)
+                               src/wmr/tools/config_file.cpp src/wmr/tools/path_file.cpp src/wmr/tools/fit_robot.cpp
+                               src/wmr/tools/prepare.cpp src/wmr/tools/registry.cpp)
   add_library(wmr::tools ALIAS wmr_tools)
   set_target_properties(wmr_tools PROPERTIES EXPORT_NAME tools)
   target_include_directories(wmr_tools PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(wmr_tools PUBLIC wmr::core wmr::io Threads::Threads
+  target_link_libraries(wmr_tools PUBLIC wmr::core wmr::io wmr::urdf Threads::Threads
                                   PRIVATE $<BUILD_INTERFACE:CLI11::CLI11> tomlplusplus::tomlplusplus
                                           $<BUILD_INTERFACE:wmr_warnings>)
+  # The front end (prepare.cpp) finds the default robot beside the executable:
+  # share/wmr relative to bin (the build tree has the install tree's layout).
+  file(RELATIVE_PATH WMR_BIN_TO_DATA
+       ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/wmr)
+  target_compile_definitions(wmr_tools PRIVATE WMR_BIN_TO_DATA="${WMR_BIN_TO_DATA}")
 
   # wmr::mujoco: the robot as a MuJoCo model (--plant mujoco), an optional
   # dependency (Debian: libmujoco-dev, whose CMake package needs libqhull-dev).
@@ -156,10 +162,6 @@ if(WMR_BUILD_APPS)
 
   add_executable(wmr_sim apps/wmr_sim.cpp)
   target_link_libraries(wmr_sim PRIVATE wmr::tools wmr::urdf CLI11::CLI11 wmr_warnings)
-  # Relative path from the executable to the data folder (build tree = install tree).
-  file(RELATIVE_PATH WMR_BIN_TO_DATA
-       ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/wmr)
-  target_compile_definitions(wmr_sim PRIVATE WMR_BIN_TO_DATA="${WMR_BIN_TO_DATA}")
 
   # wmr_batch: grids or random samples of scenarios on all cores, shardable.
   add_executable(wmr_batch apps/wmr_batch.cpp)

@@ -33,7 +33,7 @@
 #include "wmr/io/cleanup.hpp"
 #include "wmr/io/csv_writer.hpp"
 #include "wmr/tools/options.hpp"
-#include "wmr/urdf/loader.hpp"
+#include "wmr/tools/prepare.hpp"
 #include "wmr/tools/scenario.hpp"
 #include "wmr/tools/sim_cli.hpp"
 #include "wmr/version.hpp"
@@ -119,10 +119,19 @@ int run_main(int argc, char** argv) {
                                            "read the plan's lists (and sample, sample-seed, "
                                            "tag, robot) from this TOML file")
                                 ->type_name("FILE");
-  std::string out = "-", shard_text = "1/1", header = "auto", tag, trace_dir, robot;
+  // The scenario options that are not axes (robot, wheel-radius, log-every, ...): one value each,
+  // the same row, parser, range and default as wmr_sim's flag.
+  std::map<std::string, std::string> singles;
+  for (const wmr::options::Option& row : wmr::options::table()) {
+    if (row.batch_axis) continue;
+    CLI::Option* o = app.add_option(std::string("--") + row.name, singles[row.name],
+                                    wmr::options::help_text(row) + " (one value, not a list)");
+    o->type_name(row.metavar);
+    if (row.kind != wmr::options::Kind::Path) o->default_str(wmr::options::default_text(row));
+  }
+  std::string out = "-", shard_text = "1/1", header = "auto", tag, trace_dir;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   unsigned long long sample = 0, sample_seed = 1;
-  long long log_every = 10;
   double progress = 2.0;
   bool dry_run = false, quiet = false, force = false, fsync = false;
 
@@ -151,21 +160,11 @@ int run_main(int argc, char** argv) {
   app.add_option("--trace-dir", trace_dir,
                  "also write each scenario's wmr_sim CSV to DIR/scenario_<index>.csv (default: no traces)")
       ->type_name("DIR");
-  app.add_option("--log-every", log_every, "trace CSV: one row every N control steps (N >= 1)")
-      ->transform(wmr::decimal<long long>().description(""))
-      ->type_name("N")
-      ->capture_default_str();
-  app.add_option("--robot", robot, "robot URDF (default: the built-in Table 1 parameters)")->type_name("URDF");
-  std::string wheel_radius_text;
-  const wmr::options::Option& wheel_radius_row = *wmr::options::find("wheel-radius");
-  app.add_option("--wheel-radius", wheel_radius_text, wmr::options::help_text(wheel_radius_row))
-      ->type_name(wheel_radius_row.metavar)
-      ->default_str(wmr::options::default_text(wheel_radius_row));
   app.add_option("--progress", progress, "seconds between progress lines on stderr (s, >= 0; 0: none)")
       ->type_name("SECONDS")
       ->capture_default_str();
   app.add_flag("--dry-run", dry_run, "print how many scenarios the plan and the shard have, run nothing");
-  app.add_flag("-q,--quiet", quiet, "no progress and no summary line");
+  app.add_flag("-q,--quiet", quiet, "no progress, no warnings and no summary line: errors only");
   app.add_flag("--force", force, "replace an existing summary file even if it is write-protected");
   app.add_flag("--fsync", fsync,
                "fsync the summary file before renaming it into place (durable when wmr_batch exits; slower); "
@@ -214,8 +213,10 @@ int run_main(int argc, char** argv) {
         if (const std::string err = whole(sample_seed); !err.empty()) return fail(err);
       } else if (e.key == "tag") {
         tag = list;
-      } else if (e.key == "robot") {
-        robot = list;
+      } else if (const wmr::options::Option* row = wmr::options::find(e.key); row && !row->batch_axis) {
+        if (e.values.size() != 1) return fail(e.where + ": takes one value, not a list (it is not a batch axis)");
+        singles[e.key] = list;
+        file_where[e.key] = e.where;
       } else {
         file_specs.emplace_back(e.key, list);
         file_where[e.key] = e.where;
@@ -225,7 +226,6 @@ int run_main(int argc, char** argv) {
 
   if (jobs < 1) return fail("--jobs must be at least 1");
   if (jobs > 1024) return fail("--jobs must be at most 1024, got " + std::to_string(jobs));
-  if (log_every < 1) return fail("--log-every must be at least 1, got " + std::to_string(log_every));
   if (!(progress >= 0)) return fail("--progress must be a number of seconds >= 0");
   if (sample > wmr::batch::kMaxScenarios) return fail("--sample must be at most 1e8");
   wmr::batch::Shard shard;
@@ -233,29 +233,38 @@ int run_main(int argc, char** argv) {
   if (!trace_dir.empty() && !is_directory(trace_dir))
     return fail("--trace-dir '" + trace_dir + "' is not an existing directory");
 
-  if (app.count("--robot") > 0 && robot.empty()) return fail("--robot: empty file name (omit --robot for Table 1)");
   wmr::batch::Plan plan;
-  if (!robot.empty()) {
-    wmr::urdf::UrdfLoadOptions load;
-    if (!wheel_radius_text.empty()) {  // the table's parser and range, as wmr_sim's --wheel-radius
-      const wmr::options::Option& row = *wmr::options::find("wheel-radius");
-      const auto v = wmr::options::parse(row, {wheel_radius_text});
-      if (!v.ok()) return fail("--wheel-radius: " + v.error().message());
-      row.set(plan.base, v.value());
-      if (plan.base.wheel_radius > 0) load.wheel_radius = plan.base.wheel_radius;
+  // What the user gave: flags and file keys (an axis or a single value); the fit,
+  // the preset and the URDF's casters and motors never override them.
+  wmr::FitInputs given;
+  for (const wmr::options::Option& row : wmr::options::table())
+    if (app.count(std::string("--") + row.name) > 0 || file_where.count(row.name) > 0) given.given.insert(row.name);
+  // The single values, through the table's parser and range (wmr_sim's flags).
+  for (const wmr::options::Option& row : wmr::options::table()) {
+    if (row.batch_axis || !given.has(row.name)) continue;
+    const std::string& text = singles[row.name];
+    const std::string where = file_where.count(row.name) > 0 && app.count(std::string("--") + row.name) == 0
+                                  ? file_where[row.name]
+                                  : std::string("--") + row.name;
+    if (row.kind == wmr::options::Kind::Path && text.empty())
+      return fail(where + ": empty file name (omit it for the default)");
+    std::vector<std::string> comps;
+    for (std::size_t i = 0, j; i <= text.size(); i = j + 1) {
+      j = text.find('/', i);
+      if (j == std::string::npos || row.kind == wmr::options::Kind::Path) j = text.size();
+      comps.push_back(text.substr(i, j - i));
     }
-    const wmr::Result<wmr::urdf::UrdfRobot> urdf = wmr::urdf::load_urdf_file(robot, load);
-    if (!urdf.ok()) return fail(urdf.error().message());
-    for (const std::string& w : urdf.value().warnings)
-      std::fprintf(stderr, "wmr_batch: warning: %s\n", wmr::printable(w).c_str());
-    plan.base.robot = urdf.value().params;
-    plan.base.robot_file = robot;
-    // The motors: a list (flag or file) wins, else the URDF's <limit effort velocity>.
-    const wmr::urdf::UrdfMotor& motor = urdf.value().motor;
-    const bool stall_given = app.count("--motor-stall-torque") > 0 || file_where.count("motor-stall-torque") > 0;
-    const bool speed_given = app.count("--motor-no-load-speed") > 0 || file_where.count("motor-no-load-speed") > 0;
-    if (!stall_given && motor.stall_torque) plan.base.motor_stall_torque = *motor.stall_torque;
-    if (!speed_given && motor.no_load_speed) plan.base.motor_no_load_speed = *motor.no_load_speed;
+    const auto v = wmr::options::parse(row, comps);
+    if (!v.ok()) return fail(where + ": " + v.error().message());
+    row.set(plan.base, v.value());
+  }
+  // The robot, once for every scenario: the front end's first two steps (prepare.hpp).
+  std::vector<std::string> warnings;
+  {
+    const wmr::Result<wmr::tools::LoadedRobot> robot = wmr::tools::load_robot(plan.base);
+    if (!robot.ok()) return fail(robot.error().message());
+    warnings = robot.value().warnings;  // said once every check has passed: a refusal is one line
+    wmr::tools::apply_robot(plan.base, robot.value(), given);
   }
   plan.sample = sample;
   plan.sample_seed = sample_seed;
@@ -266,12 +275,32 @@ int run_main(int argc, char** argv) {
     if (app.count("--" + name) == 0) continue;
     if (const wmr::Error err = plan.set(name, list)) return fail(err.message());
   }
+  for (const auto& [name, text] : singles)
+    if (given.has(name.c_str())) plan.given.insert(name);
   if (const wmr::Error err = plan.check()) return fail(err.message());
 
   const std::uint64_t total = plan.size();
   const auto range = wmr::batch::shard_range(total, shard);
   const std::uint64_t mine = range.second - range.first;
+  // Every scenario of the shard through the front end wmr_sim uses, before anything runs
+  // (a --dry-run too): a scenario wmr_sim would refuse stops the batch here.
+  {
+    const std::uint64_t checked_end = range.first + std::min<std::uint64_t>(mine, wmr::batch::kMaxPrechecked);
+    if (const wmr::Error err = wmr::batch::check_scenarios(plan, range.first, checked_end, &warnings))
+      return fail(err.message());
+    if (checked_end < range.second)
+      warnings.push_back("checked the first " + std::to_string(checked_end - range.first) + " of " +
+                         std::to_string(mine) +
+                         " scenarios before running; the rest are checked as they run (a refused one is a row "
+                         "with status 'refused', and wmr_batch exits 2)");
+  }
+  // The warnings, once nothing before the run can fail (a refusal stays one line).
+  auto say_warnings = [&] {
+    if (!quiet)
+      for (const std::string& w : warnings) std::fprintf(stderr, "wmr_batch: warning: %s\n", wmr::printable(w).c_str());
+  };
   if (dry_run) {
+    say_warnings();
     std::printf("%llu scenarios; shard %llu/%llu runs indices [%llu, %llu): %llu scenarios\n",
                 static_cast<unsigned long long>(total), static_cast<unsigned long long>(shard.index),
                 static_cast<unsigned long long>(shard.count), static_cast<unsigned long long>(range.first),
@@ -289,6 +318,7 @@ int run_main(int argc, char** argv) {
   summary_options.force = force;
   summary_options.fsync = fsync;
   if (const wmr::Error err = summary.open(out, summary_options)) return fail(err.message());
+  say_warnings();
   const wmr::batch::Header hmode = header == "always"  ? wmr::batch::Header::Always
                                    : header == "never" ? wmr::batch::Header::Never
                                                        : wmr::batch::Header::Auto;
@@ -302,7 +332,6 @@ int run_main(int argc, char** argv) {
   // SIGINT, or the first failed write (summary or trace): stop every scenario.
   opts.stop = [] { return wmr::io::interrupted() || wmr::io::any_write_failed(); };
   opts.trace_dir = trace_dir;
-  opts.log_every = log_every;
   opts.progress_period = quiet ? 0.0 : progress;
   bool printed_progress = false;
   opts.progress = [&](std::uint64_t done, std::uint64_t n, std::uint64_t diverged) {
@@ -316,8 +345,8 @@ int run_main(int argc, char** argv) {
     printed_progress = true;
   };
 
-  std::uint64_t diverged = 0, trace_errors = 0;
-  std::string first_trace_error;
+  std::uint64_t diverged = 0, trace_errors = 0, refused = 0;
+  std::string first_trace_error, first_refusal;
   bool interrupted = false;
   {
     wmr::io::CsvWriter csv(summary);
@@ -325,7 +354,9 @@ int run_main(int argc, char** argv) {
     wmr::batch::run(plan, range.first, range.second, opts, [&](const wmr::batch::Row& r) {
       interrupted = interrupted || r.result.interrupted;
       if (r.result.diverged) ++diverged;
-      if (!r.error.empty()) {
+      if (r.refused) {
+        if (refused++ == 0) first_refusal = "scenario " + std::to_string(r.index) + ": " + r.error;
+      } else if (!r.error.empty()) {
         const std::string e = "scenario " + std::to_string(r.index) + ": " + r.error;
         if (trace_errors++ == 0) first_trace_error = e;
       }
@@ -366,6 +397,9 @@ int run_main(int argc, char** argv) {
                  static_cast<unsigned>(std::min<std::uint64_t>(jobs, std::max<std::uint64_t>(mine, 1))),
                  static_cast<unsigned long long>(diverged), out == "-" ? "stdout" : wmr::printable(out).c_str());
   }
+  if (refused > 0)
+    return fail(first_refusal + (refused > 1 ? " (and " + std::to_string(refused - 1) + " more)" : "") +
+                "; the summary was written, those rows say 'refused'");
   // A failed trace does not cost the summary (its results are valid): written above, then reported.
   if (trace_errors > 0)
     return fail(first_trace_error + (trace_errors > 1 ? " (and " + std::to_string(trace_errors - 1) + " more)" : "") +

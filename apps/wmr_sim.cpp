@@ -1,7 +1,5 @@
 // wmr_sim: one closed-loop simulation of the slipping robot, written as CSV.
 // `wmr_sim --traj circle` runs the paper's Example 2 with the paper's settings.
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,25 +13,13 @@
 #include "wmr/io/cleanup.hpp"
 #include "wmr/io/csv_writer.hpp"
 #include "wmr/tools/options.hpp"
-#include "wmr/tools/path_file.hpp"
-#include "wmr/urdf/loader.hpp"
+#include "wmr/tools/prepare.hpp"
+#include "wmr/tools/registry.hpp"
 #include "wmr/tools/realtime.hpp"
 #include "wmr/tools/scenario.hpp"
 #include "wmr/tools/sim_cli.hpp"
 
 namespace {
-
-/// data/wmr.urdf relative to the executable (same layout in the build and the
-/// install tree), never the working directory.
-std::string default_robot_path() {
-  char buf[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  if (n <= 0) return "wmr.urdf";
-  buf[n] = '\0';
-  std::string exe(buf);
-  const std::string dir = exe.substr(0, exe.find_last_of('/'));
-  return dir + "/" + WMR_BIN_TO_DATA + "/wmr.urdf";
-}
 
 // --realtime: the scenario polls its stop hook once before every control step;
 // the hook sleeps to the next absolute 1 ms deadline first.
@@ -79,34 +65,14 @@ int run_main(int argc, char** argv) {
   const bool realtime = opt.realtime;
   std::string out = opt.out;
 
-  // The robot.
-  if (s.robot_file.empty()) s.robot_file = default_robot_path();
-  wmr::urdf::UrdfLoadOptions load;
-  if (s.wheel_radius > 0) load.wheel_radius = s.wheel_radius;
-  const wmr::Result<wmr::urdf::UrdfRobot> urdf = wmr::urdf::load_urdf_file(s.robot_file, load);
-  if (!urdf.ok()) return fail(urdf.error().message());
-  for (const std::string& w : urdf.value().warnings)
-    std::fprintf(stderr, "wmr_sim: warning: %s\n", wmr::printable(w).c_str());
-  const double caster_front = s.robot.caster_front, caster_back = s.robot.caster_back;  // as the options set them
-  s.robot = urdf.value().params;
+  // The front end every app shares (prepare.hpp): robot, motors, casters, preset, fit, checks.
   const wmr::FitInputs given = wmr::fit_inputs_from_command_line(argc, argv, opt.config);
-  // The casters: a flag (or the scenario file) wins, else the URDF's.
-  if (given.has("caster-front")) s.robot.caster_front = caster_front;
-  if (given.has("caster-back")) s.robot.caster_back = caster_back;
-  // The motors: a flag (or the scenario file) wins, else the URDF's <limit effort velocity>.
-  const wmr::urdf::UrdfMotor& motor = urdf.value().motor;
-  if (!given.has("motor-stall-torque") && motor.stall_torque) s.motor_stall_torque = *motor.stall_torque;
-  if (!given.has("motor-no-load-speed") && motor.no_load_speed) s.motor_no_load_speed = *motor.no_load_speed;
-  if (const wmr::FitReport fit = wmr::fit_robot(s, given); fit.applied)
-    std::fprintf(stderr, "wmr_sim: %s\n", fit.summary.c_str());
-
-  if (const wmr::Error err = wmr::options::validate(s)) return fail(err.message());
-  if (s.trajectory == wmr::TrajectoryKind::Spline)
-    if (const auto path = wmr::load_path_cached(s.traj_file); !path.ok()) return fail(path.error().message());
-  if (s.init == wmr::WeightInit::Paper && wmr::is_asmc(s.controller))
-    std::fprintf(stderr,
-                 "wmr_sim: warning: --init paper (every weight U[0,1]) is known to diverge for most seeds "
-                 "(see README)\n");
+  wmr::Result<wmr::tools::Prepared> prepared = wmr::tools::prepare(s, given);
+  if (!prepared.ok()) return fail(prepared.error().message());
+  for (const std::string& w : prepared.value().warnings)
+    std::fprintf(stderr, "wmr_sim: warning: %s\n", wmr::printable(w).c_str());
+  if (!prepared.value().fit.empty()) std::fprintf(stderr, "wmr_sim: %s\n", prepared.value().fit.c_str());
+  s = std::move(prepared.value().scenario);
 
   wmr::io::OpenOptions open_options;
   open_options.force = opt.force;
@@ -124,7 +90,7 @@ int run_main(int argc, char** argv) {
   }
   if (opt.dry_run) return 0;
 
-  if (out.empty()) out = std::string(wmr::to_string(s.trajectory)) + "_" + wmr::to_string(s.controller) + ".csv";
+  if (out.empty()) out = std::string(wmr::to_string(s.trajectory)) + "_" + s.controller + ".csv";
 
   wmr::io::install_cleanup_on_signals();
   wmr::io::AtomicOutput file;
@@ -174,11 +140,11 @@ int run_main(int argc, char** argv) {
   std::fprintf(stderr,
                "wmr_sim: %s %s: %s, RMS |e| %s, steady error %s (mean |e| over the last 5 s), max |tau| %s "
                "(%s after 1 s), max wheel speed %s, %lld steps, wall %.1f ms\n",
-               wmr::to_string(s.trajectory), wmr::to_string(s.controller), outcome.c_str(),
-               g(m.rms_error, " m").c_str(), g(m.steady_error, " m").c_str(), g(m.max_torque, " N m").c_str(),
-               g(m.max_torque_after, "").c_str(), g(res.max_wheel_speed, " rad/s").c_str(),
-               static_cast<long long>(res.steps), wall * 1e3);
-  if (s.plant != wmr::PlantKind::Paper)  // where slip comes from friction: how the wheels and loads fared
+               wmr::to_string(s.trajectory), s.controller.c_str(), outcome.c_str(), g(m.rms_error, " m").c_str(),
+               g(m.steady_error, " m").c_str(), g(m.max_torque, " N m").c_str(), g(m.max_torque_after, "").c_str(),
+               g(res.max_wheel_speed, " rad/s").c_str(), static_cast<long long>(res.steps), wall * 1e3);
+  if (wmr::tools::plant_traits(s.plant)
+          .friction_slip)  // where slip comes from friction: how the wheels and loads fared
     std::fprintf(stderr,
                  "wmr_sim: slip speed after 1 s: max %s, mean %s; min normal load %s; max |pitch| %s; "
                  "traction control %s\n",

@@ -33,7 +33,7 @@ if(WMR_BUILD_LIBRARIES)
   install(FILES src/wmr/urdf/loader.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wmr/urdf)
   # The tools' headers, except cli_numbers.hpp (CLI11 validators of the apps).
   file(GLOB _wmr_tools_headers ${PROJECT_SOURCE_DIR}/src/wmr/tools/*.hpp)
-  list(FILTER _wmr_tools_headers EXCLUDE REGEX "/cli_numbers\\.hpp$")
+  list(FILTER _wmr_tools_headers EXCLUDE REGEX "/(cli_numbers|scenario_loop)\\.hpp$")  # internal to the library
   install(FILES ${_wmr_tools_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wmr/tools)
 endif()
 

@@ -68,7 +68,8 @@ if(WMR_BUILD_TESTS)
       "test_run|wmr.run equals wmr_sim's CSV bit for bit, summary metrics, the size limit"
       "test_errors|bad arguments raise ValueError with wmr_sim's messages"
       "test_loop|Asmc and Plant stepped from Python equal the C++ closed loop"
-      "test_urdf|load_urdf: parameters, motors, the loader's errors")
+      "test_urdf|load_urdf: parameters, motors, the loader's errors"
+      "test_front_ends|wmr_sim, wmr_batch and wmr.run run one scenario bit for bit and refuse alike")
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 file)
     list(GET parts 1 what)
@@ -76,6 +77,6 @@ if(WMR_BUILD_TESTS)
     add_test(NAME "${name}" COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                                     ${CMAKE_CURRENT_SOURCE_DIR}/tests/${file}.py)
     set_tests_properties("${name}" PROPERTIES LABELS python ENVIRONMENT
-      "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};WMR_SIM=$<TARGET_FILE:wmr_sim>;WMR_DATA=${PROJECT_SOURCE_DIR}/data;WMR_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;PYTHONDONTWRITEBYTECODE=1")
+      "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};WMR_SIM=$<TARGET_FILE:wmr_sim>;WMR_BATCH=$<TARGET_FILE:wmr_batch>;WMR_DATA=${PROJECT_SOURCE_DIR}/data;WMR_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()

@@ -19,6 +19,7 @@
 #include "wmr/paper.hpp"
 #include "wmr/simulator.hpp"
 #include "wmr/tools/fit_robot.hpp"
+#include "wmr/tools/prepare.hpp"
 #include "wmr/tools/options.hpp"
 #include "wmr/tools/path_file.hpp"
 #include "wmr/tools/row_sink.hpp"
@@ -32,7 +33,6 @@ namespace {
 
 /// wmr.run() refuses a run whose arrays would take more than this.
 constexpr double kMaxArrayBytes = 2.0 * 1024 * 1024 * 1024;  // 2 GiB
-constexpr int kColumns = 30;                                 // csv_columns()
 
 [[noreturn]] void fail(const std::string& msg) { throw py::value_error(wmr::printable(msg)); }
 
@@ -131,6 +131,9 @@ class ColumnSink final : public wmr::tools::RowSink {
   void row(const wmr::tools::RowValues<float>& r) override { put(r); }
   void row(const wmr::tools::RowValues<double, false>& r) override { put(r); }
 
+  /// The CSV's real columns: 24 before status, the wheel torques, slip rates and normal loads after it.
+  static constexpr int kReal = 32;
+
   /// The columns in csv_columns() order, cut to the rows written.
   py::dict columns() {
     if (n_ < cap_) {
@@ -146,9 +149,6 @@ class ColumnSink final : public wmr::tools::RowSink {
   }
 
  private:
-  /// The CSV's real columns: 24 before status, the wheel torques, slip rates and normal loads after it.
-  static constexpr int kReal = 32;
-
   template <class R, bool kTrueF>
   void put(const wmr::tools::RowValues<R, kTrueF>& r) noexcept {
     if constexpr (std::is_same_v<R, S>) {
@@ -219,35 +219,27 @@ py::dict run(const std::string& traj, const std::string& controller, py::object 
     o->set(s, v.value());
     given.given.insert(name);
   }
-  // What wmr_sim does between its command line and the run (apps/wmr_sim.cpp).
+  // The front end every app shares (src/wmr/tools/prepare.hpp).
+  wmr::tools::FrontEnd fe;
+  fe.default_robot = WMR_DEFAULT_ROBOT;
+  wmr::Result<wmr::tools::Prepared> prepared = wmr::tools::prepare(s, given, fe);
+  if (!prepared.ok()) fail(prepared.error().message());
   py::list warnings;
-  if (s.robot_file.empty()) s.robot_file = WMR_DEFAULT_ROBOT;
-  wmr::urdf::UrdfLoadOptions load;
-  if (s.wheel_radius > 0) load.wheel_radius = s.wheel_radius;
-  const wmr::Result<wmr::urdf::UrdfRobot> urdf = wmr::urdf::load_urdf_file(s.robot_file, load);
-  if (!urdf.ok()) fail(urdf.error().message());
-  for (const std::string& w : urdf.value().warnings) warnings.append(w);
-  s.robot = urdf.value().params;
-  const wmr::urdf::UrdfMotor& motor = urdf.value().motor;
-  if (!given.has("motor-stall-torque") && motor.stall_torque) s.motor_stall_torque = *motor.stall_torque;
-  if (!given.has("motor-no-load-speed") && motor.no_load_speed) s.motor_no_load_speed = *motor.no_load_speed;
-  std::string fit;
-  if (const wmr::FitReport f = wmr::fit_robot(s, given); f.applied) fit = f.summary;
-  if (const wmr::Error err = wmr::options::validate(s)) fail(err.message());
-  if (s.trajectory == wmr::TrajectoryKind::Spline)
-    if (const auto path = wmr::load_path_cached(s.traj_file); !path.ok()) fail(path.error().message());
-  if (s.init == wmr::WeightInit::Paper && wmr::is_asmc(s.controller))
-    warnings.append("--init paper (every weight U[0,1]) is known to diverge for most seeds (see README)");
+  for (const std::string& w : prepared.value().warnings) warnings.append(w);
+  const std::string fit = prepared.value().fit;
+  s = std::move(prepared.value().scenario);
 
   // The arrays, refused up front when too large.
   const long long steps = std::llround(s.duration / s.dt);
   const long long rows = (steps + s.log_every - 1) / s.log_every;
-  const double row_bytes = 26.0 * (s.scalar == wmr::ScalarKind::Float ? 4 : 8) + 8;
+  // Every real column of csv_columns() in the run's scalar, and the int64 status.
+  const double row_bytes =
+      static_cast<double>(ColumnSink<double>::kReal) * (s.scalar == wmr::ScalarKind::Float ? 4 : 8) + 8;
   const double bytes = static_cast<double>(rows) * row_bytes;
   if (bytes > kMaxArrayBytes) {
     const double every = std::ceil(static_cast<double>(s.log_every) * bytes / kMaxArrayBytes);
     fail("the run's arrays would take " + gib(bytes) + " (" + std::to_string(rows) + " rows of " +
-         std::to_string(kColumns) + " columns), more than wmr.run's limit of " + gib(kMaxArrayBytes) +
+         std::to_string(wmr::csv_columns().size()) + " columns), more than wmr.run's limit of " + gib(kMaxArrayBytes) +
          ": keep fewer rows with log_every (one row every N control steps; log_every=" +
          wmr::options::number_text(every) + " fits)");
   }

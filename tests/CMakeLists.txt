@@ -18,6 +18,13 @@ foreach(t robot_parameters rk4 plant motor slip trajectory srwnn tracking asmc f
   wmr_unit_test(${t})
 endforeach()
 
+# The include layers (core < io < urdf, mujoco < tools; docs/LAYOUT.md): an include up a
+# layer or an include circle fails; the checker's own self-test first.
+add_test(NAME "layers: the checker finds a made violation and a made circle (self-test)"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py --self-test)
+add_test(NAME "layers: every include of include/ src/ firmware/ stays in its layer or below, no circle"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})
+
 if(WMR_BUILD_APPS)
   wmr_unit_test(urdf wmr::urdf)
   wmr_unit_test(csv wmr::io)
@@ -25,6 +32,7 @@ if(WMR_BUILD_APPS)
   wmr_unit_test(sim_cli wmr::tools)
   wmr_unit_test(path_file wmr::tools)
   wmr_unit_test(fit_robot wmr::tools)
+  wmr_unit_test(prepare wmr::tools)
   wmr_unit_test(sensors wmr::tools)
 
   set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)

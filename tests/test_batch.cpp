@@ -75,7 +75,7 @@ TEST_CASE("grid: the product of the lists, first knob slowest, seed fastest, wha
   // Index = ((traj * 2 + controller) * 2 + gain) * 3 + seed.
   const Scenario s0 = p.at(0);
   CHECK(s0.trajectory == TrajectoryKind::Line);
-  CHECK(s0.controller == ControllerKind::Asmc);
+  CHECK(s0.controller == "asmc");
   CHECK(s0.K[0] == 3.0);
   CHECK(s0.K[1] == 3.0);
   CHECK(s0.seed == 1u);
@@ -87,14 +87,14 @@ TEST_CASE("grid: the product of the lists, first knob slowest, seed fastest, wha
   CHECK(s3.K[0] == 6.0);
   CHECK(s3.K[1] == 12.0);
   const Scenario s6 = p.at(6);
-  CHECK(s6.controller == ControllerKind::FeedbackLinearization);
+  CHECK(s6.controller == "fl");
   CHECK(s6.trajectory == TrajectoryKind::Line);
   const Scenario s12 = p.at(12);
   CHECK(s12.trajectory == TrajectoryKind::Circle);
-  CHECK(s12.controller == ControllerKind::Asmc);
+  CHECK(s12.controller == "asmc");
   const Scenario last = p.at(23);
   CHECK(last.trajectory == TrajectoryKind::Circle);
-  CHECK(last.controller == ControllerKind::FeedbackLinearization);
+  CHECK(last.controller == "fl");
   CHECK(last.K[1] == 12.0);
   CHECK(last.seed == 3u);
   // Every combination exactly once.
@@ -102,7 +102,7 @@ TEST_CASE("grid: the product of the lists, first knob slowest, seed fastest, wha
   for (std::uint64_t i = 0; i < p.size(); ++i) {
     const Scenario s = p.at(i);
     std::ostringstream key;
-    key << static_cast<int>(s.trajectory) << static_cast<int>(s.controller) << s.K[0] << "/" << s.K[1] << "/" << s.seed;
+    key << static_cast<int>(s.trajectory) << s.controller << "/" << s.K[0] << "/" << s.K[1] << "/" << s.seed;
     seen.insert(key.str());
   }
   CHECK(seen.size() == p.size());

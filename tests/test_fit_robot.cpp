@@ -224,12 +224,12 @@ TEST_CASE("motor unknown: documented fallback (the paper's time scale), no tau-m
 }
 
 TEST_CASE("closed loop: a TurtleBot3 on the fitted circle does not diverge, steady error bounded") {
-  for (ControllerKind c : {ControllerKind::Asmc, ControllerKind::FeedbackLinearization}) {
+  for (const char* c : {"asmc", "fl"}) {
     Scenario s = turtlebot3_scenario(TrajectoryKind::Circle);
     s.controller = c;
     fit_robot(s, FitInputs{});
     const ScenarioResult r = run_scenario(s, nullptr);
-    INFO("controller " << to_string(c) << ": mean |e| last 5 s " << r.metrics.steady_error << " m, max |tau| "
+    INFO("controller " << c << ": mean |e| last 5 s " << r.metrics.steady_error << " m, max |tau| "
                        << r.metrics.max_torque << " N m");
     CHECK_FALSE(r.diverged);
     CHECK(r.steps == 40000);

@@ -342,33 +342,5 @@ TEST_CASE("scenario files: batch lists, inner arrays as components, paths relati
   CHECK(config::read(dir / "e.toml", config::Shape::Lists, {"sample"}).ok());
 }
 
-namespace {
-/// The README's option table, from the option table itself.
-std::string options_markdown() {
-  std::string md = "| option | default | meaning |\n|---|---|---|\n";
-  for (const Option& o : options::table()) {
-    std::string def = o.kind == Kind::Path ? std::string("the project's `data/wmr.urdf`") : options::default_text(o);
-    const std::string help = options::help_text(o);
-    std::string cell;
-    for (char c : help) cell += c == '|' ? std::string("\\|") : std::string(1, c);
-    md += std::string("| `--") + o.name + " " + o.metavar + "` | " + def + " | " + cell +
-          (o.batch_axis ? "" : " (not a batch axis)") + " |\n";
-  }
-  return md;
-}
-}  // namespace
-
-TEST_CASE("README: its option table is the option table (scripts/update-readme-options.sh rewrites it)") {
-  const std::string path = std::string(WMR_DATA_DIR) + "../README.md";
-  std::string readme = wmr_test::read_file(path);
-  const std::string begin = "<!-- options:begin -->\n", end = "<!-- options:end -->";
-  const std::size_t a = readme.find(begin), b = readme.find(end);
-  REQUIRE(a != std::string::npos);
-  REQUIRE(b != std::string::npos);
-  const std::string want = options_markdown();
-  if (std::getenv("WMR_WRITE_README")) {
-    readme.replace(a + begin.size(), b - a - begin.size(), want);
-    write_text(path, readme);
-  }
-  CHECK(readme.substr(a + begin.size(), b - a - begin.size()) == want);
-}
+// The option reference (every option, its default and meaning) is docs/CLI.md, generated from
+// the table by tests/docs/gen_reference.cpp and checked by the docs tests (tests/docs.cmake).

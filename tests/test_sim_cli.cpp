@@ -73,7 +73,7 @@ TEST_CASE("sim cli: every option is a flag of its own name, values as documented
                           "--realtime"});
   REQUIRE(p.r.action == SimCliAction::Run);
   CHECK(p.s.trajectory == TrajectoryKind::Line);
-  CHECK(p.s.controller == ControllerKind::FeedbackLinearization);
+  CHECK(p.s.controller == "fl");
   CHECK(p.s.K[0] == 1.0);
   CHECK(p.s.K[1] == 50.0);
   CHECK(p.s.Lambda[0] == 3.0);

@@ -26,8 +26,7 @@ int main() {
   for (const wmr::batch::Row& row : rows) {
     std::fprintf(stderr, "03_batch: scenario %llu: %s %s: %s, steady error %.4f m\n",
                  static_cast<unsigned long long>(row.index), wmr::to_string(row.scenario.trajectory),
-                 wmr::to_string(row.scenario.controller), wmr::batch::status_text(row.result),
-                 row.result.metrics.steady_error);
+                 row.scenario.controller.c_str(), wmr::batch::status_text(row.result), row.result.metrics.steady_error);
     ok += row.result.outcome == wmr::Outcome::Ok;
   }
   if (const wmr::Error err = wmr::batch::write_summary("-", rows, "example", true)) {

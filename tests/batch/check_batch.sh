@@ -110,7 +110,12 @@ refuse "a mesh has no radius.*give --wheel-radius" --robot "$mesh"
 refuse "--wheel-radius: must be a number from 0 to 10, got -1" --robot "$mesh" --wheel-radius -1
 "$batch" --robot "$mesh" --wheel-radius 0.033 --duration 0.1 -q -o mesh.csv || fail "--wheel-radius with mesh wheels"
 refuse "--jobs must be at most 1024" --jobs 100000
-refuse "unknown option 'log-every'" --config "$(dirname "$0")/../data/config/batch_log_every.toml"
+# log-every is not a batch axis: one value, in a batch's TOML file as on its command line.
+mkdir -p lt
+"$batch" --config "$(dirname "$0")/../data/config/batch_log_every.toml" --duration 0.5 --trace-dir lt -q -o lt.csv ||
+  fail "log-every in a batch's TOML file"
+[ "$(wc -l < lt/scenario_000000.csv)" -eq 51 ] || fail "log-every = 10 from the TOML file: $(wc -l < lt/scenario_000000.csv) lines"
+refuse "--log-every: '1,2' is not a whole number" --log-every 1,2
 refuse "batch_bad.toml:2: gain-k: --gain-k -2: must be positive" --config "$(dirname "$0")/../data/config/batch_bad.toml"
 refuse "needs --sample N" --gamma 0.01:0.1
 refuse "--seed" --seed 5..1

@@ -18,11 +18,20 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 
-"$sim" --traj circle -o circle.csv 2>/dev/null || fail "wmr_sim --traj circle failed"
-# The hash covers the first 25 columns (t .. status): the columns added at the
-# end since (tau_R_wheel, tau_L_wheel) do not move it.
+# --preset paper: the paper's settings for every option, whatever the defaults
+# become. The hash covers the first 25 columns (t .. status): the columns added
+# at the end since (tau_R_wheel, tau_L_wheel, ...) do not move it.
+"$sim" --traj circle --preset paper -o circle.csv 2>/dev/null || fail "wmr_sim --traj circle --preset paper failed"
 got=$(cut -d, -f1-25 circle.csv | sha256sum | cut -d' ' -f1)
-[ "$got" = "$golden" ] || fail "golden circle CSV moved: sha256 $got, expected $golden"
+[ "$got" = "$golden" ] || fail "golden circle CSV (--preset paper) moved: sha256 $got, expected $golden"
+# The preset wins over a default, never over an option given: a given gain changes the run.
+"$sim" --traj circle --preset paper --duration 1 --gain-k 7 -o k7.csv 2>/dev/null || fail "--preset paper --gain-k 7 failed"
+"$sim" --traj circle --preset paper --duration 1 -o k6.csv 2>/dev/null || fail "--preset paper --duration 1 failed"
+! cmp -s k6.csv k7.csv || fail "--preset paper overrode the --gain-k given"
+# Until a default moves off the paper's value (then CHANGELOG.md says so), the
+# default run is the paper's run.
+"$sim" --traj circle -o default.csv 2>/dev/null || fail "wmr_sim --traj circle failed"
+cmp -s default.csv circle.csv || fail "the default run differs from --preset paper (document the change of default)"
 
 i=0
 while IFS= read -r args; do
@@ -42,6 +51,7 @@ done <<'RUNS'
 --traj line --duration 1 --slip none --disturbance none --zeta-dot encoders --lookahead 0.7 --slip-scale 0.3
 --traj circle --duration 1 --pose-noise 0.001 0.002 --rate-noise 0.01 0.02 --encoder-counts 4096 --delay 3 --noise-seed 18446744073709551615 --dt 0.002
 --traj figure8 --duration 1 --pose-noise 0.001 --pose-rate estimated --pose-rate-bandwidth 30.5 --delay 2 --noise-seed 7
+--traj line --duration 1 --preset paper --controller fl-i
 RUNS
 
 # --dry-run writes no CSV.

@@ -15,7 +15,7 @@ for app in "$sim" "$batch"; do
 done
 help=$("$batch" --help)
 for f in '-o,--out FILE=-' '--sample N=0' '--sample-seed SEED=1' '--shard I/N=1/1' '--jobs N=' \
-         '--header auto|always|never=auto' '--log-every N=10' '--progress SECONDS=2' '--wheel-radius R=0'; do
+         '--header auto|always|never=auto' '--log-every N=1' '--progress SECONDS=2' '--wheel-radius R=0'; do
   grep -qF -- "$f" <<<"$help" || fail "wmr_batch --help lacks '$f'"
 done
 "$sim" --duration 0.05 -o /dev/null 2>/dev/null || fail "wmr_sim -o /dev/null"

@@ -10,7 +10,7 @@ int main() {
   s.duration = 2.0;
   s.trajectory = wmr::TrajectoryKind::Line;
   const wmr::ScenarioResult r = wmr::run_scenario(s, nullptr);
-  std::printf("tools: %s %s, %lld steps, RMS |e| %g m\n", wmr::to_string(s.trajectory), wmr::to_string(s.controller),
+  std::printf("tools: %s %s, %lld steps, RMS |e| %g m\n", wmr::to_string(s.trajectory), s.controller.c_str(),
               static_cast<long long>(r.steps), r.metrics.rms_error);
   return (r.steps == 2000 && std::isfinite(r.metrics.rms_error)) ? 0 : 1;
 }

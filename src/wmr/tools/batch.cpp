@@ -280,13 +280,35 @@ Error Plan::check() const {
   return {};
 }
 
-Scenario Plan::at(std::uint64_t index) const {
-  Scenario s = at_unfitted(*this, index);
+FitInputs Plan::inputs() const {
   FitInputs in;
   in.given = given;
   for (const Axis& a : axes) in.given.insert(row(a.option).name);
+  return in;
+}
+
+Scenario Plan::at(std::uint64_t index) const {
+  Scenario s = at_unfitted(*this, index);
+  const FitInputs in = inputs();
+  tools::apply_preset(s, in);
   fit_robot(s, in);  // nothing for Table 1's robot or --fit-robot off
   return s;
+}
+
+Result<tools::Prepared> Plan::prepared(std::uint64_t index) const {
+  return tools::finish(at_unfitted(*this, index), inputs());
+}
+
+Error check_scenarios(const Plan& plan, std::uint64_t first, std::uint64_t last, std::vector<std::string>* warnings) {
+  const FitInputs in = plan.inputs();
+  for (std::uint64_t i = first; i < last; ++i) {
+    const Result<tools::Prepared> p = tools::finish(at_unfitted(plan, i), in);
+    if (!p.ok()) return Error("scenario " + std::to_string(i) + ": " + p.error().message());
+    if (warnings)
+      for (const std::string& w : p.value().warnings)
+        if (std::find(warnings->begin(), warnings->end(), w) == warnings->end()) warnings->push_back(w);
+  }
+  return {};
 }
 
 Scenario at_unfitted(const Plan& plan, std::uint64_t index) {
@@ -359,13 +381,20 @@ void run_one(const Plan& plan, const RunOptions& opts, Row& r) {
     return;
   }
   try {
-    r.scenario = plan.at(r.index);
+    Result<tools::Prepared> p = plan.prepared(r.index);
+    if (!p.ok()) {  // past check_scenarios()'s first kMaxPrechecked: a row that says why, nothing run
+      r.scenario = plan.at(r.index);
+      r.error = p.error().message();
+      r.refused = true;
+      return;
+    }
+    r.scenario = std::move(p.value().scenario);
     if (opts.trace_dir.empty()) {
       r.result = run_scenario(r.scenario, nullptr, opts.stop);
       return;
     }
     Scenario s = r.scenario;
-    s.log_every = opts.log_every;
+    if (opts.log_every > 0) s.log_every = opts.log_every;
     io::AtomicOutput out;
     if (const Error err = out.open(trace_path(opts.trace_dir, r.index))) {
       r.error = err.message();
@@ -573,7 +602,7 @@ void write_row(io::CsvWriter& csv, const Row& row, std::string_view tag) {
     else
       csv.field(v);
   };
-  csv.text(status_text(r));
+  csv.text(row.refused ? "refused" : status_text(r));
   metric(m.settle_time);
   metric(r.diverged_at);
   csv.field(static_cast<long long>(r.steps));
@@ -593,7 +622,7 @@ void write_row(io::CsvWriter& csv, const Row& row, std::string_view tag) {
   csv.field(r.max_abs_torque);
   metric(r.min_normal_load);
   metric(r.max_abs_pitch);
-  csv.text(r.failure ? r.failure : "");
+  csv.text(row.refused ? row.error : std::string(r.failure ? r.failure : ""));
   csv.end_row();
 }
 

@@ -32,6 +32,8 @@
 #include <vector>
 
 #include "wmr/io/error.hpp"
+#include "wmr/tools/fit_robot.hpp"
+#include "wmr/tools/prepare.hpp"
 #include "wmr/tools/scenario.hpp"
 
 namespace wmr {
@@ -83,9 +85,30 @@ struct Plan {
   /// Success when the plan can run (no range in grid mode, size <= kMaxScenarios).
   Error check() const;
 
-  /// Scenario `index` (0-based, < size()), fitted to its robot (--fit-robot).
+  /// Scenario `index` (0-based, < size()), with its preset and fitted to its
+  /// robot (--fit-robot), not checked.
   Scenario at(std::uint64_t index) const;
+
+  /// Scenario `index` through the front end every app shares (tools::finish,
+  /// prepare.hpp): preset, fit, every check wmr_sim makes. The robot is
+  /// already in `base` (tools::load_robot and apply_robot, once per plan).
+  Result<tools::Prepared> prepared(std::uint64_t index) const;
+
+  /// What the user gave: `given` and every axis (the fit and the preset never override them).
+  FitInputs inputs() const;
 };
+
+/// check_scenarios() is called on at most this many scenarios of a shard
+/// (about 2 us each: 2 s); the rest are checked as they run, and a refused
+/// one becomes a row with status "refused" and its reason in `failure`.
+inline constexpr std::uint64_t kMaxPrechecked = 1000000;
+
+/// Every scenario of [first, last) through Plan::prepared, before anything
+/// runs: the first one refused, as "scenario I: <why>", or success. Distinct
+/// warnings are collected in `warnings` (may be null). Cost: one front-end
+/// pass per scenario (about 2 us; far below a run's).
+Error check_scenarios(const Plan& plan, std::uint64_t first, std::uint64_t last,
+                      std::vector<std::string>* warnings = nullptr);
 
 /// Scenario `index` of the plan before --fit-robot (what the axes make).
 Scenario at_unfitted(const Plan& plan, std::uint64_t index);
@@ -115,8 +138,9 @@ struct Row {
   std::uint64_t index = 0;
   Scenario scenario{};
   ScenarioResult result{};
-  std::string error;          ///< trace output failed (the result is still valid)
+  std::string error;          ///< trace output failed (the result is still valid), or why it was refused
   bool trace_failed = false;  ///< the trace could not be written (error says why)
+  bool refused = false;       ///< the front end refused the scenario (error says why): nothing ran
 };
 
 /// The shortest time between two progress() calls (a smaller
@@ -127,7 +151,7 @@ struct RunOptions {
   unsigned jobs = 1;             ///< worker threads (>= 1)
   StopFn stop = nullptr;         ///< polled every step of every scenario
   std::string trace_dir;         ///< non-empty: per-scenario CSV traces here
-  long long log_every = 10;      ///< trace: one row every N steps
+  long long log_every = 0;       ///< trace: one row every N steps; 0: each scenario's --log-every (default 1)
   double progress_period = 2.0;  ///< s between progress() calls (<= 0: never; at least kMinProgressPeriod)
   /// Called from the calling thread while the batch runs (done, total, diverged).
   std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)> progress;

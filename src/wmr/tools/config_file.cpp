@@ -190,6 +190,10 @@ std::string write(const Scenario& s, const std::string& header_comment) {
   for (std::string line; std::getline(hc, line);) o << "# " << line << "\n";
   for (const options::Option& opt : options::table()) {
     const options::Value v = opt.get(s);
+    if (opt.kind == options::Kind::Path && v.text.empty()) {  // the default robot: named by no path
+      o << "# " << opt.name << ": the default (not set)\n";
+      continue;
+    }
     o << opt.name << " = ";
     switch (opt.kind) {
       case options::Kind::Choice:

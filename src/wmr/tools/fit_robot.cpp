@@ -29,6 +29,8 @@
 //     the path's wheel speeds do.
 #include "wmr/tools/fit_robot.hpp"
 
+#include "wmr/tools/registry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -136,7 +138,7 @@ FitReport fit_robot(Scenario& s, const FitInputs& given) {
   }
   // The prescribed slip is the paper plant's only: on MuJoCo the slip comes
   // from the floor (and --slip-scale is refused there).
-  if (s.slip && s.plant == PlantKind::Paper && !given.has("slip-scale") && speed_factor != 1.0) {
+  if (s.slip && !tools::plant_traits(s.plant).friction_slip && !given.has("slip-scale") && speed_factor != 1.0) {
     s.slip_scale *= speed_factor;
     add("slips x" + g3(speed_factor));
   }

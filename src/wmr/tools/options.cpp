@@ -2,7 +2,7 @@
 // sanity bounds, generous enough for every study here and tight enough that a
 // value which would make the model meaningless (a gain of 1e308, a torque
 // limit of 1e-300) is refused with the option's name instead of diverging at
-// the first step; README "Options" lists them.
+// the first step; docs/CLI.md lists them (generated from this table).
 #include "wmr/tools/options.hpp"
 
 #include <charconv>
@@ -11,6 +11,7 @@
 #include <limits>
 #include <system_error>
 
+#include "wmr/tools/registry.hpp"
 #include "wmr/tools/sensors.hpp"
 #include "wmr/tracking.hpp"
 
@@ -48,6 +49,18 @@ std::vector<long long> product_nodes_allowed() {
 
 const double kZeta1Floor = TrackingConfig<double>{}.zeta1_floor;
 
+/// --controller's help: each registered controller's name and line (registry.cpp).
+const char* controller_help() {
+  static const std::string h = [] {
+    std::string t = "the controller: ";
+    const std::vector<tools::ControllerEntry>& c = tools::controllers();
+    for (std::size_t i = 0; i < c.size(); ++i)
+      t += std::string(i ? (i + 1 == c.size() ? " or " : ", ") : "") + c[i].name + " (" + c[i].help + ")";
+    return t;
+  }();
+  return h.c_str();
+}
+
 std::vector<Option> make_table() {
   // name, metavar, help, kind, arity, choices, range {lo, hi, lo_open, hi_open, inf_ok}, allowed, batch axis, set, get
   return {
@@ -78,20 +91,15 @@ std::vector<Option> make_table() {
        "file:"},
       {"controller",
        "NAME",
-       "asmc (SRWNN ASMC, eq. 29-30, with the any-start supervisor), fl (feedback linearisation), asmc-paper (the "
-       "paper's law alone: no supervisor), asmc-linear (asmc without the wavelet layer), fl-i (fl with integral "
-       "action), backstepping (Kanayama, PI wheel loop) or smc (boundary-layer sliding mode); all but asmc-paper "
-       "and backstepping have the supervisor",
+       controller_help(),
        Kind::Choice,
        1,
-       {"asmc", "fl", "asmc-paper", "asmc-linear", "fl-i", "backstepping", "smc"},
+       tools::controller_names(),
        {},
        {},
        true,
-       [](Scenario& s, const Value& v) {
-         controller_from_string(v.text, s.controller);  // one of the choices: check() ran
-       },
-       [](const Scenario& s) { return text(to_string(s.controller)); }},
+       [](Scenario& s, const Value& v) { s.controller = v.text; },  // one of the choices: check() ran
+       [](const Scenario& s) { return text(s.controller.c_str()); }},
       {"slip",
        "NAME",
        "wheel slip profile: paper (Section 4) or none",
@@ -107,7 +115,7 @@ std::vector<Option> make_table() {
        },
        [](const Scenario& s) {
          // The MuJoCo plant has no prescribed slip: written as none unless given.
-         const bool on = s.slip && (s.plant == PlantKind::Paper || s.slip_given);
+         const bool on = s.slip && (!tools::plant_traits(s.plant).friction_slip || s.slip_given);
          return text(on ? "paper" : "none");
        }},
       {"slip-scale",
@@ -534,7 +542,7 @@ std::vector<Option> make_table() {
       {"fit-robot",
        "MODE",
        "auto: a robot other than Table 1's gets the paper's scenario scaled to its size, speed and motors "
-       "(README, \"Any robot\"); off: the paper's scenario unscaled",
+       "(docs/USAGE.md, \"Any robot\"); off: the paper's scenario unscaled",
        Kind::Choice,
        1,
        {"auto", "off"},
@@ -689,18 +697,12 @@ std::vector<Option> make_table() {
        "cannot carry the traction, and --slip and --slip-scale do not apply",
        Kind::Choice,
        1,
-       {"paper", "friction", "mujoco"},
+       tools::plant_names(),
        {},
        {},
        true,
-       [](Scenario& s, const Value& v) {
-         s.plant = v.text == "mujoco"     ? PlantKind::Mujoco
-                   : v.text == "friction" ? PlantKind::Friction
-                                          : PlantKind::Paper;
-       },
-       [](const Scenario& s) {
-         return text(s.plant == PlantKind::Mujoco ? "mujoco" : s.plant == PlantKind::Friction ? "friction" : "paper");
-       }},
+       [](Scenario& s, const Value& v) { s.plant = v.text; },  // one of the choices: check() ran
+       [](const Scenario& s) { return text(s.plant.c_str()); }},
       {"traction",
        "MODE",
        "traction and tipping control in every controller but asmc-paper (docs/MODEL.md 13): on, off, or auto (on "
@@ -794,6 +796,19 @@ std::vector<Option> make_table() {
        true,
        [](Scenario& s, const Value& v) { s.robot.caster_back = v.num[0]; },
        [](const Scenario& s) { return num1(s.robot.caster_back); }},
+      {"preset",
+       "NAME",
+       "the settings every option not given starts from: default, or paper (the paper's Section 4 set-up; "
+       "with --traj circle its Example 2 exactly; today the defaults are the paper's too). The path, the robot "
+       "and its properties (casters, wheel radius, motors) and --log-every are never set by a preset",
+       Kind::Choice,
+       1,
+       {"default", "paper"},
+       {},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.preset = v.text == "paper" ? Preset::Paper : Preset::Default; },
+       [](const Scenario& s) { return text(s.preset == Preset::Paper ? "paper" : "default"); }},
   };
 }
 
@@ -1013,11 +1028,16 @@ Error validate(const Scenario& s) {
                  number_text(s.patch_x[0]) + " " + number_text(s.patch_x[1]));
   if (s.patch_x[0] > s.patch_x[1] && std::isfinite(s.patch_x[0]))
     return Error("--patch-x X0 X1 needs X0 <= X1, got " + number_text(s.patch_x[0]) + " " + number_text(s.patch_x[1]));
-  if (s.plant != PlantKind::Paper) {  // the plants where the slip comes from friction
-    const std::string plant = s.plant == PlantKind::Mujoco ? "--plant mujoco" : "--plant friction";
-    if (s.plant == PlantKind::Mujoco && !have_mujoco())
-      return Error("--plant mujoco: this build has no MuJoCo (install libmujoco-dev libqhull-dev and configure again)");
-    if (s.scalar == ScalarKind::Float) return Error(plant + " runs in double only: --scalar float is refused");
+  const tools::PlantEntry* pe = tools::find_plant(s.plant);
+  const tools::ControllerEntry* ce = tools::find_controller(s.controller);
+  if (!pe || !ce) return Error("--plant / --controller: not a registered name");  // check() above refuses first
+  const std::string plant = "--plant " + s.plant;
+  if (!pe->available) return Error(plant + ": " + pe->missing);
+  if (pe->traits.double_only && s.scalar == ScalarKind::Float)
+    return Error(plant + " runs in double only: --scalar float is refused");
+  if (!ce->traits.float_capable && s.scalar == ScalarKind::Float)
+    return Error("--controller " + s.controller + " runs in double only: --scalar float is refused");
+  if (pe->traits.friction_slip) {  // the plants where the slip comes from friction
     if (s.slip_given && s.slip)
       return Error("--slip paper is the analytic plant's prescribed slip and does not apply with " + plant +
                    " (the slip comes from --floor-friction and --patch-friction)");
@@ -1028,11 +1048,11 @@ Error validate(const Scenario& s) {
                    " m) is not inside its support: casters at --caster-front " + number_text(s.robot.caster_front) +
                    " and --caster-back " + number_text(s.robot.caster_back) +
                    " m (0: none); G must lie between the axle and a caster on its side");
-    if (s.plant == PlantKind::Friction && !(s.robot.I_W > 0))
-      return Error("--plant friction needs a wheel spin inertia I_W > 0 (the robot's is " + number_text(s.robot.I_W) +
-                   " kg m^2): without it a wheel has no slip dynamics");
   }
-  if (s.plant == PlantKind::Mujoco) {
+  if (pe->traits.needs_I_W && !(s.robot.I_W > 0))
+    return Error(plant + " needs a wheel spin inertia I_W > 0 (the robot's is " + number_text(s.robot.I_W) +
+                 " kg m^2): without it a wheel has no slip dynamics");
+  if (pe->traits.timestep) {
     if (s.mujoco_timestep > s.dt * (1 + 1e-12))
       return Error("--mujoco-timestep must be at most --dt, got " + number_text(s.mujoco_timestep) + " s at " +
                    number_text(s.dt) + " s");

@@ -143,7 +143,8 @@ class RowPipeline {
     std::size_t chunk = 0, rows = 0;
   };
 
-  static constexpr std::size_t kRowBytes = 704;  // 26 numbers of <= 24 chars, commas, status, newline
+  static constexpr std::size_t kRowBytes =
+      832;  // a reserve: 33 columns (csv_columns()) of <= 24 chars, commas, newline
 
   io::CsvWriter& csv_;
   std::vector<std::vector<Row>> chunks_;

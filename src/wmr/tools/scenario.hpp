@@ -23,25 +23,6 @@ namespace tools {
 class RowSink;
 }
 
-/// --controller: asmc (the paper's law with the any-start supervisor of
-/// recovery.hpp), fl (feedback linearisation, with the same supervisor),
-/// asmc-paper (the paper's law alone, as before the supervisor), asmc-linear
-/// (asmc without the wavelet layer: the ablation), and the baselines fl-i
-/// (FL with integral action), backstepping (Kanayama + PI wheel loop) and smc
-/// (boundary-layer sliding mode without networks).
-enum class ControllerKind {
-  Asmc,
-  FeedbackLinearization,
-  AsmcPaper,
-  AsmcLinear,
-  FeedbackLinearizationIntegral,
-  Backstepping,
-  BoundaryLayerSmc
-};
-/// True for the controllers with networks (asmc, asmc-paper, asmc-linear).
-inline bool is_asmc(ControllerKind k) {
-  return k == ControllerKind::Asmc || k == ControllerKind::AsmcPaper || k == ControllerKind::AsmcLinear;
-}
 /// The disturbance torque tau_d: the paper's, none, or the paper's as a
 /// disturbing acceleration (per kg): tau_d (m r) / (m r of Table 1), so it
 /// pushes a 1 kg robot as hard, for its size, as it pushes the paper's 10 kg.
@@ -55,21 +36,22 @@ enum class FitRobot { Auto, Off };
 /// on the sensed (noisy, quantised, delayed) pose, with the encoders' rate as its
 /// known input (complementary) or from the pose alone.
 enum class PoseRateSource { Measured, Estimated, EstimatedPoseOnly };
-/// --plant: the paper's analytic plant with its prescribed slip (simulator.hpp),
-/// the robot in MuJoCo, where the slip comes from the floor's friction
-/// (src/wmr/mujoco, docs/MUJOCO.md; only in a build with MuJoCo), or the
-/// friction-limited analytic plant (friction_plant.hpp, docs/MODEL.md 13).
-enum class PlantKind { Paper, Mujoco, Friction };
 /// --traction: traction and tipping control in every controller (traction.hpp):
-/// auto = on where the plant is friction-limited (friction, mujoco), off on the
+/// auto = on where the plant's slip comes from friction (friction, mujoco), off on the
 /// paper's plant (no loads, prescribed slip: the paper's law, bit for bit).
 enum class TractionMode { Auto, On, Off };
+/// --preset: the settings every option the user did not give starts from
+/// (src/wmr/tools/prepare.hpp): default (Scenario{}) or paper (the paper's
+/// Section 4 settings, tools::paper_settings(); today the same values).
+enum class Preset { Default, Paper };
 
 struct Scenario {
   TrajectoryKind trajectory = TrajectoryKind::Circle;
   TrajectoryParams<double> traj{};  ///< each shape's parameters, --traj-scale, --traj-rate
   std::string traj_file;            ///< --traj file:PATH (trajectory == Spline)
-  ControllerKind controller = ControllerKind::Asmc;
+  /// --controller: a name of the controller registry (registry.hpp: asmc, fl, asmc-paper,
+  /// asmc-linear, fl-i, backstepping, smc, ...).
+  std::string controller = "asmc";
   ScalarKind scalar = ScalarKind::Double;
   double duration = 40.0;                                             ///< s
   double dt = 1e-3;                                                   ///< control period = RK4 step (s)
@@ -113,7 +95,9 @@ struct Scenario {
   double pose_rate_bandwidth = 25;  ///< rad/s: the estimator's omega (pose_rate_estimator.hpp)
   // The plant (docs/MUJOCO.md). The MuJoCo plant has no prescribed slip: --slip
   // and --slip-scale are refused with it when given (slip_given).
-  PlantKind plant = PlantKind::Paper;
+  /// --plant: a name of the plant registry (registry.hpp): paper (the analytic plant with its
+  /// prescribed slip, simulator.hpp), friction (friction_plant.hpp) or mujoco (src/wmr/mujoco).
+  std::string plant = "paper";
   bool slip_given = false;       ///< --slip was set by a flag, a scenario file or a batch axis
   double floor_friction = 0.8;   ///< MuJoCo: the floor's sliding friction coefficient
   double patch_friction = 0.15;  ///< MuJoCo: the low-friction band's
@@ -122,12 +106,11 @@ struct Scenario {
       std::numeric_limits<double>::infinity()};  ///< the band x in [X0, X1]; inf: per trajectory; X0 == X1: none
   double mujoco_timestep = 2e-4;                 ///< MuJoCo's own step inside a control period (s)
   TractionMode traction = TractionMode::Auto;    ///< --traction
+  Preset preset = Preset::Default;               ///< --preset (applied by tools::finish)
   /// True when the controller runs traction control in this scenario: never
-  /// for asmc-paper (the paper's law, unchanged everywhere, whatever --traction says).
-  bool traction_on() const noexcept {
-    if (controller == ControllerKind::AsmcPaper) return false;
-    return traction == TractionMode::On || (traction == TractionMode::Auto && plant != PlantKind::Paper);
-  }
+  /// for the paper's law alone (asmc-paper: unchanged everywhere, whatever
+  /// --traction says); auto: on where the plant's slip comes from friction.
+  bool traction_on() const noexcept;
 };
 
 /// The low-friction band [X0, X1] of a MuJoCo scenario: --patch-x, or by
@@ -192,8 +175,5 @@ ScenarioResult run_scenario(const Scenario& s, io::CsvWriter* csv, StopFn stop =
 ScenarioResult run_scenario(const Scenario& s, tools::RowSink& rows, StopFn stop = nullptr);
 
 const char* to_string(TrajectoryKind k);
-const char* to_string(ControllerKind k);
-/// The kind named `name` (a --controller choice); false if none is.
-bool controller_from_string(const std::string& name, ControllerKind& k);
 
 }  // namespace wmr

@@ -53,7 +53,9 @@ SimCliResult parse(int argc, const char* const* argv, Scenario& s, SimCliOptions
       app.add_option("-o,--out", o.out, "CSV output file ('-' for stdout); default <traj>_<controller>.csv")
           ->type_name("FILE");
   CLI::Option* config_opt =
-      app.add_option("--config", o.config, "read scenario options from this TOML file (see README)")->type_name("FILE");
+      app.add_option("--config", o.config,
+                     "read scenario options from this TOML file (docs/USAGE.md, \"Scenario files\")")
+          ->type_name("FILE");
   app.add_option("--write-config", o.write_config,
                  "write the complete effective scenario (every option, defaults included) to this TOML file; "
                  "--config FILE then reproduces the run byte for byte")

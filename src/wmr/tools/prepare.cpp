@@ -1,0 +1,139 @@
+// The one front end (prepare.hpp).
+#include "wmr/tools/prepare.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <exception>
+#include <new>
+#include <string_view>
+
+#include "wmr/tools/options.hpp"
+#include "wmr/tools/path_file.hpp"
+#include "wmr/tools/registry.hpp"
+#include "wmr/urdf/loader.hpp"
+
+#ifndef WMR_BIN_TO_DATA
+#define WMR_BIN_TO_DATA "../share/wmr"
+#endif
+
+namespace wmr {
+namespace tools {
+namespace {
+
+/// The options no preset sets: the path, the robot and its own properties,
+/// the output, and the preset itself.
+constexpr std::string_view kNotInPreset[] = {"traj",        "robot",     "wheel-radius",       "caster-front",
+                                             "caster-back", "log-every", "motor-stall-torque", "motor-no-load-speed",
+                                             "preset"};
+
+bool in_preset(std::string_view name) {
+  for (std::string_view n : kNotInPreset)
+    if (n == name) return false;
+  return true;
+}
+
+}  // namespace
+
+Result<std::string> default_robot_file() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  if (n <= 0 || static_cast<std::size_t>(n) >= sizeof(buf) - 1)
+    return Error(std::string("cannot find the default robot (data/wmr.urdf beside the executable): "
+                             "/proc/self/exe cannot be read (") +
+                 (n < 0 ? std::strerror(errno) : "name too long") + "); give the robot with --robot FILE");
+  const std::string exe(buf, static_cast<std::size_t>(n));
+  const std::size_t slash = exe.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? std::string(".") : exe.substr(0, slash);
+  return dir + "/" + WMR_BIN_TO_DATA + "/wmr.urdf";
+}
+
+Result<LoadedRobot> load_robot(const Scenario& s, const FrontEnd& fe) {
+  LoadedRobot r;
+  if (!s.robot_file.empty()) {
+    r.file = s.robot_file;
+  } else if (!fe.default_robot.empty()) {
+    r.file = fe.default_robot;
+  } else {
+    Result<std::string> d = default_robot_file();
+    if (!d.ok()) return d.error();
+    r.file = d.value();
+  }
+  urdf::UrdfLoadOptions load;
+  if (s.wheel_radius > 0) load.wheel_radius = s.wheel_radius;
+  Result<urdf::UrdfRobot> u = urdf::load_urdf_file(r.file, load);
+  if (!u.ok()) return u.error();
+  r.params = u.value().params;
+  r.stall_torque = u.value().motor.stall_torque;
+  r.no_load_speed = u.value().motor.no_load_speed;
+  r.warnings = std::move(u.value().warnings);
+  return r;
+}
+
+void apply_robot(Scenario& s, const LoadedRobot& r, const FitInputs& given) {
+  const double caster_front = s.robot.caster_front, caster_back = s.robot.caster_back;  // as the options set them
+  s.robot = r.params;
+  if (given.has("caster-front")) s.robot.caster_front = caster_front;
+  if (given.has("caster-back")) s.robot.caster_back = caster_back;
+  if (!given.has("motor-stall-torque") && r.stall_torque) s.motor_stall_torque = *r.stall_torque;
+  if (!given.has("motor-no-load-speed") && r.no_load_speed) s.motor_no_load_speed = *r.no_load_speed;
+}
+
+Scenario paper_settings() {
+  // The paper's Section 4 (Table 1's robot, the slips of eq. 33-34, tau_d,
+  // K = diag(6, 6), Lambda = diag(2, 2), Gamma, sigma, Mhat = 0.8 M, 1 ms,
+  // 40 s): today every default of Scenario is the paper's value. A default
+  // that is moved off the paper's value gets the paper's value set here.
+  return Scenario{};
+}
+
+void apply_preset(Scenario& s, const FitInputs& given) {
+  if (s.preset == Preset::Default) return;
+  const Scenario p = paper_settings();
+  for (const options::Option& o : options::table())
+    if (in_preset(o.name) && !given.has(o.name)) o.set(s, o.get(p));
+}
+
+Result<Prepared> finish(Scenario s, const FitInputs& given) {
+  Prepared out;
+  try {
+    apply_preset(s, given);
+    if (const FitReport fit = fit_robot(s, given); fit.applied) out.fit = fit.summary;
+    if (const Error err = options::validate(s)) return err;
+    if (s.trajectory == TrajectoryKind::Spline)
+      if (const auto path = load_path_cached(s.traj_file); !path.ok()) return path.error();
+    const ControllerTraits& ct = controller_traits(s.controller);
+    if (s.init == WeightInit::Paper && ct.has_networks)
+      out.warnings.push_back("--init paper (every weight U[0,1]) is known to diverge for most seeds (docs/USAGE.md)");
+    // Options given that the controller does not read: said, not silently ignored.
+    std::string unused;
+    if (!ct.uses_gain_k && given.has("gain-k")) unused += " --gain-k";
+    if (!ct.has_networks)
+      for (const char* n : {"gamma", "sigma", "product-nodes", "input-scale", "init", "seed"})
+        if (given.has(n)) unused += std::string(" --") + n;
+    if (!unused.empty())
+      out.warnings.push_back("--controller " + s.controller + " does not use" + unused + " (registry.hpp: its traits)");
+  } catch (const std::bad_alloc&) {
+    return Error("out of memory");
+  } catch (const std::exception& e) {
+    return Error(std::string("internal error: ") + e.what());
+  }
+  out.scenario = std::move(s);
+  return out;
+}
+
+Result<Prepared> prepare(Scenario s, const FitInputs& given, const FrontEnd& fe) {
+  Result<LoadedRobot> robot = load_robot(s, fe);
+  if (!robot.ok()) return robot.error();
+  apply_robot(s, robot.value(), given);
+  Result<Prepared> p = finish(std::move(s), given);
+  if (!p.ok()) return p;
+  std::vector<std::string> w = std::move(robot.value().warnings);
+  for (std::string& x : p.value().warnings) w.push_back(std::move(x));
+  p.value().warnings = std::move(w);
+  return p;
+}
+
+}  // namespace tools
+}  // namespace wmr

@@ -1,0 +1,86 @@
+// The one front end: what every app does between the options a user gave and
+// the run. wmr_sim, wmr_batch (for every scenario of a plan), the Python
+// module and any later app call these, so that a scenario is accepted, fitted
+// and refused the same way whichever front end it came through:
+//   1. load_robot:  the URDF (--robot, else the project's data/wmr.urdf) with
+//                   --wheel-radius, and its warnings;
+//   2. apply_robot: its parameters into the scenario; the casters and motors
+//                   the user gave win over the URDF's;
+//   3. finish:      the preset (--preset paper: the paper's settings for every
+//                   option not given), --fit-robot, every check of the option
+//                   table (options::validate), the user's path file, warnings.
+// prepare() is the three in order. A batch loads its robot once (1, 2) and
+// finishes each scenario (3). Nothing here throws: every problem is a Result.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "wmr/io/error.hpp"
+#include "wmr/robot_parameters.hpp"
+#include "wmr/tools/fit_robot.hpp"
+#include "wmr/tools/scenario.hpp"
+
+namespace wmr {
+namespace tools {
+
+/// The project's robot (data/wmr.urdf, Table 1) as the apps find it: beside
+/// the running executable (share/wmr/wmr.urdf relative to bin/, the same in
+/// the build and the install tree). Never the working directory: without
+/// /proc/self/exe it is an error that says to give --robot.
+Result<std::string> default_robot_file();
+
+/// A robot as its URDF gives it.
+struct LoadedRobot {
+  std::string file;  ///< the URDF read (the default robot's resolved path when none was given)
+  RobotParameters<double> params = RobotParameters<double>::table1();
+  std::optional<double> stall_torque, no_load_speed;  ///< the drive joints' <limit effort velocity>
+  std::vector<std::string> warnings;                  ///< "<file>: <doubt>"
+};
+
+/// Where the front end finds the default robot; empty: default_robot_file().
+/// (The Python module passes its installed data file.)
+struct FrontEnd {
+  std::string default_robot;
+};
+
+/// Load s.robot_file (empty: the default robot) with s.wheel_radius.
+Result<LoadedRobot> load_robot(const Scenario& s, const FrontEnd& fe = {});
+
+/// Put a loaded robot into `s`: its parameters, its casters unless
+/// caster-front / caster-back were given, its motors unless motor-stall-torque /
+/// motor-no-load-speed were given. s.robot_file is left as the user gave it
+/// (empty for the default robot), so that written files name what was typed.
+void apply_robot(Scenario& s, const LoadedRobot& r, const FitInputs& given);
+
+/// The paper's settings (Section 4, Table 1, Example 2 with --traj circle):
+/// what --preset paper gives every option it covers: all but the path (traj),
+/// the robot and its own properties (robot, wheel-radius, caster-front,
+/// caster-back, motor-stall-torque, motor-no-load-speed), the output
+/// (log-every) and preset itself (prepare.cpp, kNotInPreset).
+/// Today they are also Scenario{}'s defaults (a test holds the two equal until
+/// a default is changed on purpose; the change is then documented in CHANGELOG.md).
+Scenario paper_settings();
+
+/// --preset: every option in the preset that the user did not give takes the
+/// preset's value (preset default: nothing changes).
+void apply_preset(Scenario& s, const FitInputs& given);
+
+/// A scenario ready to run, and what the user should be told.
+struct Prepared {
+  Scenario scenario;
+  std::vector<std::string> warnings;  ///< one line each, without the app's prefix
+  std::string fit;                    ///< what --fit-robot scaled (empty when nothing)
+};
+
+/// Steps 3 above on a scenario whose robot is in place: the first problem
+/// (naming the option or file), or the scenario as it runs.
+Result<Prepared> finish(Scenario s, const FitInputs& given);
+
+/// The whole front end: load_robot, apply_robot, finish. The URDF's warnings
+/// come first in Prepared::warnings.
+Result<Prepared> prepare(Scenario s, const FitInputs& given, const FrontEnd& fe = {});
+
+}  // namespace tools
+}  // namespace wmr

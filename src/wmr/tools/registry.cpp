@@ -1,0 +1,228 @@
+// The registry (registry.hpp): one entry per controller and per plant.
+//
+// Adding a controller: its header in include/wmr/ (a config with from_robot(),
+// tracking, tau_max, dt, traction and optionally K; the law with init, reset,
+// step), its #include here and one line in controllers():
+//   entry<BaselineMaker<MyLawConfig, MyLaw>>("my-law", "one line of help", traits(false, false)),
+// A law that needs more of the scenario gets a maker of its own (AsmcMaker,
+// FlIMaker). Nothing else in the tools names controllers.
+#include "wmr/tools/registry.hpp"
+
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include "wmr/asmc.hpp"
+#include "wmr/backstepping.hpp"
+#include "wmr/boundary_layer_smc.hpp"
+#include "wmr/feedback_linearization.hpp"
+#include "wmr/feedback_linearization_integral.hpp"
+#include "wmr/tools/scenario_loop.hpp"
+
+namespace wmr {
+namespace tools {
+namespace {
+
+// ---- what every controller takes from a scenario -----------------------------
+
+/// The tracking output (Lambda, the zeta-dot source) of eq. (19)-(21).
+template <class Scalar>
+void fill_tracking(const Scenario& s, TrackingConfig<Scalar>& t) {
+  t.Lambda << Scalar(s.Lambda[0]), Scalar(s.Lambda[1]);
+  t.zeta_dot_source = s.zeta_dot;
+}
+
+/// Traction and tipping control from the robot's geometry (traction.hpp), when the scenario has it on.
+template <class Scalar>
+TractionConfig<Scalar> traction_config(const Scenario& s) {
+  if (!s.traction_on()) return TractionConfig<Scalar>{};
+  return TractionConfig<Scalar>::from_robot(s.robot.cast<Scalar>(), Scalar(s.dt));
+}
+
+/// A controller's config from the scenario: the robot (its nominal model with
+/// Mhat = ratio M), the look-ahead C, Lambda, the torque limit, the period and traction.
+template <class Config, class Scalar>
+Config baseline_config(const Scenario& s) {
+  Config c = Config::from_robot(s.robot.cast<Scalar>(), Scalar(s.C), Scalar(s.mhat_ratio));
+  fill_tracking(s, c.tracking);
+  c.tau_max = Scalar(s.tau_max);
+  c.dt = Scalar(s.dt);
+  c.traction = traction_config<Scalar>(s);
+  return c;
+}
+
+template <class Scalar>
+Vector2<Scalar> gain_K(const Scenario& s) {
+  return Vector2<Scalar>(Scalar(s.K[0]), Scalar(s.K[1]));
+}
+
+// ---- the makers: a controller built from a scenario, handed to `run` ---------
+
+/// asmc, asmc-paper, asmc-linear: the paper's law (eq. 29-30), with or without
+/// the any-start supervisor and the wavelet layer; N_v product nodes.
+template <bool kSupervisor, bool kWavelets>
+struct AsmcMaker {
+  template <class Scalar, int PN, class Run>
+  static ScenarioResult make(const Scenario& s, Run&& run) {
+    AsmcConfig<Scalar> c = AsmcConfig<Scalar>::from_robot(s.robot.cast<Scalar>(), Scalar(s.C), Scalar(s.mhat_ratio));
+    fill_tracking(s, c.tracking);
+    c.K = gain_K<Scalar>(s);
+    c.Gamma = Scalar(s.Gamma);
+    c.sigma = Scalar(s.sigma);
+    c.dt = Scalar(s.dt);
+    c.init = s.init;
+    c.seed = s.seed;
+    c.tau_max = Scalar(s.tau_max);
+    c.recovery.enabled = kSupervisor;
+    c.wavelets = kWavelets;
+    c.traction = traction_config<Scalar>(s);
+    for (int i = 0; i < 4; ++i) c.input_scale[i] = Scalar(s.input_scale[i]);
+    return run(Asmc<Scalar, PN>(c));
+  }
+  template <class Scalar, class Run>
+  static ScenarioResult with(const Scenario& s, Run&& run) {
+    switch (s.product_nodes) {  // kSupportedProductNodes (options::validate refuses any other)
+      case 2: return make<Scalar, 2>(s, run);
+      case 4: return make<Scalar, 4>(s, run);
+      case 8: return make<Scalar, 8>(s, run);
+      case 16: return make<Scalar, 16>(s, run);
+      default: return make<Scalar, 1>(s, run);
+    }
+  }
+};
+
+template <class Config, class = void>
+struct has_K : std::false_type {};
+template <class Config>
+struct has_K<Config, std::void_t<decltype(std::declval<Config&>().K)>> : std::true_type {};
+
+/// A controller whose config takes only what baseline_config() gives, and K
+/// (--gain-k) when it has one: fl, smc, backstepping, and a new simple law.
+template <template <class> class Config, template <class, class...> class Law>
+struct BaselineMaker {
+  template <class Scalar, class Run>
+  static ScenarioResult with(const Scenario& s, Run&& run) {
+    auto c = baseline_config<Config<Scalar>, Scalar>(s);
+    if constexpr (has_K<Config<Scalar>>::value) c.K = gain_K<Scalar>(s);
+    return run(Law<Scalar>(c));
+  }
+};
+
+struct FlIMaker {  // FL with integral action (feedback_linearization_integral.hpp)
+  template <class Scalar, class Run>
+  static ScenarioResult with(const Scenario& s, Run&& run) {
+    auto c = baseline_config<FeedbackLinearizationIntegralConfig<Scalar>, Scalar>(s);
+    const Vector2<Scalar> K = gain_K<Scalar>(s);
+    c.K = K;
+    c.K_I = K.cwiseProduct(K) * Scalar(2.0 / 9.0);  // poles -K/3, -2K/3 of s: the paper's K = 6 gives K_I = 8
+    return run(FeedbackLinearizationIntegral<Scalar>(c));
+  }
+};
+
+/// One closed-loop run with Maker's controller in Scalar arithmetic.
+template <class Maker, class Scalar>
+ScenarioResult run_with(const Scenario& s, io::CsvWriter* csv, RowSink* rows, StopFn stop) {
+  return Maker::template with<Scalar>(
+      s, [&](const auto& controller) { return loop::run_loop<Scalar>(s, controller, csv, rows, stop); });
+}
+
+template <class Maker>
+ControllerEntry entry(const char* name, const char* help, ControllerTraits t) {
+  return {name, help, t, &run_with<Maker, double>, t.float_capable ? &run_with<Maker, float> : nullptr};
+}
+
+ControllerTraits traits(bool estimates_f, bool has_networks, bool paper_law = false, bool uses_gain_k = true) {
+  ControllerTraits t;
+  t.estimates_f = estimates_f;
+  t.has_networks = has_networks;
+  t.paper_law = paper_law;
+  t.uses_gain_k = uses_gain_k;
+  return t;
+}
+
+PlantTraits plant(bool friction_slip, bool double_only, bool loads, bool pitch, bool needs_I_W, bool timestep) {
+  PlantTraits t;
+  t.friction_slip = friction_slip;
+  t.double_only = double_only;
+  t.reports_loads = loads;
+  t.reports_pitch = pitch;
+  t.needs_I_W = needs_I_W;
+  t.timestep = timestep;
+  return t;
+}
+
+}  // namespace
+
+// ---- the registrations ---------------------------------------------------------
+
+const std::vector<ControllerEntry>& controllers() {
+  static const std::vector<ControllerEntry> c = {
+      // name, help, traits (estimates f, networks, the paper's law alone, uses --gain-k)
+      entry<AsmcMaker<true, true>>("asmc", "the paper's ASMC (eq. 29-30, two SRWNNs) with the any-start supervisor",
+                                   traits(true, true)),
+      entry<BaselineMaker<FeedbackLinearizationConfig, FeedbackLinearization>>(
+          "fl", "feedback linearisation on the nominal model, the same poles and supervisor", traits(false, false)),
+      entry<AsmcMaker<false, true>>("asmc-paper", "the paper's law alone: no supervisor, no traction control",
+                                    traits(true, true, true)),
+      entry<AsmcMaker<true, false>>("asmc-linear", "asmc without the wavelet layer (the ablation)", traits(true, true)),
+      entry<FlIMaker>("fl-i", "feedback linearisation with integral action (K_I = 2/9 K^2)", traits(false, false)),
+      entry<BaselineMaker<BacksteppingConfig, Backstepping>>(
+          "backstepping", "Kanayama kinematic law with a PI wheel-speed loop", traits(false, false, false, false)),
+      entry<BaselineMaker<BoundaryLayerSmcConfig, BoundaryLayerSmc>>(
+          "smc", "boundary-layer sliding mode on the nominal model, no networks", traits(false, false)),
+  };
+  return c;
+}
+
+const std::vector<PlantEntry>& plants() {
+  static const std::vector<PlantEntry> p = {
+      // name, help, traits (friction slip, double only, loads, pitch, needs I_W, own timestep), built, missing
+      {"paper", "the paper's analytic plant with its prescribed slip (simulator.hpp)",
+       plant(false, false, false, false, false, false), true, ""},
+      {"friction", "the friction-limited analytic plant: slip from each wheel's friction (docs/MODEL.md 13)",
+       plant(true, true, true, false, true, false), true, ""},
+      {"mujoco", "the robot in MuJoCo: slip from the floor's friction (docs/MUJOCO.md)",
+       plant(true, true, true, true, false, true), have_mujoco(),
+       have_mujoco() ? "" : "this build has no MuJoCo (install libmujoco-dev libqhull-dev and configure again)"},
+  };
+  return p;
+}
+
+const ControllerEntry* find_controller(std::string_view name) {
+  for (const ControllerEntry& e : controllers())
+    if (name == e.name) return &e;
+  return nullptr;
+}
+
+const PlantEntry* find_plant(std::string_view name) {
+  for (const PlantEntry& e : plants())
+    if (name == e.name) return &e;
+  return nullptr;
+}
+
+const ControllerTraits& controller_traits(std::string_view name) {
+  static const ControllerTraits none{};
+  const ControllerEntry* e = find_controller(name);
+  return e ? e->traits : none;
+}
+
+const PlantTraits& plant_traits(std::string_view name) {
+  static const PlantTraits none{};
+  const PlantEntry* e = find_plant(name);
+  return e ? e->traits : none;
+}
+
+std::vector<const char*> controller_names() {
+  std::vector<const char*> n;
+  for (const ControllerEntry& e : controllers()) n.push_back(e.name);
+  return n;
+}
+
+std::vector<const char*> plant_names() {
+  std::vector<const char*> n;
+  for (const PlantEntry& e : plants()) n.push_back(e.name);
+  return n;
+}
+
+}  // namespace tools
+}  // namespace wmr

@@ -1,0 +1,80 @@
+// The controllers and plants a scenario can name (--controller, --plant):
+// registered, not switched. Each is one entry with its name, its help and
+// its traits; the option table's choices, the checks between options, the
+// traction default and the runner read these entries, so a new controller is
+// its core header (config and law, include/wmr/) plus one registration entry
+// in src/wmr/tools/registry.cpp, and a new plant its header plus one
+// descriptor in src/wmr/tools/scenario_loop.hpp and its name in the plant list
+// (registry.cpp). The core gains nothing: no
+// static constructor, virtual call or type erasure (a registration is a
+// function pointer to a template instance, here in the tools layer).
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "wmr/tools/scenario.hpp"
+
+namespace wmr {
+namespace tools {
+
+class RowSink;
+
+/// What a controller is, as the tools need to know it.
+struct ControllerTraits {
+  bool estimates_f = false;   ///< estimates f of eq. (23): fhat1, fhat2 are its estimate
+  bool has_networks = false;  ///< SRWNN weights: --init, --seed, --gamma, --sigma, --product-nodes act on it
+  bool float_capable = true;  ///< runs with --scalar float
+  bool paper_law = false;     ///< the paper's law alone: no supervisor and no traction control, ever
+  bool uses_gain_k = true;    ///< --gain-k sets its K (backstepping: Kanayama gains of its own)
+};
+
+/// One closed-loop run of a scenario with this controller (csv and rows may be null).
+using RunFn = ScenarioResult (*)(const Scenario&, io::CsvWriter*, RowSink*, StopFn);
+
+struct ControllerEntry {
+  const char* name;  ///< the --controller choice
+  const char* help;  ///< one line for --help and docs/CLI.md
+  ControllerTraits traits;
+  RunFn run_double;
+  RunFn run_float;  ///< null unless traits.float_capable
+};
+
+/// What a plant is, as the tools need to know it.
+struct PlantTraits {
+  bool friction_slip = false;  ///< the slip comes from friction: --slip / --slip-scale do not apply, traction auto on
+  bool double_only = false;    ///< refuses --scalar float
+  bool reports_loads = false;  ///< normal loads (load_* columns, min_normal_load)
+  bool reports_pitch = false;  ///< the platform's pitch (max_abs_pitch)
+  bool needs_I_W = false;      ///< needs a wheel spin inertia I_W > 0 (wheel slip dynamics)
+  bool timestep = false;       ///< has a step of its own inside a control period (--mujoco-timestep)
+};
+
+struct PlantEntry {
+  const char* name;  ///< the --plant choice
+  const char* help;
+  PlantTraits traits;
+  bool available;       ///< built into this build
+  const char* missing;  ///< when not available: what to install ("" otherwise)
+};
+
+/// Every registered controller, in the order of --controller's choices.
+const std::vector<ControllerEntry>& controllers();
+/// Every registered plant (also those this build left out: available false).
+const std::vector<PlantEntry>& plants();
+
+/// The entry named `name`, or null.
+const ControllerEntry* find_controller(std::string_view name);
+const PlantEntry* find_plant(std::string_view name);
+
+/// The traits of the scenario's controller and plant (a name that is not
+/// registered: the default traits; options::validate refuses such names).
+const ControllerTraits& controller_traits(std::string_view name);
+const PlantTraits& plant_traits(std::string_view name);
+
+/// The names, for the option table's choices.
+std::vector<const char*> controller_names();
+std::vector<const char*> plant_names();
+
+}  // namespace tools
+}  // namespace wmr

@@ -1,0 +1,362 @@
+// The closed-loop run of a scenario (internal to wmr::tools: not installed):
+// the plants a scenario names, made from it, and the loop that steps one
+// controller on one plant, logs its rows and measures its metrics. The
+// registry (registry.cpp) instantiates run_loop once per registered
+// controller and scalar type; run_loop picks the plant of s.plant from the
+// plant list at the end of this file.
+#pragma once
+
+#ifdef __linux__
+#include <sched.h>
+#endif
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <type_traits>
+#include <utility>
+
+#include "wmr/closed_loop.hpp"
+#include "wmr/friction_plant.hpp"
+#include "wmr/io/csv_writer.hpp"
+#include "wmr/motor.hpp"
+#include "wmr/simulator.hpp"
+#include "wmr/tools/path_file.hpp"
+#include "wmr/tools/row_pipeline.hpp"
+#include "wmr/tools/row_sink.hpp"
+#include "wmr/tools/scenario.hpp"
+#include "wmr/tools/sensors.hpp"
+#include "wmr/tools/trace_rows.hpp"
+#ifdef WMR_HAVE_MUJOCO
+#include "wmr/mujoco/mujoco_plant.hpp"
+#endif
+
+namespace wmr {
+namespace tools {
+namespace loop {
+
+/// The scenario's disturbance torque tau_d (eq. 13).
+template <class Scalar>
+Disturbance<Scalar> make_disturbance(const Scenario& s) {
+  Disturbance<Scalar> dist = Disturbance<Scalar>::none();
+  if (s.disturbance != DisturbanceKind::None) {
+    double k = s.disturbance_scale;
+    if (s.disturbance == DisturbanceKind::PerKg) {  // the same push per kg, for the robot's size (m r)
+      const RobotParameters<double> t1 = RobotParameters<double>::table1();
+      k *= (s.robot.m_G + 2 * s.robot.m_W) * s.robot.r / ((t1.m_G + 2 * t1.m_W) * t1.r);
+    }
+    dist = Disturbance<Scalar>::paper();
+    if (k != 1.0) dist = dist.scaled(Scalar(k));  // k = 1: the paper's tau_d untouched (bit for bit)
+  }
+  return dist;
+}
+
+template <class Scalar>
+StateVector<Scalar> start_state(const Scenario& s) {
+  StateVector<Scalar> x0 = StateVector<Scalar>::Zero();
+  x0[state::kX] = Scalar(s.start[0]);
+  x0[state::kY] = Scalar(s.start[1]);
+  x0[state::kTheta] = Scalar(s.start[2]);
+  return x0;
+}
+
+/// The scenario's robot, slips, tau_d and drive motors, simulated at its control period
+/// from its start pose (the plant of plant_concept.hpp; it configures its own
+/// RK4 stage caching).
+template <class Scalar>
+SlippingSimulator<Scalar> make_plant(const Scenario& s) {
+  SlipProfile<Scalar> slip =
+      s.slip ? SlipProfile<Scalar>::paper().scaled(Scalar(s.slip_scale)) : SlipProfile<Scalar>::none();
+  // The drive motors (infinity: none, the paper's robot, bit for bit as without).
+  const MotorLimits<Scalar> motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed}.cast<Scalar>();
+  return SlippingSimulator<Scalar>(
+      SlippingWmr<Scalar>(s.robot.cast<Scalar>(), slip, make_disturbance<Scalar>(s), motor), Scalar(s.dt),
+      start_state<Scalar>(s));
+}
+
+/// The scenario's robot on the friction-limited plant (friction_plant.hpp):
+/// no prescribed slip, the floor's friction with its low-friction band, the
+/// same tau_d and motors.
+inline FrictionPlant<double> make_friction_plant(const Scenario& s) {
+  FrictionPlantConfig<double> c;
+  c.robot = s.robot;
+  c.floor.floor_friction = s.floor_friction;
+  c.floor.patch_friction = s.patch_friction;
+  patch_band(s, c.floor.patch_x0, c.floor.patch_x1);
+  c.dt = s.dt;
+  c.disturbance = make_disturbance<double>(s);
+  c.motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed};
+  if (const ConfigError e = c.check(); e != ConfigError::None)
+    throw std::runtime_error(std::string("--plant friction: ") + to_string(e));
+  return FrictionPlant<double>(c, start_state<double>(s));
+}
+
+#ifdef WMR_HAVE_MUJOCO
+/// The scenario's robot in MuJoCo (docs/MUJOCO.md): no prescribed slip, the
+/// floor's friction with its low-friction band, the same tau_d and motors.
+inline mujoco::MujocoPlant make_mujoco_plant(const Scenario& s) {
+  mujoco::MujocoPlant::Config c;
+  c.world.robot = s.robot;
+  c.world.floor_friction = s.floor_friction;
+  c.world.patch_friction = s.patch_friction;
+  patch_band(s, c.world.patch_x0, c.world.patch_x1);
+  c.world.timestep = s.mujoco_timestep;
+  c.dt = s.dt;
+  c.disturbance = make_disturbance<double>(s);
+  c.motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed};
+  return mujoco::MujocoPlant(c, start_state<double>(s));
+}
+#endif
+
+/// True when the plant reports the platform's pitch (a double pitch() const
+/// noexcept, as the MuJoCo plant does): detected like plant_concept.hpp's
+/// optional methods.
+template <class P, class = void>
+struct has_pitch : std::false_type {};
+template <class P>
+struct has_pitch<P, std::void_t<decltype(std::declval<const P&>().pitch())>>
+    : std::integral_constant<bool, std::is_convertible<decltype(std::declval<const P&>().pitch()),
+                                                       double>::value&& noexcept(std::declval<const P&>().pitch())> {};
+
+/// CPUs this process may run on (its affinity mask on Linux: `taskset -c 0`
+/// gives 1), else what the standard library reports.
+inline unsigned usable_cpus() noexcept {
+#ifdef __linux__
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return static_cast<unsigned>(CPU_COUNT(&set));
+#endif
+  return std::thread::hardware_concurrency();
+}
+
+/// Scenarios running in this process now: the CSV helper thread is used only
+/// by a run that has the process to itself (batch runs already fill the cores).
+inline std::atomic<int> g_active_runs{0};
+
+struct ActiveRun {
+  ActiveRun() noexcept { g_active_runs.fetch_add(1, std::memory_order_relaxed); }
+  ~ActiveRun() { g_active_runs.fetch_sub(1, std::memory_order_relaxed); }
+  ActiveRun(const ActiveRun&) = delete;
+  ActiveRun& operator=(const ActiveRun&) = delete;
+};
+
+template <class Scalar, class Controller, class Plant, class Row>
+ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, const Plant& plant, io::CsvWriter* csv,
+                           tools::RowSink* rows, StopFn stop) {
+  // A user's path: its spline in this arithmetic, alive for the whole run.
+  std::unique_ptr<SplinePath<Scalar>> spline;
+  Trajectory<Scalar> traj = Trajectory<Scalar>::of(s.trajectory, s.traj.cast<Scalar>());
+  if (s.trajectory == TrajectoryKind::Spline) {
+    const Result<std::shared_ptr<const PathSamples>> samples = load_path_cached(s.traj_file);
+    if (!samples.ok()) throw std::runtime_error(samples.error().message());
+    spline = std::make_unique<SplinePath<Scalar>>(*samples.value());
+    traj = Trajectory<Scalar>::spline(spline->view(), s.traj.cast<Scalar>());
+  }
+  ClosedLoop<Scalar, Controller, Plant> loop(plant, controller, traj);
+  // The true f of eq. (23) is only logged (where it applies): it is computed on the steps that make a row.
+  const bool logging = (csv != nullptr || rows != nullptr) && Row::kLogsTrueF;
+  // Sensors as a robot has them (sensors.hpp), only when an option asks for
+  // them: the exact sensors take the loop's own step, bit for bit as before.
+  std::unique_ptr<tools::SensorModel<Scalar>> sensors;
+  if (const tools::SensorConfig sc = tools::sensor_config(s); !sc.exact())
+    sensors = std::make_unique<tools::SensorModel<Scalar>>(sc);
+  const std::int64_t n = std::llround(s.duration / s.dt);
+  MetricsAccumulator acc(s.dt, s.duration, s.settle_threshold * s.traj.scale);
+  ScenarioResult res;
+  if (csv) csv->header(csv_columns());
+  // Rows are formatted on a helper thread when that pays (see RowPipeline),
+  // else right here; the CSV bytes are the same either way.
+  std::unique_ptr<tools::RowPipeline<Row>> pipeline;
+  const bool alone = g_active_runs.load(std::memory_order_relaxed) == 1 && usable_cpus() >= 2;
+  if (csv && tools::RowPipeline<Row>::worthwhile((n + s.log_every - 1) / s.log_every, alone)) {
+    try {
+      pipeline = std::make_unique<tools::RowPipeline<Row>>(*csv);
+    } catch (const std::exception&) {  // no thread (or memory) to be had: format in the loop
+      pipeline.reset();
+    }
+  }
+  Row row;
+  double slip_sum = 0;
+  std::int64_t slip_n = 0;
+  Eigen::Vector3d load_sum = Eigen::Vector3d::Zero();
+  std::int64_t load_n = 0;
+  const std::int64_t load_block = std::max<std::int64_t>(1, std::llround(0.01 / s.dt));
+  const bool both_sides = s.robot.caster_front > 0 && s.robot.caster_back < 0;
+  for (std::int64_t k = 0; k < n; ++k) {
+    if (stop && stop()) {
+      res.interrupted = true;
+      break;
+    }
+    loop.set_log_true_f(logging && k % s.log_every == 0);
+    const StepRecord<Scalar>& r =
+        sensors ? loop.step([&](std::int64_t kk, Measurement<Scalar>& m) noexcept { (*sensors)(kk, m); }) : loop.step();
+    acc.add(r.t, r.e, r.control.tau);
+    res.max_abs_torque = std::max(res.max_abs_torque, static_cast<double>(r.control.tau.cwiseAbs().maxCoeff()));
+    if (r.t >= Scalar(1)) {
+      const double sr = std::fabs(static_cast<double>(r.slip_rate[0])),
+                   sl = std::fabs(static_cast<double>(r.slip_rate[1]));
+      res.max_slip_after_1s = std::max({res.max_slip_after_1s, sr, sl});
+      slip_sum += 0.5 * (sr + sl);
+      ++slip_n;
+    }
+    if constexpr (has_normal_loads_v<Plant>) {
+      // The least of 10 ms means after the first second (MuJoCo's contacts settle at the start and
+      // their forces jump within a period; the friction plant's loads are smooth), of the wheels, and of the caster
+      // where it is the only support on its side: with casters ahead and behind, a caster load
+      // through zero is the hand-over from one to the other. NaN: not measured yet (MuJoCo, k = 0).
+      if (r.normal_load.allFinite() && r.t >= Scalar(1)) {  // after the start, as the slip speeds
+        load_sum += r.normal_load.template cast<double>();
+        if (++load_n == load_block) {
+          const Eigen::Vector3d mean = load_sum / double(load_n);
+          const double lo = both_sides ? mean.head<2>().minCoeff() : mean.minCoeff();
+          if (!(res.min_normal_load <= lo)) res.min_normal_load = lo;  // the first, then the least
+          load_sum.setZero();
+          load_n = 0;
+        }
+      }
+    }
+    res.faults_seen |= r.control.status.flags;
+    if (r.control.status.degraded()) ++res.fault_steps;
+    const double wn = static_cast<double>(r.weight_norm);
+    if (wn > res.max_weight_norm) res.max_weight_norm = wn;
+    res.final_weight_norm = wn;
+    if (rows && k % s.log_every == 0) {  // the numbers of the CSV row, unformatted (row_sink.hpp)
+      row.set(r);
+      rows->row(row);
+    }
+    if (csv && k % s.log_every == 0) {
+      if (pipeline) {
+        pipeline->add(r);
+      } else {
+        row.set(r);
+        row.write(*csv);
+      }
+    }
+    ++res.steps;
+    const StateVector<Scalar>& xn = loop.state();
+    bool blown = !xn.allFinite() || !(r.e.norm() < Scalar(1e3)) || !(std::fabs(xn[state::kPhidotR]) < Scalar(1e4)) ||
+                 !(std::fabs(xn[state::kPhidotL]) < Scalar(1e4));
+    if constexpr (has_support_failure_v<Plant>) {
+      if (loop.plant().failure() != SupportFailure::None) {  // the robot no longer stands: it tipped
+        res.failure = to_string(loop.plant().failure());
+        blown = true;
+      }
+    }
+    if constexpr (has_pitch<Plant>::value) {  // the pitch at t_{k+1}, after the step
+      const double p = std::fabs(static_cast<double>(loop.plant().pitch()));
+      if (!(res.max_abs_pitch >= p)) res.max_abs_pitch = p;  // the first, then the largest
+    }
+    if (blown) {
+      res.diverged = true;
+      res.diverged_at = static_cast<double>(loop.time());
+      break;
+    }
+    res.max_wheel_speed =
+        std::max(res.max_wheel_speed,
+                 static_cast<double>(std::max(std::fabs(xn[state::kPhidotR]), std::fabs(xn[state::kPhidotL]))));
+  }
+  if (pipeline) pipeline->finish();  // every row is in the writer before we return
+  res.mean_slip_after_1s = slip_n > 0 ? slip_sum / double(slip_n) : TrackingMetrics::kNa;
+  if (slip_n == 0) res.max_slip_after_1s = TrackingMetrics::kNa;
+  res.metrics = acc.result(res.diverged);
+  res.outcome = res.interrupted ? Outcome::Interrupted : acc.outcome(res.diverged);
+  return res;
+}
+
+// ---- the plants: one descriptor each, and the list run_loop picks from -------
+// A descriptor names the plant (its --plant choice, as in registry.cpp's
+// entry), makes it from a scenario, and gives the row type its loop logs
+// (RowValues<Scalar, false>: no true f, which only the paper's plant has).
+
+struct PaperPlantType {  // the paper's analytic plant with its prescribed slip (simulator.hpp)
+  static constexpr const char* kName = "paper";
+  template <class Scalar>
+  static constexpr bool runs() {
+    return true;
+  }
+  template <class Scalar>
+  using Plant = SlippingSimulator<Scalar>;
+  template <class Scalar>
+  using Row = tools::RowValues<Scalar>;
+  template <class Scalar>
+  static Plant<Scalar> make(const Scenario& s) {
+    return make_plant<Scalar>(s);
+  }
+};
+
+struct FrictionPlantType {  // the friction-limited analytic plant (friction_plant.hpp), double only
+  static constexpr const char* kName = "friction";
+  template <class Scalar>
+  static constexpr bool runs() {
+    return std::is_same<Scalar, double>::value;
+  }
+  template <class Scalar>
+  using Plant = FrictionPlant<double>;
+  template <class Scalar>
+  using Row = tools::RowValues<double, false>;
+  template <class Scalar>
+  static Plant<Scalar> make(const Scenario& s) {
+    return make_friction_plant(s);
+  }
+};
+
+#ifdef WMR_HAVE_MUJOCO
+struct MujocoPlantType {  // the robot in MuJoCo (src/wmr/mujoco, docs/MUJOCO.md), double only
+  static constexpr const char* kName = "mujoco";
+  template <class Scalar>
+  static constexpr bool runs() {
+    return std::is_same<Scalar, double>::value;
+  }
+  template <class Scalar>
+  using Plant = mujoco::MujocoPlant;
+  template <class Scalar>
+  using Row = tools::RowValues<double, false>;
+  template <class Scalar>
+  static Plant<Scalar> make(const Scenario& s) {
+    return make_mujoco_plant(s);
+  }
+};
+#endif
+
+template <class... P>
+struct PlantList {};
+
+/// The plants this build can run (registry.cpp lists every plant, with those left out).
+using Plants = PlantList<PaperPlantType, FrictionPlantType
+#ifdef WMR_HAVE_MUJOCO
+                         ,
+                         MujocoPlantType
+#endif
+                         >;
+
+template <class Scalar, class Controller, class P, class... Rest>
+ScenarioResult run_on(const Scenario& s, const Controller& controller, io::CsvWriter* csv, tools::RowSink* rows,
+                      StopFn stop, PlantList<P, Rest...>) {
+  if (s.plant == P::kName) {
+    if constexpr (P::template runs<Scalar>())
+      return run_loop_on<Scalar, Controller, typename P::template Plant<Scalar>, typename P::template Row<Scalar>>(
+          s, controller, P::template make<Scalar>(s), csv, rows, stop);
+    else
+      throw std::runtime_error(std::string("--plant ") + P::kName + " runs in double only");
+  }
+  if constexpr (sizeof...(Rest) > 0)
+    return run_on<Scalar>(s, controller, csv, rows, stop, PlantList<Rest...>{});
+  else
+    throw std::runtime_error("--plant " + s.plant + ": not in this build");
+}
+
+/// The loop of `controller` on the scenario's plant (s.plant).
+template <class Scalar, class Controller>
+ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::CsvWriter* csv, tools::RowSink* rows,
+                        StopFn stop) {
+  return run_on<Scalar>(s, controller, csv, rows, stop, Plants{});
+}
+
+}  // namespace loop
+}  // namespace tools
+}  // namespace wmr

@@ -1,0 +1,141 @@
+// The one front end (src/wmr/tools/prepare.hpp): robot, casters, motors,
+// preset, fit and checks, the same for every app.
+#include "wmr/tools/prepare.hpp"
+
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "wmr/tools/fit_robot.hpp"
+#include "wmr/tools/options.hpp"
+
+using namespace wmr;
+
+namespace {
+
+FitInputs given_of(std::initializer_list<const char*> names) {
+  FitInputs in;
+  for (const char* n : names) in.given.insert(n);
+  return in;
+}
+
+const std::string kData = WMR_DATA_DIR;
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("the default robot is data/wmr.urdf beside the executable: Table 1 bit for bit, nothing fitted") {
+  const Result<std::string> f = tools::default_robot_file();
+  REQUIRE(f.ok());
+  CHECK(contains(f.value(), "/share/wmr/wmr.urdf"));
+  const Result<tools::Prepared> p = tools::prepare(Scenario{}, {});
+  REQUIRE(p.ok());
+  CHECK(fit::kSpeedFraction > 0);
+  CHECK(is_table1(p.value().scenario.robot));
+  CHECK(p.value().fit.empty());
+  CHECK(p.value().scenario.robot_file.empty());  // a written file names what the user typed: nothing
+  REQUIRE(!p.value().warnings.empty());          // Table 1's wheel inertia (the URDF's doubt)
+  CHECK(contains(p.value().warnings[0], "wheel"));
+}
+
+TEST_CASE("casters and motors: what the user gave wins over the URDF's, the URDF's over the defaults") {
+  Scenario s;
+  s.robot_file = kData + "robots/kobuki.urdf";
+  const Result<tools::LoadedRobot> r = tools::load_robot(s);
+  REQUIRE(r.ok());
+  Scenario a = s;
+  a.robot.caster_front = 0.3;
+  a.motor_stall_torque = 2;
+  tools::apply_robot(a, r.value(), given_of({"caster-front", "motor-stall-torque"}));
+  CHECK(a.robot.caster_front == 0.3);
+  CHECK(a.robot.caster_back == r.value().params.caster_back);
+  CHECK(a.motor_stall_torque == 2);
+  Scenario b = s;
+  b.robot.caster_front = 0.3;  // not given: a stale value the URDF replaces
+  tools::apply_robot(b, r.value(), {});
+  CHECK(b.robot.caster_front == r.value().params.caster_front);
+  CHECK(b.robot.m_G == r.value().params.m_G);
+  if (r.value().stall_torque) CHECK(b.motor_stall_torque == *r.value().stall_torque);
+}
+
+TEST_CASE("preset paper: every option in the preset not given takes the paper's value, robot properties never") {
+  Scenario s;
+  s.preset = Preset::Paper;
+  s.K[0] = s.K[1] = 24;   // not given: a stale value
+  s.Gamma = 0.5;          // given: kept
+  s.log_every = 7;        // never in a preset
+  s.wheel_radius = 0.05;  // a robot property
+  s.trajectory = TrajectoryKind::Line;
+  tools::apply_preset(s, given_of({"gamma"}));
+  const Scenario p = tools::paper_settings();
+  CHECK(s.K[0] == p.K[0]);
+  CHECK(s.K[1] == p.K[1]);
+  CHECK(s.Gamma == 0.5);
+  CHECK(s.log_every == 7);
+  CHECK(s.wheel_radius == 0.05);
+  CHECK(s.trajectory == TrajectoryKind::Line);
+  CHECK(s.preset == Preset::Paper);
+  // The default preset changes nothing.
+  Scenario d;
+  d.K[0] = 24;
+  tools::apply_preset(d, {});
+  CHECK(d.K[0] == 24);
+}
+
+TEST_CASE("paper_settings() are today's defaults on every option (a default moved off the paper's is documented)") {
+  const Scenario p = tools::paper_settings(), d{};
+  for (const options::Option& o : options::table()) {
+    INFO(o.name);
+    CHECK(options::format(o, o.get(p)) == options::format(o, o.get(d)));
+  }
+}
+
+TEST_CASE("finish(): every check of the table after the fit, naming the option, nothing thrown") {
+  auto refused = [](Scenario s) {
+    const Result<tools::Prepared> p = tools::finish(s, {});
+    return p.ok() ? std::string() : p.error().message();
+  };
+  Scenario s;
+  s.product_nodes = 3;
+  CHECK(contains(refused(s), "--product-nodes"));
+  s = Scenario{};
+  s.duration = 0.01;
+  s.dt = 0.05;
+  CHECK(contains(refused(s), "shorter than one control step"));
+  s = Scenario{};
+  s.plant = "friction";
+  s.slip_scale = 2;
+  CHECK(contains(refused(s), "--slip-scale"));
+  s = Scenario{};
+  s.pose_rate = PoseRateSource::Estimated;
+  s.pose_rate_bandwidth = 2000;
+  CHECK(contains(refused(s), "--pose-rate-bandwidth times --dt"));
+  s = Scenario{};
+  s.trajectory = TrajectoryKind::Spline;
+  s.traj_file = "/nonexistent/path.csv";
+  CHECK(contains(refused(s), "/nonexistent/path.csv"));
+  CHECK(refused(Scenario{}).empty());
+}
+
+TEST_CASE("prepare(): a robot file that cannot be read is one error naming it") {
+  Scenario s;
+  s.robot_file = "/nonexistent/robot.urdf";
+  const Result<tools::Prepared> p = tools::prepare(s, {});
+  REQUIRE(!p.ok());
+  CHECK(contains(p.error().message(), "/nonexistent/robot.urdf"));
+  tools::FrontEnd fe;
+  fe.default_robot = "/nonexistent/default.urdf";
+  const Result<tools::Prepared> q = tools::prepare(Scenario{}, {}, fe);
+  REQUIRE(!q.ok());
+  CHECK(contains(q.error().message(), "/nonexistent/default.urdf"));
+}
+
+TEST_CASE("a fitted robot: the fit is reported and the fitted scenario is checked") {
+  Scenario s;
+  s.robot_file = kData + "robots/turtlebot3_burger.urdf";
+  const Result<tools::Prepared> p = tools::prepare(s, {});
+  REQUIRE(p.ok());
+  CHECK(!p.value().fit.empty());
+  CHECK(!is_table1(p.value().scenario.robot));
+  CHECK(options::validate(p.value().scenario).ok());
+}
