@@ -769,7 +769,7 @@ time roughly doubled) gave ratios 1.08-1.20 on disk and 1.09-1.19 on tmpfs.
 
 Decision: **kept**. `std::to_chars` makes the double run 6-10 % slower with the output on
 disk and 13-16 % slower on tmpfs, so the formatter is worth more than the 10 % bar at least
-where the write itself costs little; for `--scalar float` it is worth nothing. At 04020c0 it moved unchanged from `csv.cpp` to `number_format.cpp`;
+where the write itself costs little; for `--scalar float` it is worth nothing. At 04020c0 it moved unchanged from the CSV writer's source file (then csv.cpp) to `number_format.cpp`;
 `CsvWriter` calls it through `format_double_in_field` so the fast path keeps storing whole
 words into the row buffer (the split build's wall time equals the old one's: ratio 0.98-1.00
 on tmpfs in the same rounds).

@@ -34,6 +34,7 @@ if(WMR_BUILD_APPS)
   wmr_unit_test(fit_robot wmr::tools)
   wmr_unit_test(prepare wmr::tools)
   wmr_unit_test(sensors wmr::tools)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/docs.cmake)  # the documents' tests (tests/docs/)
 
   set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)
   # One ctest test per "name|regex|args" case (args ^-separated): wmr_sim must
