@@ -33,6 +33,16 @@ BacksteppingConfig<Scalar> paper_backstepping(Scalar mhat_ratio = Scalar(paper::
   return paper::backstepping_config<Scalar>(mhat_ratio);
 }
 
+/// The pure-pursuit baseline on the paper's robot, look-ahead, Mhat and period (pure_pursuit.hpp).
+template <class Scalar = double>
+PurePursuitConfig<Scalar> paper_pure_pursuit(Scalar mhat_ratio = Scalar(paper::kMhatRatio)) {
+  PurePursuitConfig<Scalar> c =
+      PurePursuitConfig<Scalar>::from_robot(paper::robot<Scalar>(), Scalar(paper::kC), mhat_ratio);
+  c.tracking.Lambda << Scalar(paper::kLambda), Scalar(paper::kLambda);
+  c.dt = Scalar(paper::kDt);
+  return c;
+}
+
 template <class Scalar = double>
 BoundaryLayerSmcConfig<Scalar> paper_smc(Scalar mhat_ratio = Scalar(paper::kMhatRatio)) {
   return paper::boundary_layer_smc_config<Scalar>(mhat_ratio);

@@ -130,6 +130,29 @@ struct SmcCase {
   static constexpr bool kTraction = true;
 };
 
+template <class S>
+struct PurePursuitCase {
+  static std::string name() { return std::string("PurePursuit ") + (sizeof(S) == 4 ? "float" : "double"); }
+  using Scalar = S;
+  using C = PurePursuit<S>;
+  static typename C::Config config() {
+    typename C::Config c = C::Config::from_robot(paper::robot<S>(), S(paper::kC), S(paper::kMhatRatio));
+    c.tracking.Lambda << S(paper::kLambda), S(paper::kLambda);
+    c.dt = S(paper::kDt);
+    return c;
+  }
+  static void zero_gain(typename C::Config& c) { c.k_v = S(0); }
+  static constexpr bool kTraction = true;
+};
+template <class S>
+struct PurePursuitNoTractionCase : PurePursuitCase<S> {
+  static std::string name() {
+    return std::string("PurePursuit NoTractionControl ") + (sizeof(S) == 4 ? "float" : "double");
+  }
+  static constexpr bool kTraction = false;
+  using C = PurePursuit<S, NoTractionControl<S>>;
+};
+
 #if __has_include("wmr/controller_shell.hpp")
 // With the shared shell (controller_shell.hpp) every controller compiles traction out.
 template <class S>
@@ -163,7 +186,8 @@ struct SmcNoTractionCase : SmcCase<S> {
 
 #define WMR_CASES(S)                                                                                        \
   AsmcCase<S>, AsmcNoTractionCase<S>, AsmcFourNodesCase<S>, AsmcLinearCase<S>, AsmcPaperCase<S>, FlCase<S>, \
-      FlNoTractionCase<S>, FliCase<S>, BacksteppingCase<S>, SmcCase<S> WMR_SHELL_CASES(S)
+      FlNoTractionCase<S>, FliCase<S>, BacksteppingCase<S>, SmcCase<S>, PurePursuitCase<S>,                 \
+      PurePursuitNoTractionCase<S> WMR_SHELL_CASES(S)
 
 using Cases = std::tuple<WMR_CASES(float), WMR_CASES(double)>;
 

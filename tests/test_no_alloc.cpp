@@ -350,6 +350,9 @@ TEST_CASE("every controller's closed loop allocates nothing, traction compiled i
   check_loop<float, Backstepping<float>>("backstepping circle float", paper_backstepping<float>(), circle_f, true);
   check_loop<double, BoundaryLayerSmc<double>>("smc circle double", paper_smc<double>(), circle, true);
   check_loop<float, BoundaryLayerSmc<float>>("smc line float", paper_smc<float>(), line_f, true);
+  check_loop<double, PurePursuit<double>>("pure pursuit circle double", paper_pure_pursuit<double>(), circle, true);
+  check_loop<float, PurePursuit<float, NoTractionControl<float>>>("pure pursuit line float, no traction",
+                                                                  paper_pure_pursuit<float>(), line_f, true);
   // Traction control on (it latches the injected huge wheel rate out: no output fault).
   const SlippingWmr<double> plant = paper_plant<double>();
   const SlippingWmr<float> plant_f = paper_plant<float>();

@@ -133,12 +133,20 @@ class Asmc : public ControllerShell<Asmc<Scalar, ProductNodes, Traction>, AsmcCo
   }
 
   // eq. (29) with the networks' fhat, then the any-start supervisor; false when fhat is not finite.
-  bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref, ControlVector<Scalar>& cand,
-                   ControlOutput<Scalar>& out, StepStatus& st) noexcept {
+  /// Every component equal (a plain loop: Eigen's operator== went out of line, 63 instructions a call).
+  template <class V>
+  static WMR_INLINE bool same(const V& a, const V& b) noexcept {
+    for (Eigen::Index i = 0; i < a.size(); ++i)
+      if (!(a[i] == b[i])) return false;
+    return true;
+  }
+
+  WMR_INLINE bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
+                              ControlVector<Scalar>& cand, ControlOutput<Scalar>& out, StepStatus& st) noexcept {
     // A frozen sensor repeats its last sample exactly; the law still acts on it
     // but the networks must not learn from a stale error.
-    if (has_prev_ && m.pose == prev_.pose && m.pose_rate == prev_.pose_rate && m.wheel_rates == prev_.wheel_rates &&
-        !(ref.p == prev_ref_p_))
+    if (has_prev_ && same(m.pose, prev_.pose) && same(m.pose_rate, prev_.pose_rate) &&
+        same(m.wheel_rates, prev_.wheel_rates) && !same(ref.p, prev_ref_p_))
       st.set(Fault::StaleInput);
     prev_ = m;
     prev_ref_p_ = ref.p;
@@ -156,18 +164,18 @@ class Asmc : public ControllerShell<Asmc<Scalar, ProductNodes, Traction>, AsmcCo
     // Outside the law's domain (Remark 2) the any-start supervisor blends in its recovery law.
     this->supervise(ts_, m, ref, cand, st);
     out.fhat = fhat;
-    return fhat.allFinite();
+    return finite_all(fhat);
   }
 
   /// A non-finite torque or estimate: the networks back to their initial weights.
-  void on_nonfinite_output(StepStatus& st) noexcept { restore_initial_weights(st); }
+  WMR_INLINE void on_nonfinite_output(StepStatus& st) noexcept { restore_initial_weights(st); }
 
   // No learning when the law is not in charge of the plant: saturated torque
   // (anti-windup: the weights would integrate an error they cannot act on),
   // traction or tipping limited, a regularised h (target abeam or behind: the
   // gradient direction is meaningless), the recovery law blended in, or a stale
   // measurement. The memory still advances.
-  void adapt(bool in_charge, StepStatus& st) noexcept {
+  WMR_INLINE void adapt(bool in_charge, StepStatus& st) noexcept {
     if (!in_charge || st.has(Fault::SingularH) || st.has(Fault::StaleInput) || st.has(Fault::Recovering)) {
       for (Network& n : nets_) n.commit_memory();
       return;

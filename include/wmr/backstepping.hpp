@@ -163,8 +163,8 @@ class Backstepping
   }
 
   // Hitch-point reference, Kanayama's law, the PI wheel-rate loop (header comment, 1-3).
-  bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref, ControlVector<Scalar>& cand,
-                   ControlOutput<Scalar>&, StepStatus&) noexcept {
+  WMR_INLINE bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
+                              ControlVector<Scalar>& cand, ControlOutput<Scalar>&, StepStatus&) noexcept {
     const Scalar th = wrap_heading(m.pose[2]);
     const Scalar c = std::cos(th), s = std::sin(th);
     const Scalar C = cfg_.tracking.C, r = cfg_.tracking.r, b = cfg_.tracking.b;
@@ -229,7 +229,7 @@ class Backstepping
 
   // Conditional integration (anti-windup): only while the unclipped torque is within
   // tau_max and no traction or tipping limit acts.
-  void adapt(bool in_charge, StepStatus&) noexcept {
+  WMR_INLINE void adapt(bool in_charge, StepStatus&) noexcept {
     if (!in_charge) return;
     for (int i = 0; i < 2; ++i) {
       const Scalar x = iota_[i] + cfg_.dt * e_v_[i];

@@ -105,8 +105,8 @@ class BoundaryLayerSmc
   using Shell::cfg_;
 
   // tau = Mhat [h^-1 (-K s - eta sat(s/phi)) - kappa] + Bhat(mu) v, then the any-start supervisor.
-  bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref, ControlVector<Scalar>& cand,
-                   ControlOutput<Scalar>&, StepStatus& st) noexcept {
+  WMR_INLINE bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
+                              ControlVector<Scalar>& cand, ControlOutput<Scalar>&, StepStatus& st) noexcept {
     compute_tracking(cfg_.tracking, m, ref, ts_, st);
     Vector2<Scalar> sw;  // eta sat(s/phi)
     for (int i = 0; i < 2; ++i) {

@@ -96,29 +96,30 @@ class ControllerShell {
                   ControlOutput<Scalar>& out) noexcept {
     const Measurement<Scalar>& m = traction_.view(cfg_.traction, measured);  // a slipping wheel's rate latched out
     StepStatus st;
-    out.fhat.setZero();
-    ControlVector<Scalar> tau = last_tau_;
+    ControlVector<Scalar> tau;
     bool computed = false;
     if (!all_finite(m, ref)) {
       st.set(Fault::NonFiniteInput);  // hold the last torque; the law does not run
+    } else if (law().control_law(m, ref, tau, out, st) && finite_all(tau)) {
+      computed = true;  // the law's candidate (and its estimates) are finite
     } else {
-      ControlVector<Scalar> cand;
-      const bool estimates_finite = law().control_law(m, ref, cand, out, st);
-      if (estimates_finite && cand.allFinite()) {
-        tau = cand;
-        computed = true;
-      } else {
-        st.set(Fault::NonFiniteOutput);  // hold the last torque
-        out.fhat.setZero();
-        law().on_nonfinite_output(st);
-      }
+      st.set(Fault::NonFiniteOutput);  // hold the last torque
+      law().on_nonfinite_output(st);
+    }
+    if (!computed) {
+      tau = last_tau_;
+      out.fhat.setZero();
+    } else if constexpr (!Law::kEstimatesF) {
+      out.fhat.setZero();  // a law without an estimate of f reports none
     }
     // Anti-windup: the law's candidate is in charge only within the limit.
     const bool within_limit = computed && tau.cwiseAbs().maxCoeff() <= tau_limit_;
-    traction_.limit(cfg_.traction, tau, st);
-    if (!tau.allFinite()) {  // only with a TractionConfig check() refuses
-      st.set(Fault::NonFiniteOutput);
-      tau = last_tau_;
+    if constexpr (Traction::kAvailable) {
+      traction_.limit(cfg_.traction, tau, st);
+      if (!finite_all(tau)) {  // only with a TractionConfig check() refuses
+        st.set(Fault::NonFiniteOutput);
+        tau = last_tau_;
+      }
     }
     limit_torque(tau, tau_limit_, st);
     traction_.commit(tau);
@@ -136,8 +137,8 @@ class ControllerShell {
 
   /// The any-start supervisor of recovery.hpp on the law's torque `tau` (in
   /// place): unchanged inside the law's domain, else blended with the recovery law.
-  void supervise(const TrackingState<Scalar>& ts, const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
-                 ControlVector<Scalar>& tau, StepStatus& st) noexcept {
+  WMR_INLINE void supervise(const TrackingState<Scalar>& ts, const Measurement<Scalar>& m,
+                            const TrajectoryPoint<Scalar>& ref, ControlVector<Scalar>& tau, StepStatus& st) noexcept {
     supervisor_.apply(cfg_.recovery, cfg_.tracking, ts, m, ref, cfg_.K, cfg_.M_hat, cfg_.dt, tau_limit_, tau, st);
   }
 

@@ -84,8 +84,8 @@ class FeedbackLinearization : public ControllerShell<FeedbackLinearization<Scala
   using Shell::cfg_;
 
   // tau = Mhat [h^-1 (-K s) - kappa] + Bhat(mu) v, then the any-start supervisor.
-  bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref, ControlVector<Scalar>& cand,
-                   ControlOutput<Scalar>&, StepStatus& st) noexcept {
+  WMR_INLINE bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
+                              ControlVector<Scalar>& cand, ControlOutput<Scalar>&, StepStatus& st) noexcept {
     compute_tracking(cfg_.tracking, m, ref, ts_, st);
     const Vector2<Scalar> u = ts_.h_inv * (-cfg_.K.cwiseProduct(ts_.s)) - ts_.kappa;
     cand = cfg_.M_hat * u + (cfg_.Bc_hat * ts_.mu) * apply_J(Vector2<Scalar>(m.wheel_rates));

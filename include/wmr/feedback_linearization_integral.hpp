@@ -119,8 +119,8 @@ class FeedbackLinearizationIntegral
   void on_reset() noexcept { sigma_.setZero(); }  // integrator emptied
 
   // tau = Mhat [h^-1 (-K s - K_I sigma) - kappa] + Bhat(mu) v, then the any-start supervisor.
-  bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref, ControlVector<Scalar>& cand,
-                   ControlOutput<Scalar>&, StepStatus& st) noexcept {
+  WMR_INLINE bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
+                              ControlVector<Scalar>& cand, ControlOutput<Scalar>&, StepStatus& st) noexcept {
     compute_tracking(cfg_.tracking, m, ref, ts_, st);
     const Vector2<Scalar> u = ts_.h_inv * (-cfg_.K.cwiseProduct(ts_.s) - cfg_.K_I.cwiseProduct(sigma_)) - ts_.kappa;
     cand = cfg_.M_hat * u + (cfg_.Bc_hat * ts_.mu) * apply_J(Vector2<Scalar>(m.wheel_rates));
@@ -130,7 +130,7 @@ class FeedbackLinearizationIntegral
 
   // Conditional integration (anti-windup): not while the law is clipped or limited,
   // h regularised or the recovery law blended in.
-  void adapt(bool in_charge, StepStatus& st) noexcept {
+  WMR_INLINE void adapt(bool in_charge, StepStatus& st) noexcept {
     if (!in_charge || st.has(Fault::SingularH) || st.has(Fault::Recovering)) return;
     // sigma_{k+1} = sigma_k + dt s_k, each component within +-integral_max.
     for (int i = 0; i < 2; ++i) {

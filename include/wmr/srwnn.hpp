@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "wmr/types.hpp"
 #include "wmr/random.hpp"
 
 namespace wmr {
@@ -121,7 +122,7 @@ class Srwnn {
   }
 
   /// Eq. (14): output for input x; caches the wavelet layer for gradient().
-  Scalar forward(const InputVector& x) noexcept {
+  WMR_INLINE Scalar forward(const InputVector& x) noexcept {
     x_ = x;
     Scalar y = Scalar(0);
     for (int k = 0; k < Inputs; ++k) y += weights_[kA + k] * x[k];

@@ -158,9 +158,9 @@ inline Scalar wrap_heading(Scalar th) noexcept {
 
 /// True when every entry of the measurement and the reference is finite.
 template <class Scalar>
-inline bool all_finite(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref) noexcept {
-  return m.pose.allFinite() && m.pose_rate.allFinite() && m.wheel_rates.allFinite() && ref.p.allFinite() &&
-         ref.pd.allFinite() && ref.pdd.allFinite();
+WMR_INLINE bool all_finite(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref) noexcept {
+  return finite_all(m.pose) && finite_all(m.pose_rate) && finite_all(m.wheel_rates) && finite_all(ref.p) &&
+         finite_all(ref.pd) && finite_all(ref.pdd);
 }
 
 /// Compute zeta, h, Psi1, s and kappa. Sets Fault::SingularH when |zeta1| is
@@ -214,9 +214,9 @@ inline void compute_tracking(const TrackingConfig<Scalar>& cfg, const Measuremen
 }
 
 template <class Scalar>
-inline void compute_tracking(const TrackingConfig<Scalar>& cfg, const Measurement<Scalar>& m,
-                             const TrajectoryPoint<Scalar>& ref, TrackingState<Scalar>& ts,
-                             StepStatus& status) noexcept {
+WMR_INLINE void compute_tracking(const TrackingConfig<Scalar>& cfg, const Measurement<Scalar>& m,
+                                 const TrajectoryPoint<Scalar>& ref, TrackingState<Scalar>& ts,
+                                 StepStatus& status) noexcept {
   const Scalar th = wrap_heading(m.pose[2]);
   if (m.has_heading && std::memcmp(&th, &m.heading_of, sizeof(Scalar)) == 0) {  // the producer's cos/sin of th
     compute_tracking(cfg, m, ref, ts, status, m.heading_cs[0], m.heading_cs[1]);

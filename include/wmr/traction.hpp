@@ -161,7 +161,7 @@ class TractionControl {
   /// this object's copy, valid until the next view().
   const Measurement<Scalar>& view(const TractionConfig<Scalar>& c, const Measurement<Scalar>& m) noexcept {
     if (!c.enabled) return m;
-    if (m.pose.allFinite() && m.pose_rate.allFinite() && m.wheel_rates.allFinite()) observe(c, m);
+    if (finite_all(m.pose) && finite_all(m.pose_rate) && finite_all(m.wheel_rates)) observe(c, m);
     eff_ = effective(c, m);
     return eff_;
   }

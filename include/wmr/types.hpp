@@ -1,9 +1,21 @@
 // Fixed-size Eigen types named for what they hold, shared by every core header.
 #pragma once
 
+#include <cmath>
 #include <cstring>
 
 #include <Eigen/Core>
+
+/// A hot-path function inlined into its one caller whatever the compiler's
+/// inline budget says: the controller shell's step calls each law's hooks
+/// (controller_shell.hpp), and out of line they cost about 150 instructions
+/// a step on the host (callgrind, asmc1-paper-law) in calls and spilled
+/// arguments. GCC and Clang; other compilers: plain inline.
+#if defined(__GNUC__) || defined(__clang__)
+#define WMR_INLINE inline __attribute__((always_inline))
+#else
+#define WMR_INLINE inline
+#endif
 
 namespace wmr {
 
@@ -20,6 +32,16 @@ using ControlVector = Vector2<Scalar>;
 /// Wheel rates v = [phidot_R, phidot_L] (rad/s), eq. (11).
 template <class Scalar>
 using WheelRates = Vector2<Scalar>;
+
+/// Every component finite: Eigen's allFinite() (x - x == x - x) in a plain
+/// loop, the same answer for every value, and kept inline in the step (out of
+/// line, one call cost about 30 instructions: callgrind, asmc1-paper-law).
+template <class V>
+WMR_INLINE bool finite_all(const V& v) noexcept {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
 
 /// J = [[0, 1], [-1, 0]] applied to a 2-vector: J u = [u2, -u1].
 /// It appears in B(w) = Bc w J (eq. 13) and in d/dt R^T = w J R^T.

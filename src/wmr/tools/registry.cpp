@@ -17,6 +17,7 @@
 #include "wmr/boundary_layer_smc.hpp"
 #include "wmr/feedback_linearization.hpp"
 #include "wmr/feedback_linearization_integral.hpp"
+#include "wmr/pure_pursuit.hpp"
 #include "wmr/tools/scenario_loop.hpp"
 
 namespace wmr {
@@ -170,6 +171,8 @@ const std::vector<ControllerEntry>& controllers() {
           "backstepping", "Kanayama kinematic law with a PI wheel-speed loop", traits(false, false, false, false)),
       entry<BaselineMaker<BoundaryLayerSmcConfig, BoundaryLayerSmc>>(
           "smc", "boundary-layer sliding mode on the nominal model, no networks", traits(false, false)),
+      entry<BaselineMaker<PurePursuitConfig, PurePursuit>>(
+          "pure-pursuit", "pure pursuit of the target with a PI wheel-speed loop", traits(false, false, false, false)),
   };
   return c;
 }

@@ -1,0 +1,151 @@
+// Pure-pursuit baseline ("pure-pursuit", docs/MODEL.md "Baselines"): the
+// geometric path tracker of mobile robotics (Coulter, "Implementation of the
+// Pure Pursuit Path Tracking Algorithm", CMU-RI-TR-92-01, 1992) on the moving
+// target D, with a PI wheel-rate loop through Mhat for the torque. No sliding
+// surface, no model of f: the simplest law a robotics engineer would try first.
+//
+// 1. The target in M's frame: [d_x, d_y] = R(th)^T (p_D - p_M).
+// 2. Speed: the target's speed along the heading, plus a correction that keeps
+//    D at the look-ahead C ahead of M (then the tracked point P = M + C t(th)
+//    sits on D, the error the loop logs):
+//      v_c = t(th) . p_D' + k_v (d_x - C)
+// 3. Turn: the arc from M, tangent to the heading, through D has curvature
+//    kappa = 2 d_y / l^2, l^2 = d_x^2 + d_y^2 (floored at (C/2)^2: no
+//    singularity on D), so w = v_c kappa steers onto it (Coulter's law); a
+//    bearing term k_b sin(atan2(d_y, d_x)) turns the robot toward a target it
+//    does not yet drive to (at rest, abeam or behind), and is 0 on the path:
+//      w_c = v_c kappa + k_b d_y / l
+// 4. Wheel rates (eq. 3-4 without slip) v_d = [(v_c + b w_c)/r, (v_c - b w_c)/r]
+//    and the wheel-rate loop of backstepping.hpp without its feed-forward:
+//      tau = Mhat (K_p e_v + K_i iota) + Bhat(mu) v,  e_v = v_d - v,  iota' = e_v
+//    (anti-windup: iota integrates only while the shell says the law is in
+//    charge, each |iota_i| <= integral_max).
+// On a curve pure pursuit cuts inside (the chord to D is not the path): it is
+// a baseline, not a tracker of record. Gains: k_v = 2 1/s (Lambda's rate),
+// k_b = 2 1/s, K_p = 20 1/s, K_i = 100 1/s^2 (backstepping's wheel loop).
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "wmr/config_error.hpp"
+#include "wmr/control_output.hpp"
+#include "wmr/controller_shell.hpp"
+#include "wmr/nominal.hpp"
+#include "wmr/robot_parameters.hpp"
+#include "wmr/status.hpp"
+#include "wmr/tracking.hpp"
+#include "wmr/traction.hpp"
+
+namespace wmr {
+
+template <class Scalar>
+struct PurePursuitConfig {
+  TrackingConfig<Scalar> tracking{};                ///< r, b, C (the look-ahead), Lambda (logging only)
+  Scalar k_v{2};                                    ///< speed correction on d_x - C (1/s)
+  Scalar k_b{2};                                    ///< bearing term (1/s)
+  Vector2<Scalar> K_p = Vector2<Scalar>(20, 20);    ///< wheel-rate loop, proportional (1/s), times Mhat
+  Vector2<Scalar> K_i = Vector2<Scalar>(100, 100);  ///< wheel-rate loop, integral (1/s^2), times Mhat
+  Matrix2<Scalar> M_hat = Matrix2<Scalar>::Zero();
+  Scalar Bc_hat{0};                                         ///< nominal B coefficient (ratio Bc)
+  Scalar dt{0.001};                                         ///< control period (s): the integrator's step
+  Scalar integral_max{2};                                   ///< |iota_i| bound (rad)
+  Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
+  TractionConfig<Scalar> traction{};                        ///< traction and tipping control (traction.hpp)
+
+  /// The first problem, or ConfigError::None: the tracking output, traction,
+  /// every number finite (tau_max may be +inf), dt > 0, k_v, k_b, K_p > 0,
+  /// K_i >= 0, tau_max and integral_max > 0, Mhat invertible.
+  ConfigError check() const noexcept {
+    const ConfigError t = tracking.check();
+    if (t != ConfigError::None) return t;
+    const ConfigError tc = traction.check();
+    if (tc != ConfigError::None) return tc;
+    const Scalar all[] = {k_v,         k_b,         K_p[0],      K_p[1], K_i[0], K_i[1],      M_hat(0, 0),
+                          M_hat(0, 1), M_hat(1, 0), M_hat(1, 1), Bc_hat, dt,     integral_max};
+    for (Scalar p : all)
+      if (!std::isfinite(p)) return ConfigError::NonFinite;
+    if (std::isnan(tau_max)) return ConfigError::NonFinite;
+    if (!(dt > 0)) return ConfigError::NonPositiveDt;
+    if (!(k_v > 0 && k_b > 0 && K_p[0] > 0 && K_p[1] > 0)) return ConfigError::NonPositiveGain;
+    if (!(K_i[0] >= 0 && K_i[1] >= 0)) return ConfigError::NegativeGain;
+    if (!(tau_max > 0 && integral_max > 0)) return ConfigError::NonPositiveBound;
+    Matrix2<Scalar> inv;
+    if (!invert2(M_hat, inv)) return ConfigError::SingularMhat;
+    return ConfigError::None;
+  }
+
+  /// Mhat = ratio M, Bc_hat = ratio Bc (as the other baselines), the gains above.
+  static PurePursuitConfig from_robot(const RobotParameters<Scalar>& p, Scalar C = Scalar(0.5),
+                                      Scalar mhat_ratio = Scalar(0.8)) noexcept {
+    PurePursuitConfig c;
+    set_nominal_model(c, p, C, mhat_ratio);
+    return c;
+  }
+};
+
+/// Traction: traction.hpp's control (default) or NoTractionControl<Scalar> (compiled out).
+/// init(), init_status(), reset(), step() and config() are the shell's (controller_shell.hpp).
+template <class Scalar, class Traction = TractionControl<Scalar>>
+class PurePursuit : public ControllerShell<PurePursuit<Scalar, Traction>, PurePursuitConfig<Scalar>, Scalar, Traction> {
+  using Shell = ControllerShell<PurePursuit<Scalar, Traction>, PurePursuitConfig<Scalar>, Scalar, Traction>;
+  friend Shell;
+
+ public:
+  using Config = PurePursuitConfig<Scalar>;
+  static constexpr bool kEstimatesF = false;
+
+  PurePursuit() noexcept = default;
+  /// init(cfg); its result stays available as init_status().
+  explicit PurePursuit(const Config& cfg) noexcept { this->init(cfg); }
+
+  Scalar weight_norm() const noexcept { return Scalar(0); }
+  /// The last step's desired wheel rates v_d (rad/s) and the integrator iota (rad) the next step uses.
+  const Vector2<Scalar>& wheel_rate_command() const noexcept { return v_d_; }
+  const Vector2<Scalar>& integral() const noexcept { return iota_; }
+
+ private:
+  using Shell::cfg_;
+
+  void on_reset() noexcept {
+    iota_.setZero();
+    v_d_.setZero();
+    e_v_.setZero();
+  }
+
+  // Steps 1-4 of the header comment.
+  WMR_INLINE bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
+                              ControlVector<Scalar>& cand, ControlOutput<Scalar>&, StepStatus&) noexcept {
+    const Scalar th = wrap_heading(m.pose[2]);
+    const Scalar c = std::cos(th), s = std::sin(th);
+    const Scalar C = cfg_.tracking.C, r = cfg_.tracking.r, b = cfg_.tracking.b;
+    const Scalar dx_w = ref.p[0] - m.pose[0], dy_w = ref.p[1] - m.pose[1];
+    const Scalar dx = c * dx_w + s * dy_w, dy = -s * dx_w + c * dy_w;        // 1.
+    const Scalar v_c = c * ref.pd[0] + s * ref.pd[1] + cfg_.k_v * (dx - C);  // 2.
+    const Scalar floor2 = Scalar(0.25) * C * C;
+    const Scalar l2 = std::fmax(dx * dx + dy * dy, floor2);
+    const Scalar w_c = v_c * (Scalar(2) * dy / l2) + cfg_.k_b * dy / std::sqrt(l2);  // 3.
+    v_d_ << (v_c + b * w_c) / r, (v_c - b * w_c) / r;                                // 4.
+    const Vector2<Scalar> v(m.wheel_rates);
+    e_v_ = v_d_ - v;
+    const Scalar mu = r * (v[0] - v[1]) / (Scalar(2) * b);
+    cand = cfg_.M_hat * (cfg_.K_p.cwiseProduct(e_v_) + cfg_.K_i.cwiseProduct(iota_)) + (cfg_.Bc_hat * mu) * apply_J(v);
+    return true;
+  }
+
+  // Conditional integration (anti-windup), as backstepping's.
+  WMR_INLINE void adapt(bool in_charge, StepStatus&) noexcept {
+    if (!in_charge) return;
+    for (int i = 0; i < 2; ++i) {
+      const Scalar x = iota_[i] + cfg_.dt * e_v_[i];
+      if (!std::isfinite(x)) continue;
+      iota_[i] = x > cfg_.integral_max ? cfg_.integral_max : (x < -cfg_.integral_max ? -cfg_.integral_max : x);
+    }
+  }
+
+  Vector2<Scalar> iota_ = Vector2<Scalar>::Zero();
+  Vector2<Scalar> v_d_ = Vector2<Scalar>::Zero();
+  Vector2<Scalar> e_v_ = Vector2<Scalar>::Zero();
+};
+
+}  // namespace wmr

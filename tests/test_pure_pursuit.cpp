@@ -1,0 +1,116 @@
+// Pure-pursuit baseline (pure_pursuit.hpp): its geometry on hand-made states,
+// and closed-loop bounds on the paper's paths (the conformance suite holds it
+// to the shared controller contract).
+#include "wmr/pure_pursuit.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "wmr/closed_loop.hpp"
+#include "wmr/controller_concept.hpp"
+#include "wmr/paper.hpp"
+#include "wmr/simulator.hpp"
+
+using namespace wmr;
+
+namespace {
+
+template <class S>
+PurePursuitConfig<S> paper_pp() {
+  PurePursuitConfig<S> c = PurePursuitConfig<S>::from_robot(paper::robot<S>(), S(paper::kC), S(paper::kMhatRatio));
+  c.tracking.Lambda << S(paper::kLambda), S(paper::kLambda);
+  c.dt = S(paper::kDt);
+  return c;
+}
+
+/// A measurement of M at (x, y, th) moving at v along its heading.
+Measurement<double> at(double x, double y, double th, double v, const PurePursuitConfig<double>& c) {
+  Measurement<double> m;
+  m.pose << x, y, th;
+  m.pose_rate << v * std::cos(th), v * std::sin(th), 0;
+  m.wheel_rates << v / c.tracking.r, v / c.tracking.r;
+  return m;
+}
+
+}  // namespace
+
+static_assert(check_controller<PurePursuit<double>, double>());
+static_assert(check_controller<PurePursuit<float, NoTractionControl<float>>, float>());
+
+TEST_CASE("pure pursuit on the path: D at the look-ahead ahead, moving with the robot: no turn, no correction") {
+  const PurePursuitConfig<double> c = paper_pp<double>();
+  PurePursuit<double> pp;
+  REQUIRE(pp.init(c) == ConfigError::None);
+  const double th = 0.3, v = 0.4, C = c.tracking.C;
+  TrajectoryPoint<double> ref;
+  ref.p << 1 + C * std::cos(th), 2 + C * std::sin(th);
+  ref.pd << v * std::cos(th), v * std::sin(th);
+  ref.pdd.setZero();
+  ControlOutput<double> out;
+  const StepStatus st = pp.step(at(1, 2, th, v, c), ref, out);
+  CHECK(st.ok());
+  // v_c = t . p_D' = v, w_c = 0: both wheels at v / r, which they already turn at: no torque.
+  CHECK(pp.wheel_rate_command()[0] == Approx(v / c.tracking.r).epsilon(1e-12));
+  CHECK(pp.wheel_rate_command()[1] == Approx(v / c.tracking.r).epsilon(1e-12));
+  CHECK(std::fabs(out.tau[0]) < 1e-9);
+  CHECK(std::fabs(out.tau[1]) < 1e-9);
+}
+
+TEST_CASE("pure pursuit: a target ahead and to the left turns left (right wheel faster), at the arc's curvature") {
+  const PurePursuitConfig<double> c = paper_pp<double>();
+  PurePursuit<double> pp;
+  REQUIRE(pp.init(c) == ConfigError::None);
+  TrajectoryPoint<double> ref;
+  ref.p << 1.0, 0.5;  // in M's frame (robot at the origin, heading 0): d = (1, 0.5)
+  ref.pd << 0.5, 0;
+  ref.pdd.setZero();
+  ControlOutput<double> out;
+  pp.step(at(0, 0, 0, 0, c), ref, out);
+  const double dx = 1, dy = 0.5, l2 = dx * dx + dy * dy;
+  const double v_c = 0.5 + c.k_v * (dx - c.tracking.C);
+  const double w_c = v_c * 2 * dy / l2 + c.k_b * dy / std::sqrt(l2);
+  const double r = c.tracking.r, b = c.tracking.b;
+  CHECK(pp.wheel_rate_command()[0] == Approx((v_c + b * w_c) / r).epsilon(1e-12));
+  CHECK(pp.wheel_rate_command()[1] == Approx((v_c - b * w_c) / r).epsilon(1e-12));
+  CHECK(pp.wheel_rate_command()[0] > pp.wheel_rate_command()[1]);
+  CHECK(out.tau[0] > out.tau[1]);
+}
+
+TEST_CASE("pure pursuit: the target on the robot (l = 0) is no singularity: the floor (C/2)^2 holds") {
+  const PurePursuitConfig<double> c = paper_pp<double>();
+  PurePursuit<double> pp;
+  REQUIRE(pp.init(c) == ConfigError::None);
+  TrajectoryPoint<double> ref;
+  ref.p << 0, 0;
+  ref.pd << 0, 0;
+  ref.pdd.setZero();
+  ControlOutput<double> out;
+  CHECK(pp.step(at(0, 0, 0, 0, c), ref, out).ok());
+  CHECK(out.tau.allFinite());
+}
+
+TEST_CASE("pure pursuit closed loop on the paper's plant: bounded steady error (measured, with margin)") {
+  // Measured with the paper's slip and tau_d (wmr_sim --controller pure-pursuit): line 3.8 mm,
+  // circle 27.9 mm (pure pursuit cuts inside a curve), figure-eight 52 mm; bounds at about 1.5x.
+  struct Case {
+    Trajectory<double> traj;
+    double bound;
+  };
+  const Case cases[] = {{paper::example1<double>(), 0.006}, {paper::example2<double>(), 0.042}};
+  for (const Case& k : cases) {
+    ClosedLoop<double, PurePursuit<double>> loop(paper::plant<double>(), PurePursuit<double>(paper_pp<double>()),
+                                                 k.traj);
+    double sum = 0;
+    int n = 0;
+    for (int i = 0; i < 40000; ++i) {
+      const StepRecord<double>& r = loop.step();
+      REQUIRE(r.control.tau.allFinite());
+      if (r.t >= 35.0) {
+        sum += r.e.norm();
+        ++n;
+      }
+    }
+    CHECK(sum / n < k.bound);
+    CHECK(sum / n > 0);  // the slip and tau_d leave something: the loop ran the paper's plant
+  }
+}
