@@ -132,12 +132,8 @@ class FeedbackLinearizationIntegral
   // h regularised or the recovery law blended in.
   WMR_INLINE void adapt(bool in_charge, StepStatus& st) noexcept {
     if (!in_charge || st.has(Fault::SingularH) || st.has(Fault::Recovering)) return;
-    // sigma_{k+1} = sigma_k + dt s_k, each component within +-integral_max.
-    for (int i = 0; i < 2; ++i) {
-      const Scalar x = sigma_[i] + cfg_.dt * ts_.s[i];
-      if (!std::isfinite(x)) continue;  // only with a bad dt: keep the last finite state
-      sigma_[i] = x > cfg_.integral_max ? cfg_.integral_max : (x < -cfg_.integral_max ? -cfg_.integral_max : x);
-    }
+    integrate_clamped(sigma_, ts_.s, cfg_.dt,
+                      cfg_.integral_max);  // sigma_{k+1} = sigma_k + dt s_k, within +-integral_max
   }
 
   TrackingState<Scalar> ts_{};

@@ -24,6 +24,19 @@ inline void set_nominal_model(Config& c, const RobotParameters<Scalar>& p, Scala
   c.Bc_hat = mhat_ratio * d.Bc;
 }
 
+/// One forward-Euler step of an integrator, x_{k+1} = x_k + dt e_k, each
+/// component clamped to [-bound, bound]; a component that would become
+/// non-finite (only with a bad dt) keeps its last finite value. The integral
+/// state of fl-i, backstepping's and pure pursuit's wheel loops.
+template <class Scalar>
+WMR_INLINE void integrate_clamped(Vector2<Scalar>& x, const Vector2<Scalar>& e, Scalar dt, Scalar bound) noexcept {
+  for (int i = 0; i < 2; ++i) {
+    const Scalar next = x[i] + dt * e[i];
+    if (!std::isfinite(next)) continue;
+    x[i] = next > bound ? bound : (next < -bound ? -bound : next);
+  }
+}
+
 /// |tau_i| <= limit, Fault::TorqueLimited when it acted. A NaN component is
 /// set to +limit, so the result is finite for any finite limit.
 template <class Scalar>

@@ -136,11 +136,7 @@ class PurePursuit : public ControllerShell<PurePursuit<Scalar, Traction>, PurePu
   // Conditional integration (anti-windup), as backstepping's.
   WMR_INLINE void adapt(bool in_charge, StepStatus&) noexcept {
     if (!in_charge) return;
-    for (int i = 0; i < 2; ++i) {
-      const Scalar x = iota_[i] + cfg_.dt * e_v_[i];
-      if (!std::isfinite(x)) continue;
-      iota_[i] = x > cfg_.integral_max ? cfg_.integral_max : (x < -cfg_.integral_max ? -cfg_.integral_max : x);
-    }
+    integrate_clamped(iota_, e_v_, cfg_.dt, cfg_.integral_max);
   }
 
   Vector2<Scalar> iota_ = Vector2<Scalar>::Zero();
