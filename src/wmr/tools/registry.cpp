@@ -1,4 +1,6 @@
-// The registry (registry.hpp): one entry per controller and per plant.
+// The registry (registry.hpp): one entry per controller and per plant, and
+// what scenario.hpp declares that the entries decide (Scenario::traction_on,
+// run_scenario), so that the scenario's own file knows nothing of the registry.
 //
 // Adding a controller: its header in include/wmr/ (a config with from_robot(),
 // tracking, tau_max, dt, traction and optionally K; the law with init, reset,
@@ -8,6 +10,7 @@
 // FlIMaker). Nothing else in the tools names controllers.
 #include "wmr/tools/registry.hpp"
 
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -228,4 +231,35 @@ std::vector<const char*> plant_names() {
 }
 
 }  // namespace tools
+
+// ---- what scenario.hpp declares and the registry decides ----------------------
+
+bool Scenario::traction_on() const noexcept {
+  if (tools::controller_traits(controller).paper_law) return false;
+  return traction == TractionMode::On || (traction == TractionMode::Auto && tools::plant_traits(plant).friction_slip);
+}
+
+namespace {
+
+/// The registered controller's run in the scenario's arithmetic.
+tools::RunFn run_of(const Scenario& s) {
+  const tools::ControllerEntry* c = tools::find_controller(s.controller);
+  if (!c) throw std::runtime_error("--controller " + s.controller + ": no such controller");
+  const tools::RunFn f = s.scalar == ScalarKind::Float ? c->run_float : c->run_double;
+  if (!f) throw std::runtime_error("--controller " + s.controller + " runs in double only");
+  return f;
+}
+
+}  // namespace
+
+ScenarioResult run_scenario(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
+  const tools::loop::ActiveRun active;
+  return run_of(s)(s, csv, nullptr, stop);
+}
+
+ScenarioResult run_scenario(const Scenario& s, tools::RowSink& sink, StopFn stop) {
+  const tools::loop::ActiveRun active;
+  return run_of(s)(s, nullptr, &sink, stop);
+}
+
 }  // namespace wmr

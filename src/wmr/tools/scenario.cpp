@@ -9,8 +9,6 @@
 
 #include "wmr/spline_path.hpp"
 #include "wmr/tools/path_file.hpp"
-#include "wmr/tools/registry.hpp"
-#include "wmr/tools/scenario_loop.hpp"
 #include "wmr/trajectory.hpp"
 
 namespace wmr {
@@ -23,11 +21,6 @@ const char* to_string(TrajectoryKind k) {
     case TrajectoryKind::Spline: return "file";
   }
   return "?";
-}
-
-bool Scenario::traction_on() const noexcept {
-  if (tools::controller_traits(controller).paper_law) return false;
-  return traction == TractionMode::On || (traction == TractionMode::Auto && tools::plant_traits(plant).friction_slip);
 }
 
 const std::vector<std::string>& csv_columns() {
@@ -71,29 +64,6 @@ void patch_band(const Scenario& s, double& x0, double& x1) {
     x0 = mid - 0.1;
     x1 = mid + 0.1;
   }
-}
-
-namespace {
-
-/// The registered controller's run in the scenario's arithmetic.
-tools::RunFn run_of(const Scenario& s) {
-  const tools::ControllerEntry* c = tools::find_controller(s.controller);
-  if (!c) throw std::runtime_error("--controller " + s.controller + ": no such controller");
-  const tools::RunFn f = s.scalar == ScalarKind::Float ? c->run_float : c->run_double;
-  if (!f) throw std::runtime_error("--controller " + s.controller + " runs in double only");
-  return f;
-}
-
-}  // namespace
-
-ScenarioResult run_scenario(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
-  const tools::loop::ActiveRun active;
-  return run_of(s)(s, csv, nullptr, stop);
-}
-
-ScenarioResult run_scenario(const Scenario& s, tools::RowSink& sink, StopFn stop) {
-  const tools::loop::ActiveRun active;
-  return run_of(s)(s, nullptr, &sink, stop);
 }
 
 }  // namespace wmr

@@ -109,7 +109,8 @@ struct Scenario {
   Preset preset = Preset::Default;               ///< --preset (applied by tools::finish)
   /// True when the controller runs traction control in this scenario: never
   /// for the paper's law alone (asmc-paper: unchanged everywhere, whatever
-  /// --traction says); auto: on where the plant's slip comes from friction.
+  /// --traction says); auto: on where the plant's slip comes from friction
+  /// (the registry's traits: defined in registry.cpp).
   bool traction_on() const noexcept;
 };
 
@@ -164,10 +165,9 @@ const std::vector<std::string>& csv_columns();
 /// Polled once per control step; returning true stops the run.
 using StopFn = bool (*)();
 
-/// Run the scenario. `csv` (may be null) gets the header and one row every
-/// log_every steps; `stop` (may be null) is polled every step. A user's path
-/// (TrajectoryKind::Spline) is read through load_path_cached (path_file.hpp):
-/// check it first, as the apps do; if it cannot be read this throws
+/// Run the scenario with its registered controller on its plant (registry.cpp). `csv` (may be null) gets the header and
+/// one row every log_every steps; `stop` (may be null) is polled every step. A user's path (TrajectoryKind::Spline) is
+/// read through load_path_cached (path_file.hpp): check it first, as the apps do; if it cannot be read this throws
 /// std::runtime_error with the loader's message.
 ScenarioResult run_scenario(const Scenario& s, io::CsvWriter* csv, StopFn stop = nullptr);
 /// The same run with every logged row's numbers handed to `rows` (row_sink.hpp)
