@@ -139,10 +139,11 @@ int run_main(int argc, char** argv) {
     outcome = "ok (settled at " + fmt(m.settle_time) + " s)";
   std::fprintf(stderr,
                "wmr_sim: %s %s: %s, RMS |e| %s, steady error %s (mean |e| over the last 5 s), max |tau| %s "
-               "(%s after 1 s), max wheel speed %s, %lld steps, wall %.1f ms\n",
+               "(%s after 1 s), max wheel speed %s, %lld steps, wall %.1f ms%s\n",
                wmr::to_string(s.trajectory), s.controller.c_str(), outcome.c_str(), g(m.rms_error, " m").c_str(),
                g(m.steady_error, " m").c_str(), g(m.max_torque, " N m").c_str(), g(m.max_torque_after, "").c_str(),
-               g(res.max_wheel_speed, " rad/s").c_str(), static_cast<long long>(res.steps), wall * 1e3);
+               g(res.max_wheel_speed, " rad/s").c_str(), static_cast<long long>(res.steps), wall * 1e3,
+               wmr::tools::motors_of(s) == wmr::tools::Motors::Known ? "" : "; motors unknown");
   if (wmr::tools::plant_traits(s.plant)
           .friction_slip)  // where slip comes from friction: how the wheels and loads fared
     std::fprintf(stderr,

@@ -272,6 +272,7 @@ py::dict run(const std::string& traj, const std::string& controller, py::object 
   d["max_abs_pitch"] = res.max_abs_pitch;
   d["failure"] = res.failure ? py::cast(std::string(res.failure)) : py::none();
   d["fit_robot"] = fit;
+  d["motors"] = wmr::tools::to_string(wmr::tools::motors_of(s));  // known, unknown, placeholder: prepare.hpp
   d["warnings"] = warnings;
   return d;
 }
@@ -399,7 +400,8 @@ PYBIND11_MODULE(wmr, m) {
 array (float64; float32 with scalar="float"; status int64), the summary metrics (rms_error,
 steady_error, max_error_after, settle_time, max_torque, max_torque_after, energy: NaN when n/a),
 outcome ("ok", "lost", "diverged", "interrupted"), steps, diverged, diverged_at, max_wheel_speed,
-faults_seen, fault_steps, max_weight_norm, final_weight_norm, fit_robot (what --fit-robot auto
+faults_seen, fault_steps, max_weight_norm, final_weight_norm, motors ("known", "unknown" or
+"placeholder": what is known of the drive motors), fit_robot (what --fit-robot auto
 scaled, or "") and warnings (a list of texts).
 
 Every scenario option of wmr_sim is a keyword, '-' written as '_' (gain_k=(24, 24), tau_max=20,

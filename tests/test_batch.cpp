@@ -458,10 +458,12 @@ TEST_CASE("summary CSV: every field is the scenario's parameter or metric, exact
   CHECK(num("max_weight_norm") == r.result.max_weight_norm);
   CHECK(num("final_weight_norm") == r.result.final_weight_norm);
   // The traction columns come last (after the older ones, whose order is kept).
-  REQUIRE(names.size() >= 7);
-  CHECK(names[names.size() - 7] == "final_weight_norm");
-  CHECK(names[names.size() - 6] == "max_slip_after_1s");
-  CHECK(names.back() == "failure");
+  REQUIRE(names.size() >= 8);
+  CHECK(names[names.size() - 8] == "final_weight_norm");
+  CHECK(names[names.size() - 7] == "max_slip_after_1s");
+  CHECK(names[names.size() - 2] == "failure");
+  CHECK(names.back() == "motors");
+  CHECK(col("motors") == "unknown");  // Table 1 has no motor figures
   CHECK(num("max_slip_after_1s") == r.result.max_slip_after_1s);
   CHECK(num("mean_slip_after_1s") == r.result.mean_slip_after_1s);
   CHECK(num("max_abs_torque") == r.result.max_abs_torque);

@@ -156,3 +156,25 @@ def test_caster_given_in_python_is_used(wmr):
     assert a["min_normal_load"] != b["min_normal_load"]
     with pytest.raises(ValueError, match="not inside its support"):
         wmr.run("circle", "asmc", 1, plant="friction", caster_front=0)
+
+
+def test_motors_unknown_is_said_by_every_front_end(wmr, tmp_path):
+    """Issue 22's note: a robot without motor figures (Table 1), or Gazebo's placeholder (100 N m,
+    100 rad/s), is never run silently: a warning, the final line, the summary's motors column, Python's key."""
+    cases = [([], "unknown"), (["--motor-stall-torque", "100", "--motor-no-load-speed", "100"], "placeholder"),
+             (["--motor-stall-torque", "20", "--motor-no-load-speed", "30"], "known")]
+    for flags, want in cases:
+        ps = subprocess.run([WMR_SIM, "--duration", "0.2", "-o", str(tmp_path / "m.csv"), *flags],
+                            capture_output=True, text=True)
+        assert ps.returncode == 0, ps.stderr
+        last = ps.stderr.splitlines()[-1]
+        assert (("motors unknown" in last) == (want != "known")), ps.stderr
+        assert (("warning: motors unknown" in ps.stderr) == (want != "known")), ps.stderr
+        pb, _, summary = run_batch(tmp_path, ["--duration", "0.2", *flags])
+        assert pb.returncode == 0, pb.stderr
+        with open(summary, newline="") as f:
+            assert next(csv.DictReader(f))["motors"] == want
+        kw = kwargs_of(["--duration", "0.2", *flags])
+        r = wmr.run(**kw)
+        assert r["motors"] == want
+        assert any("motors unknown" in w for w in r["warnings"]) == (want != "known")

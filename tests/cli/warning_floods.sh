@@ -27,9 +27,12 @@ grep -q "not aligned with the axle of joint 'right_wheel_joint'.*(500 times)" er
 links=$(awk 'BEGIN { for (i = 0; i < 900; i++) printf "<link name=\"b%d\"><inertial><mass value=\"0.001\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"5\"/></inertial></link><joint name=\"bj%d\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"b%d\"/></joint>\n", i, i, i }')
 printf '%s\n' "$(sed '$d' "$robot")" "$links" '</robot>' > distinct.urdf
 "$sim" --robot distinct.urdf --duration 0.01 -o out.csv 2>err.txt || fail "distinct.urdf refused: $(head -c 300 err.txt)"
-n=$(grep -c 'warning:' err.txt)
+# The URDF's warnings: at most 10 and one "and N more" line (the front end's own
+# notes, such as "motors unknown" for a robot without motor figures, are not URDF warnings).
+n=$(grep 'warning:' err.txt | grep -c 'distinct.urdf')
 echo "901 distinct warnings -> $n warning lines: $(grep 'more warnings' err.txt)"
 [ "$n" -le 11 ] || fail "distinct warnings: $n lines"
+[ "$(grep -c 'warning:' err.txt)" -le 13 ] || fail "warnings in all: $(grep -c 'warning:' err.txt) lines"
 grep -q "distinct.urdf: and 891 more warnings" err.txt || fail "no 'and N more': $(tail -n 2 err.txt)"
 "$batch" --robot distinct.urdf --seed 1..50 --duration 0.01 -q -o sum.csv 2>err.txt || fail "wmr_batch: $(head -c 300 err.txt)"
 n=$(grep -c 'warning:' err.txt)

@@ -552,7 +552,9 @@ const std::vector<std::string>& summary_columns() {
           // Traction (issue 16), after the older columns: slip speeds after 1 s (m/s), the
           // largest |tau_i| (N m), the least normal load (N), the largest |pitch| (rad; the
           // last two empty where the plant has none), the support failure ("" if none).
-          "max_slip_after_1s", "mean_slip_after_1s", "max_abs_torque", "min_normal_load", "max_abs_pitch", "failure"})
+          "max_slip_after_1s", "mean_slip_after_1s", "max_abs_torque", "min_normal_load", "max_abs_pitch", "failure",
+          // Issue 22: what is known of the motors (known, unknown, placeholder: prepare.hpp).
+          "motors"})
       c.push_back(m);
     return c;
   }();
@@ -623,6 +625,7 @@ void write_row(io::CsvWriter& csv, const Row& row, std::string_view tag) {
   metric(r.min_normal_load);
   metric(r.max_abs_pitch);
   csv.text(row.refused ? row.error : std::string(r.failure ? r.failure : ""));
+  csv.text(tools::to_string(tools::motors_of(s)));
   csv.end_row();
 }
 

@@ -104,6 +104,9 @@ inline constexpr ColumnDoc kSummaryColumns[] = {
      "casters both ahead and behind); empty where the plant has none"},
     {"max_abs_pitch", "rad", "the largest |pitch| of the platform over the run; empty where the plant is planar"},
     {"failure", "-", "why the plant stopped carrying the robot (a support failure; the run is diverged), else empty"},
+    {"motors", "-",
+     "what is known of the drive motors: known (stall torque and no-load speed), unknown (no motor figures: the "
+     "run is not judged against a motor's), placeholder (Gazebo's 100 N m, 100 rad/s: unknown too)"},
 };
 
 inline constexpr std::size_t kTraceColumnCount = sizeof(kTraceColumns) / sizeof(kTraceColumns[0]);

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <exception>
 #include <new>
@@ -95,6 +96,21 @@ void apply_preset(Scenario& s, const FitInputs& given) {
     if (in_preset(o.name) && !given.has(o.name)) o.set(s, o.get(p));
 }
 
+Motors motors_of(const Scenario& s) noexcept {
+  if (!std::isfinite(s.motor_stall_torque) || !std::isfinite(s.motor_no_load_speed)) return Motors::Unknown;
+  if (s.motor_stall_torque == 100 && s.motor_no_load_speed == 100) return Motors::Placeholder;
+  return Motors::Known;
+}
+
+const char* to_string(Motors m) noexcept {
+  switch (m) {
+    case Motors::Known: return "known";
+    case Motors::Unknown: return "unknown";
+    case Motors::Placeholder: return "placeholder";
+  }
+  return "?";
+}
+
 Result<Prepared> finish(Scenario s, const FitInputs& given) {
   Prepared out;
   try {
@@ -114,6 +130,20 @@ Result<Prepared> finish(Scenario s, const FitInputs& given) {
         if (given.has(n)) unused += std::string(" --") + n;
     if (!unused.empty())
       out.warnings.push_back("--controller " + s.controller + " does not use" + unused + " (registry.hpp: its traits)");
+    switch (motors_of(s)) {
+      case Motors::Known: break;
+      case Motors::Unknown:
+        out.warnings.push_back(
+            "motors unknown: the robot has no motor figures (no <limit effort velocity> on its drive joints, no "
+            "--motor-stall-torque / --motor-no-load-speed): its wheel speeds and torques are not checked against a "
+            "motor's");
+        break;
+      case Motors::Placeholder:
+        out.warnings.push_back(
+            "motors unknown: effort 100 N m and velocity 100 rad/s is Gazebo's placeholder, not a motor's figures; "
+            "give --motor-stall-torque and --motor-no-load-speed from the motor's datasheet");
+        break;
+    }
   } catch (const std::bad_alloc&) {
     return Error("out of memory");
   } catch (const std::exception& e) {
