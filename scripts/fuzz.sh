@@ -9,6 +9,9 @@
 # fails the script; the input is kept in build-fuzz/findings/<harness>/: fix
 # the bug and add the input to tests/fuzz/regressions/<harness>/ (replayed by
 # ctest from then on).
+# The preset compiles at -O2 -g1 (RelWithDebInfo's -O2 -g but line tables only:
+# a report's stack trace needs no more, and the compile takes about 40% less CPU,
+# as measured for the ASan preset in scripts/ci-sanitizers.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)

@@ -78,8 +78,10 @@ if(WMR_BUILD_APPS)
     )
     wmr_sim_refusals(mujoco_cases)
   else()
+    # A skip that ctest shows as one (exit 77); under CI=true, where MuJoCo must be there, a failure.
     add_test(NAME "mujoco: skipped (built without MuJoCo)"
-             COMMAND sh -c "echo 'mujoco: skipped: this build has no MuJoCo (install libmujoco-dev libqhull-dev)'; [ \"$CI\" != true ]")
+             COMMAND sh -c "echo 'mujoco: skipped: this build has no MuJoCo (install libmujoco-dev libqhull-dev)'; [ \"$CI\" = true ] && exit 1; exit 77")
+    set_tests_properties("mujoco: skipped (built without MuJoCo)" PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 
   # The friction-limited plant (docs/MODEL.md 13): always built (header-only core).

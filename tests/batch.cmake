@@ -10,3 +10,5 @@ wmr_unit_test(batch wmr::tools Threads::Threads)
 # it, a diverging scenario is a row, bad input is refused with one line.
 add_test(NAME "wmr_batch: shards concatenate, jobs, divergence, refusals"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch/check_batch.sh $<TARGET_FILE:wmr_batch> $<TARGET_FILE:wmr_sim>)
+# One of the longest CLI tests (26 s under ASan): started early under ctest -j.
+set_tests_properties("wmr_batch: shards concatenate, jobs, divergence, refusals" PROPERTIES COST 100)

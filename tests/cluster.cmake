@@ -7,4 +7,5 @@ endif()
 add_test(NAME "slurm: a 4-task job array of wmr_batch --shard I/4 equals the one-machine summary byte for byte"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_array.sh $<TARGET_FILE:wmr_batch>)
 set_tests_properties("slurm: a 4-task job array of wmr_batch --shard I/4 equals the one-machine summary byte for byte"
-                     PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 400)
+                     PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 400
+                                COST 500)  # started first under ctest -j (tests/package.cmake)

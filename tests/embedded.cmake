@@ -9,6 +9,11 @@
 #                the Cortex-M0+ (no QEMU board)
 #   determinism  bit-identical CSV: two Release runs and a -O0 (Debug-flags) build of wmr_sim
 set(_emb ${CMAKE_CURRENT_SOURCE_DIR}/embedded)
+# Builds that run none of these tests can leave their code out (the sanitizer
+# preset asan-ubsan does: ctest there excludes firmware: and determinism:, and
+# building the four cross images and the -O0 copy of wmr_sim took it minutes).
+option(WMR_TEST_FIRMWARE "Build the firmware's host float build and cross builds (firmware: tests)" ON)
+option(WMR_TEST_SIM_O0 "Build wmr_sim_O0, the -O0 copy of wmr_sim (determinism: test)" ON)
 
 # ---- unit tests ---------------------------------------------------------------
 wmr_unit_test(no_alloc)
@@ -37,6 +42,7 @@ set_tests_properties("embedded: core compiles with -fno-exceptions -fno-rtti -We
                      PROPERTIES TIMEOUT 300 COST 1000)
 
 # ---- the firmware example ------------------------------------------------------
+if(WMR_TEST_FIRMWARE)
 # The host float build of the firmware application (same sources, stdout, no
 # counter): it also checks, step by step, that its loop equals wmr::ClosedLoop.
 set(_fw ${PROJECT_SOURCE_DIR}/firmware)
@@ -125,7 +131,7 @@ if(WMR_ARM_NONE_EABI_GCC)
       add_test(NAME "${_t_cmp_${_cpu}}" COMMAND ${_emb}/compare_host_qemu.sh ${WMR_QEMU_SYSTEM_ARM} ${_fw_bin}/wmr_fw.elf
                                                 $<TARGET_FILE:wmr_fw_host> ${_fw_board_${_cpu}} "${_fw_name_${_cpu}}"
                                                 ${_fw_cmp_${_cpu}})
-      set_tests_properties("${_t_qemu_${_cpu}}" "${_t_cmp_${_cpu}}" PROPERTIES TIMEOUT 180)
+      set_tests_properties("${_t_qemu_${_cpu}}" "${_t_cmp_${_cpu}}" PROPERTIES TIMEOUT 180 COST 300)
     else()
       set(_why "qemu-system-arm not found: install Debian's qemu-system-arm to run the firmware")
       set(_skip_${_cpu} ON)
@@ -151,6 +157,7 @@ if(DEFINED _why)
     endforeach()
   endforeach()
 endif()
+endif()  # WMR_TEST_FIRMWARE
 
 # ---- determinism: Release vs -O0, and --realtime ------------------------------
 # wmr_sim_O0: wmr_sim and the libraries it is made of (wmr::tools, wmr::io,
@@ -160,6 +167,11 @@ endif()
 # to wmr_tools (and the owner's additions) is included.
 function(wmr_embedded_add_sim_O0)
   if(NOT TARGET wmr_sim OR NOT TARGET wmr_tools)
+    return()
+  endif()
+  add_test(NAME "wmr_sim --realtime: same CSV as unpaced, lateness report"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_realtime_csv.sh $<TARGET_FILE:wmr_sim>)
+  if(NOT WMR_TEST_SIM_O0)
     return()
   endif()
   set(_own wmr_sim wmr_tools wmr_io wmr_urdf)
@@ -198,7 +210,5 @@ function(wmr_embedded_add_sim_O0)
                    $<TARGET_FILE:wmr_sim_O0>)
   set_tests_properties("determinism: bit-identical CSV across runs and a Release and a -O0 build of wmr_sim"
                        PROPERTIES TIMEOUT 300)
-  add_test(NAME "wmr_sim --realtime: same CSV as unpaced, lateness report"
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/embedded/check_realtime_csv.sh $<TARGET_FILE:wmr_sim>)
 endfunction()
 cmake_language(DEFER CALL wmr_embedded_add_sim_O0)

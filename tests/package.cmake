@@ -27,5 +27,8 @@ foreach(r IN LISTS _pkg_routes)
            COMMAND ${CMAKE_COMMAND} -DROUTE=${route} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package/${route} -DVERSION=${PROJECT_VERSION}
                    -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-  set_tests_properties("package: ${what}" PROPERTIES LABELS package TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SKIP: ")
+  # COST: each builds a consumer project; started first under ctest -j (a fresh
+  # build tree has no cost data), so none is left running alone at the end.
+  set_tests_properties("package: ${what}" PROPERTIES LABELS package TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SKIP: "
+                       COST 500)
 endforeach()

@@ -92,7 +92,7 @@ add_test(NAME "wmr_sim refuses: adversarial URDFs (depth, elements, attributes, 
          COMMAND ${CMAKE_COMMAND} -E env WMR_SANITIZED=$<IF:$<BOOL:${rel_sanitized}>,1,0>
                  ${rel_cli}/urdf_bounds.sh $<TARGET_FILE:wmr_sim> ${PROJECT_SOURCE_DIR}/data/wmr.urdf)
 set_tests_properties("wmr_sim refuses: adversarial URDFs (depth, elements, attributes, links, DTD, roots, tree) in bounded time"
-                     PROPERTIES TIMEOUT 300)
+                     PROPERTIES TIMEOUT 300 COST 100)  # started early under ctest -j (COST below)
 
 # ---- closed standard descriptors (issue 13 c) --------------------------------
 add_test(NAME "wmr_sim, wmr_batch: with fd 0, 1 or 2 closed the CSV holds only CSV"
@@ -124,12 +124,18 @@ set_tests_properties("wmr_batch: memory independent of the plan size, rows in or
 # ---- bounded messages: warning floods, progress rate, long quotes (issue 13 g) --
 add_test(NAME "wmr_sim, wmr_batch: repeated and distinct URDF warnings capped, progress at most 4 lines a second"
          COMMAND ${rel_cli}/warning_floods.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch> ${PROJECT_SOURCE_DIR}/data/wmr.urdf)
+# COST: one of the longest (its progress run is 8 scenarios of 600 s on 2 threads:
+# 50 s under ASan); started first under ctest -j (a fresh build tree has no cost
+# data) instead of running alone at the end (measured under ASan: the last 50 s).
 set_tests_properties("wmr_sim, wmr_batch: repeated and distinct URDF warnings capped, progress at most 4 lines a second"
-                     PROPERTIES TIMEOUT 120)
+                     PROPERTIES TIMEOUT 120 COST 200)
 
 # ---- output safety -------------------------------------------------------------
 add_test(NAME "wmr_sim refuses: output in a read-only directory (as nobody)"
          COMMAND ${rel_cli}/readonly_dir.sh $<TARGET_FILE:wmr_sim>)
+# Exit 77: it cannot run here (no way to become nobody, or nobody can write to a
+# mode-555 directory): a skip, shown as one; with CI=true the script fails instead.
+set_tests_properties("wmr_sim refuses: output in a read-only directory (as nobody)" PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME "wmr_sim output safety: SIGINT, SIGTERM, SIGKILL mid-run"
          COMMAND ${rel_cli}/kill_test.sh $<TARGET_FILE:wmr_sim>)
 set(rel_special

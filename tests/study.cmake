@@ -9,4 +9,5 @@ add_test(NAME "study: scripts/robustness-study.sh --quick runs and writes its ta
 set_tests_properties("study: scripts/robustness-study.sh --quick runs and writes its table" PROPERTIES
   ENVIRONMENT "WMR_STUDY_BIN=$<TARGET_FILE_DIR:wmr_batch>;WMR_BUILD_DIR=${PROJECT_BINARY_DIR};WMR_STUDY_QUICK=1"
   TIMEOUT 180
+  COST 500  # one of the longest; started first under ctest -j (tests/package.cmake)
   LABELS "study")

@@ -3,7 +3,8 @@
 # (issue 13 b): memory does not grow with the number of scenarios, rows come
 # in scenario order as they finish, and values the machine cannot serve are
 # refused up front with the limit.
-#   * max RSS (/usr/bin/time, else /proc polling skipped) of 10^4 and 10^5
+#   * max RSS (/usr/bin/time; without it the comparison is skipped, and with
+#     CI=true that is a failure; not in a sanitized build) of 10^4 and 10^5
 #     scenarios (--duration 0.001, a grid and a sample) differ by < 8 MiB
 #     (all rows held in memory cost ~630 B each: 10^5 rows were +60 MB);
 #   * --seed 0..99999999 --dry-run and --sample 10000000 --dry-run are instant;
@@ -34,8 +35,12 @@ if [ -x /usr/bin/time ] && [ "$sanitized" != 1 ]; then
     [ $((big - small)) -lt 8192 ] || fail "$mode: memory grows with the plan: $small kB -> $big kB"
     [ "$(wc -l < big.csv)" -eq 100001 ] || fail "$mode: big.csv has $(wc -l < big.csv) lines"
   done
+elif [ "$sanitized" = 1 ]; then
+  echo "SKIP the RSS comparison (sanitized build: the sanitizer's shadow memory is not the program's)"
+elif [ "${CI:-}" = true ]; then
+  fail "no /usr/bin/time (Debian's time package): the RSS comparison cannot run, and with CI=true it must"
 else
-  echo "SKIP the RSS comparison (no /usr/bin/time, or sanitized)"
+  echo "SKIP the RSS comparison (no /usr/bin/time: install Debian's time package)"
 fi
 
 t0=$(date +%s%N)

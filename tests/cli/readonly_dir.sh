@@ -5,7 +5,8 @@
 # its content. root ignores directory permissions, so as root the run is done
 # as the unprivileged user nobody (uid/gid 65534) via setpriv or runuser; if
 # neither works (or nobody cannot run WMR_SIM from where it is), the test is
-# skipped with a visible message (exit 77).
+# skipped with a visible message (exit 77, ctest SKIP_RETURN_CODE in
+# tests/reliability.cmake); with CI=true a test that cannot run fails (exit 1).
 set -u
 sim=$1
 work=$(mktemp -d)
@@ -16,6 +17,15 @@ echo "previous content" > "$work/ro/keep.csv"
 chmod 444 "$work/ro/keep.csv"
 chmod 555 "$work/ro"
 
+skip() {  # reason: a visible skip here, a failure in CI
+  if [ "${CI:-}" = true ]; then
+    echo "FAIL (CI=true, the test must run): $*"
+    exit 1
+  fi
+  echo "SKIP: $*"
+  exit 77
+}
+
 as_user=()
 if [ "$(id -u)" -eq 0 ]; then
   if command -v setpriv >/dev/null && setpriv --reuid=65534 --regid=65534 --clear-groups true 2>/dev/null; then
@@ -23,22 +33,18 @@ if [ "$(id -u)" -eq 0 ]; then
   elif command -v runuser >/dev/null && runuser -u nobody -- true 2>/dev/null; then
     as_user=(runuser -u nobody --)
   else
-    echo "SKIP: running as root and neither setpriv nor runuser can switch to nobody; a read-only directory cannot be tested as root"
-    exit 77
+    skip "running as root and neither setpriv nor runuser can switch to nobody; a read-only directory cannot be tested as root"
   fi
   if ! "${as_user[@]}" test -x "$sim"; then
-    echo "SKIP: user nobody cannot execute $sim (a parent directory is not world-searchable); read-only directory not tested"
-    exit 77
+    skip "user nobody cannot execute $sim (a parent directory is not world-searchable); read-only directory not tested"
   fi
   if "${as_user[@]}" touch "$work/ro/probe" 2>/dev/null; then
     rm -f "$work/ro/probe"
-    echo "SKIP: user nobody can write to a mode-555 directory here; read-only directory not tested"
-    exit 77
+    skip "user nobody can write to a mode-555 directory here; read-only directory not tested"
   fi
 elif touch "$work/ro/probe" 2>/dev/null; then
   rm -f "$work/ro/probe"
-  echo "SKIP: this user can write to a mode-555 directory (capabilities?); read-only directory not tested"
-  exit 77
+  skip "this user can write to a mode-555 directory (capabilities?); read-only directory not tested"
 fi
 
 # The robot from a world-readable copy (the build tree may not be readable by nobody).
