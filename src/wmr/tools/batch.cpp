@@ -301,12 +301,28 @@ Result<tools::Prepared> Plan::prepared(std::uint64_t index) const {
 
 Error check_scenarios(const Plan& plan, std::uint64_t first, std::uint64_t last, std::vector<std::string>* warnings) {
   const FitInputs in = plan.inputs();
+  // The warnings depend on the controller, the motors and the initial weights
+  // only (prepare.cpp): built once per kind of scenario, not per scenario.
+  struct Kind {
+    std::string controller;
+    tools::Motors motors;
+    WeightInit init;
+  };
+  std::vector<Kind> seen;
   for (std::uint64_t i = first; i < last; ++i) {
-    const Result<tools::Prepared> p = tools::finish(at_unfitted(plan, i), in);
+    Scenario s = at_unfitted(plan, i);
+    bool fresh = false;
+    if (warnings) {
+      const tools::Motors m = tools::motors_of(s);
+      fresh = std::none_of(seen.begin(), seen.end(), [&](const Kind& k) {
+        return k.motors == m && k.init == s.init && k.controller == s.controller;
+      });
+      if (fresh) seen.push_back({s.controller, m, s.init});
+    }
+    const Result<tools::Prepared> p = tools::finish(std::move(s), in, fresh);
     if (!p.ok()) return Error("scenario " + std::to_string(i) + ": " + p.error().message());
-    if (warnings)
-      for (const std::string& w : p.value().warnings)
-        if (std::find(warnings->begin(), warnings->end(), w) == warnings->end()) warnings->push_back(w);
+    for (const std::string& w : p.value().warnings)
+      if (std::find(warnings->begin(), warnings->end(), w) == warnings->end()) warnings->push_back(w);
   }
   return {};
 }

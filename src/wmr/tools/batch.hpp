@@ -99,9 +99,10 @@ struct Plan {
 };
 
 /// check_scenarios() is called on at most this many scenarios of a shard
-/// (about 2 us each: 2 s); the rest are checked as they run, and a refused
+/// (about 1 us each natively: 0.1 s; about 10 times that under ASan); the
+/// rest are checked as they run, and a refused
 /// one becomes a row with status "refused" and its reason in `failure`.
-inline constexpr std::uint64_t kMaxPrechecked = 1000000;
+inline constexpr std::uint64_t kMaxPrechecked = 100000;
 
 /// Every scenario of [first, last) through Plan::prepared, before anything
 /// runs: the first one refused, as "scenario I: <why>", or success. Distinct

@@ -111,7 +111,7 @@ const char* to_string(Motors m) noexcept {
   return "?";
 }
 
-Result<Prepared> finish(Scenario s, const FitInputs& given) {
+Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings) {
   Prepared out;
   try {
     apply_preset(s, given);
@@ -119,6 +119,10 @@ Result<Prepared> finish(Scenario s, const FitInputs& given) {
     if (const Error err = options::validate(s)) return err;
     if (s.trajectory == TrajectoryKind::Spline)
       if (const auto path = load_path_cached(s.traj_file); !path.ok()) return path.error();
+    if (!with_warnings) {
+      out.scenario = std::move(s);
+      return out;
+    }
     const ControllerTraits& ct = controller_traits(s.controller);
     if (s.init == WeightInit::Paper && ct.has_networks)
       out.warnings.push_back("--init paper (every weight U[0,1]) is known to diverge for most seeds (docs/USAGE.md)");

@@ -86,8 +86,9 @@ struct Prepared {
 };
 
 /// Steps 3 above on a scenario whose robot is in place: the first problem
-/// (naming the option or file), or the scenario as it runs.
-Result<Prepared> finish(Scenario s, const FitInputs& given);
+/// (naming the option or file), or the scenario as it runs. `with_warnings`
+/// false leaves Prepared::warnings empty (a batch asks once per kind of scenario).
+Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings = true);
 
 /// The whole front end: load_robot, apply_robot, finish. The URDF's warnings
 /// come first in Prepared::warnings.
