@@ -18,14 +18,11 @@
 #include "wmr/asmc.hpp"
 #include "wmr/paper.hpp"
 #include "wmr/simulator.hpp"
-#include "wmr/tools/fit_robot.hpp"
 #include "wmr/tools/prepare.hpp"
 #include "wmr/tools/options.hpp"
-#include "wmr/tools/path_file.hpp"
 #include "wmr/tools/row_sink.hpp"
 #include "wmr/tools/scenario.hpp"
 #include "wmr/tools/sim_cli.hpp"
-#include "wmr/urdf/loader.hpp"
 
 namespace py = pybind11;
 
@@ -294,15 +291,23 @@ py::dict option_list() {
 
 // ---- wmr.load_urdf ---------------------------------------------------------
 
+/// The front end's robot step (tools::load_robot), with --wheel-radius parsed and
+/// checked by its option row as wmr_sim's flag is.
 py::dict load_urdf(const std::string& path, py::object wheel_radius) {
-  wmr::urdf::UrdfLoadOptions load;
-  if (!wheel_radius.is_none()) load.wheel_radius = py::cast<double>(wheel_radius);
-  const wmr::Result<wmr::urdf::UrdfRobot> r = wmr::urdf::load_urdf_file(path, load);
+  wmr::Scenario s;
+  s.robot_file = path;
+  if (path.empty()) fail("robot: empty file name");
+  if (!wheel_radius.is_none()) {
+    const wmr::options::Option& row = *wmr::options::find("wheel-radius");
+    const wmr::Result<wmr::options::Value> v = wmr::options::parse(row, components(row, wheel_radius));
+    if (!v.ok()) fail("--wheel-radius: " + v.error().message());
+    row.set(s, v.value());
+  }
+  const wmr::Result<wmr::tools::LoadedRobot> r = wmr::tools::load_robot(s);
   if (!r.ok()) fail(r.error().message());
   py::dict d = robot_dict(r.value().params);
-  const wmr::urdf::UrdfMotor& m = r.value().motor;
-  d["motor_stall_torque"] = m.stall_torque ? py::cast(*m.stall_torque) : py::none();
-  d["motor_no_load_speed"] = m.no_load_speed ? py::cast(*m.no_load_speed) : py::none();
+  d["motor_stall_torque"] = r.value().stall_torque ? py::cast(*r.value().stall_torque) : py::none();
+  d["motor_no_load_speed"] = r.value().no_load_speed ? py::cast(*r.value().no_load_speed) : py::none();
   d["right_wheel_joint"] = r.value().right_wheel_joint;
   d["left_wheel_joint"] = r.value().left_wheel_joint;
   d["warnings"] = r.value().warnings;

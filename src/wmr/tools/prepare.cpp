@@ -68,6 +68,8 @@ Result<LoadedRobot> load_robot(const Scenario& s, const FrontEnd& fe) {
   r.params = u.value().params;
   r.stall_torque = u.value().motor.stall_torque;
   r.no_load_speed = u.value().motor.no_load_speed;
+  r.right_wheel_joint = u.value().right_wheel_joint;
+  r.left_wheel_joint = u.value().left_wheel_joint;
   r.warnings = std::move(u.value().warnings);
   return r;
 }
