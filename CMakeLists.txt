@@ -110,7 +110,7 @@ if(WMR_BUILD_LIBRARIES)
   add_library(wmr_tools STATIC src/wmr/tools/scenario.cpp src/wmr/tools/realtime.cpp src/wmr/tools/batch.cpp
                                src/wmr/tools/sim_cli.cpp src/wmr/tools/options.cpp src/wmr/tools/sensors.cpp
                                src/wmr/tools/config_file.cpp src/wmr/tools/path_file.cpp src/wmr/tools/fit_robot.cpp
-                               src/wmr/tools/prepare.cpp src/wmr/tools/registry.cpp)
+                               src/wmr/tools/prepare.cpp src/wmr/tools/registry.cpp src/wmr/tools/plan_cli.cpp)
   add_library(wmr::tools ALIAS wmr_tools)
   set_target_properties(wmr_tools PROPERTIES EXPORT_NAME tools)
   target_include_directories(wmr_tools PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
@@ -152,6 +152,32 @@ if(WMR_BUILD_LIBRARIES)
     target_link_libraries(wmr_tools PUBLIC wmr::mujoco)
     target_compile_definitions(wmr_tools PUBLIC WMR_HAVE_MUJOCO=1)
   endif()
+
+  # wmr::tuning: wmr_tune's search, cost and trial log (src/wmr/tune), an
+  # optional dependency on NLopt (Debian: libnlopt-dev; its C interface).
+  # AUTO: on when find_package(NLopt) succeeds; ON: required; OFF: left out.
+  set(WMR_WITH_NLOPT AUTO CACHE STRING "Build wmr_tune and wmr::tuning with NLopt (AUTO, ON or OFF)")
+  set_property(CACHE WMR_WITH_NLOPT PROPERTY STRINGS AUTO ON OFF)
+  set(WMR_HAVE_NLOPT OFF)
+  if(WMR_WITH_NLOPT STREQUAL "ON")
+    find_package(NLopt CONFIG REQUIRED)
+    set(WMR_HAVE_NLOPT ON)
+  elseif(WMR_WITH_NLOPT STREQUAL "AUTO")
+    find_package(NLopt CONFIG QUIET)
+    if(NLopt_FOUND AND TARGET NLopt::nlopt)
+      set(WMR_HAVE_NLOPT ON)
+    else()
+      list(APPEND WMR_LEFT_OUT "wmr_tune and wmr::tuning (NLopt not found: install libnlopt-dev)")
+    endif()
+  else()
+    list(APPEND WMR_LEFT_OUT "wmr_tune and wmr::tuning (WMR_WITH_NLOPT=OFF)")
+  endif()
+  if(WMR_HAVE_NLOPT)
+    add_library(wmr_tuning STATIC src/wmr/tune/search.cpp src/wmr/tune/cost.cpp src/wmr/tune/tuning.cpp)
+    add_library(wmr::tuning ALIAS wmr_tuning)
+    target_include_directories(wmr_tuning PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+    target_link_libraries(wmr_tuning PUBLIC wmr::tools PRIVATE NLopt::nlopt $<BUILD_INTERFACE:wmr_warnings>)
+  endif()
 else()
   list(APPEND WMR_LEFT_OUT "wmr::io, wmr::urdf, wmr::tools (WMR_BUILD_LIBRARIES=OFF)")
 endif()
@@ -166,6 +192,12 @@ if(WMR_BUILD_APPS)
   # wmr_batch: grids or random samples of scenarios on all cores, shardable.
   add_executable(wmr_batch apps/wmr_batch.cpp)
   target_link_libraries(wmr_batch PRIVATE wmr::tools wmr::urdf CLI11::CLI11 wmr_warnings Threads::Threads)
+
+  # wmr_tune: a controller's settings tuned over a training set (NLopt).
+  if(WMR_HAVE_NLOPT)
+    add_executable(wmr_tune apps/wmr_tune.cpp)
+    target_link_libraries(wmr_tune PRIVATE wmr::tuning wmr::tools CLI11::CLI11 wmr_warnings Threads::Threads)
+  endif()
 else()
   list(APPEND WMR_LEFT_OUT "the apps wmr_sim, wmr_batch (WMR_BUILD_APPS=OFF)")
 endif()

@@ -33,6 +33,7 @@
 #include "wmr/io/cleanup.hpp"
 #include "wmr/io/csv_writer.hpp"
 #include "wmr/tools/options.hpp"
+#include "wmr/tools/plan_cli.hpp"
 #include "wmr/tools/prepare.hpp"
 #include "wmr/tools/scenario.hpp"
 #include "wmr/tools/sim_cli.hpp"
@@ -48,43 +49,6 @@ int fail(const std::string& msg, int code = 2) {
 bool is_directory(const std::string& p) {
   struct stat st {};
   return ::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
-
-/// Which input (or trace) of the batch `out` is, or "".
-std::string input_named_by(const std::string& out, const wmr::batch::Plan& plan, const std::string& config,
-                           const std::string& trace_dir, std::pair<std::uint64_t, std::uint64_t> range) {
-  if (out == "-") return "";
-  if (wmr::io::same_file(out, plan.base.robot_file)) return "the --robot file";
-  if (wmr::io::same_file(out, config)) return "the --config file";
-  for (const wmr::batch::Axis& a : plan.axes) {
-    const wmr::options::Option& o = wmr::options::table()[a.option];
-    if (o.kind != wmr::options::Kind::Path && !o.prefix) continue;
-    for (const wmr::batch::Value& v : a.values) {
-      std::string path = v.text;
-      if (o.prefix && path.rfind(o.prefix, 0) == 0) path = path.substr(std::string(o.prefix).size());
-      if (wmr::io::same_file(out, path)) return "the file of --" + std::string(o.name) + " " + v.text;
-    }
-  }
-  if (!trace_dir.empty()) {
-    // The trace of one of the shard's scenarios: same directory, scenario_<index>.csv.
-    const std::size_t slash = out.rfind('/');
-    const std::string dir = slash == std::string::npos ? "." : out.substr(0, slash == 0 ? 1 : slash);
-    const std::string base = slash == std::string::npos ? out : out.substr(slash + 1);
-    struct stat a {
-    }, b{};
-    if (::stat(dir.c_str(), &a) == 0 && ::stat(trace_dir.c_str(), &b) == 0 && a.st_dev == b.st_dev &&
-        a.st_ino == b.st_ino && base.rfind("scenario_", 0) == 0 && base.size() > 13 &&
-        base.compare(base.size() - 4, 4, ".csv") == 0) {
-      const std::string digits = base.substr(9, base.size() - 13);
-      std::uint64_t index = 0;
-      const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), index);
-      if (r.ec == std::errc() && r.ptr == digits.data() + digits.size() && index >= range.first &&
-          index < range.second &&
-          wmr::batch::trace_path(trace_dir, index).substr(trace_dir.size()).find(base) != std::string::npos)
-        return "the trace of scenario " + std::to_string(index) + " (--trace-dir)";
-    }
-  }
-  return "";
 }
 
 }  // namespace
@@ -107,44 +71,15 @@ int run_main(int argc, char** argv) {
       "(e.g. a Slurm array: --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT).",
       "wmr_batch"};
 
-  std::map<std::string, std::string> specs;
-  // The scenario options of the table (wmr_sim's names); here each takes a value list.
-  for (const wmr::options::Option& row : wmr::options::table()) {
-    if (!row.batch_axis) continue;
-    std::string help = wmr::options::help_text(row) + " (default " + wmr::options::default_text(row) + ")";
-    app.add_option(std::string("--") + row.name, specs[row.name], help)->type_name("LIST");
-  }
-  std::string config_path;
-  CLI::Option* config_opt = app.add_option("--config", config_path,
-                                           "read the plan's lists (and sample, sample-seed, "
-                                           "tag, robot) from this TOML file")
-                                ->type_name("FILE");
-  // The scenario options that are not axes (robot, wheel-radius, log-every, ...): one value each,
-  // the same row, parser, range and default as wmr_sim's flag.
-  std::map<std::string, std::string> singles;
-  for (const wmr::options::Option& row : wmr::options::table()) {
-    if (row.batch_axis) continue;
-    CLI::Option* o = app.add_option(std::string("--") + row.name, singles[row.name],
-                                    wmr::options::help_text(row) + " (one value, not a list)");
-    o->type_name(row.metavar);
-    if (row.kind != wmr::options::Kind::Path) o->default_str(wmr::options::default_text(row));
-  }
+  wmr::tools::PlanCli plan_cli;
+  plan_cli.add_options(app, "draw N random scenarios instead of the grid (0: the grid)");
   std::string out = "-", shard_text = "1/1", header = "auto", tag, trace_dir;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
-  unsigned long long sample = 0, sample_seed = 1;
   double progress = 2.0;
   bool dry_run = false, quiet = false, force = false, fsync = false;
 
   // Readable metavars and every default (CLI11's own type names would be UINT:INT).
   app.add_option("-o,--out", out, "summary CSV file ('-' for stdout)")->type_name("FILE")->capture_default_str();
-  app.add_option("--sample", sample, "draw N random scenarios instead of the grid (0: the grid)")
-      ->transform(wmr::decimal<unsigned long long>().description(""))
-      ->type_name("N")
-      ->capture_default_str();
-  app.add_option("--sample-seed", sample_seed, "seed of the random sample (0 to 2^64-1)")
-      ->transform(wmr::decimal<unsigned long long>().description(""))
-      ->type_name("SEED")
-      ->capture_default_str();
   app.add_option("--shard", shard_text, "run only the I-th of N disjoint slices (1 <= I <= N)")
       ->type_name("I/N")
       ->capture_default_str();
@@ -185,99 +120,22 @@ int run_main(int argc, char** argv) {
     return fail(std::string(e.what()) + " (see wmr_batch --help)");
   }
 
-  if (config_opt->count() > 0 && config_path.empty()) return fail("--config: empty file name");
-  // The scenario file: lists for options not given on the command line.
-  std::vector<std::pair<std::string, std::string>> file_specs;  // (option, list), and where it came from
-  std::map<std::string, std::string> file_where;
-  if (!config_path.empty()) {
-    const auto file = wmr::config::read(config_path, wmr::config::Shape::Lists, {"sample", "sample-seed", "tag"});
-    if (!file.ok()) return fail(file.error().message());
-    for (const wmr::config::Entry& e : file.value()) {
-      if (app.count("--" + e.key) > 0) continue;  // the command line wins
-      std::string list;
-      for (const std::vector<std::string>& v : e.values) {
-        if (!list.empty()) list += ',';
-        for (std::size_t i = 0; i < v.size(); ++i) list += (i ? "/" : "") + v[i];
-      }
-      auto whole = [&](unsigned long long& target) -> std::string {
-        std::uint64_t x = 0;
-        const auto r = std::from_chars(list.data(), list.data() + list.size(), x);
-        if (e.values.size() != 1 || r.ec != std::errc() || r.ptr != list.data() + list.size())
-          return e.where + ": must be a whole number >= 0";
-        target = x;
-        return "";
-      };
-      if (e.key == "sample") {
-        if (const std::string err = whole(sample); !err.empty()) return fail(err);
-      } else if (e.key == "sample-seed") {
-        if (const std::string err = whole(sample_seed); !err.empty()) return fail(err);
-      } else if (e.key == "tag") {
-        tag = list;
-      } else if (const wmr::options::Option* row = wmr::options::find(e.key); row && !row->batch_axis) {
-        if (e.values.size() != 1) return fail(e.where + ": takes one value, not a list (it is not a batch axis)");
-        singles[e.key] = list;
-        file_where[e.key] = e.where;
-      } else {
-        file_specs.emplace_back(e.key, list);
-        file_where[e.key] = e.where;
-      }
-    }
-  }
-
   if (jobs < 1) return fail("--jobs must be at least 1");
   if (jobs > 1024) return fail("--jobs must be at most 1024, got " + std::to_string(jobs));
   if (!(progress >= 0)) return fail("--progress must be a number of seconds >= 0");
-  if (sample > wmr::batch::kMaxScenarios) return fail("--sample must be at most 1e8");
   wmr::batch::Shard shard;
   if (const wmr::Error err = wmr::batch::parse_shard(shard_text, shard)) return fail(err.message());
   if (!trace_dir.empty() && !is_directory(trace_dir))
     return fail("--trace-dir '" + trace_dir + "' is not an existing directory");
 
   wmr::batch::Plan plan;
-  // What the user gave: flags and file keys (an axis or a single value); the fit,
-  // the preset and the URDF's casters and motors never override them.
-  wmr::FitInputs given;
-  for (const wmr::options::Option& row : wmr::options::table())
-    if (app.count(std::string("--") + row.name) > 0 || file_where.count(row.name) > 0) given.given.insert(row.name);
-  // The single values, through the table's parser and range (wmr_sim's flags).
-  for (const wmr::options::Option& row : wmr::options::table()) {
-    if (row.batch_axis || !given.has(row.name)) continue;
-    const std::string& text = singles[row.name];
-    const std::string where = file_where.count(row.name) > 0 && app.count(std::string("--") + row.name) == 0
-                                  ? file_where[row.name]
-                                  : std::string("--") + row.name;
-    if (row.kind == wmr::options::Kind::Path && text.empty())
-      return fail(where + ": empty file name (omit it for the default)");
-    std::vector<std::string> comps;
-    for (std::size_t i = 0, j; i <= text.size(); i = j + 1) {
-      j = text.find('/', i);
-      if (j == std::string::npos || row.kind == wmr::options::Kind::Path) j = text.size();
-      comps.push_back(text.substr(i, j - i));
-    }
-    const auto v = wmr::options::parse(row, comps);
-    if (!v.ok()) return fail(where + ": " + v.error().message());
-    row.set(plan.base, v.value());
-  }
-  // The robot, once for every scenario: the front end's first two steps (prepare.hpp).
   std::vector<std::string> warnings;
   {
-    const wmr::Result<wmr::tools::LoadedRobot> robot = wmr::tools::load_robot(plan.base);
-    if (!robot.ok()) return fail(robot.error().message());
-    warnings = robot.value().warnings;  // said once every check has passed: a refusal is one line
-    wmr::tools::apply_robot(plan.base, robot.value(), given);
+    std::map<std::string, std::string> extras;
+    if (const wmr::Error err = plan_cli.build(app, plan, warnings, {"tag"}, &extras)) return fail(err.message());
+    if (extras.count("tag") > 0) tag = extras["tag"];
   }
-  plan.sample = sample;
-  plan.sample_seed = sample_seed;
-  for (const auto& [name, where] : file_where) plan.given.insert(name);
-  for (const auto& [name, list] : file_specs)
-    if (const wmr::Error err = plan.set(name, list)) return fail(file_where[name] + ": " + err.message());
-  for (const auto& [name, list] : specs) {
-    if (app.count("--" + name) == 0) continue;
-    if (const wmr::Error err = plan.set(name, list)) return fail(err.message());
-  }
-  for (const auto& [name, text] : singles)
-    if (given.has(name.c_str())) plan.given.insert(name);
-  if (const wmr::Error err = plan.check()) return fail(err.message());
+  const std::string& config_path = plan_cli.config_path();
 
   const std::uint64_t total = plan.size();
   const auto range = wmr::batch::shard_range(total, shard);
@@ -311,7 +169,7 @@ int run_main(int argc, char** argv) {
   wmr::io::install_cleanup_on_signals();
   // The summary is written as the rows finish, in scenario order, into the
   // temporary file; it appears at `out` complete (commit) or not at all.
-  if (const std::string in = input_named_by(out, plan, config_path, trace_dir, range); !in.empty())
+  if (const std::string in = wmr::tools::input_named_by(out, plan, config_path, trace_dir, range); !in.empty())
     return fail("cannot write '" + out + "': it is " + in + "; choose another output file");
   wmr::io::AtomicOutput summary;
   wmr::io::OpenOptions summary_options;

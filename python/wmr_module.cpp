@@ -304,6 +304,7 @@ py::dict run(const std::string& traj, const std::string& controller, py::object 
   d["torque_limit"] = res.torque_limit;
   d["saturated_time"] = res.saturated_time;
   d["airborne_time"] = res.airborne_time;
+  d["torque_variation"] = m.torque_variation;  // issue 23: chattering (N m/s)
   d["fit_robot"] = fit;
   d["motors"] = wmr::tools::to_string(wmr::tools::motors_of(s));  // known, unknown, placeholder: prepare.hpp
   d["warnings"] = warnings;
@@ -436,7 +437,8 @@ array (float64; float32 with scalar="float"; status int64), the summary metrics 
 steady_error, max_error_after, settle_time, max_torque, max_torque_after, energy: NaN when n/a),
 steady_along, steady_cross (the steady error along and across the path), outcome ("ok", "lost",
 "too-short", "tipped", "infeasible", "diverged", "interrupted"; failure says why it tipped or was
-infeasible), ok_threshold, torque_limit, saturated_time, airborne_time, steps, diverged, diverged_at, max_wheel_speed,
+infeasible), ok_threshold, torque_limit, saturated_time, airborne_time, torque_variation (the
+total variation of tau after 1 s per second, N m/s: chattering), steps, diverged, diverged_at, max_wheel_speed,
 faults_seen, fault_steps, max_weight_norm, final_weight_norm, motors ("known", "unknown" or
 "placeholder": what is known of the drive motors), fit_robot (what --fit-robot auto
 scaled, or "") and warnings (a list of texts).

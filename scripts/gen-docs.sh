@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # scripts/gen-docs.sh — rewrite the generated references docs/CLI.md (every
-# option of wmr_sim, wmr_batch and wmr_plot) and docs/CSV.md (every column of
+# option of wmr_sim, wmr_batch, wmr_tune and wmr_plot) and docs/CSV.md (every column of
 # the trace and of the batch summary) from the declarations the tools use:
 # the option table, csv_columns(), the summary header and the column tables
 # of src/wmr/tools/columns.hpp. It builds tests/docs/gen_reference.cpp, which
@@ -22,10 +22,11 @@ if ! grep -qs '^WMR_BUILD_TESTS:BOOL=ON' "$build/CMakeCache.txt"; then
   say "configuring $build with -DWMR_BUILD_TESTS=ON"
   cmake -S "$root" -B "$build" -DWMR_BUILD_TESTS=ON > /dev/null
 fi
-cmake --build "$build" -j"$jobs" --target gen_reference wmr_sim wmr_batch > /dev/null
+cmake --build "$build" -j"$jobs" --target gen_reference wmr_sim wmr_batch wmr_tune > /dev/null
 bin=$build/bin
 trap 'rm -f "$root/docs/CLI.md.tmp" "$root/docs/CSV.md.tmp"' EXIT
-apps=(--app "wmr_sim=$bin/wmr_sim" --app "wmr_batch=$bin/wmr_batch" --app "wmr_plot=$root/apps/wmr_plot")
+apps=(--app "wmr_sim=$bin/wmr_sim" --app "wmr_batch=$bin/wmr_batch" --app "wmr_tune=$bin/wmr_tune"
+      --app "wmr_plot=$root/apps/wmr_plot")
 
 write() {  # write FILE ARGS...: the generator's output, replacing FILE only when it is complete
   local file=$1

@@ -36,6 +36,12 @@ if(WMR_BUILD_APPS)
   wmr_unit_test(prepare wmr::tools)
   wmr_unit_test(sensors wmr::tools)
   wmr_unit_test(outcomes wmr::tools)
+  # wmr_tune (NLopt): its parts, and the program's reruns, resume and refusals.
+  if(TARGET wmr_tuning)
+    wmr_unit_test(tune wmr::tuning wmr::tools)
+    add_test(NAME "wmr_tune: byte-identical across reruns and --jobs, resumes from its log, refuses bad input"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/tune.sh $<TARGET_FILE:wmr_tune>)
+  endif()
   include(${CMAKE_CURRENT_SOURCE_DIR}/docs.cmake)  # the documents' tests (tests/docs/)
 
   set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)

@@ -13,14 +13,22 @@ target_link_libraries(gen_reference PRIVATE wmr::tools wmr_warnings)
 
 set(wmr_doc_apps --app wmr_sim=$<TARGET_FILE:wmr_sim> --app wmr_batch=$<TARGET_FILE:wmr_batch>
                  --app wmr_plot=${PROJECT_SOURCE_DIR}/apps/wmr_plot)
+# docs/CLI.md has wmr_tune's options too: checked where wmr_tune is built (NLopt found).
+if(TARGET wmr_tune)
+  list(APPEND wmr_doc_apps --app wmr_tune=$<TARGET_FILE:wmr_tune>)
+endif()
 add_test(NAME "docs: docs/CSV.md is generated (scripts/gen-docs.sh rewrites it)"
          COMMAND gen_reference --check ${PROJECT_SOURCE_DIR}/docs/CSV.md csv)
 
 find_program(WMR_PYTHON3 python3)
 if(WMR_PYTHON3)
   # docs/CLI.md includes wmr_plot's --help (a Python program).
-  add_test(NAME "docs: docs/CLI.md is generated (scripts/gen-docs.sh rewrites it)"
-           COMMAND gen_reference --check ${PROJECT_SOURCE_DIR}/docs/CLI.md cli ${wmr_doc_apps})
+  if(TARGET wmr_tune)
+    add_test(NAME "docs: docs/CLI.md is generated (scripts/gen-docs.sh rewrites it)"
+             COMMAND gen_reference --check ${PROJECT_SOURCE_DIR}/docs/CLI.md cli ${wmr_doc_apps})
+  else()
+    add_test(NAME "docs: docs/CLI.md not checked (no wmr_tune in this build: NLopt not found)" COMMAND true)
+  endif()
   add_test(NAME "docs: every path, flag, C++ name and link a document names exists"
            COMMAND ${WMR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_names.py ${PROJECT_SOURCE_DIR}
                    ${wmr_doc_apps})

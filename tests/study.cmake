@@ -11,3 +11,16 @@ set_tests_properties("study: scripts/robustness-study.sh --quick runs and writes
   TIMEOUT 180
   COST 500  # one of the longest; started first under ctest -j (tests/package.cmake)
   LABELS "study")
+
+# The contest's smoke test (issue 23): scripts/contest.sh --quick tunes three
+# controllers with a budget of 8 on the training set, evaluates them on 2 draws
+# per held-out cell, into a temporary directory, and checks its outputs.
+if(TARGET wmr_tune)
+  add_test(NAME "study: scripts/contest.sh --quick tunes, evaluates and writes its report"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/contest.sh --quick)
+  set_tests_properties("study: scripts/contest.sh --quick tunes, evaluates and writes its report" PROPERTIES
+    ENVIRONMENT "WMR_BUILD_DIR=${PROJECT_BINARY_DIR};WMR_CONTEST_QUICK=1"
+    TIMEOUT 300
+    COST 400
+    LABELS "study")
+endif()

@@ -462,14 +462,15 @@ TEST_CASE("summary CSV: every field is the scenario's parameter or metric, exact
   CHECK(num("energy") == m.energy);
   CHECK(num("max_weight_norm") == r.result.max_weight_norm);
   CHECK(num("final_weight_norm") == r.result.final_weight_norm);
-  // The traction columns come after the older ones, whose order is kept; issue 22's last.
-  REQUIRE(names.size() >= 14);
-  CHECK(names[names.size() - 14] == "final_weight_norm");
-  CHECK(names[names.size() - 13] == "max_slip_after_1s");
-  CHECK(names[names.size() - 8] == "failure");
-  CHECK(names[names.size() - 7] == "motors");
-  CHECK(names[names.size() - 6] == "steady_along");
-  CHECK(names.back() == "airborne_time");
+  // The traction columns come after the older ones, whose order is kept; issue 22's, then issue 23's last.
+  REQUIRE(names.size() >= 15);
+  CHECK(names[names.size() - 15] == "final_weight_norm");
+  CHECK(names[names.size() - 14] == "max_slip_after_1s");
+  CHECK(names[names.size() - 9] == "failure");
+  CHECK(names[names.size() - 8] == "motors");
+  CHECK(names[names.size() - 7] == "steady_along");
+  CHECK(names.back() == "torque_variation");
+  CHECK(num("torque_variation") == m.torque_variation);
   CHECK(col("motors") == "unknown");  // Table 1 has no motor figures
   CHECK(num("max_slip_after_1s") == r.result.max_slip_after_1s);
   CHECK(num("mean_slip_after_1s") == r.result.mean_slip_after_1s);

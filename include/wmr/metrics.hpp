@@ -62,6 +62,9 @@ struct TrackingMetrics {
   double max_torque = kNa;        ///< max |tau_i| over the run (N m)
   double max_torque_after = kNa;  ///< max |tau_i| after the first second (N m)
   double energy = kNa;            ///< integral of tau^T tau dt (N^2 m^2 s)
+  /// Chattering: the total variation of tau after the first second per second of
+  /// run, sum_k |tau_k - tau_{k-1}|_1 / (t_end - 1 s) (N m/s; n/a for a run under 1 s).
+  double torque_variation = kNa;
   std::int64_t steps = 0;
 };
 
@@ -122,6 +125,12 @@ class MetricsAccumulator {
     max_torque_ = std::max(max_torque_, tmax);
     if (t >= 1.0) max_torque_after_ = std::max(max_torque_after_, tmax);
     energy_ += (t0 * t0 + t1 * t1) * dt_;
+    if (t >= 1.0) {
+      if (n_tv_ > 0) tv_ += std::fabs(t0 - prev_tau_[0]) + std::fabs(t1 - prev_tau_[1]);
+      ++n_tv_;
+    }
+    prev_tau_[0] = t0;
+    prev_tau_[1] = t1;
     if (!(en < threshold_)) settled_from_ = t + dt_;  // not below: settled at the earliest after this step
   }
 
@@ -134,6 +143,7 @@ class MetricsAccumulator {
     r.max_torque = max_torque_;
     r.energy = energy_;
     if (last_t_ >= 1.0) r.max_torque_after = max_torque_after_;
+    if (n_tv_ > 1) r.torque_variation = tv_ / (static_cast<double>(n_tv_ - 1) * dt_);
     if (diverged) return r;
     r.rms_error = std::sqrt(sum_e2_ / static_cast<double>(n_));
     if (last_t_ >= kSteadyWindow) r.max_error_after = max_error_after_;
@@ -158,8 +168,8 @@ class MetricsAccumulator {
   double dt_, duration_, threshold_, tail_start_;
   double sum_e2_ = 0, sum_tail_ = 0, sum_along_ = 0, sum_cross_ = 0;
   double max_error_after_ = 0, max_torque_ = 0, max_torque_after_ = 0, energy_ = 0;
-  double settled_from_ = 0, last_t_ = 0;
-  std::int64_t n_ = 0, n_tail_ = 0, n_track_ = 0;
+  double settled_from_ = 0, last_t_ = 0, tv_ = 0, prev_tau_[2] = {0, 0};
+  std::int64_t n_ = 0, n_tail_ = 0, n_track_ = 0, n_tv_ = 0;
 };
 
 }  // namespace wmr

@@ -1,7 +1,7 @@
 // gen_reference: print docs/CLI.md or docs/CSV.md from the declarations the
 // tools use, so that the documents cannot drift from the programs.
 //
-//   gen_reference cli --app wmr_sim=PATH --app wmr_batch=PATH --app wmr_plot=PATH
+//   gen_reference cli --app wmr_sim=PATH --app wmr_batch=PATH --app wmr_tune=PATH --app wmr_plot=PATH
 //   gen_reference csv
 //   gen_reference --check FILE.md (cli ... | csv)
 //
@@ -178,8 +178,10 @@ std::string cli_md(const std::map<std::string, std::string>& apps) {
         "of `wmr::Scenario{}`. How the options work together, scenario files, outputs and exit codes: "
         "[USAGE.md](USAGE.md); the CSV columns: [CSV.md](CSV.md).\n\n"
      << "## Scenario options (wmr_sim, wmr_batch, scenario files, Python)\n\n"
-     << "| option | default | kind | allowed | batch axis | summary columns | meaning |\n"
-     << "|---|---|---|---|---|---|---|\n";
+     << "The column `tuned` is the interval `wmr_tune --tune NAME` searches unless given one (about a decade either "
+        "side of the default; log: on a log scale); `-`: not tuned unless `NAME=LO:HI` gives the interval.\n\n"
+     << "| option | default | kind | allowed | batch axis | summary columns | tuned | meaning |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
   for (const Option& o : wmr::options::table()) {
     std::string cols;
     const bool in_summary = o.batch_axis || o.kind == Kind::Path;
@@ -187,9 +189,13 @@ std::string cli_md(const std::map<std::string, std::string>& apps) {
       for (const std::string& c : wmr::options::columns(o)) cols += (cols.empty() ? "`" : ", `") + c + "`";
     md << "| `--" << o.name << " " << o.metavar << "` | " << cell(default_of(o)) << " | " << kind_text(o.kind) << " | "
        << cell(allowed_text(o)) << " | " << (o.batch_axis ? "yes" : "no") << " | " << (cols.empty() ? "-" : cols)
+       << " | "
+       << (o.tune.tunable() ? wmr::options::number_text(o.tune.lo) + " .. " + wmr::options::number_text(o.tune.hi) +
+                                  (o.tune.log ? " (log)" : "")
+                            : std::string("-"))
        << " | " << cell(wmr::options::help_text(o)) << " |\n";
   }
-  for (const char* app : {"wmr_sim", "wmr_batch"}) {
+  for (const char* app : {"wmr_sim", "wmr_batch", "wmr_tune"}) {
     const auto it = apps.find(app);
     if (it == apps.end()) {
       std::cerr << "gen_reference: cli needs --app " << app << "=PATH\n";

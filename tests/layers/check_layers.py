@@ -7,6 +7,7 @@ the project's headers form no include circle.
   urdf    src/wmr/urdf                 core, io
   mujoco  src/wmr/mujoco               core, io
   tools   src/wmr/tools                core, io, urdf, mujoco
+  tune    src/wmr/tune                 core, io, urdf, mujoco, tools (wmr_tune's search, NLopt)
   (apps/, python/, bench/, tests/, examples/ may include any layer; firmware/ the core only)
 
 Usage: check_layers.py ROOT   (exit 1 naming every violation; --self-test checks the checker)
@@ -16,13 +17,14 @@ import re
 import sys
 import tempfile
 
-LAYERS = ["core", "io", "urdf", "mujoco", "tools"]
+LAYERS = ["core", "io", "urdf", "mujoco", "tools", "tune"]
 ALLOWED = {
     "core": {"core"},
     "io": {"core", "io"},
     "urdf": {"core", "io", "urdf"},
     "mujoco": {"core", "io", "mujoco"},
     "tools": {"core", "io", "urdf", "mujoco", "tools"},
+    "tune": {"core", "io", "urdf", "mujoco", "tools", "tune"},
     "firmware": {"core"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"', re.M)

@@ -579,7 +579,9 @@ const std::vector<std::string>& summary_columns() {
           "motors",
           // Issue 22: the steady error along and across the path, the ok threshold, the
           // torque limit in force, the time at it, the time with every contact lost.
-          "steady_along", "steady_cross", "ok_threshold", "torque_limit", "saturated_time", "airborne_time"})
+          "steady_along", "steady_cross", "ok_threshold", "torque_limit", "saturated_time", "airborne_time",
+          // Issue 23: chattering, the total variation of tau after 1 s per second (N m/s).
+          "torque_variation"})
       c.push_back(m);
     return c;
   }();
@@ -661,6 +663,7 @@ void write_row(io::CsvWriter& csv, const Row& row, std::string_view tag) {
   metric(r.torque_limit);
   csv.field(r.saturated_time);
   metric(r.airborne_time);
+  metric(m.torque_variation);
   csv.end_row();
 }
 

@@ -121,6 +121,9 @@ inline constexpr ColumnDoc kSummaryColumns[] = {
      "the controller's |tau_i| limit in force: --tau-max, or by default the robot's (docs/MODEL.md 14); inf: none"},
     {"saturated_time", "s", "time with the torque limit clamping the controller's torque"},
     {"airborne_time", "s", "time with every ground contact at zero (MuJoCo); empty where the plant is planar"},
+    {"torque_variation", "N m/s",
+     "chattering: the total variation of tau after the first second per second, sum |tau_k - tau_k-1| (both wheels) "
+     "/ (t_end - 1 s); empty for a run under 1 s"},
 };
 
 inline constexpr std::size_t kTraceColumnCount = sizeof(kTraceColumns) / sizeof(kTraceColumns[0]);

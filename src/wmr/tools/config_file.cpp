@@ -185,11 +185,14 @@ Result<std::vector<Entry>> read(const std::string& path, Shape shape, const std:
   return out;
 }
 
-std::string write(const Scenario& s, const std::string& header_comment) {
+std::string write(const Scenario& s, const std::string& header_comment) { return write_keys(s, {}, header_comment); }
+
+std::string write_keys(const Scenario& s, const std::vector<std::string>& keys, const std::string& header_comment) {
   std::ostringstream o;
   std::istringstream hc(header_comment);
   for (std::string line; std::getline(hc, line);) o << "# " << line << "\n";
   for (const options::Option& opt : options::table()) {
+    if (!keys.empty() && std::find(keys.begin(), keys.end(), opt.name) == keys.end()) continue;
     const options::Value v = opt.get(s);
     if (opt.kind == options::Kind::Path && v.text.empty()) {  // the default robot: named by no path
       o << "# " << opt.name << ": the default (not set)\n";
@@ -214,13 +217,18 @@ std::string write(const Scenario& s, const std::string& header_comment) {
         }
         // A real is written as a TOML float ("6.0", "-0.0" keeps its sign), a
         // count as an integer; arrays for vectors.
+        // A partial file (write_keys) writes a vector of equal components as one number:
+        // read alike by wmr_sim (one number sets every component) and wmr_batch (one value).
+        int n = v.n;
+        if (!keys.empty() && std::all_of(v.num.begin(), v.num.begin() + v.n, [&](double x) { return x == v.num[0]; }))
+          n = 1;
         std::string items;
-        for (int i = 0; i < v.n; ++i) {
+        for (int i = 0; i < n; ++i) {
           std::string t = shortest(v.num[static_cast<std::size_t>(i)]);
           if (opt.kind == options::Kind::Real && t.find_first_of(".en") == std::string::npos) t += ".0";
           items += (i ? ", " : "") + t;
         }
-        o << (v.n == 1 ? items : "[" + items + "]");
+        o << (n == 1 ? items : "[" + items + "]");
         break;
       }
     }

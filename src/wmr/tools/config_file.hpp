@@ -52,5 +52,12 @@ Result<std::vector<Entry>> read(const std::string& path, Shape shape, const std:
 /// defaults included, each value written so that it reads back bit for bit.
 std::string write(const Scenario& s, const std::string& header_comment);
 
+/// The options named in `keys` only (in the table's order; every option when
+/// `keys` is empty), written as write() writes them: a partial scenario file
+/// (wmr_tune's best settings), read over the defaults or another file. In a
+/// partial file a vector of equal components is one number (read alike by
+/// wmr_sim and by wmr_batch, for which an array is a list of values).
+std::string write_keys(const Scenario& s, const std::vector<std::string>& keys, const std::string& header_comment);
+
 }  // namespace config
 }  // namespace wmr

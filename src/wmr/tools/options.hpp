@@ -50,6 +50,17 @@ struct Value {
   std::uint64_t seed = 0;
 };
 
+/// The interval wmr_tune searches for an option by default (issue 23), distinct
+/// from its validity range: about a decade either side of the default (wider
+/// where good values are known to lie further off: the ASMC's gamma, sigma,
+/// input-scale; docs/TUNING.md); `log`: searched on a log scale. hi <= lo: not
+/// a tuning candidate.
+struct Tune {
+  double lo = 0, hi = 0;
+  bool log = false;
+  bool tunable() const noexcept { return hi > lo; }
+};
+
 struct Option {
   const char* name;     ///< long name: flag --name, TOML key, summary column
   const char* metavar;  ///< the value's name in --help ("K1 [K2]")
@@ -63,6 +74,7 @@ struct Option {
   void (*set)(Scenario&, const Value&);
   Value (*get)(const Scenario&);
   const char* prefix = nullptr;  ///< Choice: a value "<prefix>TEXT" is accepted too (traj = "file:PATH")
+  Tune tune{};                   ///< wmr_tune's default search interval (not tunable unless set)
 };
 
 /// Every scenario option, in the order of wmr_batch's grid (first varies

@@ -118,14 +118,40 @@ struct has_K : std::false_type {};
 template <class Config>
 struct has_K<Config, std::void_t<decltype(std::declval<Config&>().K)>> : std::true_type {};
 
-/// A controller whose config takes only what baseline_config() gives, and K
-/// (--gain-k) when it has one: fl, smc, backstepping, and a new simple law.
+/// A law's own gains from their option rows (options.cpp; issue 23): none by default.
+template <class Config>
+void own_gains(const Scenario&, Config&) {}
+template <class Scalar>
+void own_gains(const Scenario& s, BacksteppingConfig<Scalar>& c) {
+  c.k_x = Scalar(s.kanayama_kx);
+  c.k_y = Scalar(s.kanayama_ky);
+  c.k_theta = Scalar(s.kanayama_ktheta);
+  c.K_p.setConstant(Scalar(s.wheel_kp));
+  c.K_i.setConstant(Scalar(s.wheel_ki));
+}
+template <class Scalar>
+void own_gains(const Scenario& s, PurePursuitConfig<Scalar>& c) {
+  c.k_v = Scalar(s.pursuit_kv);
+  c.k_b = Scalar(s.pursuit_kb);
+  c.K_p.setConstant(Scalar(s.wheel_kp));
+  c.K_i.setConstant(Scalar(s.wheel_ki));
+}
+template <class Scalar>
+void own_gains(const Scenario& s, BoundaryLayerSmcConfig<Scalar>& c) {
+  c.eta.setConstant(Scalar(s.smc_eta));
+  c.phi.setConstant(Scalar(s.smc_phi));
+}
+
+/// A controller whose config takes what baseline_config() gives, K (--gain-k)
+/// when it has one, and its own gains (own_gains): fl, smc, backstepping,
+/// pure-pursuit, and a new simple law.
 template <template <class> class Config, template <class, class...> class Law>
 struct BaselineMaker {
   template <class Scalar, class Run>
   static ScenarioResult with(const Scenario& s, Run&& run) {
     auto c = baseline_config<Config<Scalar>, Scalar>(s);
     if constexpr (has_K<Config<Scalar>>::value) c.K = gain_K<Scalar>(s);
+    own_gains(s, c);
     return run(Law<Scalar>(c));
   }
 };
@@ -136,7 +162,11 @@ struct FlIMaker {  // FL with integral action (feedback_linearization_integral.h
     auto c = baseline_config<FeedbackLinearizationIntegralConfig<Scalar>, Scalar>(s);
     const Vector2<Scalar> K = gain_K<Scalar>(s);
     c.K = K;
-    c.K_I = K.cwiseProduct(K) * Scalar(2.0 / 9.0);  // poles -K/3, -2K/3 of s: the paper's K = 6 gives K_I = 8
+    // --gain-ki auto: poles -K/3, -2K/3 of s (the paper's K = 6 gives K_I = 8).
+    if (std::isnan(s.gain_ki))
+      c.K_I = K.cwiseProduct(K) * Scalar(2.0 / 9.0);
+    else
+      c.K_I.setConstant(Scalar(s.gain_ki));
     return run(FeedbackLinearizationIntegral<Scalar>(c));
   }
 };
@@ -153,8 +183,10 @@ ControllerEntry entry(const char* name, const char* help, ControllerTraits t) {
   return {name, help, t, &run_with<Maker, double>, t.float_capable ? &run_with<Maker, float> : nullptr};
 }
 
-ControllerTraits traits(bool estimates_f, bool has_networks, bool paper_law = false, bool uses_gain_k = true) {
+ControllerTraits traits(std::vector<const char*> gains, bool estimates_f, bool has_networks, bool paper_law = false,
+                        bool uses_gain_k = true) {
   ControllerTraits t;
+  t.gains = std::move(gains);
   t.estimates_f = estimates_f;
   t.has_networks = has_networks;
   t.paper_law = paper_law;
@@ -178,22 +210,31 @@ PlantTraits plant(bool friction_slip, bool double_only, bool loads, bool pitch, 
 // ---- the registrations ---------------------------------------------------------
 
 const std::vector<ControllerEntry>& controllers() {
+  // The options wmr_tune tunes by default for each (its gains: option rows with a tuning range).
+  static const std::vector<const char*> asmc_gains = {"gain-k", "lambda", "gamma", "sigma", "input-scale"};
   static const std::vector<ControllerEntry> c = {
-      // name, help, traits (estimates f, networks, the paper's law alone, uses --gain-k)
+      // name, help, traits (gains, estimates f, networks, the paper's law alone, uses --gain-k)
       entry<AsmcMaker<true, true>>("asmc", "the paper's ASMC (eq. 29-30, two SRWNNs) with the any-start supervisor",
-                                   traits(true, true)),
+                                   traits(asmc_gains, true, true)),
       entry<BaselineMaker<FeedbackLinearizationConfig, FeedbackLinearization>>(
-          "fl", "feedback linearisation on the nominal model, the same poles and supervisor", traits(false, false)),
+          "fl", "feedback linearisation on the nominal model, the same poles and supervisor",
+          traits({"gain-k", "lambda"}, false, false)),
       entry<AsmcMaker<false, true>>("asmc-paper", "the paper's law alone: no supervisor, no traction control",
-                                    traits(true, true, true)),
-      entry<AsmcMaker<true, false>>("asmc-linear", "asmc without the wavelet layer (the ablation)", traits(true, true)),
-      entry<FlIMaker>("fl-i", "feedback linearisation with integral action (K_I = 2/9 K^2)", traits(false, false)),
+                                    traits(asmc_gains, true, true, true)),
+      entry<AsmcMaker<true, false>>("asmc-linear", "asmc without the wavelet layer (the ablation)",
+                                    traits(asmc_gains, true, true)),
+      entry<FlIMaker>("fl-i", "feedback linearisation with integral action (K_I = 2/9 K^2 unless --gain-ki)",
+                      traits({"gain-k", "lambda", "gain-ki"}, false, false)),
       entry<BaselineMaker<BacksteppingConfig, Backstepping>>(
-          "backstepping", "Kanayama kinematic law with a PI wheel-speed loop", traits(false, false, false, false)),
+          "backstepping", "Kanayama kinematic law with a PI wheel-speed loop",
+          traits({"kanayama-kx", "kanayama-ky", "kanayama-ktheta", "wheel-kp", "wheel-ki"}, false, false, false,
+                 false)),
       entry<BaselineMaker<BoundaryLayerSmcConfig, BoundaryLayerSmc>>(
-          "smc", "boundary-layer sliding mode on the nominal model, no networks", traits(false, false)),
+          "smc", "boundary-layer sliding mode on the nominal model, no networks",
+          traits({"gain-k", "lambda", "smc-eta", "smc-phi"}, false, false)),
       entry<BaselineMaker<PurePursuitConfig, PurePursuit>>(
-          "pure-pursuit", "pure pursuit of the target with a PI wheel-speed loop", traits(false, false, false, false)),
+          "pure-pursuit", "pure pursuit of the target with a PI wheel-speed loop",
+          traits({"pursuit-kv", "pursuit-kb", "wheel-kp", "wheel-ki"}, false, false, false, false)),
   };
   return c;
 }

@@ -29,6 +29,8 @@ struct ControllerTraits {
   bool float_capable = true;  ///< runs with --scalar float
   bool paper_law = false;     ///< the paper's law alone: no supervisor and no traction control, ever
   bool uses_gain_k = true;    ///< --gain-k sets its K (backstepping: Kanayama gains of its own)
+  /// Its gains: the option rows (with a tuning range, options.hpp) wmr_tune tunes by default.
+  std::vector<const char*> gains;
 };
 
 /// One closed-loop run of a scenario with this controller (csv and rows may be null).

@@ -117,6 +117,18 @@ struct Scenario {
   double mujoco_timestep = 2e-4;                 ///< MuJoCo's own step inside a control period (s)
   TractionMode traction = TractionMode::Auto;    ///< --traction
   Preset preset = Preset::Default;               ///< --preset (applied by tools::finish)
+  // Each baseline's own gains (issue 23: every registered controller is tuned
+  // by wmr_tune through the option table). The defaults are the laws' own.
+  double gain_ki = kAuto;      ///< fl-i's K_I (1/s^2); kAuto: 2/9 K^2 (the poles -K/3, -2K/3)
+  double kanayama_kx = 2;      ///< backstepping: Kanayama's k_x (1/s)
+  double kanayama_ky = 9;      ///< backstepping: Kanayama's k_y (1/m^2)
+  double kanayama_ktheta = 6;  ///< backstepping: Kanayama's k_theta (1/m)
+  double wheel_kp = 20;        ///< backstepping, pure-pursuit: the wheel-rate loop's K_p (1/s)
+  double wheel_ki = 100;       ///< backstepping, pure-pursuit: the wheel-rate loop's K_i (1/s^2)
+  double smc_eta = 3;          ///< smc: the switching gain eta (m/s^2)
+  double smc_phi = 0.05;       ///< smc: the boundary layer's width phi (m/s)
+  double pursuit_kv = 2;       ///< pure-pursuit: the speed correction k_v (1/s)
+  double pursuit_kb = 2;       ///< pure-pursuit: the bearing term k_b (1/s)
   /// True when the controller runs traction control in this scenario: never
   /// for the paper's law alone (asmc-paper: unchanged everywhere, whatever
   /// --traction says); auto: on where the plant's slip comes from friction

@@ -1,0 +1,329 @@
+#!/usr/bin/python3
+"""The tables, figure and text of the contest (scripts/contest.sh, issue 23).
+
+Reads --data (the tuned settings, the trial logs, the held-out and sensitivity
+summaries, provenance.txt), writes --doc (docs/CONTEST.md), --figure and the
+README block between <!-- contest:begin --> and <!-- contest:end --> of
+--readme. Every number of the text comes from the runs.
+
+Definitions (written into the document too): a cell is one condition on one
+path, its figure the median steady error of its scenarios (the same draws for
+every controller); the best of a cell is the lowest median, and a controller
+within 2% of it ties (every tied controller counts as best); a failure is a run
+whose status is not ok. The spread of a cell is its smallest and largest run.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+BEGIN, END = "<!-- contest:begin -->", "<!-- contest:end -->"
+TIE = 0.02        # medians within 2% tie
+WITHIN = 1.2      # the goal: within 1.2 times the best in every cell
+TWO_THIRDS = 2.0 / 3.0
+PATHS = ("line", "circle", "figure8")
+
+
+def die(msg):
+    sys.stderr.write("contest.py: error: %s\n" % msg)
+    sys.exit(1)
+
+
+def read_kv(path):
+    out = {}
+    with open(path) as f:
+        for line in f:
+            if "=" in line:
+                k, v = line.rstrip("\n").split("=", 1)
+                out[k] = v
+    return out
+
+
+def num(v):
+    try:
+        return float(v)
+    except ValueError:
+        return float("nan")
+
+
+def read_rows(path):
+    """A summary (or concatenated summaries: repeated header lines skipped)."""
+    rows, header = [], None
+    with open(path, newline="") as f:
+        for rec in csv.reader(f):
+            if header is None:
+                header = rec
+                continue
+            if rec == header:
+                continue
+            rows.append(dict(zip(header, rec)))
+    if not rows:
+        die("%s has no rows" % path)
+    return rows
+
+
+def steady(r):
+    v = num(r["steady_error"])
+    return v if r["status"] == "ok" or math.isfinite(v) else float("inf")
+
+
+def mm(x):
+    if not math.isfinite(x):
+        return "n/a"
+    v = x * 1e3
+    return "%.3g" % v
+
+
+def toml_values(path):
+    out = []
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if not line or line.startswith("#") or line.startswith("controller"):
+                continue
+            k, v = line.split(" = ", 1)
+            out.append((k, v))
+    return out
+
+
+def log_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def summary(rows):
+    s = [steady(r) for r in rows]
+    finite = [x for x in s if math.isfinite(x)]
+    return {
+        "n": len(rows),
+        "fail": sum(1 for r in rows if r["status"] != "ok"),
+        "median": float(np.median(s)) if s else float("nan"),
+        "p95": float(np.percentile(s, 95, method="inverted_cdf")) if s else float("nan"),
+        "peak": max(num(r["max_abs_torque"]) for r in rows),
+        "energy": float(np.mean([num(r["energy"]) for r in rows if math.isfinite(num(r["energy"]))] or [float("nan")])),
+        "worst": max(finite) if finite else float("nan"),
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--data", required=True)
+    ap.add_argument("--doc", required=True)
+    ap.add_argument("--figure", required=True)
+    ap.add_argument("--readme", required=True)
+    ap.add_argument("--controllers", required=True)
+    args = ap.parse_args()
+    ctrls = args.controllers.split()
+    d = args.data
+    prov = read_kv(os.path.join(d, "provenance.txt"))
+    tune_s = {}
+    with open(os.path.join(d, "tune-seconds.csv")) as f:
+        for line in f:
+            c, s = line.strip().split(",")
+            tune_s[c] = float(s)
+
+    tuned = {c: read_rows(os.path.join(d, "heldout-tuned-%s.csv" % c)) for c in ctrls}
+    default = {c: read_rows(os.path.join(d, "heldout-default-%s.csv" % c)) for c in ctrls}
+    logs = {c: log_rows(os.path.join(d, "trials-%s.csv" % c)) for c in ctrls}
+    settings = {c: toml_values(os.path.join(d, "tuned-%s.toml" % c)) for c in ctrls}
+
+    # Cells: (condition, path) in the order of the runs.
+    cells = []
+    for r in tuned[ctrls[0]]:
+        key = (r["tag"], r["traj"])
+        if key not in cells:
+            cells.append(key)
+    per_cell = {}
+    for c in ctrls:
+        for key in cells:
+            rs = [r for r in tuned[c] if (r["tag"], r["traj"]) == key]
+            if not rs:
+                die("%s: no held-out rows for %s" % (c, key))
+            per_cell[(c, key)] = rs
+    n_cells = len(cells)
+    best_of, wins, within, worst_ratio = {}, {c: 0 for c in ctrls}, {c: 0 for c in ctrls}, {c: 0.0 for c in ctrls}
+    for key in cells:
+        med = {c: summary(per_cell[(c, key)])["median"] for c in ctrls}
+        b = min(med.values())
+        best_of[key] = b
+        for c in ctrls:
+            ratio = med[c] / b if b > 0 else (1.0 if med[c] == b else float("inf"))
+            worst_ratio[c] = max(worst_ratio[c], ratio)
+            if ratio <= 1 + TIE:
+                wins[c] += 1
+            if ratio <= WITHIN:
+                within[c] += 1
+    S = {c: summary(tuned[c]) for c in ctrls}
+    D = {c: summary(default[c]) for c in ctrls}
+    focus = "asmc" if "asmc" in ctrls else ctrls[0]
+    top = max(ctrls, key=lambda c: (wins[c], -S[c]["median"]))
+    goal_wins = wins[focus] >= TWO_THIRDS * n_cells
+    goal_within = within[focus] == n_cells
+    goal_fail = S[focus]["fail"] == 0
+    L = logs[focus]
+    start_med, best_row = num(L[0]["median_steady"]), min(L, key=lambda r: num(r["cost"]))
+    train_gain = start_med / num(best_row["median_steady"]) if num(best_row["median_steady"]) > 0 else float("inf")
+    train_fail = int(best_row["runs"]) - int(best_row["ok"])
+
+    # ---- the figure: held-out steady errors per controller, tuned and defaults (log scale).
+    fig, ax = plt.subplots(figsize=(9, 4.2))
+    pos, data, labels, colors = [], [], [], []
+    for i, c in enumerate(ctrls):
+        for j, (rows, col) in enumerate(((default[c], "tab:gray"), (tuned[c], "tab:blue"))):
+            v = [max(steady(r), 1e-6) for r in rows]
+            v = [min(x, 100.0) for x in v]
+            pos.append(3 * i + j)
+            data.append(np.array(v) * 1e3)
+            colors.append(col)
+        labels.append(c)
+    bp = ax.boxplot(data, positions=pos, widths=0.8, whis=(5, 95), showfliers=True, patch_artist=True,
+                    flierprops={"markersize": 2})
+    for patch, col in zip(bp["boxes"], colors):
+        patch.set_facecolor(col)
+        patch.set_alpha(0.55)
+    ax.set_yscale("log")
+    ax.set_xticks([3 * i + 0.5 for i in range(len(ctrls))])
+    ax.set_xticklabels(labels)
+    ax.set_ylabel("held-out steady error (mm)")
+    ax.set_title("Held-out set (%d cells x %s scenarios): defaults (grey) and tuned (blue); whiskers 5-95%%"
+                 % (n_cells, prov.get("per_cell", "?")))
+    fig.tight_layout()
+    fig.savefig(args.figure, metadata={"Software": None})
+    plt.close(fig)
+
+    # ---- the document.
+    M = []
+    M.append("# The contest: every controller tuned alike, judged on scenarios it never saw\n")
+    M.append("Generated by `scripts/contest.sh` (`scripts/figures/contest.py`); do not edit by hand. Commit `%s` "
+             "(tree %s), %s, build type %s, flags `%s`; %s, %s cores; run time %s s (every tuning and evaluation "
+             "on %s threads).\n" % (prov.get("commit", "?")[:12], prov.get("tree", "?"), prov.get("cxx_version", "?"),
+                                     prov.get("build_type", "?"), prov.get("compile_flags", "?").strip(),
+                                     prov.get("cpu", "?"), prov.get("cores", "?"), prov.get("seconds", "?"),
+                                     prov.get("jobs", "?")))
+    M.append("## Outcome\n")
+    verdict = ("`%s` has the lowest median steady error (ties within %d%%) in %d of %d held-out cells (goal: %d), is "
+               "within %.1f times the best in %d of %d (goal: all; its worst cell is %.2f times the best) and fails "
+               "%d of %d held-out runs (goal: 0). The most cells go to `%s` (%d of %d)."
+               % (focus, round(TIE * 100), wins[focus], n_cells, math.ceil(TWO_THIRDS * n_cells), WITHIN,
+                  within[focus], n_cells, worst_ratio[focus], S[focus]["fail"], S[focus]["n"], top, wins[top],
+                  n_cells))
+    M.append(verdict + "\n")
+    M.append("On the training set the tuner took `%s`'s median steady error from %s mm (its defaults) to %s mm "
+             "(%.1f times lower; goal: 10), with %d of %s runs not ok, in %.0f s on %s threads (goal: under 15 "
+             "minutes).\n" % (focus, mm(start_med), mm(num(best_row["median_steady"])), train_gain, train_fail,
+                              best_row["runs"], tune_s.get(focus, float("nan")), prov.get("jobs", "?")))
+    M.append("## Set-up\n")
+    M.append("- **Training set**: [`data/contest/train.toml`](../data/contest/train.toml), %s scenarios drawn at "
+             "random: the three paths, pose noise (none or 1 mm / 1 mrad), the measured or the estimated pose rate, "
+             "the paper's disturbance or 1.5 times it, no measurement delay or 10 ms, no actuation delay or 5 ms, "
+             "the paper's plant or the friction plant (mu 0.8 with the low-friction band), starts within 0.5 m and "
+             "0.5 rad of the paper's, path sizes 0.8-1.25, seeds 1..999. Twice the paper's disturbance (6 N m) "
+             "exceeds the 5.62 N m a wheel of the Table 1 robot carries at mu 0.8 (the default torque limit): no "
+             "controller can track it, so the hard case is 1.5 times." % best_row["runs"])
+    M.append("- **Tuning**: `wmr_tune --controller NAME --budget %s --search-seed 1` for every controller: the same "
+             "budget, the same training set, the same cost ([TUNING.md](TUNING.md)); each tunes its own gains "
+             "(the options its registry entry names) over their tuning intervals ([CLI.md](CLI.md), column "
+             "`tuned`)." % prov.get("budget", "?"))
+    M.append("- **Held-out set**: 7 conditions x 3 paths = %d cells of %s scenarios each, drawn with other sample "
+             "seeds and seeds 1000..1999 (no scenario of the training set; start poses and path sizes drawn anew), "
+             "the same draws for every controller. Conditions: nominal, pose noise 1 mm / 1 mrad with the estimated "
+             "pose rate, 1.5 times the disturbance, 10 ms and 20 ms of measurement delay, 10 ms of actuation "
+             "delay, the friction plant." % (n_cells, prov.get("per_cell", "?")))
+    M.append("- **Ties**: medians within %d%% of the cell's best count as best for each. **Failure**: a run whose "
+             "status is not `ok` (lost, diverged, tipped, infeasible).\n" % round(TIE * 100))
+    M.append("## Tuned settings\n")
+    M.append("| controller | tuned settings | training cost: defaults -> tuned | training median steady error (mm): "
+             "defaults -> tuned | training runs not ok | tuning time (s) |")
+    M.append("|---|---|---|---|---|---|")
+    for c in ctrls:
+        lg = logs[c]
+        b = min(lg, key=lambda r: num(r["cost"]))
+        sets = ", ".join("`%s %s`" % (k, "%.4g" % float(v)) for k, v in settings[c])
+        M.append("| `%s` | %s | %.3f -> %.3f | %s -> %s | %d -> %d | %.0f |" % (
+            c, sets, num(lg[0]["cost"]), num(b["cost"]), mm(num(lg[0]["median_steady"])), mm(num(b["median_steady"])),
+            int(lg[0]["runs"]) - int(lg[0]["ok"]), int(b["runs"]) - int(b["ok"]), tune_s.get(c, float("nan"))))
+    M.append("")
+    M.append("## Held-out results per controller\n")
+    M.append("Over all %d held-out runs of each controller; tuned, and (in brackets) at its defaults.\n"
+             % S[ctrls[0]]["n"])
+    M.append("| controller | cells best | within 1.2x best | median steady (mm) | 95th percentile (mm) | peak "
+             "torque (N m) | mean energy (N^2 m^2 s) | not ok |")
+    M.append("|---|---|---|---|---|---|---|---|")
+    for c in ctrls:
+        M.append("| `%s` | %d | %d | %s (%s) | %s (%s) | %.3g (%.3g) | %.4g (%.4g) | %d (%d) |" % (
+            c, wins[c], within[c], mm(S[c]["median"]), mm(D[c]["median"]), mm(S[c]["p95"]), mm(D[c]["p95"]),
+            S[c]["peak"], D[c]["peak"], S[c]["energy"], D[c]["energy"], S[c]["fail"], D[c]["fail"]))
+    M.append("")
+    M.append("![held-out steady errors](figures/%s)\n" % os.path.basename(args.figure))
+    M.append("## Every cell\n")
+    M.append("Median steady error of the cell's runs in mm, tuned settings; **bold**: best (ties within %d%%); "
+             "below it the smallest and largest run; `!N`: N runs not ok.\n" % round(TIE * 100))
+    M.append("| condition | path | " + " | ".join("`%s`" % c for c in ctrls) + " |")
+    M.append("|---|---|" + "---|" * len(ctrls))
+    for key in cells:
+        out = []
+        for c in ctrls:
+            s = summary(per_cell[(c, key)])
+            v = [steady(r) for r in per_cell[(c, key)]]
+            t = mm(s["median"])
+            if s["median"] <= best_of[key] * (1 + TIE):
+                t = "**%s**" % t
+            t += " <br>%s-%s" % (mm(min(v)), mm(max(v)))
+            if s["fail"]:
+                t += " !%d" % s["fail"]
+            out.append(t)
+        M.append("| %s | %s | %s |" % (key[0], key[1], " | ".join(out)))
+    M.append("")
+    M.append("## Sensitivity of each tuned setting at +-20%\n")
+    M.append("Each tuned value times 0.8 and 1.2, the others kept, on the nominal and friction-plant scenarios of "
+             "the three paths (%s each): the median steady error relative to the tuned settings' on the same "
+             "scenarios, and runs not ok.\n" % prov.get("per_cell", "?"))
+    M.append("| controller | setting | x0.8 | x1.2 |")
+    M.append("|---|---|---|---|")
+    for c in ctrls:
+        path = os.path.join(d, "sensitivity-%s.csv" % c)
+        if not os.path.exists(path):
+            continue
+        rows = read_rows(path)
+        base = [r for r in tuned[c] if r["tag"] in ("nominal", "friction")]
+        base_med = summary(base)["median"] if base else float("nan")
+        keys = []
+        for r in rows:
+            k = r["tag"].rsplit("*", 1)[0]
+            if k not in keys:
+                keys.append(k)
+        for k in keys:
+            cells_txt = []
+            for f in ("0.8", "1.2"):
+                rs = [r for r in rows if r["tag"] == "%s*%s" % (k, f)]
+                s = summary(rs)
+                cells_txt.append("%.2f%s" % (s["median"] / base_med if base_med > 0 else float("nan"),
+                                             " (!%d)" % s["fail"] if s["fail"] else ""))
+            M.append("| `%s` | `%s` | %s | %s |" % (c, k, cells_txt[0], cells_txt[1]))
+    M.append("")
+    M.append("The sensitivity's reference is the tuned settings on the nominal and friction cells of the held-out "
+             "table (other draws than the sensitivity runs': a ratio near 1 says the setting is flat there).\n")
+    with open(args.doc, "w") as f:
+        f.write("\n".join(M))
+
+    # ---- the README block.
+    with open(args.readme) as f:
+        text = f.read()
+    if BEGIN not in text or END not in text:
+        die("%s lacks %s and %s" % (args.readme, BEGIN, END))
+    R = ["", "**The contest** ([CONTEST.md](docs/CONTEST.md)): every controller tuned by `wmr_tune` with the same "
+         "budget on one training set, judged on %d held-out cells. %s" % (n_cells, verdict), ""]
+    new = text[:text.index(BEGIN) + len(BEGIN)] + "\n".join(R) + text[text.index(END):]
+    with open(args.readme, "w") as f:
+        f.write(new)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,61 @@
+// The command line of a plan (a batch of scenarios), shared by every app that
+// runs one: wmr_batch (the plan is the batch) and wmr_tune (the plan is the
+// training set of every evaluation). One place registers the option table's
+// scenario options (a list each for the batch axes, one value for the others),
+// --config FILE (the same lists as TOML), --sample and --sample-seed, and
+// builds the plan after CLI11 has parsed: the file's keys under the flags, the
+// single values through the table's parser, the robot loaded once, every list
+// checked. The apps keep their own flags (outputs, threads, shards).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "wmr/io/error.hpp"
+#include "wmr/tools/batch.hpp"
+
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
+
+namespace wmr {
+namespace tools {
+
+class PlanCli {
+ public:
+  /// Register the plan's options on `app`. `sample_help`: the --sample line of
+  /// this app's --help.
+  void add_options(CLI::App& app, const std::string& sample_help);
+
+  /// After app.parse(): build `plan` (its base holds the loaded robot) and add
+  /// the robot's warnings to `warnings`. `extra_keys` are the app's own TOML
+  /// keys (wmr_batch's "tag"): their values in `extras` unless the app's flag
+  /// of the same name was given. The error is one line naming the flag or the
+  /// file:line: key.
+  Error build(const CLI::App& app, batch::Plan& plan, std::vector<std::string>& warnings,
+              const std::vector<std::string>& extra_keys = {}, std::map<std::string, std::string>* extras = nullptr);
+
+  /// The --config file given ("" if none).
+  const std::string& config_path() const noexcept { return config_path_; }
+
+ private:
+  std::map<std::string, std::string> specs_;    ///< the batch axes' lists, as given
+  std::map<std::string, std::string> singles_;  ///< the other scenario options' one value
+  std::string config_path_;
+  CLI::Option* config_opt_ = nullptr;
+  unsigned long long sample_ = 0, sample_seed_ = 1;
+};
+
+/// Which input of the plan `out` is ("the --robot file", "the file of --traj
+/// file:p.csv", "the --config file", the trace of one of the scenarios of
+/// `range` in `trace_dir`), or "" when it is none of them: an output must
+/// never overwrite what the run reads.
+std::string input_named_by(const std::string& out, const batch::Plan& plan, const std::string& config,
+                           const std::string& trace_dir = "", std::pair<std::uint64_t, std::uint64_t> range = {0, 0});
+
+}  // namespace tools
+}  // namespace wmr
