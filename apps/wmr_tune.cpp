@@ -172,6 +172,7 @@ int run_main(int argc, char** argv) {
   const auto params = wmr::tune::parse_params(tune_spec, plan);
   if (!params.ok()) return fail(params.error().message());
   const std::vector<wmr::tune::Param>& P = params.value();
+  if (P.size() > 64) return fail("--tune: " + std::to_string(P.size()) + " values; at most 64 can be tuned at once");
   for (const std::string& f : {out, log_path})
     if (const std::string in = wmr::tools::input_named_by(f, plan, plan_cli.config_path()); !f.empty() && !in.empty())
       return fail("cannot write '" + f + "': it is " + in + "; choose another output file");
@@ -212,6 +213,22 @@ int run_main(int argc, char** argv) {
   }
 
   wmr::io::install_cleanup_on_signals();
+  // The outputs opened before the search (their temporaries beside them): a file that cannot be
+  // written is said now, not after the tuning. -o is committed at the end; the log is rewritten
+  // as the search goes (write_file), its first temporary only probes the place.
+  wmr::io::AtomicOutput best_out;
+  if (out != "-") {
+    wmr::io::OpenOptions o;
+    o.force = force;
+    if (const wmr::Error err = best_out.open(out, o)) return fail(err.message());
+  }
+  if (!log_path.empty() && log_path != "-") {
+    wmr::io::AtomicOutput probe;
+    wmr::io::OpenOptions o;
+    o.force = force;
+    if (const wmr::Error err = probe.open(log_path, o)) return fail("--log: " + err.message());
+    probe.abort();
+  }
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   std::vector<wmr::tune::Trial> trials;
@@ -319,8 +336,9 @@ int run_main(int argc, char** argv) {
   const std::string toml = wmr::tune::best_settings(plan, P, b, header);
   if (out == "-") {
     std::fputs(toml.c_str(), stdout);
-  } else if (const wmr::Error err = write_file(out, toml, force)) {
-    return fail(err.message(), 1);
+  } else {
+    best_out.write(toml);
+    if (const wmr::Error err = best_out.commit()) return fail(err.message(), 1);
   }
   if (!quiet) {
     std::string set;

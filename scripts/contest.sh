@@ -18,7 +18,7 @@
 #   touching docs/ or README.md: the ctest smoke test.
 #
 # Environment: WMR_BUILD_DIR (default build), WMR_JOBS (default 2),
-# WMR_CONTEST_BUDGET (evaluations per controller, default 300), WMR_README.
+# WMR_CONTEST_BUDGET (evaluations per controller, default 200), WMR_README.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -26,7 +26,7 @@ build=${WMR_BUILD_DIR:-$root/build}
 jobs=${WMR_JOBS:-2}
 readme=${WMR_README:-$root/README.md}
 quick=${WMR_CONTEST_QUICK:-0}
-budget=${WMR_CONTEST_BUDGET:-300}
+budget=${WMR_CONTEST_BUDGET:-200}
 py=/usr/bin/python3
 
 say() { echo "contest: $*" >&2; }
@@ -81,12 +81,13 @@ done
 
 # 2. The held-out set: 7 conditions x 3 paths, per_cell scenarios each, drawn with sample seeds
 # and seeds (1000..1999) the training set does not use; the same draws for every controller.
-# (Twice the paper's disturbance, 6 N m, exceeds the 5.62 N m a wheel of the Table 1 robot carries at
-# mu 0.8, the default torque limit: no controller can track it; 1.5 times it is the hard case.)
+# (The paper's disturbance peaks at 4 N m; 1.5 times it, 6 N m, exceeds the 5.62 N m a wheel of the
+# Table 1 robot carries at mu 0.8, the default torque limit: no controller can track it. 1.25 times
+# it, 5 N m, is the hard case.)
 conditions=(
   "nominal|"
   "pose-noise|--pose-noise 0.001 --pose-rate estimated"
-  "disturbance-x1.5|--disturbance-scale 1.5"
+  "disturbance-x1.25|--disturbance-scale 1.25"
   "delay-10ms|--delay 10"
   "delay-20ms|--delay 20"
   "actuation-10ms|--actuation-delay 10"
@@ -118,24 +119,34 @@ for c in "${controllers[@]}"; do
   held_out "$data/default-$c.toml" "$data/heldout-default-$c.csv"
 done
 
+# The wavelets alone: asmc's tuned settings run as asmc-linear (no wavelet layer) on the same draws.
+if [ -f "$data/tuned-asmc.toml" ]; then
+  sed 's/^controller = .*/controller = "asmc-linear"/' "$data/tuned-asmc.toml" > "$data/ablation.toml"
+  held_out "$data/ablation.toml" "$data/heldout-ablation.csv"
+fi
+
 # 3. Sensitivity: each tuned value times 0.8 and 1.2 (the others kept), on the nominal and
 # friction cells of the held-out set.
 say "sensitivity at +-20%"
+sensitivity_runs() {  # sensitivity_runs SETTINGS.toml TAG: the nominal and friction draws of the three paths
+  for p in "${paths[@]}"; do
+    for plant in paper friction; do
+      "$bin/wmr_batch" --config "$1" --traj "$p" --plant "$plant" --sample "$per_cell" \
+        --sample-seed $((5000 + ${#p})) --seed 1000..1999 --noise-seed 1000..1999 \
+        --start-x -0.5:0.5 --start-y -0.5:0.5 --start-theta -0.5:0.5 --traj-scale 0.8:1.25 \
+        --tag "$2" --jobs "$jobs" -q --progress 0 -o - --header always >> "$data/sensitivity-$c.csv"
+    done
+  done
+}
 for c in "${controllers[@]}"; do
+  sensitivity_runs "$data/tuned-$c.toml" reference  # the same draws at the tuned settings
   while IFS= read -r line; do
     key=${line%% = *}
     value=${line#* = }
     for f in 0.8 1.2; do
       v=$("$py" -c "import sys; print(repr(float(sys.argv[1]) * float(sys.argv[2])))" "$value" "$f")
       sed "s|^$key = .*|$key = $v|" "$data/tuned-$c.toml" > "$data/sens.toml"
-      for p in "${paths[@]}"; do
-        for plant in paper friction; do
-          "$bin/wmr_batch" --config "$data/sens.toml" --traj "$p" --plant "$plant" --sample "$per_cell" \
-            --sample-seed $((5000 + ${#p})) --seed 1000..1999 --noise-seed 1000..1999 \
-            --start-x -0.5:0.5 --start-y -0.5:0.5 --start-theta -0.5:0.5 --traj-scale 0.8:1.25 \
-            --tag "$key*$f" --jobs "$jobs" -q --progress 0 -o - --header always >> "$data/sensitivity-$c.csv"
-        done
-      done
+      sensitivity_runs "$data/sens.toml" "$key*$f"
     done
   done < <(grep -E '^[a-z0-9-]+ = [-0-9.e+]+$' "$data/tuned-$c.toml")
 done

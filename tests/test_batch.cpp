@@ -106,11 +106,14 @@ TEST_CASE("grid: the product of the lists, first knob slowest, seed fastest, wha
     seen.insert(key.str());
   }
   CHECK(seen.size() == p.size());
-  // Knobs not in the plan keep wmr_sim's defaults.
+  // Knobs not in the plan keep wmr_sim's defaults: the table's, and the controller's own (issue 23).
+  Scenario own;
+  own.controller = s0.controller;
+  tools::apply_controller_defaults(own, FitInputs{});
   CHECK(s0.duration == 40.0);
   CHECK(s0.mhat_ratio == 0.8);
-  CHECK(s0.Gamma == 0.005);
-  CHECK(s0.Lambda[0] == 2.0);
+  CHECK(s0.Gamma == own.Gamma);
+  CHECK(s0.Lambda[0] == own.Lambda[0]);
   CHECK(std::isnan(s0.tau_max));  // auto: the robot's limit (issue 22)
 }
 

@@ -246,7 +246,9 @@ TEST_CASE("closed loop: a TurtleBot3 on the fitted circle does not diverge, stea
   }
 }
 
-TEST_CASE("a real motor: TurtleBot3 Waffle's XM430 keeps Lambda at the path's rate and every path ok") {
+TEST_CASE(
+    "a real motor: TurtleBot3 Waffle's XM430 keeps Lambda at the path's rate (or its acceleration's) and every path "
+    "ok") {
   // Issue 22: the rule before set Lambda to 0.069 1/s (a 14.5 s time constant) from the start's distance
   // and the ASMC lost the line (151 mm) and the figure-eight (93 mm). The URDF carries the XM430-W210's
   // 3.0 N m and 8.06 rad/s (data/robots/turtlebot3_waffle.urdf).
@@ -259,9 +261,14 @@ TEST_CASE("a real motor: TurtleBot3 Waffle's XM430 keeps Lambda at the path's ra
     const Scenario& f = p.value().scenario;
     INFO(to_string(k) << ": " << p.value().fit);
     CHECK(f.motor_stall_torque == 3.0);
-    CHECK(f.Lambda[0] > 0.4);  // the paper's 2 times R (R 0.25-0.34): not the approach's 0.069
-    CHECK(f.Lambda[0] == Approx(2.0 * f.traj.rate));
-    CHECK(f.K[0] * f.Lambda[0] == Approx(12.0));  // the paper's static stiffness K Lambda
+    // The controller's own Lambda (its tuned default, issue 23) times R, or sqrt(a_max / L) where
+    // lower; never the approach's 0.069. K keeps the static stiffness K Lambda, up to kMaxK.
+    Scenario d;
+    tools::apply_controller_defaults(d, FitInputs{});
+    const double lam0 = d.Lambda[0], k0 = d.K[0];
+    CHECK(f.Lambda[0] > 0.4);
+    CHECK(f.Lambda[0] <= lam0 * f.traj.rate * (1 + 1e-12));
+    CHECK(f.K[0] == Approx(std::min(fit::kMaxK, std::max(k0, k0 * lam0 / f.Lambda[0]))));
     const ScenarioResult r = run_scenario(f, nullptr);
     INFO("steady error " << r.metrics.steady_error << " m, threshold " << r.ok_threshold << " m, " << r.failure);
     CHECK(r.outcome == Outcome::Ok);

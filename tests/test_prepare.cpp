@@ -8,6 +8,7 @@
 
 #include "wmr/tools/fit_robot.hpp"
 #include "wmr/tools/options.hpp"
+#include "wmr/tools/registry.hpp"
 
 using namespace wmr;
 
@@ -76,11 +77,55 @@ TEST_CASE("preset paper: every option in the preset not given takes the paper's 
   CHECK(s.wheel_radius == 0.05);
   CHECK(s.trajectory == TrajectoryKind::Line);
   CHECK(s.preset == Preset::Paper);
-  // The default preset changes nothing.
+  // The default preset changes only what the controller's own defaults set (next test).
   Scenario d;
+  d.controller = "asmc-paper";  // the paper's law alone: no defaults of its own
   d.K[0] = 24;
   tools::apply_preset(d, {});
   CHECK(d.K[0] == 24);
+}
+
+TEST_CASE("each controller's own defaults: they parse, are in range, apply unless given or --preset paper") {
+  for (const tools::ControllerEntry& c : tools::controllers()) {
+    INFO(c.name);
+    for (const auto& [name, text] : c.traits.defaults) {
+      INFO(name << " = " << text);
+      const options::Option* row = options::find(name);
+      REQUIRE(row != nullptr);
+      // Applied when not given: the option reads back as the registry's text.
+      Scenario s;
+      s.controller = c.name;
+      tools::apply_preset(s, {});
+      std::vector<std::string> comps;
+      for (std::size_t i = 0, j; i < std::string(text).size(); i = j + 1) {
+        j = std::string(text).find(' ', i);
+        if (j == std::string::npos) j = std::string(text).size();
+        comps.push_back(std::string(text).substr(i, j - i));
+      }
+      const auto v = options::parse(*row, comps);
+      REQUIRE(v.ok());
+      Scenario expect;
+      row->set(expect, v.value());
+      CHECK(options::format(*row, row->get(s)) == options::format(*row, row->get(expect)));
+      Scenario given = Scenario{};
+      given.controller = c.name;
+      tools::apply_preset(given, given_of({name}));
+      CHECK(options::format(*row, row->get(given)) == options::format(*row, row->get(Scenario{})));
+      // One of its gains (wmr_tune tuned it): the registry says so.
+      CHECK(std::find_if(c.traits.gains.begin(), c.traits.gains.end(),
+                         [&](const char* g) { return std::string(g) == name; }) != c.traits.gains.end());
+      CHECK(!options::validate(s));
+      Scenario paper;
+      paper.controller = c.name;
+      paper.preset = Preset::Paper;
+      tools::apply_preset(paper, given_of({"controller"}));
+      CHECK(options::format(*row, row->get(paper)) == options::format(*row, row->get(tools::paper_settings())));
+    }
+  }
+  // asmc has tuned defaults off the paper's (docs/CONTEST.md): the run of a default scenario uses them.
+  Scenario a;
+  tools::apply_preset(a, {});
+  CHECK(!(a.K[0] == 6 && a.Lambda[0] == 2 && a.Gamma == 0.005));
 }
 
 TEST_CASE("paper_settings() are today's defaults on every option but those moved off the paper's (documented)") {

@@ -134,20 +134,20 @@ TEST_CASE("params: the unit interval maps onto [lo, hi], log or linear, ends exa
   CHECK(p.unit(1) == 0.75);
 }
 
-TEST_CASE("params: the controller's gains by default, from the training set's values") {
-  const batch::Plan p = plan_of({{"controller", "backstepping"}});
+TEST_CASE("params: the controller's gains by default, from the training set's values (after the preset)") {
+  const batch::Plan p = plan_of({{"controller", "backstepping"}, {"preset", "paper"}});  // the laws' own constants
   const auto r = parse_params("", p);
   REQUIRE(r.ok());
   std::vector<std::string> names;
   for (const Param& q : r.value()) names.push_back(q.name);
   CHECK(names == std::vector<std::string>{"kanayama-kx", "kanayama-ky", "kanayama-ktheta", "wheel-kp", "wheel-ki"});
   CHECK(r.value()[0].start == 2);
-  CHECK(r.value()[0].lo == 0.2);
+  CHECK(r.value()[0].lo == 0.1);
   CHECK(r.value()[0].log);
   // fl-i's auto K_I starts in the middle of its interval (8: the auto rule's value at K = 6).
-  const auto fli = parse_params("gain-ki", plan_of({{"controller", "fl-i"}}));
+  const auto fli = parse_params("gain-ki", plan_of({{"controller", "fl-i"}, {"preset", "paper"}}));
   REQUIRE(fli.ok());
-  CHECK(fli.value()[0].start == Approx(8).epsilon(1e-12));
+  CHECK(fli.value()[0].start == Approx(8).epsilon(1e-12));  // the middle of [0.008, 8000]
 }
 
 TEST_CASE("params: an interval, a component, and every refusal names --tune and why") {

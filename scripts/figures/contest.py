@@ -222,19 +222,24 @@ def main():
     M.append("## Set-up\n")
     M.append("- **Training set**: [`data/contest/train.toml`](../data/contest/train.toml), %s scenarios drawn at "
              "random: the three paths, pose noise (none or 1 mm / 1 mrad), the measured or the estimated pose rate, "
-             "the paper's disturbance or 1.5 times it, no measurement delay or 10 ms, no actuation delay or 5 ms, "
+             "the paper's disturbance or 1.25 times it, no measurement delay or 10 ms, no actuation delay or 5 ms, "
              "the paper's plant or the friction plant (mu 0.8 with the low-friction band), starts within 0.5 m and "
-             "0.5 rad of the paper's, path sizes 0.8-1.25, seeds 1..999. Twice the paper's disturbance (6 N m) "
-             "exceeds the 5.62 N m a wheel of the Table 1 robot carries at mu 0.8 (the default torque limit): no "
-             "controller can track it, so the hard case is 1.5 times." % best_row["runs"])
+             "0.5 rad of the paper's, path sizes 0.8-1.25, seeds 1..999. The paper's disturbance peaks at 4 N m; "
+             "1.5 times it (6 N m) exceeds the 5.62 N m a wheel of the Table 1 robot carries at mu 0.8 (the "
+             "default torque limit), which no controller can track, so the hard case is 1.25 times (5 N m)." % best_row["runs"])
     M.append("- **Tuning**: `wmr_tune --controller NAME --budget %s --search-seed 1` for every controller: the same "
              "budget, the same training set, the same cost ([TUNING.md](TUNING.md)); each tunes its own gains "
              "(the options its registry entry names) over their tuning intervals ([CLI.md](CLI.md), column "
-             "`tuned`)." % prov.get("budget", "?"))
+             "`tuned`). Earlier runs with intervals of a decade either side of each default put the best of `fl`, "
+             "`fl-i`, `smc`, `backstepping` and `pure-pursuit` at an end of an interval; those intervals were "
+             "widened (gain-k to 600, lambda to 50, gain-ki 0.008 to 8000, the Kanayama gains to 200, 2000 and 600, "
+             "wheel-kp from 0.05, wheel-ki 1 to 1e4) so that no baseline is held back by its bounds. A setting at an end of its interval is marked "
+             "`|`. Every tuning starts from the controller's defaults at the commit above."
+             % prov.get("budget", "?"))
     M.append("- **Held-out set**: 7 conditions x 3 paths = %d cells of %s scenarios each, drawn with other sample "
              "seeds and seeds 1000..1999 (no scenario of the training set; start poses and path sizes drawn anew), "
              "the same draws for every controller. Conditions: nominal, pose noise 1 mm / 1 mrad with the estimated "
-             "pose rate, 1.5 times the disturbance, 10 ms and 20 ms of measurement delay, 10 ms of actuation "
+             "pose rate, 1.25 times the disturbance, 10 ms and 20 ms of measurement delay, 10 ms of actuation "
              "delay, the friction plant." % (n_cells, prov.get("per_cell", "?")))
     M.append("- **Ties**: medians within %d%% of the cell's best count as best for each. **Failure**: a run whose "
              "status is not `ok` (lost, diverged, tipped, infeasible).\n" % round(TIE * 100))
@@ -245,14 +250,17 @@ def main():
     for c in ctrls:
         lg = logs[c]
         b = min(lg, key=lambda r: num(r["cost"]))
-        sets = ", ".join("`%s %s`" % (k, "%.4g" % float(v)) for k, v in settings[c])
+        def at_end(k):
+            u = num(b.get("u_" + k, "nan"))
+            return " \\|" if u in (0.0, 1.0) else ""
+        sets = ", ".join("`%s %s`%s" % (k, "%.4g" % float(v), at_end(k)) for k, v in settings[c])
         M.append("| `%s` | %s | %.3f -> %.3f | %s -> %s | %d -> %d | %.0f |" % (
             c, sets, num(lg[0]["cost"]), num(b["cost"]), mm(num(lg[0]["median_steady"])), mm(num(b["median_steady"])),
             int(lg[0]["runs"]) - int(lg[0]["ok"]), int(b["runs"]) - int(b["ok"]), tune_s.get(c, float("nan"))))
     M.append("")
     M.append("## Held-out results per controller\n")
-    M.append("Over all %d held-out runs of each controller; tuned, and (in brackets) at its defaults.\n"
-             % S[ctrls[0]]["n"])
+    M.append("Over all %d held-out runs of each controller; tuned, and (in brackets) at the defaults the tuning "
+             "started from (the commit above's).\n" % S[ctrls[0]]["n"])
     M.append("| controller | cells best | within 1.2x best | median steady (mm) | 95th percentile (mm) | peak "
              "torque (N m) | mean energy (N^2 m^2 s) | not ok |")
     M.append("|---|---|---|---|---|---|---|---|")
@@ -292,10 +300,14 @@ def main():
         if not os.path.exists(path):
             continue
         rows = read_rows(path)
-        base = [r for r in tuned[c] if r["tag"] in ("nominal", "friction")]
-        base_med = summary(base)["median"] if base else float("nan")
+        base = [r for r in rows if r["tag"] == "reference"]
+        if not base:
+            die("%s: no reference rows" % path)
+        base_med = summary(base)["median"]
         keys = []
         for r in rows:
+            if r["tag"] == "reference":
+                continue
             k = r["tag"].rsplit("*", 1)[0]
             if k not in keys:
                 keys.append(k)
@@ -308,10 +320,41 @@ def main():
                                              " (!%d)" % s["fail"] if s["fail"] else ""))
             M.append("| `%s` | `%s` | %s | %s |" % (c, k, cells_txt[0], cells_txt[1]))
     M.append("")
-    M.append("The sensitivity's reference is the tuned settings on the nominal and friction cells of the held-out "
-             "table (other draws than the sensitivity runs': a ratio near 1 says the setting is flat there).\n")
+    M.append("The reference is the tuned settings on the same draws (a ratio near 1: the setting is flat there; "
+             "below 1: the tuned value is not the best on these scenarios, which the training set did not see).\n")
+    # The wavelets: asmc against asmc-linear, separately tuned, and asmc's settings without the wavelet layer.
+    if "asmc" in ctrls and "asmc-linear" in ctrls:
+        M.append("## The wavelets: `asmc` against `asmc-linear`\n")
+        M.append("`asmc-linear` is `asmc` without the SRWNN's wavelet layer (only the network's linear part adapts). "
+                 "Tuned separately with the same budget: `asmc` best in %d cells, median %s mm, %d not ok; "
+                 "`asmc-linear` best in %d, median %s mm, %d not ok." % (
+                     wins["asmc"], mm(S["asmc"]["median"]), S["asmc"]["fail"], wins["asmc-linear"],
+                     mm(S["asmc-linear"]["median"]), S["asmc-linear"]["fail"]))
+        abl_path = os.path.join(d, "heldout-ablation.csv")
+        if os.path.exists(abl_path):
+            a, b = tuned["asmc"], read_rows(abl_path)
+            if len(a) != len(b):
+                die("the ablation has %d runs, asmc %d" % (len(b), len(a)))
+            pairs = [(steady(x), steady(y)) for x, y in zip(a, b)]
+            diffs = [abs(x - y) for x, y in pairs if math.isfinite(x) and math.isfinite(y)]
+            rel = [abs(x - y) / max(x, y) for x, y in pairs if math.isfinite(x) and math.isfinite(y) and max(x, y) > 0]
+            differ = sum(1 for x, y in zip(a, b) if x["status"] != y["status"])
+            verdict_w = ("adds nothing measurable" if (max(rel) if rel else 0) < 0.01 and differ == 0
+                         else "changes the runs")
+            M.append("With the same settings (`asmc`'s tuned ones) and the same %d held-out draws, removing the wavelet "
+                     "layer changes the steady error by at most %.3g mm (%.2g%% of the larger), the median paired "
+                     "difference is %.3g mm, and %d outcomes differ: the wavelet layer %s here. Its inputs stay where "
+                     "every wavelet is close to zero (docs/MODEL.md 16)." % (
+                         len(a), max(diffs) * 1e3 if diffs else float("nan"), 100 * max(rel) if rel else 0.0,
+                         float(np.median(diffs)) * 1e3 if diffs else float("nan"), differ, verdict_w))
+        M.append("")
     with open(args.doc, "w") as f:
         f.write("\n".join(M))
+
+    # ---- the registry's defaults (ControllerTraits::defaults, src/wmr/tools/registry.cpp), as C++.
+    with open(os.path.join(d, "registry-defaults.txt"), "w") as f:
+        for c in ctrls:
+            f.write("%s: {%s}\n" % (c, ", ".join('{"%s", "%s"}' % (k, repr(float(v))) for k, v in settings[c])))
 
     # ---- the README block.
     with open(args.readme) as f:

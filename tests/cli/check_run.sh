@@ -26,7 +26,7 @@ grep -q '^wmr_sim: torque limit 5.624 N m: what a wheel carries at mu 0.8 (--tau
 # A run of at least 5 s is judged against the ok threshold (75 mm on the circle).
 "$sim" --traj circle --duration 12 --controller fl-i -o twelve.csv 2>err12.txt || fail "12 s run failed"
 grep -Eq 'circle fl-i: ok \(settled at [0-9.]+ s below 0.075 m\), RMS .* steady error [0-9.e-]+ m ' err12.txt || fail "12 s summary: $(cat err12.txt)"
-"$sim" --traj circle --duration 12 -o twelve.csv 2>err12.txt || fail "12 s run failed"
+"$sim" --traj circle --duration 12 --preset paper -o twelve.csv 2>err12.txt || fail "12 s run failed"
 grep -Eq 'circle asmc: lost \(\|e\| not below 0.075 m for the last 5 s\), RMS .* steady error [0-9.e-]+ m ' err12.txt || fail "12 s summary: $(cat err12.txt)"
 sed -n 2p circle_asmc.csv | grep -q '^0,2,2,0.5,0,0,0,0,1.5,2,' || fail "first row: $(sed -n 2p circle_asmc.csv)"
 awk -F, 'NR>1 && NF!=33 {bad=1} END {exit bad}' circle_asmc.csv || fail "a row without 33 fields"

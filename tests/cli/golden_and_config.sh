@@ -28,11 +28,13 @@ got=$(cut -d, -f1-25 circle.csv | sha256sum | cut -d' ' -f1)
 "$sim" --traj circle --preset paper --duration 1 --gain-k 7 -o k7.csv 2>/dev/null || fail "--preset paper --gain-k 7 failed"
 "$sim" --traj circle --preset paper --duration 1 -o k6.csv 2>/dev/null || fail "--preset paper --duration 1 failed"
 ! cmp -s k6.csv k7.csv || fail "--preset paper overrode the --gain-k given"
-# The defaults that moved off the paper's values (CHANGELOG.md, issue 22):
-# --tau-max auto (the robot's limit). With that one set back, the default run
-# is the paper's run, byte for byte (every column).
-"$sim" --traj circle --tau-max inf -o default.csv 2>/dev/null || fail "wmr_sim --traj circle --tau-max inf failed"
-cmp -s default.csv circle.csv || fail "the default run with --tau-max inf differs from --preset paper (a default moved: document it here and in CHANGELOG.md)"
+# The defaults that moved off the paper's values (CHANGELOG.md): --tau-max auto
+# (the robot's limit, issue 22) and asmc's own tuned gains (issue 23,
+# docs/CONTEST.md). With those set back, the default run is the paper's run,
+# byte for byte (every column).
+paper_gains=(--tau-max inf --gain-k 6 --lambda 2 --gamma 0.005 --sigma 0.15 --input-scale 1)
+"$sim" --traj circle "${paper_gains[@]}" -o default.csv 2>/dev/null || fail "wmr_sim --traj circle ${paper_gains[*]} failed"
+cmp -s default.csv circle.csv || fail "the default run with ${paper_gains[*]} differs from --preset paper (a default moved: document it here and in CHANGELOG.md)"
 "$sim" --traj circle -o default_auto.csv 2>/dev/null || fail "wmr_sim --traj circle failed"
 ! cmp -s default_auto.csv circle.csv || fail "the default run equals --preset paper: --tau-max auto did nothing"
 

@@ -25,9 +25,9 @@ done
 
 # Sensor noise: the same --noise-seed gives the same run, another seed another;
 # the noise never reaches the logged truth columns' definition (t is the same).
-"$sim" --traj circle --duration 1 --pose-noise 0.001 0.001 --pose-rate estimated --noise-seed 3 --tau-max inf -o n3.csv 2>/dev/null
-"$sim" --traj circle --duration 1 --pose-noise 0.001 0.001 --pose-rate estimated --noise-seed 3 --tau-max inf -o n3b.csv 2>/dev/null
-"$sim" --traj circle --duration 1 --pose-noise 0.001 0.001 --pose-rate estimated --noise-seed 4 --tau-max inf -o n4.csv 2>/dev/null
+"$sim" --traj circle --duration 1 --pose-noise 0.001 0.001 --pose-rate estimated --noise-seed 3 --preset paper -o n3.csv 2>/dev/null
+"$sim" --traj circle --duration 1 --pose-noise 0.001 0.001 --pose-rate estimated --noise-seed 3 --preset paper -o n3b.csv 2>/dev/null
+"$sim" --traj circle --duration 1 --pose-noise 0.001 0.001 --pose-rate estimated --noise-seed 4 --preset paper -o n4.csv 2>/dev/null
 cmp -s n3.csv n3b.csv || fail "--noise-seed 3 twice: different runs"
 cmp -s n3.csv n4.csv && fail "--noise-seed 3 and 4: the same run"
 cmp -s <(cut -d, -f1 n3.csv) <(cut -d, -f1 plain.csv | head -n "$(wc -l < n3.csv)") || fail "noise moved the time column"

@@ -24,8 +24,10 @@
 #include <vector>
 
 #include "wmr/tools/batch.hpp"
+#include "wmr/tools/registry.hpp"
 #include "wmr/tools/columns.hpp"
 #include "wmr/tools/options.hpp"
+#include "wmr/tools/registry.hpp"
 #include "wmr/tools/scenario.hpp"
 
 namespace {
@@ -175,11 +177,14 @@ std::string cli_md(const std::map<std::string, std::string>& apps) {
      << "Every scenario option is one row of one table: the same long name is `wmr_sim`'s flag, `wmr_batch`'s axis "
         "(unless the table says otherwise), the key of a scenario file (`--config FILE.toml`), the Python keyword "
         "(`-` written as `_`) and the summary CSV's column(s) (`gain-k` -> `gain_k1, gain_k2`). The default is that "
-        "of `wmr::Scenario{}`. How the options work together, scenario files, outputs and exit codes: "
+        "of `wmr::Scenario{}`, except where the controller has its own (its tuned settings, [below]"
+        "(#each-controllers-own-defaults)); `--preset paper` gives the paper's settings instead. How the options "
+        "work together, scenario files, outputs and exit codes: "
         "[USAGE.md](USAGE.md); the CSV columns: [CSV.md](CSV.md).\n\n"
      << "## Scenario options (wmr_sim, wmr_batch, scenario files, Python)\n\n"
-     << "The column `tuned` is the interval `wmr_tune --tune NAME` searches unless given one (about a decade either "
-        "side of the default; log: on a log scale); `-`: not tuned unless `NAME=LO:HI` gives the interval.\n\n"
+     << "The column `tuned` is the interval `wmr_tune --tune NAME` searches unless given one (a decade or more "
+        "either side of the default; log: on a log scale; [TUNING.md](TUNING.md)); `-`: not tuned unless "
+        "`NAME=LO:HI` gives the interval.\n\n"
      << "| option | default | kind | allowed | batch axis | summary columns | tuned | meaning |\n"
      << "|---|---|---|---|---|---|---|---|\n";
   for (const Option& o : wmr::options::table()) {
@@ -194,6 +199,22 @@ std::string cli_md(const std::map<std::string, std::string>& apps) {
                                   (o.tune.log ? " (log)" : "")
                             : std::string("-"))
        << " | " << cell(wmr::options::help_text(o)) << " |\n";
+  }
+  md << "\n## Each controller's own defaults\n\n"
+     << "Every option not given takes the table's default above, except these: each controller's own settings, "
+        "tuned by `wmr_tune` for the Table 1 robot with the same budget and training set as every other's "
+        "(`scripts/contest.sh`, [CONTEST.md](CONTEST.md); `ControllerTraits::defaults` in "
+        "`src/wmr/tools/registry.cpp`). The robot fit adjusts `lambda` and `gain-k` to another robot from these values "
+        "(docs/FIT_ROBOT.md); "
+        "`--preset paper` replaces them with the paper's; an option given wins.\n\n"
+     << "| controller | its gains (tuned by `wmr_tune` by default) | its own defaults |\n|---|---|---|\n";
+  for (const wmr::tools::ControllerEntry& c : wmr::tools::controllers()) {
+    std::string gains, defaults;
+    for (const char* g : c.traits.gains) gains += (gains.empty() ? "`" : ", `") + std::string(g) + "`";
+    for (const auto& [name, value] : c.traits.defaults)
+      defaults += (defaults.empty() ? "`--" : ", `--") + std::string(name) + " " + value + "`";
+    md << "| `" << c.name << "` | " << (gains.empty() ? "-" : gains) << " | "
+       << (defaults.empty() ? "the table's (the paper's law and settings)" : defaults) << " |\n";
   }
   for (const char* app : {"wmr_sim", "wmr_batch", "wmr_tune"}) {
     const auto it = apps.find(app);

@@ -9,7 +9,10 @@
 #include <exception>
 #include <limits>
 #include <new>
+#include <stdexcept>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "wmr/tools/options.hpp"
 #include "wmr/tools/path_file.hpp"
@@ -96,8 +99,31 @@ Scenario paper_settings() {
   return p;
 }
 
+void apply_controller_defaults(Scenario& s, const FitInputs& given) {
+  const ControllerEntry* c = find_controller(s.controller);
+  if (!c) return;  // validate() names it
+  for (const auto& [name, text] : c->traits.defaults) {
+    if (given.has(name)) continue;
+    const options::Option* row = options::find(name);
+    std::vector<std::string> comps;
+    for (std::size_t i = 0, j; i < std::strlen(text); i = j + 1) {
+      j = std::string(text).find(' ', i);
+      if (j == std::string::npos) j = std::strlen(text);
+      comps.emplace_back(text + i, text + j);
+    }
+    const Result<options::Value> v = options::parse(*row, comps);
+    if (!v.ok())  // a registry entry's own default: a programming error, caught by test_prepare
+      throw std::logic_error(std::string("the default ") + name + " = " + text + " of " + c->name + ": " +
+                             v.error().message());
+    row->set(s, v.value());
+  }
+}
+
 void apply_preset(Scenario& s, const FitInputs& given) {
-  if (s.preset == Preset::Default) return;
+  if (s.preset == Preset::Default) {
+    apply_controller_defaults(s, given);
+    return;
+  }
   const Scenario p = paper_settings();
   for (const options::Option& o : options::table())
     if (in_preset(o.name) && !given.has(o.name)) o.set(s, o.get(p));

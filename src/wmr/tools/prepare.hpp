@@ -65,8 +65,13 @@ void apply_robot(Scenario& s, const LoadedRobot& r, const FitInputs& given);
 Scenario paper_settings();
 
 /// --preset: every option in the preset that the user did not give takes the
-/// preset's value (preset default: nothing changes).
+/// preset's value; preset default: the controller's own defaults
+/// (apply_controller_defaults).
 void apply_preset(Scenario& s, const FitInputs& given);
+
+/// The controller's own defaults (registry.hpp, ControllerTraits::defaults: its
+/// tuned settings for the Table 1 robot) for every one of them not given.
+void apply_controller_defaults(Scenario& s, const FitInputs& given);
 
 // Motors, motors_of: scenario.hpp.
 

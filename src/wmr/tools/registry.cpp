@@ -194,6 +194,12 @@ ControllerTraits traits(std::vector<const char*> gains, bool estimates_f, bool h
   return t;
 }
 
+/// Traits with the controller's own defaults (ControllerTraits::defaults).
+ControllerTraits with_defaults(ControllerTraits t, std::vector<std::pair<const char*, const char*>> defaults) {
+  t.defaults = std::move(defaults);
+  return t;
+}
+
 PlantTraits plant(bool friction_slip, bool double_only, bool loads, bool pitch, bool needs_I_W, bool timestep) {
   PlantTraits t;
   t.friction_slip = friction_slip;
@@ -210,31 +216,60 @@ PlantTraits plant(bool friction_slip, bool double_only, bool loads, bool pitch, 
 // ---- the registrations ---------------------------------------------------------
 
 const std::vector<ControllerEntry>& controllers() {
-  // The options wmr_tune tunes by default for each (its gains: option rows with a tuning range).
+  // The options wmr_tune tunes by default for each (its gains: option rows with a tuning range),
+  // and its own defaults: its settings tuned for the Table 1 robot by scripts/contest.sh (the
+  // same budget and training set for every controller; docs/CONTEST.md, which prints them as
+  // build/contest-data/registry-defaults.txt). asmc-paper keeps the paper's.
   static const std::vector<const char*> asmc_gains = {"gain-k", "lambda", "gamma", "sigma", "input-scale"};
   static const std::vector<ControllerEntry> c = {
-      // name, help, traits (gains, estimates f, networks, the paper's law alone, uses --gain-k)
-      entry<AsmcMaker<true, true>>("asmc", "the paper's ASMC (eq. 29-30, two SRWNNs) with the any-start supervisor",
-                                   traits(asmc_gains, true, true)),
+      // name, help, traits (gains, estimates f, networks, the paper's law alone, uses --gain-k), defaults
+      entry<AsmcMaker<true, true>>(
+          "asmc", "the paper's ASMC (eq. 29-30, two SRWNNs) with the any-start supervisor",
+          with_defaults(traits(asmc_gains, true, true), {{"gain-k", "28.854988599322947"},
+                                                         {"lambda", "6.564222800049224"},
+                                                         {"gamma", "2.6983965720782304"},
+                                                         {"sigma", "2.074572950153462"},
+                                                         {"input-scale", "3.9322907279305026"}})),
       entry<BaselineMaker<FeedbackLinearizationConfig, FeedbackLinearization>>(
           "fl", "feedback linearisation on the nominal model, the same poles and supervisor",
-          traits({"gain-k", "lambda"}, false, false)),
+          with_defaults(traits({"gain-k", "lambda"}, false, false),
+                        {{"gain-k", "198.99557471351915"}, {"lambda", "8.34517646594354"}})),
       entry<AsmcMaker<false, true>>("asmc-paper", "the paper's law alone: no supervisor, no traction control",
                                     traits(asmc_gains, true, true, true)),
-      entry<AsmcMaker<true, false>>("asmc-linear", "asmc without the wavelet layer (the ablation)",
-                                    traits(asmc_gains, true, true)),
-      entry<FlIMaker>("fl-i", "feedback linearisation with integral action (K_I = 2/9 K^2 unless --gain-ki)",
-                      traits({"gain-k", "lambda", "gain-ki"}, false, false)),
+      entry<AsmcMaker<true, false>>(
+          "asmc-linear", "asmc without the wavelet layer (the ablation)",
+          with_defaults(traits(asmc_gains, true, true), {{"gain-k", "30.912731589906954"},
+                                                         {"lambda", "6.7612886878270935"},
+                                                         {"gamma", "1.4036565230958653"},
+                                                         {"sigma", "1.4537149208874933"},
+                                                         {"input-scale", "4.7437994736598625"}})),
+      entry<FlIMaker>(
+          "fl-i", "feedback linearisation with integral action (K_I = 2/9 K^2 unless --gain-ki)",
+          with_defaults(traits({"gain-k", "lambda", "gain-ki"}, false, false),
+                        {{"gain-k", "30.64097426470684"}, {"lambda", "6.72169805540015"}, {"gain-ki", "2000.0"}})),
       entry<BaselineMaker<BacksteppingConfig, Backstepping>>(
           "backstepping", "Kanayama kinematic law with a PI wheel-speed loop",
-          traits({"kanayama-kx", "kanayama-ky", "kanayama-ktheta", "wheel-kp", "wheel-ki"}, false, false, false,
-                 false)),
+          with_defaults(traits({"kanayama-kx", "kanayama-ky", "kanayama-ktheta", "wheel-kp", "wheel-ki"}, false, false,
+                               false, false),
+                        {{"kanayama-kx", "20.0"},
+                         {"kanayama-ky", "130.08095360613717"},
+                         {"kanayama-ktheta", "60.0"},
+                         {"wheel-kp", "1.2529178012147089"},
+                         {"wheel-ki", "26.336969202604305"}})),
       entry<BaselineMaker<BoundaryLayerSmcConfig, BoundaryLayerSmc>>(
           "smc", "boundary-layer sliding mode on the nominal model, no networks",
-          traits({"gain-k", "lambda", "smc-eta", "smc-phi"}, false, false)),
+          with_defaults(traits({"gain-k", "lambda", "smc-eta", "smc-phi"}, false, false),
+                        {{"gain-k", "200.0"},
+                         {"lambda", "8.429434985843733"},
+                         {"smc-eta", "8.828836309184396"},
+                         {"smc-phi", "0.0915319295772363"}})),
       entry<BaselineMaker<PurePursuitConfig, PurePursuit>>(
           "pure-pursuit", "pure pursuit of the target with a PI wheel-speed loop",
-          traits({"pursuit-kv", "pursuit-kb", "wheel-kp", "wheel-ki"}, false, false, false, false)),
+          with_defaults(traits({"pursuit-kv", "pursuit-kb", "wheel-kp", "wheel-ki"}, false, false, false, false),
+                        {{"wheel-kp", "18.51382082059151"},
+                         {"wheel-ki", "4737.405255354222"},
+                         {"pursuit-kv", "3.9101779424155505"},
+                         {"pursuit-kb", "4.69605244810969"}})),
   };
   return c;
 }

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "wmr/asmc.hpp"
@@ -31,6 +32,12 @@ struct ControllerTraits {
   bool uses_gain_k = true;    ///< --gain-k sets its K (backstepping: Kanayama gains of its own)
   /// Its gains: the option rows (with a tuning range, options.hpp) wmr_tune tunes by default.
   std::vector<const char*> gains;
+  /// Its own defaults where they differ from the option table's (Scenario{}'s): its
+  /// settings tuned by wmr_tune for the Table 1 robot (scripts/contest.sh, docs/CONTEST.md),
+  /// as (option, value) with a vector's components separated by spaces. The front end
+  /// applies them to every option not given (prepare.cpp, apply_preset), before the
+  /// robot fit scales them to another robot; --preset paper keeps the paper's instead.
+  std::vector<std::pair<const char*, const char*>> defaults;
 };
 
 /// One closed-loop run of a scenario with this controller (csv and rows may be null).
