@@ -79,6 +79,18 @@ for c in "${controllers[@]}"; do
   printf 'controller = "%s"\n' "$c" > "$data/default-$c.toml"
 done
 
+# The paper's ASMC settings tuned the same way (the issue's goal: at least 10 times lower in median
+# steady error on the training set): asmc from K 6, Lambda 2, Gamma 0.005, sigma 0.15, unscaled inputs.
+if printf '%s\n' "${controllers[@]}" | grep -qx asmc; then
+  say "tuning asmc from the paper's settings (budget $budget)"
+  t0=$(date +%s.%N)
+  "$bin/wmr_tune" --config "$root/data/contest/train.toml" --controller asmc --gain-k 6 --lambda 2 --gamma 0.005 \
+    --sigma 0.15 --input-scale 1 --budget "$budget" --search-seed 1 --jobs "$jobs" -q \
+    -o "$data/tuned-asmc-from-paper.toml" --log "$data/trials-asmc-from-paper.csv"
+  t1=$(date +%s.%N)
+  echo "asmc-from-paper,$(awk "BEGIN { print $t1 - $t0 }")" >> "$data/tune-seconds.csv"
+fi
+
 # 2. The held-out set: 7 conditions x 3 paths, per_cell scenarios each, drawn with sample seeds
 # and seeds (1000..1999) the training set does not use; the same draws for every controller.
 # (The paper's disturbance peaks at 4 N m; 1.5 times it, 6 N m, exceeds the 5.62 N m a wheel of the

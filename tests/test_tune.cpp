@@ -38,7 +38,7 @@ batch::Plan plan_of(const std::vector<std::pair<std::string, std::string>>& list
   return p;
 }
 
-std::string refusal(const std::string& spec, const batch::Plan& p) {
+std::string refusal(const std::string& spec, batch::Plan p) {
   const auto r = parse_params(spec, p);
   return r.ok() ? std::string("accepted") : r.error().message();
 }
@@ -135,7 +135,7 @@ TEST_CASE("params: the unit interval maps onto [lo, hi], log or linear, ends exa
 }
 
 TEST_CASE("params: the controller's gains by default, from the training set's values (after the preset)") {
-  const batch::Plan p = plan_of({{"controller", "backstepping"}, {"preset", "paper"}});  // the laws' own constants
+  batch::Plan p = plan_of({{"controller", "backstepping"}, {"preset", "paper"}});  // the laws' own constants
   const auto r = parse_params("", p);
   REQUIRE(r.ok());
   std::vector<std::string> names;
@@ -145,13 +145,14 @@ TEST_CASE("params: the controller's gains by default, from the training set's va
   CHECK(r.value()[0].lo == 0.1);
   CHECK(r.value()[0].log);
   // fl-i's auto K_I starts in the middle of its interval (8: the auto rule's value at K = 6).
-  const auto fli = parse_params("gain-ki", plan_of({{"controller", "fl-i"}, {"preset", "paper"}}));
+  batch::Plan fli_plan = plan_of({{"controller", "fl-i"}, {"preset", "paper"}});
+  const auto fli = parse_params("gain-ki", fli_plan);
   REQUIRE(fli.ok());
   CHECK(fli.value()[0].start == Approx(8).epsilon(1e-12));  // the middle of [0.008, 8000]
 }
 
 TEST_CASE("params: an interval, a component, and every refusal names --tune and why") {
-  const batch::Plan p = plan_of({{"controller", "asmc"}, {"traj", "line,circle"}});
+  batch::Plan p = plan_of({{"controller", "asmc"}, {"traj", "line,circle"}});
   const auto r = parse_params("gain-k1,lambda=0.5:8:lin,mhat-ratio=0.5:1", p);
   REQUIRE(r.ok());
   CHECK(r.value()[0].component == 0);
@@ -172,10 +173,27 @@ TEST_CASE("params: an interval, a component, and every refusal names --tune and 
   CHECK_THAT(refusal("gain-k,", p), Catch::Contains("an empty name"));
   CHECK_THAT(refusal("", plan_of({{"controller", "asmc,fl"}})), Catch::Contains("one controller at a time"));
   CHECK_THAT(refusal("", plan_of({{"gain-k", "3,6"}})), Catch::Contains("also a list of the training set"));
+  batch::Plan sampled = plan_of({});
+  sampled.sample = 2;
+  REQUIRE(!sampled.set("gain-k", "3:6"));
+  CHECK_THAT(refusal("", sampled), Catch::Contains("also a list"));
+}
+
+TEST_CASE("params: a tuned option given one value starts the search there, for every scenario") {
+  batch::Plan p = plan_of({{"traj", "line,circle"}, {"gain-k", "12"}, {"gamma", "0.5"}});
+  const auto r = parse_params("gain-k,gamma", p);
+  REQUIRE(r.ok());
+  CHECK(r.value()[0].start == 12);
+  CHECK(r.value()[1].start == 0.5);
+  CHECK(p.axes.size() == 1);  // traj alone
+  CHECK(p.size() == 2);
+  const batch::Plan q = with_values(p, r.value(), {20, 0.25});
+  CHECK(q.at(0).K[1] == 20);
+  CHECK(q.at(1).Gamma == 0.25);
 }
 
 TEST_CASE("params: with_values sets every scenario of the plan and marks the options given") {
-  const batch::Plan p = plan_of({{"traj", "line,circle"}});
+  batch::Plan p = plan_of({{"traj", "line,circle"}});
   const auto r = parse_params("gain-k2,gamma", p);
   REQUIRE(r.ok());
   const batch::Plan q = with_values(p, r.value(), {17, 0.01});
@@ -227,7 +245,7 @@ TEST_CASE("cost: a run that is not ok costs more than any ok run, halving the er
 }
 
 TEST_CASE("log: rows read back bit for bit, another tuning's log is refused") {
-  const batch::Plan p = plan_of({{"traj", "line"}});
+  batch::Plan p = plan_of({{"traj", "line"}});
   const auto r = parse_params("gain-k,lambda", p);
   REQUIRE(r.ok());
   const SearchSettings s;

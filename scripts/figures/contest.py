@@ -167,7 +167,10 @@ def main():
     goal_wins = wins[focus] >= TWO_THIRDS * n_cells
     goal_within = within[focus] == n_cells
     goal_fail = S[focus]["fail"] == 0
-    L = logs[focus]
+    # The goal's tuning: asmc from the paper's settings, when it ran (else the contest's own).
+    paper_log = os.path.join(d, "trials-asmc-from-paper.csv")
+    from_paper = focus == "asmc" and os.path.exists(paper_log)
+    L = log_rows(paper_log) if from_paper else logs[focus]
     start_med, best_row = num(L[0]["median_steady"]), min(L, key=lambda r: num(r["cost"]))
     train_gain = start_med / num(best_row["median_steady"]) if num(best_row["median_steady"]) > 0 else float("inf")
     train_fail = int(best_row["runs"]) - int(best_row["ok"])
@@ -215,10 +218,18 @@ def main():
                   within[focus], n_cells, worst_ratio[focus], S[focus]["fail"], S[focus]["n"], top, wins[top],
                   n_cells))
     M.append(verdict + "\n")
-    M.append("On the training set the tuner took `%s`'s median steady error from %s mm (its defaults) to %s mm "
-             "(%.1f times lower; goal: 10), with %d of %s runs not ok, in %.0f s on %s threads (goal: under 15 "
-             "minutes).\n" % (focus, mm(start_med), mm(num(best_row["median_steady"])), train_gain, train_fail,
-                              best_row["runs"], tune_s.get(focus, float("nan")), prov.get("jobs", "?")))
+    M.append("On the training set the tuner took `%s`'s median steady error from %s mm (%s) to %s mm "
+             "(%.1f times lower; goal: 10), with %d of %s runs not ok (%d at the start), in %.0f s on %s threads "
+             "(goal: under 15 minutes); the same budget as every controller's.\n" % (
+                 focus, mm(start_med), "the paper's settings" if from_paper else "its defaults",
+                 mm(num(best_row["median_steady"])), train_gain, train_fail, best_row["runs"],
+                 int(L[0]["runs"]) - int(L[0]["ok"]),
+                 tune_s.get("asmc-from-paper" if from_paper else focus, float("nan")), prov.get("jobs", "?")))
+    if from_paper:
+        fp_set = toml_values(os.path.join(d, "tuned-asmc-from-paper.toml"))
+        M.append("From the paper's settings the tuner found %s; the defaults (the contest's start) are an earlier "
+                 "tuning's, and the contest tunes from them.\n" % ", ".join(
+                     "`%s %s`" % (k, "%.4g" % float(v)) for k, v in fp_set))
     M.append("## Set-up\n")
     M.append("- **Training set**: [`data/contest/train.toml`](../data/contest/train.toml), %s scenarios drawn at "
              "random: the three paths, pose noise (none or 1 mm / 1 mrad), the measured or the estimated pose rate, "

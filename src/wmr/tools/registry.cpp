@@ -5,7 +5,7 @@
 // Adding a controller: its header in include/wmr/ (a config with from_robot(),
 // tracking, tau_max, dt, traction and optionally K; the law with init, reset,
 // step), its #include here and one line in controllers():
-//   entry<BaselineMaker<MyLawConfig, MyLaw>>("my-law", "one line of help", traits(false, false)),
+//   entry<BaselineMaker<MyLawConfig, MyLaw>>("my-law", "one line of help", traits({"gain-k"}, false, false)),
 // A law that needs more of the scenario gets a maker of its own (AsmcMaker,
 // FlIMaker). Nothing else in the tools names controllers.
 #include "wmr/tools/registry.hpp"
@@ -225,51 +225,52 @@ const std::vector<ControllerEntry>& controllers() {
       // name, help, traits (gains, estimates f, networks, the paper's law alone, uses --gain-k), defaults
       entry<AsmcMaker<true, true>>(
           "asmc", "the paper's ASMC (eq. 29-30, two SRWNNs) with the any-start supervisor",
-          with_defaults(traits(asmc_gains, true, true), {{"gain-k", "28.854988599322947"},
-                                                         {"lambda", "6.564222800049224"},
-                                                         {"gamma", "2.6983965720782304"},
-                                                         {"sigma", "2.074572950153462"},
+          with_defaults(traits(asmc_gains, true, true), {{"gain-k", "30.454986200512025"},
+                                                         {"lambda", "6.233078919289323"},
+                                                         {"gamma", "2.603039608383813"},
+                                                         {"sigma", "1.8522941748112174"},
                                                          {"input-scale", "3.9322907279305026"}})),
       entry<BaselineMaker<FeedbackLinearizationConfig, FeedbackLinearization>>(
           "fl", "feedback linearisation on the nominal model, the same poles and supervisor",
           with_defaults(traits({"gain-k", "lambda"}, false, false),
-                        {{"gain-k", "198.99557471351915"}, {"lambda", "8.34517646594354"}})),
+                        {{"gain-k", "534.9911069408694"}, {"lambda", "8.872688294880772"}})),
       entry<AsmcMaker<false, true>>("asmc-paper", "the paper's law alone: no supervisor, no traction control",
                                     traits(asmc_gains, true, true, true)),
       entry<AsmcMaker<true, false>>(
           "asmc-linear", "asmc without the wavelet layer (the ablation)",
-          with_defaults(traits(asmc_gains, true, true), {{"gain-k", "30.912731589906954"},
-                                                         {"lambda", "6.7612886878270935"},
-                                                         {"gamma", "1.4036565230958653"},
-                                                         {"sigma", "1.4537149208874933"},
-                                                         {"input-scale", "4.7437994736598625"}})),
+          with_defaults(traits(asmc_gains, true, true), {{"gain-k", "30.817085110851046"},
+                                                         {"lambda", "5.935342218562091"},
+                                                         {"gamma", "1.7575880789493288"},
+                                                         {"sigma", "1.0336041587265643"},
+                                                         {"input-scale", "4.838821524200725"}})),
       entry<FlIMaker>(
           "fl-i", "feedback linearisation with integral action (K_I = 2/9 K^2 unless --gain-ki)",
-          with_defaults(traits({"gain-k", "lambda", "gain-ki"}, false, false),
-                        {{"gain-k", "30.64097426470684"}, {"lambda", "6.72169805540015"}, {"gain-ki", "2000.0"}})),
+          with_defaults(
+              traits({"gain-k", "lambda", "gain-ki"}, false, false),
+              {{"gain-k", "31.518825522654804"}, {"lambda", "6.765141567349392"}, {"gain-ki", "2174.1024010333917"}})),
       entry<BaselineMaker<BacksteppingConfig, Backstepping>>(
           "backstepping", "Kanayama kinematic law with a PI wheel-speed loop",
           with_defaults(traits({"kanayama-kx", "kanayama-ky", "kanayama-ktheta", "wheel-kp", "wheel-ki"}, false, false,
                                false, false),
-                        {{"kanayama-kx", "20.0"},
-                         {"kanayama-ky", "130.08095360613717"},
-                         {"kanayama-ktheta", "60.0"},
+                        {{"kanayama-kx", "145.59954984958065"},
+                         {"kanayama-ky", "131.02660738036823"},
+                         {"kanayama-ktheta", "59.99999999999997"},
                          {"wheel-kp", "1.2529178012147089"},
-                         {"wheel-ki", "26.336969202604305"}})),
+                         {"wheel-ki", "30.758814235924643"}})),
       entry<BaselineMaker<BoundaryLayerSmcConfig, BoundaryLayerSmc>>(
           "smc", "boundary-layer sliding mode on the nominal model, no networks",
           with_defaults(traits({"gain-k", "lambda", "smc-eta", "smc-phi"}, false, false),
-                        {{"gain-k", "200.0"},
-                         {"lambda", "8.429434985843733"},
-                         {"smc-eta", "8.828836309184396"},
-                         {"smc-phi", "0.0915319295772363"}})),
+                        {{"gain-k", "600.0"},
+                         {"lambda", "9.176088639506906"},
+                         {"smc-eta", "100.0"},
+                         {"smc-phi", "0.12109906976012612"}})),
       entry<BaselineMaker<PurePursuitConfig, PurePursuit>>(
           "pure-pursuit", "pure pursuit of the target with a PI wheel-speed loop",
           with_defaults(traits({"pursuit-kv", "pursuit-kb", "wheel-kp", "wheel-ki"}, false, false, false, false),
-                        {{"wheel-kp", "18.51382082059151"},
-                         {"wheel-ki", "4737.405255354222"},
-                         {"pursuit-kv", "3.9101779424155505"},
-                         {"pursuit-kb", "4.69605244810969"}})),
+                        {{"wheel-kp", "22.77967669787776"},
+                         {"wheel-ki", "3353.8260794472785"},
+                         {"pursuit-kv", "3.6463695136801437"},
+                         {"pursuit-kb", "4.837865180168624"}})),
   };
   return c;
 }

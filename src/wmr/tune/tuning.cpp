@@ -76,7 +76,7 @@ std::string gains_text(const std::vector<const char*>& g) {
 
 }  // namespace
 
-Result<std::vector<Param>> parse_params(std::string_view spec_in, const batch::Plan& plan) {
+Result<std::vector<Param>> parse_params(std::string_view spec_in, batch::Plan& plan) {
   const std::string spec(spec_in);
   for (const batch::Axis& a : plan.axes)
     if (std::string(options::table()[a.option].name) == "controller" && a.values.size() > 1)
@@ -120,9 +120,18 @@ Result<std::vector<Param>> parse_params(std::string_view spec_in, const batch::P
                      [&](const char* g) { return row.name == std::string(g); }) == entry->traits.gains.end())
       return Error(where + ": the controller " + controller +
                    " does not use it (its gains: " + gains_text(entry->traits.gains) + ")");
-    for (const batch::Axis& a : plan.axes)
-      if (a.option == p.option)
+    for (std::size_t k = 0; k < plan.axes.size(); ++k) {
+      const batch::Axis& a = plan.axes[k];
+      if (a.option != p.option) continue;
+      if (a.size() != 1 || a.values[0].range)
         return Error(where + ": --" + row.name + " is also a list of the training set; tune it or list it, not both");
+      // One value: where the search starts. It leaves the axes for the scenarios' common settings.
+      const Scenario first = batch::at_unfitted(plan, 0);
+      row.set(plan.base, row.get(first));
+      plan.given.insert(row.name);
+      plan.axes.erase(plan.axes.begin() + static_cast<std::ptrdiff_t>(k));
+      break;
+    }
     if (!names.insert(name).second) return Error(where + ": given twice");
     if (p.component < 0 ? (parts.count(p.option) > 0 || !whole.insert(p.option).second) : whole.count(p.option) > 0)
       return Error(where + ": " + row.name + " is tuned both as one value and by its components; choose one");

@@ -42,12 +42,14 @@ struct Param {
 inline constexpr std::uint64_t kMaxTrainingScenarios = 100000;
 
 /// Parse `spec` (empty: the controller's gains) for the plan's one controller.
+/// A tuned option given one value (`--gain-k 12`, a list of one) is where the
+/// search starts: it moves from the plan's axes to its common settings.
 /// Refused with a line naming --tune: an unknown name, an option that is not
 /// a real number or that the controller does not use, an option also listed
-/// as a plan axis, an interval outside the option's range or empty, a log
-/// interval that is not positive, a name given twice (or an option with one of
-/// its components).
-Result<std::vector<Param>> parse_params(std::string_view spec, const batch::Plan& plan);
+/// as a plan axis with several values, an interval outside the option's range
+/// or empty, a log interval that is not positive, a name given twice (or an
+/// option with one of its components).
+Result<std::vector<Param>> parse_params(std::string_view spec, batch::Plan& plan);
 
 /// The plan with the values set on every scenario (and marked given, so that
 /// the fit and the preset keep them).
