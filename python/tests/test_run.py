@@ -94,7 +94,7 @@ def test_options_lists_every_scenario_option(wmr):
 def test_friction_plant_reports_traction_and_loads(wmr):
     r = wmr.run(plant="friction", duration=3)
     assert r["outcome"] != "diverged" and r["failure"] is None
-    # The default asmc (tuned, issue 23) spins a wheel up to 0.74 m/s in the approach at the torque limit.
+    # The default asmc (tuned, issue 23) spins a wheel up to 0.73 m/s in the approach at the torque limit.
     assert 0 < r["max_slip_after_1s"] < 1.0 and r["min_normal_load"] > 0
     assert len(r["load_R"]) == 3000 and (r["load_caster"][1:] > 0).all()
     off = wmr.run(plant="friction", duration=3, traction="off", tau_max="inf")

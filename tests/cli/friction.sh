@@ -28,7 +28,7 @@ slip=$(sed -n 's/.*slip speed after 1 s: max \([0-9.e+-]*\) m\/s.*/\1/p' a.err)
 load=$(sed -n 's/.*min normal load \([0-9.e+-]*\) N.*/\1/p' a.err)
 echo "steady error $steady m, max slip speed after 1 s $slip m/s, min normal load $load N"
 awk -v e="$steady" 'BEGIN { exit !(e < 0.04) }' || fail "steady error $steady m >= 0.04 m"
-# The default asmc (its tuned gains, issue 23) spins a wheel up to 0.74 m/s in the approach at the torque
+# The default asmc (its tuned gains, issue 23) spins a wheel up to 0.73 m/s in the approach at the torque
 # limit (1.6-2.8 s); past the approach (t >= 5 s, the low-friction band included) below 0.3 m/s (0.15 measured).
 awk -v e="$slip" 'BEGIN { exit !(e < 1.0) }' || fail "slip speed $slip m/s >= 1 m/s after 1 s"
 late=$(awk -F, 'NR > 1 && $1 >= 5 { a = $28 < 0 ? -$28 : $28; b = $29 < 0 ? -$29 : $29; if (a > m) m = a; if (b > m) m = b }
@@ -48,7 +48,9 @@ for extra in "--traction off --tau-max inf" "--controller asmc-paper"; do
 done
 # shellcheck disable=SC2086
 "$sim" $args --traction off -o d.csv 2>d.err || fail "--traction off with the default torque limit failed: $(cat d.err)"
-grep -q 'circle asmc: ok' d.err || fail "--traction off with the default torque limit: not ok: $(cat d.err)"
+# Without traction control the default torque limit still keeps the robot down (the loads below); the
+# tuned asmc (issue 23, tuned with traction control on) then spins its wheels and is lost (docs/MODEL.md 16).
+grep -Eq 'circle asmc: (ok|lost)' d.err || fail "--traction off with the default torque limit: $(cat d.err)"
 grep -q 'limit 5.624 N m' d.err || fail "--traction off: the default limit is not Table 1's 5.624 N m: $(cat d.err)"
 load=$(sed -n 's/.*min normal load \([0-9.e+-]*\) N.*/\1/p' d.err)
 awk -v e="$load" 'BEGIN { exit !(e > 5) }' || fail "--traction off, default limit: a normal load reached $load N"

@@ -167,6 +167,16 @@ Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings) 
         if (given.has(n)) unused += std::string(" --") + n;
     if (!unused.empty())
       out.warnings.push_back("--controller " + s.controller + " does not use" + unused + " (registry.hpp: its traits)");
+    // The tuned defaults were tuned inside the robot's torque limit (issue 23): without one, said.
+    if (std::isinf(s.tau_max) && s.preset == Preset::Default && !ct.defaults.empty()) {
+      bool own = false;
+      for (const auto& d : ct.defaults) own = own || !given.has(d.first);
+      if (own)
+        out.warnings.push_back("--tau-max inf with " + s.controller +
+                               "'s tuned defaults: they were tuned inside the robot's torque limit, and without one "
+                               "they can diverge at the first steps (docs/MODEL.md 16); --preset paper gives the "
+                               "paper's unlimited law");
+    }
     switch (motors_of(s)) {
       case Motors::Known: break;
       case Motors::Unknown:
