@@ -115,7 +115,7 @@ traction_runs() {
   improved_except tau-max
   for plant in friction mujoco; do
     tr=(--plant "$plant" --traj line,circle,figure8 --floor-friction 0.8 --patch-friction 0.15 --patch-x inf
-        --disturbance paper --tau-max inf --traction on,off)
+        --disturbance paper --tau-max inf --traction on,off --preset paper)  # the paper's gains (MODEL.md 16)
     run_batch "traction_${plant}" "${tr[@]}" --controller asmc,asmc-paper,fl,fl-i,backstepping,smc
     mkdir -p "traces/traction/${plant}_improved"
     run_batch "traction_${plant}_improved" "${tr[@]}" --controller asmc "${improved[@]}" \
@@ -131,19 +131,24 @@ traction_runs() {
   # Variants: no torque limit with traction control off on the friction plant (the same law as on the paper's
   # plant) and on (the friction plant's default), and --tau-max 6 with it off. A run that diverges (exit 3,
   # the robot rearing up) keeps its trace up to there.
+  # The paper's gains (the tuned defaults diverge without a torque limit: docs/MODEL.md 16); the
+  # comparison is of the plants, with one law on both.
   for ex in line circle figure8; do
     for ctrl in asmc fl; do
+      gains=(--gain-k 6 --lambda 2)
+      [ "$ctrl" = asmc ] && gains+=(--gamma 0.005 --sigma 0.15 --input-scale 1)
       for v in inf:off inf:on 6:off; do
         IFS=: read -r lim on <<< "$v"
         rc=0
         "$sim" --plant friction --floor-friction 3 --patch-x 0 0 --disturbance none --traction $on --duration 10 \
-          --traj $ex --controller $ctrl --tau-max $lim -o "traces/traction/agree_friction_${ex}_${ctrl}_${lim}_$on.csv" \
+          --traj $ex --controller $ctrl "${gains[@]}" --tau-max $lim \
+          -o "traces/traction/agree_friction_${ex}_${ctrl}_${lim}_$on.csv" \
           2>> traces/traction/agree.log || rc=$?
         [ "$rc" = 0 ] || [ "$rc" = 3 ] || die "wmr_sim --plant friction (agreement, $ex $ctrl) failed (exit $rc)"
       done
       for lim in inf 6; do
         "$sim" --plant paper --slip none --disturbance none --duration 10 \
-          --traj $ex --controller $ctrl --tau-max $lim -o "traces/traction/agree_paper_${ex}_${ctrl}_$lim.csv" \
+          --traj $ex --controller $ctrl "${gains[@]}" --tau-max $lim -o "traces/traction/agree_paper_${ex}_${ctrl}_$lim.csv" \
           2>> traces/traction/agree.log
       done
     done
@@ -195,7 +200,8 @@ done
 for sweep in k:--gain-k:3,6,12,24,48 gamma:--gamma:0.0005,0.005,0.05,0.5,5 sigma:--sigma:0,0.015,0.15,1.5,15; do
   IFS=: read -r name flag values <<< "$sweep"
   mkdir -p "traces/sweep_$name"
-  run_batch "sweep_$name" --traj line,circle $flag "$values" --trace-dir "traces/sweep_$name" --log-every 10
+  run_batch "sweep_$name" --traj line,circle --preset paper $flag "$values" --trace-dir "traces/sweep_$name" \
+    --log-every 10
 done
 mkdir -p traces/sweep_k_improved
 improved_except gain-k
@@ -203,7 +209,7 @@ run_batch sweep_k_improved --traj line,circle "${improved[@]}" --gain-k 3,6,12,2
   --trace-dir traces/sweep_k_improved --log-every 10
 # Robustness: 100 random scenarios each (Mhat error, slip scale, trajectory, seed).
 random=(--sample 100 --sample-seed 2024 --traj line,circle,figure8 --mhat-ratio 0.5:1.5 --slip-scale 0:2 --seed 1..1000)
-run_batch random_paper "${random[@]}"
+run_batch random_paper "${random[@]}" --preset paper
 run_batch random_improved "${random[@]}" "${improved_batch[@]}"
 
 # Gallery: each robot of data/robots/ with the defaults (--fit-robot auto scales
@@ -244,7 +250,7 @@ improved_except tau-max
 for floor in "${floors[@]}"; do
   IFS=: read -r fname fopts <<< "$floor"
   read -r -a fopts <<< "$fopts"
-  for part in paper:"--controller asmc --tau-max inf,6" \
+  for part in paper:"--controller asmc --tau-max inf,6 --preset paper" \
               improved:"--controller asmc --tau-max 6" \
               baselines:"--controller fl,fl-i,backstepping,smc --tau-max 6"; do
     IFS=: read -r pname popts <<< "$part"

@@ -146,6 +146,7 @@ leave_out[test_outcomes]="far starts: 20 m from the path, target ahead or behind
 traction control over a gain grid: ok on friction wherever the paper plant without slip is ok
 tipped on MuJoCo: fl-i without traction control or torque limit pitches past the tip-over angle
 delay compensation with a robot's sensors: 20 ms no worse than twice the undelayed run"
+leave_out[test_tune]="tuning: a deliberately bad gain set (fl, K = 0.8, Lambda 0.3) is improved 5 times on a short run"
 leave_out[test_delay_compensation]="closed loop: a 20 ms delay's gap is mostly closed, also with the delay assumed off by 1 period or 25%"
 
 for t in "${programs[@]}"; do

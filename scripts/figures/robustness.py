@@ -515,7 +515,7 @@ def main():
     a = any_s["asmc"]
     goal_any = a["diverged"] == 0 and a["lost"] <= GOAL_LOST * a["n"]
     noise_goal = []  # (settings, traj, exact, estimated at 0, median at 1 mm, max at 1 mm, n, raise, met)
-    for settings, key, ex_rows in (("paper's", "asmc", exact), ("improved", "asmc-improved", exact_imp)):
+    for settings, key, ex_rows in (("default (tuned)", "asmc", exact), ("improved", "asmc-improved", exact_imp)):
         for traj in ("line", "circle"):
             ex = [r for r in ex_rows if r["traj"] == traj and r["controller"] == "asmc"]
             if len(ex) != 1:
@@ -761,7 +761,8 @@ def goals_text(a, goal_any, noise_goal, goal_noise):
                          "met" if met else "not met, by %s mm" % g3(raise_ * 1000 - GOAL_NOISE_MM)))
     lines.append("- **Goal: pose noise 1 mm / 1 mrad (`--pose-rate estimated`) raises `asmc`'s steady error on the "
                  "paper's examples (line, circle, the paper's start, 40 s) by at most %d mm over the exact-sensor "
-                 "run, at the paper's and at the improved settings (worst seed counts): %s.** %s." % (
+                 "run, at the defaults (asmc's tuned settings) and at the README's improved settings (worst seed counts): "
+                 "%s.** %s." % (
                      GOAL_NOISE_MM, "met" if goal_noise else "not met", "; ".join(cells)))
     return lines
 

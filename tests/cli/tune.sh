@@ -41,9 +41,10 @@ fi
 # (background jobs of a non-interactive shell ignore SIGINT: the default restored)
 launch=(env --default-signal)
 env --default-signal true 2>/dev/null || { set -m; launch=(); }
-"${launch[@]}" "$tune" --controller fl-i --traj line,circle --duration 30 --budget 400 -q -o e.toml --log e.csv &
+slow=(--controller fl-i --traj line,circle,figure8 --seed 1..4 --duration 20 --budget 60 -q)
+"${launch[@]}" "$tune" "${slow[@]}" -o e.toml --log e.csv &
 pid=$!
-sleep 1.5
+sleep 1
 kill -INT $pid
 wait $pid
 rc=$?
@@ -51,10 +52,12 @@ rc=$?
 [ -e e.toml ] && say "SIGINT: -o was written"
 [ -s e.csv ] || say "SIGINT: no log"
 n_e=$(($(wc -l < e.csv) - 1))
-[ "$n_e" -ge 1 ] && [ "$n_e" -lt 400 ] || say "SIGINT: the log has $n_e trials"
-"$tune" --controller fl-i --traj line,circle --duration 30 --budget 400 -q -o e.toml --log e.csv --resume e.csv ||
-  say "resume after SIGINT exited $?"
-[ "$(wc -l < e.csv)" -eq 401 ] || say "resumed after SIGINT: $(wc -l < e.csv) lines, not 401"
+[ "$n_e" -ge 1 ] && [ "$n_e" -lt 60 ] || say "SIGINT: the log has $n_e trials"
+"$tune" "${slow[@]}" -o e.toml --log e.csv --resume e.csv || say "resume after SIGINT exited $?"
+[ "$(wc -l < e.csv)" -eq 61 ] || say "resumed after SIGINT: $(wc -l < e.csv) lines, not 61"
+"$tune" "${slow[@]}" -o f.toml --log f.csv || say "the uninterrupted run exited $?"
+cmp -s e.toml f.toml || say "the resumed tuning's -o differs from the uninterrupted one's"
+cmp -s e.csv f.csv || say "the resumed tuning's log differs from the uninterrupted one's"
 left=$(ls -A | grep -v -e '\.toml$' -e '\.csv$' -e '\.err$')
 [ -n "$left" ] && say "files left behind: $left"
 

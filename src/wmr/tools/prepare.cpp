@@ -125,8 +125,10 @@ void apply_preset(Scenario& s, const FitInputs& given) {
     return;
   }
   const Scenario p = paper_settings();
+  const bool slip_given = s.slip_given;  // the preset's slip is not the user's: a plant of its own ignores it
   for (const options::Option& o : options::table())
     if (in_preset(o.name) && !given.has(o.name)) o.set(s, o.get(p));
+  s.slip_given = slip_given;
 }
 
 Motors motors_of(const Scenario& s) noexcept {
