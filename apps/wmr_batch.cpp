@@ -106,19 +106,7 @@ int run_main(int argc, char** argv) {
                "without it the summary is still never partial, but a power loss soon after may lose it");
   app.set_version_flag("--version", std::string("wmr_batch ") + WMR_VERSION_STRING, "print the version and exit");
 
-  if (const std::string r = wmr::repeated_flag(argc, argv); !r.empty())
-    return fail(r + " is given more than once (one list per option; see wmr_batch --help)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(std::string(e.what()) + " (see wmr_batch --help)");
-  }
+  if (const int code = wmr::tools::parse_command_line(app, argc, argv, "wmr_batch"); code >= 0) return code;
 
   if (jobs < 1) return fail("--jobs must be at least 1");
   if (jobs > 1024) return fail("--jobs must be at most 1024, got " + std::to_string(jobs));

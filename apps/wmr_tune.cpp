@@ -133,19 +133,7 @@ int run_main(int argc, char** argv) {
   app.add_flag("--force", force, "replace existing output files even if they are write-protected");
   app.set_version_flag("--version", std::string("wmr_tune ") + WMR_VERSION_STRING, "print the version and exit");
 
-  if (const std::string r = wmr::repeated_flag(argc, argv); !r.empty())
-    return fail(r + " is given more than once (see wmr_tune --help)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(std::string(e.what()) + " (see wmr_tune --help)");
-  }
+  if (const int code = wmr::tools::parse_command_line(app, argc, argv, "wmr_tune"); code >= 0) return code;
   if (jobs < 1) return fail("--jobs must be at least 1");
   if (jobs > 1024) return fail("--jobs must be at most 1024, got " + std::to_string(jobs));
   if (!(progress >= 0) || !std::isfinite(progress)) return fail("--progress must be a number of seconds >= 0");

@@ -24,6 +24,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from robustness import read_kv  # noqa: E402  (provenance.txt: key=value lines)
+
 BEGIN, END = "<!-- contest:begin -->", "<!-- contest:end -->"
 TIE = 0.02        # medians within 2% tie
 WITHIN = 1.2      # the goal: within 1.2 times the best in every cell
@@ -34,16 +37,6 @@ PATHS = ("line", "circle", "figure8")
 def die(msg):
     sys.stderr.write("contest.py: error: %s\n" % msg)
     sys.exit(1)
-
-
-def read_kv(path):
-    out = {}
-    with open(path) as f:
-        for line in f:
-            if "=" in line:
-                k, v = line.rstrip("\n").split("=", 1)
-                out[k] = v
-    return out
 
 
 def num(v):

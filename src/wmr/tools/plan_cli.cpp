@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <charconv>
 #include <string>
 #include <system_error>
@@ -15,6 +16,7 @@
 #include "wmr/tools/config_file.hpp"
 #include "wmr/tools/options.hpp"
 #include "wmr/tools/prepare.hpp"
+#include "wmr/tools/sim_cli.hpp"
 
 namespace wmr {
 namespace tools {
@@ -142,6 +144,27 @@ Error PlanCli::build(const CLI::App& app, batch::Plan& plan, std::vector<std::st
   for (const auto& [name, text] : singles_)
     if (given.has(name.c_str())) plan.given.insert(name);
   return plan.check();
+}
+
+int parse_command_line(CLI::App& app, int argc, char** argv, const char* prog) {
+  auto fail = [&](const std::string& msg) {
+    std::fprintf(stderr, "%s: error: %s (see %s --help)\n", prog, printable(msg).c_str(), prog);
+    return 2;
+  };
+  if (const std::string r = repeated_flag(argc, argv); !r.empty())
+    return fail(r + " is given more than once (one value or list per option)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(e.what());
+  }
+  return -1;
 }
 
 std::string input_named_by(const std::string& out, const batch::Plan& plan, const std::string& config,

@@ -50,6 +50,11 @@ class PlanCli {
   unsigned long long sample_ = 0, sample_seed_ = 1;
 };
 
+/// Parse an app's command line with CLI11, a flag given twice refused first
+/// (repeated_flag): -1 to go on, or the exit code to return (0 after --help or
+/// --version; 2 after one line "PROG: error: ... (see PROG --help)" on stderr).
+int parse_command_line(CLI::App& app, int argc, char** argv, const char* prog);
+
 /// Which input of the plan `out` is ("the --robot file", "the file of --traj
 /// file:p.csv", "the --config file", the trace of one of the scenarios of
 /// `range` in `trace_dir`), or "" when it is none of them: an output must
