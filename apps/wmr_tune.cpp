@@ -342,17 +342,4 @@ int run_main(int argc, char** argv) {
   return 0;
 }
 
-// No exception leaves main: one error line and exit 2.
-int main(int argc, char** argv) {
-  if (!wmr::io::open_standard_fds()) return 2;
-  try {
-    return run_main(argc, argv);
-  } catch (const std::bad_alloc&) {
-    std::fputs("wmr_tune: error: out of memory\n", stderr);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "wmr_tune: error: internal error: %s\n", wmr::printable(e.what()).c_str());
-  } catch (...) {
-    std::fputs("wmr_tune: error: internal error (unknown exception)\n", stderr);
-  }
-  return 2;
-}
+int main(int argc, char** argv) { return wmr::tools::guarded_main("wmr_tune", run_main, argc, argv); }

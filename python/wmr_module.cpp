@@ -208,7 +208,7 @@ using OptionItems = std::vector<std::pair<std::string, py::object>>;
 /// A scenario from option keywords (the option table's names, '-' as '_'),
 /// through the front end every app shares (src/wmr/tools/prepare.hpp): the
 /// robot (the default URDF, robot_file, or `robot` a parameter dict with its
-/// motors and casters, then only finish()), the preset, the fit, every check.
+/// motors and casters: tools::prepare with that robot), the preset, the fit, every check.
 /// `who` prefixes an unknown keyword's error.
 wmr::tools::Prepared prepared_scenario(const OptionItems& items, py::handle robot = py::none(),
                                        const std::string& who = "") {
@@ -234,8 +234,7 @@ wmr::tools::Prepared prepared_scenario(const OptionItems& items, py::handle robo
       r.stall_torque = py::cast<double>(d["motor_stall_torque"]);
     if (d.contains("motor_no_load_speed") && !d["motor_no_load_speed"].is_none())
       r.no_load_speed = py::cast<double>(d["motor_no_load_speed"]);
-    wmr::tools::apply_robot(s, r, given);
-    prepared = wmr::tools::finish(std::move(s), given);
+    prepared = wmr::tools::prepare(std::move(s), given, r);
   } else {
     if (!robot.is_none()) fail(who + "robot: expects a dict of the robot parameters (wmr.load_urdf gives one)");
     wmr::tools::FrontEnd fe;

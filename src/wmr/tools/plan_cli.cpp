@@ -3,6 +3,8 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <exception>
+#include <new>
 #include <cstdio>
 #include <charconv>
 #include <string>
@@ -12,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "wmr/io/atomic_output.hpp"
+#include "wmr/io/cleanup.hpp"
 #include "wmr/tools/cli_numbers.hpp"
 #include "wmr/tools/config_file.hpp"
 #include "wmr/tools/options.hpp"
@@ -165,6 +168,20 @@ int parse_command_line(CLI::App& app, int argc, char** argv, const char* prog) {
     return fail(e.what());
   }
   return -1;
+}
+
+int guarded_main(const char* prog, int (*run)(int, char**), int argc, char** argv) {
+  if (!io::open_standard_fds()) return 2;  // a closed stdout/stderr must not become an output's temporary
+  try {
+    return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "%s: error: out of memory\n", prog);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: internal error: %s\n", prog, printable(e.what()).c_str());
+  } catch (...) {
+    std::fprintf(stderr, "%s: error: internal error (unknown exception)\n", prog);
+  }
+  return 2;
 }
 
 std::string input_named_by(const std::string& out, const batch::Plan& plan, const std::string& config,

@@ -55,6 +55,11 @@ class PlanCli {
 /// --version; 2 after one line "PROG: error: ... (see PROG --help)" on stderr).
 int parse_command_line(CLI::App& app, int argc, char** argv, const char* prog);
 
+/// An app's main(): standard descriptors opened (io::open_standard_fds), then
+/// `run`; no exception leaves it: one line "PROG: error: ..." and exit 2 (the
+/// AtomicOutputs' destructors remove their temporaries on the way out).
+int guarded_main(const char* prog, int (*run)(int, char**), int argc, char** argv);
+
 /// Which input of the plan `out` is ("the --robot file", "the file of --traj
 /// file:p.csv", "the --config file", the trace of one of the scenarios of
 /// `range` in `trace_dir`), or "" when it is none of them: an output must

@@ -202,16 +202,20 @@ Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings) 
   return out;
 }
 
-Result<Prepared> prepare(Scenario s, const FitInputs& given, const FrontEnd& fe) {
-  Result<LoadedRobot> robot = load_robot(s, fe);
-  if (!robot.ok()) return robot.error();
-  apply_robot(s, robot.value(), given);
+Result<Prepared> prepare(Scenario s, const FitInputs& given, const LoadedRobot& robot) {
+  apply_robot(s, robot, given);
   Result<Prepared> p = finish(std::move(s), given);
   if (!p.ok()) return p;
-  std::vector<std::string> w = std::move(robot.value().warnings);
+  std::vector<std::string> w = robot.warnings;
   for (std::string& x : p.value().warnings) w.push_back(std::move(x));
   p.value().warnings = std::move(w);
   return p;
+}
+
+Result<Prepared> prepare(Scenario s, const FitInputs& given, const FrontEnd& fe) {
+  const Result<LoadedRobot> robot = load_robot(s, fe);
+  if (!robot.ok()) return robot.error();
+  return prepare(std::move(s), given, robot.value());
 }
 
 }  // namespace tools

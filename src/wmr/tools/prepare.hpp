@@ -90,6 +90,9 @@ Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings =
 /// The whole front end: load_robot, apply_robot, finish. The URDF's warnings
 /// come first in Prepared::warnings.
 Result<Prepared> prepare(Scenario s, const FitInputs& given, const FrontEnd& fe = {});
+/// The same with the robot already loaded (or given as parameters, Python's robot dict):
+/// apply_robot, then finish(), the robot's warnings first.
+Result<Prepared> prepare(Scenario s, const FitInputs& given, const LoadedRobot& robot);
 
 }  // namespace tools
 }  // namespace wmr
