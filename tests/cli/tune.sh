@@ -42,9 +42,15 @@ fi
 launch=(env --default-signal)
 env --default-signal true 2>/dev/null || { set -m; launch=(); }
 slow=(--controller fl-i --traj line,circle,figure8 --seed 1..4 --duration 20 --budget 60 -q)
-"${launch[@]}" "$tune" "${slow[@]}" -o e.toml --log e.csv &
+# Interrupted once the first trial has finished (its progress line; no fixed sleep, so a slow
+# build, such as a sanitiser's, is interrupted at the same point).
+"${launch[@]}" "$tune" "${slow[@]/-q/--progress=1e9}" -o e.toml --log e.csv 2> e.err &
 pid=$!
-sleep 1
+for _ in $(seq 1 1200); do
+  grep -q 'trial 1/' e.err 2> /dev/null && break
+  kill -0 $pid 2> /dev/null || break
+  sleep 0.5
+done
 kill -INT $pid
 wait $pid
 rc=$?
