@@ -85,7 +85,7 @@ if(WMR_BUILD_LIBRARIES)
 
   # wmr::io: number formatting, crash-safe output, temp-file cleanup on
   # signals, the CSV writer (POSIX only, no third-party dependency).
-  add_library(wmr_io STATIC src/wmr/io/number_format.cpp src/wmr/io/atomic_output.cpp src/wmr/io/cleanup.cpp
+  add_library(wmr_io STATIC src/wmr/io/number_format.cpp src/wmr/io/number_read.cpp src/wmr/io/file_claims.cpp src/wmr/io/atomic_output.cpp src/wmr/io/cleanup.cpp
                             src/wmr/io/csv_writer.cpp)
   add_library(wmr::io ALIAS wmr_io)
   set_target_properties(wmr_io PROPERTIES EXPORT_NAME io)

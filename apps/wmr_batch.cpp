@@ -110,7 +110,8 @@ int run_main(int argc, char** argv) {
 
   if (jobs < 1) return fail("--jobs must be at least 1");
   if (jobs > 1024) return fail("--jobs must be at most 1024, got " + std::to_string(jobs));
-  if (!(progress >= 0)) return fail("--progress must be a number of seconds >= 0");
+  if (!(progress >= 0 && progress <= wmr::batch::kMaxProgressPeriod))
+    return fail("--progress must be a number of seconds from 0 (none) to 1e6");
   wmr::batch::Shard shard;
   if (const wmr::Error err = wmr::batch::parse_shard(shard_text, shard)) return fail(err.message());
   if (!trace_dir.empty() && !is_directory(trace_dir))
@@ -157,8 +158,11 @@ int run_main(int argc, char** argv) {
   wmr::io::install_cleanup_on_signals();
   // The summary is written as the rows finish, in scenario order, into the
   // temporary file; it appears at `out` complete (commit) or not at all.
-  if (const std::string in = wmr::tools::input_named_by(out, plan, config_path, trace_dir, range); !in.empty())
-    return fail("cannot write '" + out + "': it is " + in + "; choose another output file");
+  // No output is an input, another output or a trace of the run (io/file_claims.hpp).
+  wmr::io::FileClaims claims;
+  wmr::tools::claim_inputs(claims, plan, config_path);
+  if (const wmr::Error err = claims.output(out, "-o")) return fail(err.message());
+  if (const wmr::Error err = wmr::tools::refuse_traces(claims, trace_dir, range)) return fail(err.message());
   wmr::io::AtomicOutput summary;
   wmr::io::OpenOptions summary_options;
   summary_options.force = force;

@@ -11,6 +11,7 @@
 #include "wmr/tools/fit_robot.hpp"
 #include "wmr/io/atomic_output.hpp"
 #include "wmr/io/cleanup.hpp"
+#include "wmr/io/file_claims.hpp"
 #include "wmr/io/csv_writer.hpp"
 #include "wmr/tools/options.hpp"
 #include "wmr/tools/prepare.hpp"
@@ -32,12 +33,13 @@ bool pace_then_check_stop() {
   return stop_run();
 }
 
-/// Which input of the run `out` is (the same file), or "".
-std::string input_named_by(const std::string& out, const wmr::Scenario& s, const std::string& config) {
-  if (wmr::io::same_file(out, s.robot_file)) return "the --robot file";
-  if (s.trajectory == wmr::TrajectoryKind::Spline && wmr::io::same_file(out, s.traj_file)) return "the --traj file";
-  if (wmr::io::same_file(out, config)) return "the --config file";
-  return "";
+/// The run's inputs, claimed before any output (io/file_claims.hpp).
+wmr::io::FileClaims claim_inputs(const wmr::Scenario& s, const std::string& config) {
+  wmr::io::FileClaims claims;
+  claims.input(s.robot_file, "the --robot file");
+  if (s.trajectory == wmr::TrajectoryKind::Spline) claims.input(s.traj_file, "the --traj file");
+  claims.input(config, "the --config file");
+  return claims;
 }
 
 int fail(const std::string& msg, int code = 2) {
@@ -77,10 +79,14 @@ int run_main(int argc, char** argv) {
   wmr::io::OpenOptions open_options;
   open_options.force = opt.force;
   open_options.fsync = opt.fsync;
+  if (out.empty()) out = std::string(wmr::to_string(s.trajectory)) + "_" + s.controller + ".csv";
+  // No output is an input or the other output; --dry-run writes no CSV.
+  wmr::io::FileClaims claims = claim_inputs(s, opt.config);
+  if (const wmr::Error err = claims.output(opt.write_config, "--write-config")) return fail(err.message());
+  if (!opt.dry_run)
+    if (const wmr::Error err = claims.output(out, "-o")) return fail(err.message());
   if (!opt.write_config.empty()) {
     wmr::io::AtomicOutput cfg;
-    if (const std::string in = input_named_by(opt.write_config, s, opt.config); !in.empty())
-      return fail("--write-config: cannot write '" + opt.write_config + "': it is " + in);
     if (const wmr::Error err = cfg.open(opt.write_config, open_options))
       return fail("--write-config: " + err.message());
     cfg.write(wmr::config::write(s,
@@ -90,13 +96,8 @@ int run_main(int argc, char** argv) {
   }
   if (opt.dry_run) return 0;
 
-  if (out.empty()) out = std::string(wmr::to_string(s.trajectory)) + "_" + s.controller + ".csv";
-
   wmr::io::install_cleanup_on_signals();
   wmr::io::AtomicOutput file;
-  // An output that is one of the run's inputs would destroy it.
-  if (const std::string in = input_named_by(out, s, opt.config); !in.empty())
-    return fail("cannot write '" + out + "': it is " + in + "; choose another output file");
   if (const wmr::Error err = file.open(out, open_options)) return fail(err.message());
 
   wmr::rt::Pacer pacer;
@@ -174,7 +175,13 @@ int main(int argc, char** argv) {
   // A closed stdout/stderr must not become the output's temporary file.
   if (!wmr::io::open_standard_fds()) return 2;
   try {
-    return run_main(argc, argv);
+    const int rc = run_main(argc, argv);
+    std::string why;  // --help, --dry-run or -o - into /dev/full or a closed stdout
+    if (!wmr::io::stdout_delivered(why)) {
+      std::fprintf(stderr, "wmr_sim: error: cannot write to standard output: %s\n", why.c_str());
+      return rc == 0 ? 1 : rc;
+    }
+    return rc;
   } catch (const std::bad_alloc&) {
     std::fputs("wmr_sim: error: out of memory\n", stderr);
   } catch (const std::exception& e) {

@@ -27,6 +27,7 @@
 
 #include "wmr/io/atomic_output.hpp"
 #include "wmr/io/cleanup.hpp"
+#include "wmr/io/file_claims.hpp"
 #include "wmr/tools/batch.hpp"
 #include "wmr/tools/cli_numbers.hpp"
 #include "wmr/tools/options.hpp"
@@ -136,7 +137,8 @@ int run_main(int argc, char** argv) {
   if (const int code = wmr::tools::parse_command_line(app, argc, argv, "wmr_tune"); code >= 0) return code;
   if (jobs < 1) return fail("--jobs must be at least 1");
   if (jobs > 1024) return fail("--jobs must be at most 1024, got " + std::to_string(jobs));
-  if (!(progress >= 0) || !std::isfinite(progress)) return fail("--progress must be a number of seconds >= 0");
+  if (!(progress >= 0 && progress <= wmr::batch::kMaxProgressPeriod))
+    return fail("--progress must be a number of seconds from 0 (none) to 1e6");
   if (budget_opt->count() > 0 && seconds_opt->count() > 0)
     return fail("--budget and --budget-seconds: give one (evaluations or wall time)");
   if (budget < 1 || budget > 1000000) return fail("--budget must be from 1 to 1e6, got " + std::to_string(budget));
@@ -145,9 +147,6 @@ int run_main(int argc, char** argv) {
   if (out.empty()) return fail("-o/--out: empty file name");
   if (app.count("--log") > 0 && log_path.empty()) return fail("--log: empty file name");
   if (app.count("--resume") > 0 && resume_path.empty()) return fail("--resume: empty file name");
-  if (!log_path.empty() && log_path != "-" && (out == log_path || wmr::io::same_file(out, log_path)))
-    return fail("-o and --log name the same file '" + out + "'");
-  if (log_path == "-" && out == "-") return fail("-o and --log cannot both be stdout");
 
   wmr::batch::Plan plan;
   std::vector<std::string> warnings;
@@ -161,9 +160,22 @@ int run_main(int argc, char** argv) {
   if (!params.ok()) return fail(params.error().message());
   const std::vector<wmr::tune::Param>& P = params.value();
   if (P.size() > 64) return fail("--tune: " + std::to_string(P.size()) + " values; at most 64 can be tuned at once");
-  for (const std::string& f : {out, log_path})
-    if (const std::string in = wmr::tools::input_named_by(f, plan, plan_cli.config_path()); !f.empty() && !in.empty())
-      return fail("cannot write '" + f + "': it is " + in + "; choose another output file");
+  // No output is an input or the other output (io/file_claims.hpp). The log
+  // may be the --resume file: it is read whole first, then rewritten.
+  {
+    wmr::io::FileClaims claims;
+    wmr::tools::claim_inputs(claims, plan, plan_cli.config_path());
+    if (const wmr::Error err = claims.output(out, "-o")) return fail(err.message());
+    if (const wmr::Error err = claims.output(log_path, "--log")) return fail(err.message());
+    for (const std::string& f : {out, log_path})
+      if (f == "-" && wmr::io::stdout_was_closed())
+        return fail("cannot write '-': standard output is closed (run without >&- or name a file)");
+    if (!resume_path.empty() && resume_path != log_path) {
+      wmr::io::FileClaims resumed;
+      resumed.input(resume_path, "the --resume file");
+      if (const wmr::Error err = resumed.output(out, "-o")) return fail(err.message());
+    }
+  }
   // Every scenario through the front end at the start point: a training set wmr_sim would refuse stops here.
   std::vector<double> u0, v0;
   for (const wmr::tune::Param& p : P) {

@@ -26,7 +26,7 @@ if(WMR_BUILD_LIBRARIES)
     install(EXPORT wmr-${c}-targets NAMESPACE wmr:: DESTINATION ${WMR_CMAKE_DIR})
     list(APPEND WMR_EXPORTED_COMPONENTS ${c})
   endforeach()
-  install(FILES src/wmr/io/error.hpp src/wmr/io/number_format.hpp src/wmr/io/atomic_output.hpp
+  install(FILES src/wmr/io/error.hpp src/wmr/io/number_format.hpp src/wmr/io/number_read.hpp src/wmr/io/file_claims.hpp src/wmr/io/atomic_output.hpp
                 src/wmr/io/cleanup.hpp src/wmr/io/csv_writer.hpp
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wmr/io)
   # Only the API: preparse.hpp and interpret.hpp are the loader's insides.

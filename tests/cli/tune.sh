@@ -44,7 +44,7 @@ env --default-signal true 2>/dev/null || { set -m; launch=(); }
 slow=(--controller fl-i --traj line,circle,figure8 --seed 1..4 --duration 20 --budget 60 -q)
 # Interrupted once the first trial has finished (its progress line; no fixed sleep, so a slow
 # build, such as a sanitiser's, is interrupted at the same point).
-"${launch[@]}" "$tune" "${slow[@]/-q/--progress=1e9}" -o e.toml --log e.csv 2> e.err &
+"${launch[@]}" "$tune" "${slow[@]/-q/--progress=1e6}" -o e.toml --log e.csv 2> e.err &
 pid=$!
 for _ in $(seq 1 1200); do
   grep -q 'trial 1/' e.err 2> /dev/null && break
@@ -85,7 +85,7 @@ refuse '--tune banana: no such option' --tune banana
 refuse 'one controller at a time' --controller asmc,fl
 refuse 'does not use it' --controller fl --tune smc-eta
 refuse 'also a list of the training set' --gain-k 3,6
-refuse '-o and --log name the same file' --log r.toml
+refuse "--log 'r.toml' and -o 'r.toml' are the same file" --log r.toml
 refuse 'another tuning|no such file' --resume missing.csv
 refuse '--gain-k -1: must be positive' --gain-k -1
 exit $fail

@@ -123,6 +123,7 @@ Error AtomicOutput::open(const std::string& target, const OpenOptions& options) 
   len_ = 0;
 
   if (target == "-") {
+    if (stdout_was_closed()) return fail("standard output is closed (run without >&- or name a file)");
     buf_.reset(new char[kBufferSize]);
     fd_ = STDOUT_FILENO;
     to_stdout_ = true;

@@ -6,9 +6,11 @@
 #include <cerrno>
 #include <csignal>
 #include <cstddef>
+#include <cstdio>
 #include <cstring>
 #include <mutex>
 #include <new>
+#include <string>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -171,9 +173,38 @@ void install_cleanup_on_signals() noexcept {
   }
 }
 
+namespace {
+bool g_stdout_closed = false;
+}  // namespace
+
+bool stdout_was_closed() noexcept { return g_stdout_closed; }
+
+bool stdout_delivered(std::string& reason) noexcept {
+  const bool earlier = std::ferror(stdout) != 0;  // a write before this flush failed: its errno is gone
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  if (flushed && !earlier) return true;
+  const int e = errno;
+  try {
+    reason = g_stdout_closed ? "standard output is closed"
+             : !flushed && e ? std::string("write failed: ") + std::strerror(e)
+                             : std::string("write failed (a full device or a closed pipe)");
+  } catch (...) {
+  }
+  return false;
+}
+
 bool open_standard_fds() noexcept {
   for (int fd = 0; fd <= 2; ++fd) {
     if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    // A closed stdout gets /dev/full, not /dev/null: whatever is printed on
+    // it then fails visibly (stdout_delivered), instead of vanishing.
+    if (fd == 1) {
+      g_stdout_closed = true;
+      const int got = ::open("/dev/full", O_WRONLY);
+      if (got == 1) continue;
+      if (got >= 0) ::close(got);
+    }
     // The lowest free descriptor is `fd` (the ones below it are open by now).
     const int got = ::open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
     if (got < 0) return false;

@@ -35,6 +35,16 @@ namespace wmr::io {
 // program should then exit: it cannot even report).
 bool open_standard_fds() noexcept;
 
+/// Standard output was closed when open_standard_fds() ran: `-o -` is refused
+/// (atomic_output.hpp) instead of writing the CSV into /dev/null.
+bool stdout_was_closed() noexcept;
+
+/// At the end of main(): what the program printed on standard output (help,
+/// --version, --dry-run, a summary) reached it. False, with a reason, after a
+/// failed write or flush (`> /dev/full`, a closed pipe) or when standard
+/// output was closed and something was printed.
+bool stdout_delivered(std::string& reason) noexcept;
+
 // Install the cleanup handlers described above.  Call once,
 // early in main(); calling again re-installs them.
 void install_cleanup_on_signals() noexcept;

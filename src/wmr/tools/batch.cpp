@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "wmr/io/atomic_output.hpp"
+#include "wmr/io/number_read.hpp"
 #include "wmr/io/csv_writer.hpp"
 #include "wmr/tools/fit_robot.hpp"
 #include "wmr/tools/options.hpp"
@@ -45,16 +46,7 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
   return out;
 }
 
-bool parse_double(std::string_view s, double& v) {
-  if (s.empty()) return false;
-  if (s == "inf" || s == "+inf" || s == "infinity") {
-    v = std::numeric_limits<double>::infinity();
-    return true;
-  }
-  if (s.front() == '+') s.remove_prefix(1);
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
+bool parse_double(std::string_view s, double& v) { return io::read_double(s, v) == io::NumberText::Ok; }
 
 bool parse_u64(std::string_view s, std::uint64_t& v) {
   if (s.empty()) return false;
@@ -166,8 +158,8 @@ Error parse_token(const Option& o, std::string_view tok, std::vector<Value>& out
     double x = 0;
     if (o.range.auto_ok && comps.size() == 1 && c == "auto") {
       x = Scenario::kAuto;  // the option's "auto" (options.hpp)
-    } else if (!parse_double(c, x)) {
-      return Error(f + ": '" + std::string(c) + "' is not a number");
+    } else if (const io::NumberText r = io::read_double(c, x); r != io::NumberText::Ok) {
+      return Error(f + ": " + io::number_problem(r, c));
     } else if (std::isnan(x) && o.range.auto_ok) {  // NaN holds auto: a written "nan" is not it
       return Error(f + ": '" + std::string(c) + "' is not a number (auto is written auto)");
     }
@@ -495,8 +487,8 @@ std::uint64_t run(const Plan& plan, std::uint64_t first, std::uint64_t last, con
   }
 
   const bool report = opts.progress && opts.progress_period > 0;
-  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(report ? std::max(opts.progress_period, kMinProgressPeriod) : 3600.0));
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(
+      report ? std::min(std::max(opts.progress_period, kMinProgressPeriod), kMaxProgressPeriod) : 3600.0));
   auto due = std::chrono::steady_clock::now() + period;
   std::unique_lock<std::mutex> lock(mu);
   while (!halt && emitted < n) {

@@ -147,6 +147,9 @@ struct Row {
 /// The shortest time between two progress() calls (a smaller
 /// RunOptions::progress_period is raised to it): a few lines a second at most.
 inline constexpr double kMinProgressPeriod = 0.25;
+/// The longest period between progress lines (--progress): 1e6 s, 11.6 days;
+/// longer would overflow the clock's nanoseconds (issue 26 I).
+inline constexpr double kMaxProgressPeriod = 1e6;
 
 struct RunOptions {
   unsigned jobs = 1;             ///< worker threads (>= 1)

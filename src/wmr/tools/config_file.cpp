@@ -121,6 +121,10 @@ Result<std::vector<Entry>> read(const std::string& path, Shape shape, const std:
       if (!opt) return {};
       const bool str = n.is_string(), num = n.is_integer() || n.is_floating_point();
       const std::string at = file + ":" + line_of(n) + ": " + key + ": ";
+      // 0x10, 0o20, 0b10000: valid TOML, but the command line takes decimal
+      // only (cli_numbers.hpp), so the same text reads the same in both.
+      if (const auto* i = n.as_integer(); i && i->flags() != toml::value_flags::none)
+        return Error(at + "a hexadecimal, octal or binary integer: write it in decimal, as on the command line");
       switch (opt->kind) {
         case options::Kind::Choice:
         case options::Kind::Path:

@@ -5,6 +5,8 @@
 // the first step; docs/CLI.md lists them (generated from this table).
 #include "wmr/tools/options.hpp"
 
+#include "wmr/io/number_read.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -152,11 +154,12 @@ std::vector<Option> make_table() {
        }},
       {"mhat-ratio",
        "R",
-       "the controller's mass matrix estimate Mhat = R M (0 < R <= 100)",
+       "the controller's mass matrix estimate Mhat = R M (0.01 <= R <= 100: the model within a factor 100 of "
+       "the robot; below, the controller asks next to no torque)",
        Kind::Real,
        1,
        {},
-       {0, 100, true},
+       {0.01, 100},
        {},
        true,
        [](Scenario& s, const Value& v) { s.mhat_ratio = v.num[0]; },
@@ -1013,17 +1016,11 @@ std::string join(const std::vector<const char*>& c) {
   return out;
 }
 
-/// A real number as people write it: decimal or exponent notation, "inf";
-/// no hexadecimal, no trailing text.
-bool parse_real(std::string_view s, double& v) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s == "inf" || s == "infinity" || s == "Inf") {
-    v = kInf;
-    return true;
-  }
-  if (s.empty() || s.size() > 64) return false;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+/// A real number as people write it (io/number_read.hpp: decimal or exponent
+/// notation, inf; no hexadecimal, no trailing text, no subnormal).
+io::NumberText parse_real(std::string_view s, double& v) {
+  if (s.size() > 64) return io::NumberText::NotANumber;
+  return io::read_double(s, v);
 }
 
 bool parse_u64(std::string_view s, std::uint64_t& v) {
@@ -1140,8 +1137,8 @@ Result<Value> parse(const Option& o, const std::vector<std::string>& components)
           x = static_cast<double>(u);
         } else if (o.range.auto_ok && n == 1 && components[i] == "auto") {
           x = Scenario::kAuto;
-        } else if (!parse_real(components[i], x)) {
-          return Error("'" + components[i] + "' is not a number");
+        } else if (const io::NumberText r = parse_real(components[i], x); r != io::NumberText::Ok) {
+          return Error(io::number_problem(r, components[i]));
         } else if (std::isnan(x) && o.range.auto_ok) {  // NaN holds "auto": a written "nan" is not it
           return Error("must be " + range_text(o.range, o.kind) + ", got nan");
         }

@@ -3,6 +3,8 @@
 
 #include <sys/stat.h>
 
+#include "wmr/io/number_read.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -16,10 +18,7 @@ namespace {
 bool number(std::string_view s, double& v) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return false;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+  return io::read_double(s, v) == io::NumberText::Ok;
 }
 
 std::vector<std::string_view> fields(std::string_view line) {

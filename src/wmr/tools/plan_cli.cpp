@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <exception>
 #include <new>
 #include <cstdio>
@@ -173,7 +174,13 @@ int parse_command_line(CLI::App& app, int argc, char** argv, const char* prog) {
 int guarded_main(const char* prog, int (*run)(int, char**), int argc, char** argv) {
   if (!io::open_standard_fds()) return 2;  // a closed stdout/stderr must not become an output's temporary
   try {
-    return run(argc, argv);
+    const int rc = run(argc, argv);
+    std::string why;  // --help, --dry-run or -o - into /dev/full or a closed stdout
+    if (!io::stdout_delivered(why)) {
+      std::fprintf(stderr, "%s: error: cannot write to standard output: %s\n", prog, why.c_str());
+      return rc == 0 ? 1 : rc;
+    }
+    return rc;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "%s: error: out of memory\n", prog);
   } catch (const std::exception& e) {
@@ -184,42 +191,60 @@ int guarded_main(const char* prog, int (*run)(int, char**), int argc, char** arg
   return 2;
 }
 
-std::string input_named_by(const std::string& out, const batch::Plan& plan, const std::string& config,
-                           const std::string& trace_dir, std::pair<std::uint64_t, std::uint64_t> range) {
-  if (out == "-") return "";
-  if (io::same_file(out, plan.base.robot_file)) return "the --robot file";
-  if (io::same_file(out, config)) return "the --config file";
+void claim_inputs(io::FileClaims& claims, const batch::Plan& plan, const std::string& config) {
+  claims.input(plan.base.robot_file, "the --robot file");
+  claims.input(config, "the --config file");
   for (const batch::Axis& a : plan.axes) {
     const options::Option& o = options::table()[a.option];
     if (o.kind != options::Kind::Path && !o.prefix) continue;
     for (const batch::Value& v : a.values) {
       std::string path = v.text;
       if (o.prefix && path.rfind(o.prefix, 0) == 0) path = path.substr(std::string(o.prefix).size());
-      if (io::same_file(out, path)) return "the file of --" + std::string(o.name) + " " + v.text;
+      claims.input(path, "the file of --" + std::string(o.name) + " " + v.text);
     }
   }
-  if (plan.base.trajectory == TrajectoryKind::Spline && io::same_file(out, plan.base.traj_file))
-    return "the file of --traj file:" + plan.base.traj_file;
-  if (!trace_dir.empty()) {
-    // The trace of one of the range's scenarios: same directory, scenario_<index>.csv.
-    const std::size_t slash = out.rfind('/');
-    const std::string dir = slash == std::string::npos ? "." : out.substr(0, slash == 0 ? 1 : slash);
-    const std::string base = slash == std::string::npos ? out : out.substr(slash + 1);
-    struct stat a {
-    }, b{};
-    if (::stat(dir.c_str(), &a) == 0 && ::stat(trace_dir.c_str(), &b) == 0 && a.st_dev == b.st_dev &&
-        a.st_ino == b.st_ino && base.rfind("scenario_", 0) == 0 && base.size() > 13 &&
-        base.compare(base.size() - 4, 4, ".csv") == 0) {
-      const std::string digits = base.substr(9, base.size() - 13);
-      std::uint64_t index = 0;
-      const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), index);
-      if (r.ec == std::errc() && r.ptr == digits.data() + digits.size() && index >= range.first &&
-          index < range.second &&
-          batch::trace_path(trace_dir, index).substr(trace_dir.size()).find(base) != std::string::npos)
-        return "the trace of scenario " + std::to_string(index) + " (--trace-dir)";
-    }
+  if (plan.base.trajectory == TrajectoryKind::Spline)
+    claims.input(plan.base.traj_file, "the file of --traj file:" + plan.base.traj_file);
+}
+
+std::string trace_named_by(const std::string& path, const std::string& trace_dir,
+                           std::pair<std::uint64_t, std::uint64_t> range) {
+  if (trace_dir.empty() || path.empty() || path == "-") return "";
+  // The file the path names in the end (a link to a trace is that trace).
+  std::string target = path;
+  if (char* r = ::realpath(path.c_str(), nullptr)) {
+    target = r;
+    std::free(r);
   }
+  const std::size_t slash = target.rfind('/');
+  const std::string dir = slash == std::string::npos ? "." : target.substr(0, slash == 0 ? 1 : slash);
+  const std::string base = slash == std::string::npos ? target : target.substr(slash + 1);
+  struct stat a {
+  }, b{};
+  if (::stat(dir.c_str(), &a) != 0 || ::stat(trace_dir.c_str(), &b) != 0 || a.st_dev != b.st_dev ||
+      a.st_ino != b.st_ino || base.rfind("scenario_", 0) != 0 || base.size() <= 13 ||
+      base.compare(base.size() - 4, 4, ".csv") != 0)
+    return "";
+  const std::string digits = base.substr(9, base.size() - 13);
+  std::uint64_t index = 0;
+  const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+  if (r.ec == std::errc() && r.ptr == digits.data() + digits.size() && index >= range.first && index < range.second &&
+      batch::trace_path(trace_dir, index).substr(trace_dir.size()).find(base) != std::string::npos)
+    return "the trace of scenario " + std::to_string(index) + " (--trace-dir)";
   return "";
+}
+
+Error refuse_traces(const io::FileClaims& claims, const std::string& trace_dir,
+                    std::pair<std::uint64_t, std::uint64_t> range) {
+  for (const io::FileClaims::Claim& c : claims.claims()) {
+    const std::string trace = trace_named_by(c.path, trace_dir, range);
+    if (trace.empty()) continue;
+    if (c.output)
+      return Error(c.what + ": cannot write '" + c.path + "': it is " + trace + "; choose another output file");
+    return Error("--trace-dir: " + trace + " would overwrite " + c.what + " '" + c.path +
+                 "'; choose another trace folder");
+  }
+  return {};
 }
 
 }  // namespace tools

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "wmr/io/error.hpp"
+#include "wmr/io/file_claims.hpp"
 #include "wmr/tools/batch.hpp"
 
 namespace CLI {
@@ -60,12 +61,20 @@ int parse_command_line(CLI::App& app, int argc, char** argv, const char* prog);
 /// AtomicOutputs' destructors remove their temporaries on the way out).
 int guarded_main(const char* prog, int (*run)(int, char**), int argc, char** argv);
 
-/// Which input of the plan `out` is ("the --robot file", "the file of --traj
-/// file:p.csv", "the --config file", the trace of one of the scenarios of
-/// `range` in `trace_dir`), or "" when it is none of them: an output must
-/// never overwrite what the run reads.
-std::string input_named_by(const std::string& out, const batch::Plan& plan, const std::string& config,
-                           const std::string& trace_dir = "", std::pair<std::uint64_t, std::uint64_t> range = {0, 0});
+/// Claims the plan's inputs (io/file_claims.hpp): the --robot file, the
+/// --config file, and every file an axis names (--robot, --traj file:...).
+void claim_inputs(io::FileClaims& claims, const batch::Plan& plan, const std::string& config);
+
+/// The trace of one of `range`'s scenarios in `trace_dir` that `path` is, or
+/// would be once written ("the trace of scenario 3 (--trace-dir)"; links
+/// followed), or "": no input and no summary may be a trace the run writes.
+std::string trace_named_by(const std::string& path, const std::string& trace_dir,
+                           std::pair<std::uint64_t, std::uint64_t> range);
+
+/// Every claimed input and output checked against the traces (--trace-dir) of
+/// `range`: an error naming both, or none.
+Error refuse_traces(const io::FileClaims& claims, const std::string& trace_dir,
+                    std::pair<std::uint64_t, std::uint64_t> range);
 
 }  // namespace tools
 }  // namespace wmr
