@@ -15,7 +15,8 @@ find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
 
 # ---- wmr_plot: Python + matplotlib, no build step -------------------------
 if(Python_Interpreter_FOUND)
-  file(COPY ${PROJECT_SOURCE_DIR}/apps/wmr_plot DESTINATION ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+  # configure_file, not file(COPY): an edited apps/wmr_plot reaches build/bin at the next build.
+  configure_file(${PROJECT_SOURCE_DIR}/apps/wmr_plot ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/wmr_plot COPYONLY)
   install(PROGRAMS ${PROJECT_SOURCE_DIR}/apps/wmr_plot DESTINATION ${CMAKE_INSTALL_BINDIR})
   if(WMR_BUILD_TESTS)
     add_test(NAME "python: wmr_plot renders a run and a comparison (PNG of the expected size), refuses bad files"

@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -185,10 +186,11 @@ bool check_signals() {
   return false;
 }
 
-std::string gib(double bytes) {
+std::string gib(double bytes) {  // locale-free (Python may have called setlocale)
   char b[64];
-  std::snprintf(b, sizeof b, "%.3g GiB", bytes / (1024.0 * 1024 * 1024));
-  return b;
+  const std::to_chars_result r =
+      std::to_chars(b, b + sizeof b, bytes / (1024.0 * 1024 * 1024), std::chars_format::general, 3);
+  return std::string(b, r.ptr) + " GiB";
 }
 
 template <class S>

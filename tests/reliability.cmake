@@ -102,6 +102,11 @@ add_test(NAME "wmr_sim, wmr_batch: with fd 0, 1 or 2 closed the CSV holds only C
 add_test(NAME "wmr_sim, wmr_batch: output paths (/dev/null, /dev/stdout, symlinks, inputs, write-protected, traces, FIFO)"
          COMMAND ${rel_cli}/output_paths.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch> ${PROJECT_SOURCE_DIR}/data/wmr.urdf)
 
+# ---- issue 26: meaningless numbers, outputs that are inputs, closed stdout ----
+add_test(NAME "wmr_sim, wmr_batch, wmr_tune: subnormal/hex numbers, path bounds, output collisions, mode kept, closed or full stdout"
+         COMMAND ${rel_cli}/hostile_io.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>
+                 $<$<TARGET_EXISTS:wmr_tune>:$<TARGET_FILE:wmr_tune>>)
+
 # ---- every terminating signal removes every temporary (issue 13 e) ------------
 add_test(NAME "wmr_sim, wmr_batch: 12 terminating signals mid-run (48 traces at once) leave no temporary"
          COMMAND ${rel_cli}/signals.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>)

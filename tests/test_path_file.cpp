@@ -1,5 +1,6 @@
 // A user's path file (src/wmr/tools/path_file.hpp): what it reads, and every
 // refusal naming the file and line.
+#include <cmath>
 #include <fstream>
 #include <string>
 
@@ -32,6 +33,21 @@ TEST_CASE("path file: header in any order, comments, CRLF, extra columns") {
   const auto a = load_path_cached(dir / "p.csv"), b = load_path_cached(dir / "p.csv");
   REQUIRE(a.ok());
   CHECK(a.value().get() == b.value().get());
+  CHECK(a.value()->peak_speed == Approx(std::hypot(1.0, 1.5)));  // (1, 0.5) -> (2, 2) in 1 s
+  // Rewritten (another size): read again, not the first content kept.
+  write_text(dir / "p.csv", "t,x,y\n0,0,0\n1,1,0\n2,2,0\n3,3,0\n4,4,0\n");
+  const auto c = load_path_cached(dir / "p.csv");
+  REQUIRE(c.ok());
+  CHECK(c.value()->t.size() == 5);
+}
+
+TEST_CASE("path file: a 50 m/s segment is the bound, not beyond it") {
+  wmr_test::TempDir dir;
+  write_text(dir / "fast.csv", "t,x,y\n0,0,0\n1,50,0\n2,100,0\n3,150,0\n");
+  const Result<PathSamples> r = read_path_csv(dir / "fast.csv");
+  REQUIRE(r.ok());
+  CHECK(r.value().peak_speed == 50);
+  CHECK(r.value().peak_line == 3);
 }
 
 TEST_CASE("path file: bad files are refused with the file and the line") {
@@ -53,6 +69,12 @@ TEST_CASE("path file: bad files are refused with the file and the line") {
       {"t,x,y\n0,0,0\n1,0x10,1\n", ":3: x '0x10' is not a finite number"},
       {"t,x,y\n0,0,0\n1,,1\n", ":3: x '' is not a finite number"},
       {"t,x,y\n0,0,0\n1,1,1 2\n", ":3: y '1 2' is not a finite number"},
+      // Physical bounds (path_file.hpp): spacing, speed; subnormal numbers.
+      {"t,x,y\n0,0,0\n1e-300,0,0\n2,1,1\n3,2,2\n", ":3: t = 1e-300 is 1e-300 s after the previous sample"},
+      {"t,x,y\n0,0,0\n1,0,0\n1.0000005,0,0\n3,2,2\n", ":4: t = 1.0000005 is"},
+      {"t,x,y\n0,0,0\n0.001,1000,0\n2,1,1\n3,2,2\n", ":3: the path moves at 1e+06 m/s"},
+      {"t,x,y\n0,0,0\n1,0,0\n2,50.5,0\n3,51,0\n", ":4: the path moves at 50.5 m/s"},
+      {"t,x,y\n0,0,0\n1,1e-310,0\n", ":3: x '1e-310' is not a finite number"},
   };
   for (const Bad& b : bad) {
     write_text(dir / "bad.csv", b.text);

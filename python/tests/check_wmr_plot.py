@@ -92,4 +92,50 @@ for name, content in bad.items():
         assert not os.path.exists(out), name
 p = run()
 assert p.returncode == 2 and "usage" in p.stderr
+
+
+# Outputs (issue 26 C, D, F): never an input, never a half-written PNG, the mode kept.
+def refused(args, says):
+    before = sorted(os.listdir(work))
+    p = run(*args)
+    err = p.stderr.strip().splitlines()
+    assert p.returncode == 2, (args, p.returncode, p.stderr)
+    assert len(err) == 1 and err[0].startswith("wmr_plot: error: ") and says in err[0], (args, p.stderr)
+    assert sorted(os.listdir(work)) == before, (args, "files changed")
+
+
+keep = open(a, "rb").read()
+refused([a, "-o", a], "must name a .png file")
+link = os.path.join(work, "link.png")
+os.symlink(a, link)
+refused([a, "-o", link], "it is the input")
+refused(["--compare", b, a, "-o", link], "it is the input")
+os.unlink(link)
+refused([a, "-o", os.path.join(work, "x.pdf")], "must name a .png file")
+assert open(a, "rb").read() == keep
+mode_png = os.path.join(work, "mode.png")
+shutil.copy(os.path.join(work, "one.png"), mode_png)
+os.chmod(mode_png, 0o640)
+assert run(b, "-o", mode_png).returncode == 0
+assert os.stat(mode_png).st_mode & 0o777 == 0o640, oct(os.stat(mode_png).st_mode)
+check_png(mode_png)
+# A write that fails (here a file-size limit of 64 KiB, below the PNG's size): exit 2,
+# the previous PNG intact, no temporary left.
+full = os.path.join(work, "full.png")
+with open(full, "wb") as f:
+    f.write(b"previous")
+import resource
+import signal
+
+
+def small_files():
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # EFBIG instead of the signal
+    resource.setrlimit(resource.RLIMIT_FSIZE, (64 * 1024, 64 * 1024))
+
+
+before = sorted(os.listdir(work))
+p = subprocess.run([sys.executable, plot, a, "-o", full], capture_output=True, text=True, preexec_fn=small_files)
+assert p.returncode == 2 and "cannot write" in p.stderr, (p.returncode, p.stderr)
+assert open(full, "rb").read() == b"previous", "the previous PNG was replaced"
+assert sorted(os.listdir(work)) == before, "a temporary was left"
 print("wmr_plot: 4 PNGs of", f"{WIDTH}x{HEIGHT} px,", len(bad), "bad files refused")

@@ -175,6 +175,10 @@ Error AtomicOutput::open(const std::string& target, const OpenOptions& options) 
     if (!S_ISREG(st.st_mode)) return fail("it exists and is not a regular file, a device or a FIFO (a socket?)");
   }
   const bool protected_file = S_ISREG(st.st_mode) && ((st.st_mode & 0222) == 0 || ::access(path.c_str(), W_OK) != 0);
+  const bool replacing = S_ISREG(st.st_mode);
+  const mode_t old_mode = st.st_mode & 07777;
+  const uid_t old_uid = st.st_uid;
+  const gid_t old_gid = st.st_gid;
   // Never create (and rename) a file in a system directory: /dev, /proc, /sys.
   if (char* real_dir = ::realpath(dir_.c_str(), nullptr)) {
     const std::string d = real_dir;
@@ -213,8 +217,15 @@ Error AtomicOutput::open(const std::string& target, const OpenOptions& options) 
   }
   fd_ = fd;
   temp_path_.assign(name.data());
-  // mkstemp creates 0600; give the file the permissions a plain open() would.
-  (void)::fchmod(fd, static_cast<mode_t>(0666 & ~current_umask()));
+  // mkstemp creates 0600. A file replaced keeps its mode, and (run as root)
+  // its owner and group, as if it had been rewritten in place (issue 26 F);
+  // a new file gets the permissions a plain open() would.
+  if (replacing) {
+    if (::geteuid() == 0) (void)::fchown(fd, old_uid, old_gid);
+    (void)::fchmod(fd, old_mode);
+  } else {
+    (void)::fchmod(fd, static_cast<mode_t>(0666 & ~current_umask()));
+  }
   return Error{};
 }
 

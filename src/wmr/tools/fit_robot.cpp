@@ -32,6 +32,7 @@
 #include "wmr/tools/registry.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <cstdio>
@@ -76,10 +77,12 @@ double disturbance_peak(const Scenario& s) {
 
 namespace {
 
+/// %.3g, but never a decimal comma: std::to_chars ignores the C locale, which
+/// an embedding program (Python's locale.setlocale) may have changed.
 std::string g3(double v) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
+  const std::to_chars_result r = std::to_chars(b, b + sizeof b, v, std::chars_format::general, 3);
+  return std::string(b, r.ptr);
 }
 
 /// The smaller eigenvalue of M = [[m11, m12], [m12, m11]] (kg m^2): the yaw mode.

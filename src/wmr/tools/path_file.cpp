@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include "wmr/io/number_read.hpp"
+#include "wmr/tools/options.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -87,6 +88,21 @@ Result<PathSamples> read_path_csv(const std::string& path) {
       return Error(at + "t = " + trimmed(f[static_cast<std::size_t>(col_t)]) +
                    " does not increase (t must be strictly increasing)");
     if (s.t.size() >= kPathMaxRows) return Error(at + "more than " + std::to_string(kPathMaxRows) + " samples");
+    if (!s.t.empty()) {
+      const double dt = v[0] - s.t.back();
+      if (dt < kPathMinSpacing)
+        return Error(at + "t = " + trimmed(f[static_cast<std::size_t>(col_t)]) + " is " + options::number_text(dt) +
+                     " s after the previous sample: closer than 1e-06 s (is t in seconds?)");
+      const double speed = std::hypot(v[1] - s.x.back(), v[2] - s.y.back()) / dt;
+      if (speed > kPathMaxSpeed)
+        return Error(at + "the path moves at " + options::number_text(std::round(speed * 1e3) / 1e3) +
+                     " m/s from the previous sample: faster than 50 m/s, which no wheeled robot here goes (are x, y "
+                     "in metres and t in seconds?)");
+      if (speed > s.peak_speed) {
+        s.peak_speed = speed;
+        s.peak_line = lineno;
+      }
+    }
     s.t.push_back(v[0]);
     s.x.push_back(v[1]);
     s.y.push_back(v[2]);
@@ -102,15 +118,31 @@ Result<PathSamples> read_path_csv(const std::string& path) {
 }
 
 Result<std::shared_ptr<const PathSamples>> load_path_cached(const std::string& path) {
+  // Kept while the file is the one read: the same device, inode, size and
+  // modification time (a rewritten or replaced file, or a relative name after
+  // a chdir, is read again; issue 26 J).
+  struct Entry {
+    dev_t dev;
+    ino_t ino;
+    off_t size;
+    long long mtime_ns;
+    std::shared_ptr<const PathSamples> samples;
+  };
   static std::mutex mu;
-  static std::map<std::string, std::shared_ptr<const PathSamples>> cache;
+  static std::map<std::string, Entry> cache;
+  struct stat st {};
+  const bool known = ::stat(path.c_str(), &st) == 0;
+  const long long mtime_ns = static_cast<long long>(st.st_mtim.tv_sec) * 1000000000LL + st.st_mtim.tv_nsec;
   std::lock_guard<std::mutex> lock(mu);
   const auto it = cache.find(path);
-  if (it != cache.end()) return it->second;
+  if (known && it != cache.end() && it->second.dev == st.st_dev && it->second.ino == st.st_ino &&
+      it->second.size == st.st_size && it->second.mtime_ns == mtime_ns)
+    return it->second.samples;
   Result<PathSamples> r = read_path_csv(path);
   if (!r.ok()) return r.error();
   auto p = std::make_shared<const PathSamples>(std::move(r).value());
-  cache.emplace(path, p);
+  if (known) cache[path] = Entry{st.st_dev, st.st_ino, st.st_size, mtime_ns, p};
+  if (cache.size() > 1024) cache.clear();  // bounded: a long-lived Python session naming many files
   return p;
 }
 

@@ -19,7 +19,20 @@ namespace wmr {
 
 struct PathSamples {
   std::vector<double> t, x, y;
+  double peak_speed = 0;       ///< the fastest segment's |dp|/dt (m/s)
+  std::size_t peak_line = 0;   ///< the file's line where that segment ends
 };
+
+/// A path's physical bounds, whatever the robot (issue 26 B): samples closer
+/// than 1 us in time (finer than any control period the apps accept) and
+/// segments faster than 50 m/s (180 km/h: no wheeled mobile robot this library
+/// models moves so fast; a path in millimetres or milliseconds does) are
+/// refused with the line named. With the robot's motors known, the apps also
+/// refuse a path faster than kPathSpeedFactor times its top speed
+/// (prepare.cpp).
+inline constexpr double kPathMinSpacing = 1e-6;  ///< s
+inline constexpr double kPathMaxSpeed = 50;      ///< m/s
+inline constexpr double kPathSpeedFactor = 3;    ///< x the robot's top speed r * no-load speed
 
 inline constexpr std::size_t kPathMaxBytes = 64u << 20;  ///< 64 MiB
 inline constexpr std::size_t kPathMinRows = 4;

@@ -152,8 +152,20 @@ Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings) 
     apply_preset(s, given);
     if (const FitReport fit = fit_robot(s, given); fit.applied) out.fit = fit.summary;
     if (const Error err = options::validate(s)) return err;
-    if (s.trajectory == TrajectoryKind::Spline)
-      if (const auto path = load_path_cached(s.traj_file); !path.ok()) return path.error();
+    if (s.trajectory == TrajectoryKind::Spline) {
+      const auto path = load_path_cached(s.traj_file);
+      if (!path.ok()) return path.error();
+      // A path the robot's motors cannot come near (path_file.hpp: kPathSpeedFactor).
+      const double top = s.motor_no_load_speed * s.robot.r;
+      if (motors_of(s) == Motors::Known && path.value()->peak_speed > kPathSpeedFactor * top)
+        return Error("--traj file:" + s.traj_file + ":" + std::to_string(path.value()->peak_line) +
+                     ": the path moves at " + options::number_text(std::round(path.value()->peak_speed * 1e3) / 1e3) +
+                     " m/s, more than " +
+                     options::number_text(kPathSpeedFactor) + " times the robot's top speed " +
+                     options::number_text(std::round(top * 1e3) / 1e3) + " m/s (motor no-load speed " +
+                     options::number_text(s.motor_no_load_speed) + " rad/s x wheel radius " +
+                     options::number_text(s.robot.r) + " m): slow the path (its t column) or give the motor's figures");
+    }
     if (!with_warnings) {
       out.scenario = std::move(s);
       return out;

@@ -1,0 +1,129 @@
+#!/usr/bin/env bash
+# hostile_io.sh WMR_SIM WMR_BATCH WMR_TUNE: issue 26's classes, each with inputs of
+# other sizes and values than the issue's examples.
+#  B  numbers that are numbers but mean nothing: subnormal, underflowing, overflowing,
+#     hexadecimal; on the command line, in scenario TOML and in a batch list alike;
+#     a path CSV whose samples are too close or too fast;
+#  C  an output that is an input or another output (names, links, /dev/stdout, traces);
+#  F  a replaced file keeps its mode;
+#  H  a closed standard output, /dev/full;
+#  I  --progress too large to be a period.
+# Every refusal: exit 2 (1 for a failed write), one error line, nothing written.
+set -u
+sim=$1 batch=$2 tune=${3:-}
+work=$(mktemp -d) logs=$(mktemp -d)
+trap 'rm -rf "$work" "$logs"' EXIT
+cd "$work" || exit 1
+fail=0
+say() { echo "FAIL: $*"; fail=1; }
+short=(--duration 0.05)
+
+# refused CODE REGEX CMD...: exit CODE, exactly one error line matching REGEX,
+# and none of the files named after -o / --write-config / --log created.
+refused() {
+  local code=$1 regex=$2; shift 2
+  local before after
+  before=$(ls -A | sort)
+  "$@" > "$logs/out" 2> "$logs/err"
+  local rc=$?
+  local e=$logs/err
+  [ $rc -eq "$code" ] || say "'$*': exit $rc, not $code: $(head -c 300 "$e")"
+  [ "$(grep -c 'error:' "$e")" -eq 1 ] || say "'$*': not one error line: $(head -c 300 "$e")"
+  grep -Eq -- "$regex" "$e" || say "'$*': /$regex/ not in: $(head -c 300 "$e")"
+  after=$(ls -A | sort)
+  [ "$before" = "$after" ] || say "'$*': files changed: $(diff <(echo "$before") <(echo "$after") | tr '\n' ' ')"
+}
+
+# ---- B: numbers -------------------------------------------------------------
+for v in 1e-310 -3e-320 4.9e-324; do
+  refused 2 "--gain-k: '$v' is subnormal" "$sim" "${short[@]}" --gain-k "$v" -o b.csv
+  refused 2 "--sigma: '$v' is subnormal|--sigma .*must be" "$sim" "${short[@]}" --sigma "$v" -o b.csv
+  refused 2 "--gain-k: '$v' is subnormal" "$batch" "${short[@]}" --gain-k "1,$v" -o b.csv
+  printf 'lambda = %s\n' "$v" > sub.toml
+  refused 2 "sub.toml:1: lambda: '.*' is subnormal" "$sim" "${short[@]}" --config sub.toml -o b.csv
+  rm -f sub.toml
+done
+refused 2 "'1e-999' underflows to 0" "$sim" "${short[@]}" --gamma 1e-999 -o b.csv
+refused 2 "'-1e999' overflows" "$sim" "${short[@]}" --start-x -1e999 -o b.csv
+refused 2 "'0x1p-3' is not a number" "$sim" "${short[@]}" --lambda 0x1p-3 -o b.csv
+refused 2 "must be in \[0.01, 100\], got 0.005" "$sim" "${short[@]}" --mhat-ratio 0.005 -o b.csv
+for lit in 0x20 0o40 0b100000; do
+  printf 'log-every = %s\n' "$lit" > hex.toml
+  refused 2 "hex.toml:1: log-every: a hexadecimal, octal or binary integer" "$sim" "${short[@]}" --config hex.toml -o b.csv
+  rm -f hex.toml
+done
+# Path CSVs: too close in time, too fast, for any robot; too fast for a known motor.
+printf 't,x,y\n0,0,0\n0.5,0,0\n0.5000001,0,0\n2,1,0\n' > close.csv
+printf 't,x,y\n0,0,0\n1,0.5,0\n1.01,3,0\n2,4,0\n' > fast.csv
+printf 't,x,y\n0,0,0\n1,2,0\n2,4,0\n3,6,0\n' > brisk.csv
+refused 2 "close.csv:4: t = 0.5000001 is .* closer than 1e-06 s" "$sim" "${short[@]}" --traj file:close.csv -o b.csv
+refused 2 "fast.csv:4: the path moves at 250 m/s" "$sim" "${short[@]}" --traj file:fast.csv -o b.csv
+refused 2 "fast.csv:4: the path moves at 250 m/s" "$batch" "${short[@]}" --traj line,file:fast.csv -o b.csv
+refused 2 "brisk.csv:3: the path moves at 2 m/s, more than 3 times the robot's top speed 0.6 m/s" \
+  "$sim" "${short[@]}" --traj file:brisk.csv --motor-stall-torque 3 --motor-no-load-speed 4 -o b.csv
+"$sim" "${short[@]}" --traj file:brisk.csv -o b.csv 2> /dev/null || say "a 2 m/s path with motors unknown was refused"
+rm -f b.csv
+
+# ---- C: outputs against inputs and each other --------------------------------
+"$sim" "${short[@]}" --write-config run.toml -o /dev/null 2> /dev/null || say "--write-config run.toml failed"
+cp run.toml keep.toml
+ln -s run.toml run_link.csv
+ln -s not_yet.csv dangling.toml
+mkdir sub
+refused 2 "-o 'run.toml' and --write-config 'run.toml' are the same file" "$sim" "${short[@]}" -o run.toml --write-config run.toml
+refused 2 "-o 'sub/../x.csv' and --write-config 'x.csv' are the same file" "$sim" "${short[@]}" -o sub/../x.csv --write-config x.csv
+refused 2 "-o 'dangling.toml' and --write-config 'not_yet.csv' are the same file" "$sim" "${short[@]}" -o dangling.toml --write-config not_yet.csv
+refused 2 "it is the --config file" "$sim" --config run.toml -o run_link.csv
+refused 2 "-o '-' and --write-config '/dev/stdout' are the same file" "$sim" "${short[@]}" -o - --write-config /dev/stdout
+"$sim" "${short[@]}" -o /dev/null --write-config /dev/null 2> /dev/null || say "two outputs to /dev/null were refused"
+cmp -s run.toml keep.toml || say "the scenario file was changed"
+# Batch: the summary through a link to a trace; a trace that is an input.
+mkdir traces
+printf 't,x,y\n0,0,0\n1,0.5,0\n2,1,0\n3,1.5,0\n' > traces/scenario_000001.csv
+cp traces/scenario_000001.csv path_keep.csv
+ln -s traces/scenario_000001.csv summary.csv
+refused 2 "it is the trace of scenario 1" "$batch" "${short[@]}" --seed 1..3 --trace-dir traces -o summary.csv
+refused 2 "trace of scenario 1 \(--trace-dir\) would overwrite the file of --traj" \
+  "$batch" "${short[@]}" --seed 1..3 --traj file:traces/scenario_000001.csv --trace-dir traces -o s.csv
+cmp -s traces/scenario_000001.csv path_keep.csv || say "a trace replaced the path file"
+if [ -n "$tune" ]; then
+  refused 2 "--log 'a.csv' and -o 'sub/../a.csv' are the same file" "$tune" "${short[@]}" --budget 1 -o sub/../a.csv --log a.csv
+  refused 2 "--log '-' and -o '-' are the same file" "$tune" "${short[@]}" --budget 1 -o - --log -
+  printf 'traj = "line"\nduration = 0.05\n' > plan.toml
+  ln -s plan.toml plan_link.toml
+  refused 2 "it is the --config file" "$tune" --config plan.toml --budget 1 -o plan_link.toml
+  rm -f plan.toml plan_link.toml
+fi
+rm -f run_link.csv dangling.toml summary.csv
+
+# ---- F: a replaced file keeps its mode -----------------------------------------
+"$sim" "${short[@]}" -o mode.csv 2> /dev/null
+chmod 0640 mode.csv
+"$sim" "${short[@]}" -o mode.csv 2> /dev/null || say "replacing mode.csv failed"
+[ "$(stat -c %a mode.csv)" = 640 ] || say "a replaced 0640 file became $(stat -c %a mode.csv)"
+rm -f mode.csv
+
+# ---- H: standard output closed or full ------------------------------------------
+for app in "$sim" "$batch" ${tune:+"$tune"}; do
+  name=$(basename "$app")
+  for args in --help --version; do
+    "$app" $args > /dev/full 2> "$logs/err"
+    rc=$?
+    [ $rc -eq 1 ] || say "$name $args > /dev/full: exit $rc, not 1"
+    grep -q "cannot write to standard output" "$logs/err" || say "$name $args > /dev/full: $(cat "$logs/err")"
+  done
+  "$app" "${short[@]}" -o - 2> "$logs/err" >&-
+  rc=$?
+  [ $rc -eq 2 ] || say "$name -o - with stdout closed: exit $rc, not 2"
+  grep -q "standard output is closed" "$logs/err" || say "$name -o - with stdout closed: $(cat "$logs/err")"
+done
+"$batch" --dry-run --seed 1..3 > /dev/full 2> /dev/null && say "wmr_batch --dry-run > /dev/full exited 0"
+
+# ---- I: a progress period too large -------------------------------------------
+refused 2 "--progress must be a number of seconds from 0 \(none\) to 1e6" "$batch" "${short[@]}" --progress 1e10 -o p.csv
+[ -n "$tune" ] && refused 2 "--progress must be" "$tune" "${short[@]}" --budget 1 --progress 2e6 -o p.toml
+
+left=$(ls -A | grep -v -e '^run.toml$' -e '^keep.toml$' -e '^sub$' -e '^traces$' -e '^path_keep.csv$' \
+  -e '^close.csv$' -e '^fast.csv$' -e '^brisk.csv$')
+[ -n "$left" ] && say "files left behind: $left"
+exit $fail
