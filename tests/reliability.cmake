@@ -107,6 +107,12 @@ add_test(NAME "wmr_sim, wmr_batch, wmr_tune: subnormal/hex numbers, path bounds,
          COMMAND ${rel_cli}/hostile_io.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>
                  $<$<TARGET_EXISTS:wmr_tune>:$<TARGET_FILE:wmr_tune>>)
 
+# ---- a signal racing 100 threads that create temporaries (issue 26 E) ---------
+add_test(NAME "wmr_batch: SIGHUP/SIGTERM while 100 threads write traces leaves no temporary"
+         COMMAND ${rel_cli}/signal_race.sh $<TARGET_FILE:wmr_batch>)
+set_tests_properties("wmr_batch: SIGHUP/SIGTERM while 100 threads write traces leaves no temporary"
+                     PROPERTIES TIMEOUT 300 RUN_SERIAL ON)
+
 # ---- every terminating signal removes every temporary (issue 13 e) ------------
 add_test(NAME "wmr_sim, wmr_batch: 12 terminating signals mid-run (48 traces at once) leave no temporary"
          COMMAND ${rel_cli}/signals.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>)

@@ -207,9 +207,15 @@ Error AtomicOutput::open(const std::string& target, const OpenOptions& options) 
   sigset_t all, old;
   sigfillset(&all);
   pthread_sigmask(SIG_BLOCK, &all, &old);
+  if (!begin_temp_creation()) {  // another thread is handling a terminating signal
+    pthread_sigmask(SIG_SETMASK, &old, nullptr);
+    buf_.reset();
+    return fail("the program is being terminated by a signal");
+  }
   const int fd = ::mkostemp(name.data(), O_CLOEXEC);
   const int e = errno;
   if (fd >= 0) slot_ = register_temp_file(name.data());
+  end_temp_creation();
   pthread_sigmask(SIG_SETMASK, &old, nullptr);
   if (fd < 0) {
     buf_.reset();

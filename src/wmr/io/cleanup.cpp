@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <mutex>
 #include <new>
 #include <string>
@@ -80,6 +81,14 @@ void remove_all_temp_files() noexcept {
 constexpr int kTerminating[] = {SIGHUP,  SIGINT,  SIGQUIT, SIGTERM,   SIGUSR1, SIGUSR2,
                                 SIGALRM, SIGPIPE, SIGXFSZ, SIGVTALRM, SIGPROF, SIGXCPU};
 
+// Threads between "about to create a temporary" and "registered it" (or
+// given up): the terminating handler waits for them, so that a file a worker
+// thread creates while another thread handles the signal is not left behind
+// (issue 26 E: --jobs 100 and SIGHUP left temporaries). Once g_dying is set no
+// new temporary is begun.
+std::atomic<int> g_creating{0};
+std::atomic<int> g_dying{0};
+
 void cleanup_signal_handler(int sig, siginfo_t* info, void*) {
   const int saved_errno = errno;
   // SIGXFSZ that the kernel raised for our own write beyond `ulimit -f`: that
@@ -89,11 +98,21 @@ void cleanup_signal_handler(int sig, siginfo_t* info, void*) {
     errno = saved_errno;
     return;
   }
-  remove_all_temp_files();
   if (sig == SIGINT && g_interrupted.exchange(1) == 0) {
+    remove_all_temp_files();
     errno = saved_errno;
     return;  // first SIGINT: let the application stop cleanly
   }
+  // Terminating: no temporary begun from now on; the ones being created are
+  // waited for (at most 0.5 s: a creation is one mkostemp and a copy), then
+  // everything registered is removed.
+  g_dying.store(1, std::memory_order_seq_cst);
+  remove_all_temp_files();
+  for (int i = 0; i < 500 && g_creating.load(std::memory_order_seq_cst) > 0; ++i) {
+    struct timespec ms = {0, 1000000};
+    ::nanosleep(&ms, nullptr);  // async-signal-safe
+  }
+  remove_all_temp_files();
   // Any other, or a second SIGINT: terminate with the default action, so the
   // exit status says the signal. It is blocked while we are in the handler,
   // so it is delivered as soon as the handler returns.
@@ -107,6 +126,15 @@ void cleanup_signal_handler(int sig, siginfo_t* info, void*) {
 }
 
 }  // namespace
+
+bool begin_temp_creation() noexcept {
+  g_creating.fetch_add(1, std::memory_order_seq_cst);
+  if (g_dying.load(std::memory_order_seq_cst) == 0) return true;
+  g_creating.fetch_sub(1, std::memory_order_seq_cst);
+  return false;
+}
+
+void end_temp_creation() noexcept { g_creating.fetch_sub(1, std::memory_order_seq_cst); }
 
 int register_temp_file(const std::string& path) noexcept {
   if (path.size() >= kSlotPathMax) return -1;

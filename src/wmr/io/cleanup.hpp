@@ -45,6 +45,13 @@ bool stdout_was_closed() noexcept;
 /// output was closed and something was printed.
 bool stdout_delivered(std::string& reason) noexcept;
 
+/// Around creating and registering a temporary file (atomic_output.cpp):
+/// begin returns false once a terminating signal is being handled (create
+/// nothing then); end after register_temp_file(). The handler waits for every
+/// creation begun to end before its last pass, so none is left behind.
+bool begin_temp_creation() noexcept;
+void end_temp_creation() noexcept;
+
 // Install the cleanup handlers described above.  Call once,
 // early in main(); calling again re-installs them.
 void install_cleanup_on_signals() noexcept;
