@@ -173,8 +173,11 @@ class ColumnSink final : public wmr::tools::RowSink {
   std::int64_t* status_ptr_ = nullptr;
 };
 
-/// Polled every step with the GIL released: every 4096 steps, Ctrl-C.
-bool g_signal_seen = false;
+/// Polled every step with the GIL released: every 4096 steps, Ctrl-C. The
+/// flag is per thread, as Python's pending exception is: one global flag let a
+/// run on another thread clear it, and the interrupted run returned with an
+/// exception set (SystemError; issue 26 E).
+thread_local bool g_signal_seen = false;
 bool check_signals() {
   static thread_local unsigned k = 0;
   if ((++k & 4095u) != 0) return false;

@@ -52,3 +52,89 @@ def test_values_that_no_command_line_can_give(wmr):
         wmr.run(gain_k=True)
     with pytest.raises(ValueError, match="--gain-k: expects a number"):
         wmr.run(gain_k=[object()])
+
+
+# Issue 26 B: numbers in range but meaningless are refused as on the command line.
+MEANINGLESS = [
+    ({"gain_k": 1e-320}, ["--gain-k", "1e-320"]),
+    ({"mhat_ratio": 1e-3}, ["--mhat-ratio", "0.001"]),
+    ({"sigma": 5e-324}, ["--sigma", "5e-324"]),
+]
+
+
+@pytest.mark.parametrize("kwargs,flags", MEANINGLESS, ids=[" ".join(b[1]) for b in MEANINGLESS])
+def test_meaningless_numbers_refused_alike(wmr, kwargs, flags):
+    with pytest.raises(ValueError) as e:
+        wmr.run(**kwargs)
+    assert str(e.value) == sim_error(*flags)
+
+
+def test_asmc_and_plant_refuse_through_the_same_table(wmr):
+    with pytest.raises(ValueError, match=r"--mhat-ratio: must be in \[0.01, 100\], got -1"):
+        wmr.Asmc(mhat_ratio=-1)
+    with pytest.raises(ValueError, match="--gain-k: '1e-310' is subnormal"):
+        wmr.Asmc(K=1e-310)
+    with pytest.raises(ValueError, match="dt"):
+        wmr.Plant(dt=1e300)
+
+
+def test_interrupt_with_other_threads_running(wmr):
+    # Issue 26 E: Ctrl-C in one wmr.run while other threads run it raises
+    # KeyboardInterrupt there, never SystemError ("returned a result with an
+    # exception set"), and the other threads' runs finish normally.
+    import signal
+    import threading
+
+    stop = threading.Event()
+    errors = []
+
+    def others():
+        while not stop.is_set():
+            try:
+                wmr.run("line", "fl", 0.5)
+            except BaseException as e:  # noqa: BLE001 -- any exception is the failure
+                errors.append(e)
+
+    workers = [threading.Thread(target=others) for _ in range(3)]
+    for w in workers:
+        w.start()
+    try:
+        for _ in range(12):
+            threading.Timer(0.05, signal.raise_signal, (signal.SIGINT,)).start()
+            with pytest.raises(KeyboardInterrupt):
+                wmr.run("circle", "asmc", 600, log_every=1000)  # about 1 s: the signal comes mid-run
+    finally:
+        stop.set()
+        for w in workers:
+            w.join()
+    assert not errors, errors
+
+
+def test_locale_leaves_numbers_alone(wmr, tmp_path):
+    # Issue 26 J: after setlocale to a decimal-comma locale the messages keep
+    # their points (where such a locale is installed).
+    import locale
+
+    old = locale.setlocale(locale.LC_ALL)
+    for name in ("de_DE.UTF-8", "fr_FR.UTF-8", "C.UTF-8"):
+        try:
+            locale.setlocale(locale.LC_ALL, name)
+            break
+        except locale.Error:
+            continue
+    try:
+        with pytest.raises(ValueError) as e:
+            wmr.run(gain_k=0.5e-320)
+        assert "2.2e-308" in str(e.value)
+    finally:
+        locale.setlocale(locale.LC_ALL, old)
+
+
+def test_path_file_read_again_when_rewritten(wmr, tmp_path):
+    # Issue 26 J: the path cache keeps a file only while it is the same file.
+    p = tmp_path / "p.csv"
+    p.write_text("t,x,y\n0,0,0\n1,0.5,0\n2,1,0\n3,1.5,0\n4,2,0\n")
+    a = wmr.run(traj=f"file:{p}", duration=2)
+    p.write_text("t,x,y\n0,0,0\n1,0,0.5\n2,0,1\n3,0,1.5\n4,0,2\n5,0,2.5\n")
+    b = wmr.run(traj=f"file:{p}", duration=2)
+    assert abs(a["y_D"][-1]) < 1e-9 and b["y_D"][-1] > 0.5
