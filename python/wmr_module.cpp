@@ -250,8 +250,9 @@ wmr::tools::Prepared prepared_scenario(const OptionItems& items, py::handle robo
   return std::move(prepared.value());
 }
 
-py::dict run(const std::string& traj, const std::string& controller, py::object duration, const py::kwargs& kw) {
-  OptionItems items = {{"traj", py::str(traj)}, {"controller", py::str(controller)}, {"duration", duration}};
+py::dict run(py::object traj, py::object controller, py::object duration, const py::kwargs& kw) {
+  // Objects, not typed strings: a number given as traj is the table's ValueError, as every option's is.
+  OptionItems items = {{"traj", traj}, {"controller", controller}, {"duration", duration}};
   for (auto kv : kw) items.emplace_back(py::cast<std::string>(kv.first), py::reinterpret_borrow<py::object>(kv.second));
   wmr::tools::Prepared prepared = prepared_scenario(items);
   py::list warnings;

@@ -178,3 +178,59 @@ def test_motors_unknown_is_said_by_every_front_end(wmr, tmp_path):
         r = wmr.run(**kw)
         assert r["motors"] == want
         assert any("motors unknown" in w for w in r["warnings"]) == (want != "known")
+
+
+# Issue 26 A: every option of the table, walked: the same hostile values through wmr_sim, wmr_batch,
+# a scenario TOML and wmr.run are accepted by all four or refused by all four (exit 2 / ValueError),
+# and every refusal names the option.
+HOSTILE = ["banana", "1e-320", "-1e300", "nan", ""]
+
+
+def _toml_value(v):
+    try:
+        float(v)
+        return v  # a TOML float literal (nan, 1e-320, -1e300)
+    except ValueError:
+        return '"' + v + '"'
+
+
+def _python_value(v):
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
+def test_every_option_refused_alike(wmr, tmp_path):
+    disagreements = []
+    checked = 0
+    for key, info in sorted(wmr.options().items()):
+        flag = info["flag"]
+        if flag in ("--duration",):  # huge values only make the run long: covered by REFUSED ("too long")
+            continue
+        for v in HOSTILE:
+            sim = subprocess.run([WMR_SIM, "--dry-run", "--duration", "0.05", f"{flag}={v}"], capture_output=True,
+                                 text=True)
+            bat = subprocess.run([WMR_BATCH, "--dry-run", "--duration", "0.05", f"{flag}={v}"],
+                                 capture_output=True, text=True)
+            cfg = tmp_path / "s.toml"
+            cfg.write_text(f"{flag[2:]} = {_toml_value(v)}\nduration = 0.05\n")
+            tom = subprocess.run([WMR_SIM, "--dry-run", "--config", str(cfg)], capture_output=True, text=True)
+            try:
+                wmr.run(**{"duration": 0.05, "log_every": 50, key: _python_value(v)})
+                py_refused, py_msg = False, ""
+            except ValueError as e:
+                py_refused, py_msg = True, str(e)
+            refused = {"wmr_sim": sim.returncode == 2, "wmr_batch": bat.returncode == 2, "toml": tom.returncode == 2,
+                       "python": py_refused}
+            for name, p in (("wmr_sim", sim), ("wmr_batch", bat), ("toml", tom)):
+                assert p.returncode in (0, 2, 3), (name, flag, v, p.returncode, p.stderr)
+            if len(set(refused.values())) != 1:
+                disagreements.append((flag, v, refused, sim.stderr.strip()[-200:], bat.stderr.strip()[-200:],
+                                      tom.stderr.strip()[-200:], py_msg))
+            elif refused["wmr_sim"]:
+                for text in (sim.stderr, bat.stderr, tom.stderr, py_msg):
+                    assert flag[2:] in text, (flag, v, text)
+            checked += 1
+    assert checked >= 300
+    assert not disagreements, "\n".join(map(str, disagreements))

@@ -68,7 +68,7 @@ Result<LoadedRobot> load_robot(const Scenario& s, const FrontEnd& fe) {
   urdf::UrdfLoadOptions load;
   if (s.wheel_radius > 0) load.wheel_radius = s.wheel_radius;
   Result<urdf::UrdfRobot> u = urdf::load_urdf_file(r.file, load);
-  if (!u.ok()) return u.error();
+  if (!u.ok()) return s.robot_file.empty() ? u.error() : Error("--robot " + u.error().message());  // the flag named
   r.params = u.value().params;
   r.stall_torque = u.value().motor.stall_torque;
   r.no_load_speed = u.value().motor.no_load_speed;
