@@ -1,6 +1,9 @@
 // See config_file.hpp.
 #include "wmr/tools/config_file.hpp"
 
+#include <stdlib.h>
+#include <unistd.h>
+
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -189,6 +192,23 @@ Result<std::vector<Entry>> read(const std::string& path, Shape shape, const std:
   return out;
 }
 
+/// A file name as written into a scenario file: absolute (links resolved when
+/// the file exists), so that --config reads back the same file from any
+/// folder and through a linked scenario file (issue 26 G); --config resolves a
+/// relative name against the scenario file's folder, --write-config's caller
+/// typed it against the working directory.
+std::string absolute_path(const std::string& p) {
+  if (p.empty() || p == "-" || p.front() == '/') return p;
+  if (char* r = ::realpath(p.c_str(), nullptr)) {
+    std::string out = r;
+    std::free(r);
+    return out;
+  }
+  char cwd[4096];
+  if (::getcwd(cwd, sizeof cwd) == nullptr) return p;
+  return std::string(cwd) + "/" + p;
+}
+
 std::string write(const Scenario& s, const std::string& header_comment) { return write_keys(s, {}, header_comment); }
 
 std::string write_keys(const Scenario& s, const std::vector<std::string>& keys, const std::string& header_comment) {
@@ -197,7 +217,10 @@ std::string write_keys(const Scenario& s, const std::vector<std::string>& keys, 
   for (std::string line; std::getline(hc, line);) o << "# " << line << "\n";
   for (const options::Option& opt : options::table()) {
     if (!keys.empty() && std::find(keys.begin(), keys.end(), opt.name) == keys.end()) continue;
-    const options::Value v = opt.get(s);
+    options::Value v = opt.get(s);
+    if (opt.kind == options::Kind::Path) v.text = absolute_path(v.text);
+    if (opt.prefix && v.text.rfind(opt.prefix, 0) == 0)  // traj = "file:PATH"
+      v.text = opt.prefix + absolute_path(v.text.substr(std::string(opt.prefix).size()));
     if (opt.kind == options::Kind::Path && v.text.empty()) {  // the default robot: named by no path
       o << "# " << opt.name << ": the default (not set)\n";
       continue;
