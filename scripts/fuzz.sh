@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/fuzz.sh [SECONDS]: build the libFuzzer harnesses (CMakePresets.json,
 # preset fuzz: clang-14, ASan + UBSan, build dir build-fuzz) and run each for
-# SECONDS (default 60, or $FUZZ_SECONDS), both at once (one core each), from
+# SECONDS (default 60, or $FUZZ_SECONDS), all four at once (half a core each), from
 # the seed corpus (tests/fuzz/corpus/<harness>, the regression inputs, and for
 # the URDF loader data/ and tests/data/urdf) with the harness's dictionary.
 # New inputs go to a scratch corpus (never the seed corpus). Prints the
@@ -27,11 +27,16 @@ findings=$root/build-fuzz/findings
 declare -A inputs max_len
 inputs[urdf]="tests/fuzz/corpus/urdf tests/fuzz/regressions/urdf data tests/data/urdf"
 inputs[sim_cli]="tests/fuzz/corpus/sim_cli tests/fuzz/regressions/sim_cli"
+inputs[path_csv]="tests/fuzz/corpus/path_csv tests/fuzz/regressions/path_csv"
+inputs[scenario_toml]="tests/fuzz/corpus/scenario_toml tests/fuzz/regressions/scenario_toml"
 max_len[urdf]=16384
 max_len[sim_cli]=512
+max_len[path_csv]=4096
+max_len[scenario_toml]=4096
+harnesses="urdf sim_cli path_csv scenario_toml"
 
 pids=()
-for h in urdf sim_cli; do
+for h in $harnesses; do  # all at once: four on two cores, half a core each
   mkdir -p "$work/$h/corpus" "$work/$h/artifacts"
   # shellcheck disable=SC2086
   build-fuzz/bin/fuzz_$h -max_total_time="$secs" -seed="$seed" -dict="tests/fuzz/$h.dict" \
@@ -42,7 +47,7 @@ done
 
 status=0
 i=0
-for h in urdf sim_cli; do
+for h in $harnesses; do
   rc=0
   wait "${pids[$i]}" || rc=$?
   i=$((i + 1))

@@ -41,6 +41,17 @@ TEST_CASE("path file: header in any order, comments, CRLF, extra columns") {
   CHECK(c.value()->t.size() == 5);
 }
 
+TEST_CASE("path file: a UTF-8 byte-order mark before the header is read past") {
+  wmr_test::TempDir dir;
+  write_text(dir / "bom.csv", "\xEF\xBB\xBFt,x,y\r\n0,0,0\r\n1,1,0\r\n2,2,0\r\n3,3,0\r\n");
+  const Result<PathSamples> r = read_path_csv(dir / "bom.csv");
+  REQUIRE(r.ok());
+  CHECK(r.value().t.size() == 4);
+  // Elsewhere than the start it is not a header's name.
+  write_text(dir / "mid.csv", "t,\xEF\xBB\xBFx,y\n0,0,0\n");
+  CHECK(!read_path_csv(dir / "mid.csv").ok());
+}
+
 TEST_CASE("path file: a 50 m/s segment is the bound, not beyond it") {
   wmr_test::TempDir dir;
   write_text(dir / "fast.csv", "t,x,y\n0,0,0\n1,50,0\n2,100,0\n3,150,0\n");

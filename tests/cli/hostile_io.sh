@@ -96,6 +96,16 @@ if [ -n "$tune" ]; then
 fi
 rm -f run_link.csv dangling.toml summary.csv
 
+# ---- G: a written scenario runs the same files from anywhere -------------------
+mkdir -p g/in g/out g/elsewhere
+printf 't,x,y\n0,0,0\n1,0.5,0\n2,1,0\n3,1.5,0\n' > g/in/p.csv
+(cd g && "$sim" "${short[@]}" --traj file:in/p.csv --write-config out/s.toml --dry-run 2> /dev/null) ||
+  say "--write-config with a relative path file failed"
+grep -q "^traj = \"file:/" g/out/s.toml || say "--write-config wrote a relative path: $(grep '^traj' g/out/s.toml)"
+ln -s ../out/s.toml g/elsewhere/linked.toml
+(cd g/elsewhere && "$sim" --config linked.toml --dry-run 2> /dev/null) || say "the linked scenario file does not run from another folder"
+rm -rf g
+
 # ---- F: a replaced file keeps its mode -----------------------------------------
 "$sim" "${short[@]}" -o mode.csv 2> /dev/null
 chmod 0640 mode.csv

@@ -1,4 +1,5 @@
-# Fuzz harnesses (issue 4): the URDF loader and wmr_sim's command line.
+# Fuzz harnesses (issues 4, 26): the URDF loader, wmr_sim's command line, the
+# path CSV reader and the scenario/plan TOML reader.
 #   fuzz_urdf_replay, fuzz_sim_cli_replay  -- the harnesses with a plain main()
 #       (replay_main.cpp), any compiler: ctest replays the seed corpus and the
 #       regression inputs (crashes found, kept in regressions/) on every run.
@@ -8,12 +9,16 @@ set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(urdf_inputs ${fuzz_dir}/corpus/urdf ${fuzz_dir}/regressions/urdf ${PROJECT_SOURCE_DIR}/data
                 ${PROJECT_SOURCE_DIR}/tests/data/urdf)
 set(sim_cli_inputs ${fuzz_dir}/corpus/sim_cli ${fuzz_dir}/regressions/sim_cli)
+set(path_csv_inputs ${fuzz_dir}/corpus/path_csv ${fuzz_dir}/regressions/path_csv)
+set(scenario_toml_inputs ${fuzz_dir}/corpus/scenario_toml ${fuzz_dir}/regressions/scenario_toml)
 
 # The library each harness exercises.
 set(urdf_lib wmr::urdf)
 set(sim_cli_lib wmr::tools)
+set(path_csv_lib wmr::tools)
+set(scenario_toml_lib wmr::tools)
 
-foreach(h urdf sim_cli)
+foreach(h urdf sim_cli path_csv scenario_toml)
   add_executable(fuzz_${h}_replay fuzz_${h}.cpp replay_main.cpp)
   target_link_libraries(fuzz_${h}_replay PRIVATE ${${h}_lib} wmr_warnings)
   add_test(NAME "fuzz replay: ${h} seed corpus and regressions" COMMAND fuzz_${h}_replay ${${h}_inputs})

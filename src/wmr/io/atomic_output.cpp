@@ -115,7 +115,12 @@ Error AtomicOutput::open(const std::string& target, const OpenOptions& options) 
   target_ = target;
   dir_.clear();
 
-  auto fail = [&](const std::string& reason) { return Error("cannot write '" + target + "': " + reason); };
+  // A path of thousands of bytes is shown by its ends, so the reason, at the
+  // end of the line, is never cut off.
+  auto shown = [](const std::string& p) {
+    return p.size() <= 160 ? p : p.substr(0, 70) + "..." + p.substr(p.size() - 70);
+  };
+  auto fail = [&](const std::string& reason) { return Error("cannot write '" + shown(target) + "': " + reason); };
 
   if (target.empty()) return fail("empty file name");
   if (target.find('\0') != std::string::npos) return fail("file name contains a NUL byte");
@@ -163,7 +168,7 @@ Error AtomicOutput::open(const std::string& target, const OpenOptions& options) 
   if (::stat(dir_.c_str(), &st) != 0) {
     const int e = errno;
     if (e == ENOENT) return fail("directory '" + dir_ + "' does not exist");
-    return fail("cannot access directory '" + dir_ + "': " + errstr(e));
+    return fail("cannot access directory '" + shown(dir_) + "': " + errstr(e));
   }
   if (!S_ISDIR(st.st_mode)) return fail("'" + dir_ + "' is not a directory");
   st.st_mode = 0;
@@ -191,7 +196,7 @@ Error AtomicOutput::open(const std::string& target, const OpenOptions& options) 
   }
   if (::access(dir_.c_str(), W_OK | X_OK) != 0) {
     const int e = errno;
-    return fail("directory '" + dir_ + "' is not writable: " + errstr(e));
+    return fail("directory '" + shown(dir_) + "' is not writable: " + errstr(e));
   }
   if (protected_file && !options.force) return fail("the file is write-protected; give --force to replace it");
 
@@ -219,7 +224,8 @@ Error AtomicOutput::open(const std::string& target, const OpenOptions& options) 
   pthread_sigmask(SIG_SETMASK, &old, nullptr);
   if (fd < 0) {
     buf_.reset();
-    return fail("cannot create temporary file in '" + dir_ + "': " + errstr(e));
+    return fail("cannot create temporary file in '" + shown(dir_) + "': " + errstr(e) +
+                (e == ENAMETOOLONG ? " (the temporary's name, ." + base.substr(0, 20) + "....tmp.XXXXXX, is longer than the path allows)" : ""));
   }
   fd_ = fd;
   temp_path_.assign(name.data());

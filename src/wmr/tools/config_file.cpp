@@ -86,6 +86,14 @@ Result<std::vector<Entry>> read(const std::string& path, Shape shape, const std:
   text.resize(static_cast<std::size_t>(st.st_size));
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (static_cast<std::size_t>(in.gcount()) != text.size()) return Error("--config " + file + ": read failed");
+  return read_text(text, path, shape, extra_keys);
+}
+
+Result<std::vector<Entry>> read_text(const std::string& text, const std::string& path, Shape shape,
+                                     const std::vector<std::string>& extra_keys) {
+  const std::string file = path;
+  if (text.size() > kMaxFileBytes)
+    return Error("--config " + file + ": larger than " + std::to_string(kMaxFileBytes) + " bytes");
   if (text.find('\0') != std::string::npos) return Error(file + ": not a TOML file (it holds a NUL byte)");
 
   toml::table root;

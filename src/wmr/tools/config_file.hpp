@@ -47,6 +47,10 @@ enum class Shape {
 /// (the app's own options, e.g. wmr_batch's "sample"). Path options (robot)
 /// come back resolved against the file's folder.
 Result<std::vector<Entry>> read(const std::string& path, Shape shape, const std::vector<std::string>& extra_keys = {});
+/// The same on a file's text already read (`path` names it in messages and is
+/// the folder relative file names resolve against): the fuzz harness's entry.
+Result<std::vector<Entry>> read_text(const std::string& text, const std::string& path, Shape shape,
+                                     const std::vector<std::string>& extra_keys = {});
 
 /// The complete scenario as a TOML file's text: every option of the table,
 /// defaults included, each value written so that it reads back bit for bit.

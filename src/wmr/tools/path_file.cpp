@@ -50,14 +50,27 @@ Result<PathSamples> read_path_csv(const std::string& path) {
     return Error(where + ": larger than " + std::to_string(kPathMaxBytes >> 20) + " MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error(where + ": cannot be read");
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad() || static_cast<std::size_t>(in.gcount()) != text.size()) return Error(where + ": read failed");
+  return read_path_text(text, path);
+}
 
+Result<PathSamples> read_path_text(std::string_view text, const std::string& path) {
+  const std::string where = "--traj file:" + path;
+  if (text.size() > kPathMaxBytes)
+    return Error(where + ": larger than " + std::to_string(kPathMaxBytes >> 20) + " MiB");
   PathSamples s;
   int col_t = -1, col_x = -1, col_y = -1;
   std::size_t ncols = 0, lineno = 0;
   std::string line;
-  while (std::getline(in, line)) {
+  for (std::size_t pos = 0; pos < text.size();) {
+    const std::size_t nl = text.find('\n', pos);
+    line.assign(text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos));
+    pos = nl == std::string_view::npos ? text.size() : nl + 1;
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (lineno == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);  // a UTF-8 byte-order mark
     const std::string at = path + ":" + std::to_string(lineno) + ": ";
     if (line.find('\0') != std::string::npos) return Error(at + "a NUL byte (not a text file)");
     if (line.empty() || line[0] == '#') continue;
@@ -107,7 +120,6 @@ Result<PathSamples> read_path_csv(const std::string& path) {
     s.x.push_back(v[1]);
     s.y.push_back(v[2]);
   }
-  if (in.bad()) return Error(where + ": read failed");
   if (col_t < 0)
     return Error(where + ": empty (a header naming t, x and y, then at least " + std::to_string(kPathMinRows) +
                  " samples)");

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "wmr/io/error.hpp"
@@ -39,6 +40,9 @@ inline constexpr std::size_t kPathMinRows = 4;
 inline constexpr std::size_t kPathMaxRows = 2000000;
 
 Result<PathSamples> read_path_csv(const std::string& path);
+/// The same on a file's text already read (`path` names it in messages): the
+/// fuzz harness's entry.
+Result<PathSamples> read_path_text(std::string_view text, const std::string& path);
 
 /// read_path_csv() once per file and process (thread-safe): the apps check a
 /// path up front, every run of it (a batch's thousands) shares the samples.

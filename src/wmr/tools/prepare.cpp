@@ -151,7 +151,17 @@ Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings) 
   try {
     apply_preset(s, given);
     if (const FitReport fit = fit_robot(s, given); fit.applied) out.fit = fit.summary;
-    if (const Error err = options::validate(s)) return err;
+    if (const Error err = options::validate(s)) {
+      // A value the user never gave (the fit derived it, or the robot file held it): said where it came from.
+      const std::string& m = err.message();
+      const std::size_t end = m.find_first_of(": ", 2);
+      const std::string name = m.rfind("--", 0) == 0 && end != std::string::npos ? m.substr(2, end - 2) : "";
+      if (!name.empty() && options::find(name) && !given.has(name.c_str()))
+        return Error(m + " (--" + name + " was not given: the robot fit (--fit-robot " +
+                     std::string(s.fit_robot == FitRobot::Off ? "off" : "auto") +
+                     ", docs/FIT_ROBOT.md) or the robot file set it; give --" + name + " yourself)");
+      return err;
+    }
     if (s.trajectory == TrajectoryKind::Spline) {
       const auto path = load_path_cached(s.traj_file);
       if (!path.ok()) return path.error();
@@ -190,6 +200,16 @@ Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings) 
                                "'s tuned defaults: they were tuned inside the robot's torque limit, and without one "
                                "they can diverge at the first steps (docs/MODEL.md 16); --preset paper gives the "
                                "paper's unlimited law");
+    }
+    // Half a motor: both figures make its torque-speed line; one alone is not used (said, not dropped).
+    if (std::isfinite(s.motor_stall_torque) != std::isfinite(s.motor_no_load_speed)) {
+      const bool speed = std::isfinite(s.motor_no_load_speed);
+      out.warnings.push_back(std::string("only one motor figure is known: the ") +
+                             (speed ? "no-load speed " + options::number_text(s.motor_no_load_speed) + " rad/s"
+                                    : "stall torque " + options::number_text(s.motor_stall_torque) + " N m") +
+                             ", without the " + (speed ? "stall torque" : "no-load speed") +
+                             "; a motor is modelled only with both (its torque-speed line), so this one is not used: "
+                             "give --" + (speed ? "motor-stall-torque" : "motor-no-load-speed") + " too");
     }
     switch (motors_of(s)) {
       case Motors::Known: break;
