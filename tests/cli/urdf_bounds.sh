@@ -122,5 +122,18 @@ expect detached_cycle "links 'm1', 'm2' cannot be reached from the root link 'ba
 valid_with '<link name="loose"/>' > two_trees.urdf
 expect two_trees "not one tree: 2 links have no parent joint \('base_link', 'loose'\)"
 
+# Comments, processing instructions and CDATA: nodes of the parser's tree too (issue 26 I).
+flood() { awk -v n="$2" -v t="$1" 'BEGIN { for (i = 0; i < n; i++) printf "%s", t; print "" }'; }
+valid_with "$(flood '<!-- c -->' 199000)" > comments_ok.urdf  # and the robot's own comments
+accept comments_ok
+for n in 200001 2300000; do
+  valid_with "$(flood '<!---->' "$n")" > "comments_$n.urdf"
+  expect "comments_$n" "more than 200000 XML comments"
+  valid_with "$(flood '<?a?>' "$n")" > "pis_$n.urdf"
+  expect "pis_$n" "more than 200000 XML processing instructions and CDATA sections"
+done
+valid_with "$(flood '<![CDATA[x]]>' 300000)" > cdata_300000.urdf
+expect cdata_300000 "more than 200000 XML processing instructions and CDATA sections"
+
 [ $status -eq 0 ] && echo "every adversarial robot file refused with one line, in bounded time"
 exit $status

@@ -241,7 +241,12 @@ PreparsedText preparse(const std::string& input) {
   if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
     fail("not a text file: it contains a NUL byte at offset " + std::to_string(nul));
   check_utf8(text);
-  out.without_comments = strip_comments(text);
+  std::size_t comments = 0;
+  out.without_comments = strip_comments(text, &comments);
+  // Each comment is a node of TinyXML's tree too (2.3 million in 16 MiB took 300 MB; issue 26 I).
+  if (comments > kMaxXmlElements)
+    fail("more than " + std::to_string(kMaxXmlElements) +
+         " XML comments: not a robot description (the limit protects the XML parsers)");
   check_no_xacro(out.without_comments);
   check_xml_bounds(out.without_comments);
   return out;
@@ -277,10 +282,12 @@ void check_utf8(const std::string& s) {
 
 // XML comments replaced by spaces (newlines kept so line numbers stay right);
 // an unterminated comment runs to the end of the text.
-std::string strip_comments(const std::string& s) {
+std::string strip_comments(const std::string& s, std::size_t* count) {
   std::string out = s;
   std::size_t pos = 0;
+  if (count) *count = 0;
   while ((pos = out.find("<!--", pos)) != std::string::npos) {
+    if (count) ++*count;
     std::size_t end = out.find("-->", pos + 4);
     end = (end == std::string::npos) ? out.size() : end + 3;
     for (std::size_t i = pos; i < end; ++i)
@@ -342,7 +349,7 @@ void check_no_xacro(const std::string& text) {
 // text after the root. Anything else malformed is left to TinyXML's message.
 void check_xml_bounds(const std::string& s) {
   const std::size_t n = s.size();
-  std::size_t depth = 0, elements = 0, links = 0, joints = 0;
+  std::size_t depth = 0, elements = 0, links = 0, joints = 0, others = 0;
   bool root_closed = false;
   auto where = [&](std::size_t at) { return " (line " + std::to_string(line_of(s, at)) + ")"; };
   auto why = std::string(": not a robot description (the limit protects the XML parsers)");
@@ -357,12 +364,18 @@ void check_xml_bounds(const std::string& s) {
       continue;
     }
     if (s.compare(i, 2, "<?") == 0) {  // processing instruction, <?xml ...?>
+      if (++others > kMaxXmlElements)  // a node of TinyXML's tree each (3 million took 380 MB)
+        fail("more than " + std::to_string(kMaxXmlElements) + " XML processing instructions and CDATA sections" +
+             where(i) + why);
       const std::size_t e = s.find("?>", i + 2);
       if (e == std::string::npos) return;  // TinyXML's error
       i = e + 2;
       continue;
     }
     if (s.compare(i, 9, "<![CDATA[") == 0) {
+      if (++others > kMaxXmlElements)
+        fail("more than " + std::to_string(kMaxXmlElements) + " XML processing instructions and CDATA sections" +
+             where(i) + why);
       const std::size_t e = s.find("]]>", i + 9);
       if (e == std::string::npos) return;
       i = e + 3;

@@ -22,7 +22,8 @@ PreparsedText preparse(const std::string& input);
 
 /// The parts of preparse(), for tests.
 void check_utf8(const std::string& text);
-std::string strip_comments(const std::string& text);
+/// `count`, when given, receives the number of comments.
+std::string strip_comments(const std::string& text, std::size_t* count = nullptr);
 /// `${...}` / `$(...)` substitutions, `<xacro:...>` elements and `xacro:...`
 /// attributes, with their line; the xmlns:xacro declaration is accepted.
 void check_no_xacro(const std::string& without_comments);
