@@ -94,6 +94,15 @@ p = run()
 assert p.returncode == 2 and "usage" in p.stderr
 
 
+# A long run (60,000 rows, more than MAX_POINTS): read decimated, drawn alike.
+long_csv = os.path.join(work, "long.csv")
+subprocess.run([sim, "--duration", "60", "-o", long_csv], check=True, capture_output=True)
+p = run(long_csv, "-o", os.path.join(work, "long.png"))
+assert p.returncode == 0, p.stderr
+check_png(os.path.join(work, "long.png"))
+os.unlink(long_csv)
+
+
 # Outputs (issue 26 C, D, F): never an input, never a half-written PNG, the mode kept.
 def refused(args, says):
     before = sorted(os.listdir(work))
