@@ -42,7 +42,7 @@ set(rel_cli_cases
   "output path ends with a slash|names a directory|-o^/tmp/"
   "output in a system directory|will not create a file in the system directory .?/proc|-o^/proc/wmr-sim-test.csv"
   "robot is a directory|is a directory|--robot^/tmp"
-  "robot is a device|not a regular file|--robot^/dev/null"
+  "robot is a device|--robot /dev/null: is empty|--robot^/dev/null"
   "scenario file is a directory|--config /tmp: not a regular file|--config^/tmp"
 )
 

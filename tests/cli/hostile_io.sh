@@ -133,6 +133,31 @@ done
 refused 2 "--progress must be a number of seconds from 0 \(none\) to 1e6" "$batch" "${short[@]}" --progress 1e10 -o p.csv
 [ -n "$tune" ] && refused 2 "--progress must be" "$tune" "${short[@]}" --budget 1 --progress 2e6 -o p.toml
 
+# ---- Streams as inputs: --robot -, /dev/stdin, a process substitution, a FIFO --------
+robot_file=$(dirname "$sim")/../share/wmr/wmr.urdf
+if [ -f "$robot_file" ]; then
+  "$sim" "${short[@]}" --robot "$robot_file" -o file.csv 2> /dev/null || say "the default robot by name failed"
+  "$sim" "${short[@]}" --robot - -o pipe.csv < "$robot_file" 2> /dev/null || say "--robot - failed"
+  cmp -s file.csv pipe.csv || say "--robot - runs another robot than the file"
+  cat "$robot_file" | "$sim" "${short[@]}" --robot /dev/stdin -o pipe.csv 2> /dev/null || say "--robot /dev/stdin failed"
+  cmp -s file.csv pipe.csv || say "--robot /dev/stdin runs another robot than the file"
+  "$sim" "${short[@]}" --robot <(cat "$robot_file") -o pipe.csv 2> /dev/null || say "--robot <(...) failed"
+  cmp -s file.csv pipe.csv || say "--robot <(...) runs another robot than the file"
+  # A batch prepares every scenario: the stream is read once.
+  "$batch" "${short[@]}" --seed 1..3 --robot - -o b1.csv < "$robot_file" 2> /dev/null || say "wmr_batch --robot - failed"
+  "$batch" "${short[@]}" --seed 1..3 --robot "$robot_file" -o b2.csv 2> /dev/null
+  # The same rows but the robot column (it names the source: - or the file).
+  drop_robot() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "robot") c = i } { $c = ""; print }' OFS=, "$1"; }
+  [ "$(drop_robot b1.csv)" = "$(drop_robot b2.csv)" ] || say "wmr_batch --robot - differs from the file"
+  [ "$(wc -l < b1.csv)" -eq 4 ] || say "wmr_batch --robot -: $(wc -l < b1.csv) lines, not 4"
+  rm -f file.csv pipe.csv b1.csv b2.csv
+fi
+refused 2 "--robot -: the file is empty" "$sim" "${short[@]}" --robot - -o r.csv < /dev/null
+refused 2 "--robot -: is larger than 16 MiB" "$sim" "${short[@]}" --robot - -o r.csv < /dev/zero
+mkfifo lonely.fifo
+refused 2 "--robot lonely.fifo: is empty \(a pipe or FIFO nobody wrote to" "$sim" "${short[@]}" --robot lonely.fifo -o r.csv
+rm -f lonely.fifo
+
 left=$(ls -A | grep -v -e '^run.toml$' -e '^keep.toml$' -e '^sub$' -e '^traces$' -e '^path_keep.csv$' \
   -e '^close.csv$' -e '^fast.csv$' -e '^brisk.csv$')
 [ -n "$left" ] && say "files left behind: $left"

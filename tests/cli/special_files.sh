@@ -31,7 +31,7 @@ case $case_ in
   robot-fifo)
     mkfifo robot.urdf
     timeout 3 "$sim" --duration 0.1 -o out.csv --robot robot.urdf >stdout 2>stderr </dev/null
-    check_refused $? "robot.urdf: .*(regular|FIFO|fifo|pipe)"
+    check_refused $? "robot.urdf: .*(regular|FIFO|fifo|pipe|empty)"
     ;;
   robot-devzero)
     ( ulimit -v 524288; exec timeout 20 "$sim" --duration 0.1 -o out.csv --robot /dev/zero ) >stdout 2>stderr </dev/null

@@ -225,7 +225,9 @@ Error AtomicOutput::open(const std::string& target, const OpenOptions& options) 
   if (fd < 0) {
     buf_.reset();
     return fail("cannot create temporary file in '" + shown(dir_) + "': " + errstr(e) +
-                (e == ENAMETOOLONG ? " (the temporary's name, ." + base.substr(0, 20) + "....tmp.XXXXXX, is longer than the path allows)" : ""));
+                (e == ENAMETOOLONG ? " (the temporary's name, ." + base.substr(0, 20) +
+                                         "....tmp.XXXXXX, is longer than the path allows)"
+                                   : ""));
   }
   fd_ = fd;
   temp_path_.assign(name.data());

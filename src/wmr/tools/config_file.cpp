@@ -192,7 +192,8 @@ Result<std::vector<Entry>> read_text(const std::string& text, const std::string&
       for (auto& v : e.values)
         for (std::string& p : v) {
           if (opt->prefix && p.rfind(opt->prefix, 0) != 0) continue;
-          if (p.size() > skip && p[skip] != '/') p.insert(skip, folder_of(path));
+          if (p.size() > skip && p[skip] != '/' && p.compare(skip, std::string::npos, "-") != 0)  // - is standard input
+            p.insert(skip, folder_of(path));
         }
     }
     out.push_back(std::move(e));

@@ -362,7 +362,8 @@ std::vector<Option> make_table() {
        [](const Scenario& s) { return num1(static_cast<double>(s.log_every)); }},
       {"robot",
        "URDF",
-       "robot description (URDF); default: the project's data/wmr.urdf (Table 1)",
+       "robot description (URDF), or - for standard input (xacro robot.urdf.xacro | wmr_sim --robot -; a pipe, "
+       "FIFO or <(...) too, read once, at most 16 MiB); default: the project's data/wmr.urdf (Table 1)",
        Kind::Path,
        1,
        {},

@@ -20,8 +20,8 @@ namespace wmr {
 
 struct PathSamples {
   std::vector<double> t, x, y;
-  double peak_speed = 0;       ///< the fastest segment's |dp|/dt (m/s)
-  std::size_t peak_line = 0;   ///< the file's line where that segment ends
+  double peak_speed = 0;      ///< the fastest segment's |dp|/dt (m/s)
+  std::size_t peak_line = 0;  ///< the file's line where that segment ends
 };
 
 /// A path's physical bounds, whatever the robot (issue 26 B): samples closer

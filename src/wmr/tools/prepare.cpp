@@ -170,8 +170,7 @@ Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings) 
       if (motors_of(s) == Motors::Known && path.value()->peak_speed > kPathSpeedFactor * top)
         return Error("--traj file:" + s.traj_file + ":" + std::to_string(path.value()->peak_line) +
                      ": the path moves at " + options::number_text(std::round(path.value()->peak_speed * 1e3) / 1e3) +
-                     " m/s, more than " +
-                     options::number_text(kPathSpeedFactor) + " times the robot's top speed " +
+                     " m/s, more than " + options::number_text(kPathSpeedFactor) + " times the robot's top speed " +
                      options::number_text(std::round(top * 1e3) / 1e3) + " m/s (motor no-load speed " +
                      options::number_text(s.motor_no_load_speed) + " rad/s x wheel radius " +
                      options::number_text(s.robot.r) + " m): slow the path (its t column) or give the motor's figures");
@@ -209,7 +208,8 @@ Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings) 
                                     : "stall torque " + options::number_text(s.motor_stall_torque) + " N m") +
                              ", without the " + (speed ? "stall torque" : "no-load speed") +
                              "; a motor is modelled only with both (its torque-speed line), so this one is not used: "
-                             "give --" + (speed ? "motor-stall-torque" : "motor-no-load-speed") + " too");
+                             "give --" +
+                             (speed ? "motor-stall-torque" : "motor-no-load-speed") + " too");
     }
     switch (motors_of(s)) {
       case Motors::Known: break;

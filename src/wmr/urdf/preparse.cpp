@@ -1,6 +1,9 @@
 // The URDF loader's checks of the text before urdfdom sees it (see preparse.hpp).
 #include "wmr/urdf/preparse.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <tinyxml.h>
 
 #include <cerrno>
@@ -8,10 +11,12 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <system_error>
 #include <vector>
@@ -207,16 +212,82 @@ void check_tree(const TiXmlElement* robot) {
 
 }  // namespace
 
+namespace {
+
+constexpr std::size_t kMaxUrdfBytes = 16u << 20;
+
+/// A stream's whole text (standard input, a pipe, a FIFO, /dev/stdin, a
+/// process substitution), at most 16 MiB: xacro robot.urdf.xacro | wmr_sim
+/// --robot - (issue 24). Read once per process and kept, since a stream cannot
+/// be read twice and a batch prepares the robot for every scenario.
+std::string read_stream(const std::string& path) {
+  static std::mutex mu;
+  static std::map<std::string, std::string> kept;
+  std::lock_guard<std::mutex> lock(mu);
+  if (const auto it = kept.find(path); it != kept.end()) return it->second;
+  int fd = 0;
+  if (path != "-") {
+    // Non-blocking open: a FIFO nobody writes to would block open() forever.
+    fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+    if (fd < 0) {
+      const int e = errno;
+      fail(std::string("cannot open it: ") + std::strerror(e));
+    }
+  }
+  if (::isatty(fd)) {
+    if (fd != 0) ::close(fd);
+    fail("is a terminal: pipe the URDF in (xacro robot.urdf.xacro | wmr_sim --robot -)");
+  }
+  std::string text;
+  char buf[65536];
+  // A FIFO without a writer reads as the end at once: a writer is waited for 1 s
+  // (one opening it just after us), then it is "empty". Once data comes, reads block.
+  bool waiting = fd != 0;
+  for (int polls = 0;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (waiting && (n == 0 || (n < 0 && errno == EAGAIN)) && text.empty() && polls < 100) {
+      ++polls;
+      struct timespec ten_ms = {0, 10000000};
+      ::nanosleep(&ten_ms, nullptr);
+      continue;
+    }
+    if (waiting && n > 0) {
+      waiting = false;
+      ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    }
+    if (n == 0 || (n < 0 && errno == EAGAIN && text.empty())) break;
+    if (n < 0) {
+      if (errno == EINTR || errno == EAGAIN) continue;
+      const int e = errno;
+      if (fd != 0) ::close(fd);
+      fail(std::string("read error: ") + std::strerror(e));
+    }
+    text.append(buf, static_cast<std::size_t>(n));
+    if (text.size() > kMaxUrdfBytes) {
+      if (fd != 0) ::close(fd);
+      fail("is larger than 16 MiB: not a robot description (a device that never ends?)");
+    }
+  }
+  if (fd != 0) ::close(fd);
+  if (text.empty() && fd != 0) fail("is empty (a pipe or FIFO nobody wrote to within 1 s, or an empty device)");
+  kept.emplace(path, text);
+  return text;
+}
+
+}  // namespace
+
 std::string read_urdf_file(const std::string& path) {
   namespace fs = std::filesystem;
   if (path.empty()) fail("no file name given");
+  if (path == "-") return read_stream(path);  // standard input
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (st.type() == fs::file_type::not_found) fail("file not found");
   if (st.type() == fs::file_type::directory) fail("is a directory, not a URDF file");
-  // A FIFO would block forever and a device (/dev/zero) never ends: regular files only.
-  if (st.type() != fs::file_type::regular) fail("is not a regular file (a device, FIFO or socket?)");
-  constexpr std::uintmax_t kMaxBytes = 16u << 20;
+  // A pipe or FIFO (/dev/stdin of a pipe, <(xacro ...)) and a character device: read as a stream, bounded.
+  if (st.type() == fs::file_type::fifo || st.type() == fs::file_type::character) return read_stream(path);
+  if (st.type() != fs::file_type::regular) fail("is not a regular file, a pipe or a device (a socket?)");
+  constexpr std::uintmax_t kMaxBytes = kMaxUrdfBytes;
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!ec && size > kMaxBytes) fail("is larger than 16 MiB: not a robot description");
   errno = 0;
@@ -334,8 +405,9 @@ void check_no_xacro(const std::string& text) {
       }
     }
     if (!what.empty())
-      fail("still contains xacro (" + what + " on line " + std::to_string(line_of(s, i)) +
-           "); run xacro first, e.g. `xacro robot.urdf.xacro > robot.urdf`");
+      fail(
+          "still contains xacro (" + what + " on line " + std::to_string(line_of(s, i)) +
+          "); run xacro first: `xacro robot.urdf.xacro | wmr_sim --robot -`, or `xacro robot.urdf.xacro > robot.urdf`");
   }
 }
 
