@@ -1,5 +1,7 @@
 // wmr_sim: one closed-loop simulation of the slipping robot, written as CSV.
 // `wmr_sim --traj circle` runs the paper's Example 2 with the paper's settings.
+#include <sys/stat.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -86,6 +88,14 @@ int run_main(int argc, char** argv) {
   if (!opt.dry_run)
     if (const wmr::Error err = claims.output(out, "-o")) return fail(err.message());
   if (!opt.write_config.empty()) {
+    // A streamed robot (--robot -, a pipe, a FIFO) cannot be read again from the file's name:
+    // refused rather than written as a name that runs another robot, or none (issue 24).
+    struct stat rst {};
+    if (s.robot_file == "-" ||
+        (::stat(s.robot_file.c_str(), &rst) == 0 && (S_ISFIFO(rst.st_mode) || S_ISCHR(rst.st_mode))))
+      return fail("--write-config: the robot was read from a stream (--robot " + s.robot_file +
+                  "), which a scenario file cannot name; save it to a file first (xacro robot.urdf.xacro > "
+                  "robot.urdf) and give --robot robot.urdf");
     wmr::io::AtomicOutput cfg;
     if (const wmr::Error err = cfg.open(opt.write_config, open_options))
       return fail("--write-config: " + err.message());

@@ -105,7 +105,8 @@ add_test(NAME "wmr_sim, wmr_batch: output paths (/dev/null, /dev/stdout, symlink
 # ---- issue 26: meaningless numbers, outputs that are inputs, closed stdout ----
 add_test(NAME "wmr_sim, wmr_batch, wmr_tune: subnormal/hex numbers, path bounds, output collisions, mode kept, closed or full stdout"
          COMMAND ${rel_cli}/hostile_io.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>
-                 $<$<TARGET_EXISTS:wmr_tune>:$<TARGET_FILE:wmr_tune>>)
+                 $<IF:$<TARGET_EXISTS:wmr_tune>,$<TARGET_FILE:wmr_tune>,"">
+                 ${PROJECT_SOURCE_DIR}/data)
 
 # ---- a signal racing 100 threads that create temporaries (issue 26 E) ---------
 add_test(NAME "wmr_batch: SIGHUP/SIGTERM while 100 threads write traces leaves no temporary"

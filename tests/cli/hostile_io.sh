@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# hostile_io.sh WMR_SIM WMR_BATCH WMR_TUNE: issue 26's classes, each with inputs of
+# hostile_io.sh WMR_SIM WMR_BATCH [WMR_TUNE [DATA]]: issue 26's classes, each with inputs of
 # other sizes and values than the issue's examples.
 #  B  numbers that are numbers but mean nothing: subnormal, underflowing, overflowing,
 #     hexadecimal; on the command line, in scenario TOML and in a batch list alike;
@@ -10,7 +10,7 @@
 #  I  --progress too large to be a period.
 # Every refusal: exit 2 (1 for a failed write), one error line, nothing written.
 set -u
-sim=$1 batch=$2 tune=${3:-}
+sim=$1 batch=$2 tune=${3:-} data=${4:-}
 work=$(mktemp -d) logs=$(mktemp -d)
 trap 'rm -rf "$work" "$logs"' EXIT
 cd "$work" || exit 1
@@ -151,7 +151,24 @@ if [ -f "$robot_file" ]; then
   [ "$(drop_robot b1.csv)" = "$(drop_robot b2.csv)" ] || say "wmr_batch --robot - differs from the file"
   [ "$(wc -l < b1.csv)" -eq 4 ] || say "wmr_batch --robot -: $(wc -l < b1.csv) lines, not 4"
   rm -f file.csv pipe.csv b1.csv b2.csv
+  # A robot axis (issue 24): each scenario on its own robot, fitted to it.
+  gallery=$data/robots
+  if [ -n "$data" ] && [ -d "$gallery" ]; then
+    "$batch" "${short[@]}" --robot "$robot_file,$gallery/kobuki.urdf,$gallery/pioneer3dx.urdf" -o axis.csv 2> /dev/null ||
+      say "wmr_batch --robot a,b,c failed"
+    for r in wmr.urdf kobuki.urdf pioneer3dx.urdf; do
+      "$sim" "${short[@]}" --robot "$([ $r = wmr.urdf ] && echo "$robot_file" || echo "$gallery/$r")" -o one.csv 2> one.err
+      limit=$(grep -o 'limit [0-9.e+-]* N m' one.err | head -1 | awk '{print $2}')
+      row=$(grep "/$r," axis.csv)
+      [ -n "$row" ] || say "no summary row for $r"
+      awk -F, -v want="$limit" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "torque_limit") c = i; next }
+        { if (($c - want) > 1e-3 * want || (want - $c) > 1e-3 * want) bad = 1 } END { exit bad }' \
+        <(head -1 axis.csv; echo "$row") || say "$r: the axis's torque limit is not wmr_sim's $limit"
+    done
+    rm -f axis.csv one.csv one.err
+  fi
 fi
+refused 2 "--write-config: the robot was read from a stream" "$sim" "${short[@]}" --robot - --write-config w.toml -o r.csv < "$robot_file"
 refused 2 "--robot -: the file is empty" "$sim" "${short[@]}" --robot - -o r.csv < /dev/null
 refused 2 "--robot -: is larger than 16 MiB" "$sim" "${short[@]}" --robot - -o r.csv < /dev/zero
 mkfifo lonely.fifo

@@ -325,6 +325,16 @@ Error check_scenarios(const Plan& plan, std::uint64_t first, std::uint64_t last,
   return {};
 }
 
+namespace {
+/// A --robot axis: the scenario's robot (parameters, motors) once its axes are set.
+Scenario with_its_robot(const Plan& plan, Scenario s) {
+  if (plan.robots.empty()) return s;
+  const auto it = plan.robots.find(s.robot_file);
+  if (it != plan.robots.end()) tools::apply_robot(s, it->second, plan.inputs());
+  return s;
+}
+}  // namespace
+
 Scenario at_unfitted(const Plan& plan, std::uint64_t index) {
   const Scenario& base = plan.base;
   const std::uint64_t sample = plan.sample, sample_seed = plan.sample_seed;
@@ -346,7 +356,7 @@ Scenario at_unfitted(const Plan& plan, std::uint64_t index) {
         apply_index(a, j, s);
       }
     }
-    return s;
+    return with_its_robot(plan, std::move(s));
   }
   std::uint64_t rest = index;
   for (auto it = axes.rbegin(); it != axes.rend(); ++it) {
@@ -354,7 +364,7 @@ Scenario at_unfitted(const Plan& plan, std::uint64_t index) {
     apply_index(*it, rest % m, s);
     rest /= m;
   }
-  return s;
+  return with_its_robot(plan, std::move(s));
 }
 
 Error parse_shard(std::string_view text, Shard& out) {

@@ -25,6 +25,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <set>
 #include <string>
 #include <string_view>
@@ -71,6 +72,10 @@ struct Plan {
   /// wmr_sim would fit it (fit_robot.hpp), after its axes are applied.
   std::set<std::string> given;
   std::uint64_t sample_seed = 1;
+  /// The robots of a --robot axis (issue 24), each loaded once, by file name:
+  /// a scenario gets its robot's parameters and motors (tools::apply_robot)
+  /// after its axes are applied; empty without a robot axis (`base` holds the robot).
+  std::map<std::string, tools::LoadedRobot> robots;
 
   /// Parse `spec` (see above) as the value list of option `name` (e.g.
   /// "gain-k") and put it in the plan, replacing an earlier list for it.

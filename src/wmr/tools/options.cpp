@@ -363,13 +363,14 @@ std::vector<Option> make_table() {
       {"robot",
        "URDF",
        "robot description (URDF), or - for standard input (xacro robot.urdf.xacro | wmr_sim --robot -; a pipe, "
-       "FIFO or <(...) too, read once, at most 16 MiB); default: the project's data/wmr.urdf (Table 1)",
+       "FIFO or <(...) too, read once, at most 16 MiB); default: the project's data/wmr.urdf (Table 1); "
+       "wmr_batch: a list, one axis over robots (each scenario fitted to its robot)",
        Kind::Path,
        1,
        {},
        {},
        {},
-       false,
+       true,
        [](Scenario& s, const Value& v) { s.robot_file = v.text; },
        [](const Scenario& s) {
          Value v;

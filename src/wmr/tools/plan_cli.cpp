@@ -147,6 +147,19 @@ Error PlanCli::build(const CLI::App& app, batch::Plan& plan, std::vector<std::st
   }
   for (const auto& [name, text] : singles_)
     if (given.has(name.c_str())) plan.given.insert(name);
+  // A --robot axis (issue 24): every robot loaded once, its warnings said once.
+  for (const batch::Axis& a : plan.axes) {
+    if (std::string_view(options::table()[a.option].name) != "robot") continue;
+    for (const batch::Value& v : a.values) {
+      if (plan.robots.count(v.text)) continue;
+      Scenario t = plan.base;
+      t.robot_file = v.text;
+      Result<LoadedRobot> robot = load_robot(t);
+      if (!robot.ok()) return robot.error();
+      warnings.insert(warnings.end(), robot.value().warnings.begin(), robot.value().warnings.end());
+      plan.robots.emplace(v.text, std::move(robot).value());
+    }
+  }
   return plan.check();
 }
 
