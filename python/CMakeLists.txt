@@ -70,7 +70,8 @@ if(WMR_BUILD_TESTS)
       "test_errors|bad arguments raise ValueError with wmr_sim's messages"
       "test_loop|Asmc and Plant stepped from Python equal the C++ closed loop"
       "test_urdf|load_urdf: parameters, motors, the loader's errors"
-      "test_front_ends|wmr_sim, wmr_batch and wmr.run run one scenario bit for bit and refuse alike")
+      "test_front_ends|wmr_sim, wmr_batch and wmr.run run one scenario bit for bit and refuse alike"
+      "test_paths|paths as numpy arrays and dicts run as their CSV would, bit for bit, refused alike")
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 file)
     list(GET parts 1 what)

@@ -23,6 +23,7 @@
 #include "wmr/tools/prepare.hpp"
 #include "wmr/tools/registry.hpp"
 #include "wmr/tools/options.hpp"
+#include "wmr/tools/path_file.hpp"
 #include "wmr/tools/row_sink.hpp"
 #include "wmr/tools/scenario.hpp"
 #include "wmr/tools/sim_cli.hpp"
@@ -210,6 +211,73 @@ py::dict run_and_collect(const wmr::Scenario& s, std::size_t rows, wmr::Scenario
 
 using OptionItems = std::vector<std::pair<std::string, py::object>>;
 
+/// traj as data (issue 24): an (N, 2) array of x, y waypoints, an (N, 3) array
+/// of t, x, y samples, or a dict of columns named t, x, y, speed (1-D arrays or
+/// lists of one length; a NaN speed: none at that waypoint). Written as the
+/// CSV text a path file holds and read by the same reader, so every rule of a
+/// path file holds (tools::register_path_text); a refusal names the row.
+py::object traj_of_data(py::handle v) {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> cols;
+  auto as_column = [](py::handle c, const std::string& what) {
+    const py::array_t<double, py::array::c_style | py::array::forcecast> a =
+        py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(c);
+    if (!a || a.ndim() != 1) fail("traj: " + what + " must be a 1-D array of numbers");
+    return std::vector<double>(a.data(), a.data() + a.size());
+  };
+  if (py::isinstance<py::dict>(v)) {
+    for (const char* n : {"t", "x", "y", "speed"}) {
+      const py::dict d = py::reinterpret_borrow<py::dict>(v);
+      if (!d.contains(n)) continue;
+      names.push_back(n);
+      cols.push_back(as_column(d[n], std::string("traj['") + n + "']"));
+    }
+    for (auto kv : py::reinterpret_borrow<py::dict>(v)) {
+      const std::string k = py::str(kv.first);
+      if (k != "t" && k != "x" && k != "y" && k != "speed") fail("traj: unknown column '" + k + "' (t, x, y, speed)");
+    }
+  } else {
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(v);
+    if (!a || a.ndim() != 2 || (a.shape(1) != 2 && a.shape(1) != 3))
+      fail("traj: an array must be N x 2 (x, y waypoints) or N x 3 (t, x, y samples)");
+    names = a.shape(1) == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"t", "x", "y"};
+    cols.assign(names.size(), {});
+    for (py::ssize_t i = 0; i < a.shape(0); ++i)
+      for (py::ssize_t j = 0; j < a.shape(1); ++j) cols[static_cast<std::size_t>(j)].push_back(a.at(i, j));
+  }
+  if (cols.empty()) fail("traj: a dict needs the columns x and y (and t for samples in time)");
+  const std::size_t rows = cols[0].size();
+  for (std::size_t j = 1; j < cols.size(); ++j)
+    if (cols[j].size() != rows) fail("traj: the columns have different lengths");
+  if (rows > wmr::kPathMaxRows) fail("traj: more than 2,000,000 rows");
+  std::string text;
+  for (std::size_t j = 0; j < names.size(); ++j) text += (j ? "," : "") + names[j];
+  text += '\n';
+  for (std::size_t i = 0; i < rows; ++i) {
+    for (std::size_t j = 0; j < names.size(); ++j) {
+      if (j) text += ',';
+      const double x = cols[j][i];
+      if (!(names[j] == "speed" && std::isnan(x))) text += wmr::options::number_text(x);
+    }
+    text += '\n';
+  }
+  const wmr::Result<std::string> name = wmr::register_path_text(text, "traj");
+  if (!name.ok()) {
+    // "--traj file:traj: ..." or "traj:LINE: ...": the row (line 1 is the header).
+    std::string m = name.error().message();
+    if (m.rfind("traj:", 0) == 0) {
+      const std::size_t colon = m.find(':', 5);
+      long long line = 0;
+      if (colon != std::string::npos && std::from_chars(m.data() + 5, m.data() + colon, line).ec == std::errc())
+        m = "traj row " + std::to_string(line - 2) + m.substr(colon);
+    } else if (m.rfind("--traj file:traj", 0) == 0) {
+      m = "traj" + m.substr(16);
+    }
+    fail(m);
+  }
+  return py::str("file:" + name.value());
+}
+
 /// A scenario from option keywords (the option table's names, '-' as '_'),
 /// through the front end every app shares (src/wmr/tools/prepare.hpp): the
 /// robot (the default URDF, robot_file, or `robot` a parameter dict with its
@@ -219,9 +287,14 @@ wmr::tools::Prepared prepared_scenario(const OptionItems& items, py::handle robo
                                        const std::string& who = "") {
   wmr::Scenario s;
   wmr::FitInputs given;
-  for (const auto& [key, value] : items) {
+  for (const auto& [key, given_value] : items) {
     const std::string name = flag_of(key);
     const wmr::options::Option* o = wmr::options::find(name);
+    const py::object value = key == "traj" && !py::isinstance<py::str>(given_value) &&
+                                     (py::isinstance<py::dict>(given_value) || py::isinstance<py::array>(given_value) ||
+                                      py::isinstance<py::list>(given_value) || py::isinstance<py::tuple>(given_value))
+                                 ? traj_of_data(given_value)
+                                 : given_value;
     if (o == nullptr || key.find('-') != std::string::npos)
       fail(who + "unknown option '" + key +
            "' (the scenario options of wmr_sim --help, '-' written as '_'; wmr.options() lists them)");

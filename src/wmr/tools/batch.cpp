@@ -100,7 +100,7 @@ std::string flag(const Option& o) { return std::string("--") + o.name; }
 Error parse_token(const Option& o, std::string_view tok, std::vector<Value>& out) {
   const std::string f = flag(o);
   const std::string t(tok);
-  if (tok.empty()) return Error(f + ": empty value in the list");
+  if (tok.empty()) return Error(f + (o.kind == Kind::Path ? ": empty file name" : ": empty value in the list"));
   Value v;
   v.text = t;
   if (o.kind == Kind::Choice || o.kind == Kind::Path) {

@@ -992,6 +992,30 @@ std::vector<Option> make_table() {
        [](const Scenario& s) { return num1(s.pursuit_kb); },
        nullptr,
        {0.1, 20, true}},
+      {"path-speed",
+       "V",
+       "a waypoint path's (--traj file: with x, y and no t) top speed (m/s, 0 < V <= 50, or auto: half the "
+       "robot's top speed r times the motors' no-load speed where they are known, else 0.5; "
+       "src/wmr/tools/waypoints.hpp)",
+       Kind::Real,
+       1,
+       {},
+       {0, 50, true, false, false, true},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.path_speed = v.num[0]; },
+       [](const Scenario& s) { return num1(s.path_speed); }},
+      {"path-accel",
+       "A",
+       "a waypoint path's largest acceleration, tangential and lateral each (m/s^2, 0 < A <= 100, or auto: 0.5)",
+       Kind::Real,
+       1,
+       {},
+       {0, 100, true, false, false, true},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.path_accel = v.num[0]; },
+       [](const Scenario& s) { return num1(s.path_accel); }},
   };
 }
 

@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <string_view>
@@ -61,7 +62,9 @@ Result<PathSamples> read_path_text(std::string_view text, const std::string& pat
   if (text.size() > kPathMaxBytes)
     return Error(where + ": larger than " + std::to_string(kPathMaxBytes >> 20) + " MiB");
   PathSamples s;
-  int col_t = -1, col_x = -1, col_y = -1;
+  int col_t = -1, col_x = -1, col_y = -1, col_v = -1;
+  bool have_header = false;
+  std::string time_like;
   std::size_t ncols = 0, lineno = 0;
   std::string line;
   for (std::size_t pos = 0; pos < text.size();) {
@@ -75,20 +78,68 @@ Result<PathSamples> read_path_text(std::string_view text, const std::string& pat
     if (line.find('\0') != std::string::npos) return Error(at + "a NUL byte (not a text file)");
     if (line.empty() || line[0] == '#') continue;
     const std::vector<std::string_view> f = fields(line);
-    if (col_t < 0) {  // the header
+    if (!have_header) {  // the header
       for (std::size_t i = 0; i < f.size(); ++i) {
         const std::string name = trimmed(f[i]);
         if (name == "t") col_t = static_cast<int>(i);
         if (name == "x") col_x = static_cast<int>(i);
         if (name == "y") col_y = static_cast<int>(i);
+        if (name == "speed") col_v = static_cast<int>(i);
+        if (name == "time" || name == "Time" || name == "TIME" || name == "timestamp" || name == "stamp" ||
+            name == "t_s" || name == "sec" || name == "seconds")
+          time_like = name;
+        if (name == "heading")
+          return Error(at +
+                       "a heading column: not read (the path's direction comes from the waypoints and their "
+                       "smoothing); drop it, or give t, x, y samples");
       }
-      if (col_t < 0 || col_x < 0 || col_y < 0)
-        return Error(at + "the first line must be a header naming the columns t, x and y");
+      if (col_x < 0 || col_y < 0)
+        return Error(at +
+                     "the first line must be a header naming the columns t, x and y (samples in time) or x "
+                     "and y (waypoints, timed by --path-speed and --path-accel)");
+      s.waypoints = col_t < 0;
+      if (s.waypoints && !time_like.empty())  // a time column under another name: not waypoints by mistake
+        return Error(at + "a column '" + time_like +
+                     "' but no 't': name it t for samples in time, or drop it for "
+                     "waypoints (x, y without time)");
+      have_header = true;
+      if (!s.waypoints && col_v >= 0) return Error(at + "a speed column with t: the times already give the speed");
       ncols = f.size();
       continue;
     }
     if (f.size() != ncols)
       return Error(at + std::to_string(f.size()) + " fields, the header has " + std::to_string(ncols));
+    if (s.waypoints) {  // x, y[, speed]: checked here, timed by time_waypoints (waypoints.hpp)
+      double w[3] = {0, 0, std::numeric_limits<double>::quiet_NaN()};
+      const int wc[3] = {col_x, col_y, col_v};
+      const char* wn[3] = {"x", "y", "speed"};
+      for (int k = 0; k < 3; ++k) {
+        if (wc[k] < 0) continue;
+        const std::string_view text = f[static_cast<std::size_t>(wc[k])];
+        if (k == 2 && trimmed(text).empty()) continue;  // no speed asked at this waypoint
+        if (!number(text, w[k]) || !std::isfinite(w[k]) || std::fabs(w[k]) > 1e6)
+          return Error(at + wn[k] + " '" + std::string(text.substr(0, 40)) + "' is not a finite number within 1e6");
+      }
+      if (col_v >= 0 && !std::isnan(w[2]) && !(w[2] > 0 && w[2] <= kPathMaxSpeed))
+        return Error(at + "speed " + options::number_text(w[2]) + " must be positive and at most 50 m/s");
+      if (!s.x.empty() && std::hypot(w[0] - s.x.back(), w[1] - s.y.back()) < kWaypointMinGap)
+        return Error(at + "the same point as the waypoint before it (closer than 1e-6 m): remove the duplicate");
+      if (s.x.size() >= 2) {  // a turn back the smoothing cannot round (C2)
+        const double ax = s.x.back() - s.x[s.x.size() - 2], ay = s.y.back() - s.y[s.y.size() - 2];
+        const double bx = w[0] - s.x.back(), by = w[1] - s.y.back();
+        const double turn = std::atan2(std::fabs(ax * by - ay * bx), ax * bx + ay * by);
+        if (turn > kWaypointMaxTurn)
+          return Error(at + "the path turns back by " +
+                       options::number_text(std::round(turn * 1800 / 3.14159265358979323846) / 10) +
+                       " degrees at the waypoint before (more than 175): no smooth path through it; add a waypoint "
+                       "to round the turn");
+      }
+      if (s.x.size() >= kPathMaxRows) return Error(at + "more than " + std::to_string(kPathMaxRows) + " waypoints");
+      s.x.push_back(w[0]);
+      s.y.push_back(w[1]);
+      s.speed.push_back(w[2]);
+      continue;
+    }
     double v[3];
     const int cols[3] = {col_t, col_x, col_y};
     const char* names[3] = {"t", "x", "y"};
@@ -120,16 +171,68 @@ Result<PathSamples> read_path_text(std::string_view text, const std::string& pat
     s.x.push_back(v[1]);
     s.y.push_back(v[2]);
   }
-  if (col_t < 0)
+  if (!have_header)
     return Error(where + ": empty (a header naming t, x and y, then at least " + std::to_string(kPathMinRows) +
-                 " samples)");
+                 " samples; or x and y, then at least 2 waypoints)");
+  if (s.waypoints) {
+    if (s.x.size() < kWaypointMinRows)
+      return Error(where + ": " + std::to_string(s.x.size()) + " waypoint" + (s.x.size() == 1 ? "" : "s") +
+                   ", too few (at least 2)");
+    return s;
+  }
   if (s.t.size() < kPathMinRows)
     return Error(where + ": " + std::to_string(s.t.size()) + " samples, too short (at least " +
                  std::to_string(kPathMinRows) + ")");
   return s;
 }
 
+namespace {
+struct InMemory {
+  std::mutex mu;
+  std::map<std::string, std::shared_ptr<const PathSamples>> by_name;
+  std::map<std::string, std::string> name_of_text;
+  std::vector<std::string> order;  // oldest first
+  unsigned long long next = 1;
+};
+InMemory& in_memory() {
+  static InMemory m;
+  return m;
+}
+}  // namespace
+
+Result<std::string> register_path_text(const std::string& text, const std::string& label) {
+  InMemory& m = in_memory();
+  {
+    std::lock_guard<std::mutex> lock(m.mu);
+    if (const auto it = m.name_of_text.find(text); it != m.name_of_text.end()) return it->second;
+  }
+  Result<PathSamples> r = read_path_text(text, label);
+  if (!r.ok()) return r.error();
+  std::lock_guard<std::mutex> lock(m.mu);
+  const std::string name = "<array " + std::to_string(m.next++) + ">";
+  m.by_name.emplace(name, std::make_shared<const PathSamples>(std::move(r).value()));
+  m.name_of_text.emplace(text, name);
+  m.order.push_back(name);
+  if (m.order.size() > 64) {  // bounded: a long session passing many arrays
+    const std::string old = m.order.front();
+    m.order.erase(m.order.begin());
+    m.by_name.erase(old);
+    for (auto it = m.name_of_text.begin(); it != m.name_of_text.end(); ++it)
+      if (it->second == old) {
+        m.name_of_text.erase(it);
+        break;
+      }
+  }
+  return name;
+}
+
 Result<std::shared_ptr<const PathSamples>> load_path_cached(const std::string& path) {
+  if (path.rfind("<array ", 0) == 0) {
+    InMemory& m = in_memory();
+    std::lock_guard<std::mutex> lock(m.mu);
+    if (const auto it = m.by_name.find(path); it != m.by_name.end()) return it->second;
+    return Error("--traj file:" + path + ": no such array (more than 64 arrays were given since)");
+  }
   // Kept while the file is the one read: the same device, inode, size and
   // modification time (a rewritten or replaced file, or a relative name after
   // a chdir, is read again; issue 26 J).

@@ -7,6 +7,7 @@
 // beyond 1e6, t not increasing, fewer than kMinRows samples, more than kMaxRows.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -19,7 +20,11 @@
 namespace wmr {
 
 struct PathSamples {
-  std::vector<double> t, x, y;
+  /// Samples in time (a t column), or, when `waypoints`, points without time
+  /// (t empty; `speed` holds each waypoint's asked speed, NaN for none):
+  /// time_waypoints() (waypoints.hpp) times them.
+  bool waypoints = false;
+  std::vector<double> t, x, y, speed;
   double peak_speed = 0;      ///< the fastest segment's |dp|/dt (m/s)
   std::size_t peak_line = 0;  ///< the file's line where that segment ends
 };
@@ -34,6 +39,9 @@ struct PathSamples {
 inline constexpr double kPathMinSpacing = 1e-6;  ///< s
 inline constexpr double kPathMaxSpeed = 50;      ///< m/s
 inline constexpr double kPathSpeedFactor = 3;    ///< x the robot's top speed r * no-load speed
+inline constexpr std::size_t kWaypointMinRows = 2;
+inline constexpr double kWaypointMinGap = 1e-6;  ///< m: closer consecutive waypoints are duplicates
+inline constexpr double kWaypointMaxTurn = 175 * 3.14159265358979323846 / 180;  ///< rad: sharper turns back are refused
 
 inline constexpr std::size_t kPathMaxBytes = 64u << 20;  ///< 64 MiB
 inline constexpr std::size_t kPathMinRows = 4;
@@ -43,6 +51,13 @@ Result<PathSamples> read_path_csv(const std::string& path);
 /// The same on a file's text already read (`path` names it in messages): the
 /// fuzz harness's entry.
 Result<PathSamples> read_path_text(std::string_view text, const std::string& path);
+
+/// A path given in memory (Python's arrays, issue 24): `text` in the CSV
+/// format, read by read_path_text() under the same rules, and kept for the
+/// process (the 64 latest; the same text twice is one entry). Returns the name
+/// that load_path_cached() and --traj file:NAME then know it by,
+/// "<array N>"; a refusal names `label` and the row.
+Result<std::string> register_path_text(const std::string& text, const std::string& label);
 
 /// read_path_csv() once per file and process (thread-safe): the apps check a
 /// path up front, every run of it (a batch's thousands) shares the samples.

@@ -16,6 +16,7 @@
 
 #include "wmr/tools/options.hpp"
 #include "wmr/tools/path_file.hpp"
+#include "wmr/tools/waypoints.hpp"
 #include "wmr/tools/registry.hpp"
 #include "wmr/urdf/loader.hpp"
 
@@ -163,7 +164,7 @@ Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings) 
       return err;
     }
     if (s.trajectory == TrajectoryKind::Spline) {
-      const auto path = load_path_cached(s.traj_file);
+      const auto path = load_timed_path(s.traj_file, s.path_speed_limit(), s.path_accel_limit());
       if (!path.ok()) return path.error();
       // A path the robot's motors cannot come near (path_file.hpp: kPathSpeedFactor).
       const double top = s.motor_no_load_speed * s.robot.r;

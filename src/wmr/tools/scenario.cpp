@@ -1,4 +1,5 @@
 #include "wmr/tools/scenario.hpp"
+#include "wmr/tools/waypoints.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -42,6 +43,14 @@ bool have_mujoco() noexcept {
 #endif
 }
 
+double Scenario::path_speed_limit() const noexcept {
+  if (!std::isnan(path_speed)) return path_speed;
+  const double top = motor_no_load_speed * robot.r;
+  return std::isfinite(top) && top > 0 ? 0.5 * top : 0.5;
+}
+
+double Scenario::path_accel_limit() const noexcept { return std::isnan(path_accel) ? 0.5 : path_accel; }
+
 void patch_band(const Scenario& s, double& x0, double& x1) {
   if (std::isfinite(s.patch_x[0]) && std::isfinite(s.patch_x[1])) {
     x0 = s.patch_x[0];
@@ -51,7 +60,8 @@ void patch_band(const Scenario& s, double& x0, double& x1) {
   std::unique_ptr<SplinePath<double>> spline;
   Trajectory<double> traj = Trajectory<double>::of(s.trajectory, s.traj);
   if (s.trajectory == TrajectoryKind::Spline) {
-    const Result<std::shared_ptr<const PathSamples>> samples = load_path_cached(s.traj_file);
+    const Result<std::shared_ptr<const PathSamples>> samples =
+        load_timed_path(s.traj_file, s.path_speed_limit(), s.path_accel_limit());
     if (!samples.ok()) throw std::runtime_error(samples.error().message());
     spline = std::make_unique<SplinePath<double>>(*samples.value());
     traj = Trajectory<double>::spline(spline->view(), s.traj);

@@ -55,6 +55,8 @@ struct Scenario {
   TrajectoryKind trajectory = TrajectoryKind::Circle;
   TrajectoryParams<double> traj{};  ///< each shape's parameters, --traj-scale, --traj-rate
   std::string traj_file;            ///< --traj file:PATH (trajectory == Spline)
+  /// A waypoint path's limits (--path-speed, --path-accel; waypoints.hpp); kAuto: path_limits().
+  double path_speed = kAuto, path_accel = kAuto;
   /// --controller: a name of the controller registry (registry.hpp: asmc, fl, asmc-paper,
   /// asmc-linear, fl-i, backstepping, smc, ...).
   std::string controller = "asmc";
@@ -140,6 +142,11 @@ struct Scenario {
   /// tipping limit) for every controller but the paper's law alone (asmc-paper:
   /// inf, the paper's). Defined in registry.cpp (the controllers' traits).
   double torque_limit() const noexcept;
+  /// A waypoint path's limits in force (waypoints.hpp): --path-speed, or auto:
+  /// half the robot's top speed (wheel radius x motor no-load speed) where the
+  /// motors are known, else 0.5 m/s; --path-accel, or auto: 0.5 m/s^2.
+  double path_speed_limit() const noexcept;
+  double path_accel_limit() const noexcept;
   /// Why: which bound set torque_limit() ("--tau-max" when given, "the paper's law: none" ...).
   std::string torque_limit_reason() const;
   /// True when the controller also follows the motors' torque-speed line

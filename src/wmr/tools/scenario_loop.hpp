@@ -30,6 +30,7 @@
 #include "wmr/robot_limits.hpp"
 #include "wmr/simulator.hpp"
 #include "wmr/tools/path_file.hpp"
+#include "wmr/tools/waypoints.hpp"
 #include "wmr/tools/row_pipeline.hpp"
 #include "wmr/tools/row_sink.hpp"
 #include "wmr/tools/scenario.hpp"
@@ -248,7 +249,8 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
   std::unique_ptr<SplinePath<Scalar>> spline;
   Trajectory<Scalar> traj = Trajectory<Scalar>::of(s.trajectory, s.traj.cast<Scalar>());
   if (s.trajectory == TrajectoryKind::Spline) {
-    const Result<std::shared_ptr<const PathSamples>> samples = load_path_cached(s.traj_file);
+    const Result<std::shared_ptr<const PathSamples>> samples =
+        load_timed_path(s.traj_file, s.path_speed_limit(), s.path_accel_limit());
     if (!samples.ok()) throw std::runtime_error(samples.error().message());
     spline = std::make_unique<SplinePath<Scalar>>(*samples.value());
     traj = Trajectory<Scalar>::spline(spline->view(), s.traj.cast<Scalar>());

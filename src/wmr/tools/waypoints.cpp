@@ -1,0 +1,189 @@
+// See waypoints.hpp.
+#include "wmr/tools/waypoints.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <tuple>
+#include <vector>
+
+#include "wmr/spline_path.hpp"
+
+namespace wmr {
+namespace {
+
+constexpr double kStep = 0.005;  ///< m of chord length between samples
+constexpr std::size_t kMaxSamples = 200000;
+constexpr double kKeepEvery = 0.01;  ///< s between the samples of the time spline
+constexpr double kJerkWindow = 0.2;  ///< s: the speed's moving average (the jerk limit a / 0.2 s)
+
+/// x(u) of a natural cubic spline (knots u, values v, moments m), its first and second derivatives.
+void eval(const std::vector<double>& u, const std::vector<double>& v, const std::vector<double>& m, std::size_t i,
+          double uu, double& f, double& d1, double& d2) {
+  const double h = u[i + 1] - u[i], a = (u[i + 1] - uu) / h, b = (uu - u[i]) / h;
+  f = a * v[i] + b * v[i + 1] + ((a * a * a - a) * m[i] + (b * b * b - b) * m[i + 1]) * h * h / 6;
+  d1 = (v[i + 1] - v[i]) / h + (-(3 * a * a - 1) * m[i] + (3 * b * b - 1) * m[i + 1]) * h / 6;
+  d2 = a * m[i] + b * m[i + 1];
+}
+
+}  // namespace
+
+Result<PathSamples> time_waypoints(const PathSamples& w, double v_max, double a_max, const std::string& where) {
+  const std::size_t n = w.x.size();
+  if (!w.waypoints || n < kWaypointMinRows) return Error(where + ": fewer than 2 waypoints");
+  if (!(v_max > 0 && std::isfinite(v_max)) || !(a_max > 0 && std::isfinite(a_max)))
+    return Error(where + ": --path-speed and --path-accel must be positive");
+  // 1. Chord length and the spline in it.
+  std::vector<double> u(n, 0.0), mx(n), my(n), scratch(n);
+  for (std::size_t i = 1; i < n; ++i) u[i] = u[i - 1] + std::hypot(w.x[i] - w.x[i - 1], w.y[i] - w.y[i - 1]);
+  natural_spline_moments(u.data(), w.x.data(), n, mx.data(), scratch.data());
+  natural_spline_moments(u.data(), w.y.data(), n, my.data(), scratch.data());
+  const double total = u.back();
+  const std::size_t m = std::min(kMaxSamples, std::max<std::size_t>(2 * n, static_cast<std::size_t>(total / kStep)));
+  // 2. Samples: position, arc length, the speed cap.
+  std::vector<double> px(m + 1), py(m + 1), uk(m + 1), ds(m + 1, 0.0), cap(m + 1, v_max);
+  std::size_t seg = 0;
+  for (std::size_t k = 0; k <= m; ++k) {
+    const double uu = total * static_cast<double>(k) / static_cast<double>(m);
+    while (seg + 2 < n && uu > u[seg + 1]) ++seg;
+    double x, x1, x2, y, y1, y2;
+    eval(u, w.x, mx, seg, uu, x, x1, x2);
+    eval(u, w.y, my, seg, uu, y, y1, y2);
+    px[k] = x;
+    py[k] = y;
+    uk[k] = uu;
+    if (k > 0) ds[k] = std::hypot(px[k] - px[k - 1], py[k] - py[k - 1]);
+    const double speed_u = std::hypot(x1, y1);
+    const double kappa = speed_u > 1e-12 ? std::fabs(x1 * y2 - y1 * x2) / (speed_u * speed_u * speed_u) : 1e12;
+    if (kappa > 0) cap[k] = std::min(cap[k], std::sqrt(a_max / kappa));
+  }
+  // The speed column: at the sample nearest each waypoint that gives one.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i >= w.speed.size() || std::isnan(w.speed[i])) continue;
+    const std::size_t k = static_cast<std::size_t>(std::llround(u[i] / total * static_cast<double>(m)));
+    cap[std::min(k, m)] = std::min(cap[std::min(k, m)], w.speed[i]);
+  }
+  // Each cap held over the distance the jerk limit's window spans (step 6):
+  // the speed averaged there then stays within it. A sliding minimum over
+  // +-R of arc length, R = v_max * kJerkWindow / 2.
+  {
+    std::vector<double> S(m + 1, 0.0);
+    for (std::size_t k = 1; k <= m; ++k) S[k] = S[k - 1] + ds[k];
+    const double R = v_max * kJerkWindow / 2;
+    std::vector<double> held(m + 1);
+    std::deque<std::size_t> q;  // indices of increasing cap within the window
+    std::size_t hi = 0;
+    for (std::size_t k = 0; k <= m; ++k) {
+      while (hi <= m && S[hi] <= S[k] + R) {
+        while (!q.empty() && cap[q.back()] >= cap[hi]) q.pop_back();
+        q.push_back(hi++);
+      }
+      while (S[q.front()] < S[k] - R) q.pop_front();
+      held[k] = cap[q.front()];
+    }
+    cap.swap(held);
+  }
+  // 3. The two passes, from rest to rest.
+  std::vector<double> v(cap);
+  v[0] = 0;
+  for (std::size_t k = 1; k <= m; ++k) v[k] = std::min(v[k], std::sqrt(v[k - 1] * v[k - 1] + 2 * a_max * ds[k]));
+  v[m] = 0;
+  for (std::size_t k = m; k-- > 0;) v[k] = std::min(v[k], std::sqrt(v[k + 1] * v[k + 1] + 2 * a_max * ds[k + 1]));
+  // 4. Times at the samples.
+  std::vector<double> tk(m + 1, 0.0);
+  for (std::size_t k = 1; k <= m; ++k) {
+    const double vs = v[k - 1] + v[k];
+    if (!(vs > 0)) return Error(where + ": the path stops between two samples (a cusp the timing cannot pass)");
+    tk[k] = tk[k - 1] + 2 * ds[k] / vs;
+  }
+  // 5. The distance along the path every 10 ms (finer for a path shorter than
+  // 30 ms): within a sample interval the acceleration is constant, so the
+  // distance at time tau is v_k tau + a_k tau^2 / 2.
+  const double total_t = tk[m];
+  const std::size_t intervals = std::max<std::size_t>(3, static_cast<std::size_t>(std::ceil(total_t / kKeepEvery)));
+  const double dt = total_t / static_cast<double>(intervals);
+  std::vector<double> S(m + 1, 0.0);  // arc length at the samples
+  for (std::size_t k = 1; k <= m; ++k) S[k] = S[k - 1] + ds[k];
+  std::vector<double> dist(intervals + 1, 0.0);
+  for (std::size_t j = 0, k = 0; j <= intervals; ++j) {
+    const double t = j == intervals ? total_t : static_cast<double>(j) * dt;
+    while (k + 1 < m && tk[k + 1] <= t) ++k;
+    const double tau = t - tk[k], h = ds[k + 1];
+    const double acc = h > 0 ? (v[k + 1] * v[k + 1] - v[k] * v[k]) / (2 * h) : 0;
+    dist[j] = S[k] + std::clamp(v[k] * tau + 0.5 * acc * tau * tau, 0.0, h);
+  }
+  // 6. Jerk limited: the speed averaged over a moving window of kJerkWindow
+  // (0.2 s; the rests before and after count as zero speed). An average of
+  // speeds within [0, v] whose changes are at most a per second stays within
+  // both bounds, and the acceleration's steps become ramps over the window
+  // (jerk at most a / 0.2 s), so the time spline through the samples (C2)
+  // meets a smooth profile instead of ringing at a trapezoid's corners. The
+  // path takes one window longer (0.2 s).
+  const std::size_t window = std::max<std::size_t>(
+      1, std::min<std::size_t>(intervals / 3, static_cast<std::size_t>(std::llround(kJerkWindow / dt))));
+  std::vector<double> speed(intervals);
+  for (std::size_t j = 0; j < intervals; ++j) speed[j] = (dist[j + 1] - dist[j]) / dt;
+  const std::size_t smoothed = intervals + window - 1;
+  PathSamples out;
+  double along = 0, sum = 0;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i <= smoothed; ++i) {
+    if (i > 0) {  // the window ending at interval i - 1
+      const std::size_t last = i - 1;
+      if (last < intervals) sum += speed[last];
+      if (last >= window && last - window < intervals) sum -= speed[last - window];
+      along = std::min(S[m], along + sum / static_cast<double>(window) * dt);
+    }
+    if (i == smoothed) along = S[m];
+    // Arc length -> the curve's parameter u (linear between samples 5 mm apart), then the
+    // curve itself (not the chord between samples: its kinks, microns apart, would become
+    // the time spline's acceleration noise).
+    while (k + 1 < m && S[k + 1] <= along) ++k;
+    const double h = ds[k + 1];
+    const double f = h > 0 ? std::clamp((along - S[k]) / h, 0.0, 1.0) : 0;
+    const double uu = uk[k] + f * (uk[k + 1] - uk[k]);
+    std::size_t seg_i = 0;
+    while (seg_i + 2 < n && uu > u[seg_i + 1]) ++seg_i;
+    double x, x1, x2, y, y1, y2;
+    eval(u, w.x, mx, seg_i, uu, x, x1, x2);
+    eval(u, w.y, my, seg_i, uu, y, y1, y2);
+    out.t.push_back(static_cast<double>(i) * dt);
+    out.x.push_back(x);
+    out.y.push_back(y);
+  }
+  if (out.t.size() > kPathMaxRows)
+    return Error(where + ": timed, the path takes " + std::to_string(static_cast<long long>(out.t.back())) +
+                 " s, more than the 2,000,000 samples of 10 ms a path may have: raise --path-speed");
+  for (std::size_t k = 1; k < out.t.size(); ++k) {
+    const double sp = std::hypot(out.x[k] - out.x[k - 1], out.y[k] - out.y[k - 1]) / (out.t[k] - out.t[k - 1]);
+    if (sp > out.peak_speed) {
+      out.peak_speed = sp;
+      out.peak_line = k;
+    }
+  }
+  return out;
+}
+
+Result<std::shared_ptr<const PathSamples>> load_timed_path(const std::string& path, double v_max, double a_max) {
+  Result<std::shared_ptr<const PathSamples>> raw = load_path_cached(path);
+  if (!raw.ok() || !raw.value()->waypoints) return raw;
+  struct Entry {
+    std::shared_ptr<const PathSamples> raw, timed;  // timed from raw: a rewritten file is another raw
+  };
+  static std::mutex mu;
+  static std::map<std::tuple<std::string, double, double>, Entry> timed;
+  std::lock_guard<std::mutex> lock(mu);
+  const auto key = std::make_tuple(path, v_max, a_max);
+  if (const auto it = timed.find(key); it != timed.end() && it->second.raw == raw.value()) return it->second.timed;
+  Result<PathSamples> r = time_waypoints(*raw.value(), v_max, a_max, "--traj file:" + path);
+  if (!r.ok()) return r.error();
+  auto p = std::make_shared<const PathSamples>(std::move(r).value());
+  if (timed.size() > 256) timed.clear();
+  timed[key] = Entry{raw.value(), p};
+  return p;
+}
+
+}  // namespace wmr
