@@ -213,7 +213,8 @@ void claim_inputs(io::FileClaims& claims, const batch::Plan& plan, const std::st
     for (const batch::Value& v : a.values) {
       std::string path = v.text;
       if (o.prefix && path.rfind(o.prefix, 0) == 0) path = path.substr(std::string(o.prefix).size());
-      claims.input(path, "the file of --" + std::string(o.name) + " " + v.text);
+      claims.input(path, o.kind == options::Kind::Path ? "the --" + std::string(o.name) + " file"
+                                                        : "the file of --" + std::string(o.name) + " " + v.text);
     }
   }
   if (plan.base.trajectory == TrajectoryKind::Spline)
