@@ -109,7 +109,7 @@ if(WMR_BUILD_LIBRARIES)
   # the installed library needs toml++ (a shared library), not CLI11.
   add_library(wmr_tools STATIC src/wmr/tools/scenario.cpp src/wmr/tools/realtime.cpp src/wmr/tools/batch.cpp
                                src/wmr/tools/sim_cli.cpp src/wmr/tools/options.cpp src/wmr/tools/sensors.cpp
-                               src/wmr/tools/config_file.cpp src/wmr/tools/path_file.cpp src/wmr/tools/waypoints.cpp src/wmr/tools/fit_robot.cpp
+                               src/wmr/tools/config_file.cpp src/wmr/tools/path_file.cpp src/wmr/tools/waypoints.cpp src/wmr/tools/outcome_tally.cpp src/wmr/tools/fit_robot.cpp
                                src/wmr/tools/prepare.cpp src/wmr/tools/registry.cpp src/wmr/tools/plan_cli.cpp)
   add_library(wmr::tools ALIAS wmr_tools)
   set_target_properties(wmr_tools PROPERTIES EXPORT_NAME tools)

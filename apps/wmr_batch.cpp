@@ -33,6 +33,7 @@
 #include "wmr/io/cleanup.hpp"
 #include "wmr/io/csv_writer.hpp"
 #include "wmr/tools/options.hpp"
+#include "wmr/tools/outcome_tally.hpp"
 #include "wmr/tools/plan_cli.hpp"
 #include "wmr/tools/prepare.hpp"
 #include "wmr/tools/scenario.hpp"
@@ -196,6 +197,7 @@ int run_main(int argc, char** argv) {
   };
 
   std::uint64_t diverged = 0, trace_errors = 0, refused = 0;
+  wmr::batch::OutcomeTally tally;  // the final line: every outcome's count, the steady error's median and 95th
   std::string first_trace_error, first_refusal;
   bool interrupted = false;
   {
@@ -204,6 +206,10 @@ int run_main(int argc, char** argv) {
     wmr::batch::run(plan, range.first, range.second, opts, [&](const wmr::batch::Row& r) {
       interrupted = interrupted || r.result.interrupted;
       if (r.result.diverged) ++diverged;
+      if (r.refused)
+        tally.add_refused();
+      else
+        tally.add(r.result.outcome, r.result.metrics.steady_error);
       if (r.refused) {
         if (refused++ == 0) first_refusal = "scenario " + std::to_string(r.index) + ": " + r.error;
       } else if (!r.error.empty()) {
@@ -243,9 +249,9 @@ int run_main(int argc, char** argv) {
           stderr, " (shard %llu/%llu: indices %llu..%llu of %llu)", static_cast<unsigned long long>(shard.index),
           static_cast<unsigned long long>(shard.count), static_cast<unsigned long long>(range.first),
           static_cast<unsigned long long>(range.second ? range.second - 1 : 0), static_cast<unsigned long long>(total));
-    std::fprintf(stderr, " in %.1f s on %u threads, %llu diverged -> %s\n", elapsed(),
+    std::fprintf(stderr, " in %.1f s on %u threads: %s -> %s\n", elapsed(),
                  static_cast<unsigned>(std::min<std::uint64_t>(jobs, std::max<std::uint64_t>(mine, 1))),
-                 static_cast<unsigned long long>(diverged), out == "-" ? "stdout" : wmr::printable(out).c_str());
+                 tally.line().c_str(), out == "-" ? "stdout" : wmr::printable(out).c_str());
   }
   if (refused > 0)
     return fail(first_refusal + (refused > 1 ? " (and " + std::to_string(refused - 1) + " more)" : "") +

@@ -17,7 +17,16 @@ plan=(--traj line,circle --controller asmc,fl --seed 1..3 --duration 0.3)
 "$batch" "${plan[@]}" --jobs 2 -o whole.csv 2>err.txt || fail "unsharded run: $(cat err.txt)"
 [ "$(wc -l < whole.csv)" -eq 13 ] || fail "expected header + 12 rows, got $(wc -l < whole.csv) lines"
 head -n1 whole.csv | grep -q '^index,tag,traj,controller,' || fail "header: $(head -n1 whole.csv)"
-grep -q '12 scenarios in .* s on 2 threads, 0 diverged -> whole.csv' err.txt || fail "summary line: $(cat err.txt)"
+grep -q '12 scenarios in .* s on 2 threads: [0-9]* ok, [0-9]* lost, 0 diverged, 0 tipped, 0 infeasible, [0-9]* too-short, 0 refused; steady error median .* mm, 95th percentile .* mm (of 12) -> whole.csv' err.txt ||
+  fail "summary line: $(cat err.txt)"
+# The counts add up to the rows, and the median is the summary's (recomputed here).
+counts=$(tail -1 err.txt | grep -o '[0-9]* \(ok\|lost\|diverged\|tipped\|infeasible\|too-short\|refused\)' | awk '{s += $1} END {print s}')
+[ "$counts" -eq 12 ] || fail "the outcome counts add up to $counts, not 12"
+col=$(head -1 whole.csv | tr ',' '\n' | grep -n '^steady_error$' | cut -d: -f1)
+median=$(tail -n +2 whole.csv | cut -d, -f"$col" | sort -g | awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)] * 1000}')
+said=$(tail -1 err.txt | sed 's/.*median \([0-9.e+-]*\) mm.*/\1/')
+awk -v a="$median" -v b="$said" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 0.006 * (a > 0 ? a : 1)) }' ||
+  fail "the line's median $said mm is not the rows' $median mm"
 
 # Shards: N = 1, 3, 5 and 20 (more shards than scenarios: some are empty files).
 for n in 1 3 5 20; do
