@@ -114,13 +114,27 @@ def refused(args, says):
 
 
 keep = open(a, "rb").read()
-refused([a, "-o", a], "must name a .png file")
+refused([a, "-o", a], "must end in .png, .pdf or .svg")
 link = os.path.join(work, "link.png")
 os.symlink(a, link)
 refused([a, "-o", link], "it is the input")
 refused(["--compare", b, a, "-o", link], "it is the input")
 os.unlink(link)
-refused([a, "-o", os.path.join(work, "x.pdf")], "must name a .png file")
+refused([a, "-o", os.path.join(work, "x.jpg")], "must end in .png, .pdf or .svg")
+# The format from the extension (issue 25): PDF and SVG bytes, not PNG bytes under another name.
+for ext, magic in ((".pdf", b"%PDF-"), (".svg", b"<?xml")):
+    out = os.path.join(work, "fmt" + ext)
+    p = run(a, "-o", out)
+    assert p.returncode == 0, p.stderr
+    assert open(out, "rb").read(5) == magic, (ext, open(out, "rb").read(8))
+# Standard input: the same PNG as from the file.
+with open(a, "rb") as f:
+    p = subprocess.run([sys.executable, plot, "-", "-o", os.path.join(work, "stdin.png")], stdin=f,
+                       capture_output=True, text=True)
+assert p.returncode == 0, p.stderr
+check_png(os.path.join(work, "stdin.png"))
+p = run("--compare", "-", "-", "-o", os.path.join(work, "twice.png"))
+assert p.returncode == 2 and "once" in p.stderr, p.stderr
 assert open(a, "rb").read() == keep
 mode_png = os.path.join(work, "mode.png")
 shutil.copy(os.path.join(work, "one.png"), mode_png)
