@@ -3,8 +3,11 @@
 # top-level CMakeLists.txt; option WMR_BUILD_PYTHON (default: on when Debian's
 # pybind11-dev is found). Debian's /usr/bin/python3 is used, not another
 # python3 on PATH (pyenv, venv): its numpy, pytest and matplotlib are Debian's.
-if(NOT TARGET wmr_tools)
-  message(STATUS "wmr: not building the Python module, wmr_plot (need WMR_BUILD_APPS)")
+# Used as a subproject (add_subdirectory, FetchContent) wmr builds its libraries only
+# (WMR_BUILD_APPS defaults to OFF there): no module, no wmr_plot in the parent's prefix,
+# unless the parent sets WMR_BUILD_APPS=ON (issue 25).
+if(NOT WMR_BUILD_APPS OR NOT TARGET wmr_tools)
+  message(STATUS "wmr: not building the Python module, wmr_plot (WMR_BUILD_APPS=OFF)")
   return()
 endif()
 

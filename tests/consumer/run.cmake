@@ -90,6 +90,10 @@ elseif(ROUTE STREQUAL "pkgconfig")
 elseif(ROUTE STREQUAL "subdirectory")
   run("configuring the consumer" ${CMAKE_COMMAND} -S ${consumer} -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release
       -DCMAKE_CXX_COMPILER=${CXX} -DWMR_CONSUMER_MODE=subdirectory -DWMR_SOURCE_DIR=${SOURCE_DIR})
+  # Libraries only (issue 25): neither the Python module nor wmr_plot in a parent's build and prefix.
+  if(NOT run_out MATCHES "not building the Python module, wmr_plot")
+    message(FATAL_ERROR "add_subdirectory(wmr) configured the Python parts:\n${run_out}")
+  endif()
   # fw and tool only: wmr::tools is the same code the install route builds and runs.
   run("building the consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2 --target fw tool)
   run("the consumer (wmr::core)" ${WORK_DIR}/build/fw ${VERSION})
