@@ -62,9 +62,33 @@ pybind11_add_module(wmr_python MODULE NO_EXTRAS wmr_module.cpp)
 set_target_properties(wmr_python PROPERTIES CXX_VISIBILITY_PRESET hidden)
 set_target_properties(wmr_python PROPERTIES OUTPUT_NAME wmr LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(wmr_python PRIVATE wmr::tools wmr::urdf wmr_warnings)
-# The robot of an option-less run: the build tree's copy of data/wmr.urdf (wmr_sim's default).
+# The robot of an option-less run: wmr_data/wmr.urdf beside the installed module, else
+# the build tree's copy of data/wmr.urdf (wmr_sim's default).
 target_compile_definitions(wmr_python PRIVATE
   WMR_DEFAULT_ROBOT="${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/wmr/wmr.urdf")
+target_link_libraries(wmr_python PRIVATE ${CMAKE_DL_LIBS})  # dladdr: where the module was loaded from
+
+# cmake --install: the module where Debian's python3 finds it (/usr: lib/python3/dist-packages;
+# another prefix such as /usr/local: lib/python3.X/dist-packages), its data beside it.
+if(WMR_INSTALL)
+  if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+    set(_wmr_py_dir lib/python3/dist-packages)
+  else()
+    set(_wmr_py_dir lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages)
+  endif()
+  set(WMR_PYTHON_INSTALL_DIR ${_wmr_py_dir} CACHE STRING "Where cmake --install puts the Python module (relative to the prefix)")
+  install(TARGETS wmr_python LIBRARY DESTINATION ${WMR_PYTHON_INSTALL_DIR} COMPONENT python)
+  install(FILES ${PROJECT_SOURCE_DIR}/data/wmr.urdf DESTINATION ${WMR_PYTHON_INSTALL_DIR}/wmr_data COMPONENT python)
+endif()
+
+# The README's install line (issue 25): pip into a venv from a copy of the tree, offline.
+if(WMR_BUILD_TESTS)
+  add_test(NAME "python: pip install --no-build-isolation . into a venv, offline; import from another folder"
+           COMMAND ${CMAKE_COMMAND} -E env WMR_BUILD_PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR}/tests/python/pip_install.sh ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
+  set_tests_properties("python: pip install --no-build-isolation . into a venv, offline; import from another folder"
+                       PROPERTIES LABELS python TIMEOUT 900 SKIP_RETURN_CODE 77 COST 1000)
+endif()
 
 # One ctest test per pytest file: "python: <file>: <what it checks>".
 if(WMR_BUILD_TESTS)

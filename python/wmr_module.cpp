@@ -2,6 +2,9 @@
 // its CSV columns as numpy arrays; step the ASMC and the slipping plant from
 // Python; load a URDF. The options, their checks and their error messages are
 // the option table's (src/wmr/tools/options.hpp), as for the command line.
+#include <dlfcn.h>
+#include <sys/stat.h>
+
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -27,6 +30,7 @@
 #include "wmr/tools/row_sink.hpp"
 #include "wmr/tools/scenario.hpp"
 #include "wmr/tools/sim_cli.hpp"
+#include "wmr/version.hpp"
 
 namespace py = pybind11;
 
@@ -211,6 +215,25 @@ py::dict run_and_collect(const wmr::Scenario& s, std::size_t rows, wmr::Scenario
 
 using OptionItems = std::vector<std::pair<std::string, py::object>>;
 
+/// The default robot (Table 1's data/wmr.urdf): beside the module where it was
+/// installed (pip: wmr_data/wmr.urdf in site-packages; cmake --install: the
+/// same folder layout), else the build tree's copy the module was built with.
+std::string default_robot() {
+  static const std::string path = [] {
+    Dl_info info{};
+    if (::dladdr(reinterpret_cast<void*>(&default_robot), &info) != 0 && info.dli_fname != nullptr) {
+      std::string so = info.dli_fname;
+      const std::size_t slash = so.find_last_of('/');
+      const std::string beside =
+          (slash == std::string::npos ? std::string(".") : so.substr(0, slash)) + "/wmr_data/wmr.urdf";
+      struct stat st {};
+      if (::stat(beside.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return beside;
+    }
+    return std::string(WMR_DEFAULT_ROBOT);
+  }();
+  return path;
+}
+
 /// traj as data (issue 24): an (N, 2) array of x, y waypoints, an (N, 3) array
 /// of t, x, y samples, or a dict of columns named t, x, y, speed (1-D arrays or
 /// lists of one length; a NaN speed: none at that waypoint). Written as the
@@ -316,7 +339,7 @@ wmr::tools::Prepared prepared_scenario(const OptionItems& items, py::handle robo
   } else {
     if (!robot.is_none()) fail(who + "robot: expects a dict of the robot parameters (wmr.load_urdf gives one)");
     wmr::tools::FrontEnd fe;
-    fe.default_robot = WMR_DEFAULT_ROBOT;
+    fe.default_robot = default_robot();
     prepared = wmr::tools::prepare(std::move(s), given, fe);
   }
   if (!prepared.ok()) fail(who + prepared.error().message());
@@ -503,6 +526,17 @@ wmr::TrajectoryKind traj_kind(const std::string& name) {
 }  // namespace
 
 PYBIND11_MODULE(wmr, m) {
+  // numpy first: without it pybind11's arrays fail later with "initialization failed", which hides why.
+  try {
+    py::module_::import("numpy");
+  } catch (py::error_already_set& e) {
+    throw py::import_error(
+        "wmr needs numpy, which this Python cannot import (" + std::string(e.what()) +
+        "); on Debian: apt-get install python3-numpy, and run Debian's /usr/bin/python3 or a venv made with "
+        "--system-site-packages");
+  }
+  m.attr("__version__") = WMR_VERSION_STRING;
+  m.attr("DEFAULT_ROBOT") = default_robot();
   m.doc() =
       "wmr-asmc from Python: run a scenario as wmr_sim does (wmr.run), step the SRWNN ASMC and the slipping "
       "plant in one's own loop (wmr.Asmc, wmr.Plant, wmr.Trajectory), load a URDF (wmr.load_urdf).";

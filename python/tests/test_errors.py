@@ -138,3 +138,17 @@ def test_path_file_read_again_when_rewritten(wmr, tmp_path):
     p.write_text("t,x,y\n0,0,0\n1,0,0.5\n2,0,1\n3,0,1.5\n4,0,2\n5,0,2.5\n")
     b = wmr.run(traj=f"file:{p}", duration=2)
     assert abs(a["y_D"][-1]) < 1e-9 and b["y_D"][-1] > 0.5
+
+
+def test_missing_numpy_is_named(wmr):
+    # Issue 25: without numpy the import says so (pybind11 alone says "initialization failed").
+    import os
+    import subprocess
+    import sys
+
+    module_dir = os.path.dirname(wmr.__file__)
+    p = subprocess.run([sys.executable, "-S", "-c", f"import sys; sys.path.insert(0, {module_dir!r}); import wmr"],
+                       capture_output=True, text=True)
+    assert p.returncode != 0
+    assert "wmr needs numpy" in p.stderr and "python3-numpy" in p.stderr, p.stderr
+    assert wmr.__version__.count(".") == 2

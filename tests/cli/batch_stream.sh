@@ -48,7 +48,12 @@ t0=$(date +%s%N)
 "$batch" --sample 10000000 --gain-k 2:50 --dry-run >> dry.txt || fail "--sample 10000000 --dry-run"
 ms=$((($(date +%s%N) - t0) / 1000000))
 echo "dry runs of 10^8 and 10^7 scenarios: $ms ms: $(tr '\n' ' ' < dry.txt)"
-[ "$ms" -lt 5000 ] || fail "dry runs took $ms ms"
+# What this bounds: a dry run checks at most kMaxPrechecked scenarios, never all 10^8 (that
+# would take minutes). Natively about 0.4 s; a sanitized build runs the same checks about 10
+# times slower (3.9 s measured alone, more on a loaded machine): its bound is 30 s.
+limit=5000
+[ "$sanitized" = 1 ] && limit=30000
+[ "$ms" -lt "$limit" ] || fail "dry runs took $ms ms (bound $limit ms)"
 grep -q '^100000000 scenarios' dry.txt || fail "dry run of 10^8: $(cat dry.txt)"
 
 "$batch" --seed 0..999 --duration 0.01 --jobs 4 -q -o order.csv || fail "ordered run"
