@@ -86,6 +86,7 @@ TEST_CASE("path file: bad files are refused with the file and the line") {
       {"t,x,y\n0,0,0\n1,0,0\n1.0000005,0,0\n3,2,2\n", ":4: t = 1.0000005 is"},
       {"t,x,y\n0,0,0\n0.001,1000,0\n2,1,1\n3,2,2\n", ":3: the path moves at 1e+06 m/s"},
       {"t,x,y\n0,0,0\n1,0,0\n2,50.5,0\n3,51,0\n", ":4: the path moves at 50.5 m/s"},
+      {"t,x,y\n0,0,0\n0.001,0.02,0\n0.002,0.02,0\n3,1,0\n", ":4: the path accelerates at 20000 m/s^2"},
       {"t,x,y\n0,0,0\n1,1e-310,0\n", ":3: x '1e-310' is not a finite number"},
   };
   for (const Bad& b : bad) {

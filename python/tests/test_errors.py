@@ -76,6 +76,15 @@ def test_asmc_and_plant_refuse_through_the_same_table(wmr):
         wmr.Asmc(K=1e-310)
     with pytest.raises(ValueError, match="dt"):
         wmr.Plant(dt=1e300)
+    # A parameter dict meets the bounds a URDF's parameters meet (urdf/physical_bounds.hpp).
+    base = wmr.load_urdf(wmr.DEFAULT_ROBOT)
+    for key, value, says in (("m_G", 1e-320, "m_G = 1e-320 kg, outside 0.001 to 1e+06 kg"),
+                             ("I_G", 1e300, "I_G = 1e+300 kg m^2, outside"), ("r", 20.0, "r = 20 m, outside"),
+                             ("a", -60.0, "a = -60 m, outside -50 to 50 m")):
+        with pytest.raises(ValueError, match=says.replace("^", r"\^").replace("+", r"\+")):
+            wmr.Plant(robot=dict(base, **{key: value}))
+    with pytest.raises(ValueError, match="start-x"):
+        wmr.Plant(start=[float("nan"), 0, 0])
 
 
 def test_interrupt_with_other_threads_running(wmr):

@@ -166,6 +166,18 @@ Result<PathSamples> read_path_text(std::string_view text, const std::string& pat
         s.peak_speed = speed;
         s.peak_line = lineno;
       }
+      // The acceleration between this segment and the one before (over their mean duration).
+      if (s.t.size() >= 2) {
+        const std::size_t k = s.t.size() - 1;
+        const double dt0 = s.t[k] - s.t[k - 1];
+        const double ax = (v[1] - s.x[k]) / dt - (s.x[k] - s.x[k - 1]) / dt0;
+        const double ay = (v[2] - s.y[k]) / dt - (s.y[k] - s.y[k - 1]) / dt0;
+        const double accel = std::hypot(ax, ay) / (0.5 * (dt + dt0));
+        if (accel > kPathMaxAccel)
+          return Error(at + "the path accelerates at " + options::number_text(std::round(accel)) +
+                       " m/s^2 at the sample before: more than 1000 m/s^2 (100 g), which no wheeled robot here "
+                       "does (a jump in the path, or t not in seconds?)");
+      }
     }
     s.t.push_back(v[0]);
     s.x.push_back(v[1]);

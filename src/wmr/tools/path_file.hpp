@@ -30,14 +30,16 @@ struct PathSamples {
 };
 
 /// A path's physical bounds, whatever the robot (issue 26 B): samples closer
-/// than 1 us in time (finer than any control period the apps accept) and
+/// than 1 us in time (finer than any control period the apps accept),
 /// segments faster than 50 m/s (180 km/h: no wheeled mobile robot this library
-/// models moves so fast; a path in millimetres or milliseconds does) are
+/// models moves so fast; a path in millimetres or milliseconds does) and a
+/// change of velocity between consecutive segments above 1000 m/s^2 are
 /// refused with the line named. With the robot's motors known, the apps also
 /// refuse a path faster than kPathSpeedFactor times its top speed
 /// (prepare.cpp).
 inline constexpr double kPathMinSpacing = 1e-6;  ///< s
 inline constexpr double kPathMaxSpeed = 50;      ///< m/s
+inline constexpr double kPathMaxAccel = 1000;    ///< m/s^2 (100 g) between consecutive segments
 inline constexpr double kPathSpeedFactor = 3;    ///< x the robot's top speed r * no-load speed
 inline constexpr std::size_t kWaypointMinRows = 2;
 inline constexpr double kWaypointMinGap = 1e-6;  ///< m: closer consecutive waypoints are duplicates

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "wmr/urdf/messages.hpp"
+#include "wmr/urdf/physical_bounds.hpp"
 
 namespace wmr::urdf::detail {
 namespace {
@@ -25,15 +26,10 @@ using Mat3 = Eigen::Matrix3d;
 constexpr double kLateralDot = 0.99;   // |axis . y| above this: lateral axis
 constexpr double kSymmetryTol = 1e-6;  // m: wheel placement / COM offsets
 constexpr double kAgreeTol = 1e-9;     // relative: wheel mass, radius, inertia
-// Physical sanity bounds (a toy robot to a mining truck): outside them the model's
-// numbers are meaningless (a 1e-300 m wheel), so the file is refused with the bound.
-constexpr double kMinWheelRadius = 1e-3, kMaxWheelRadius = 10;        // m
-constexpr double kMinHalfSeparation = 1e-3, kMaxHalfSeparation = 50;  // m
-constexpr double kMinMass = 1e-3, kMaxMass = 1e6;                     // kg
-constexpr double kMaxStallTorque = 1e4;                               // N m: a plausible <limit effort> is in (0, this]
-constexpr double kMaxNoLoadSpeed = 1e4;     // rad/s: a plausible <limit velocity> is in (0, this]
-constexpr double kMaxCasterDistance = 100;  // m: a caster contact farther from M than this is refused
-constexpr double kVerticalDot = 0.99;       // |axis . z| above this: a caster's swivel axis
+// Physical sanity bounds: physical_bounds.hpp (kMinWheelRadius, kMinMass, ...).
+constexpr double kMaxStallTorque = 1e4;  // N m: a plausible <limit effort> is in (0, this]
+constexpr double kMaxNoLoadSpeed = 1e4;  // rad/s: a plausible <limit velocity> is in (0, this]
+constexpr double kVerticalDot = 0.99;    // |axis . z| above this: a caster's swivel axis
 
 std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 
