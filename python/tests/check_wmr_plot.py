@@ -94,6 +94,18 @@ p = run()
 assert p.returncode == 2 and "usage" in p.stderr
 
 
+# A wmr_batch summary, told by its header: one figure (outcomes, ECDF, the swept axis).
+batch = os.path.join(os.path.dirname(sim), "wmr_batch")
+if os.path.exists(batch):
+    summary = os.path.join(work, "summary.csv")
+    subprocess.run([batch, "--controller", "asmc,fl", "--gain-k", "6,24", "--duration", "6", "-q", "-o", summary],
+                   check=True, capture_output=True)
+    p = run(summary, "-o", os.path.join(work, "summary.png"))
+    assert p.returncode == 0, p.stderr
+    assert png_size(os.path.join(work, "summary.png")) == (WIDTH, HEIGHT // 2)
+    p = run(summary, "-o", os.path.join(work, "summary.svg"))
+    assert p.returncode == 0 and open(os.path.join(work, "summary.svg"), "rb").read(5) == b"<?xml", p.stderr
+
 # A long run (60,000 rows, more than MAX_POINTS): read decimated, drawn alike.
 long_csv = os.path.join(work, "long.csv")
 subprocess.run([sim, "--duration", "60", "-o", long_csv], check=True, capture_output=True)
