@@ -90,6 +90,14 @@ TEST_CASE("waypoints: a closed square slows for its corners within both limits")
   CHECK(s.t.back() > 16 / v + v / a);
 }
 
+TEST_CASE("waypoints: a path too long to sample is refused before it is sampled") {
+  // 1000 km at 0.5 m/s: 2e6 s, 2e8 samples of 10 ms; refused at once (not 4.8 GB of samples).
+  const Result<PathSamples> r = time_waypoints(waypoints({{0, 0}, {1e6, 0}}), 0.5, 0.5, "far");
+  REQUIRE(!r.ok());
+  INFO(r.error().message());
+  CHECK(r.error().message().find("s, more than the 2,000,000 samples of 10 ms a path may have") != std::string::npos);
+}
+
 TEST_CASE("waypoints: the speed column caps the speed at its waypoint") {
   PathSamples w = waypoints({{0, 0}, {5, 0}, {10, 0}});
   w.speed[1] = 0.1;

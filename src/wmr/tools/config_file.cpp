@@ -17,6 +17,7 @@
 #include <toml++/toml.h>
 
 #include "wmr/tools/options.hpp"
+#include "wmr/tools/sim_cli.hpp"
 
 namespace wmr {
 namespace config {
@@ -100,8 +101,8 @@ Result<std::vector<Entry>> read_text(const std::string& text, const std::string&
   try {
     root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
-    return Error(file + ":" + std::to_string(e.source().begin.line) +
-                 ": not valid TOML: " + std::string(e.description()));
+    return Error(file + ":" + std::to_string(e.source().begin.line) + ": not valid TOML: " +
+                 printable(std::string(e.description()), 300));  // one line: it may quote a newline
   }
 
   // toml++ keeps keys sorted: visit them in the file's order, so that the

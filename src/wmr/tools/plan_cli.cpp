@@ -214,7 +214,7 @@ void claim_inputs(io::FileClaims& claims, const batch::Plan& plan, const std::st
       std::string path = v.text;
       if (o.prefix && path.rfind(o.prefix, 0) == 0) path = path.substr(std::string(o.prefix).size());
       claims.input(path, o.kind == options::Kind::Path ? "the --" + std::string(o.name) + " file"
-                                                        : "the file of --" + std::string(o.name) + " " + v.text);
+                                                       : "the file of --" + std::string(o.name) + " " + v.text);
     }
   }
   if (plan.base.trajectory == TrajectoryKind::Spline)

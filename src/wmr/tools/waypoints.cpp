@@ -103,6 +103,10 @@ Result<PathSamples> time_waypoints(const PathSamples& w, double v_max, double a_
   // 30 ms): within a sample interval the acceleration is constant, so the
   // distance at time tau is v_k tau + a_k tau^2 / 2.
   const double total_t = tk[m];
+  // Refused before anything that size is allocated: at most kPathMaxRows samples of 10 ms.
+  if (!(total_t / kKeepEvery < static_cast<double>(kPathMaxRows) - kJerkWindow / kKeepEvery - 4))
+    return Error(where + ": timed, the path takes " + std::to_string(static_cast<long long>(total_t)) +
+                 " s, more than the 2,000,000 samples of 10 ms a path may have: raise --path-speed or shorten it");
   const std::size_t intervals = std::max<std::size_t>(3, static_cast<std::size_t>(std::ceil(total_t / kKeepEvery)));
   const double dt = total_t / static_cast<double>(intervals);
   std::vector<double> S(m + 1, 0.0);  // arc length at the samples
