@@ -15,6 +15,7 @@
 
 #include "wmr/tools/registry.hpp"
 #include "wmr/tools/sensors.hpp"
+#include "wmr/tools/sim_cli.hpp"
 #include "wmr/tracking.hpp"
 
 namespace wmr {
@@ -1136,7 +1137,19 @@ Error check(const Option& o, const Value& v) {
   return {};
 }
 
+namespace {
+Result<Value> parse_raw(const Option& o, const std::vector<std::string>& components);
+}  // namespace
+
 Result<Value> parse(const Option& o, const std::vector<std::string>& components) {
+  Result<Value> r = parse_raw(o, components);
+  if (r.ok()) return r;
+  // One printable line whatever the value quoted (a TOML string may hold a newline).
+  return Error(printable(r.error().message(), 1000));
+}
+
+namespace {
+Result<Value> parse_raw(const Option& o, const std::vector<std::string>& components) {
   Value v;
   const std::size_t n = components.size();
   if (n == 0) return Error("needs a value");
@@ -1176,6 +1189,8 @@ Result<Value> parse(const Option& o, const std::vector<std::string>& components)
   if (Error e = check(o, v)) return e;
   return v;
 }
+
+}  // namespace
 
 std::string format(const Option& o, const Value& v, char sep) {
   switch (o.kind) {
