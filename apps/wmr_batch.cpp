@@ -168,6 +168,7 @@ int run_main(int argc, char** argv) {
   wmr::io::OpenOptions summary_options;
   summary_options.force = force;
   summary_options.fsync = fsync;
+  summary_options.keep = claims.input_ids();  // checked again at commit
   if (const wmr::Error err = summary.open(out, summary_options)) return fail(err.message());
   say_warnings();
   const wmr::batch::Header hmode = header == "always"  ? wmr::batch::Header::Always

@@ -84,6 +84,7 @@ int run_main(int argc, char** argv) {
   if (out.empty()) out = std::string(wmr::to_string(s.trajectory)) + "_" + s.controller + ".csv";
   // No output is an input or the other output; --dry-run writes no CSV.
   wmr::io::FileClaims claims = claim_inputs(s, opt.config);
+  open_options.keep = claims.input_ids();  // checked again at each commit
   if (const wmr::Error err = claims.output(opt.write_config, "--write-config")) return fail(err.message());
   if (!opt.dry_run)
     if (const wmr::Error err = claims.output(out, "-o")) return fail(err.message());

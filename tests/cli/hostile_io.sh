@@ -106,6 +106,35 @@ ln -s ../out/s.toml g/elsewhere/linked.toml
 (cd g/elsewhere && "$sim" --config linked.toml --dry-run 2> /dev/null) || say "the linked scenario file does not run from another folder"
 rm -rf g
 
+# ---- C, while the run writes: a link swapped, an input moved to the output's name ----------
+# (--realtime: the 1.5 s run is paced, so the swap lands mid-run; the check is at commit.)
+if [ -n "$data" ]; then
+  cp "$data/wmr.urdf" robot.urdf
+  cp robot.urdf robot_keep.urdf
+  echo old > target_a.csv
+  ln -s target_a.csv swapped.csv
+  "$sim" --realtime --duration 1.5 --robot robot.urdf -o swapped.csv 2> swap.err &
+  pid=$!
+  sleep 0.5
+  ln -sfn robot.urdf swapped.csv
+  wait $pid
+  rc=$?
+  [ $rc -ne 0 ] || say "a link swapped to the --robot file mid-run: exit 0"
+  grep -q "symbolic link was changed while writing; nothing replaced" swap.err || say "link swap: $(cat swap.err)"
+  cmp -s robot.urdf robot_keep.urdf || say "the link swap replaced the --robot file"
+  [ "$(cat target_a.csv)" = old ] || say "the link swap replaced the link's first target"
+  "$sim" --realtime --duration 1.5 --robot robot.urdf -o moved_in.csv 2> swap.err &
+  pid=$!
+  sleep 0.5
+  mv robot.urdf moved_in.csv
+  wait $pid
+  rc=$?
+  [ $rc -ne 0 ] || say "the --robot file moved to the output's name mid-run: exit 0"
+  grep -q "one of the run's inputs now stands at this name; nothing replaced" swap.err || say "moved input: $(cat swap.err)"
+  cmp -s moved_in.csv robot_keep.urdf || say "the moved --robot file was replaced"
+  rm -f robot.urdf robot_keep.urdf target_a.csv swapped.csv moved_in.csv swap.err
+fi
+
 # ---- F: a replaced file keeps its mode -----------------------------------------
 "$sim" "${short[@]}" -o mode.csv 2> /dev/null
 chmod 0640 mode.csv

@@ -96,6 +96,8 @@ void AtomicOutput::take(AtomicOutput& o) noexcept {
   dir_ = std::move(o.dir_);
   temp_path_ = std::move(o.temp_path_);
   final_path_ = std::move(o.final_path_);
+  via_link_ = std::exchange(o.via_link_, false);
+  keep_ = std::move(o.keep_);
   buf_ = std::move(o.buf_);
   len_ = std::exchange(o.len_, 0);
   o.target_.clear();
@@ -139,10 +141,13 @@ Error AtomicOutput::open(const std::string& target, const OpenOptions& options) 
   // temporary beside it, renamed over it), never the link itself.
   std::string path = target;
   struct stat st;
+  via_link_ = false;
+  keep_ = options.keep;
   if (::lstat(target.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
     if (char* resolved = ::realpath(target.c_str(), nullptr)) {
       path = resolved;
       std::free(resolved);
+      via_link_ = true;
     } else {
       const int e = errno;
       // /dev/stdout of a pipe: /proc/self/fd/1 names no path, but opens.
@@ -351,6 +356,21 @@ Error AtomicOutput::commit() {
     const int e = errno;
     return fail("close failed: " + errstr(e));
   }
+  // The place decided at open() is still the place (issue 26 C): the link still names the file
+  // it named, and no input has come to stand at the name since. (What remains is the window of
+  // microseconds between this check and rename(2).)
+  if (via_link_) {
+    char* now = ::realpath(target_.c_str(), nullptr);
+    const bool same = now != nullptr && final_path_ == now;
+    std::free(now);
+    if (!same) return fail("its symbolic link was changed while writing; nothing replaced");
+  }
+  struct stat st_now {};
+  if (!keep_.empty() && ::stat(final_path_.c_str(), &st_now) == 0)
+    for (const auto& [dev, ino] : keep_)
+      if (static_cast<unsigned long long>(st_now.st_dev) == dev &&
+          static_cast<unsigned long long>(st_now.st_ino) == ino)
+        return fail("one of the run's inputs now stands at this name; nothing replaced");
   if (::rename(temp_path_.c_str(), final_path_.c_str()) != 0) {
     const int e = errno;
     if (e == ENOENT && temp_file_removed_by_signal(slot_)) return fail(interrupted_msg);

@@ -28,6 +28,8 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "wmr/io/error.hpp"
 
@@ -55,6 +57,11 @@ struct OpenOptions {
   /// after a power loss or kernel crash the target may hold the old file or
   /// a new one whose data had not reached the disk (empty or truncated).
   bool fsync = false;
+  /// Files (device, inode) this output must never replace: the run's inputs
+  /// (file_claims.hpp, FileClaims::input_ids). Checked again at commit(), just
+  /// before the rename: an input that has come to stand at the output's name
+  /// since open() (a link swapped, a file moved there) is refused, not replaced.
+  std::vector<std::pair<unsigned long long, unsigned long long>> keep;
 };
 
 class AtomicOutput {
@@ -120,6 +127,8 @@ class AtomicOutput {
   std::string dir_;
   std::string temp_path_;
   std::string final_path_;  // the file renamed over: target_ with links resolved
+  bool via_link_ = false;   // target_ was a symbolic link at open(): it must still name final_path_
+  std::vector<std::pair<unsigned long long, unsigned long long>> keep_;  // OpenOptions::keep
   std::unique_ptr<char[]> buf_;
   std::size_t len_ = 0;
 };

@@ -21,11 +21,14 @@
 //
 // The check is made on paths before the files are opened; AtomicOutput then
 // writes each output through a temporary renamed over the file the link names
-// (atomic_output.hpp). A link replaced between the check and the rename by
-// another process is not caught: the run's own files are what this guards.
+// (atomic_output.hpp), and checks again just before the rename that the link
+// still names that file and that no input (input_ids, OpenOptions::keep) has
+// come to stand at the name: a link swapped while the run wrote is refused.
+// What remains is the window of microseconds between that check and rename(2).
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "wmr/io/error.hpp"
@@ -60,6 +63,13 @@ class FileClaims {
   /// `what` names the output: "-o", "--write-config", "--log".
   Error output(const std::string& path, const std::string& what);
   const std::vector<Claim>& claims() const noexcept { return claims_; }
+  /// The inputs' (device, inode): OpenOptions::keep, checked again at each output's commit().
+  std::vector<std::pair<unsigned long long, unsigned long long>> input_ids() const {
+    std::vector<std::pair<unsigned long long, unsigned long long>> out;
+    for (const Claim& c : claims_)
+      if (!c.output && c.id.exists) out.emplace_back(c.id.dev, c.id.ino);
+    return out;
+  }
 
  private:
   std::vector<Claim> claims_;

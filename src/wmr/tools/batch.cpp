@@ -593,7 +593,9 @@ const std::vector<std::string>& summary_columns() {
 Error write_summary(const std::string& path, const std::vector<Row>& rows, std::string_view tag, bool header,
                     bool force) {
   io::AtomicOutput file;
-  if (const Error err = file.open(path, io::OpenOptions{force})) return err;
+  io::OpenOptions options;
+  options.force = force;
+  if (const Error err = file.open(path, options)) return err;
   {
     io::CsvWriter csv(file);
     if (header) csv.header(summary_columns());
