@@ -135,6 +135,16 @@ if [ -n "$data" ]; then
   rm -f robot.urdf robot_keep.urdf target_a.csv swapped.csv moved_in.csv swap.err
 fi
 
+# ---- a writable path of 4,090 bytes (components within NAME_MAX): written, the temporary's
+# name shortened to fit PATH_MAX instead of the write refused -----------------------------
+deep=$work/long
+while [ $((${#deep} + 201)) -lt 4070 ]; do deep=$deep/$(printf 'd%.0s' $(seq 200)); done
+mkdir -p "$deep"
+long=$deep/$(printf 'f%.0s' $(seq $((4090 - ${#deep} - 1 - 4)))).csv
+"$sim" "${short[@]}" -o "$long" 2> "$logs/err" || say "a 4,090-byte output path: $(tail -c 300 "$logs/err")"
+[ -s "$long" ] || say "a 4,090-byte output path was not written"
+rm -rf "$work/long"
+
 # ---- F: a replaced file keeps its mode -----------------------------------------
 "$sim" "${short[@]}" -o mode.csv 2> /dev/null
 chmod 0640 mode.csv

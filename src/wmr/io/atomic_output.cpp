@@ -5,6 +5,7 @@
 
 #include "wmr/io/cleanup.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -205,8 +206,14 @@ Error AtomicOutput::open(const std::string& target, const OpenOptions& options) 
   }
   if (protected_file && !options.force) return fail("the file is write-protected; give --force to replace it");
 
-  // Keep the temp name within NAME_MAX (255) even for long base names.
-  std::string tmpl = prefix + "." + base.substr(0, 200) + ".tmp.XXXXXX";
+  // Keep the temp name within NAME_MAX (255) even for long base names, and the whole
+  // path within PATH_MAX (4096 with its NUL): for a target of about 4,080 bytes the
+  // temporary's name is shortened (down to "..tmp.XXXXXX") rather than the write refused.
+  std::size_t keep_chars = std::min<std::size_t>(base.size(), 200);
+  constexpr std::size_t kPathMax = 4095, kTempExtra = 1 + 5 + 6;  // "." ".tmp." "XXXXXX"
+  if (prefix.size() + kTempExtra + keep_chars > kPathMax)
+    keep_chars = prefix.size() + kTempExtra > kPathMax ? 0 : kPathMax - prefix.size() - kTempExtra;
+  std::string tmpl = prefix + "." + base.substr(0, keep_chars) + ".tmp.XXXXXX";
   std::vector<char> name(tmpl.begin(), tmpl.end());
   name.push_back('\0');
   buf_.reset(new char[kBufferSize]);  // before mkostemp: a throw leaks nothing
