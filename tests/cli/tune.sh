@@ -41,7 +41,8 @@ fi
 # (background jobs of a non-interactive shell ignore SIGINT: the default restored)
 launch=(env --default-signal)
 env --default-signal true 2>/dev/null || { set -m; launch=(); }
-slow=(--controller fl-i --traj line,circle,figure8 --seed 1..4 --duration 20 --budget 60 -q)
+# 6 scenarios of 12 s, 40 trials: long enough to be interrupted mid-search, short under ASan.
+slow=(--controller fl-i --traj line,circle,figure8 --seed 1..2 --duration 12 --budget 40 -q)
 # Interrupted once the first trial has finished (its progress line; no fixed sleep, so a slow
 # build, such as a sanitiser's, is interrupted at the same point).
 "${launch[@]}" "$tune" "${slow[@]/-q/--progress=1e6}" -o e.toml --log e.csv 2> e.err &
@@ -58,9 +59,9 @@ rc=$?
 [ -e e.toml ] && say "SIGINT: -o was written"
 [ -s e.csv ] || say "SIGINT: no log"
 n_e=$(($(wc -l < e.csv) - 1))
-[ "$n_e" -ge 1 ] && [ "$n_e" -lt 60 ] || say "SIGINT: the log has $n_e trials"
+[ "$n_e" -ge 1 ] && [ "$n_e" -lt 40 ] || say "SIGINT: the log has $n_e trials"
 "$tune" "${slow[@]}" -o e.toml --log e.csv --resume e.csv || say "resume after SIGINT exited $?"
-[ "$(wc -l < e.csv)" -eq 61 ] || say "resumed after SIGINT: $(wc -l < e.csv) lines, not 61"
+[ "$(wc -l < e.csv)" -eq 41 ] || say "resumed after SIGINT: $(wc -l < e.csv) lines, not 41"
 "$tune" "${slow[@]}" -o f.toml --log f.csv || say "the uninterrupted run exited $?"
 cmp -s e.toml f.toml || say "the resumed tuning's -o differs from the uninterrupted one's"
 cmp -s e.csv f.csv || say "the resumed tuning's log differs from the uninterrupted one's"
