@@ -41,16 +41,17 @@ fi
 # (background jobs of a non-interactive shell ignore SIGINT: the default restored)
 launch=(env --default-signal)
 env --default-signal true 2>/dev/null || { set -m; launch=(); }
-# 6 scenarios of 12 s, 40 trials: long enough to be interrupted mid-search, short under ASan.
-slow=(--controller fl-i --traj line,circle,figure8 --seed 1..2 --duration 12 --budget 40 -q)
+# 6 scenarios of 12 s, 60 trials (about 20 ms a trial natively): interrupted within 20 ms of the
+# first trial's line, so mid-search on any build; short under ASan.
+slow=(--controller fl-i --traj line,circle,figure8 --seed 1..2 --duration 12 --budget 60 -q)
 # Interrupted once the first trial has finished (its progress line; no fixed sleep, so a slow
 # build, such as a sanitiser's, is interrupted at the same point).
 "${launch[@]}" "$tune" "${slow[@]/-q/--progress=1e6}" -o e.toml --log e.csv 2> e.err &
 pid=$!
-for _ in $(seq 1 1200); do
+for _ in $(seq 1 30000); do
   grep -q 'trial 1/' e.err 2> /dev/null && break
   kill -0 $pid 2> /dev/null || break
-  sleep 0.5
+  sleep 0.02
 done
 kill -INT $pid
 wait $pid
@@ -59,9 +60,9 @@ rc=$?
 [ -e e.toml ] && say "SIGINT: -o was written"
 [ -s e.csv ] || say "SIGINT: no log"
 n_e=$(($(wc -l < e.csv) - 1))
-[ "$n_e" -ge 1 ] && [ "$n_e" -lt 40 ] || say "SIGINT: the log has $n_e trials"
+[ "$n_e" -ge 1 ] && [ "$n_e" -lt 60 ] || say "SIGINT: the log has $n_e trials"
 "$tune" "${slow[@]}" -o e.toml --log e.csv --resume e.csv || say "resume after SIGINT exited $?"
-[ "$(wc -l < e.csv)" -eq 41 ] || say "resumed after SIGINT: $(wc -l < e.csv) lines, not 41"
+[ "$(wc -l < e.csv)" -eq 61 ] || say "resumed after SIGINT: $(wc -l < e.csv) lines, not 61"
 "$tune" "${slow[@]}" -o f.toml --log f.csv || say "the uninterrupted run exited $?"
 cmp -s e.toml f.toml || say "the resumed tuning's -o differs from the uninterrupted one's"
 cmp -s e.csv f.csv || say "the resumed tuning's log differs from the uninterrupted one's"
