@@ -30,7 +30,6 @@
 #include "wmr/tools/row_sink.hpp"
 #include "wmr/tools/scenario.hpp"
 #include "wmr/tools/sim_cli.hpp"
-#include "wmr/urdf/physical_bounds.hpp"
 #include "wmr/version.hpp"
 
 namespace py = pybind11;
@@ -102,8 +101,6 @@ wmr::RobotParameters<double> robot_of(py::handle robot) {
   if (d.contains("caster_back")) p.caster_back = py::cast<double>(d["caster_back"]);
   if (const wmr::ConfigError e = p.check(); e != wmr::ConfigError::None)
     fail(std::string("robot: ") + wmr::to_string(e));
-  // The bounds a URDF's parameters meet (urdf/physical_bounds.hpp): a 1e-320 kg platform is no robot.
-  if (const std::string why = wmr::urdf::out_of_bounds(p); !why.empty()) fail("robot: " + why);
   return p;
 }
 

@@ -17,6 +17,7 @@
 #include "wmr/tools/options.hpp"
 #include "wmr/tools/path_file.hpp"
 #include "wmr/tools/waypoints.hpp"
+#include "wmr/urdf/physical_bounds.hpp"
 #include "wmr/tools/registry.hpp"
 #include "wmr/urdf/loader.hpp"
 
@@ -150,6 +151,8 @@ const char* to_string(Motors m) noexcept {
 Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings) {
   Prepared out;
   try {
+    // Whatever the robot came from (a URDF, Python's parameter dict): the bounds a robot meets.
+    if (const std::string why = urdf::out_of_bounds(s.robot); !why.empty()) return Error("robot: " + why);
     apply_preset(s, given);
     if (const FitReport fit = fit_robot(s, given); fit.applied) out.fit = fit.summary;
     if (const Error err = options::validate(s)) {
