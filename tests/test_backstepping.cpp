@@ -332,3 +332,31 @@ TEST_CASE("backstepping reset() restarts integrator and reference heading: a rer
   REQUIRE(first.size() == second.size());
   CHECK(std::memcmp(first.data(), second.data(), first.size() * sizeof(double)) == 0);
 }
+
+TEST_CASE("backstepping: the any-start supervisor acts only under a torque limit, with the target behind",
+          "[backstepping]") {
+  // Without a limit Kanayama's law reaches any start (the test above) and the supervisor stays out;
+  // with one it drives from outside the law's domain (docs/MODEL.md 9.5a), the integrator frozen.
+  BacksteppingConfig<double> cfg = paper_backstepping();
+  for (const double tau_max : {std::numeric_limits<double>::infinity(), 5.0}) {
+    cfg.tau_max = tau_max;
+    ClosedLoop<double, Bs> loop(paper_plant(), Bs(cfg), path(0));
+    loop.reset(target_behind(path(0), 0.0));
+    long recovering = 0, integrating_while_recovering = 0;
+    Vector2<double> iota = loop.controller().integral();
+    for (int k = 0; k < 3000; ++k) {
+      const auto& r = loop.step();
+      const bool rec = r.control.status.has(Fault::Recovering);
+      recovering += rec;
+      if (rec && loop.controller().integral() != iota) ++integrating_while_recovering;
+      iota = loop.controller().integral();
+    }
+    INFO("tau_max " << tau_max << ": " << recovering << " steps recovering");
+    if (std::isinf(tau_max)) {
+      CHECK(recovering == 0);
+    } else {
+      CHECK(recovering > 100);
+      CHECK(integrating_while_recovering == 0);
+    }
+  }
+}

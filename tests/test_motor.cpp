@@ -364,3 +364,14 @@ TEST_CASE("float plant with motors", "[motor][float]") {
   CHECK(vmax <= 6.3879f * (1 + 1e-5f));
   CHECK(vmax > 0.99f * 6.3879f);
 }
+
+TEST_CASE("motor_speed_scale: the factor that brings a wheel-rate command within a share of the no-load speed",
+          "[motor]") {
+  const Vector2<double> v(10.0, -4.0);
+  CHECK(motor_speed_scale(MotorLimits<double>::none(), v, 0.9) == 1.0);      // no motor: 1
+  CHECK(motor_speed_scale(kXl430, Vector2<double>(5.0, -5.0), 0.9) == 1.0);  // within 0.9 x 6.3879
+  CHECK(motor_speed_scale(kXl430, v, 0.9) == Approx(0.9 * 6.3879 / 10.0).epsilon(1e-15));
+  CHECK(motor_speed_scale(kXl430, Vector2<double>(1.0, -kInf), 0.9) == 1.0);  // not finite: untouched
+  CHECK(motor_speed_scale(kXl430, Vector2<double>(std::nan(""), 1.0), 0.9) == 1.0);
+  CHECK(motor_speed_scale(MotorLimits<double>{1.5, kInf}, v, 0.9) == 1.0);  // no fall-off: no cap
+}

@@ -131,10 +131,50 @@ TEST_CASE("far starts: 20 m from the path, target ahead or behind, no controller
       CHECK_FALSE(r.diverged);
       CHECK((r.outcome == Outcome::Ok || r.outcome == Outcome::Lost));
       CHECK(r.metrics.max_torque <= r.torque_limit);
-      // It found the path (fl's unintegrated error is 0.145 m), but for backstepping: Kanayama's law,
-      // whose speed k_x e_x is unbounded, is lost from some far starts (docs/ROBUSTNESS.md).
-      if (std::string(c) != "backstepping") CHECK(r.metrics.steady_error < 0.2);
+      // It found the path and settled (issue 22), but for fl at Scenario's K = 6 (not its tuned
+      // default, which the front end sets): its unintegrated error is 0.18 m, above the 0.075 m
+      // ok threshold of the circle.
+      if (std::string(c) == "fl")
+        CHECK(r.metrics.steady_error < 0.2);
+      else
+        CHECK(r.outcome == Outcome::Ok);
     }
+}
+
+TEST_CASE("far starts under the torque limit: backstepping and pure pursuit settle where they were lost") {
+  // Before they had the any-start supervisor (docs/MODEL.md 9.5a) these starts of the far-start
+  // study (docs/ROBUSTNESS.md (f)) were lost: both wheels clipped alike left no torque to steer.
+  // Measured then: backstepping 38.3 m and 37.8 m steady error on the friction plant, pure pursuit
+  // 90.1 m (paper plant, spinning) and 20.0 m (friction plant, circle).
+  struct Start {
+    const char* controller;
+    const char* plant;
+    TrajectoryKind traj;
+    double x, y, theta;
+  };
+  const Start starts[] = {
+      {"backstepping", "friction", TrajectoryKind::Line, -16, -2, 4.71238898038469},
+      {"backstepping", "friction", TrajectoryKind::Line, 24, -22, 3.141592653589793},
+      {"pure-pursuit", "paper", TrajectoryKind::Line, -16, -22, 3.141592653589793},
+      {"pure-pursuit", "friction", TrajectoryKind::Circle, -18, 22, 1.5707963267948966},
+  };
+  for (const Start& k : starts) {
+    Scenario s;
+    s.controller = k.controller;
+    s.plant = k.plant;
+    s.trajectory = k.traj;
+    s.start[0] = k.x;
+    s.start[1] = k.y;
+    s.start[2] = k.theta;
+    s.duration = 65;
+    const ScenarioResult r = run_scenario(s, nullptr);
+    INFO(k.controller << " on " << k.plant << " from (" << k.x << ", " << k.y << ", " << k.theta
+                      << "): " << to_string(r.outcome) << ", steady error " << r.metrics.steady_error
+                      << " m, settled at " << r.metrics.settle_time << " s");
+    CHECK(r.outcome == Outcome::Ok);
+    CHECK(r.metrics.settle_time < 60.0);
+    CHECK(r.metrics.max_torque <= r.torque_limit);
+  }
 }
 
 TEST_CASE("traction control over a gain grid: ok on friction wherever the paper plant without slip is ok") {

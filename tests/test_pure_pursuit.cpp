@@ -114,3 +114,53 @@ TEST_CASE("pure pursuit closed loop on the paper's plant: bounded steady error (
     CHECK(sum / n > 0);  // the slip and tau_d leave something: the loop ran the paper's plant
   }
 }
+
+TEST_CASE("pure pursuit: the any-start supervisor acts only under a torque limit, with the target behind") {
+  // Target 5 m behind the robot: outside the law's domain (docs/MODEL.md 9.5a). Without a torque
+  // limit the law drives (no Recovering, the torque is the law's own); with one the supervisor does.
+  PurePursuitConfig<double> c = paper_pp<double>();
+  TrajectoryPoint<double> ref;
+  ref.p << -5, 0;
+  ref.pd << 0.5, 0;
+  ref.pdd.setZero();
+  ControlOutput<double> free_out, lim_out;
+  PurePursuit<double> free_pp(c);
+  REQUIRE(free_pp.init_status() == ConfigError::None);
+  CHECK_FALSE(free_pp.step(at(0, 0, 0, 0, c), ref, free_out).has(Fault::Recovering));
+  c.tau_max = 5.0;
+  PurePursuit<double> lim_pp(c);
+  REQUIRE(lim_pp.init_status() == ConfigError::None);
+  const StepStatus st = lim_pp.step(at(0, 0, 0, 0, c), ref, lim_out);
+  CHECK(st.has(Fault::Recovering));
+  CHECK(lim_out.tau.cwiseAbs().maxCoeff() <= 5.0);
+  // The recovery turns toward D (behind: either way, but turning, the wheels opposed), not the
+  // law's reverse at full speed on both wheels.
+  CHECK(lim_out.tau[0] * lim_out.tau[1] <= 0);
+}
+
+TEST_CASE("pure pursuit with a motor: the wheel-rate command stays within 0.9 of its no-load speed, the arc kept") {
+  PurePursuitConfig<double> c = paper_pp<double>();
+  c.motor = MotorLimits<double>{10.0, 8.0};  // stall 10 N m, no-load 8 rad/s
+  PurePursuit<double> pp(c);
+  REQUIRE(pp.init_status() == ConfigError::None);
+  TrajectoryPoint<double> ref;
+  ref.p << 6.0, 2.0;  // far ahead and to the left: the law asks for more than 8 rad/s
+  ref.pd << 1.0, 0;
+  ref.pdd.setZero();
+  ControlOutput<double> out;
+  pp.step(at(0, 0, 0, 0, c), ref, out);
+  const Vector2<double> v = pp.wheel_rate_command();
+  CHECK(v.cwiseAbs().maxCoeff() == Approx(0.9 * 8.0).epsilon(1e-12));
+  // The uncapped command, for its ratio (the arc): the same config without the motor.
+  PurePursuitConfig<double> free = c;
+  free.motor = MotorLimits<double>::none();
+  PurePursuit<double> pf(free);
+  pf.step(at(0, 0, 0, 0, c), ref, out);
+  const Vector2<double> u = pf.wheel_rate_command();
+  REQUIRE(u.cwiseAbs().maxCoeff() > 0.9 * 8.0);
+  CHECK(v[0] / v[1] == Approx(u[0] / u[1]).epsilon(1e-12));
+  c.wheel_speed_share = 0;
+  CHECK(c.check() == ConfigError::NonPositiveBound);
+  c.wheel_speed_share = 1.5;
+  CHECK(c.check() == ConfigError::NonPositiveBound);
+}

@@ -53,6 +53,19 @@
 //    Anti-windup: iota is integrated (after the torque of step k, with iota_k)
 //    only on steps where the unclipped torque is within tau_max, never on a
 //    non-finite input or output, each |iota_i| clamped to integral_max.
+// 4. The any-start supervisor of recovery.hpp, as the ASMC's (issue 22).
+//    Kanayama's law is globally defined, but its v_c = v_r cos e_th + k_x e_x
+//    grows with the distance: from far starts both wheels ask for more than the
+//    torque limit and, clamped alike, have none left to steer (3.7% of issue
+//    22's far starts lost on the friction plant, the error up to 38 m; a clamp
+//    of e_x to +-2 C, tried, lost more). Outside the law's domain the recovery
+//    law drives the robot in; its wheel loop's gain is K_p (its integral gain
+//    K_p^2/4: 100 at the struct's K_p = 20, its K_i). Only under a torque limit
+//    (a finite tau_max or a motor line): without one the law is global and
+//    reaches any start, and the supervisor stays out, bit for bit. Inside the
+//    domain (every nominal start of the paper's paths) the torque is the law's,
+//    bit for bit; while recovering, iota does not integrate (th_r runs on: it
+//    depends on the path only).
 // The tracking config (r, b, C, Lambda) is the truth's (what the loop logs: e of
 // P, s with Lambda); the law uses r, b and C and the zeta_dot source only.
 #pragma once
@@ -65,6 +78,7 @@
 #include "wmr/controller_shell.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/nominal.hpp"
+#include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
 #include "wmr/tracking.hpp"
@@ -87,6 +101,7 @@ struct BacksteppingConfig {
   Scalar integral_max{2};                                   ///< |iota_i| bound (rad); the paper needs ~0.15
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
   MotorLimits<Scalar> motor{};  ///< the drive motors' torque-speed line on top of tau_max (motor.hpp; none by default)
+  RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's (issue 22)
   TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
 
   /// The first problem, or ConfigError::None (in this order): the tracking
@@ -95,6 +110,8 @@ struct BacksteppingConfig {
   ConfigError check() const noexcept {
     const ConfigError t = tracking.check();
     if (t != ConfigError::None) return t;
+    const ConfigError rc = recovery.check();
+    if (rc != ConfigError::None) return rc;
     const ConfigError tc = traction.check();
     if (tc != ConfigError::None) return tc;
     const Scalar all[] = {k_x,         k_y,         k_theta,     K_p[0],      K_p[1], K_i[0], K_i[1],
@@ -122,8 +139,8 @@ struct BacksteppingConfig {
 };
 
 /// Traction: traction.hpp's control (default) or NoTractionControl<Scalar> (compiled out).
-/// init(), init_status(), reset(), step() and config() are the shell's (controller_shell.hpp);
-/// this law has no sliding surface and so no any-start supervisor.
+/// init(), init_status(), reset(), step() and config() are the shell's (controller_shell.hpp),
+/// the any-start supervisor too (step 4).
 template <class Scalar, class Traction = TractionControl<Scalar>>
 class Backstepping
     : public ControllerShell<Backstepping<Scalar, Traction>, BacksteppingConfig<Scalar>, Scalar, Traction> {
@@ -152,6 +169,11 @@ class Backstepping
  private:
   using Shell::cfg_;
 
+  /// The recovery wheel loop's gain (controller_shell.hpp): this law's own K_p (the
+  /// recovery adds K_p^2/4 as its integral gain: a double pole at -K_p/2; the
+  /// struct's K_p = 20 gives 100, its K_i).
+  const Vector2<Scalar>& recovery_gain() const noexcept { return cfg_.K_p; }
+
   /// Wheel integrator emptied, reference heading restarted from the path's
   /// tangent at the next step.
   void on_reset() noexcept {
@@ -166,7 +188,7 @@ class Backstepping
 
   // Hitch-point reference, Kanayama's law, the PI wheel-rate loop (header comment, 1-3).
   WMR_INLINE bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
-                              ControlVector<Scalar>& cand, ControlOutput<Scalar>&, StepStatus&) noexcept {
+                              ControlVector<Scalar>& cand, ControlOutput<Scalar>&, StepStatus& st) noexcept {
     const Scalar th = wrap_heading(m.pose[2]);
     const Scalar c = std::cos(th), s = std::sin(th);
     const Scalar C = cfg_.tracking.C, r = cfg_.tracking.r, b = cfg_.tracking.b;
@@ -223,6 +245,10 @@ class Backstepping
     const Scalar mu = r * (v[0] - v[1]) / (Scalar(2) * b);
     cand = cfg_.M_hat * (a_d_ + cfg_.K_p.cwiseProduct(e_v_) + cfg_.K_i.cwiseProduct(iota_)) +
            (cfg_.Bc_hat * mu) * apply_J(v);
+    if (this->tau_limit() < std::numeric_limits<Scalar>::infinity() || cfg_.motor.active()) {
+      set_target_view(cfg_.tracking, m, ref, ts_, c, s);  // the supervisor, only under a torque limit:
+      this->supervise(ts_, m, ref, cand, st);             // without one the law is global (header comment)
+    }
     // Advance the reference heading (forward Euler), kept within [-pi, pi].
     const Scalar next = th_r_ + cfg_.dt * w_r;
     if (std::isfinite(next)) th_r_ = std::remainder(next, Scalar(6.283185307179586476925286766559));
@@ -231,11 +257,12 @@ class Backstepping
 
   // Conditional integration (anti-windup): only while the unclipped torque is within
   // tau_max and no traction or tipping limit acts.
-  WMR_INLINE void adapt(bool in_charge, StepStatus&) noexcept {
-    if (!in_charge) return;
+  WMR_INLINE void adapt(bool in_charge, StepStatus& st) noexcept {
+    if (!in_charge || st.has(Fault::Recovering)) return;
     integrate_clamped(iota_, e_v_, cfg_.dt, cfg_.integral_max);
   }
 
+  TrackingState<Scalar> ts_{};  ///< the supervisor's view of D: zeta, R^T p_D' and e only (set_target_view)
   Vector2<Scalar> iota_ = Vector2<Scalar>::Zero();
   Vector2<Scalar> v_d_ = Vector2<Scalar>::Zero();
   Vector2<Scalar> a_d_ = Vector2<Scalar>::Zero();

@@ -44,7 +44,8 @@
 //   void on_reset() noexcept                       the law's memory to its initial state
 //   void on_nonfinite_output(StepStatus&) noexcept step 3 rejected the candidate
 //   void adapt(bool in_charge, StepStatus&) noexcept  step 5
-// Config holds tracking, tau_max, motor and traction (and recovery, K, M_hat, dt for supervise()).
+// Config holds tracking, tau_max, motor and traction (and recovery, M_hat, dt, and K unless the
+// law gives recovery_gain(), for supervise()).
 #pragma once
 
 #include <cmath>
@@ -149,8 +150,13 @@ class ControllerShell {
   /// place): unchanged inside the law's domain, else blended with the recovery law.
   WMR_INLINE void supervise(const TrackingState<Scalar>& ts, const Measurement<Scalar>& m,
                             const TrajectoryPoint<Scalar>& ref, ControlVector<Scalar>& tau, StepStatus& st) noexcept {
-    supervisor_.apply(cfg_.recovery, cfg_.tracking, ts, m, ref, cfg_.K, cfg_.M_hat, cfg_.dt, tau_limit_, tau, st);
+    supervisor_.apply(cfg_.recovery, cfg_.tracking, ts, m, ref, static_cast<const Law&>(*this).recovery_gain(),
+                      cfg_.M_hat, cfg_.dt, tau_limit_, tau, st);
   }
+
+  /// The recovery wheel loop's K (recovery.hpp): the law's K by default; a law
+  /// without K (backstepping, pure pursuit) gives its wheel loop's K_p.
+  const Vector2<Scalar>& recovery_gain() const noexcept { return cfg_.K; }
 
   /// The torque limit in force: tau_max, or 0 for a refused one (header comment).
   Scalar tau_limit() const noexcept { return tau_limit_; }

@@ -89,6 +89,20 @@ Scalar motor_torque(const MotorLimits<Scalar>& m, Scalar tau, Scalar omega) noex
   return out;
 }
 
+/// The factor in (0, 1] that scales the wheel-rate command v (both wheels
+/// alike: the arc it drives is kept) to at most `share` of the motor's
+/// no-load speed; 1 when `m` is not active, v is within, or anything is not
+/// finite: pure pursuit's wheel-rate command asks no more than the motor
+/// gives (issue 22).
+template <class Scalar>
+Scalar motor_speed_scale(const MotorLimits<Scalar>& m, const Vector2<Scalar>& v, Scalar share) noexcept {
+  if (!m.active()) return Scalar(1);
+  const Scalar cap = share * m.no_load_speed;
+  const Scalar peak = std::fmax(std::fabs(v[0]), std::fabs(v[1]));
+  if (!(peak > cap) || !std::isfinite(peak) || !(cap > Scalar(0))) return Scalar(1);
+  return cap / peak;
+}
+
 /// A controller config's check of its motor model: no NaN (NonFinite), a
 /// stall torque >= 0 and a no-load speed > 0 (NonPositiveBound); infinity is
 /// "no limit" (the default).

@@ -20,10 +20,27 @@
 //    does not yet drive to (at rest, abeam or behind), and is 0 on the path:
 //      w_c = v_c kappa + k_b d_y / l
 // 4. Wheel rates (eq. 3-4 without slip) v_d = [(v_c + b w_c)/r, (v_c - b w_c)/r]
+//    (with a motor scaled, both wheels alike, to at most wheel_speed_share = 0.9
+//    of its no-load speed, motor.hpp: the law's catch-up speed and turn can ask
+//    more than the motor gives, and a wheel driven at its no-load speed while
+//    the other brakes for a turn is pushed past it through the coupling of M:
+//    Jackal's figure-eight under the supervisor reached 20.8 rad/s against
+//    20.4, `infeasible`; with the cap 0.9 every gallery run is `ok`)
 //    and the wheel-rate loop of backstepping.hpp without its feed-forward:
 //      tau = Mhat (K_p e_v + K_i iota) + Bhat(mu) v,  e_v = v_d - v,  iota' = e_v
 //    (anti-windup: iota integrates only while the shell says the law is in
 //    charge, each |iota_i| <= integral_max).
+// 5. The any-start supervisor of recovery.hpp, as the ASMC's (issue 22): from a
+//    far start with D abeam or behind, the law above asks both wheels for more
+//    than the torque limit, the clamp sends both the same torque and none is
+//    left to stop a turn: the robot spun for 65 s (23% of issue 22's far starts
+//    lost on the paper's plant, 37% on the friction plant). Outside the law's
+//    domain the recovery law's braking curves turn the robot toward D and drive
+//    it in; its wheel loop's gain is K_p (its integral gain
+//    K_p^2/4: 100 at the struct's K_p = 20, its K_i).
+//    Only under a torque limit (a finite tau_max or a motor line): without
+//    one the wheels follow v_d from any start and the supervisor stays out,
+//    bit for bit. While recovering, iota does not integrate.
 // On a curve pure pursuit cuts inside (the chord to D is not the path): it is
 // a baseline, not a tracker of record. Gains: k_v = 2 1/s (Lambda's rate),
 // k_b = 2 1/s, K_p = 20 1/s, K_i = 100 1/s^2 (backstepping's wheel loop).
@@ -37,6 +54,7 @@
 #include "wmr/controller_shell.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/nominal.hpp"
+#include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
 #include "wmr/tracking.hpp"
@@ -52,30 +70,35 @@ struct PurePursuitConfig {
   Vector2<Scalar> K_p = Vector2<Scalar>(20, 20);    ///< wheel-rate loop, proportional (1/s), times Mhat
   Vector2<Scalar> K_i = Vector2<Scalar>(100, 100);  ///< wheel-rate loop, integral (1/s^2), times Mhat
   Matrix2<Scalar> M_hat = Matrix2<Scalar>::Zero();
-  Scalar Bc_hat{0};                                         ///< nominal B coefficient (ratio Bc)
-  Scalar dt{0.001};                                         ///< control period (s): the integrator's step
-  Scalar integral_max{2};                                   ///< |iota_i| bound (rad)
+  Scalar Bc_hat{0};               ///< nominal B coefficient (ratio Bc)
+  Scalar dt{0.001};               ///< control period (s): the integrator's step
+  Scalar integral_max{2};         ///< |iota_i| bound (rad)
+  Scalar wheel_speed_share{0.9};  ///< with a motor: |v_d_i| <= this share of its no-load speed (step 4)
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
   MotorLimits<Scalar> motor{};  ///< the drive motors' torque-speed line on top of tau_max (motor.hpp; none by default)
+  RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's (issue 22)
   TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp)
 
   /// The first problem, or ConfigError::None: the tracking output, traction,
   /// every number finite (tau_max may be +inf), dt > 0, k_v, k_b, K_p > 0,
-  /// K_i >= 0, tau_max and integral_max > 0, Mhat invertible.
+  /// K_i >= 0, tau_max and integral_max > 0, 0 < wheel_speed_share <= 1, Mhat invertible.
   ConfigError check() const noexcept {
     const ConfigError t = tracking.check();
     if (t != ConfigError::None) return t;
+    const ConfigError rc = recovery.check();
+    if (rc != ConfigError::None) return rc;
     const ConfigError tc = traction.check();
     if (tc != ConfigError::None) return tc;
-    const Scalar all[] = {k_v,         k_b,         K_p[0],      K_p[1], K_i[0], K_i[1],      M_hat(0, 0),
-                          M_hat(0, 1), M_hat(1, 0), M_hat(1, 1), Bc_hat, dt,     integral_max};
+    const Scalar all[] = {k_v,         k_b,         K_p[0],      K_p[1], K_i[0], K_i[1],       M_hat(0, 0),
+                          M_hat(0, 1), M_hat(1, 0), M_hat(1, 1), Bc_hat, dt,     integral_max, wheel_speed_share};
     for (Scalar p : all)
       if (!std::isfinite(p)) return ConfigError::NonFinite;
     if (std::isnan(tau_max)) return ConfigError::NonFinite;
     if (!(dt > 0)) return ConfigError::NonPositiveDt;
     if (!(k_v > 0 && k_b > 0 && K_p[0] > 0 && K_p[1] > 0)) return ConfigError::NonPositiveGain;
     if (!(K_i[0] >= 0 && K_i[1] >= 0)) return ConfigError::NegativeGain;
-    if (!(tau_max > 0 && integral_max > 0)) return ConfigError::NonPositiveBound;
+    if (!(tau_max > 0 && integral_max > 0 && wheel_speed_share > 0 && wheel_speed_share <= 1))
+      return ConfigError::NonPositiveBound;
     Matrix2<Scalar> inv;
     if (!invert2(M_hat, inv)) return ConfigError::SingularMhat;
     return check_motor(motor);
@@ -113,15 +136,20 @@ class PurePursuit : public ControllerShell<PurePursuit<Scalar, Traction>, PurePu
  private:
   using Shell::cfg_;
 
+  /// The recovery wheel loop's gain (controller_shell.hpp): this law's own K_p (the
+  /// recovery adds K_p^2/4 as its integral gain: a double pole at -K_p/2; the
+  /// struct's K_p = 20 gives 100, its K_i).
+  const Vector2<Scalar>& recovery_gain() const noexcept { return cfg_.K_p; }
+
   void on_reset() noexcept {
     iota_.setZero();
     v_d_.setZero();
     e_v_.setZero();
   }
 
-  // Steps 1-4 of the header comment.
+  // Steps 1-5 of the header comment.
   WMR_INLINE bool control_law(const Measurement<Scalar>& m, const TrajectoryPoint<Scalar>& ref,
-                              ControlVector<Scalar>& cand, ControlOutput<Scalar>&, StepStatus&) noexcept {
+                              ControlVector<Scalar>& cand, ControlOutput<Scalar>&, StepStatus& st) noexcept {
     const Scalar th = wrap_heading(m.pose[2]);
     const Scalar c = std::cos(th), s = std::sin(th);
     const Scalar C = cfg_.tracking.C, r = cfg_.tracking.r, b = cfg_.tracking.b;
@@ -133,19 +161,25 @@ class PurePursuit : public ControllerShell<PurePursuit<Scalar, Traction>, PurePu
     const Scalar l2 = std::fmax(dx * dx + dy * dy, floor2);
     const Scalar w_c = v_c * (Scalar(2) * dy / l2) + cfg_.k_b * dy / std::sqrt(l2);  // 3.
     v_d_ << (v_c + b * w_c) / r, (v_c - b * w_c) / r;                                // 4.
+    v_d_ *= motor_speed_scale(cfg_.motor, v_d_, cfg_.wheel_speed_share);             // 1 without a motor
     const Vector2<Scalar> v(m.wheel_rates);
     e_v_ = v_d_ - v;
     const Scalar mu = r * (v[0] - v[1]) / (Scalar(2) * b);
     cand = cfg_.M_hat * (cfg_.K_p.cwiseProduct(e_v_) + cfg_.K_i.cwiseProduct(iota_)) + (cfg_.Bc_hat * mu) * apply_J(v);
+    if (this->tau_limit() < std::numeric_limits<Scalar>::infinity() || cfg_.motor.active()) {
+      set_target_view(cfg_.tracking, m, ref, ts_, c, s);  // the supervisor, only under a torque limit:
+      this->supervise(ts_, m, ref, cand, st);             // without one the law is global (header comment)
+    }
     return true;
   }
 
   // Conditional integration (anti-windup), as backstepping's.
-  WMR_INLINE void adapt(bool in_charge, StepStatus&) noexcept {
-    if (!in_charge) return;
+  WMR_INLINE void adapt(bool in_charge, StepStatus& st) noexcept {
+    if (!in_charge || st.has(Fault::Recovering)) return;
     integrate_clamped(iota_, e_v_, cfg_.dt, cfg_.integral_max);
   }
 
+  TrackingState<Scalar> ts_{};  ///< the supervisor's view of D: zeta, R^T p_D' and e only (set_target_view)
   Vector2<Scalar> iota_ = Vector2<Scalar>::Zero();
   Vector2<Scalar> v_d_ = Vector2<Scalar>::Zero();
   Vector2<Scalar> e_v_ = Vector2<Scalar>::Zero();

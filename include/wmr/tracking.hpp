@@ -213,6 +213,20 @@ inline void compute_tracking(const TrackingConfig<Scalar>& cfg, const Measuremen
   ts.kappa = ts.h_inv * (Led + ts.Psi1);  // eq. (19)
 }
 
+/// What the any-start supervisor reads of the tracking output (recovery.hpp),
+/// for a law that needs no more (backstepping, pure pursuit): zeta (eq. 16),
+/// R^T p_D' and e (eq. 18); the other members are left as they are. `c`, `s`
+/// are cos and sin of the heading.
+template <class Scalar>
+WMR_INLINE void set_target_view(const TrackingConfig<Scalar>& cfg, const Measurement<Scalar>& m,
+                                const TrajectoryPoint<Scalar>& ref, TrackingState<Scalar>& ts, Scalar c,
+                                Scalar s) noexcept {
+  const Scalar dx = ref.p[0] - m.pose[0], dy = ref.p[1] - m.pose[1];
+  ts.zeta << c * dx + s * dy, -s * dx + c * dy;
+  ts.RT_pD_dot << c * ref.pd[0] + s * ref.pd[1], -s * ref.pd[0] + c * ref.pd[1];
+  ts.e << ts.zeta[0] - cfg.C, ts.zeta[1];
+}
+
 template <class Scalar>
 WMR_INLINE void compute_tracking(const TrackingConfig<Scalar>& cfg, const Measurement<Scalar>& m,
                                  const TrajectoryPoint<Scalar>& ref, TrackingState<Scalar>& ts,

@@ -207,6 +207,21 @@ def far_section(data, far_controllers, quick):
                 c, plant, s["n"], s["ok"], pc(s["lost"], s["n"]), s["diverged"], s["tipped"], s["infeasible"],
                 g3(max(settle)) if settle else "n/a", mm(pct(steady, 50)), mm(max(steady) if steady else float("nan"))))
     lines.append("")
+    # The goal, judged from the table's own rows: per controller and plant.
+    misses = []
+    for (c, plant), rows in sorted(cells.items()):
+        s = stats(rows)
+        settle = finite([r["settle_time#"] for r in rows if r["status"] == "ok"])
+        late = sum(1 for t in settle if t > 60)
+        if s["diverged"] or s["lost"] > 0.01 * s["n"] or late or s["ok"] + s["lost"] != s["n"]:
+            misses.append("`%s` on %s (%d diverged, %s lost, %d settled after 60 s, %d tipped or infeasible)" % (
+                c, plant, s["diverged"], pc(s["lost"], s["n"]), late, s["tipped"] + s["infeasible"]))
+    if misses:
+        lines.append("**Goal missed** by " + "; ".join(misses) + ".")
+    else:
+        lines.append("**Goal met** by every controller on every plant: 0 diverged, at most 1%% lost, every ok run "
+                     "settled within 60 s (%d runs)." % sum(len(r) for r in cells.values()))
+    lines.append("")
     return lines
 
 
@@ -556,9 +571,11 @@ def main():
     L.append("- machine: %s, %s, %s cores; wmr_batch on %s threads; the runs took %s s" % (
         prov.get("machine"), prov.get("cpu"), prov.get("cores"), prov.get("jobs"), prov.get("runs_seconds")))
     L.append("- robot: the paper's (Table 1), the paper's slips and disturbance, Mhat = 0.8 M, unless a table "
-             "draws them; outcome classes of `wmr_batch` (README, \"Metrics and outcomes\"): ok = |e| below "
-             "0.2 m (times `--traj-scale`) from at least 5 s before the end, lost = finite but not settled, "
-             "diverged = the state left its bounds (the run stops there)")
+             "draws them; outcome classes of `wmr_batch` (docs/USAGE.md, \"Metrics and outcomes\"): ok = |e| "
+             "below the ok threshold (2% of the distance the target covers in 5 s at its mean speed, at least "
+             "5 mm: the summary's `ok_threshold`) from at least 5 s before the end, lost = finite but not "
+             "settled, diverged = the state left its bounds (the run stops there), tipped and infeasible = "
+             "the physics' limits passed")
     L.append("- statistics: steady error = mean |e| over the last 5 s, median and 95th percentile (numpy, linear "
              "interpolation) over the runs that did not diverge; settling time over the ok runs; peak |τ| = "
              "`max_torque` (whole run) over the runs that did not diverge; the interval of a fraction is Wilson's "

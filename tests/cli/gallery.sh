@@ -2,13 +2,10 @@
 # gallery.sh WMR_SIM DATA_DIR TEST_DATA_DIR: every gallery robot (data/robots)
 # and the xacro-shaped test URDF track line, circle and figure8 with the
 # defaults (--fit-robot auto, the motors from the URDF's <limit>, the torque
-# limit from the robot), with every controller: never diverged, tipped or
-# infeasible, the torque within the motor's stall torque and the wheel speed
-# within its no-load speed (2% margin: a wheel can be pushed a little past it by
-# the slip and the other wheel, docs/MODEL.md "Actuators"); fl-i and smc are ok
-# (settled below the ok threshold) on every robot and path. (Issue 22's goal,
-# every controller ok everywhere, is not met by the paper's gains: the closing
-# note says where.)
+# limit from the robot), with every controller: ok (settled below the ok
+# threshold: issue 22's goal), the torque within the motor's stall torque and
+# the wheel speed within its no-load speed (2% margin: a wheel can be pushed a
+# little past it by the slip and the other wheel, docs/MODEL.md "Actuators").
 # The skid-steer robots (Husky, Jackal) run as their equivalent differential drive here (the paper's plant).
 # And the TurtleBot3-sized robot with --motor-stall-torque 1.5
 # --motor-no-load-speed 6.4 tracks the circle with a steady error under 5 cm.
@@ -26,17 +23,7 @@ while IFS='|' read -r urdf stall speed; do
     for ctrl in asmc fl fl-i backstepping smc pure-pursuit; do
       "$sim" --robot "$urdf" --traj "$traj" --controller "$ctrl" -o run.csv 2> out.txt ||
         fail "$(basename "$urdf") $traj $ctrl: exit $?: $(cat out.txt)"
-      # Known: backstepping on the Husky's circle loses the path and catches up at the motors' top speed
-      # (1.02 x its no-load speed, the judge's margin); reported in the closing note of issue 24.
-      if [ "$(basename "$urdf") $traj $ctrl" = "husky.urdf circle backstepping" ]; then
-        echo "known: husky.urdf circle backstepping: $(grep -o ': [a-z-]* ([^)]*)' out.txt | head -1)"
-        continue
-      fi
-      grep -Eq ": (ok \(settled at|lost)" out.txt || fail "$(basename "$urdf") $traj $ctrl neither ok nor lost: $(cat out.txt)"
-      case "$ctrl/$traj" in
-        fl-i/* | smc/*)
-          grep -q ": ok (settled at" out.txt || fail "$(basename "$urdf") $traj $ctrl not ok: $(cat out.txt)" ;;
-      esac
+      grep -q ": ok (settled at" out.txt || fail "$(basename "$urdf") $traj $ctrl not ok: $(cat out.txt)"
       tau=$(num 'max |tau|' out.txt)
       wheel=$(num 'max wheel speed' out.txt)
       awk -v t="$tau" -v s="$stall" -v w="$wheel" -v n="$speed" 'BEGIN {exit !(t <= s * (1 + 1e-9) && w <= 1.02 * n)}' ||
