@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 
 #include "wmr/closed_loop.hpp"
 #include "wmr/controller_concept.hpp"
@@ -127,6 +128,7 @@ TEST_CASE("pure pursuit: the any-start supervisor acts only under a torque limit
   PurePursuit<double> free_pp(c);
   REQUIRE(free_pp.init_status() == ConfigError::None);
   CHECK_FALSE(free_pp.step(at(0, 0, 0, 0, c), ref, free_out).has(Fault::Recovering));
+  CHECK(free_out.tau[0] * free_out.tau[1] > 0);  // the law's own: reverse on both wheels alike
   c.tau_max = 5.0;
   PurePursuit<double> lim_pp(c);
   REQUIRE(lim_pp.init_status() == ConfigError::None);
@@ -135,32 +137,31 @@ TEST_CASE("pure pursuit: the any-start supervisor acts only under a torque limit
   CHECK(lim_out.tau.cwiseAbs().maxCoeff() <= 5.0);
   // The recovery turns toward D (behind: either way, but turning, the wheels opposed), not the
   // law's reverse at full speed on both wheels.
-  CHECK(lim_out.tau[0] * lim_out.tau[1] <= 0);
+  CHECK(lim_out.tau[0] * lim_out.tau[1] < 0);
 }
 
-TEST_CASE("pure pursuit with a motor: the wheel-rate command stays within 0.9 of its no-load speed, the arc kept") {
+TEST_CASE("pure pursuit with a motor and no tau_max: the supervisor's limit is the motor's stall torque") {
+  // A far start (the circle's target 8 m behind) under a 5 N m stall torque and no tau_max runs
+  // as under tau_max = 5 N m: the supervisor's braking curves (recovery.hpp) come from the stall
+  // torque. The motor's line is flat here (no-load speed 1e9 rad/s: it clips as tau_max does, to
+  // within 2e-7 N m). Given no limit, the recovery turned at full torque and ended elsewhere.
+  auto run = [](const PurePursuitConfig<double>& c) {
+    ClosedLoop<double, PurePursuit<double>> loop(paper::plant<double>(), PurePursuit<double>(c),
+                                                 paper::example2<double>());
+    StateVector<double> x0 = StateVector<double>::Zero();
+    x0[0] = 13;  // 8 m beyond the circle's start point, heading away from it
+    loop.reset(x0);
+    long recovering = 0;
+    for (int k = 0; k < 8000; ++k) recovering += loop.step().control.status.has(Fault::Recovering);
+    CHECK(recovering > 100);
+    return Vector2<double>(loop.state()[0], loop.state()[1]);
+  };
   PurePursuitConfig<double> c = paper_pp<double>();
-  c.motor = MotorLimits<double>{10.0, 8.0};  // stall 10 N m, no-load 8 rad/s
-  PurePursuit<double> pp(c);
-  REQUIRE(pp.init_status() == ConfigError::None);
-  TrajectoryPoint<double> ref;
-  ref.p << 6.0, 2.0;  // far ahead and to the left: the law asks for more than 8 rad/s
-  ref.pd << 1.0, 0;
-  ref.pdd.setZero();
-  ControlOutput<double> out;
-  pp.step(at(0, 0, 0, 0, c), ref, out);
-  const Vector2<double> v = pp.wheel_rate_command();
-  CHECK(v.cwiseAbs().maxCoeff() == Approx(0.9 * 8.0).epsilon(1e-12));
-  // The uncapped command, for its ratio (the arc): the same config without the motor.
-  PurePursuitConfig<double> free = c;
-  free.motor = MotorLimits<double>::none();
-  PurePursuit<double> pf(free);
-  pf.step(at(0, 0, 0, 0, c), ref, out);
-  const Vector2<double> u = pf.wheel_rate_command();
-  REQUIRE(u.cwiseAbs().maxCoeff() > 0.9 * 8.0);
-  CHECK(v[0] / v[1] == Approx(u[0] / u[1]).epsilon(1e-12));
-  c.wheel_speed_share = 0;
-  CHECK(c.check() == ConfigError::NonPositiveBound);
-  c.wheel_speed_share = 1.5;
-  CHECK(c.check() == ConfigError::NonPositiveBound);
+  c.tau_max = 5.0;
+  const Vector2<double> by_tau = run(c);
+  c.tau_max = std::numeric_limits<double>::infinity();
+  c.motor = MotorLimits<double>{5.0, 1e9};
+  const Vector2<double> by_motor = run(c);
+  INFO("tau_max: (" << by_tau.transpose() << "), motor: (" << by_motor.transpose() << ")");
+  CHECK((by_tau - by_motor).norm() < 1e-3);
 }

@@ -38,6 +38,10 @@
 //    and tau_d: what is left is the slip, which the law sees only through the
 //    posture error it causes; the wheel loop's integral removes tau_d.)
 //    Desired wheel rates (eq. 3-4 without slip): v_d = [(v_c + b w_c)/r, (v_c - b w_c)/r].
+//    Not capped at a motor's speed as pure pursuit's are: measured on the
+//    gallery, scaling v_d within 0.9 of the no-load speed lost 5 of 24 runs
+//    (Kanayama's e_x then grows and asks still more), capping the forward part
+//    first lost 23; uncapped, all 24 are ok.
 // 3. Wheel-rate loop: with M v' + B(w) v + d = tau (eq. 20) and e_v = v_d - v,
 //      iota' = e_v                                                   (integrator)
 //      tau = Mhat (v_d' + K_p e_v + K_i iota) + Bhat(mu) v,  Bhat = ratio Bc mu J
@@ -60,7 +64,11 @@
 //    22's far starts lost on the friction plant, the error up to 38 m; a clamp
 //    of e_x to +-2 C, tried, lost more). Outside the law's domain the recovery
 //    law drives the robot in; its wheel loop's gain is K_p (its integral gain
-//    K_p^2/4: 100 at the struct's K_p = 20, its K_i). Only under a torque limit
+//    K_p^2/4: 100 at the struct's K_p = 20, its K_i; the tools' tuned default
+//    K_p = 1.25 makes it a slow loop, a double pole at -0.63 1/s, measured
+//    better than a fixed 20 on the gallery: with 20 the Husky's figure-eight
+//    ran a wheel past the motors' no-load speed, infeasible, while the far
+//    starts settled by 21.5 s instead of 28.3 s). Only under a torque limit
 //    (a finite tau_max or a motor line): without one the law is global and
 //    reaches any start, and the supervisor stays out, bit for bit. Inside the
 //    domain (every nominal start of the paper's paths) the torque is the law's,
@@ -169,9 +177,8 @@ class Backstepping
  private:
   using Shell::cfg_;
 
-  /// The recovery wheel loop's gain (controller_shell.hpp): this law's own K_p (the
-  /// recovery adds K_p^2/4 as its integral gain: a double pole at -K_p/2; the
-  /// struct's K_p = 20 gives 100, its K_i).
+  /// The recovery wheel loop's gain (controller_shell.hpp): this law's own K_p
+  /// (header comment, 4).
   const Vector2<Scalar>& recovery_gain() const noexcept { return cfg_.K_p; }
 
   /// Wheel integrator emptied, reference heading restarted from the path's
@@ -245,9 +252,9 @@ class Backstepping
     const Scalar mu = r * (v[0] - v[1]) / (Scalar(2) * b);
     cand = cfg_.M_hat * (a_d_ + cfg_.K_p.cwiseProduct(e_v_) + cfg_.K_i.cwiseProduct(iota_)) +
            (cfg_.Bc_hat * mu) * apply_J(v);
-    if (this->tau_limit() < std::numeric_limits<Scalar>::infinity() || cfg_.motor.active()) {
-      set_target_view(cfg_.tracking, m, ref, ts_, c, s);  // the supervisor, only under a torque limit:
-      this->supervise(ts_, m, ref, cand, st);             // without one the law is global (header comment)
+    if (this->torque_limited()) {  // 4. the supervisor, only under a torque limit
+      set_target_view(cfg_.tracking, m, ref, ts_, c, s);
+      this->supervise(ts_, m, ref, cand, st);
     }
     // Advance the reference heading (forward Euler), kept within [-pi, pi].
     const Scalar next = th_r_ + cfg_.dt * w_r;

@@ -17,7 +17,8 @@
 //   2. a non-finite entry in the measurement or the reference: Fault::NonFiniteInput,
 //      the law does not run, the last torque is held;
 //   3. else the law's candidate torque (the controller's own equation, e.g. eq. 29),
-//      with the any-start supervisor (recovery.hpp) when the law calls supervise();
+//      with the any-start supervisor (recovery.hpp) when the law calls supervise()
+//      (its braking curves from tau_max, or the motors' stall torque where less);
 //      a non-finite candidate (or estimate): Fault::NonFiniteOutput, the last torque held;
 //   4. traction and tipping limits (traction.hpp), then |tau_i| <= tau_max
 //      (Fault::TorqueLimited), then the motors' torque-speed line at the measured
@@ -78,6 +79,9 @@ class ControllerShell {
       init_status_ = ConfigError::BadTraction;  // asked for what this instance compiled out
     // tau_max >= 0 (+inf: no limit) as it is; NaN or negative (refused): 0.
     tau_limit_ = cfg_.tau_max >= Scalar(0) ? cfg_.tau_max : Scalar(0);
+    // The supervisor's limit: tau_max, or the motors' stall torque where that is less.
+    supervisor_limit_ = tau_limit_;
+    if (cfg_.motor.active() && cfg_.motor.stall_torque < supervisor_limit_) supervisor_limit_ = cfg_.motor.stall_torque;
     law().on_init();
     reset();
     return init_status_;
@@ -151,8 +155,12 @@ class ControllerShell {
   WMR_INLINE void supervise(const TrackingState<Scalar>& ts, const Measurement<Scalar>& m,
                             const TrajectoryPoint<Scalar>& ref, ControlVector<Scalar>& tau, StepStatus& st) noexcept {
     supervisor_.apply(cfg_.recovery, cfg_.tracking, ts, m, ref, static_cast<const Law&>(*this).recovery_gain(),
-                      cfg_.M_hat, cfg_.dt, tau_limit_, tau, st);
+                      cfg_.M_hat, cfg_.dt, supervisor_limit_, tau, st);
   }
+
+  /// True when a torque limit is in force: a finite tau_max or the motors' stall torque
+  /// (what the supervisor is given). Backstepping and pure pursuit supervise only then.
+  bool torque_limited() const noexcept { return supervisor_limit_ < std::numeric_limits<Scalar>::infinity(); }
 
   /// The recovery wheel loop's K (recovery.hpp): the law's K by default; a law
   /// without K (backstepping, pure pursuit) gives its wheel loop's K_p.
@@ -174,6 +182,7 @@ class ControllerShell {
 
   ConfigError init_status_{ConfigError::NotInitialised};
   Scalar tau_limit_{std::numeric_limits<Scalar>::infinity()};
+  Scalar supervisor_limit_{std::numeric_limits<Scalar>::infinity()};  ///< min(tau_limit_, stall torque)
   ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
   RecoverySupervisor<Scalar> supervisor_{};
   Traction traction_{};

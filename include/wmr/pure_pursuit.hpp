@@ -24,8 +24,9 @@
 //    of its no-load speed, motor.hpp: the law's catch-up speed and turn can ask
 //    more than the motor gives, and a wheel driven at its no-load speed while
 //    the other brakes for a turn is pushed past it through the coupling of M:
-//    Jackal's figure-eight under the supervisor reached 20.8 rad/s against
-//    20.4, `infeasible`; with the cap 0.9 every gallery run is `ok`)
+//    Jackal's figure-eight under the supervisor reached 20.83 rad/s, past the
+//    judge's 2% margin over the 20.41 rad/s no-load speed (20.82), infeasible;
+//    with the cap 0.9 every gallery run is `ok`)
 //    and the wheel-rate loop of backstepping.hpp without its feed-forward:
 //      tau = Mhat (K_p e_v + K_i iota) + Bhat(mu) v,  e_v = v_d - v,  iota' = e_v
 //    (anti-windup: iota integrates only while the shell says the law is in
@@ -36,8 +37,8 @@
 //    left to stop a turn: the robot spun for 65 s (23% of issue 22's far starts
 //    lost on the paper's plant, 37% on the friction plant). Outside the law's
 //    domain the recovery law's braking curves turn the robot toward D and drive
-//    it in; its wheel loop's gain is K_p (its integral gain
-//    K_p^2/4: 100 at the struct's K_p = 20, its K_i).
+//    it in; its wheel loop's gain is K_p (its integral gain K_p^2/4: 100 at
+//    the struct's K_p = 20, its K_i; the tools' tuned default is 22.8).
 //    Only under a torque limit (a finite tau_max or a motor line): without
 //    one the wheels follow v_d from any start and the supervisor stays out,
 //    bit for bit. While recovering, iota does not integrate.
@@ -136,9 +137,8 @@ class PurePursuit : public ControllerShell<PurePursuit<Scalar, Traction>, PurePu
  private:
   using Shell::cfg_;
 
-  /// The recovery wheel loop's gain (controller_shell.hpp): this law's own K_p (the
-  /// recovery adds K_p^2/4 as its integral gain: a double pole at -K_p/2; the
-  /// struct's K_p = 20 gives 100, its K_i).
+  /// The recovery wheel loop's gain (controller_shell.hpp): this law's own K_p
+  /// (header comment, 5).
   const Vector2<Scalar>& recovery_gain() const noexcept { return cfg_.K_p; }
 
   void on_reset() noexcept {
@@ -153,8 +153,8 @@ class PurePursuit : public ControllerShell<PurePursuit<Scalar, Traction>, PurePu
     const Scalar th = wrap_heading(m.pose[2]);
     const Scalar c = std::cos(th), s = std::sin(th);
     const Scalar C = cfg_.tracking.C, r = cfg_.tracking.r, b = cfg_.tracking.b;
-    const Scalar dx_w = ref.p[0] - m.pose[0], dy_w = ref.p[1] - m.pose[1];
-    const Scalar dx = c * dx_w + s * dy_w, dy = -s * dx_w + c * dy_w;                // 1.
+    set_target_view(cfg_.tracking, m, ref, ts_, c, s);  // 1. (zeta: also what the supervisor reads)
+    const Scalar dx = ts_.zeta[0], dy = ts_.zeta[1];
     const Scalar gap = std::fmax(-Scalar(2) * C, std::fmin(dx - C, Scalar(2) * C));  // catch up at most k_v 2 C
     const Scalar v_c = c * ref.pd[0] + s * ref.pd[1] + cfg_.k_v * gap;               // 2.
     const Scalar floor2 = Scalar(0.25) * C * C;
@@ -166,10 +166,7 @@ class PurePursuit : public ControllerShell<PurePursuit<Scalar, Traction>, PurePu
     e_v_ = v_d_ - v;
     const Scalar mu = r * (v[0] - v[1]) / (Scalar(2) * b);
     cand = cfg_.M_hat * (cfg_.K_p.cwiseProduct(e_v_) + cfg_.K_i.cwiseProduct(iota_)) + (cfg_.Bc_hat * mu) * apply_J(v);
-    if (this->tau_limit() < std::numeric_limits<Scalar>::infinity() || cfg_.motor.active()) {
-      set_target_view(cfg_.tracking, m, ref, ts_, c, s);  // the supervisor, only under a torque limit:
-      this->supervise(ts_, m, ref, cand, st);             // without one the law is global (header comment)
-    }
+    if (this->torque_limited()) this->supervise(ts_, m, ref, cand, st);  // 5.
     return true;
   }
 

@@ -163,6 +163,21 @@ WMR_INLINE bool all_finite(const Measurement<Scalar>& m, const TrajectoryPoint<S
          finite_all(ref.pd) && finite_all(ref.pdd);
 }
 
+/// The target seen from the robot: zeta (eq. 16), R^T p_D' and e (eq. 18);
+/// the other members are left as they are. The first part of
+/// compute_tracking(), and all the any-start supervisor reads (recovery.hpp)
+/// for a law that needs no more (backstepping, pure pursuit). `c`, `s`
+/// are cos and sin of the heading.
+template <class Scalar>
+WMR_INLINE void set_target_view(const TrackingConfig<Scalar>& cfg, const Measurement<Scalar>& m,
+                                const TrajectoryPoint<Scalar>& ref, TrackingState<Scalar>& ts, Scalar c,
+                                Scalar s) noexcept {
+  const Scalar dx = ref.p[0] - m.pose[0], dy = ref.p[1] - m.pose[1];
+  ts.zeta << c * dx + s * dy, -s * dx + c * dy;
+  ts.RT_pD_dot << c * ref.pd[0] + s * ref.pd[1], -s * ref.pd[0] + c * ref.pd[1];
+  ts.e << ts.zeta[0] - cfg.C, ts.zeta[1];
+}
+
 /// Compute zeta, h, Psi1, s and kappa. Sets Fault::SingularH when |zeta1| is
 /// below its floor (h is then built with zeta1 = +-floor, so h^-1 stays bounded).
 /// `c`, `s` are cos and sin of m.pose[2] (callers that have them already).
@@ -170,9 +185,7 @@ template <class Scalar>
 inline void compute_tracking(const TrackingConfig<Scalar>& cfg, const Measurement<Scalar>& m,
                              const TrajectoryPoint<Scalar>& ref, TrackingState<Scalar>& ts, StepStatus& status,
                              Scalar c, Scalar s) noexcept {
-  const Vector2<Scalar> dp(ref.p[0] - m.pose[0], ref.p[1] - m.pose[1]);
-  ts.zeta << c * dp[0] + s * dp[1], -s * dp[0] + c * dp[1];  // eq. (16)
-  ts.RT_pD_dot << c * ref.pd[0] + s * ref.pd[1], -s * ref.pd[0] + c * ref.pd[1];
+  set_target_view(cfg, m, ref, ts, c, s);  // zeta of eq. (16), R^T p_D', e of eq. (18)
   const Vector2<Scalar> RT_pD_dd(c * ref.pdd[0] + s * ref.pdd[1], -s * ref.pdd[0] + c * ref.pdd[1]);
   const Scalar v1 = m.wheel_rates[0], v2 = m.wheel_rates[1];
   const Scalar half_r = cfg.r / Scalar(2), inv_b = Scalar(1) / cfg.b;
@@ -205,26 +218,11 @@ inline void compute_tracking(const TrackingConfig<Scalar>& cfg, const Measuremen
   ts.h_inv(1, 0) = -h10 * inv_det;
   ts.h_inv(1, 1) = ts.h(0, 0) * inv_det;
 
-  ts.e << ts.zeta[0] - cfg.C, ts.zeta[1];  // eq. (18)
   ts.Psi1 = ts.mu * apply_J(Vector2<Scalar>(ts.zeta_dot + ts.RT_pD_dot)) + RT_pD_dd;
   const Vector2<Scalar> Le = cfg.Lambda.cwiseProduct(ts.e);
   const Vector2<Scalar> Led = cfg.Lambda.cwiseProduct(ts.zeta_dot);  // edot = zeta_dot
   ts.s = ts.zeta_dot + Le;
   ts.kappa = ts.h_inv * (Led + ts.Psi1);  // eq. (19)
-}
-
-/// What the any-start supervisor reads of the tracking output (recovery.hpp),
-/// for a law that needs no more (backstepping, pure pursuit): zeta (eq. 16),
-/// R^T p_D' and e (eq. 18); the other members are left as they are. `c`, `s`
-/// are cos and sin of the heading.
-template <class Scalar>
-WMR_INLINE void set_target_view(const TrackingConfig<Scalar>& cfg, const Measurement<Scalar>& m,
-                                const TrajectoryPoint<Scalar>& ref, TrackingState<Scalar>& ts, Scalar c,
-                                Scalar s) noexcept {
-  const Scalar dx = ref.p[0] - m.pose[0], dy = ref.p[1] - m.pose[1];
-  ts.zeta << c * dx + s * dy, -s * dx + c * dy;
-  ts.RT_pD_dot << c * ref.pd[0] + s * ref.pd[1], -s * ref.pd[0] + c * ref.pd[1];
-  ts.e << ts.zeta[0] - cfg.C, ts.zeta[1];
 }
 
 template <class Scalar>

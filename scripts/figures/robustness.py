@@ -175,6 +175,12 @@ def outcome_table(by_ctrl, controllers, long_names=True):
     return lines
 
 
+# Issue 22's far-start goal: these numbers, in the prose and in the verdict.
+FAR_MAX_DIVERGED = 0
+FAR_MAX_LOST = 0.01
+FAR_GOAL = "0 diverged, at most 1% lost, every other run ok (settled within 60 s of the 65 s)"
+
+
 def far_section(data, far_controllers, quick):
     """(f) Far starts: per controller and plant, the outcomes of every far_* summary."""
     lines = ["## (f) Far starts", ""]
@@ -189,7 +195,7 @@ def far_section(data, far_controllers, quick):
     lines.append("Issue 22: starts on a grid of offsets -20, -10, 0, 10, 20 m in x and y from each path's start "
                  "point p_D(0) (the corners 28 m away), headings 0, 90, 180 and 270 deg, line / circle / "
                  "figure-eight, 65 s, every controller with its defaults (the torque limit from the robot), on "
-                 "the paper's and the friction plant. The goal: 0 diverged, at most 1% lost, settled within 60 s." +
+                 "the paper's and the friction plant. The goal: %s." % FAR_GOAL +
                  (" (Quick run: the offsets -10 and 10 m, the circle, the paper's plant.)" if quick else ""))
     lines.append("")
     lines.append("| controller | plant | n | ok | lost | diverged | tipped | infeasible | latest settling (s) "
@@ -207,20 +213,21 @@ def far_section(data, far_controllers, quick):
                 c, plant, s["n"], s["ok"], pc(s["lost"], s["n"]), s["diverged"], s["tipped"], s["infeasible"],
                 g3(max(settle)) if settle else "n/a", mm(pct(steady, 50)), mm(max(steady) if steady else float("nan"))))
     lines.append("")
-    # The goal, judged from the table's own rows: per controller and plant.
+    # The goal, judged from the table's own rows, per controller and plant. In a 65 s run an ok
+    # run has settled within 60 s (the 5 s window), so "ok" carries the settling part.
     misses = []
     for (c, plant), rows in sorted(cells.items()):
         s = stats(rows)
-        settle = finite([r["settle_time#"] for r in rows if r["status"] == "ok"])
-        late = sum(1 for t in settle if t > 60)
-        if s["diverged"] or s["lost"] > 0.01 * s["n"] or late or s["ok"] + s["lost"] != s["n"]:
-            misses.append("`%s` on %s (%d diverged, %s lost, %d settled after 60 s, %d tipped or infeasible)" % (
-                c, plant, s["diverged"], pc(s["lost"], s["n"]), late, s["tipped"] + s["infeasible"]))
+        other = s["n"] - s["ok"] - s["lost"] - s["diverged"]
+        if s["diverged"] > FAR_MAX_DIVERGED or s["lost"] > FAR_MAX_LOST * s["n"] or other:
+            misses.append("`%s` on %s (%d diverged, %s lost, %d other: tipped, infeasible or too-short)" % (
+                c, plant, s["diverged"], pc(s["lost"], s["n"]), other))
+    scope = " of this quick run" if quick else ""
     if misses:
-        lines.append("**Goal missed** by " + "; ".join(misses) + ".")
+        lines.append("**Goal missed**%s by %s." % (scope, "; ".join(misses)))
     else:
-        lines.append("**Goal met** by every controller on every plant: 0 diverged, at most 1%% lost, every ok run "
-                     "settled within 60 s (%d runs)." % sum(len(r) for r in cells.values()))
+        lines.append("**Goal met**%s by every controller on every plant (%s; %d runs)." % (
+            scope, FAR_GOAL, sum(len(r) for r in cells.values())))
     lines.append("")
     return lines
 
