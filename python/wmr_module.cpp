@@ -437,29 +437,23 @@ py::dict option_list() {
 
 // ---- wmr.load_urdf ---------------------------------------------------------
 
-/// The front end's robot step (tools::load_robot), with --wheel-radius parsed and
-/// checked by its option row as wmr_sim's flag is.
+/// The robot of a scenario prepared by the front end every app shares
+/// (prepared_scenario: tools::prepare), the file and the drive-joint options
+/// parsed and checked by their option rows as wmr_sim's flags are.
 py::dict load_urdf(const std::string& path, py::object wheel_radius, py::object right_wheels, py::object left_wheels) {
-  wmr::Scenario s;
-  s.robot_file = path;
   if (path.empty()) fail("robot: empty file name");
+  OptionItems items = {{"robot", py::str(path)}};
   const std::pair<const char*, py::object*> given[] = {
-      {"wheel-radius", &wheel_radius}, {"right-wheels", &right_wheels}, {"left-wheels", &left_wheels}};
-  for (const auto& [name, value] : given) {
-    if (value->is_none()) continue;
-    const wmr::options::Option& row = *wmr::options::find(name);
-    const wmr::Result<wmr::options::Value> v = wmr::options::parse(row, components(row, *value));
-    if (!v.ok()) fail(std::string("--") + name + ": " + v.error().message());
-    row.set(s, v.value());
-  }
-  const wmr::Result<wmr::tools::LoadedRobot> r = wmr::tools::load_robot(s);
-  if (!r.ok()) fail(r.error().message());
-  py::dict d = robot_dict(r.value().params);
-  d["motor_stall_torque"] = r.value().stall_torque ? py::cast(*r.value().stall_torque) : py::none();
-  d["motor_no_load_speed"] = r.value().no_load_speed ? py::cast(*r.value().no_load_speed) : py::none();
-  d["right_wheel_joints"] = r.value().right_wheel_joints;
-  d["left_wheel_joints"] = r.value().left_wheel_joints;
-  d["warnings"] = r.value().warnings;
+      {"wheel_radius", &wheel_radius}, {"right_wheels", &right_wheels}, {"left_wheels", &left_wheels}};
+  for (const auto& [name, value] : given)
+    if (!value->is_none()) items.emplace_back(name, *value);
+  const wmr::tools::LoadedRobot r = prepared_scenario(items).robot;
+  py::dict d = robot_dict(r.params);
+  d["motor_stall_torque"] = r.stall_torque ? py::cast(*r.stall_torque) : py::none();
+  d["motor_no_load_speed"] = r.no_load_speed ? py::cast(*r.no_load_speed) : py::none();
+  d["right_wheel_joints"] = r.right_wheel_joints;
+  d["left_wheel_joints"] = r.left_wheel_joints;
+  d["warnings"] = r.warnings;
   return d;
 }
 

@@ -156,7 +156,7 @@ class PurePursuit : public ControllerShell<PurePursuit<Scalar, Traction>, PurePu
     set_target_view(cfg_.tracking, m, ref, ts_, c, s);  // 1. (zeta: also what the supervisor reads)
     const Scalar dx = ts_.zeta[0], dy = ts_.zeta[1];
     const Scalar gap = std::fmax(-Scalar(2) * C, std::fmin(dx - C, Scalar(2) * C));  // catch up at most k_v 2 C
-    const Scalar v_c = c * ref.pd[0] + s * ref.pd[1] + cfg_.k_v * gap;               // 2.
+    const Scalar v_c = ts_.RT_pD_dot[0] + cfg_.k_v * gap;                            // 2. (t(th) . p_D' = [R^T p_D']_x)
     const Scalar floor2 = Scalar(0.25) * C * C;
     const Scalar l2 = std::fmax(dx * dx + dy * dy, floor2);
     const Scalar w_c = v_c * (Scalar(2) * dy / l2) + cfg_.k_b * dy / std::sqrt(l2);  // 3.

@@ -266,6 +266,7 @@ Result<Prepared> prepare(Scenario s, const FitInputs& given, const LoadedRobot& 
   std::vector<std::string> w = robot.warnings;
   for (std::string& x : p.value().warnings) w.push_back(std::move(x));
   p.value().warnings = std::move(w);
+  p.value().robot = robot;
   return p;
 }
 

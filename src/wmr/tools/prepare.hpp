@@ -93,6 +93,7 @@ struct Prepared {
   Scenario scenario;
   std::vector<std::string> warnings;  ///< one line each, without the app's prefix
   std::string fit;                    ///< what --fit-robot scaled (empty when nothing)
+  LoadedRobot robot;                  ///< what step 1 loaded (prepare only; finish leaves the default)
 };
 
 /// Steps 3 above on a scenario whose robot is in place: the first problem
