@@ -164,6 +164,20 @@ for c in "${controllers[@]}"; do
 done
 rm -f "$data/sens.toml"
 
+# 4. The training set's mix: the two leaders tuned again, with the same budget, on a training set whose
+# conditions come with the held-out set's frequencies (data/contest/train-matched.toml), and judged on the
+# same held-out draws (docs/CONTEST.md, "A training set with the held-out set's mix").
+for c in asmc fl-i; do
+  printf '%s\n' "${controllers[@]}" | grep -qx "$c" || continue
+  say "tuning $c on the matched training set (budget $budget)"
+  t0=$(date +%s.%N)
+  "$bin/wmr_tune" --config "$root/data/contest/train-matched.toml" --controller "$c" --budget "$budget" \
+    --search-seed 1 --jobs "$jobs" -q -o "$data/matched-tuned-$c.toml" --log "$data/matched-trials-$c.csv"
+  t1=$(date +%s.%N)
+  echo "matched-$c,$(awk "BEGIN { print $t1 - $t0 }")" >> "$data/tune-seconds.csv"
+  held_out "$data/matched-tuned-$c.toml" "$data/heldout-matched-$c.csv"
+done
+
 end_time=$(date +%s)
 "$root/scripts/provenance.sh" "$root" "$build" > "$data/provenance.txt"
 echo "seconds=$((end_time - start_time))" >> "$data/provenance.txt"
@@ -181,5 +195,6 @@ if [ "$quick" = 1 ]; then  # the smoke test's checks: every table, the figure, t
   done
   [ -s "$figure" ] || die "no figure"
   grep -q 'held-out cells' "$readme_out" || die "the README block was not written"
+  grep -q '^## A training set with the held-out set' "$doc" || die "the report has no matched-training section"
 fi
 say "done in $((end_time - start_time)) s -> ${doc#"$root"/}"

@@ -105,6 +105,35 @@ def summary(rows):
     }
 
 
+def cells_of(rows, ctrl, cells):
+    """{(ctrl, cell): its rows} for every cell; dies on a cell without rows."""
+    out = {}
+    for key in cells:
+        rs = [r for r in rows if (r["tag"], r["traj"]) == key]
+        if not rs:
+            die("%s: no held-out rows for %s" % (ctrl, key))
+        out[(ctrl, key)] = rs
+    return out
+
+
+def score(per_cell, ctrls, cells):
+    """Per cell its best median; per controller the cells it is best in (ties within TIE), the cells
+    within WITHIN times the best, and its worst ratio to the best."""
+    best_of, wins, within, worst = {}, {c: 0 for c in ctrls}, {c: 0 for c in ctrls}, {c: 0.0 for c in ctrls}
+    for key in cells:
+        med = {c: summary(per_cell[(c, key)])["median"] for c in ctrls}
+        b = min(med.values())
+        best_of[key] = b
+        for c in ctrls:
+            ratio = med[c] / b if b > 0 else (1.0 if med[c] == b else float("inf"))
+            worst[c] = max(worst[c], ratio)
+            if ratio <= 1 + TIE:
+                wins[c] += 1
+            if ratio <= WITHIN:
+                within[c] += 1
+    return best_of, wins, within, worst
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--data", required=True)
@@ -135,24 +164,9 @@ def main():
             cells.append(key)
     per_cell = {}
     for c in ctrls:
-        for key in cells:
-            rs = [r for r in tuned[c] if (r["tag"], r["traj"]) == key]
-            if not rs:
-                die("%s: no held-out rows for %s" % (c, key))
-            per_cell[(c, key)] = rs
+        per_cell.update(cells_of(tuned[c], c, cells))
     n_cells = len(cells)
-    best_of, wins, within, worst_ratio = {}, {c: 0 for c in ctrls}, {c: 0 for c in ctrls}, {c: 0.0 for c in ctrls}
-    for key in cells:
-        med = {c: summary(per_cell[(c, key)])["median"] for c in ctrls}
-        b = min(med.values())
-        best_of[key] = b
-        for c in ctrls:
-            ratio = med[c] / b if b > 0 else (1.0 if med[c] == b else float("inf"))
-            worst_ratio[c] = max(worst_ratio[c], ratio)
-            if ratio <= 1 + TIE:
-                wins[c] += 1
-            if ratio <= WITHIN:
-                within[c] += 1
+    best_of, wins, within, worst_ratio = score(per_cell, ctrls, cells)
     S = {c: summary(tuned[c]) for c in ctrls}
     D = {c: summary(default[c]) for c in ctrls}
     focus = "asmc" if "asmc" in ctrls else ctrls[0]
@@ -352,6 +366,44 @@ def main():
                          len(a), max(diffs) * 1e3 if diffs else float("nan"), 100 * max(rel) if rel else 0.0,
                          float(np.median(diffs)) * 1e3 if diffs else float("nan"), differ, verdict_w))
         M.append("")
+    matched = [c for c in ("asmc", "fl-i") if os.path.exists(os.path.join(d, "heldout-matched-%s.csv" % c))]
+    if matched:
+        M.append("## A training set with the held-out set's mix\n")
+        M.append("The training set above draws every condition at even odds, so most of its scenarios carry "
+                 "several at once (pose noise, delay and the friction plant together), while the held-out set "
+                 "judges one condition at a time. To see whether that mismatch decides the outcome, %s were tuned "
+                 "again with the same budget, cost and search seed on [`data/contest/train-matched.toml`]"
+                 "(../data/contest/train-matched.toml): %s scenarios, each of the held-out set's six conditions "
+                 "drawn with its held-out frequency (1 in 7), the same starts, path sizes and seeds as the training "
+                 "set above. They are judged on the same held-out draws, in the field above with %s replaced by "
+                 "these tunings (the others keep theirs).\n" % (
+                     " and ".join("`%s`" % c for c in matched),
+                     log_rows(os.path.join(d, "matched-trials-%s.csv" % matched[0]))[0]["runs"],
+                     " and ".join("`%s`" % c for c in matched)))
+        m_per_cell = dict(per_cell)
+        m_rows = {}
+        for c in matched:
+            m_rows[c] = read_rows(os.path.join(d, "heldout-matched-%s.csv" % c))
+            m_per_cell.update(cells_of(m_rows[c], c, cells))
+        _, m_wins, m_within, m_worst = score(m_per_cell, ctrls, cells)
+        M.append("| controller | tuned on the matched set | cells best | within 1.2x best | worst cell / best | "
+                 "median steady (mm) | 95th percentile (mm) | not ok | tuning time (s) |")
+        M.append("|---|---|---|---|---|---|---|---|---|")
+        for c in matched:
+            ms = summary(m_rows[c])
+            sets = ", ".join("`%s %s`" % (k, "%.4g" % float(v))
+                             for k, v in toml_values(os.path.join(d, "matched-tuned-%s.toml" % c)))
+            M.append("| `%s` | %s | %d | %d | %.2f | %s | %s | %d | %.0f |" % (
+                c, sets, m_wins[c], m_within[c], m_worst[c], mm(ms["median"]), mm(ms["p95"]), ms["fail"],
+                tune_s.get("matched-" + c, float("nan"))))
+        M.append("")
+        if focus in matched:
+            M.append("With this training set `%s` is best in %d of %d cells (%d with the training set above) and "
+                     "within %.1f times the best in %d; the most cells go to `%s` (%d). The contest's verdict and "
+                     "the defaults stay those of the training set above, which was fixed before these runs.\n" % (
+                         focus, m_wins[focus], n_cells, wins[focus], WITHIN, m_within[focus],
+                         max(ctrls, key=lambda c: (m_wins[c], -summary([r for k in cells for r in m_per_cell[(c, k)]])[
+                             "median"])), max(m_wins.values())))
     with open(args.doc, "w") as f:
         f.write("\n".join(M))
 
