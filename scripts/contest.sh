@@ -178,6 +178,38 @@ for c in asmc fl-i; do
   held_out "$data/matched-tuned-$c.toml" "$data/heldout-matched-$c.csv"
 done
 
+# 5. The wavelets with work to do (issue 23, item 4): bearing friction in every wheel, unmodelled by every
+# controller (--bearing-viscous, --bearing-coulomb; docs/MODEL.md 19), in the training and the held-out set.
+# asmc and asmc-linear tuned on it with the same budget; then asmc's tuned settings with and without the
+# wavelet layer on the same draws, at its tuned input scale and at smaller ones (the wavelets' range).
+bearing=(--bearing-viscous 0.05 --bearing-coulomb 0.3)
+for c in asmc asmc-linear; do
+  printf '%s\n' "${controllers[@]}" | grep -qx "$c" || continue
+  say "tuning $c with bearing friction (budget $budget)"
+  t0=$(date +%s.%N)
+  "$bin/wmr_tune" --config "$root/data/contest/train.toml" "${bearing[@]}" --controller "$c" --budget "$budget" \
+    --search-seed 1 --jobs "$jobs" -q -o "$data/bearing-tuned-$c.toml" --log "$data/bearing-trials-$c.csv"
+  t1=$(date +%s.%N)
+  echo "bearing-$c,$(awk "BEGIN { print $t1 - $t0 }")" >> "$data/tune-seconds.csv"
+  held_out "$data/bearing-tuned-$c.toml" "$data/heldout-bearing-$c.csv" "${bearing[@]}"
+done
+if [ -f "$data/bearing-tuned-asmc.toml" ]; then
+  for scale in tuned 1 0.3 0.1; do
+    for c in asmc asmc-linear; do
+      sed "s/^controller = .*/controller = \"$c\"/" "$data/bearing-tuned-asmc.toml" > "$data/probe.toml"
+      if [ "$scale" != tuned ]; then  # Gamma times (tuned scale / scale)^2: the linear part a^T x adapts as fast
+        st=$(sed -n 's/^input-scale = //p' "$data/probe.toml")
+        g=$(sed -n 's/^gamma = //p' "$data/probe.toml")
+        [ -n "$st" ] && [ -n "$g" ] || die "the bearing-friction tuning of asmc has no input-scale or gamma"
+        g2=$("$py" -c "import sys; s, g, x = map(float, sys.argv[1:]); print(repr(g * (s / x) ** 2))" "$st" "$g" "$scale")
+        sed -i -e "s/^input-scale = .*/input-scale = $scale/" -e "s/^gamma = .*/gamma = $g2/" "$data/probe.toml"
+      fi
+      held_out "$data/probe.toml" "$data/wavelets-$scale-$c.csv" "${bearing[@]}"
+    done
+  done
+  rm -f "$data/probe.toml"
+fi
+
 end_time=$(date +%s)
 "$root/scripts/provenance.sh" "$root" "$build" > "$data/provenance.txt"
 echo "seconds=$((end_time - start_time))" >> "$data/provenance.txt"
@@ -196,5 +228,6 @@ if [ "$quick" = 1 ]; then  # the smoke test's checks: every table, the figure, t
   [ -s "$figure" ] || die "no figure"
   grep -q 'held-out cells' "$readme_out" || die "the README block was not written"
   grep -q '^## A training set with the held-out set' "$doc" || die "the report has no matched-training section"
+  grep -q '^## The wavelets with work to do' "$doc" || die "the report has no bearing-friction section"
 fi
 say "done in $((end_time - start_time)) s -> ${doc#"$root"/}"

@@ -69,6 +69,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/disturbance.hpp"
+#include "wmr/bearing_friction.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/plant.hpp"
 #include "wmr/plant_concept.hpp"
@@ -215,6 +216,8 @@ struct FrictionPlantConfig {
   Scalar dt{0.001};  ///< control period (s)
   Disturbance<Scalar> disturbance = Disturbance<Scalar>::none();
   MotorLimits<Scalar> motor = MotorLimits<Scalar>::none();
+  BearingFriction<Scalar> bearing =
+      BearingFriction<Scalar>::none();  ///< the wheels' (unmodelled; bearing_friction.hpp)
 
   /// The first problem, or ConfigError::None: the robot valid with I_W > 0
   /// (a wheel without spin inertia has no slip dynamics) and statically
@@ -231,7 +234,7 @@ struct FrictionPlantConfig {
     if (!robot.statically_stable()) return ConfigError::CasterSide;
     if (!(floor.floor_friction > 0 && floor.patch_friction > 0 && floor.slip_scale > 0 && floor.g > 0))
       return ConfigError::NonPositiveBound;
-    return ConfigError::None;
+    return check_bearing(bearing);
   }
 };
 
@@ -352,7 +355,7 @@ class FrictionPlant {
     return Vector2<Scalar>::Constant(std::numeric_limits<Scalar>::quiet_NaN());
   }
   ControlVector<Scalar> true_wheel_torque(const ControlVector<Scalar>& tau) const noexcept {
-    return motor_torque(cfg_.motor, tau, Vector2<Scalar>(y_[6], y_[7]));
+    return drive_torque(tau, Vector2<Scalar>(y_[6], y_[7]));
   }
   /// The robot the loop sees: the equivalent differential drive (the robot itself for one wheel per side).
   const RobotParameters<Scalar>& parameters() const noexcept { return drive_; }
@@ -375,8 +378,14 @@ class FrictionPlant {
 
   using WheelN = Scalar[2][RobotParameters<Scalar>::kMaxWheelsPerSide];
 
+  /// What the wheels get for the command tau at wheel rates v: the motor envelope, less the bearing friction.
+  ControlVector<Scalar> drive_torque(const ControlVector<Scalar>& tau, const Vector2<Scalar>& v) const noexcept {
+    const ControlVector<Scalar> tm = motor_torque(cfg_.motor, tau, v);
+    return cfg_.bearing.active() ? cfg_.bearing.after(tm, v) : tm;
+  }
+
   NormalLoads<Scalar> loads_at(const Y& y, const ControlVector<Scalar>& tau) const noexcept {
-    const ControlVector<Scalar> tw = motor_torque(cfg_.motor, tau, Vector2<Scalar>(y[6], y[7]));
+    const ControlVector<Scalar> tw = drive_torque(tau, Vector2<Scalar>(y[6], y[7]));
     if (n_wheels_ > 1) {
       WheelN N;
       return skid_normal_loads(cfg_.robot, layout_, cfg_.floor.g, tw[0] + tw[1], y[3] * y[5], contact_mu(y), N);
@@ -401,7 +410,7 @@ class FrictionPlant {
     const RobotParameters<Scalar>& p = cfg_.robot;
     const Scalar c = std::cos(y[2]), s = std::sin(y[2]);
     const Scalar u = y[3], v = y[4], w = y[5];
-    const ControlVector<Scalar> tw = motor_torque(cfg_.motor, tau_, Vector2<Scalar>(y[6], y[7]));
+    const ControlVector<Scalar> tw = drive_torque(tau_, Vector2<Scalar>(y[6], y[7]));
     const Vector2<Scalar> td = cfg_.disturbance(t);
     const Scalar ui[2] = {u + p.b * w, u - p.b * w};
     Scalar Fx[2], Fy[2], yaw_skid = 0;

@@ -8,6 +8,8 @@
 // torque envelope of the held command, evaluated at the wheel rates of every
 // RK4 stage (the motor acts continuously); without (the default, infinity)
 // the held command itself, by the very code path of a plant without motors.
+// Bearing friction (bearing_friction.hpp; none by default) is subtracted from
+// what the wheel gets, at the same stage wheel rates: unmodelled by every controller.
 // This is the model (the stepper's system function); the plant a loop steps is
 // wmr::SlippingSimulator (simulator.hpp), which owns one and configures its
 // caches (stage shift, heading): loops do not call those knobs themselves.
@@ -19,6 +21,7 @@
 
 #include <Eigen/Core>
 
+#include "wmr/bearing_friction.hpp"
 #include "wmr/disturbance.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/robot_parameters.hpp"
@@ -51,17 +54,20 @@ template <class Scalar>
 class SlippingWmr {
  public:
   SlippingWmr() noexcept : SlippingWmr(RobotParameters<Scalar>::table1()) {}
-  /// `motor`: the drive motors in front of both wheels (motor.hpp); the
-  /// default, no limit, is the paper's robot.
+  /// `motor`: the drive motors in front of both wheels (motor.hpp); `bearing`:
+  /// the wheels' bearing friction (bearing_friction.hpp). The defaults, no
+  /// limit and no friction, are the paper's robot.
   explicit SlippingWmr(const RobotParameters<Scalar>& p, const SlipProfile<Scalar>& slip = SlipProfile<Scalar>::none(),
                        const Disturbance<Scalar>& dist = Disturbance<Scalar>::none(),
-                       const MotorLimits<Scalar>& motor = MotorLimits<Scalar>::none()) noexcept
+                       const MotorLimits<Scalar>& motor = MotorLimits<Scalar>::none(),
+                       const BearingFriction<Scalar>& bearing = BearingFriction<Scalar>::none()) noexcept
       : params_(p),
         dyn_(ReducedDynamics<Scalar>::from(p)),
         slip_(slip),
         dist_(dist),
         motor_(motor),
-        motor_on_(motor.active()) {
+        bearing_(bearing),
+        drive_on_(motor.active() || bearing.active()) {
     invert2(dyn_.M(), M_inv_);
     half_r_ = p.r / Scalar(2);
     r_over_2b_ = p.r / (Scalar(2) * p.b);
@@ -76,15 +82,18 @@ class SlippingWmr {
 
   /// The drive motors (MotorLimits::none() without), and whether they limit anything.
   const MotorLimits<Scalar>& motor() const noexcept { return motor_; }
-  bool has_motor() const noexcept { return motor_on_; }
+  bool has_motor() const noexcept { return motor_.active(); }
+  /// The wheels' bearing friction (BearingFriction::none() without).
+  const BearingFriction<Scalar>& bearing() const noexcept { return bearing_; }
 
   /// The torque the wheels get at state x for the command tau: the motor
-  /// envelope at x's wheel rates (motor_torque, motor.hpp); tau itself
-  /// without motors.
+  /// envelope at x's wheel rates (motor_torque, motor.hpp), less the bearing
+  /// friction at them; tau itself without either.
   ControlVector<Scalar> wheel_torque(const StateVector<Scalar>& x, const ControlVector<Scalar>& tau) const noexcept {
-    if (!motor_on_) return tau;
-    return ControlVector<Scalar>(motor_torque(motor_, tau[0], x[state::kPhidotR]),
-                                 motor_torque(motor_, tau[1], x[state::kPhidotL]));
+    if (!drive_on_) return tau;
+    const Vector2<Scalar> v(x[state::kPhidotR], x[state::kPhidotL]);
+    const ControlVector<Scalar> tm = motor_torque(motor_, tau, v);  // tau itself without motors
+    return bearing_.active() ? bearing_.after(tm, v) : tm;
   }
 
   /// Slips and disturbance at t. The last evaluation is cached: RK4's two
@@ -152,7 +161,7 @@ class SlippingWmr {
     const ExogenousSample<Scalar>& ex = exogenous(t);
     const Vector2<Scalar> cs = heading(x[state::kTheta]);
     dxdt.template head<3>() = pose_rate(x, ex, cs[0], cs[1]);
-    if (motor_on_) {
+    if (drive_on_) {
       dxdt.template segment<2>(state::kPhidotR) = wheel_acceleration(x, ex, wheel_torque(x, tau_));
     } else {
       dxdt.template segment<2>(state::kPhidotR) = wheel_acceleration(x, ex, tau_);  // no motor model
@@ -231,7 +240,8 @@ class SlippingWmr {
   SlipProfile<Scalar> slip_;
   Disturbance<Scalar> dist_;
   MotorLimits<Scalar> motor_{};
-  bool motor_on_{false};  // motor_.active(), once
+  BearingFriction<Scalar> bearing_{};
+  bool drive_on_{false};  // motor_.active() || bearing_.active(), once
   Matrix2<Scalar> M_inv_ = Matrix2<Scalar>::Identity();
   Scalar half_r_{}, r_over_2b_{}, inv_2b_{};
   ControlVector<Scalar> tau_ = ControlVector<Scalar>::Zero();

@@ -134,6 +134,21 @@ def score(per_cell, ctrls, cells):
     return best_of, wins, within, worst
 
 
+def paired(a, b):
+    """asmc's runs `a` against the same draws `b` without the wavelet layer: the largest and the median
+    |difference| of the steady error (mm), the largest relative to the larger (%), outcomes that differ."""
+    if len(a) != len(b):
+        die("a paired comparison of %d runs against %d" % (len(a), len(b)))
+    pairs = [(steady(x), steady(y)) for x, y in zip(a, b)]
+    diffs = [abs(x - y) for x, y in pairs if math.isfinite(x) and math.isfinite(y)]
+    rel = [abs(x - y) / max(x, y) for x, y in pairs if math.isfinite(x) and math.isfinite(y) and max(x, y) > 0]
+    differ = sum(1 for x, y in zip(a, b) if x["status"] != y["status"])
+    return {"max_mm": max(diffs) * 1e3 if diffs else float("nan"), "max_pct": 100 * max(rel) if rel else 0.0,
+            "median_mm": float(np.median(diffs)) * 1e3 if diffs else float("nan"), "differ": differ,
+            "verdict": ("adds nothing measurable" if (max(rel) if rel else 0) < 0.01 and differ == 0
+                        else "changes the runs")}
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--data", required=True)
@@ -351,20 +366,12 @@ def main():
         abl_path = os.path.join(d, "heldout-ablation.csv")
         if os.path.exists(abl_path):
             a, b = tuned["asmc"], read_rows(abl_path)
-            if len(a) != len(b):
-                die("the ablation has %d runs, asmc %d" % (len(b), len(a)))
-            pairs = [(steady(x), steady(y)) for x, y in zip(a, b)]
-            diffs = [abs(x - y) for x, y in pairs if math.isfinite(x) and math.isfinite(y)]
-            rel = [abs(x - y) / max(x, y) for x, y in pairs if math.isfinite(x) and math.isfinite(y) and max(x, y) > 0]
-            differ = sum(1 for x, y in zip(a, b) if x["status"] != y["status"])
-            verdict_w = ("adds nothing measurable" if (max(rel) if rel else 0) < 0.01 and differ == 0
-                         else "changes the runs")
+            p = paired(a, b)
             M.append("With the same settings (`asmc`'s tuned ones) and the same %d held-out draws, removing the wavelet "
                      "layer changes the steady error by at most %.3g mm (%.2g%% of the larger), the median paired "
                      "difference is %.3g mm, and %d outcomes differ: the wavelet layer %s here. Its inputs stay where "
                      "every wavelet is close to zero (docs/MODEL.md 16)." % (
-                         len(a), max(diffs) * 1e3 if diffs else float("nan"), 100 * max(rel) if rel else 0.0,
-                         float(np.median(diffs)) * 1e3 if diffs else float("nan"), differ, verdict_w))
+                         len(a), p["max_mm"], p["max_pct"], p["median_mm"], p["differ"], p["verdict"]))
         M.append("")
     matched = [c for c in ("asmc", "fl-i") if os.path.exists(os.path.join(d, "heldout-matched-%s.csv" % c))]
     if matched:
@@ -404,6 +411,42 @@ def main():
                          focus, m_wins[focus], n_cells, wins[focus], WITHIN, m_within[focus],
                          max(ctrls, key=lambda c: (m_wins[c], -summary([r for k in cells for r in m_per_cell[(c, k)]])[
                              "median"])), max(m_wins.values())))
+    b_ctrls = [c for c in ("asmc", "asmc-linear") if os.path.exists(os.path.join(d, "heldout-bearing-%s.csv" % c))]
+    if b_ctrls:
+        M.append("## The wavelets with work to do: bearing friction\n")
+        M.append("Item 4 of the issue: work for the networks that is nonlinear in the state. Every wheel of the plant "
+                 "gets bearing friction that no controller models, `--bearing-viscous 0.05 --bearing-coulomb 0.3` "
+                 "(tau_f = 0.05 phidot + 0.3 tanh(phidot / 0.1 rad/s) N m, docs/MODEL.md 19: about 5%% of the Table 1 "
+                 "robot's 5.62 N m torque limit each at its wheels' 5 rad/s), on the training set above and on the "
+                 "held-out draws above. %s tuned on it with the same budget:\n" % " and ".join("`%s`" % c for c in b_ctrls))
+        M.append("| controller | tuned with bearing friction | held-out median steady (mm) | 95th percentile (mm) | "
+                 "not ok | tuning time (s) |")
+        M.append("|---|---|---|---|---|---|")
+        for c in b_ctrls:
+            bs = summary(read_rows(os.path.join(d, "heldout-bearing-%s.csv" % c)))
+            sets = ", ".join("`%s %s`" % (k, "%.4g" % float(v))
+                             for k, v in toml_values(os.path.join(d, "bearing-tuned-%s.toml" % c)))
+            M.append("| `%s` | %s | %s | %s | %d | %.0f |" % (c, sets, mm(bs["median"]), mm(bs["p95"]), bs["fail"],
+                                                           tune_s.get("bearing-" + c, float("nan"))))
+        M.append("")
+        probes = [sc for sc in ("tuned", "1", "0.3", "0.1")
+                  if os.path.exists(os.path.join(d, "wavelets-%s-asmc.csv" % sc))]
+        if probes:
+            M.append("The wavelet layer alone: `asmc`'s settings tuned with bearing friction, run with and without the "
+                     "layer (`asmc-linear`) on the same held-out draws with bearing friction; at the tuned input scale, "
+                     "and at smaller ones that bring the inputs into the wavelets' range (their translations and "
+                     "dilations start in [0, 1]), with Gamma raised by the square of the scale's ratio so that the "
+                     "linear part a^T x adapts as fast as at the tuned scale:\n")
+            M.append("| input scale | `asmc` median (mm) | without the wavelets (mm) | largest paired difference (mm) | "
+                     "largest / larger run | outcomes that differ |")
+            M.append("|---|---|---|---|---|---|")
+            for sc in probes:
+                a = read_rows(os.path.join(d, "wavelets-%s-asmc.csv" % sc))
+                b = read_rows(os.path.join(d, "wavelets-%s-asmc-linear.csv" % sc))
+                p = paired(a, b)
+                M.append("| %s | %s | %s | %.3g | %.2g%% | %d |" % (
+                    sc, mm(summary(a)["median"]), mm(summary(b)["median"]), p["max_mm"], p["max_pct"], p["differ"]))
+            M.append("")
     with open(args.doc, "w") as f:
         f.write("\n".join(M))
 

@@ -229,7 +229,7 @@ void MujocoPlant::advance(const ControlVector<double>& tau) noexcept {
   Vector3<double> loads = Vector3<double>::Zero();
   for (int i = 0; i < n_sub_; ++i) {
     const Vector2<double> v(data_->qvel[dof_[0][0]], data_->qvel[dof_[1][0]]);
-    const ControlVector<double> tw = motor_torque(cfg_.motor, tau, v);
+    const ControlVector<double> tw = drive_torque(tau, v);
     const Vector2<double> td = cfg_.disturbance(t0 + i * h_);
     data_->ctrl[0] = tw[0] - td[0];
     data_->ctrl[1] = tw[1] - td[1];

@@ -42,6 +42,7 @@
 #include <string>
 #include <vector>
 
+#include "wmr/bearing_friction.hpp"
 #include "wmr/disturbance.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/mujoco/mjcf.hpp"
@@ -65,6 +66,7 @@ class MujocoPlant {
     double dt = 1e-3;  ///< control period (s)
     Disturbance<double> disturbance = Disturbance<double>::none();
     MotorLimits<double> motor = MotorLimits<double>::none();
+    BearingFriction<double> bearing = BearingFriction<double>::none();  ///< the wheels' (bearing_friction.hpp)
   };
 
   /// Compile the world; throws std::runtime_error with MuJoCo's message if it
@@ -93,7 +95,7 @@ class MujocoPlant {
   const ExogenousSample<double>& true_exogenous() noexcept { return exo_; }
   Vector2<double> true_wheel_acceleration(const ControlVector<double>&) noexcept;
   ControlVector<double> true_wheel_torque(const ControlVector<double>& tau) const noexcept {
-    return motor_torque(cfg_.motor, tau, Vector2<double>(x_[state::kPhidotR], x_[state::kPhidotL]));
+    return drive_torque(tau, Vector2<double>(x_[state::kPhidotR], x_[state::kPhidotL]));
   }
   /// The robot the loop sees: the equivalent differential drive (RobotParameters::equivalent_drive();
   /// the robot itself for one wheel per side).
@@ -117,6 +119,11 @@ class MujocoPlant {
   const std::string& xml() const noexcept { return xml_; }
 
  private:
+  /// What the wheels get for the command tau at wheel rates v: the motor envelope, less the bearing friction.
+  ControlVector<double> drive_torque(const ControlVector<double>& tau, const Vector2<double>& v) const noexcept {
+    const ControlVector<double> tm = motor_torque(cfg_.motor, tau, v);
+    return cfg_.bearing.active() ? cfg_.bearing.after(tm, v) : tm;
+  }
   void read_state() noexcept;                      // x_, meas_, exo_ from data_ (theta unwrapped from x_[2])
   Vector3<double> contact_loads() const noexcept;  // the normal forces of data_'s contacts, per robot geom
 

@@ -57,7 +57,8 @@ inline constexpr ColumnDoc kTraceColumns[] = {
      "the controller's fault flags at this step, an integer of bits (0 = none; bits in include/wmr/status.hpp)"},
     {"tau_R_wheel", "N m",
      "the torque the right wheel got at t_k: the drive motor's envelope of tau_R at the wheel rate of t_k "
-     "(include/wmr/motor.hpp); equal to tau_R without a motor model"},
+     "(include/wmr/motor.hpp), less the bearing friction (include/wmr/bearing_friction.hpp); equal to tau_R "
+     "without either"},
     {"tau_L_wheel", "N m", "the torque the left wheel got at t_k (as tau_R_wheel)"},
     {"slip_rate_R", "m/s",
      "right wheel's longitudinal slip speed gammadot_R at t_k: the prescribed profile's on --plant paper, the "

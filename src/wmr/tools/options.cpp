@@ -1055,6 +1055,30 @@ std::vector<Option> make_table() {
        true,
        [](Scenario& s, const Value& v) { s.robot.icr_factor = std::isnan(v.num[0]) ? 0.0 : v.num[0]; },
        [](const Scenario& s) { return num1(s.robot.icr_factor == 0 ? Scenario::kAuto : s.robot.icr_factor); }},
+      {"bearing-viscous",
+       "N_M_S",
+       "viscous friction in each wheel's bearing and gearbox, tau_f = c phidot (N m s/rad at the wheel, 0 to 1e3): "
+       "an unmodelled dynamics that no controller knows (docs/MODEL.md 19)",
+       Kind::Real,
+       1,
+       {},
+       {0, 1e3},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.bearing_viscous = v.num[0]; },
+       [](const Scenario& s) { return num1(s.bearing_viscous); }},
+      {"bearing-coulomb",
+       "N_M",
+       "Coulomb friction in each wheel's bearing and gearbox, tau_f = c tanh(phidot / 0.1 rad/s) (N m at the "
+       "wheel, 0 to 1e3): an unmodelled dynamics that no controller knows (docs/MODEL.md 19)",
+       Kind::Real,
+       1,
+       {},
+       {0, 1e3},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.bearing_coulomb = v.num[0]; },
+       [](const Scenario& s) { return num1(s.bearing_coulomb); }},
   };
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "wmr/bearing_friction.hpp"
 #include "wmr/metrics.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/srwnn.hpp"
@@ -93,6 +94,10 @@ struct Scenario {
   /// no_load_speed; infinity: no motor model (the paper's robot).
   double motor_stall_torque = std::numeric_limits<double>::infinity();   ///< N m at the wheel
   double motor_no_load_speed = std::numeric_limits<double>::infinity();  ///< rad/s at the wheel
+  /// The wheels' bearing friction (bearing_friction.hpp): unmodelled by every controller (issue 23, item 4).
+  double bearing_viscous = 0;  ///< N m s/rad at the wheel
+  double bearing_coulomb = 0;  ///< N m at the wheel
+  BearingFriction<double> bearing() const noexcept { return {bearing_viscous, bearing_coulomb}; }
   FitRobot fit_robot = FitRobot::Auto;
   /// m at path scale 1: settled when |e| stays below this times --traj-scale;
   /// kAuto: kOkFraction of the path's size (metrics.hpp: ok_threshold).

@@ -79,9 +79,9 @@ SlippingSimulator<Scalar> make_plant(const Scenario& s) {
       s.slip ? SlipProfile<Scalar>::paper().scaled(Scalar(s.slip_scale)) : SlipProfile<Scalar>::none();
   // The drive motors (infinity: none, the paper's robot, bit for bit as without).
   const MotorLimits<Scalar> motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed}.cast<Scalar>();
-  return SlippingSimulator<Scalar>(
-      SlippingWmr<Scalar>(s.robot.equivalent_drive().cast<Scalar>(), slip, make_disturbance<Scalar>(s), motor),
-      Scalar(s.dt), start_state<Scalar>(s));
+  return SlippingSimulator<Scalar>(SlippingWmr<Scalar>(s.robot.equivalent_drive().cast<Scalar>(), slip,
+                                                       make_disturbance<Scalar>(s), motor, s.bearing().cast<Scalar>()),
+                                   Scalar(s.dt), start_state<Scalar>(s));
 }
 
 /// The scenario's robot on the friction-limited plant (friction_plant.hpp):
@@ -96,6 +96,7 @@ inline FrictionPlant<double> make_friction_plant(const Scenario& s) {
   c.dt = s.dt;
   c.disturbance = make_disturbance<double>(s);
   c.motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed};
+  c.bearing = s.bearing();
   if (const ConfigError e = c.check(); e != ConfigError::None)
     throw std::runtime_error(std::string("--plant friction: ") + to_string(e));
   return FrictionPlant<double>(c, start_state<double>(s));
@@ -114,6 +115,7 @@ inline mujoco::MujocoPlant make_mujoco_plant(const Scenario& s) {
   c.dt = s.dt;
   c.disturbance = make_disturbance<double>(s);
   c.motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed};
+  c.bearing = s.bearing();
   return mujoco::MujocoPlant(c, start_state<double>(s));
 }
 #endif
