@@ -243,3 +243,26 @@ TEST_CASE("a robot by its parameters (FrontEnd::robot, Python's dict): checked i
   REQUIRE(!two.ok());
   CHECK(contains(two.error().message(), "not both"));
 }
+
+TEST_CASE("bearing friction stiffer than the plant's step resolves is refused, naming both flags") {
+  // Table 1: I_W = 0.1 kg m^2 at dt 1 ms allows a slope C_V + C_C / 0.1 rad/s up to 20 N m s/rad on the
+  // friction plant (the wheel spins on its own inertia); the paper's plant has the reduced M, larger.
+  Scenario s;
+  s.bearing_viscous = 0.05;
+  s.bearing_coulomb = 0.3;
+  CHECK(tools::prepare(s, {}).ok());
+  s.plant = "friction";
+  CHECK(tools::prepare(s, {}).ok());
+  s.bearing_viscous = 21;
+  const Result<tools::Prepared> r = tools::prepare(s, {});
+  REQUIRE_FALSE(r.ok());
+  CHECK(contains(r.error().message(), "bearing friction (--bearing-viscous 21, --bearing-coulomb 0.3)"));
+  CHECK_FALSE(contains(r.error().message(), "was not given"));  // not blamed on the robot fit
+  CHECK(contains(r.error().message(), "--dt"));
+  s.dt = 1e-4;  // ten times finer: 200 N m s/rad allowed
+  CHECK(tools::prepare(s, {}).ok());
+  s.dt = 1e-3;
+  s.bearing_viscous = 0;
+  s.bearing_coulomb = 2.1;  // slope 21 from the tanh alone
+  CHECK_FALSE(tools::prepare(s, {}).ok());
+}

@@ -1378,6 +1378,28 @@ Error validate(const Scenario& s) {
   if (pe->traits.needs_I_W && !(s.robot.I_W > 0))
     return Error(plant + " needs a wheel spin inertia I_W > 0 (the robot's is " + number_text(s.robot.I_W) +
                  " kg m^2): without it a wheel has no slip dynamics");
+  // Bearing friction (docs/MODEL.md 19): its steepest slope, C_V + C_C / coulomb_speed at phidot = 0, gives a
+  // wheel mode of time constant I / slope, which the plant's fixed step must resolve (at least 5 control
+  // periods); I is the wheel's own spin inertia on a plant whose wheels spin apart from the chassis, else the
+  // least eigenvalue of the reduced mass matrix M of eq. (13).
+  const double slope = s.bearing_viscous + s.bearing_coulomb / BearingFriction<double>{}.coulomb_speed;
+  if (slope > 0) {
+    const Matrix2<double> M = ReducedDynamics<double>::from(s.robot.equivalent_drive()).M();
+    const double m_least = 0.5 * (M(0, 0) + M(1, 1)) - std::hypot(0.5 * (M(0, 0) - M(1, 1)), M(0, 1));
+    const double inertia = pe->traits.needs_I_W ? s.robot.I_W : m_least;
+    const double most = inertia / (5 * s.dt);
+    const auto g4 = [](double x) {  // 4 significant digits, never a decimal comma
+      char b[32];
+      const std::to_chars_result r = std::to_chars(b, b + sizeof b, x, std::chars_format::general, 4);
+      return std::string(b, r.ptr);
+    };
+    if (!(slope <= most))
+      return Error("bearing friction (--bearing-viscous " + number_text(s.bearing_viscous) + ", --bearing-coulomb " +
+                   number_text(s.bearing_coulomb) + "): its slope at rest, C_V + C_C / 0.1 rad/s = " + g4(slope) +
+                   " N m s/rad, exceeds " + g4(most) + " N m s/rad, the wheel's inertia (" + g4(inertia) +
+                   " kg m^2) over 5 control periods: the plant's step cannot resolve so stiff a friction (give less "
+                   "friction or a smaller --dt)");
+  }
   if (pe->traits.timestep) {
     if (s.mujoco_timestep > s.dt * (1 + 1e-12))
       return Error("--mujoco-timestep must be at most --dt, got " + number_text(s.mujoco_timestep) + " s at " +
