@@ -62,10 +62,8 @@ pybind11_add_module(wmr_python MODULE NO_EXTRAS wmr_module.cpp)
 set_target_properties(wmr_python PROPERTIES CXX_VISIBILITY_PRESET hidden)
 set_target_properties(wmr_python PROPERTIES OUTPUT_NAME wmr LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(wmr_python PRIVATE wmr::tools wmr::urdf wmr_warnings)
-# The robot of an option-less run: wmr_data/wmr.urdf beside the installed module, else
-# the build tree's copy of data/wmr.urdf (wmr_sim's default).
-target_compile_definitions(wmr_python PRIVATE
-  WMR_DEFAULT_ROBOT="${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/wmr/wmr.urdf")
+# The robot of an option-less run: the front end finds it beside the module
+# (tools::default_robot_file_beside: wmr_data/ installed, share/wmr in the build tree).
 target_link_libraries(wmr_python PRIVATE ${CMAKE_DL_LIBS})  # dladdr: where the module was loaded from
 
 # cmake --install: the module where Debian's python3 finds it (/usr: lib/python3/dist-packages;

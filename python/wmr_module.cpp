@@ -3,7 +3,6 @@
 // Python; load a URDF. The options, their checks and their error messages are
 // the option table's (src/wmr/tools/options.hpp), as for the command line.
 #include <dlfcn.h>
-#include <sys/stat.h>
 
 #include <pybind11/eigen.h>
 #include <pybind11/eval.h>
@@ -227,21 +226,15 @@ py::dict run_and_collect(const wmr::Scenario& s, std::size_t rows, wmr::Scenario
 
 using OptionItems = std::vector<std::pair<std::string, py::object>>;
 
-/// The default robot (Table 1's data/wmr.urdf): beside the module where it was
-/// installed (pip: wmr_data/wmr.urdf in site-packages; cmake --install: the
-/// same folder layout), else the build tree's copy the module was built with.
+/// The default robot (Table 1's data/wmr.urdf) as the front end finds it for
+/// code loaded from this module's file (tools::default_robot_file_beside).
 std::string default_robot() {
   static const std::string path = [] {
     Dl_info info{};
-    if (::dladdr(reinterpret_cast<void*>(&default_robot), &info) != 0 && info.dli_fname != nullptr) {
-      std::string so = info.dli_fname;
-      const std::size_t slash = so.find_last_of('/');
-      const std::string beside =
-          (slash == std::string::npos ? std::string(".") : so.substr(0, slash)) + "/wmr_data/wmr.urdf";
-      struct stat st {};
-      if (::stat(beside.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return beside;
-    }
-    return std::string(WMR_DEFAULT_ROBOT);
+    if (::dladdr(reinterpret_cast<void*>(&default_robot), &info) != 0 && info.dli_fname != nullptr)
+      return wmr::tools::default_robot_file_beside(info.dli_fname);
+    const wmr::Result<std::string> exe = wmr::tools::default_robot_file();
+    return exe.ok() ? exe.value() : std::string();
   }();
   return path;
 }

@@ -1,6 +1,7 @@
 // The one front end (prepare.hpp).
 #include "wmr/tools/prepare.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -54,6 +55,17 @@ Result<std::string> default_robot_file() {
   const std::size_t slash = exe.find_last_of('/');
   const std::string dir = slash == std::string::npos ? std::string(".") : exe.substr(0, slash);
   return dir + "/" + WMR_BIN_TO_DATA + "/wmr.urdf";
+}
+
+std::string default_robot_file_beside(const std::string& module) {
+  const std::size_t slash = module.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? std::string(".") : module.substr(0, slash);
+  const std::string candidates[] = {dir + "/wmr_data/wmr.urdf", dir + "/" + WMR_BIN_TO_DATA + "/wmr.urdf"};
+  for (const std::string& c : candidates) {
+    struct stat st {};
+    if (::stat(c.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return c;
+  }
+  return candidates[0];
 }
 
 Result<LoadedRobot> load_robot(const Scenario& s, const FrontEnd& fe) {

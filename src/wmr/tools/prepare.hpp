@@ -30,6 +30,11 @@ namespace tools {
 /// the build and the install tree). Never the working directory: without
 /// /proc/self/exe it is an error that says to give --robot.
 Result<std::string> default_robot_file();
+/// The same robot for front-end code loaded from `module` (a shared object: the
+/// Python module): wmr_data/wmr.urdf beside it (pip's layout and the cmake
+/// install's), else share/wmr/wmr.urdf relative to its folder as to bin/ (the
+/// build tree); the first of the two if neither exists (its load then says so).
+std::string default_robot_file_beside(const std::string& module);
 
 /// A robot as its URDF gives it.
 struct LoadedRobot {
@@ -50,7 +55,7 @@ struct RobotByParameters {
 /// What the app tells the front end besides the options.
 struct FrontEnd {
   /// Where the default robot is; empty: default_robot_file(). (The Python module
-  /// passes its installed data file.)
+  /// passes default_robot_file_beside(its own file).)
   std::string default_robot;
   /// A robot by its parameters: step 1 checks them as the loader checks a URDF's
   /// (RobotParameters::check; the physical bounds follow in finish()) instead of
