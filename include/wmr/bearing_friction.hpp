@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "wmr/config_error.hpp"
+#include "wmr/motor.hpp"
 #include "wmr/types.hpp"
 
 namespace wmr {
@@ -42,6 +43,16 @@ struct BearingFriction {
     return {T(viscous), T(coulomb), T(coulomb_speed)};
   }
 };
+
+/// What both wheels get for the command tau at wheel rates v: the motor
+/// envelope (motor.hpp), less the bearing friction; tau itself, bit for bit,
+/// without either. Every plant's drive goes through it.
+template <class Scalar>
+ControlVector<Scalar> drive_torque(const MotorLimits<Scalar>& motor, const BearingFriction<Scalar>& bearing,
+                                   const ControlVector<Scalar>& tau, const Vector2<Scalar>& v) noexcept {
+  const ControlVector<Scalar> tm = motor_torque(motor, tau, v);
+  return bearing.active() ? bearing.after(tm, v) : tm;
+}
 
 /// NonFinite for a NaN or an infinity, NonPositiveBound for a negative
 /// coefficient or a coulomb_speed <= 0; else None.

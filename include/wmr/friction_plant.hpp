@@ -378,10 +378,9 @@ class FrictionPlant {
 
   using WheelN = Scalar[2][RobotParameters<Scalar>::kMaxWheelsPerSide];
 
-  /// What the wheels get for the command tau at wheel rates v: the motor envelope, less the bearing friction.
+  /// What the wheels get for the command tau at wheel rates v (bearing_friction.hpp).
   ControlVector<Scalar> drive_torque(const ControlVector<Scalar>& tau, const Vector2<Scalar>& v) const noexcept {
-    const ControlVector<Scalar> tm = motor_torque(cfg_.motor, tau, v);
-    return cfg_.bearing.active() ? cfg_.bearing.after(tm, v) : tm;
+    return wmr::drive_torque(cfg_.motor, cfg_.bearing, tau, v);
   }
 
   NormalLoads<Scalar> loads_at(const Y& y, const ControlVector<Scalar>& tau) const noexcept {

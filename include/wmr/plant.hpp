@@ -91,9 +91,7 @@ class SlippingWmr {
   /// friction at them; tau itself without either.
   ControlVector<Scalar> wheel_torque(const StateVector<Scalar>& x, const ControlVector<Scalar>& tau) const noexcept {
     if (!drive_on_) return tau;
-    const Vector2<Scalar> v(x[state::kPhidotR], x[state::kPhidotL]);
-    const ControlVector<Scalar> tm = motor_torque(motor_, tau, v);  // tau itself without motors
-    return bearing_.active() ? bearing_.after(tm, v) : tm;
+    return drive_torque(motor_, bearing_, tau, Vector2<Scalar>(x[state::kPhidotR], x[state::kPhidotL]));
   }
 
   /// Slips and disturbance at t. The last evaluation is cached: RK4's two

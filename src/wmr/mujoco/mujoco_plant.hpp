@@ -119,10 +119,9 @@ class MujocoPlant {
   const std::string& xml() const noexcept { return xml_; }
 
  private:
-  /// What the wheels get for the command tau at wheel rates v: the motor envelope, less the bearing friction.
+  /// What the wheels get for the command tau at wheel rates v (bearing_friction.hpp).
   ControlVector<double> drive_torque(const ControlVector<double>& tau, const Vector2<double>& v) const noexcept {
-    const ControlVector<double> tm = motor_torque(cfg_.motor, tau, v);
-    return cfg_.bearing.active() ? cfg_.bearing.after(tm, v) : tm;
+    return wmr::drive_torque(cfg_.motor, cfg_.bearing, tau, v);
   }
   void read_state() noexcept;                      // x_, meas_, exo_ from data_ (theta unwrapped from x_[2])
   Vector3<double> contact_loads() const noexcept;  // the normal forces of data_'s contacts, per robot geom
