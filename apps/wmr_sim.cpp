@@ -119,13 +119,18 @@ int run_main(int argc, char** argv) {
     g_pacer = &pacer;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  wmr::ScenarioResult res;
+  wmr::Result<wmr::ScenarioResult> ran = wmr::Error("not run");
   {
     wmr::io::CsvWriter csv(file);
-    res = wmr::run_scenario(s, &csv, realtime ? &pace_then_check_stop : &stop_run);
+    ran = wmr::simulate(s, &csv, realtime ? &pace_then_check_stop : &stop_run);
     csv.flush();
   }
   g_pacer = nullptr;
+  if (!ran.ok()) {  // a run the checks let through and the runner could not make: nothing written
+    file.abort();
+    return fail(ran.error().message());
+  }
+  const wmr::ScenarioResult& res = ran.value();
   if (realtime) std::fprintf(stderr, "wmr_sim: realtime: %s\n", pacer.report().c_str());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

@@ -394,12 +394,12 @@ void scenario(benchmark::State& st, wmr::Scenario s, bool with_csv) {
       }
       {
         wmr::io::CsvWriter csv(out);
-        res = wmr::run_scenario(s, &csv);
+        res = wmr::simulate(s, &csv).value();
         csv.flush();
       }
       out.abort();
     } else {
-      res = wmr::run_scenario(s, nullptr);
+      res = wmr::simulate(s, nullptr).value();
     }
     benchmark::DoNotOptimize(res);
   }

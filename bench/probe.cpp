@@ -65,7 +65,12 @@ double run_csv(long n, wmr::ScalarKind scalar = wmr::ScalarKind::Double) {
   wmr::ScenarioResult res;
   {
     wmr::io::CsvWriter csv(out);
-    res = wmr::run_scenario(s, &csv);
+    const wmr::Result<wmr::ScenarioResult> r = wmr::simulate(s, &csv);
+    if (!r.ok()) {
+      std::fprintf(stderr, "wmr_probe: %s\n", r.error().message().c_str());
+      std::exit(2);
+    }
+    res = r.value();
     csv.flush();
   }
   out.abort();

@@ -216,11 +216,19 @@ template <class S>
 py::dict run_and_collect(const wmr::Scenario& s, std::size_t rows, wmr::ScenarioResult& res) {
   ColumnSink<S> sink(rows);
   g_signal_seen = false;
+  bool ok = false;
+  std::string why;
   {
     py::gil_scoped_release release;
-    res = wmr::run_scenario(s, sink, &check_signals);
+    wmr::Result<wmr::ScenarioResult> ran = wmr::simulate(s, sink, &check_signals);
+    ok = ran.ok();
+    if (ok)
+      res = std::move(ran).value();
+    else
+      why = ran.error().message();
   }
   if (g_signal_seen && PyErr_Occurred()) throw py::error_already_set();
+  if (!ok) fail(why);
   return sink.columns();
 }
 

@@ -14,6 +14,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "run_ok.hpp"
 #include "wmr/tools/batch.hpp"
 #include "wmr/tools/options.hpp"
 #include "wmr/tools/scenario.hpp"
@@ -345,7 +346,7 @@ TEST_CASE("shards: --shard I/N is parsed and refused with one line") {
   CHECK_FALSE(header_wanted(Header::Never, Shard{1, 1}));
 }
 
-TEST_CASE("run: rows in index order, the same for 1 and 3 threads, each equal to run_scenario alone") {
+TEST_CASE("run: rows in index order, the same for 1 and 3 threads, each equal to simulate alone") {
   Plan p = plan_of({{"traj", "line,circle"}, {"controller", "asmc,fl"}, {"gain-k", "6,12"}, {"duration", "0.7,0.3"}});
   RunOptions one;
   one.jobs = 1;
@@ -360,7 +361,7 @@ TEST_CASE("run: rows in index order, the same for 1 and 3 threads, each equal to
     CHECK(a[i].index == i);
     CHECK(b[i].index == i);
     CHECK(same_metrics(a[i].result, b[i].result));
-    const ScenarioResult alone = run_scenario(p.at(i), nullptr);
+    const ScenarioResult alone = run_ok(p.at(i));
     CHECK(same_metrics(a[i].result, alone));
     CHECK(a[i].result.steps == std::llround(p.at(i).duration / 1e-3));
   }
@@ -653,7 +654,7 @@ TEST_CASE("run: traces are the wmr_sim CSV of each scenario, named by index") {
     while (std::getline(in, line)) ++n;
     CHECK(n == 50);
     // Tracing does not change the metrics.
-    CHECK(same_metrics(r.result, run_scenario(p.at(r.index), nullptr)));
+    CHECK(same_metrics(r.result, run_ok(p.at(r.index))));
   }
   CHECK(trace_path("d", 42) == "d/scenario_000042.csv");
   CHECK(trace_path("d/", 7) == "d/scenario_000007.csv");

@@ -1,4 +1,5 @@
 // --fit-robot auto (src/wmr/tools/fit_robot.hpp, docs/FIT_ROBOT.md).
+#include "run_ok.hpp"
 #include "wmr/tools/fit_robot.hpp"
 
 #include <catch2/catch.hpp>
@@ -235,7 +236,7 @@ TEST_CASE("closed loop: a TurtleBot3 on the fitted circle does not diverge, stea
     Scenario s = turtlebot3_scenario(TrajectoryKind::Circle);
     s.controller = c;
     fit_robot(s, FitInputs{});
-    const ScenarioResult r = run_scenario(s, nullptr);
+    const ScenarioResult r = run_ok(s);
     INFO("controller " << c << ": mean |e| last 5 s " << r.metrics.steady_error << " m, max |tau| "
                        << r.metrics.max_torque << " N m");
     CHECK_FALSE(r.diverged);
@@ -269,7 +270,7 @@ TEST_CASE(
     CHECK(f.Lambda[0] > 0.4);
     CHECK(f.Lambda[0] <= lam0 * f.traj.rate * (1 + 1e-12));
     CHECK(f.K[0] == Approx(std::min(fit::kMaxK, std::max(k0, k0 * lam0 / f.Lambda[0]))));
-    const ScenarioResult r = run_scenario(f, nullptr);
+    const ScenarioResult r = run_ok(f);
     INFO("steady error " << r.metrics.steady_error << " m, threshold " << r.ok_threshold << " m, " << r.failure);
     CHECK(r.outcome == Outcome::Ok);
     CHECK(r.metrics.steady_error < 0.01);  // measured 2.2, 3.9, 4.6 mm

@@ -25,6 +25,14 @@ MujocoPlant::Config high_friction() {
   return c;
 }
 
+/// The plant of `c` (from rest at the origin), REQUIRE'd to compile.
+MujocoPlant made(const MujocoPlant::Config& c, const wmr::StateVector<double>& x0 = wmr::StateVector<double>::Zero()) {
+  wmr::Result<MujocoPlant> p = MujocoPlant::create(c, x0);
+  INFO(p.error().message());
+  REQUIRE(p.ok());
+  return std::move(p).value();
+}
+
 ControlVector<double> open_loop_torque(double t) {
   return ControlVector<double>(1.0 + 0.5 * std::sin(t), 0.8 + 0.3 * std::cos(0.7 * t));
 }
@@ -36,7 +44,7 @@ TEST_CASE("the compiled model has the parameters' masses, inertias, radius and s
   c.world.robot.m_G = 7.5;
   c.world.robot.I_G = 2.5;
   c.world.robot.a = 0.12;
-  const MujocoPlant plant(c);
+  const MujocoPlant plant = made(c);
   const mjModel* m = plant.model();
   const wmr::RobotParameters<double>& p = c.world.robot;
   const int platform = mj_name2id(m, mjOBJ_BODY, "platform");
@@ -61,7 +69,7 @@ TEST_CASE("the compiled model has the parameters' masses, inertias, radius and s
 }
 
 TEST_CASE("the measurement is MuJoCo's state: pose, pose rate and wheel rates") {
-  MujocoPlant plant(high_friction());
+  MujocoPlant plant = made(high_friction());
   for (int k = 0; k < 1500; ++k) plant.advance(open_loop_torque(plant.time()));
   const mjData* d = plant.data();
   const mjModel* m = plant.model();
@@ -83,7 +91,7 @@ TEST_CASE("the measurement is MuJoCo's state: pose, pose rate and wheel rates") 
 
 TEST_CASE(
     "high friction, no disturbance: MuJoCo and the analytic plant (slip off) agree open loop within 1% over 5 s") {
-  MujocoPlant mj(high_friction());
+  MujocoPlant mj = made(high_friction());
   wmr::SlippingSimulator<double> paper;  // Table 1, no slip, no disturbance
   double worst = 0;
   for (int k = 0; k < 5000; ++k) {
@@ -107,7 +115,7 @@ TEST_CASE("the low-friction patch: a torque the floor carries spins the wheels o
   c.world.patch_friction = 0.05;
   c.world.patch_x0 = 1.0;
   c.world.patch_x1 = 1.6;
-  MujocoPlant plant(c);
+  MujocoPlant plant = made(c);
   double before = 0, inside = 0;
   while (plant.state()[0] < 1.5 && plant.time() < 10) {
     plant.advance(ControlVector<double>(2, 2));
@@ -123,7 +131,7 @@ TEST_CASE("the low-friction patch: a torque the floor carries spins the wheels o
 }
 
 TEST_CASE("copies are independent and deterministic, and the closed loop stores the plant") {
-  MujocoPlant a(high_friction());
+  MujocoPlant a = made(high_friction());
   for (int k = 0; k < 200; ++k) a.advance(open_loop_torque(k * 1e-3));
   MujocoPlant b = a;  // mj_copyData
   for (int k = 0; k < 300; ++k) {
@@ -140,7 +148,7 @@ TEST_CASE("copies are independent and deterministic, and the closed loop stores 
   using Fl = wmr::FeedbackLinearization<double>;
   const Fl fl(wmr::FeedbackLinearizationConfig<double>::from_robot(wmr::RobotParameters<double>::table1(), 0.5, 0.8));
   const auto traj = wmr::Trajectory<double>::of(wmr::TrajectoryKind::Circle, {});
-  wmr::ClosedLoop<double, Fl, MujocoPlant> l1(MujocoPlant(high_friction()), fl, traj), l2 = l1;
+  wmr::ClosedLoop<double, Fl, MujocoPlant> l1(made(high_friction()), fl, traj), l2 = l1;
   for (int k = 0; k < 500; ++k) {
     l1.step();
     l2.step();
@@ -151,13 +159,15 @@ TEST_CASE("copies are independent and deterministic, and the closed loop stores 
 TEST_CASE("a world that does not compile is refused with MuJoCo's message") {
   MujocoPlant::Config c;
   c.world.robot.m_G = -1;  // MuJoCo refuses a negative mass
-  CHECK_THROWS_AS(MujocoPlant(c), std::runtime_error);
+  const wmr::Result<MujocoPlant> p = MujocoPlant::create(c);
+  REQUIRE_FALSE(p.ok());
+  CHECK_THAT(p.error().message(), Catch::StartsWith("MuJoCo: the robot's model does not compile: "));
 }
 
 TEST_CASE("the casters: a frictionless ball at each of the robot's caster_front and caster_back that is not 0") {
   const auto caster = [](const mjModel* m, const char* name) { return mj_name2id(m, mjOBJ_GEOM, name); };
   SECTION("Table 1: one, 0.45 m ahead of M") {
-    const MujocoPlant plant(high_friction());
+    const MujocoPlant plant = made(high_friction());
     const mjModel* m = plant.model();
     const int f = caster(m, "caster_front");
     REQUIRE(f >= 0);
@@ -177,7 +187,7 @@ TEST_CASE("the casters: a frictionless ball at each of the robot's caster_front 
       c.world.robot.a = k.a;
       c.world.robot.caster_front = k.front;
       c.world.robot.caster_back = k.back;
-      const MujocoPlant plant(c);
+      const MujocoPlant plant = made(c);
       const mjModel* m = plant.model();
       const int f = caster(m, "caster_front"), b = caster(m, "caster_back");
       INFO("front " << k.front << ", back " << k.back);
@@ -196,7 +206,7 @@ TEST_CASE("the casters: a frictionless ball at each of the robot's caster_front 
     c.world.robot.a = -0.05;
     c.world.robot.caster_front = 0.3;
     c.world.robot.caster_back = -0.25;
-    MujocoPlant plant(c);
+    MujocoPlant plant = made(c);
     for (int k = 0; k < 1000; ++k) plant.advance(ControlVector<double>(0, 0));
     const mjData* d = plant.data();
     CHECK(std::fabs(d->qpos[2] - 0.15) < 1e-3);  // platform origin (M) still at wheel height
@@ -216,14 +226,16 @@ TEST_CASE("a robot whose centre of mass is not inside its support is refused bef
     c.world.robot.caster_back = k.back;
     INFO("a " << k.a << ", front " << k.front << ", back " << k.back);
     REQUIRE_FALSE(c.world.robot.statically_stable());
-    CHECK_THROWS_WITH(MujocoPlant(c), Catch::Contains("not inside its support") && Catch::Contains("caster_front") &&
-                                          Catch::Contains("caster_back"));
+    const wmr::Result<MujocoPlant> p = MujocoPlant::create(c);
+    REQUIRE_FALSE(p.ok());
+    CHECK_THAT(p.error().message(), Catch::Contains("not inside its support") && Catch::Contains("caster_front") &&
+                                        Catch::Contains("caster_back"));
   }
 }
 
 TEST_CASE("normal loads at rest: the weight, split as the geometry says, the platform level") {
   MujocoPlant::Config c = high_friction();
-  MujocoPlant plant(c);
+  MujocoPlant plant = made(c);
   const wmr::RobotParameters<double>& p = c.world.robot;
   const double g = 9.81, W = (p.m_G + 2 * p.m_W) * g;
   for (int k = 0; k < 500; ++k) plant.advance(ControlVector<double>(0, 0));  // 0.5 s at rest: settled
@@ -243,7 +255,7 @@ TEST_CASE("normal loads at rest: the weight, split as the geometry says, the pla
   c2.world.robot.a = -0.05;
   c2.world.robot.caster_front = 0.3;
   c2.world.robot.caster_back = -0.25;
-  MujocoPlant two(c2);
+  MujocoPlant two = made(c2);
   for (int k = 0; k < 500; ++k) two.advance(ControlVector<double>(0, 0));
   const wmr::Vector3<double> n2 = two.normal_loads(ControlVector<double>(0, 0));
   INFO("two casters: loads " << n2.transpose() << " N");
@@ -255,7 +267,7 @@ TEST_CASE("a big positive torque sum pitches the platform nose-up and unloads th
   // 40 N m per wheel (80 N m > m_G g a = 19.6 N m) open loop for 0.3 s on Table 1: the wheels' reaction
   // lifts the nose; pitch() > 0 is nose-up. The opposite torque noses the platform over onto the caster
   // ahead (pitch < 0, the wheels lifting) and presses the caster.
-  MujocoPlant up(high_friction());
+  MujocoPlant up = made(high_friction());
   double peak = 0, least_caster = 1e9;
   for (int k = 0; k < 300; ++k) {
     up.advance(ControlVector<double>(40, 40));
@@ -265,7 +277,7 @@ TEST_CASE("a big positive torque sum pitches the platform nose-up and unloads th
   INFO("peak pitch " << peak << " rad, least caster load " << least_caster << " N");
   CHECK(peak > 0.1);           // nose-up, clearly
   CHECK(least_caster < 1e-6);  // the caster left the floor
-  MujocoPlant down(high_friction());
+  MujocoPlant down = made(high_friction());
   double least = 0, caster_max = 0;
   for (int k = 0; k < 300; ++k) {
     down.advance(ControlVector<double>(-40, -40));
@@ -284,7 +296,7 @@ TEST_CASE("skid steer: MuJoCo's spin in place agrees with the friction plant's I
   MujocoPlant::Config c;
   c.world.robot = p;
   c.world.floor_friction = 0.8;
-  MujocoPlant mj(c);
+  MujocoPlant mj = made(c);
   wmr::FrictionPlantConfig<double> fc;
   fc.robot = p;
   fc.floor.floor_friction = 0.8;

@@ -1,11 +1,12 @@
 // The outcomes from the physics (issue 22; docs/USAGE.md "Metrics and
-// outcomes"): each class on a run built to reach it, through run_scenario as
+// outcomes"): each class on a run built to reach it, through simulate as
 // every front end runs it, with the reason in `failure`.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <string>
 
+#include "run_ok.hpp"
 #include "wmr/tools/scenario.hpp"
 
 using namespace wmr;
@@ -21,7 +22,7 @@ TEST_CASE("tipped: the friction plant's robot rears up under the paper's unlimit
   s.traction = TractionMode::Off;
   s.tau_max = kInf;
   s.duration = 2;
-  const ScenarioResult r = run_scenario(s, nullptr);
+  const ScenarioResult r = run_ok(s);
   INFO(r.failure);
   CHECK(r.outcome == Outcome::Tipped);
   CHECK(r.diverged);  // the plant cannot go on: the run stopped
@@ -29,7 +30,7 @@ TEST_CASE("tipped: the friction plant's robot rears up under the paper's unlimit
   CHECK(r.steps == 1);
   // The default torque limit alone keeps it on its wheels (docs/MODEL.md 14).
   s.tau_max = Scenario::kAuto;
-  const ScenarioResult d = run_scenario(s, nullptr);
+  const ScenarioResult d = run_ok(s);
   CHECK(d.outcome == Outcome::TooShort);  // 2 s: nothing wrong, too short to judge
   CHECK(d.min_normal_load > 5);
   CHECK(d.torque_limit == Approx(5.6244).epsilon(1e-4));
@@ -41,7 +42,7 @@ TEST_CASE("infeasible: a wheel driven past its motor's no-load speed, a torque a
   s.motor_no_load_speed = 20;
   s.duration = 3;
   s.disturbance_scale = 5;  // tau_d up to 20 N m against a 3 N m motor: the wheels are driven backwards
-  const ScenarioResult r = run_scenario(s, nullptr);
+  const ScenarioResult r = run_ok(s);
   INFO(r.failure);
   CHECK(r.outcome == Outcome::Infeasible);
   CHECK(says(r, "no-load speed"));
@@ -52,13 +53,13 @@ TEST_CASE("infeasible: a wheel driven past its motor's no-load speed, a torque a
   t.motor_no_load_speed = 20;
   t.tau_max = 10;
   t.duration = 6;
-  const ScenarioResult q = run_scenario(t, nullptr);
+  const ScenarioResult q = run_ok(t);
   INFO(q.failure);
   CHECK(q.outcome == Outcome::Infeasible);
   CHECK(says(q, "stall torque"));
   // By default the controller keeps to the motor (its line and stall torque): never infeasible for that.
   t.tau_max = Scenario::kAuto;
-  const ScenarioResult d = run_scenario(t, nullptr);
+  const ScenarioResult d = run_ok(t);
   INFO(d.failure);
   CHECK(d.outcome != Outcome::Infeasible);
   CHECK(d.metrics.max_torque <= 3.0);
@@ -67,29 +68,29 @@ TEST_CASE("infeasible: a wheel driven past its motor's no-load speed, a torque a
   Scenario u;
   u.duration = 6;
   u.tau_max = 50;
-  CHECK(run_scenario(u, nullptr).outcome != Outcome::Infeasible);
+  CHECK(run_ok(u).outcome != Outcome::Infeasible);
 }
 
 TEST_CASE("too-short: a run shorter than the steady window is not judged lost") {
   Scenario s;
   s.duration = 4.9;
-  const ScenarioResult r = run_scenario(s, nullptr);
+  const ScenarioResult r = run_ok(s);
   CHECK(r.outcome == Outcome::TooShort);
   CHECK(std::isfinite(r.metrics.steady_error));  // over what exists
   s.duration = 5.0;
-  CHECK(run_scenario(s, nullptr).outcome != Outcome::TooShort);
+  CHECK(run_ok(s).outcome != Outcome::TooShort);
 }
 
 TEST_CASE("ok threshold: 2% of the distance the target covers in 5 s, in the summary") {
   Scenario s;
   s.duration = 0.1;
-  CHECK(run_scenario(s, nullptr).ok_threshold == Approx(0.075));  // circle: 0.75 m/s
+  CHECK(run_ok(s).ok_threshold == Approx(0.075));  // circle: 0.75 m/s
   s.trajectory = TrajectoryKind::Line;
-  CHECK(run_scenario(s, nullptr).ok_threshold == Approx(0.02 * std::sqrt(1.25) * 5));
+  CHECK(run_ok(s).ok_threshold == Approx(0.02 * std::sqrt(1.25) * 5));
   s.traj.scale = 2;  // twice the size and speed
-  CHECK(run_scenario(s, nullptr).ok_threshold == Approx(0.04 * std::sqrt(1.25) * 5));
+  CHECK(run_ok(s).ok_threshold == Approx(0.04 * std::sqrt(1.25) * 5));
   s.settle_threshold = 0.2;  // given: M times --traj-scale, as before issue 22
-  CHECK(run_scenario(s, nullptr).ok_threshold == Approx(0.4));
+  CHECK(run_ok(s).ok_threshold == Approx(0.4));
 }
 
 TEST_CASE("tipped on MuJoCo: fl-i without traction control or torque limit pitches past the tip-over angle") {
@@ -100,7 +101,7 @@ TEST_CASE("tipped on MuJoCo: fl-i without traction control or torque limit pitch
   s.controller = "fl-i";
   s.traction = TractionMode::Off;
   s.tau_max = kInf;
-  const ScenarioResult r = run_scenario(s, nullptr);
+  const ScenarioResult r = run_ok(s);
   INFO(r.failure << "; max |pitch| " << r.max_abs_pitch << " rad, airborne " << r.airborne_time << " s");
   CHECK(r.outcome == Outcome::Tipped);
   CHECK_FALSE(r.diverged);  // MuJoCo goes on: the outcome is judged after the run
@@ -108,7 +109,7 @@ TEST_CASE("tipped on MuJoCo: fl-i without traction control or torque limit pitch
   // The defaults (traction on, the torque limit) keep the robot down.
   s.traction = TractionMode::Auto;
   s.tau_max = Scenario::kAuto;
-  const ScenarioResult d = run_scenario(s, nullptr);
+  const ScenarioResult d = run_ok(s);
   INFO(d.failure << "; max |pitch| " << d.max_abs_pitch << " rad");
   CHECK(d.outcome != Outcome::Tipped);
   CHECK(d.airborne_time == 0);
@@ -125,7 +126,7 @@ TEST_CASE("far starts: 20 m from the path, target ahead or behind, no controller
       s.start[1] = 2;
       s.start[2] = theta;
       s.duration = 65;
-      const ScenarioResult r = run_scenario(s, nullptr);
+      const ScenarioResult r = run_ok(s);
       INFO(c << ", heading " << theta << ": " << to_string(r.outcome) << " " << r.failure << ", steady error "
              << r.metrics.steady_error << " m, max |tau| " << r.metrics.max_torque);
       CHECK_FALSE(r.diverged);
@@ -167,7 +168,7 @@ TEST_CASE("far starts under the torque limit: backstepping and pure pursuit sett
     s.start[1] = k.y;
     s.start[2] = k.theta;
     s.duration = 65;
-    const ScenarioResult r = run_scenario(s, nullptr);
+    const ScenarioResult r = run_ok(s);
     INFO(k.controller << " on " << k.plant << " from (" << k.x << ", " << k.y << ", " << k.theta
                       << "): " << to_string(r.outcome) << ", steady error " << r.metrics.steady_error
                       << " m, settled at " << r.metrics.settle_time << " s");
@@ -190,9 +191,9 @@ TEST_CASE("traction control over a gain grid: ok on friction wherever the paper 
         paper.slip = false;
         paper.slip_given = true;
         s.plant = "friction";  // traction control on (auto)
-        const ScenarioResult rp = run_scenario(paper, nullptr);
+        const ScenarioResult rp = run_ok(paper);
         if (rp.outcome != Outcome::Ok) continue;
-        const ScenarioResult rf = run_scenario(s, nullptr);
+        const ScenarioResult rf = run_ok(s);
         INFO(c << " K " << K << " Lambda " << L << ": friction " << to_string(rf.outcome) << ", steady error "
                << rf.metrics.steady_error << " m (paper plant, no slip: " << rp.metrics.steady_error << " m)");
         CHECK(rf.outcome == Outcome::Ok);
@@ -213,12 +214,53 @@ TEST_CASE("delay compensation with a robot's sensors: 20 ms no worse than twice 
   s.encoder_counts = 4096;
   s.pose_noise[0] = s.pose_noise[1] = 0.001;
   s.pose_rate = PoseRateSource::Estimated;
-  const double none = run_scenario(s, nullptr).metrics.steady_error;
+  const double none = run_ok(s).metrics.steady_error;
   s.delay = 20;
-  const double compensated = run_scenario(s, nullptr).metrics.steady_error;
+  const double compensated = run_ok(s).metrics.steady_error;
   s.delay_compensation = DelayCompensationMode::Off;
-  const double off = run_scenario(s, nullptr).metrics.steady_error;
+  const double off = run_ok(s).metrics.steady_error;
   INFO("steady error: no delay " << none << " m, 20 ms " << off << " m, compensated " << compensated << " m");
   CHECK(compensated <= 2 * none);  // measured 7.8 against 6.7 mm
   CHECK(compensated < off);        // 15.9 mm uncompensated
+}
+
+// Issue 21 item 6: the runner's one error convention. simulate() returns why a
+// run cannot be made (a scenario the checks would have refused, handed to it
+// directly) and throws nothing; the controller's init() result is read.
+TEST_CASE("simulate: a run that cannot be made is an Error naming its option, never an exception") {
+  const auto refused = [](const Scenario& s) {
+    Result<ScenarioResult> r = Error("not run");
+    CHECK_NOTHROW(r = simulate(s, nullptr));
+    CHECK_FALSE(r.ok());
+    return r.error().message();
+  };
+  Scenario s;
+  s.duration = 0.1;
+  s.controller = "no-such-law";
+  CHECK(refused(s) == "--controller no-such-law: no such controller");
+  s = Scenario{};
+  s.duration = 0.1;
+  s.plant = "friction";
+  s.scalar = ScalarKind::Float;
+  CHECK(refused(s) == "--plant friction runs in double only");
+  s = Scenario{};
+  s.duration = 0.1;
+  s.plant = "no-such-plant";
+  CHECK(refused(s) == "--plant no-such-plant: not in this build");
+  // A config the controller's init() refuses (validate() would have said --gain-k): every law's.
+  for (const char* law : {"asmc", "fl", "fl-i", "smc", "asmc-paper", "asmc-linear"}) {
+    s = Scenario{};
+    s.duration = 0.1;
+    s.controller = law;
+    s.K[0] = -1;
+    INFO(law);
+    CHECK_THAT(refused(s), Catch::StartsWith(std::string("--controller ") + law + ": "));
+  }
+  s = Scenario{};
+  s.duration = 0.1;
+  s.trajectory = TrajectoryKind::Spline;
+  s.traj_file = "/nonexistent/path.csv";
+  CHECK_THAT(refused(s), Catch::Contains("/nonexistent/path.csv"));
+  s.plant = "friction";  // the friction plant's patch band reads the path too
+  CHECK_THAT(refused(s), Catch::Contains("/nonexistent/path.csv"));
 }

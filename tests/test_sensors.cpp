@@ -12,6 +12,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "run_ok.hpp"
 #include "wmr/tools/batch.hpp"
 #include "wmr/tools/options.hpp"
 #include "wmr/tools/scenario.hpp"
@@ -60,7 +61,7 @@ bool same(const std::vector<Measurement<double>>& a, const std::vector<Measureme
   return true;
 }
 
-double steady_error(const Scenario& s) { return run_scenario(s, nullptr).metrics.steady_error; }
+double steady_error(const Scenario& s) { return run_ok(s).metrics.steady_error; }
 
 }  // namespace
 
@@ -268,10 +269,10 @@ TEST_CASE("sensors: the weights' seed and the noise seed are independent") {
   s.duration = 1;
   s.tau_max = kNoLimit;  // the paper's: a torque held at its limit in 1 s would hide the noise
   s.pose_noise[0] = s.pose_noise[1] = 1e-3;
-  const double base = run_scenario(s, nullptr).metrics.rms_error;
+  const double base = run_ok(s).metrics.rms_error;
   Scenario t = s;
   t.noise_seed = 2;
-  CHECK(run_scenario(t, nullptr).metrics.rms_error != base);
+  CHECK(run_ok(t).metrics.rms_error != base);
   // The weights' seed is not the sensors': the sensors of --seed 77 are --seed 1's.
   Scenario u = s;
   u.seed = 77;

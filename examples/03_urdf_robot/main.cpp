@@ -78,7 +78,12 @@ int main(int argc, char** argv) {
   if (!prepared.value().fit.empty()) std::fprintf(stderr, "03_urdf_robot: %s\n", prepared.value().fit.c_str());
 
   const wmr::Scenario& run = prepared.value().scenario;
-  const wmr::ScenarioResult r = wmr::run_scenario(run, nullptr);
+  const wmr::Result<wmr::ScenarioResult> ran = wmr::simulate(run, nullptr);
+  if (!ran.ok()) {
+    std::fprintf(stderr, "03_urdf_robot: %s\n", ran.error().message().c_str());
+    return 1;
+  }
+  const wmr::ScenarioResult& r = ran.value();
   std::printf(
       "03_urdf_robot: %s %s on the %s plant: %s, steady error %.3g m (ok below %.3g m), max |tau| %.4g N m "
       "(limit %.4g), max wheel speed %.4g rad/s\n",

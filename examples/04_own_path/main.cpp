@@ -86,7 +86,14 @@ int main(int argc, char** argv) {
   for (const std::string& w : prepared.value().warnings) std::fprintf(stderr, "04_own_path: warning: %s\n", w.c_str());
 
   const wmr::Scenario& run = prepared.value().scenario;
-  const wmr::ScenarioResult r = wmr::run_scenario(run, nullptr);  // reads the path once more (load_path_cached)
+  const wmr::Result<wmr::ScenarioResult> ran =
+      wmr::simulate(run, nullptr);  // reads the path once more (load_path_cached)
+  if (!ran.ok()) {
+    std::fprintf(stderr, "04_own_path: %s\n", ran.error().message().c_str());
+    if (!own_file) std::remove(path.c_str());
+    return 1;
+  }
+  const wmr::ScenarioResult& r = ran.value();
   if (!own_file) std::remove(path.c_str());
   std::printf(
       "04_own_path: %s %s: %s (settled at %.3g s below %.3g m), RMS |e| %.3g m, steady error %.3g m, max |tau| %.4g "

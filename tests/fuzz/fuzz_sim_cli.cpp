@@ -75,8 +75,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!finite_pos(v)) contract("a non-finite or non-positive input scale was accepted", "");
   // A user's path file is read by the app before it runs (wmr_sim's main); not here.
   if (wmr::options::validate(s).ok() && s.duration / s.dt <= 200 && s.trajectory != wmr::TrajectoryKind::Spline) {
-    const wmr::ScenarioResult res = wmr::run_scenario(s, nullptr);
-    if (res.steps < 1) contract("a valid scenario ran no step", "");
+    const wmr::Result<wmr::ScenarioResult> res = wmr::simulate(s, nullptr);
+    if (!res.ok()) contract("simulate refused a scenario validate() accepted", res.error().message());
+    if (res.value().steps < 1) contract("a valid scenario ran no step", "");
   }
   return 0;
 }

@@ -6,7 +6,9 @@
 // for bad input, 1 for a failure of the machine (a write that failed).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace wmr {
@@ -27,20 +29,23 @@ class [[nodiscard]] Error {
   std::string message_;
 };
 
-/// A value, or the error that prevented it.
+/// A value, or the error that prevented it. T need not be default-constructible
+/// (a plant); for one that is, value() of an error is T{} (as it always was).
 template <class T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : value_(std::move(value)) {}      // NOLINT: implicit on purpose
-  Result(Error error) : error_(std::move(error)) {}  // NOLINT
+  Result(T value) : value_(std::move(value)) {}     // NOLINT: implicit on purpose
+  Result(Error error) : error_(std::move(error)) {  // NOLINT
+    if constexpr (std::is_default_constructible<T>::value) value_.emplace();
+  }
   bool ok() const noexcept { return error_.ok(); }
   const Error& error() const noexcept { return error_; }
-  const T& value() const& noexcept { return value_; }
-  T& value() & noexcept { return value_; }
-  T&& value() && noexcept { return std::move(value_); }
+  const T& value() const& noexcept { return *value_; }
+  T& value() & noexcept { return *value_; }
+  T&& value() && noexcept { return std::move(*value_); }
 
  private:
-  T value_{};
+  std::optional<T> value_;
   Error error_;
 };
 

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <new>
 #include <stdexcept>
 
 namespace wmr {
@@ -15,60 +16,70 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// Compile MJCF text from memory (a one-file VFS).
-mjModel* compile(const std::string& xml) {
+/// Compile MJCF text from memory (a one-file VFS), or say why not.
+Result<mjModel*> compile(const std::string& xml) {
   // mjVFS holds its file names inline (about 2 MB in MuJoCo 2.2): on the heap, not the stack
   // (a worker thread's stack, and valgrind's stack tracking, are not made for such a frame).
   const std::unique_ptr<mjVFS> vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "wmr.xml";
   if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
-    throw std::runtime_error("MuJoCo: cannot hold the model in its virtual file system");
+    return Error("MuJoCo: cannot hold the model in its virtual file system");
   const int i = mj_findFileVFS(vfs.get(), name);
   std::memcpy(vfs->filedata[i], xml.data(), xml.size());
   char err[1000] = "";
   mjModel* m = mj_loadXML(name, vfs.get(), err, sizeof err);
   mj_deleteVFS(vfs.get());
-  if (!m) throw std::runtime_error(std::string("MuJoCo: the robot's model does not compile: ") + err);
+  if (!m) return Error(std::string("MuJoCo: the robot's model does not compile: ") + err);
   return m;
-}
-
-int id_of(const mjModel* m, int type, const char* name) {
-  const int id = mj_name2id(m, type, name);
-  if (id < 0) throw std::runtime_error(std::string("MuJoCo: the model lacks ") + name);
-  return id;
 }
 
 }  // namespace
 
-MujocoPlant::MujocoPlant(const Config& c, const State& x0) : cfg_(c), dt_(c.dt) {
+Result<MujocoPlant> MujocoPlant::create(const Config& c, const State& x0) {
+  MujocoPlant p;
+  if (Error e = p.build(c, x0)) return e;
+  return p;
+}
+
+MujocoPlant::MujocoPlant(const Config& c, const State& x0) {
+  if (const Error e = build(c, x0)) throw std::runtime_error(e.message());
+}
+
+Error MujocoPlant::build(const Config& c, const State& x0) {
+  cfg_ = c;
+  dt_ = c.dt;
   // A robot that would tip onto its platform is no robot to simulate (docs/MUJOCO.md).
-  if (const std::string why = support_problem(c.world.robot); !why.empty())
-    throw std::runtime_error("MuJoCo plant: " + why);
+  if (const std::string why = support_problem(c.world.robot); !why.empty()) return Error("MuJoCo plant: " + why);
   n_sub_ = static_cast<int>(std::llround(c.dt / c.world.timestep));
   if (n_sub_ < 1) n_sub_ = 1;
   h_ = c.dt / n_sub_;
   World w = c.world;
   w.timestep = h_;
   xml_ = mjcf(w);
-  mjModel* m = compile(xml_);
-  model_ = std::shared_ptr<const mjModel_>(m, [](const mjModel_* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  const Result<mjModel*> compiled = compile(xml_);
+  if (!compiled.ok()) return compiled.error();
+  mjModel* m = compiled.value();
+  model_ = std::shared_ptr<const mjModel_>(m, [](const mjModel_* q) { mj_deleteModel(const_cast<mjModel*>(q)); });
   drive_ = c.world.robot.equivalent_drive();
   n_wheels_ = std::max(1, std::min(c.world.robot.wheels_per_side, RobotParameters<double>::kMaxWheelsPerSide));
   geom_slot_.assign(static_cast<std::size_t>(m->ngeom), -1);
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < n_wheels_; ++j) {
       const std::string name = wheel_name(i, j);
-      const int jid = id_of(m, mjOBJ_JOINT, name.c_str());
+      const int jid = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+      const int gid = mj_name2id(m, mjOBJ_GEOM, name.c_str());
+      if (jid < 0 || gid < 0) return Error("MuJoCo: the model lacks " + name);
       dof_[i][j] = m->jnt_dofadr[jid];
       qpos_[i][j] = m->jnt_qposadr[jid];
-      geom_slot_[static_cast<std::size_t>(id_of(m, mjOBJ_GEOM, name.c_str()))] = static_cast<signed char>(i);
+      geom_slot_[static_cast<std::size_t>(gid)] = static_cast<signed char>(i);
     }
   for (const char* caster : {"caster_front", "caster_back"})  // absent where the robot has no caster on that side
     if (const int g = mj_name2id(m, mjOBJ_GEOM, caster); g >= 0) geom_slot_[static_cast<std::size_t>(g)] = 2;
   data_ = mj_makeData(m);
-  if (!data_) throw std::runtime_error("MuJoCo: out of memory for the model's data");
+  if (!data_) return Error("MuJoCo: out of memory for the model's data");
   reset(x0);
+  return Error{};
 }
 
 MujocoPlant::MujocoPlant(const MujocoPlant& o)
@@ -90,7 +101,7 @@ MujocoPlant::MujocoPlant(const MujocoPlant& o)
   std::memcpy(qpos_, o.qpos_, sizeof qpos_);
   const mjModel* m = model_.get();
   data_ = mj_makeData(m);
-  if (!data_) throw std::runtime_error("MuJoCo: out of memory for the model's data");
+  if (!data_) throw std::bad_alloc();  // a copy's one failure, as any container's
   mj_copyData(data_, m, o.data_);
 }
 

@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "wmr/bearing_friction.hpp"
+#include "wmr/io/error.hpp"
 #include "wmr/disturbance.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/mujoco/mjcf.hpp"
@@ -69,10 +70,15 @@ class MujocoPlant {
     BearingFriction<double> bearing = BearingFriction<double>::none();  ///< the wheels' (bearing_friction.hpp)
   };
 
-  /// Compile the world; throws std::runtime_error with MuJoCo's message if it
-  /// does not compile, and with support_problem()'s (mjcf.hpp) before
-  /// compiling if the robot does not rest on its wheels and casters.
-  explicit MujocoPlant(const Config& c, const State& x0 = State::Zero());
+  /// Compile the world, or the error: support_problem()'s (mjcf.hpp), found
+  /// before compiling, if the robot does not rest on its wheels and casters;
+  /// MuJoCo's message if the model does not compile. Nothing is thrown.
+  static Result<MujocoPlant> create(const Config& c, const State& x0 = State::Zero());
+  /// create(c, x0).value(), throwing std::runtime_error with its error.
+  [[deprecated("use MujocoPlant::create (returns a Result; this throws)")]] explicit MujocoPlant(
+      const Config& c, const State& x0 = State::Zero());
+  /// A copy is an independent run (the model shared, the data copied); out of
+  /// memory for the data: std::bad_alloc, as any copy of a container.
   MujocoPlant(const MujocoPlant& o);
   MujocoPlant& operator=(const MujocoPlant& o);
   MujocoPlant(MujocoPlant&& o) noexcept;
@@ -119,6 +125,8 @@ class MujocoPlant {
   const std::string& xml() const noexcept { return xml_; }
 
  private:
+  MujocoPlant() = default;                        // create()'s start
+  Error build(const Config& c, const State& x0);  // create()'s work
   /// What the wheels get for the command tau at wheel rates v (bearing_friction.hpp).
   ControlVector<double> drive_torque(const ControlVector<double>& tau, const Vector2<double>& v) const noexcept {
     return wmr::drive_torque(cfg_.motor, cfg_.bearing, tau, v);

@@ -413,8 +413,18 @@ void run_one(const Plan& plan, const RunOptions& opts, Row& r) {
       return;
     }
     r.scenario = std::move(p.value().scenario);
+    // The runner's refusal (simulate: a run the checks let through and it could not make) is the row's error.
+    const auto take = [&r](Result<ScenarioResult> ran) {
+      if (ran.ok()) {
+        r.result = std::move(ran).value();
+        return true;
+      }
+      r.error = ran.error().message();
+      r.refused = true;  // nothing ran
+      return false;
+    };
     if (opts.trace_dir.empty()) {
-      r.result = run_scenario(r.scenario, nullptr, opts.stop);
+      take(simulate(r.scenario, nullptr, opts.stop));
       return;
     }
     Scenario s = r.scenario;
@@ -423,15 +433,18 @@ void run_one(const Plan& plan, const RunOptions& opts, Row& r) {
     if (const Error err = out.open(trace_path(opts.trace_dir, r.index))) {
       r.error = err.message();
       r.trace_failed = true;
-      r.result = run_scenario(r.scenario, nullptr, opts.stop);
+      take(simulate(r.scenario, nullptr, opts.stop));
       return;
     }
+    bool ran;
     {
       io::CsvWriter csv(out);
-      r.result = run_scenario(s, &csv, opts.stop);
+      ran = take(simulate(s, &csv, opts.stop));
       csv.flush();
     }
-    if (!out.good()) {  // a failed write: the message, the temporary removed
+    if (!ran) {
+      out.abort();
+    } else if (!out.good()) {  // a failed write: the message, the temporary removed
       r.trace_failed = true;
       r.error = out.commit().message();
     } else if (r.result.interrupted) {

@@ -172,7 +172,7 @@ std::string trace_path(const std::string& dir, std::uint64_t index);
 /// Run scenarios [first, last) of the plan on opts.jobs threads (fewer if the
 /// machine cannot start that many; none: on the calling thread), handing each
 /// row to `sink` on the calling thread, in index order whatever the order in
-/// which the threads finish; each is the result wmr::run_scenario gives for
+/// which the threads finish; each is the result wmr::simulate gives for
 /// that scenario alone. Streams: the scenarios are made one at a time from the
 /// plan and only a window of a few rows per thread is held, so memory does not
 /// grow with last - first. Stops early (no further rows) when `sink` returns

@@ -1,6 +1,6 @@
 // The registry (registry.hpp): one entry per controller and per plant, and
 // what scenario.hpp declares that the entries decide (Scenario::traction_on,
-// run_scenario), so that the scenario's own file knows nothing of the registry.
+// simulate), so that the scenario's own file knows nothing of the registry.
 //
 // Adding a controller: its header in include/wmr/ (a config with from_robot(),
 // tracking, tau_max, dt, traction and optionally K; the law with init, reset,
@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <limits>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -104,11 +105,11 @@ AsmcConfig<Scalar> asmc_config_of(const Scenario& s, bool supervisor, bool wavel
 template <bool kSupervisor, bool kWavelets>
 struct AsmcMaker {
   template <class Scalar, int PN, class Run>
-  static ScenarioResult make(const Scenario& s, Run&& run) {
+  static Result<ScenarioResult> make(const Scenario& s, Run&& run) {
     return run(Asmc<Scalar, PN>(asmc_config_of<Scalar>(s, kSupervisor, kWavelets)));
   }
   template <class Scalar, class Run>
-  static ScenarioResult with(const Scenario& s, Run&& run) {
+  static Result<ScenarioResult> with(const Scenario& s, Run&& run) {
     switch (s.product_nodes) {  // kSupportedProductNodes (options::validate refuses any other)
       case 2: return make<Scalar, 2>(s, run);
       case 4: return make<Scalar, 4>(s, run);
@@ -154,7 +155,7 @@ void own_gains(const Scenario& s, BoundaryLayerSmcConfig<Scalar>& c) {
 template <template <class> class Config, template <class, class...> class Law>
 struct BaselineMaker {
   template <class Scalar, class Run>
-  static ScenarioResult with(const Scenario& s, Run&& run) {
+  static Result<ScenarioResult> with(const Scenario& s, Run&& run) {
     auto c = baseline_config<Config<Scalar>, Scalar>(s);
     if constexpr (has_K<Config<Scalar>>::value) c.K = gain_K<Scalar>(s);
     own_gains(s, c);
@@ -164,7 +165,7 @@ struct BaselineMaker {
 
 struct FlIMaker {  // FL with integral action (feedback_linearization_integral.hpp)
   template <class Scalar, class Run>
-  static ScenarioResult with(const Scenario& s, Run&& run) {
+  static Result<ScenarioResult> with(const Scenario& s, Run&& run) {
     auto c = baseline_config<FeedbackLinearizationIntegralConfig<Scalar>, Scalar>(s);
     const Vector2<Scalar> K = gain_K<Scalar>(s);
     c.K = K;
@@ -177,11 +178,15 @@ struct FlIMaker {  // FL with integral action (feedback_linearization_integral.h
   }
 };
 
-/// One closed-loop run with Maker's controller in Scalar arithmetic.
+/// One closed-loop run with Maker's controller in Scalar arithmetic, or the
+/// error its init() returned (controller_shell.hpp: callers must read it).
 template <class Maker, class Scalar>
-ScenarioResult run_with(const Scenario& s, io::CsvWriter* csv, RowSink* rows, StopFn stop) {
-  return Maker::template with<Scalar>(
-      s, [&](const auto& controller) { return loop::run_loop<Scalar>(s, controller, csv, rows, stop); });
+Result<ScenarioResult> run_with(const Scenario& s, io::CsvWriter* csv, RowSink* rows, StopFn stop) {
+  return Maker::template with<Scalar>(s, [&](const auto& controller) -> Result<ScenarioResult> {
+    if (const ConfigError e = controller.init_status(); e != ConfigError::None)
+      return Error("--controller " + s.controller + ": " + to_string(e));
+    return loop::run_loop<Scalar>(s, controller, csv, rows, stop);
+  });
 }
 
 template <class Maker>
@@ -414,25 +419,47 @@ bool Scenario::traction_on() const noexcept {
 
 namespace {
 
-/// The registered controller's run in the scenario's arithmetic.
-tools::RunFn run_of(const Scenario& s) {
-  const tools::ControllerEntry* c = tools::find_controller(s.controller);
-  if (!c) throw std::runtime_error("--controller " + s.controller + ": no such controller");
-  const tools::RunFn f = s.scalar == ScalarKind::Float ? c->run_float : c->run_double;
-  if (!f) throw std::runtime_error("--controller " + s.controller + " runs in double only");
-  return f;
+/// The run of the registered controller in the scenario's arithmetic, caught at
+/// the boundary: a third-party or standard exception (no memory, no thread)
+/// becomes the Error, so no exception leaves simulate().
+Result<ScenarioResult> run_registered(const Scenario& s, io::CsvWriter* csv, tools::RowSink* rows, StopFn stop) {
+  try {
+    const tools::ControllerEntry* c = tools::find_controller(s.controller);
+    if (!c) return Error("--controller " + s.controller + ": no such controller");
+    const tools::RunFn f = s.scalar == ScalarKind::Float ? c->run_float : c->run_double;
+    if (!f) return Error("--controller " + s.controller + " runs in double only");
+    const tools::loop::ActiveRun active;
+    return f(s, csv, rows, stop);
+  } catch (const std::bad_alloc&) {
+    return Error("out of memory");
+  } catch (const std::exception& e) {
+    return Error(std::string("the run failed: ") + e.what());
+  } catch (...) {
+    return Error("the run failed (unknown exception)");
+  }
+}
+
+ScenarioResult value_or_throw(Result<ScenarioResult> r) {
+  if (!r.ok()) throw std::runtime_error(r.error().message());
+  return std::move(r).value();
 }
 
 }  // namespace
 
+Result<ScenarioResult> simulate(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
+  return run_registered(s, csv, nullptr, stop);
+}
+
+Result<ScenarioResult> simulate(const Scenario& s, tools::RowSink& sink, StopFn stop) {
+  return run_registered(s, nullptr, &sink, stop);
+}
+
 ScenarioResult run_scenario(const Scenario& s, io::CsvWriter* csv, StopFn stop) {
-  const tools::loop::ActiveRun active;
-  return run_of(s)(s, csv, nullptr, stop);
+  return value_or_throw(simulate(s, csv, stop));
 }
 
 ScenarioResult run_scenario(const Scenario& s, tools::RowSink& sink, StopFn stop) {
-  const tools::loop::ActiveRun active;
-  return run_of(s)(s, nullptr, &sink, stop);
+  return value_or_throw(simulate(s, sink, stop));
 }
 
 }  // namespace wmr

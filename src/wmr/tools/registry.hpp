@@ -47,8 +47,8 @@ struct ControllerTraits {
   std::vector<std::pair<const char*, const char*>> defaults;
 };
 
-/// One closed-loop run of a scenario with this controller (csv and rows may be null).
-using RunFn = ScenarioResult (*)(const Scenario&, io::CsvWriter*, RowSink*, StopFn);
+/// One closed-loop run of a scenario with this controller (csv and rows may be null), or why it cannot run.
+using RunFn = Result<ScenarioResult> (*)(const Scenario&, io::CsvWriter*, RowSink*, StopFn);
 
 struct ControllerEntry {
   const char* name;  ///< the --controller choice

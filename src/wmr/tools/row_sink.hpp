@@ -1,4 +1,4 @@
-// RowSink: the numbers of every logged row of a run, as run_scenario() would
+// RowSink: the numbers of every logged row of a run, as simulate() would
 // write them to the CSV (trace_rows.hpp, csv_columns() order), handed over
 // without formatting: for callers that keep the rows in memory (the Python
 // module's numpy arrays) instead of a file.

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,18 +50,18 @@ double Scenario::path_speed_limit() const noexcept {
 
 double Scenario::path_accel_limit() const noexcept { return std::isnan(path_accel) ? 0.5 : path_accel; }
 
-void patch_band(const Scenario& s, double& x0, double& x1) {
+Error patch_band(const Scenario& s, double& x0, double& x1) {
   if (std::isfinite(s.patch_x[0]) && std::isfinite(s.patch_x[1])) {
     x0 = s.patch_x[0];
     x1 = s.patch_x[1];
-    return;
+    return Error{};
   }
   std::unique_ptr<SplinePath<double>> spline;
   Trajectory<double> traj = Trajectory<double>::of(s.trajectory, s.traj);
   if (s.trajectory == TrajectoryKind::Spline) {
     const Result<std::shared_ptr<const PathSamples>> samples =
         load_timed_path(s.traj_file, s.path_speed_limit(), s.path_accel_limit());
-    if (!samples.ok()) throw std::runtime_error(samples.error().message());
+    if (!samples.ok()) return samples.error();
     spline = std::make_unique<SplinePath<double>>(*samples.value());
     traj = Trajectory<double>::spline(spline->view(), s.traj);
   }
@@ -74,6 +73,7 @@ void patch_band(const Scenario& s, double& x0, double& x1) {
     x0 = mid - 0.1;
     x1 = mid + 0.1;
   }
+  return Error{};
 }
 
 }  // namespace wmr

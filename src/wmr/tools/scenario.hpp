@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "wmr/io/error.hpp"
 #include "wmr/bearing_friction.hpp"
 #include "wmr/metrics.hpp"
 #include "wmr/robot_parameters.hpp"
@@ -170,8 +171,9 @@ struct Scenario {
 /// The low-friction band [X0, X1] of a MuJoCo scenario: --patch-x, or by
 /// default the target's x at t = 10 s and 12 s (sorted, at least 0.2 m
 /// wide): a band the path crosses about 10 s in, like the paper's slippery
-/// interval. X0 == X1: no patch. A user's path is read (load_path_cached).
-void patch_band(const Scenario& s, double& x0, double& x1);
+/// interval. X0 == X1: no patch. A user's path is read (load_path_cached):
+/// its loader's error if it cannot be.
+Error patch_band(const Scenario& s, double& x0, double& x1);
 
 /// True when this build has the MuJoCo plant (WMR_HAVE_MUJOCO).
 bool have_mujoco() noexcept;
@@ -239,13 +241,24 @@ const char* to_string(Motors m) noexcept;
 using StopFn = bool (*)();
 
 /// Run the scenario with its registered controller on its plant (registry.cpp). `csv` (may be null) gets the header and
-/// one row every log_every steps; `stop` (may be null) is polled every step. A user's path (TrajectoryKind::Spline) is
-/// read through load_path_cached (path_file.hpp): check it first, as the apps do; if it cannot be read this throws
-/// std::runtime_error with the loader's message.
-ScenarioResult run_scenario(const Scenario& s, io::CsvWriter* csv, StopFn stop = nullptr);
+/// one row every log_every steps; `stop` (may be null) is polled every step. The result, or why the run could not be
+/// made: a user's path (TrajectoryKind::Spline, read through load_path_cached, path_file.hpp) that cannot be read, a
+/// controller or plant config its init()/check() refuses, a plant this build or this arithmetic lacks, MuJoCo's
+/// compile error, or no memory. Nothing is thrown: check the scenario first (options::validate, prepare.hpp) as the
+/// apps do, and this fails only where they would have refused it.
+Result<ScenarioResult> simulate(const Scenario& s, io::CsvWriter* csv, StopFn stop = nullptr);
 /// The same run with every logged row's numbers handed to `rows` (row_sink.hpp)
 /// instead of formatted: the values the CSV would hold, bit for bit.
-ScenarioResult run_scenario(const Scenario& s, tools::RowSink& rows, StopFn stop = nullptr);
+Result<ScenarioResult> simulate(const Scenario& s, tools::RowSink& rows, StopFn stop = nullptr);
+
+/// simulate(...).value(), throwing std::runtime_error with its error (the tools' one
+/// convention is Result: CHANGELOG, deprecated in 0.8).
+[[deprecated("use wmr::simulate (returns a Result; this throws)")]] ScenarioResult run_scenario(const Scenario& s,
+                                                                                                io::CsvWriter* csv,
+                                                                                                StopFn stop = nullptr);
+[[deprecated("use wmr::simulate (returns a Result; this throws)")]] ScenarioResult run_scenario(const Scenario& s,
+                                                                                                tools::RowSink& rows,
+                                                                                                StopFn stop = nullptr);
 
 const char* to_string(TrajectoryKind k);
 

@@ -87,36 +87,36 @@ SlippingSimulator<Scalar> make_plant(const Scenario& s) {
 /// The scenario's robot on the friction-limited plant (friction_plant.hpp):
 /// no prescribed slip, the floor's friction with its low-friction band, the
 /// same tau_d and motors.
-inline FrictionPlant<double> make_friction_plant(const Scenario& s) {
+inline Result<FrictionPlant<double>> make_friction_plant(const Scenario& s) {
   FrictionPlantConfig<double> c;
   c.robot = s.robot;
   c.floor.floor_friction = s.floor_friction;
   c.floor.patch_friction = s.patch_friction;
-  patch_band(s, c.floor.patch_x0, c.floor.patch_x1);
+  if (Error e = patch_band(s, c.floor.patch_x0, c.floor.patch_x1)) return e;
   c.dt = s.dt;
   c.disturbance = make_disturbance<double>(s);
   c.motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed};
   c.bearing = s.bearing();
   if (const ConfigError e = c.check(); e != ConfigError::None)
-    throw std::runtime_error(std::string("--plant friction: ") + to_string(e));
+    return Error(std::string("--plant friction: ") + to_string(e));
   return FrictionPlant<double>(c, start_state<double>(s));
 }
 
 #ifdef WMR_HAVE_MUJOCO
 /// The scenario's robot in MuJoCo (docs/MUJOCO.md): no prescribed slip, the
 /// floor's friction with its low-friction band, the same tau_d and motors.
-inline mujoco::MujocoPlant make_mujoco_plant(const Scenario& s) {
+inline Result<mujoco::MujocoPlant> make_mujoco_plant(const Scenario& s) {
   mujoco::MujocoPlant::Config c;
   c.world.robot = s.robot;
   c.world.floor_friction = s.floor_friction;
   c.world.patch_friction = s.patch_friction;
-  patch_band(s, c.world.patch_x0, c.world.patch_x1);
+  if (Error e = patch_band(s, c.world.patch_x0, c.world.patch_x1)) return e;
   c.world.timestep = s.mujoco_timestep;
   c.dt = s.dt;
   c.disturbance = make_disturbance<double>(s);
   c.motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed};
   c.bearing = s.bearing();
-  return mujoco::MujocoPlant(c, start_state<double>(s));
+  return mujoco::MujocoPlant::create(c, start_state<double>(s));
 }
 #endif
 
@@ -246,15 +246,15 @@ struct Judge {
 };
 
 template <class Scalar, class Controller, class Plant, class Row>
-ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, const Plant& plant, io::CsvWriter* csv,
-                           tools::RowSink* rows, StopFn stop) {
+Result<ScenarioResult> run_loop_on(const Scenario& s, const Controller& controller, const Plant& plant,
+                                   io::CsvWriter* csv, tools::RowSink* rows, StopFn stop) {
   // A user's path: its spline in this arithmetic, alive for the whole run.
   std::unique_ptr<SplinePath<Scalar>> spline;
   Trajectory<Scalar> traj = Trajectory<Scalar>::of(s.trajectory, s.traj.cast<Scalar>());
   if (s.trajectory == TrajectoryKind::Spline) {
     const Result<std::shared_ptr<const PathSamples>> samples =
         load_timed_path(s.traj_file, s.path_speed_limit(), s.path_accel_limit());
-    if (!samples.ok()) throw std::runtime_error(samples.error().message());
+    if (!samples.ok()) return samples.error();
     spline = std::make_unique<SplinePath<Scalar>>(*samples.value());
     traj = Trajectory<Scalar>::spline(spline->view(), s.traj.cast<Scalar>());
   }
@@ -284,7 +284,7 @@ ScenarioResult run_loop_on(const Scenario& s, const Controller& controller, cons
     if (noisy) dc.disturbance_bandwidth = Scalar(3);
     comp = std::make_unique<DelayCompensator<Scalar>>();
     if (const ConfigError e = comp->init(dc); e != ConfigError::None)
-      throw std::runtime_error(std::string("--delay-compensation: ") + to_string(e));
+      return Error(std::string("--delay-compensation: ") + to_string(e));
     if (!comp->active()) comp.reset();  // nothing to compensate: the loop as without
   }
   const std::int64_t n = std::llround(s.duration / s.dt);
@@ -438,7 +438,7 @@ struct PaperPlantType {  // the paper's analytic plant with its prescribed slip 
   template <class Scalar>
   using Row = tools::RowValues<Scalar>;
   template <class Scalar>
-  static Plant<Scalar> make(const Scenario& s) {
+  static Result<Plant<Scalar>> make(const Scenario& s) {
     return make_plant<Scalar>(s);
   }
 };
@@ -454,7 +454,7 @@ struct FrictionPlantType {  // the friction-limited analytic plant (friction_pla
   template <class Scalar>
   using Row = tools::RowValues<double, false>;
   template <class Scalar>
-  static Plant<Scalar> make(const Scenario& s) {
+  static Result<Plant<Scalar>> make(const Scenario& s) {
     return make_friction_plant(s);
   }
 };
@@ -471,7 +471,7 @@ struct MujocoPlantType {  // the robot in MuJoCo (src/wmr/mujoco, docs/MUJOCO.md
   template <class Scalar>
   using Row = tools::RowValues<double, false>;
   template <class Scalar>
-  static Plant<Scalar> make(const Scenario& s) {
+  static Result<Plant<Scalar>> make(const Scenario& s) {
     return make_mujoco_plant(s);
   }
 };
@@ -489,25 +489,28 @@ using Plants = PlantList<PaperPlantType, FrictionPlantType
                          >;
 
 template <class Scalar, class Controller, class P, class... Rest>
-ScenarioResult run_on(const Scenario& s, const Controller& controller, io::CsvWriter* csv, tools::RowSink* rows,
-                      StopFn stop, PlantList<P, Rest...>) {
+Result<ScenarioResult> run_on(const Scenario& s, const Controller& controller, io::CsvWriter* csv, tools::RowSink* rows,
+                              StopFn stop, PlantList<P, Rest...>) {
   if (s.plant == P::kName) {
-    if constexpr (P::template runs<Scalar>())
+    if constexpr (P::template runs<Scalar>()) {
+      const Result<typename P::template Plant<Scalar>> plant = P::template make<Scalar>(s);
+      if (!plant.ok()) return plant.error();
       return run_loop_on<Scalar, Controller, typename P::template Plant<Scalar>, typename P::template Row<Scalar>>(
-          s, controller, P::template make<Scalar>(s), csv, rows, stop);
-    else
-      throw std::runtime_error(std::string("--plant ") + P::kName + " runs in double only");
+          s, controller, plant.value(), csv, rows, stop);
+    } else {
+      return Error(std::string("--plant ") + P::kName + " runs in double only");
+    }
   }
   if constexpr (sizeof...(Rest) > 0)
     return run_on<Scalar>(s, controller, csv, rows, stop, PlantList<Rest...>{});
   else
-    throw std::runtime_error("--plant " + s.plant + ": not in this build");
+    return Error("--plant " + s.plant + ": not in this build");
 }
 
-/// The loop of `controller` on the scenario's plant (s.plant).
+/// The loop of `controller` on the scenario's plant (s.plant), or why it cannot run.
 template <class Scalar, class Controller>
-ScenarioResult run_loop(const Scenario& s, const Controller& controller, io::CsvWriter* csv, tools::RowSink* rows,
-                        StopFn stop) {
+Result<ScenarioResult> run_loop(const Scenario& s, const Controller& controller, io::CsvWriter* csv,
+                                tools::RowSink* rows, StopFn stop) {
   return run_on<Scalar>(s, controller, csv, rows, stop, Plants{});
 }
 
