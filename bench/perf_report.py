@@ -703,7 +703,7 @@ per step. Two changes remove most of them (the count now: "The floor"):
 | `include/wmr/plant.hpp` | `set_stage_shift(h)`: a time equal to the cached one plus h is reached by `advance()`; `SlippingSimulator` sets h = dt/2 (RK4's mid-point), so the firmware example (`examples/01_controller_step`, a `SlippingSimulator`) does too. Off by default: a plant stepped by hand behaves as before. |
 
 What it changes: each mid-point value is within a few ulp of direct evaluation (the arguments w(t + h)
-and wt + wh round differently; tests/test_slip.cpp, "phases advanced by the addition theorems agree with direct evaluation", bounds it: slip rates 5e-13, accelerations 5e-12 over 1 h of time),
+and wt + wh round differently; tests/core/test_slip.cpp, "phases advanced by the addition theorems agree with direct evaluation", bounds it: slip rates 5e-13, accelerations 5e-12 over 1 h of time),
 and there is no recurrence: every step starts from a direct evaluation, so nothing drifts. At 166e25f the
 40 s CSVs moved by at most 2e-13 and every metric of docs/RESULTS.md kept its printed digits.
 
@@ -724,7 +724,7 @@ and the comparison cost more than it saved (+11 instructions per double step, +8
 
 A deliberate numerical change, float only (`srwnn.hpp`, `flush_tiny`): values of magnitude below 2^-96
 (wavelet exps, their products, the Jacobian's products, the weights after each update) are set to 0,
-in the core rather than by the CPU's flush-to-zero mode (tests/test_float.cpp, "float: no subnormal weight or wavelet on the hot path (the core's flush, whatever the FTZ mode)"). Measured at f50161a: before it, 2.8 %
+in the core rather than by the CPU's flush-to-zero mode (tests/core/test_float.cpp, "float: no subnormal weight or wavelet on the hot path (the core's flush, whatever the FTZ mode)"). Measured at f50161a: before it, 2.8 %
 of the float weights and 3.1 % of the wavelet values of the circle run were subnormal. On
 `wmr_sim --traj circle --scalar float` the CSV was byte-identical to the one before (max |difference|
 of e and tau: 0); measured at eb1073f, the 40 s float closed loop took 0.82x the CPU time in a same-session Google Benchmark

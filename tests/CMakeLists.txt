@@ -1,9 +1,24 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-# One test program per header; each Catch2 test case becomes a ctest test.
+# One test program per header; each Catch2 test case becomes a ctest test. The
+# programs mirror the layers (docs/LAYOUT.md): tests/<layer>/test_<name>.cpp for the
+# layer of the highest header it tests (core io urdf mujoco tools tune); the helpers
+# they share are in tests/support/.
+set(WMR_TEST_LAYERS core io urdf mujoco tools tune)
 function(wmr_unit_test name)
-  add_executable(test_${name} test_${name}.cpp)
+  set(src "")
+  foreach(layer IN LISTS WMR_TEST_LAYERS)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_${name}.cpp)
+      list(APPEND src ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_${name}.cpp)
+    endif()
+  endforeach()
+  list(LENGTH src n)
+  if(NOT n EQUAL 1)
+    message(FATAL_ERROR "wmr_unit_test(${name}): expected one tests/<layer>/test_${name}.cpp, found ${n}")
+  endif()
+  add_executable(test_${name} ${src})
+  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(test_${name} PRIVATE wmr::core Catch2::Catch2WithMain wmr_warnings ${ARGN})
   target_compile_definitions(test_${name} PRIVATE
     WMR_DATA_DIR="${PROJECT_SOURCE_DIR}/data/" WMR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/")
@@ -19,11 +34,11 @@ foreach(t robot_parameters rk4 plant motor slip trajectory srwnn tracking asmc f
   wmr_unit_test(${t})
 endforeach()
 
-# The include layers (core < io < urdf, mujoco < tools; docs/LAYOUT.md): an include up a
+# The include layers (core < io < urdf, mujoco < tools < tune; docs/LAYOUT.md; tests/<layer>/ too): an include up a
 # layer or an include circle fails; the checker's own self-test first.
 add_test(NAME "layers: the checker finds a made violation and a made circle (self-test)"
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py --self-test)
-add_test(NAME "layers: every include of include/ src/ firmware/ stays in its layer or below, no circle"
+add_test(NAME "layers: every include of include/ src/ firmware/ tests/<layer>/ stays in its layer or below, no circle"
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})
 
 if(WMR_BUILD_APPS)

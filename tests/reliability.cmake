@@ -33,7 +33,7 @@ endif()
 # name | regex the single error line must match | arguments, ^-separated.
 # -o @OUT@ --duration 0.1 is added unless the arguments start with -o or
 # --duration (as in tests/CMakeLists.txt). The flags' own value checks are
-# C++ tests (tests/test_sim_cli.cpp, tests/test_options.cpp).
+# C++ tests (tests/tools/test_sim_cli.cpp, tests/tools/test_options.cpp).
 set(rel_cli_cases
   "duration below one step|shorter than one control step|--duration^0.0004"
   "huge duration|--duration: must be positive and at most 1e\\+07|--duration^1e300"

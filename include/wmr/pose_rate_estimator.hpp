@@ -34,7 +34,7 @@
 // difference), lag time 80 ms (the circle's 0.19 m/s^2 centripetal
 // acceleration: a 15 mm/s rate bias without encoders; with them only the
 // slip's acceleration lags). Doubling omega costs 2.8x the noise and halves
-// the lag. Measured: tests/test_pose_rate_estimator.cpp.
+// the lag. Measured: tests/core/test_pose_rate_estimator.cpp.
 //
 // Heading: the residual is wrapped to [-pi, pi], so a heading measured in
 // (-pi, pi] (jumping by 2 pi) and an unwrapped one give the same rate; the

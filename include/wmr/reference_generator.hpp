@@ -15,7 +15,7 @@
 // two-term (error-free product) arithmetic of the Scalar itself (no double on
 // a single-precision FPU): in float its relative error is about 2^-46, so the
 // paper's circle drifts by ~3e-10 rad in 24 h at 1 kHz (the float spacing of
-// an angle near pi is 2.4e-7; tests/test_trajectory.cpp measures it). The
+// an angle near pi is 2.4e-7; tests/core/test_trajectory.cpp measures it). The
 // phase of step k is then k times that increment, exactly, modulo 2^-64 turns. The line
 // and a spline are not periodic: their point is the trajectory at
 // t = Scalar(k) dt (a position that grows with t has the Scalar's spacing of

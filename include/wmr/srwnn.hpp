@@ -50,7 +50,7 @@ constexpr float kFlushTinyFloat = 0x1p-96f;
 /// Only +, -, * and bit moves, so the bits are the same on every IEEE float
 /// platform (host, Cortex-M with or without FPU); about 30 instructions on a
 /// Cortex-M4F against newlib's expf's 61-85. Error: within 2 ulp of e^x
-/// (tests/test_srwnn.cpp). NaN gives NaN; x > 0 is passed to std::exp.
+/// (tests/core/test_srwnn.cpp). NaN gives NaN; x > 0 is passed to std::exp.
 inline float exp_nonpositive_flushed(float x) noexcept {
   if (!(x <= 0.0f)) return x > 0.0f ? std::exp(x) : x;  // NaN stays NaN
   if (x < -66.542129f) return 0.0f;                     // e^x < 2^-96 (also -inf)

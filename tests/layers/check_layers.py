@@ -8,7 +8,9 @@ the project's headers form no include circle.
   mujoco  src/wmr/mujoco               core, io
   tools   src/wmr/tools                core, io, urdf, mujoco
   tune    src/wmr/tune                 core, io, urdf, mujoco, tools (wmr_tune's search, NLopt)
-  (apps/, python/, bench/, tests/, examples/ may include any layer; firmware/ the core only)
+  (apps/, python/, bench/, examples/ may include any layer; firmware/ the core only)
+  tests/<layer>/  the tests of a layer: that layer and those below, also through the helpers
+                  of tests/support/ they include (tests/ mirrors the layers)
 
 Usage: check_layers.py ROOT   (exit 1 naming every violation; --self-test checks the checker)
 """
@@ -39,6 +41,8 @@ def layer_of_file(rel):
         return parts[2]
     if parts[0] == "firmware":
         return "firmware"
+    if parts[0] == "tests" and len(parts) >= 3 and parts[1] in LAYERS:
+        return parts[1]
     return None
 
 
@@ -54,10 +58,21 @@ def layer_of_include(name, root):
     return "core", os.path.join("include", name)
 
 
+def support_includes(root, text):
+    """The project headers the tests/support/ helpers named in `text` include, as (helper, include)."""
+    out = []
+    for inc in INCLUDE.findall(text):
+        helper = os.path.join(root, "tests", "support", inc)
+        if "/" not in inc and os.path.isfile(helper):
+            with open(helper, encoding="utf-8", errors="replace") as fh:
+                out += [(inc, i) for i in INCLUDE.findall(fh.read())]
+    return out
+
+
 def check(root):
     problems = []
     graph = {}
-    for top in ("include", "src", "firmware"):
+    for top in ("include", "src", "firmware", *("tests/" + l for l in LAYERS)):
         for dirpath, _, files in os.walk(os.path.join(root, top)):
             for f in files:
                 if not f.endswith((".hpp", ".cpp", ".h", ".c")):
@@ -67,6 +82,12 @@ def check(root):
                 mine = layer_of_file(rel)
                 with open(path, encoding="utf-8", errors="replace") as fh:
                     text = fh.read()
+                if rel.startswith("tests/"):
+                    for helper, inc in support_includes(root, text):
+                        theirs, _ = layer_of_include(inc, root)
+                        if theirs is not None and theirs not in ALLOWED[mine]:
+                            problems.append(f"{rel}: includes \"{inc}\" ({theirs}) through tests/support/{helper}, "
+                                            f"above its layer ({mine})")
                 for inc in INCLUDE.findall(text):
                     theirs, target = layer_of_include(inc, root)
                     if theirs is None:
@@ -120,6 +141,17 @@ def self_test():
         assert any("include circle" in p for p in found) and not any("above" in p for p in found), found
         w("src/wmr/io/x.hpp", '#include "wmr/tools/t.hpp"\n')  # io -> tools
         assert any("src/wmr/io/x.hpp" in p and "above" in p for p in check(d)), check(d)
+        w("src/wmr/io/x.hpp", '#include "wmr/a.hpp"\n')
+        w("include/wmr/b.hpp", "#include <Eigen/Core>\n")
+        os.makedirs(os.path.join(d, "tests/core"))
+        os.makedirs(os.path.join(d, "tests/support"))
+        w("tests/support/h.hpp", '#include "wmr/tools/t.hpp"\n')
+        w("tests/core/test_a.cpp", '#include "wmr/a.hpp"\n')
+        assert check(d) == [], check(d)
+        w("tests/core/test_a.cpp", '#include "wmr/io/x.hpp"\n')  # a core test of an io header
+        assert any("tests/core/test_a.cpp" in p and "above" in p for p in check(d)), check(d)
+        w("tests/core/test_a.cpp", '#include "h.hpp"\n')  # ... or of tools, through a helper
+        assert any("tests/core/test_a.cpp" in p and "tests/support/h.hpp" in p for p in check(d)), check(d)
     print("check_layers: self-test passed")
 
 

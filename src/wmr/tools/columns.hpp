@@ -3,7 +3,7 @@
 // one for wmr_batch's summary (its columns other than the scenario options',
 // which the option table describes: batch::summary_columns() in batch.hpp).
 // docs/CSV.md is generated from these tables (tests/docs/gen_reference.cpp)
-// and tests/test_columns.cpp checks that they name exactly the columns the
+// and tests/tools/test_columns.cpp checks that they name exactly the columns the
 // tools write, so the document cannot drift from the files.
 //
 // Adding a column: its name where the tool writes it, and one row here.

@@ -20,7 +20,7 @@
 //     reference p_D(t) is C2 in time. The profile's acceleration steps (a
 //     trapezoid's corners) become the spline's smooth transitions over one
 //     10 ms sample; the bounds hold at the samples and are exceeded between them
-//     by the spline's interpolation only (measured in tests/test_waypoints.cpp).
+//     by the spline's interpolation only (measured in tests/tools/test_waypoints.cpp).
 //  After the last waypoint the target rests there. A closed path (the last
 //  waypoint equal to the first) is driven once around.
 //

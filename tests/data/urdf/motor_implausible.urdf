@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- wmr-asmc test robot (tests/test_urdf.cpp, "drive motors from the wheel joints' <limit>"):
+<!-- wmr-asmc test robot (tests/urdf/test_urdf.cpp, "drive motors from the wheel joints' <limit>"):
      a small two-wheel robot; implausible limits: effort -2 N m on the right, 5e4 N m on the left, velocity 2e4 rad/s on both; all ignored with warnings -->
 <robot name="motor_test">
   <link name="base_link">

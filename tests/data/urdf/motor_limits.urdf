@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- wmr-asmc test robot (tests/test_urdf.cpp, "drive motors from the wheel joints' <limit>"):
+<!-- wmr-asmc test robot (tests/urdf/test_urdf.cpp, "drive motors from the wheel joints' <limit>"):
      a small two-wheel robot; both wheel joints carry <limit effort="1.5" velocity="6.7"/> (stall torque 1.5 N m, no-load speed 6.7 rad/s) -->
 <robot name="motor_test">
   <link name="base_link">

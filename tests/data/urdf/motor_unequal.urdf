@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- wmr-asmc test robot (tests/test_urdf.cpp, "drive motors from the wheel joints' <limit>"):
+<!-- wmr-asmc test robot (tests/urdf/test_urdf.cpp, "drive motors from the wheel joints' <limit>"):
      a small two-wheel robot; the two wheels differ: efforts 1.5 and 1.2 N m, velocities 6.7 and 7.5 rad/s; the smaller of each is used, with a warning -->
 <robot name="motor_test">
   <link name="base_link">

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- wmr-asmc test robot (tests/test_urdf.cpp, "drive motors from the wheel joints' <limit>"):
+<!-- wmr-asmc test robot (tests/urdf/test_urdf.cpp, "drive motors from the wheel joints' <limit>"):
      a small two-wheel robot; <limit effort="0" velocity="0"/>: 0 means not given, no motor model and no warning -->
 <robot name="motor_test">
   <link name="base_link">

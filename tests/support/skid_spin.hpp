@@ -1,4 +1,4 @@
-// Skid-steer test helpers (tests/test_skid_steer.cpp, tests/test_mujoco.cpp): a four-wheel
+// Skid-steer test helpers (tests/core/test_skid_steer.cpp, tests/mujoco/test_mujoco.cpp): a four-wheel
 // robot, and the robot spun in place:
 // the sides held at +-wheel_rate by a proportional speed loop, the steady
 // state averaged over the last second of four.
