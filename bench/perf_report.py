@@ -146,6 +146,20 @@ def parse_callgrind(path):
     return self_cost, calls, total
 
 
+def friction_gallery(res):
+    """[(robot, friction per step, paper per step, ratio)] from perf-report.sh's friction gallery, or []."""
+    path = os.path.join(res, "friction_robots.txt")
+    if not os.path.exists(path):
+        return []
+    out = []
+    for name in read(path).split():
+        f = per_step(res, "cur", f"fr-{name}-friction", 2000, 6000)
+        p = per_step(res, "cur", f"fr-{name}-paper", 2000, 6000)
+        if f and p:
+            out.append((name, f["total"], p["total"], f["total"] / p["total"]))
+    return out
+
+
 def per_step(res, which, case, n1, n2):
     p1 = os.path.join(res, f"cg.{which}.{case}.{n1}")
     p2 = os.path.join(res, f"cg.{which}.{case}.{n2}")
@@ -382,6 +396,13 @@ def main():
               f"{y['total']:.0f} | {x['total']:.0f} | {ratio(x['total'], y['total'])} | 3,300 |" if y else
               f"| instructions per step, {label}, no CSV rows (callgrind, steps {a.n1:,}-{a.n2:,}) | - | "
               f"{x['total']:.0f} | - | 3,300 |")
+    fr = friction_gallery(res)
+    if fr:
+        worst = max(fr, key=lambda x: x[3])
+        met = sum(1 for x in fr if x[3] <= 4)
+        w(f"| friction plant / paper plant, instructions per step of `wmr_sim --traj circle` (no CSV rows, steps "
+          f"2,000-6,000), the largest over the {len(fr)} robots of data/ (table below) | | {worst[3]:.2f}x "
+          f"({worst[0]}) | | <= 4x ({met} of {len(fr)} met) |")
     csv_c, csv_b = cg["cur"].get("csv-circle"), cg["base"].get("csv-circle")
     if csv_c:
         w(f"| instructions per step of the CSV run (step + one row, all threads) | "
@@ -618,6 +639,23 @@ def main():
         w(f"the wall time would be (step + row) / 2 x 40,000 = {20000 * (step_now + c_row) / 1e6:.0f} ms plus the "
           f"write(2) calls of {mb} (the measured wall times are in the first table).")
         w("")
+    # ---- the friction plant across the gallery
+    fr = friction_gallery(res)
+    if fr:
+        w("## The friction plant across the gallery")
+        w("")
+        w("Instructions per control period of `wmr_sim --traj circle --plant friction` and of the same run on the "
+          "paper's plant (`--plant paper`), each robot of data/ fitted as wmr_sim fits it (callgrind, whole process, "
+          "(I(6,000 steps) - I(2,000)) / 4,000, no CSV rows). The friction plant steps with RK4 where at most 4 "
+          "substeps keep it stable (Table 1: 3) and with ROS2 at 4 substeps a millisecond otherwise, halving a "
+          "substep where a wheel breaks loose (docs/MODEL.md 13.1; before ROS2, RK4 needed 194 substeps for "
+          "Kobuki: about 850,000 instructions a step). Goal (issue 27): at most 4 times the paper plant's.")
+        w("")
+        w("| robot | friction plant | paper plant | ratio | goal <= 4x |")
+        w("|---|---|---|---|---|")
+        for name, f, p_, r in fr:
+            w(f"| {name} | {f:,.0f} | {p_:,.0f} | {r:.2f}x | {'met' if r <= 4 else 'missed'} |")
+        w("")
     # ---- MuJoCo beside the analytic plant
     w("## MuJoCo plant: time per control period")
     w("")
@@ -744,6 +782,18 @@ default): 5,061 and 5,074, every CSV byte-identical (five runs compared); the fi
 compile. Other build types (Debian's `None`, RelWithDebInfo), clang, and a user's own program that includes the
 headers do not get it: marking the functions callgrind shows out of line `WMR_INLINE` (types.hpp) would reach
 them too, and is left for the next round.
+
+### Part 5: issue 27 item 3, the friction plant's stiff wheels (a deliberate numerical change)
+
+Where explicit RK4 would need more than 4 substeps a control period to stay stable (a light wheel:
+194 for Kobuki, 53 for MiR100, 31 for TurtleBot3, 16 for Pioneer), the friction plant now steps with
+ROS2, a linearly implicit Rosenbrock-W method, at 4 substeps a millisecond with the contact forces'
+Jacobian, halving a substep where its error estimate passes 1e-4 m/s (docs/MODEL.md 13.1). Table 1's
+robot keeps RK4 (3 substeps), and its friction-plant CSVs are byte-identical. Measured against the
+RK4 build before it over 135 runs (the 9 robots of data/, the line, the circle and the figure-eight,
+asmc, fl-i, backstepping, smc and pure-pursuit, each at its defaults): every outcome the same, the
+steady errors within 0.51% (0.18% among the runs that end `ok`), the 135 runs' wall time 146 s ->
+22 s. The table "The friction plant across the gallery" gives the cost per step.
 
 ## Not done
 

@@ -254,6 +254,22 @@ for which in cur base; do
   done
 done
 
+# ---- the friction plant across the gallery (issue 27 item 3): instructions per step of wmr_sim's circle on
+# the friction plant and on the paper's plant, for every robot, over steps 2,000-6,000, no CSV rows.
+nf1=2000; nf2=6000
+: >"$res/friction_robots.txt"
+for urdf in "$root/data/wmr.urdf" "$root"/data/robots/*.urdf; do
+  name=$(basename "$urdf" .urdf)
+  echo "$name" >>"$res/friction_robots.txt"
+  for plant in friction paper; do
+    for n in $nf1 $nf2; do
+      valgrind --tool=callgrind --callgrind-out-file="$res/cg.cur.fr-$name-$plant.$n" "$cur/wmr_sim" --traj circle \
+        --plant "$plant" --robot "$urdf" --duration "$(awk "BEGIN { print $n / 1000 }")" --log-every 100000000 \
+        -o "$tmp/fr.csv" >/dev/null 2>"$res/cg.cur.fr-$name-$plant.$n.log" || rm -f "$res/cg.cur.fr-$name-$plant.$n"
+    done
+  done
+done
+
 # ---- stage-shift chains (how often RK4's last stage is a second shift from the mid-point) --------
 "$cur/wmr_probe" shift-chains 40000 >"$res/chains.txt"
 

@@ -39,11 +39,21 @@
 // The plant state (plant.hpp's layout, what loops log): x, y, theta of M,
 // phidot_R, phidot_L, and the slip integrated to metres with the MuJoCo
 // plant's convention gammadot_i = u_i - r phidot_i (ground minus rim),
-// etadot = v. Integration: RK4 with n substeps per control period, n from
-// the stiffest contact mode (the slip dynamics, rate mu N / s0 times
-// r^2 / I_W + 1/m + 2 b^2 / I_M): h * rate <= 1 (RK4 is stable to 2.78);
-// at most kMaxSubsteps, beyond which s0 is raised until it holds (reported by
-// slip_scale()).
+// etadot = v. Integration (docs/MODEL.md 13.1): RK4 with n substeps per
+// control period where n from the stiffest contact mode (the slip dynamics,
+// rate mu N / s0 times r^2 / I_W + 1/m + 2 b^2 / I_M; h * rate <= 1, RK4 is
+// stable to 2.78) is at most kMaxRk4Substeps; a stiffer robot (a light wheel:
+// TurtleBot3, Kobuki, most of the gallery) is stepped instead by ROS2, the
+// linearly implicit two-stage Rosenbrock-W method of Verwer, Spee, Blom and
+// Hundsdorfer (SIAM J. Sci. Comput. 20(4), 1999), order 2 for any Jacobian
+// and L-stable with the exact one, with the contact forces' Jacobian in the
+// velocities (u, v, w, phidot_R, phidot_L) as its W: kImplicitSubsteps
+// substeps (more where dt > 1 ms: at most 0.25 ms each), whatever the stiffness.
+// Per substep, with Mass the velocities' mass matrix and A = sum over the
+// contacts of G^T (dF/dg) G (g the contact's sliding velocity, G = dg/dz):
+//   (Mass + gamma h A) k1_z = Mass f_z(y_n),             gamma = 1 + 1/sqrt(2)
+//   (Mass + gamma h A) k2_z = Mass (f_z(y_n + h k1) - 2 k1_z)
+//   y_n+1 = y_n + 3/2 h k1 + 1/2 h k2   (the other states: k = f, Heun's)
 //
 // A skid-steer robot (RobotParameters::wheels_per_side = n > 1, docs/MODEL.md
 // 17): n wheels per side at x_j (body frame, relative to M), each side's
@@ -66,6 +76,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+
+#include <Eigen/Cholesky>
 
 #include "wmr/config_error.hpp"
 #include "wmr/disturbance.hpp"
@@ -209,6 +221,13 @@ Scalar friction_gain(Scalar q, Scalar s0) noexcept {
   return std::tanh(z) / q;
 }
 
+/// How the friction plant integrates a control period (the top; docs/MODEL.md 13.1).
+enum class FrictionIntegrator : std::uint8_t {
+  Auto,  ///< RK4 where its stability needs at most kMaxRk4Substeps substeps, else ROS2
+  Rk4,   ///< RK4 always (substeps: as many as its stability needs, unless given)
+  Ros2,  ///< ROS2 always
+};
+
 template <class Scalar>
 struct FrictionPlantConfig {
   RobotParameters<Scalar> robot = RobotParameters<Scalar>::table1();
@@ -218,6 +237,15 @@ struct FrictionPlantConfig {
   MotorLimits<Scalar> motor = MotorLimits<Scalar>::none();
   BearingFriction<Scalar> bearing =
       BearingFriction<Scalar>::none();  ///< the wheels' (unmodelled; bearing_friction.hpp)
+  /// The integrator and its substeps per control period (0: the method's own count, the top):
+  /// for convergence studies; the defaults are what every run uses.
+  FrictionIntegrator integrator{FrictionIntegrator::Auto};
+  int substeps{0};
+  /// ROS2's error estimate (m/s: the largest velocity of the step's difference from a first-order
+  /// step) above which a substep is halved (at most 10 times): where a wheel breaks loose or grips
+  /// again. Infinity: never (the fixed-step method, for its convergence order).
+  Scalar ros2_tolerance{1e-4};
+  static constexpr int kMaxGivenSubsteps = 1 << 16;
 
   /// The first problem, or ConfigError::None: the robot valid with I_W > 0
   /// (a wheel without spin inertia has no slip dynamics) and statically
@@ -234,6 +262,7 @@ struct FrictionPlantConfig {
     if (!robot.statically_stable()) return ConfigError::CasterSide;
     if (!(floor.floor_friction > 0 && floor.patch_friction > 0 && floor.slip_scale > 0 && floor.g > 0))
       return ConfigError::NonPositiveBound;
+    if (substeps < 0 || substeps > kMaxGivenSubsteps || !(ros2_tolerance > 0)) return ConfigError::NonPositiveBound;
     return check_bearing(bearing);
   }
 };
@@ -244,6 +273,14 @@ class FrictionPlant {
   using Scalar = Scalar_;
   using State = StateVector<Scalar>;
   using Config = FrictionPlantConfig<Scalar>;
+  /// RK4 while the stiffest mode needs at most this many substeps (Table 1: 3, bit for bit as before).
+  static constexpr int kMaxRk4Substeps = 4;
+  /// ROS2's substeps per control period of 1 ms (each at most kImplicitStep long).
+  static constexpr int kImplicitSubsteps = 4;
+  static constexpr double kImplicitStep = 0.25e-3;  ///< s
+  /// How many times ROS2 may halve a substep (FrictionPlantConfig::ros2_tolerance).
+  static constexpr int kMaxHalvings = 10;
+  /// The RK4 bound before ROS2 took over (kept for source compatibility; no longer limits anything).
   static constexpr int kMaxSubsteps = 256;
 
   FrictionPlant() noexcept : FrictionPlant(Config{}) {}
@@ -285,14 +322,27 @@ class FrictionPlant {
     const Scalar det = m_ * I_M_ - m_ * x_c_ * m_ * x_c_;  // > 0: I_M > m x_c^2 (parallel axes)
     inv_det_ = Scalar(1) / det;
     s0_ = cfg_.floor.slip_scale;
-    const Scalar need = cfg_.dt * rate_per_s0 / s0_;  // substeps for h * rate <= 1
-    if (!(need <= Scalar(kMaxSubsteps))) {
-      n_sub_ = kMaxSubsteps;
-      if (std::isfinite(need)) s0_ = cfg_.dt * rate_per_s0 / Scalar(kMaxSubsteps);
-    } else {
-      n_sub_ = std::max(1, static_cast<int>(std::ceil(need)));
+    const Scalar need = cfg_.dt * rate_per_s0 / s0_;  // RK4's substeps for h * rate <= 1
+    implicit_ = cfg_.integrator == FrictionIntegrator::Ros2 ||
+                (cfg_.integrator == FrictionIntegrator::Auto && !(need <= Scalar(kMaxRk4Substeps)));
+    if (cfg_.substeps > 0) {
+      n_sub_ = std::min(cfg_.substeps, Config::kMaxGivenSubsteps);
+    } else if (!implicit_) {
+      n_sub_ = need <= Scalar(Config::kMaxGivenSubsteps) ? std::max(1, static_cast<int>(std::ceil(need)))
+                                                         : Config::kMaxGivenSubsteps;
+    } else {  // stiff: ROS2 (the top), at most kImplicitStep a substep
+      const Scalar per = std::ceil(cfg_.dt / Scalar(kImplicitStep) - Scalar(1e-9));
+      n_sub_ = std::isfinite(per) && per > Scalar(kImplicitSubsteps)
+                   ? static_cast<int>(std::min(per, Scalar(Config::kMaxGivenSubsteps)))
+                   : kImplicitSubsteps;
     }
     h_ = cfg_.dt / Scalar(n_sub_);
+    mass_.setZero();
+    mass_(0, 0) = m_;
+    mass_(1, 1) = m_;
+    mass_(1, 2) = mass_(2, 1) = m_ * x_c_;
+    mass_(2, 2) = I_M_;
+    mass_(3, 3) = mass_(4, 4) = I_W_;
     reset(x0);
   }
 
@@ -310,6 +360,7 @@ class FrictionPlant {
     y_[9] = x0[state::kGammaL];
     y_[10] = x0[state::kEta];
     k_ = 0;
+    steps_taken_ = 0;
     failure_ = SupportFailure::None;
     tau_.setZero();
     refresh();
@@ -325,6 +376,11 @@ class FrictionPlant {
     const Scalar t0 = time();
     for (int i = 0; i < n_sub_; ++i) {
       const Scalar t = t0 + Scalar(i) * h_;
+      if (implicit_) {
+        ros2_interval(t, h_, 0);
+        continue;
+      }
+      ++steps_taken_;
       rhs(y_, t, k1_);
       tmp_ = y_ + (h_ / 2) * k1_;
       rhs(tmp_, t + h_ / 2, k2_);
@@ -333,12 +389,7 @@ class FrictionPlant {
       tmp_ = y_ + h_ * k3_;
       rhs(tmp_, t + h_, k4_);
       y_ += (h_ / 6) * (k1_ + Scalar(2) * k2_ + Scalar(2) * k3_ + k4_);
-      if (failure_ == SupportFailure::None) {
-        const NormalLoads<Scalar> n = loads_at(y_, tau_);
-        if (n.failure != SupportFailure::None) {
-          failure_ = n.failure;
-        }
-      }
+      check_support();
     }
     ++k_;
     refresh();
@@ -370,13 +421,93 @@ class FrictionPlant {
   /// The first support failure since reset (None while the robot stands).
   SupportFailure failure() const noexcept { return failure_; }
   int substeps() const noexcept { return n_sub_; }
-  /// The slip scale s0 in use (the floor's, or raised for stability, see the top).
+  /// The integrator's steps since reset (RK4's substeps, or ROS2's, halvings and the tries they
+  /// replaced counted): its cost.
+  std::int64_t integration_steps() const noexcept { return steps_taken_; }
+  /// True when the plant steps with ROS2 (a stiff contact: the top), false with RK4.
+  bool implicit() const noexcept { return implicit_; }
+  /// The slip scale s0 of the friction law (the floor's).
   Scalar slip_scale() const noexcept { return s0_; }
 
  private:
   using Y = Eigen::Matrix<Scalar, 11, 1>;  // x y theta u v w phidot_R phidot_L gamma_R gamma_L eta
 
   using WheelN = Scalar[2][RobotParameters<Scalar>::kMaxWheelsPerSide];
+  using Mat5 = Eigen::Matrix<Scalar, 5, 5>;  // over the velocities u v w phidot_R phidot_L (y[3..7])
+  using Vec5 = Eigen::Matrix<Scalar, 5, 1>;
+
+  void check_support() noexcept {
+    if (failure_ == SupportFailure::None) {
+      const NormalLoads<Scalar> n = loads_at(y_, tau_);
+      if (n.failure != SupportFailure::None) failure_ = n.failure;
+    }
+  }
+
+  /// [t, t + hs] by ROS2: one step, or, where its error estimate is above ros2_tolerance (a wheel
+  /// breaking loose or gripping again within the step), two halves, each by the same rule.
+  void ros2_interval(Scalar t, Scalar hs, int depth) noexcept {
+    if (ros2_step(t, hs) <= cfg_.ros2_tolerance || depth >= kMaxHalvings) {
+      y_ = y_next_;
+      check_support();
+      return;
+    }
+    ros2_interval(t, hs / 2, depth + 1);
+    ros2_interval(t + hs / 2, hs / 2, depth + 1);
+  }
+
+  /// One ROS2 step of hs from (t, y_) into y_next_ (the top; W = the contact forces' Jacobian at
+  /// y_), returning its error estimate: the largest velocity (m/s; w times b, phidot times r) of
+  /// hs/2 (k1 + k2), the step's difference from the first-order y_ + hs k1.
+  Scalar ros2_step(Scalar t, Scalar hs) noexcept {
+    ++steps_taken_;
+    const Scalar gamma = Scalar(1) + Scalar(1) / std::sqrt(Scalar(2));
+    Mat5 A = Mat5::Zero();
+    rhs<true>(y_, t, k1_, &A);
+    const Eigen::LLT<Mat5> llt(mass_ + (gamma * hs) * A);  // symmetric positive definite: Mass is, A >= 0
+    const auto solve = [&](Y& k) {
+      const Vec5 b = mass_ * k.template segment<5>(3);
+      k.template segment<5>(3) = llt.solve(b);
+    };
+    solve(k1_);
+    tmp_ = y_ + hs * k1_;
+    rhs(tmp_, t + hs, k2_);
+    k2_ -= Scalar(2) * k1_;
+    solve(k2_);
+    y_next_ = y_ + (Scalar(1.5) * hs) * k1_ + (Scalar(0.5) * hs) * k2_;
+    const Vec5 e = (hs / 2) * (k1_.template segment<5>(3) + k2_.template segment<5>(3));
+    const Scalar b = cfg_.robot.b, r = cfg_.robot.r;
+    const Scalar err =
+        std::max({std::abs(e[0]), std::abs(e[1]), std::abs(e[2] * b), std::abs(e[3] * r), std::abs(e[4] * r)});
+    return err == err ? err : std::numeric_limits<Scalar>::infinity();
+  }
+
+  /// Adds G^T D G to A for one contact: g = (sx, -vl) its sliding velocity (rim minus ground
+  /// along the heading, minus the ground's lateral), G = dg/d(u v w phidot_R phidot_L) with
+  /// rows (-1, 0, -bs, r [side 0], r [side 1]) and (0, -1, -x, 0, 0); D = dF/dg of
+  /// F = mu N k(|g|) g: mu N (k I + (k'(q)/q) g g^T), k = friction_gain.
+  /// k is friction_gain(q, s0) as the RHS computed it (tanh(z) = k q: no second tanh).
+  void add_contact_jacobian(Mat5& A, int side, Scalar bs, Scalar x, Scalar muN, Scalar sx, Scalar vl, Scalar q,
+                            Scalar k) const noexcept {
+    const Scalar z = q / s0_;
+    Scalar kq;  // k'(q) / q
+    if (z < Scalar(1e-4)) {
+      kq = Scalar(-2) / (Scalar(3) * s0_ * s0_ * s0_);
+    } else {
+      const Scalar th = k * q;
+      kq = (z * (Scalar(1) - th * th) - th) / (q * q * q);
+    }
+    const Scalar g0 = sx, g1 = -vl;
+    const Scalar d00 = muN * (k + kq * g0 * g0), d01 = muN * kq * g0 * g1, d11 = muN * (k + kq * g1 * g1);
+    Eigen::Matrix<Scalar, 2, 5> G = Eigen::Matrix<Scalar, 2, 5>::Zero();
+    G(0, 0) = -1;
+    G(0, 2) = -bs;
+    G(0, 3 + side) = cfg_.robot.r;
+    G(1, 1) = -1;
+    G(1, 2) = -x;
+    Eigen::Matrix<Scalar, 2, 2> D;
+    D << d00, d01, d01, d11;
+    A.noalias() += G.transpose() * D * G;
+  }
 
   /// What the wheels get for the command tau at wheel rates v (bearing_friction.hpp).
   ControlVector<Scalar> drive_torque(const ControlVector<Scalar>& tau, const Vector2<Scalar>& v) const noexcept {
@@ -405,7 +536,9 @@ class FrictionPlant {
     return mu;
   }
 
-  void rhs(const Y& y, Scalar t, Y& d) const noexcept {
+  /// The state's derivative; kJacobian: also the contacts' G^T D G summed into *A (ros2_substep).
+  template <bool kJacobian = false>
+  void rhs(const Y& y, Scalar t, Y& d, Mat5* A = nullptr) const noexcept {
     const RobotParameters<Scalar>& p = cfg_.robot;
     const Scalar c = std::cos(y[2]), s = std::sin(y[2]);
     const Scalar u = y[3], v = y[4], w = y[5];
@@ -422,9 +555,12 @@ class FrictionPlant {
       for (int i = 0; i < 2; ++i) {
         const Scalar sx = p.r * y[6 + i] - ui[i];  // rim minus ground
         const Scalar q = std::sqrt(sx * sx + v * v);
-        const Scalar k = mu[i] * N[i] * friction_gain(q, s0_);
+        const Scalar kg = friction_gain(q, s0_);
+        const Scalar k = mu[i] * N[i] * kg;
         Fx[i] = k * sx;  // along the heading, on the robot
         Fy[i] = -k * v;
+        if constexpr (kJacobian)
+          add_contact_jacobian(*A, i, i == 0 ? p.b : -p.b, Scalar(0), mu[i] * N[i], sx, v, q, kg);
         d[6 + i] = (tw[i] - td[i] - p.r * Fx[i]) / I_W_;
         d[8 + i] = -sx;
       }
@@ -448,10 +584,13 @@ class FrictionPlant {
           const Scalar xj = p.wheel_x[j];
           const Scalar vj = v + xj * w;
           const Scalar q = std::sqrt(sx * sx + vj * vj);
-          const Scalar k = mu[i][j] * std::max(N[i][j], Scalar(0)) * friction_gain(q, s0_);
+          const Scalar kg = friction_gain(q, s0_);
+          const Scalar muN = mu[i][j] * std::max(N[i][j], Scalar(0));
+          const Scalar k = muN * kg;
           Fx[i] += k * sx;
           Fy[i] -= k * vj;
           yaw_skid -= xj * k * vj;
+          if constexpr (kJacobian) add_contact_jacobian(*A, i, i == 0 ? p.b : -p.b, xj, muN, sx, vj, q, kg);
         }
         d[6 + i] = (tw[i] - td[i] - p.r * Fx[i]) / I_W_;
         d[8 + i] = (i == 0 ? u + bd * w : u - bd * w) - p.r * y[6 + i];  // against the equivalent drive
@@ -495,7 +634,11 @@ class FrictionPlant {
   Scalar m_{}, x_c_{}, I_M_{}, inv_det_{}, I_W_{}, s0_{}, h_{};
   int n_wheels_{1};  // wheels per side
   int n_sub_{1};
+  bool implicit_{false};      // ROS2 rather than RK4 (the top)
+  Mat5 mass_ = Mat5::Zero();  // the velocities' mass matrix
   std::int64_t k_{0};
+  std::int64_t steps_taken_{0};
+  Y y_next_ = Y::Zero();  // ROS2's step result, before it is accepted
   Y y_ = Y::Zero(), k1_ = Y::Zero(), k2_ = Y::Zero(), k3_ = Y::Zero(), k4_ = Y::Zero(), tmp_ = Y::Zero();
   State x_ = State::Zero();
   ControlVector<Scalar> tau_ = ControlVector<Scalar>::Zero();

@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "sim_helpers.hpp"
 
@@ -288,4 +290,113 @@ TEST_CASE("NoTractionControl compiles traction out and changes nothing else") {
   FeedbackLinearizationConfig<double> f = paper_fl();
   f.traction = c.traction;
   CHECK(FeedbackLinearization<double, NoTractionControl<double>>(f).init_status() == ConfigError::BadTraction);
+}
+
+namespace {
+
+/// Table 1's robot with light wheels (I_W / 400: a TurtleBot3's ratio of wheel to body), on the
+/// floor of mu `mu` with a mu 0.15 band from x = 0.3 to 0.6 m: a stiff slip mode (RK4 would need
+/// about 400 substeps) and a stick-slip transition where the wheels cross the band.
+FrictionPlantConfig<double> stiff_robot(FrictionIntegrator integrator, int substeps, double mu = 0.8, bool band = true,
+                                        bool adaptive = false) {
+  FrictionPlantConfig<double> c = floor_of(mu);
+  if (!adaptive) c.ros2_tolerance = std::numeric_limits<double>::infinity();
+  c.robot.I_W /= 400;
+  if (band) {
+    c.floor.patch_x0 = 0.3;
+    c.floor.patch_x1 = 0.6;
+  }
+  c.integrator = integrator;
+  c.substeps = substeps;
+  return c;
+}
+
+/// The open-loop state after `seconds` under torques that first spin the wheels on the band, then grip.
+StateVector<double> open_loop_state(const FrictionPlantConfig<double>& c, double seconds, double gain = 1) {
+  FrictionPlant<double> p(c);
+  const int n = static_cast<int>(std::lround(seconds / c.dt));
+  for (int k = 0; k < n; ++k) {
+    const double t = k * c.dt;
+    p.advance(gain * ControlVector<double>(0.8 + 0.6 * std::sin(3 * t), 0.7 + 0.5 * std::cos(2 * t)));
+  }
+  return p.state();
+}
+
+}  // namespace
+
+TEST_CASE("a stiff robot is stepped by ROS2 at 4 substeps a millisecond, Table 1 by RK4 as before") {
+  const FrictionPlant<double> table1(floor_of(0.8));
+  CHECK_FALSE(table1.implicit());
+  CHECK(table1.substeps() == 3);  // RK4: h x rate <= 1
+  const FrictionPlant<double> stiff(stiff_robot(FrictionIntegrator::Auto, 0));
+  CHECK(stiff.implicit());
+  CHECK(stiff.substeps() == 4);
+  FrictionPlantConfig<double> slow = stiff_robot(FrictionIntegrator::Auto, 0);
+  slow.dt = 0.002;  // at most 0.25 ms a substep
+  CHECK(FrictionPlant<double>(slow).substeps() == 8);
+  const FrictionPlant<double> rk4(stiff_robot(FrictionIntegrator::Rk4, 0));
+  CHECK_FALSE(rk4.implicit());
+  CHECK(rk4.substeps() > 300);                    // what explicit RK4 needs for the same robot
+  CHECK(stiff.slip_scale() == rk4.slip_scale());  // the friction law itself is not changed
+}
+
+TEST_CASE("ROS2 on a stiff robot: stable at 124 times RK4's step, order 2 against a fine RK4 reference") {
+  // Errors of x, y and theta after 1 s open loop against RK4 at 4096 substeps (h x rate = 0.12), for
+  // ROS2 at 4 ... 64 substeps (4: h x rate = 124, where RK4 itself diverges).
+  const auto errors = [](double mu, bool band) {
+    const StateVector<double> ref = open_loop_state(stiff_robot(FrictionIntegrator::Rk4, 4096, mu, band), 1.0);
+    REQUIRE(ref.allFinite());
+    std::vector<double> e;
+    for (int n : {4, 8, 16, 32, 64}) {
+      const StateVector<double> x = open_loop_state(stiff_robot(FrictionIntegrator::Ros2, n, mu, band), 1.0);
+      REQUIRE(x.allFinite());
+      e.push_back((x.head<2>() - ref.head<2>()).norm() + std::fabs(x[state::kTheta] - ref[state::kTheta]));
+      INFO(n << " substeps: " << e.back());
+    }
+    return e;
+  };
+  // Gripping on a smooth floor: second order (measured ratios 3.8, 3.8, 3.6, 3.3 per halving; 2.4e-8 at 4).
+  const std::vector<double> grip = errors(0.3, false);
+  CHECK(grip[0] < 1e-7);
+  for (std::size_t i = 0; i + 2 < grip.size(); ++i) CHECK(grip[i] / grip[i + 1] > 3.3);
+  // Stick and slip across a mu 0.15 band: the friction jumps at its edges, which caps any fixed-step
+  // method's order near 1 (measured 3.1, 2.3, 1.9, 3.0); still 19 um at 4 substeps after 1 s.
+  const std::vector<double> band = errors(0.8, true);
+  CHECK(band[0] < 5e-5);
+  for (std::size_t i = 0; i + 1 < band.size(); ++i) CHECK(band[i] / band[i + 1] > 1.5);
+  // RK4 at ROS2's 4 substeps is unstable on this robot: its slip mode chatters, bounded only by the
+  // law's saturation, and the wheels' slip is nothing like the reference's.
+  const StateVector<double> ref = open_loop_state(stiff_robot(FrictionIntegrator::Rk4, 4096, 0.3, false), 1.0);
+  const StateVector<double> rk4 = open_loop_state(stiff_robot(FrictionIntegrator::Rk4, 4, 0.3, false), 1.0);
+  const StateVector<double> ros2 = open_loop_state(stiff_robot(FrictionIntegrator::Ros2, 4, 0.3, false), 1.0);
+  const double slip_rk4 = (rk4.tail<3>() - ref.tail<3>()).norm(), slip_ros2 = (ros2.tail<3>() - ref.tail<3>()).norm();
+  INFO("slip error RK4 " << slip_rk4 << ", ROS2 " << slip_ros2);
+  CHECK(!(slip_rk4 < 1000 * slip_ros2));
+}
+
+TEST_CASE("ROS2 halves its substeps where a wheel breaks loose, and only there") {
+  // From rest, 1.5 N m on light wheels that carry about 0.84 N m at mu 0.15: they break loose in the
+  // first substep (the Kobuki's first step from a far start, wmr_sim's default line). One control period.
+  const auto after = [](FrictionIntegrator integrator, int substeps, bool adaptive) {
+    FrictionPlantConfig<double> c = stiff_robot(integrator, substeps, 0.15, false, adaptive);
+    FrictionPlant<double> p(c);
+    p.advance(ControlVector<double>(1.5, 1.2));
+    return std::make_pair(p.state(), p.integration_steps());
+  };
+  const StateVector<double> ref = after(FrictionIntegrator::Rk4, 4096, false).first;
+  const auto [fixed, fixed_steps] = after(FrictionIntegrator::Auto, 0, false);
+  const auto [adaptive, adaptive_steps] = after(FrictionIntegrator::Auto, 0, true);
+  const double rate_ref = ref[state::kPhidotR];
+  INFO("phidot_R after 1 ms: reference " << rate_ref << ", fixed 4 substeps " << fixed[state::kPhidotR] << ", adaptive "
+                                         << adaptive[state::kPhidotR] << " in " << adaptive_steps << " steps");
+  CHECK(fixed_steps == 4);
+  CHECK(std::fabs(fixed[state::kPhidotR] - rate_ref) > 0.05 * std::fabs(rate_ref));  // the linearisation at grip
+  CHECK(adaptive[state::kPhidotR] == Approx(rate_ref).epsilon(0.005));
+  CHECK(adaptive[state::kPhidotL] == Approx(ref[state::kPhidotL]).epsilon(0.005));
+  CHECK(adaptive_steps > 4);
+  // Gripping on a smooth floor, no halving: 4 steps a control period.
+  FrictionPlantConfig<double> grip = stiff_robot(FrictionIntegrator::Auto, 0, 0.8, false, true);
+  FrictionPlant<double> p(grip);
+  for (int k = 0; k < 1000; ++k) p.advance(ControlVector<double>(0.3 + 0.1 * std::sin(k * 1e-3), 0.3));
+  CHECK(p.integration_steps() <= 4 * 1000 + 40);
 }
