@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "bench_common.hpp"
+#include "run_compat.hpp"
 #include "wmr/io/csv_writer.hpp"
 #include "wmr/tools/scenario.hpp"
 #include "wmr/tools/trace_rows.hpp"
@@ -394,12 +395,12 @@ void scenario(benchmark::State& st, wmr::Scenario s, bool with_csv) {
       }
       {
         wmr::io::CsvWriter csv(out);
-        res = wmr::simulate(s, &csv).value();
+        res = wmr_bench::run_scenario_of(s, &csv);
         csv.flush();
       }
       out.abort();
     } else {
-      res = wmr::simulate(s, nullptr).value();
+      res = wmr_bench::run_scenario_of(s, static_cast<wmr::io::CsvWriter*>(nullptr));
     }
     benchmark::DoNotOptimize(res);
   }

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "bench_common.hpp"
+#include "run_compat.hpp"
 #include "wmr/io/csv_writer.hpp"
 #include "wmr/tools/scenario.hpp"
 
@@ -65,12 +66,7 @@ double run_csv(long n, wmr::ScalarKind scalar = wmr::ScalarKind::Double) {
   wmr::ScenarioResult res;
   {
     wmr::io::CsvWriter csv(out);
-    const wmr::Result<wmr::ScenarioResult> r = wmr::simulate(s, &csv);
-    if (!r.ok()) {
-      std::fprintf(stderr, "wmr_probe: %s\n", r.error().message().c_str());
-      std::exit(2);
-    }
-    res = r.value();
+    res = wmr_bench::run_scenario_of(s, &csv);  // a run the tools cannot make: an exception ends the probe
     csv.flush();
   }
   out.abort();
