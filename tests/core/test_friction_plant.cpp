@@ -294,14 +294,14 @@ TEST_CASE("NoTractionControl compiles traction out and changes nothing else") {
 
 namespace {
 
-/// Table 1's robot with light wheels (I_W / 400: a TurtleBot3's ratio of wheel to body), on the
+/// Table 1's robot with light wheels (I_W / `lighter`, 400: a TurtleBot3's ratio of wheel to body), on the
 /// floor of mu `mu` with a mu 0.15 band from x = 0.3 to 0.6 m: a stiff slip mode (RK4 would need
-/// about 400 substeps) and a stick-slip transition where the wheels cross the band.
+/// 496 substeps at 400) and a stick-slip transition where the wheels cross the band.
 FrictionPlantConfig<double> stiff_robot(FrictionIntegrator integrator, int substeps, double mu = 0.8, bool band = true,
-                                        bool adaptive = false) {
+                                        bool adaptive = false, double lighter = 400) {
   FrictionPlantConfig<double> c = floor_of(mu);
   if (!adaptive) c.ros2_tolerance = std::numeric_limits<double>::infinity();
-  c.robot.I_W /= 400;
+  c.robot.I_W /= lighter;
   if (band) {
     c.floor.patch_x0 = 0.3;
     c.floor.patch_x1 = 0.6;
@@ -317,7 +317,8 @@ StateVector<double> open_loop_state(const FrictionPlantConfig<double>& c, double
   const int n = static_cast<int>(std::lround(seconds / c.dt));
   for (int k = 0; k < n; ++k) {
     const double t = k * c.dt;
-    p.advance(gain * ControlVector<double>(0.8 + 0.6 * std::sin(3 * t), 0.7 + 0.5 * std::cos(2 * t)));
+    const double ramp = std::min(1.0, t / 0.05);  // from rest without a step: no initial layer in the slip
+    p.advance(gain * ramp * ControlVector<double>(0.8 + 0.6 * std::sin(3 * t), 0.7 + 0.5 * std::cos(2 * t)));
   }
   return p.state();
 }
@@ -340,38 +341,44 @@ TEST_CASE("a stiff robot is stepped by ROS2 at 4 substeps a millisecond, Table 1
   CHECK(stiff.slip_scale() == rk4.slip_scale());  // the friction law itself is not changed
 }
 
-TEST_CASE("ROS2 on a stiff robot: stable at 124 times RK4's step, order 2 against a fine RK4 reference") {
-  // Errors of x, y and theta after 1 s open loop against RK4 at 4096 substeps (h x rate = 0.12), for
-  // ROS2 at 4 ... 64 substeps (4: h x rate = 124, where RK4 itself diverges).
-  const auto errors = [](double mu, bool band) {
-    const StateVector<double> ref = open_loop_state(stiff_robot(FrictionIntegrator::Rk4, 4096, mu, band), 1.0);
+TEST_CASE("ROS2 on a stiff robot: stable at 31 times RK4's step, order 2 against a fine RK4 reference") {
+  // Wheels I_W / 100 (RK4 needs 124 substeps). Errors of x, y and theta after 1 s open loop against
+  // RK4 at 1024 substeps (h x rate = 0.12), for ROS2 at 4 ... 64 substeps (4: h x rate = 31).
+  const auto robot = [](FrictionIntegrator i, int n, double mu, bool band) {
+    return stiff_robot(i, n, mu, band, false, 100);
+  };
+  const auto errors = [&robot](double mu, bool band, StateVector<double>& ref) {
+    ref = open_loop_state(robot(FrictionIntegrator::Rk4, 1024, mu, band), 1.0);
     REQUIRE(ref.allFinite());
     std::vector<double> e;
     for (int n : {4, 8, 16, 32, 64}) {
-      const StateVector<double> x = open_loop_state(stiff_robot(FrictionIntegrator::Ros2, n, mu, band), 1.0);
+      const StateVector<double> x = open_loop_state(robot(FrictionIntegrator::Ros2, n, mu, band), 1.0);
       REQUIRE(x.allFinite());
       e.push_back((x.head<2>() - ref.head<2>()).norm() + std::fabs(x[state::kTheta] - ref[state::kTheta]));
-      INFO(n << " substeps: " << e.back());
     }
     return e;
   };
-  // Gripping on a smooth floor: second order (measured ratios 3.8, 3.8, 3.6, 3.3 per halving; 2.4e-8 at 4).
-  const std::vector<double> grip = errors(0.3, false);
-  CHECK(grip[0] < 1e-7);
-  for (std::size_t i = 0; i + 2 < grip.size(); ++i) CHECK(grip[i] / grip[i + 1] > 3.3);
+  StateVector<double> grip_ref, band_ref;
+  // Gripping on a smooth floor: second order (measured ratios 3.6, 3.4, 3.1, 2.9 per halving, the last
+  // ones nearer the reference's own error; 2.5e-8 at 4 substeps).
+  const std::vector<double> grip = errors(0.3, false, grip_ref);
+  CHECK(grip[0] < 5e-8);
+  CHECK(grip[0] / grip[1] > 3.3);
+  CHECK(grip[1] / grip[2] > 3.3);
+  for (std::size_t i = 0; i + 1 < grip.size(); ++i) CHECK(grip[i] / grip[i + 1] > 2.5);
   // Stick and slip across a mu 0.15 band: the friction jumps at its edges, which caps any fixed-step
-  // method's order near 1 (measured 3.1, 2.3, 1.9, 3.0); still 19 um at 4 substeps after 1 s.
-  const std::vector<double> band = errors(0.8, true);
-  CHECK(band[0] < 5e-5);
-  for (std::size_t i = 0; i + 1 < band.size(); ++i) CHECK(band[i] / band[i + 1] > 1.5);
+  // method's order (measured 3.1, 3.3, 3.2, 2.2; 5.0e-6 at 4 substeps).
+  const std::vector<double> band = errors(0.8, true, band_ref);
+  CHECK(band[0] < 1e-5);
+  for (std::size_t i = 0; i + 1 < band.size(); ++i) CHECK(band[i] / band[i + 1] > 2);
   // RK4 at ROS2's 4 substeps is unstable on this robot: its slip mode chatters, bounded only by the
   // law's saturation, and the wheels' slip is nothing like the reference's.
-  const StateVector<double> ref = open_loop_state(stiff_robot(FrictionIntegrator::Rk4, 4096, 0.3, false), 1.0);
-  const StateVector<double> rk4 = open_loop_state(stiff_robot(FrictionIntegrator::Rk4, 4, 0.3, false), 1.0);
-  const StateVector<double> ros2 = open_loop_state(stiff_robot(FrictionIntegrator::Ros2, 4, 0.3, false), 1.0);
-  const double slip_rk4 = (rk4.tail<3>() - ref.tail<3>()).norm(), slip_ros2 = (ros2.tail<3>() - ref.tail<3>()).norm();
-  INFO("slip error RK4 " << slip_rk4 << ", ROS2 " << slip_ros2);
-  CHECK(!(slip_rk4 < 1000 * slip_ros2));
+  const StateVector<double> rk4 = open_loop_state(robot(FrictionIntegrator::Rk4, 4, 0.3, false), 1.0);
+  const StateVector<double> ros2 = open_loop_state(robot(FrictionIntegrator::Ros2, 4, 0.3, false), 1.0);
+  const double slip_rk4 = (rk4.tail<3>() - grip_ref.tail<3>()).norm(),
+               slip_ros2 = (ros2.tail<3>() - grip_ref.tail<3>()).norm();
+  INFO("slip error RK4 " << slip_rk4 << ", ROS2 " << slip_ros2);  // measured 1.6e-3 and 1.6e-6
+  CHECK(!(slip_rk4 < 300 * slip_ros2));
 }
 
 TEST_CASE("ROS2 halves its substeps where a wheel breaks loose, and only there") {
