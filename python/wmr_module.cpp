@@ -321,8 +321,9 @@ py::object traj_of_data(py::handle v) {
 /// `who` prefixes an unknown keyword's error.
 wmr::tools::Prepared prepared_scenario(const OptionItems& items, py::handle robot = py::none(),
                                        const std::string& who = "") {
-  wmr::Scenario s;
-  wmr::FitInputs given;
+  // Only what is Python's here: a keyword's spelling, its value as the command line's
+  // components, a path given as data, the robot as a dict. The rest is the front end's.
+  std::vector<wmr::tools::OptionText> given;
   for (const auto& [key, given_value] : items) {
     const std::string name = flag_of(key);
     const wmr::options::Option* o = wmr::options::find(name);
@@ -334,10 +335,7 @@ wmr::tools::Prepared prepared_scenario(const OptionItems& items, py::handle robo
     if (o == nullptr || key.find('-') != std::string::npos)
       fail(who + "unknown option '" + key +
            "' (the scenario options of wmr_sim --help, '-' written as '_'; wmr.options() lists them)");
-    const wmr::Result<wmr::options::Value> v = wmr::options::parse(*o, components(*o, value));
-    if (!v.ok()) fail(who + "--" + name + ": " + v.error().message());
-    o->set(s, v.value());
-    given.given.insert(name);
+    given.push_back({name, components(*o, value)});
   }
   wmr::tools::FrontEnd fe;
   fe.default_robot = default_robot();
@@ -350,7 +348,7 @@ wmr::tools::Prepared prepared_scenario(const OptionItems& items, py::handle robo
   } else if (!robot.is_none()) {
     fail(who + "robot: expects a dict of the robot parameters (wmr.load_urdf gives one)");
   }
-  wmr::Result<wmr::tools::Prepared> prepared = wmr::tools::prepare(std::move(s), given, fe);
+  wmr::Result<wmr::tools::Prepared> prepared = wmr::tools::prepare(given, fe);
   if (!prepared.ok()) fail(who + prepared.error().message());
   return std::move(prepared.value());
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "wmr/tools/fit_robot.hpp"
 #include "wmr/tools/options.hpp"
@@ -265,4 +266,33 @@ TEST_CASE("bearing friction stiffer than the plant's step resolves is refused, n
   s.bearing_viscous = 0;
   s.bearing_coulomb = 2.1;  // slope 21 from the tanh alone
   CHECK_FALSE(tools::prepare(s, {}).ok());
+}
+
+TEST_CASE("prepare from option texts: each parsed by its row and given, as the flags' scenario would be") {
+  const std::string kobuki = kData + "robots/kobuki.urdf";
+  // The same options as a Scenario with its given set (wmr_sim's path) and as texts (Python's).
+  Scenario s;
+  s.robot_file = kobuki;
+  s.K[0] = s.K[1] = 9;
+  s.trajectory = TrajectoryKind::Line;
+  const Result<tools::Prepared> a = tools::prepare(s, given_of({"robot", "gain-k", "traj"}));
+  const Result<tools::Prepared> b =
+      tools::prepare(std::vector<tools::OptionText>{{"robot", {kobuki}}, {"gain-k", {"9"}}, {"traj", {"line"}}});
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  CHECK(b.value().scenario.K[0] == 9);  // given: the fit and the controller's defaults leave it
+  CHECK(b.value().fit == a.value().fit);
+  CHECK(!b.value().fit.empty());  // the Kobuki is fitted
+  CHECK(options::validate(b.value().scenario).ok());
+  for (const options::Option& o : options::table())
+    CHECK(options::format(o, o.get(a.value().scenario)) == options::format(o, o.get(b.value().scenario)));
+  // Refusals name the option.
+  const auto refused = [](std::vector<tools::OptionText> t) {
+    const Result<tools::Prepared> r = tools::prepare(t);
+    REQUIRE_FALSE(r.ok());
+    return r.error().message();
+  };
+  CHECK(refused({{"no-such", {"1"}}}) == "unknown option 'no-such'");
+  CHECK(contains(refused({{"gain-k", {"banana"}}}), "--gain-k: "));
+  CHECK(contains(refused({{"dt", {"-1"}}}), "--dt"));
 }

@@ -288,5 +288,19 @@ Result<Prepared> prepare(Scenario s, const FitInputs& given, const FrontEnd& fe)
   return prepare(std::move(s), given, robot.value());
 }
 
+Result<Prepared> prepare(const std::vector<OptionText>& options, const FrontEnd& fe) {
+  Scenario s;
+  FitInputs given;
+  for (const OptionText& o : options) {
+    const options::Option* row = options::find(o.name);
+    if (row == nullptr) return Error("unknown option '" + o.name + "'");
+    const Result<options::Value> v = options::parse(*row, o.components);
+    if (!v.ok()) return Error("--" + o.name + ": " + v.error().message());
+    row->set(s, v.value());
+    given.given.insert(o.name);
+  }
+  return prepare(std::move(s), given, fe);
+}
+
 }  // namespace tools
 }  // namespace wmr

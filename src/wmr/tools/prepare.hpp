@@ -109,6 +109,18 @@ Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings =
 /// The whole front end: load_robot, apply_robot, finish. The URDF's warnings
 /// come first in Prepared::warnings.
 Result<Prepared> prepare(Scenario s, const FitInputs& given, const FrontEnd& fe = {});
+/// One option as a front end was given it: its long name (without dashes) and its
+/// value's components as written ("6", "inf", "line"; one or the row's arity).
+struct OptionText {
+  std::string name;
+  std::vector<std::string> components;
+};
+
+/// The whole front end from the options as given, for a front end without a
+/// parser of its own (Python's keywords): each is parsed and checked by its row of
+/// the option table ("--name: <why>"; an unknown name: "unknown option 'name'"),
+/// set on Scenario{} and recorded as given, later ones winning; then prepare().
+Result<Prepared> prepare(const std::vector<OptionText>& options, const FrontEnd& fe = {});
 /// The same with the robot already loaded (a batch loads each robot once):
 /// apply_robot, then finish(), the robot's warnings first.
 Result<Prepared> prepare(Scenario s, const FitInputs& given, const LoadedRobot& robot);
