@@ -280,8 +280,9 @@ class FrictionPlant {
   static constexpr double kImplicitStep = 0.25e-3;  ///< s
   /// How many times ROS2 may halve a substep (FrictionPlantConfig::ros2_tolerance).
   static constexpr int kMaxHalvings = 10;
-  /// The RK4 bound before ROS2 took over (kept for source compatibility; no longer limits anything).
-  static constexpr int kMaxSubsteps = 256;
+  /// The RK4 bound before ROS2 took over: it no longer limits anything.
+  [[deprecated("no longer a bound: ROS2 steps a stiff robot (kImplicitSubsteps)")]] static constexpr int kMaxSubsteps =
+      256;
 
   FrictionPlant() noexcept : FrictionPlant(Config{}) {}
   /// The plant at x0 (plant.hpp's layout; wheels rolling at x0[3], x0[4], the
@@ -460,7 +461,7 @@ class FrictionPlant {
   /// hs/2 (k1 + k2), the step's difference from the first-order y_ + hs k1.
   Scalar ros2_step(Scalar t, Scalar hs) noexcept {
     ++steps_taken_;
-    const Scalar gamma = Scalar(1) + Scalar(1) / std::sqrt(Scalar(2));
+    const Scalar gamma = Scalar(1.7071067811865475244);  // 1 + 1/sqrt(2)
     Mat5 A = Mat5::Zero();
     rhs<true>(y_, t, k1_, &A);
     const Eigen::LLT<Mat5> llt(mass_ + (gamma * hs) * A);  // symmetric positive definite: Mass is, A >= 0
@@ -536,7 +537,7 @@ class FrictionPlant {
     return mu;
   }
 
-  /// The state's derivative; kJacobian: also the contacts' G^T D G summed into *A (ros2_substep).
+  /// The state's derivative; kJacobian: also the contacts' G^T D G summed into *A (ros2_step).
   template <bool kJacobian = false>
   void rhs(const Y& y, Scalar t, Y& d, Mat5* A = nullptr) const noexcept {
     const RobotParameters<Scalar>& p = cfg_.robot;
