@@ -293,6 +293,8 @@ class FrictionPlant {
     n_wheels_ = std::min(std::max(p.wheels_per_side, 1), RobotParameters<Scalar>::kMaxWheelsPerSide);
     drive_ = p.equivalent_drive();
     layout_ = SkidLayout<Scalar>::of(p);
+    reach_ = p.b;
+    for (int j = 0; j < n_wheels_; ++j) reach_ = std::max(reach_, std::abs(p.wheel_x[j]) + p.b);
     const Scalar mu = std::max(cfg_.floor.floor_friction, cfg_.floor.has_patch() ? cfg_.floor.patch_friction : 0);
     Scalar rate_per_s0;
     if (n_wheels_ == 1) {
@@ -363,6 +365,7 @@ class FrictionPlant {
     k_ = 0;
     steps_taken_ = 0;
     failure_ = SupportFailure::None;
+    unchecked_ = false;
     tau_.setZero();
     refresh();
   }
@@ -392,6 +395,7 @@ class FrictionPlant {
       y_ += (h_ / 6) * (k1_ + Scalar(2) * k2_ + Scalar(2) * k3_ + k4_);
       check_support();
     }
+    if (unchecked_) check_support();  // ROS2: the period's end state (the others: in ros2_step)
     ++k_;
     refresh();
   }
@@ -416,7 +420,7 @@ class FrictionPlant {
   /// [N_R, N_L, N_caster] at t_k under the command tau (plant_concept's optional normal_loads());
   /// a skid-steer robot: the sums over each side's wheels, and 0.
   Vector3<Scalar> normal_loads(const ControlVector<Scalar>& tau) const noexcept {
-    const NormalLoads<Scalar> n = loads_at(y_, tau);
+    const NormalLoads<Scalar> n = loads_at(y_, tau, std::cos(y_[2]), std::sin(y_[2]));
     return Vector3<Scalar>(n.right, n.left, n.caster);
   }
   /// The first support failure since reset (None while the robot stands).
@@ -438,10 +442,40 @@ class FrictionPlant {
   using Vec5 = Eigen::Matrix<Scalar, 5, 1>;
 
   void check_support() noexcept {
+    unchecked_ = false;
     if (failure_ == SupportFailure::None) {
-      const NormalLoads<Scalar> n = loads_at(y_, tau_);
+      const Vector2<Scalar> cs = heading(y_[2]);
+      const NormalLoads<Scalar> n = loads_at(y_, tau_, cs[0], cs[1]);
       if (n.failure != SupportFailure::None) failure_ = n.failure;
     }
+  }
+
+  /// cos and sin of theta, computed once for a value: the RHS at a step's start, the support
+  /// check and refresh() share them (the same bits as computing them again).
+  Vector2<Scalar> heading(Scalar theta) noexcept {
+    if (!(theta == cs_theta_)) {
+      cs_theta_ = theta;
+      cs_ << std::cos(theta), std::sin(theta);
+    }
+    return cs_;
+  }
+
+  /// True when no wheel's contact point can be in the low-friction band with M at x (the wheels
+  /// reach at most reach_ from M along x; the margin is far above the rounding of their positions):
+  /// mu_at() is then floor_friction for every wheel.
+  bool off_band(Scalar x) const noexcept {
+    if (!cfg_.floor.has_patch()) return true;
+    const Scalar r = reach_ + Scalar(1e-6) * (Scalar(1) + std::abs(x) + reach_);
+    return x + r < cfg_.floor.patch_x0 || x - r > cfg_.floor.patch_x1;
+  }
+
+  /// tau_d(t), computed once for a time: a substep's end and the next one's start often share it.
+  Vector2<Scalar> disturbance_at(Scalar t) noexcept {
+    if (!(t == td_t_)) {
+      td_t_ = t;
+      td_ = cfg_.disturbance(t);
+    }
+    return td_;
   }
 
   /// [t, t + hs] by ROS2: one step, or, where its error estimate is above ros2_tolerance (a wheel
@@ -449,7 +483,7 @@ class FrictionPlant {
   void ros2_interval(Scalar t, Scalar hs, int depth) noexcept {
     if (ros2_step(t, hs) <= cfg_.ros2_tolerance || depth >= kMaxHalvings) {
       y_ = y_next_;
-      check_support();
+      unchecked_ = true;  // its support: checked by the next ros2_step's RHS, or at the period's end
       return;
     }
     ros2_interval(t, hs / 2, depth + 1);
@@ -463,10 +497,16 @@ class FrictionPlant {
     ++steps_taken_;
     const Scalar gamma = Scalar(1.7071067811865475244);  // 1 + 1/sqrt(2)
     Mat5 A = Mat5::Zero();
-    rhs<true>(y_, t, k1_, &A);
+    const SupportFailure f = rhs<true>(y_, t, k1_, &A);
+    if (unchecked_) {  // y_ is the last accepted state: check_support() as the RHS saw it
+      unchecked_ = false;
+      if (failure_ == SupportFailure::None) failure_ = f;
+    }
     const Eigen::LLT<Mat5> llt(mass_ + (gamma * hs) * A);  // symmetric positive definite: Mass is, A >= 0
-    const auto solve = [&](Y& k) {
-      const Vec5 b = mass_ * k.template segment<5>(3);
+    const auto solve = [&](Y& k) {                         // k_z <- (Mass + gamma h A)^-1 Mass k_z
+      // Mass k_z by Mass's nonzeros (the dense product adds exact zeros only: the same bits).
+      Vec5 b;
+      b << m_ * k[3], m_ * k[4] + m_ * x_c_ * k[5], m_ * x_c_ * k[4] + I_M_ * k[5], I_W_ * k[6], I_W_ * k[7];
       k.template segment<5>(3) = llt.solve(b);
     };
     solve(k1_);
@@ -499,15 +539,23 @@ class FrictionPlant {
     }
     const Scalar g0 = sx, g1 = -vl;
     const Scalar d00 = muN * (k + kq * g0 * g0), d01 = muN * kq * g0 * g1, d11 = muN * (k + kq * g1 * g1);
-    Eigen::Matrix<Scalar, 2, 5> G = Eigen::Matrix<Scalar, 2, 5>::Zero();
-    G(0, 0) = -1;
-    G(0, 2) = -bs;
-    G(0, 3 + side) = cfg_.robot.r;
-    G(1, 1) = -1;
-    G(1, 2) = -x;
-    Eigen::Matrix<Scalar, 2, 2> D;
-    D << d00, d01, d01, d11;
-    A.noalias() += G.transpose() * D * G;
+    // A += G^T D G, its lower triangle (all the Cholesky factorisation reads), over G's nonzero
+    // columns 0, 1, 2 and j = 3 + side: G's rows there are a = (-1, 0, -bs, r) and b = (0, -1, -x, 0),
+    // t = G^T D, (t G)_mn = t_m0 a_n + t_m1 b_n. The products with G's zeros and ones are left out:
+    // they are exact, so these are the dense product's bits.
+    const Scalar t20 = -bs * d00 + -x * d01, t21 = -bs * d01 + -x * d11;  // t_2.
+    const Scalar t30 = cfg_.robot.r * d00, t31 = cfg_.robot.r * d01;      // t_j.
+    const int j = 3 + side;
+    A(0, 0) += d00;
+    A(1, 0) += d01;
+    A(1, 1) += d11;
+    A(2, 0) += -t20;
+    A(2, 1) += -t21;
+    A(2, 2) += t20 * -bs + t21 * -x;
+    A(j, 0) += -t30;
+    A(j, 1) += -t31;
+    A(j, 2) += t30 * -bs + t31 * -x;
+    A(j, j) += t30 * cfg_.robot.r;
   }
 
   /// What the wheels get for the command tau at wheel rates v (bearing_friction.hpp).
@@ -515,20 +563,21 @@ class FrictionPlant {
     return wmr::drive_torque(cfg_.motor, cfg_.bearing, tau, v);
   }
 
-  NormalLoads<Scalar> loads_at(const Y& y, const ControlVector<Scalar>& tau) const noexcept {
+  /// The loads at y under tau; c, s: cos and sin of y's heading.
+  NormalLoads<Scalar> loads_at(const Y& y, const ControlVector<Scalar>& tau, Scalar c, Scalar s) const noexcept {
     const ControlVector<Scalar> tw = drive_torque(tau, Vector2<Scalar>(y[6], y[7]));
     if (n_wheels_ > 1) {
       WheelN N;
-      return skid_normal_loads(cfg_.robot, layout_, cfg_.floor.g, tw[0] + tw[1], y[3] * y[5], contact_mu(y), N);
+      return skid_normal_loads(cfg_.robot, layout_, cfg_.floor.g, tw[0] + tw[1], y[3] * y[5], contact_mu(y, c, s), N);
     }
-    return wmr::normal_loads(cfg_.robot, cfg_.floor.g, tw[0] + tw[1], y[3] * y[5], contact_mu(y));
+    return wmr::normal_loads(cfg_.robot, cfg_.floor.g, tw[0] + tw[1], y[3] * y[5], contact_mu(y, c, s));
   }
 
-  /// The largest friction coefficient under the wheels at y.
-  Scalar contact_mu(const Y& y) const noexcept {
-    const Scalar s = std::sin(y[2]) * cfg_.robot.b;
+  /// The largest friction coefficient under the wheels at y (c, s: cos and sin of its heading).
+  Scalar contact_mu(const Y& y, Scalar c, Scalar sin_theta) const noexcept {
+    const Scalar s = sin_theta * cfg_.robot.b;
     if (n_wheels_ == 1) return std::max(cfg_.floor.mu_at(y[0] + s), cfg_.floor.mu_at(y[0] - s));
-    const Scalar c = std::cos(y[2]);
+    if (off_band(y[0])) return cfg_.floor.floor_friction;
     Scalar mu = 0;
     for (int j = 0; j < n_wheels_; ++j) {
       const Scalar x = y[0] + c * cfg_.robot.wheel_x[j];
@@ -538,13 +587,16 @@ class FrictionPlant {
   }
 
   /// The state's derivative; kJacobian: also the contacts' G^T D G summed into *A (ros2_step).
+  /// Returns the support failure of the loads it used (loads_at's at y under tau_).
   template <bool kJacobian = false>
-  void rhs(const Y& y, Scalar t, Y& d, Mat5* A = nullptr) const noexcept {
+  SupportFailure rhs(const Y& y, Scalar t, Y& d, Mat5* A = nullptr) noexcept {
     const RobotParameters<Scalar>& p = cfg_.robot;
-    const Scalar c = std::cos(y[2]), s = std::sin(y[2]);
+    const Vector2<Scalar> cs = heading(y[2]);
+    const Scalar c = cs[0], s = cs[1];
     const Scalar u = y[3], v = y[4], w = y[5];
     const ControlVector<Scalar> tw = drive_torque(tau_, Vector2<Scalar>(y[6], y[7]));
-    const Vector2<Scalar> td = cfg_.disturbance(t);
+    const Vector2<Scalar> td = disturbance_at(t);
+    SupportFailure failure;
     const Scalar ui[2] = {u + p.b * w, u - p.b * w};
     Scalar Fx[2], Fy[2], yaw_skid = 0;
     if (n_wheels_ == 1) {
@@ -552,6 +604,7 @@ class FrictionPlant {
       const Scalar xc[2] = {y[0] + p.b * s, y[0] - p.b * s};
       const Scalar mu[2] = {cfg_.floor.mu_at(xc[0]), cfg_.floor.mu_at(xc[1])};
       const NormalLoads<Scalar> n = wmr::normal_loads(p, cfg_.floor.g, tw[0] + tw[1], u * w, std::max(mu[0], mu[1]));
+      failure = n.failure;
       const Scalar N[2] = {std::max(n.right, Scalar(0)), std::max(n.left, Scalar(0))};
       for (int i = 0; i < 2; ++i) {
         const Scalar sx = p.r * y[6 + i] - ui[i];  // rim minus ground
@@ -570,12 +623,14 @@ class FrictionPlant {
       // the floor under each contact once, the loads with the largest mu (normal_loads' clamp).
       WheelN N, mu;
       Scalar mu_max = 0;
+      const bool off = off_band(y[0]);
       for (int i = 0; i < 2; ++i)
         for (int j = 0; j < n_wheels_; ++j) {
-          mu[i][j] = cfg_.floor.mu_at(y[0] + c * p.wheel_x[j] + (i == 0 ? p.b : -p.b) * s);
+          mu[i][j] =
+              off ? cfg_.floor.floor_friction : cfg_.floor.mu_at(y[0] + c * p.wheel_x[j] + (i == 0 ? p.b : -p.b) * s);
           mu_max = std::max(mu_max, mu[i][j]);
         }
-      skid_normal_loads(p, layout_, cfg_.floor.g, tw[0] + tw[1], u * w, mu_max, N);
+      failure = skid_normal_loads(p, layout_, cfg_.floor.g, tw[0] + tw[1], u * w, mu_max, N).failure;
       const Scalar bd = drive_.b;
       for (int i = 0; i < 2; ++i) {
         const Scalar sx = p.r * y[6 + i] - ui[i];  // rim minus ground
@@ -607,11 +662,13 @@ class FrictionPlant {
     d[4] = (I_M_ * rhs_v - m_ * x_c_ * rhs_w) * inv_det_;
     d[5] = (m_ * rhs_w - m_ * x_c_ * rhs_v) * inv_det_;
     d[10] = v;
+    return failure;
   }
 
   void refresh() noexcept {
     const RobotParameters<Scalar>& p = drive_;
-    const Scalar c = std::cos(y_[2]), s = std::sin(y_[2]);
+    const Vector2<Scalar> cs = heading(y_[2]);
+    const Scalar c = cs[0], s = cs[1];
     x_ << y_[0], y_[1], y_[2], y_[6], y_[7], y_[8], y_[9], y_[10];
     meas_.pose << y_[0], y_[1], y_[2];
     meas_.pose_rate << y_[3] * c - y_[4] * s, y_[3] * s + y_[4] * c, y_[5];
@@ -621,7 +678,7 @@ class FrictionPlant {
     meas_.has_heading = true;
     exo_.slip.rate << y_[3] + p.b * y_[5] - p.r * y_[6], y_[3] - p.b * y_[5] - p.r * y_[7], y_[4];
     exo_.slip.accel.setZero();
-    exo_.tau_d = cfg_.disturbance(time());
+    exo_.tau_d = disturbance_at(time());
     if (n_wheels_ > 1) {
       Scalar skid = 0;
       for (int j = 0; j < n_wheels_; ++j) skid = std::max(skid, std::abs(y_[4] + cfg_.robot.wheel_x[j] * y_[5]));
@@ -633,9 +690,15 @@ class FrictionPlant {
   RobotParameters<Scalar> drive_{};  // the equivalent differential drive (cfg_.robot for one wheel per side)
   SkidLayout<Scalar> layout_{};      // what the wheel loads need of the layout (more than one wheel a side)
   Scalar m_{}, x_c_{}, I_M_{}, inv_det_{}, I_W_{}, s0_{}, h_{};
+  Scalar reach_{};   // the farthest a contact point is from M along x: |x_j| + b
   int n_wheels_{1};  // wheels per side
   int n_sub_{1};
-  bool implicit_{false};      // ROS2 rather than RK4 (the top)
+  bool implicit_{false};                                        // ROS2 rather than RK4 (the top)
+  bool unchecked_{false};                                       // ROS2: y_ was accepted and its support not yet checked
+  Scalar cs_theta_ = std::numeric_limits<Scalar>::quiet_NaN();  // heading(): the last theta, its cos, sin
+  Vector2<Scalar> cs_ = Vector2<Scalar>::Zero();
+  Scalar td_t_ = std::numeric_limits<Scalar>::quiet_NaN();  // disturbance_at(): the last t, its tau_d
+  Vector2<Scalar> td_ = Vector2<Scalar>::Zero();
   Mat5 mass_ = Mat5::Zero();  // the velocities' mass matrix
   std::int64_t k_{0};
   std::int64_t steps_taken_{0};
