@@ -248,8 +248,8 @@ std::string default_robot() {
 }
 
 /// traj as data (issue 24): an (N, 2) array of x, y waypoints, an (N, 3) array
-/// of t, x, y samples, or a dict of columns named t, x, y, speed (1-D arrays or
-/// lists of one length; a NaN speed: none at that waypoint). Written as the
+/// of t, x, y samples, or a dict of columns named t, x, y, heading, speed (1-D arrays or
+/// lists of one length; a NaN speed or heading: none at that waypoint). Written as the
 /// CSV text a path file holds and read by the same reader, so every rule of a
 /// path file holds (tools::register_path_text); a refusal names the row.
 py::object traj_of_data(py::handle v) {
@@ -262,7 +262,7 @@ py::object traj_of_data(py::handle v) {
     return std::vector<double>(a.data(), a.data() + a.size());
   };
   if (py::isinstance<py::dict>(v)) {
-    for (const char* n : {"t", "x", "y", "speed"}) {
+    for (const char* n : {"t", "x", "y", "heading", "speed"}) {
       const py::dict d = py::reinterpret_borrow<py::dict>(v);
       if (!d.contains(n)) continue;
       names.push_back(n);
@@ -270,7 +270,8 @@ py::object traj_of_data(py::handle v) {
     }
     for (auto kv : py::reinterpret_borrow<py::dict>(v)) {
       const std::string k = py::str(kv.first);
-      if (k != "t" && k != "x" && k != "y" && k != "speed") fail("traj: unknown column '" + k + "' (t, x, y, speed)");
+      if (k != "t" && k != "x" && k != "y" && k != "heading" && k != "speed")
+        fail("traj: unknown column '" + k + "' (t, x, y, heading, speed)");
     }
   } else {
     const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(v);
@@ -293,7 +294,7 @@ py::object traj_of_data(py::handle v) {
     for (std::size_t j = 0; j < names.size(); ++j) {
       if (j) text += ',';
       const double x = cols[j][i];
-      if (!(names[j] == "speed" && std::isnan(x))) text += wmr::options::number_text(x);
+      if (!((names[j] == "speed" || names[j] == "heading") && std::isnan(x))) text += wmr::options::number_text(x);
     }
     text += '\n';
   }

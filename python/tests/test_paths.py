@@ -46,6 +46,20 @@ def test_speed_column_from_a_dict(wmr, tmp_path):
     same_run(wmr.run(traj=f"file:{p}", duration=60, log_every=10), wmr.run(traj=cols, duration=60, log_every=10))
 
 
+def test_heading_column_from_a_dict(wmr, tmp_path):
+    cols = {"x": [0.0, 2.0, 3.0], "y": [0.0, 0.0, 2.0], "heading": [0.0, 0.5, np.nan]}
+    p = tmp_path / "heading.csv"
+    write_csv(p, ["x", "y", "heading"], zip(cols["x"], cols["y"], cols["heading"]))
+    from_file = wmr.run(traj=f"file:{p}", duration=20, log_every=10)
+    same_run(from_file, wmr.run(traj=cols, duration=20, log_every=10))
+    # The target crosses (2, 0) at 0.5 rad (without the heading, the spline's own direction there).
+    k = int(np.argmin(np.hypot(from_file["x_D"] - 2, from_file["y_D"])))
+    assert abs(np.arctan2(from_file["y_D"][k + 1] - from_file["y_D"][k - 1],
+                          from_file["x_D"][k + 1] - from_file["x_D"][k - 1]) - 0.5) < 0.03
+    with pytest.raises(ValueError, match="heading 3 rad points back"):
+        wmr.run(traj={"x": [0.0, 1.0], "y": [0.0, 0.0], "heading": [np.nan, 3.0]}, duration=1)
+
+
 def test_path_limits_change_the_timing(wmr):
     slow = wmr.run(traj=SQUARE, duration=60, log_every=10, path_speed=0.3)
     fast = wmr.run(traj=SQUARE, duration=60, log_every=10, path_speed=0.8)

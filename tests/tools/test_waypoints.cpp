@@ -137,7 +137,11 @@ TEST_CASE("waypoints: the header tells samples from waypoints, and bad waypoints
       {"x,y\n0,0\n1,0\n1,0\n2,0\n", ":4: the same point as the waypoint before it"},
       {"x,y\n0,0\n1,nan\n", ":3: y 'nan' is not a finite number"},
       {"x,y\n0,0\n2,0\n0,0.001\n", ":4: the path turns back by 180 degrees"},
-      {"x,y,heading\n0,0,0\n1,0,0\n", ":1: a heading column: not read"},
+      {"t,x,y,heading\n0,0,0,0\n", ":1: a heading column with t"},
+      {"x,y,heading\n0,0,0\n1,0,inf\n", ":3: heading 'inf' is not a finite number"},
+      {"x,y,heading\n0,0,3.14159\n1,0,\n",
+       ":3: the heading 3.14159 rad at the waypoint before points away from this one"},
+      {"x,y,heading\n0,0,\n1,0,0\n2,0,-2\n", ":4: the heading -2 rad points back to the waypoint before"},
       {"t,x,y,speed\n0,0,0,1\n", ":1: a speed column with t"},
       {"x,y,speed\n0,0,0\n1,0,1\n", ":2: speed 0 must be positive"},
       {"x,y,speed\n0,0,60\n1,0,1\n", ":2: speed 60 must be positive and at most 50 m/s"},
@@ -150,6 +154,58 @@ TEST_CASE("waypoints: the header tells samples from waypoints, and bad waypoints
     REQUIRE(!br.ok());
     CHECK(br.error().message().find(b.says) != std::string::npos);
   }
+}
+
+namespace {
+/// The timed path's direction of travel (rad) where it passes nearest (px, py), and that distance.
+std::pair<double, double> direction_at(const PathSamples& s, double px, double py) {
+  std::size_t best = 1;
+  for (std::size_t k = 1; k + 1 < s.x.size(); ++k)
+    if (std::hypot(s.x[k] - px, s.y[k] - py) < std::hypot(s.x[best] - px, s.y[best] - py)) best = k;
+  return {std::atan2(s.y[best + 1] - s.y[best - 1], s.x[best + 1] - s.x[best - 1]),
+          std::hypot(s.x[best] - px, s.y[best] - py)};
+}
+}  // namespace
+
+TEST_CASE("waypoints: the heading column sets the direction of travel at its waypoint, in radians") {
+  wmr_test::TempDir dir;
+  const double v = 0.5, a = 0.5;
+  // A straight line through (1, 0): crossed at 0 rad without a heading, at the heading given with one;
+  // at the start, the heading given there; the other waypoints' directions follow the spline.
+  struct Case {
+    const char* text;
+    double px, py, want;
+  };
+  const Case cases[] = {
+      {"x,y\n0,0\n1,0\n2,0\n", 1, 0, 0.0},
+      {"x,y,heading\n0,0,\n1,0,0.3\n2,0,\n", 1, 0, 0.3},
+      {"x,y,heading\n0,0,\n1,0,-0.5\n2,0,\n", 1, 0, -0.5},
+      {"x,y,heading,speed\n0,0,0.6,\n2,0,,\n", 0.016507, 0.011293, 0.6},  // 2 cm along 0.6 rad (it starts at rest)
+      {"heading,y,x\n1.5707963267948966,0,0\n,1,1\n", 0, 0.02, 1.5707963267948966},  // columns in any order
+      {"x,y,heading\n0,0,\n2,0,\n2,2,2.0\n", 2, 2, 2.0},                             // at the end (it stops there)
+  };
+  for (const Case& c : cases) {
+    INFO(c.text);
+    write_text(dir / "h.csv", c.text);
+    const auto timed = load_timed_path(dir / "h.csv", v, a);
+    REQUIRE(timed.ok());
+    const PathSamples& s = *timed.value();
+    // Where the path ends at a heading the target rests: look just before the end instead.
+    const bool at_end = c.px == 2 && c.py == 2;
+    const auto [dir_at, miss] = at_end ? direction_at(s, 2 - 0.02 * std::cos(c.want), 2 - 0.02 * std::sin(c.want))
+                                       : direction_at(s, c.px, c.py);
+    CHECK(miss < 0.01);
+    CHECK(std::fabs(dir_at - c.want) < 0.03);
+    double vmax = 0;
+    for (std::size_t k = 0; k + 1 < s.t.size(); ++k) vmax = std::max(vmax, speed(s, k));
+    CHECK(vmax <= v * (1 + 1e-3));
+  }
+  // The heading leaves the other waypoints' positions where they are.
+  write_text(dir / "h.csv", "x,y,heading\n0,0,\n1,0,0.3\n2,0,\n3,1,\n");
+  const auto timed = load_timed_path(dir / "h.csv", v, a);
+  REQUIRE(timed.ok());
+  for (const auto& [px, py] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}, {3.0, 1.0}})
+    CHECK(direction_at(*timed.value(), px, py).second < 0.01);
 }
 
 TEST_CASE("waypoints: the reference through the timed samples is C2 and keeps the limits between them") {

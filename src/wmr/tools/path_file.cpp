@@ -62,7 +62,7 @@ Result<PathSamples> read_path_text(std::string_view text, const std::string& pat
   if (text.size() > kPathMaxBytes)
     return Error(where + ": larger than " + std::to_string(kPathMaxBytes >> 20) + " MiB");
   PathSamples s;
-  int col_t = -1, col_x = -1, col_y = -1, col_v = -1;
+  int col_t = -1, col_x = -1, col_y = -1, col_v = -1, col_h = -1;
   bool have_header = false;
   std::string time_like;
   std::size_t ncols = 0, lineno = 0;
@@ -88,10 +88,7 @@ Result<PathSamples> read_path_text(std::string_view text, const std::string& pat
         if (name == "time" || name == "Time" || name == "TIME" || name == "timestamp" || name == "stamp" ||
             name == "t_s" || name == "sec" || name == "seconds")
           time_like = name;
-        if (name == "heading")
-          return Error(at +
-                       "a heading column: not read (the path's direction comes from the waypoints and their "
-                       "smoothing); drop it, or give t, x, y samples");
+        if (name == "heading") col_h = static_cast<int>(i);
       }
       if (col_x < 0 || col_y < 0)
         return Error(at +
@@ -104,19 +101,23 @@ Result<PathSamples> read_path_text(std::string_view text, const std::string& pat
                      "waypoints (x, y without time)");
       have_header = true;
       if (!s.waypoints && col_v >= 0) return Error(at + "a speed column with t: the times already give the speed");
+      if (!s.waypoints && col_h >= 0)
+        return Error(at +
+                     "a heading column with t: the samples already give the direction (a heading is read with "
+                     "waypoints: x, y[, heading][, speed])");
       ncols = f.size();
       continue;
     }
     if (f.size() != ncols)
       return Error(at + std::to_string(f.size()) + " fields, the header has " + std::to_string(ncols));
-    if (s.waypoints) {  // x, y[, speed]: checked here, timed by time_waypoints (waypoints.hpp)
-      double w[3] = {0, 0, std::numeric_limits<double>::quiet_NaN()};
-      const int wc[3] = {col_x, col_y, col_v};
-      const char* wn[3] = {"x", "y", "speed"};
-      for (int k = 0; k < 3; ++k) {
+    if (s.waypoints) {  // x, y[, heading][, speed]: checked here, timed by time_waypoints (waypoints.hpp)
+      double w[4] = {0, 0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+      const int wc[4] = {col_x, col_y, col_v, col_h};
+      const char* wn[4] = {"x", "y", "speed", "heading"};
+      for (int k = 0; k < 4; ++k) {
         if (wc[k] < 0) continue;
         const std::string_view text = f[static_cast<std::size_t>(wc[k])];
-        if (k == 2 && trimmed(text).empty()) continue;  // no speed asked at this waypoint
+        if (k >= 2 && trimmed(text).empty()) continue;  // no speed or heading asked at this waypoint
         if (!number(text, w[k]) || !std::isfinite(w[k]) || std::fabs(w[k]) > 1e6)
           return Error(at + wn[k] + " '" + std::string(text.substr(0, 40)) + "' is not a finite number within 1e6");
       }
@@ -134,10 +135,22 @@ Result<PathSamples> read_path_text(std::string_view text, const std::string& pat
                        " degrees at the waypoint before (more than 175): no smooth path through it; add a waypoint "
                        "to round the turn");
       }
+      if (!s.x.empty()) {  // a heading at either end of this chord that points back along it
+        const double cx = w[0] - s.x.back(), cy = w[1] - s.y.back();
+        const double ends[2] = {s.heading.back(), w[3]};
+        for (int e = 0; e < 2; ++e)
+          if (!std::isnan(ends[e]) && std::cos(ends[e]) * cx + std::sin(ends[e]) * cy < 0)
+            return Error(
+                at + "the heading " + options::number_text(ends[e]) + " rad " +
+                (e == 0 ? "at the waypoint before points away from this one" : "points back to the waypoint before") +
+                " (more than 90 degrees from the direction between them): the path would loop; the "
+                "heading is the direction of travel, in radians from the x axis");
+      }
       if (s.x.size() >= kPathMaxRows) return Error(at + "more than " + std::to_string(kPathMaxRows) + " waypoints");
       s.x.push_back(w[0]);
       s.y.push_back(w[1]);
       s.speed.push_back(w[2]);
+      s.heading.push_back(w[3]);
       continue;
     }
     double v[3];

@@ -21,10 +21,11 @@ namespace wmr {
 
 struct PathSamples {
   /// Samples in time (a t column), or, when `waypoints`, points without time
-  /// (t empty; `speed` holds each waypoint's asked speed, NaN for none):
+  /// (t empty; `speed` holds each waypoint's asked speed and `heading` its
+  /// asked direction of travel in rad from the x axis, NaN for none):
   /// time_waypoints() (waypoints.hpp) times them.
   bool waypoints = false;
-  std::vector<double> t, x, y, speed;
+  std::vector<double> t, x, y, speed, heading;
   double peak_speed = 0;      ///< the fastest segment's |dp|/dt (m/s)
   std::size_t peak_line = 0;  ///< the file's line where that segment ends
 };

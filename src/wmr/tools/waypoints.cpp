@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <deque>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <tuple>
@@ -20,13 +21,74 @@ constexpr std::size_t kMaxSamples = 200000;
 constexpr double kKeepEvery = 0.01;  ///< s between the samples of the time spline
 constexpr double kJerkWindow = 0.2;  ///< s: the speed's moving average (the jerk limit a / 0.2 s)
 
-/// x(u) of a natural cubic spline (knots u, values v, moments m), its first and second derivatives.
-void eval(const std::vector<double>& u, const std::vector<double>& v, const std::vector<double>& m, std::size_t i,
-          double uu, double& f, double& d1, double& d2) {
+/// A cubic spline's second derivatives (moments) at both ends of each interval i (knots u[i],
+/// u[i+1]): ml[i], mr[i]. Equal where the spline is C2 at a knot; apart at a knot with a heading,
+/// where it is C1 (the given direction) and its curvature may jump.
+struct Moments {
+  std::vector<double> ml, mr;
+};
+
+/// x(u) on interval i of a cubic spline (knots u, values v, moments m), its first and second derivatives.
+void eval(const std::vector<double>& u, const std::vector<double>& v, const Moments& m, std::size_t i, double uu,
+          double& f, double& d1, double& d2) {
   const double h = u[i + 1] - u[i], a = (u[i + 1] - uu) / h, b = (uu - u[i]) / h;
-  f = a * v[i] + b * v[i + 1] + ((a * a * a - a) * m[i] + (b * b * b - b) * m[i + 1]) * h * h / 6;
-  d1 = (v[i + 1] - v[i]) / h + (-(3 * a * a - 1) * m[i] + (3 * b * b - 1) * m[i + 1]) * h / 6;
-  d2 = a * m[i] + b * m[i + 1];
+  const double m0 = m.ml[i], m1 = m.mr[i];
+  f = a * v[i] + b * v[i + 1] + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6;
+  d1 = (v[i + 1] - v[i]) / h + (-(3 * a * a - 1) * m0 + (3 * b * b - 1) * m1) * h / 6;
+  d2 = a * m0 + b * m1;
+}
+
+/// The spline of v in u through every knot: natural (zero moment) at the path's ends, and, where
+/// `slope` is given (not NaN), clamped there to dv/du = slope: the path is split at those knots
+/// into pieces, each a cubic spline C2 inside, with the given slope at its clamped ends. No slope
+/// given anywhere: the natural spline (natural_spline_moments, the same bits).
+Moments spline_moments(const std::vector<double>& u, const std::vector<double>& v, const std::vector<double>& slope) {
+  const std::size_t n = u.size();
+  Moments out{std::vector<double>(n - 1), std::vector<double>(n - 1)};
+  if (std::all_of(slope.begin(), slope.end(), [](double d) { return std::isnan(d); })) {
+    std::vector<double> M(n), scratch(n);
+    natural_spline_moments(u.data(), v.data(), n, M.data(), scratch.data());
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      out.ml[i] = M[i];
+      out.mr[i] = M[i + 1];
+    }
+    return out;
+  }
+  std::vector<double> lo(n), di(n), up(n), r(n), M(n);
+  for (std::size_t a = 0; a + 1 < n;) {
+    std::size_t b = a + 1;  // the piece [a, b]: up to the next knot with a slope, or the end
+    while (b + 1 < n && std::isnan(slope[b])) ++b;
+    for (std::size_t i = a; i <= b; ++i) {  // row i of the piece's tridiagonal system
+      lo[i] = up[i] = 0;
+      if (i == a || i == b) {
+        const bool clamped = !std::isnan(slope[i]);
+        const double h = i == a ? u[a + 1] - u[a] : u[b] - u[b - 1];
+        const double chord = i == a ? (v[a + 1] - v[a]) / h : (v[b] - v[b - 1]) / h;
+        di[i] = clamped ? 2 * h : 1;
+        (i == a ? up[i] : lo[i]) = clamped ? h : 0;
+        r[i] = clamped ? 6 * (i == a ? chord - slope[a] : slope[b] - chord) : 0;
+      } else {
+        const double h0 = u[i] - u[i - 1], h1 = u[i + 1] - u[i];
+        lo[i] = h0;
+        di[i] = 2 * (h0 + h1);
+        up[i] = h1;
+        r[i] = 6 * ((v[i + 1] - v[i]) / h1 - (v[i] - v[i - 1]) / h0);
+      }
+    }
+    for (std::size_t i = a + 1; i <= b; ++i) {  // Thomas: diagonally dominant, no pivoting
+      const double f = lo[i] / di[i - 1];
+      di[i] -= f * up[i - 1];
+      r[i] -= f * r[i - 1];
+    }
+    M[b] = r[b] / di[b];
+    for (std::size_t i = b; i-- > a;) M[i] = (r[i] - up[i] * M[i + 1]) / di[i];
+    for (std::size_t i = a; i < b; ++i) {
+      out.ml[i] = M[i];
+      out.mr[i] = M[i + 1];
+    }
+    a = b;
+  }
+  return out;
 }
 
 }  // namespace
@@ -37,10 +99,16 @@ Result<PathSamples> time_waypoints(const PathSamples& w, double v_max, double a_
   if (!(v_max > 0 && std::isfinite(v_max)) || !(a_max > 0 && std::isfinite(a_max)))
     return Error(where + ": --path-speed and --path-accel must be positive");
   // 1. Chord length and the spline in it.
-  std::vector<double> u(n, 0.0), mx(n), my(n), scratch(n);
+  std::vector<double> u(n, 0.0);
   for (std::size_t i = 1; i < n; ++i) u[i] = u[i - 1] + std::hypot(w.x[i] - w.x[i - 1], w.y[i] - w.y[i - 1]);
-  natural_spline_moments(u.data(), w.x.data(), n, mx.data(), scratch.data());
-  natural_spline_moments(u.data(), w.y.data(), n, my.data(), scratch.data());
+  // The heading column: the curve's unit tangent there (u is close to arc length).
+  std::vector<double> sx(n, std::numeric_limits<double>::quiet_NaN()), sy(sx);
+  for (std::size_t i = 0; i < n && i < w.heading.size(); ++i)
+    if (!std::isnan(w.heading[i])) {
+      sx[i] = std::cos(w.heading[i]);
+      sy[i] = std::sin(w.heading[i]);
+    }
+  const Moments mx = spline_moments(u, w.x, sx), my = spline_moments(u, w.y, sy);
   const double total = u.back();
   const std::size_t m = std::min(kMaxSamples, std::max<std::size_t>(2 * n, static_cast<std::size_t>(total / kStep)));
   // 2. Samples: position, arc length, the speed cap.

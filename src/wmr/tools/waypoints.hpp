@@ -1,8 +1,12 @@
-// wmr-asmc -- a path of waypoints without time (x, y[, speed] in a path CSV),
-// smoothed and timed as a robot can drive it (issue 24):
+// wmr-asmc -- a path of waypoints without time (x, y[, heading][, speed] in a
+// path CSV), smoothed and timed as a robot can drive it (issue 24):
 //
 //  1. The waypoints are joined by a natural cubic spline in their cumulative
-//     chord length u (x(u), y(u) both C2), through every waypoint.
+//     chord length u (x(u), y(u) both C2), through every waypoint. At a
+//     waypoint with a heading h the spline is clamped to (x', y') = (cos h,
+//     sin h) (u is close to arc length): the path is split there into pieces,
+//     each C2 inside, C1 at the heading's waypoint (the curvature may jump
+//     there; step 5's spline in time makes the reference C2 regardless).
 //  2. The curve is sampled every 5 mm of u (at most 200,000 samples); at each
 //     sample the speed is capped by --path-speed, by the waypoint's own speed
 //     (the speed column, at the waypoints that give one), and by the lateral
