@@ -11,7 +11,12 @@ import json
 import os
 import re
 import statistics
+import sys
 from collections import defaultdict
+
+# The one provenance and number format of the generated documents (scripts/figures/docgen.py).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts", "figures"))
+import docgen  # noqa: E402
 
 CASES = {
     "asmc1": "ASMC N_v = 1, circle, true f logged (the CSV run's loop)",
@@ -314,20 +319,19 @@ def main():
         one, two = float(par[0]), float(par[1])
         w(f"- second CPU: two copies of a fixed loop side by side took {two / one:.2f}x one copy's time "
           f"({'free' if two / one < 1.3 else 'busy with other work: the helper thread could not run in parallel'})")
-    if machine and machine[0]:
-        w(f"- CPU: {machine[0]}, {machine[1] if len(machine) > 1 else '?'} cores at "
-          f"{machine[2] if len(machine) > 2 else '?'} MHz; {machine[3] if len(machine) > 3 else ''}")
-        if len(machine) > 4:
-            w(f"- load when the report started: `{machine[4].strip()}`")
     build = {}
     for line in read(os.path.join(res, "build.txt")).split("\n"):
         if "=" in line:
             k, v = line.split("=", 1)
             build[k.strip()] = v.strip()
+    prov_file = os.path.join(res, "provenance.txt")
+    prov = docgen.read_kv(prov_file) if os.path.exists(prov_file) else {}
+    mhz = f"{machine[2]} MHz" if machine and len(machine) > 2 else ""
+    for line in docgen.provenance_lines(prov, run=f"measured {build.get('date', '?')}" + (f", {mhz}" if mhz else "")):
+        w(line)
+    if machine and len(machine) > 4:
+        w(f"- load when the report started: `{machine[4].strip()}`")
     if build:
-        w(f"- measured: {build.get('date', '?')}, tree `{build.get('commit', head)}`"
-          f"{' with uncommitted changes' if build.get('dirty') == 'yes' else ''}")
-        w(f"- compiler: {build.get('compiler', '?')}")
         w(f"- build (read from the build tree): CMAKE_BUILD_TYPE `{build.get('build_type', '?')}`; "
           f"wmr_probe's compile flags `{build.get('probe_flags', '?')}`; wmr_bench's `{build.get('bench_flags', '?')}`")
     w("- Google Benchmark and Boost.Odeint: the Debian packages (scripts/install-deps.sh).")
@@ -794,6 +798,18 @@ RK4 build before it over 135 runs (the 9 robots of data/, the line, the circle a
 asmc, fl-i, backstepping, smc and pure-pursuit, each at its defaults): every outcome the same, the
 steady errors within 0.51% (0.18% among the runs that end `ok`), the 135 runs' wall time 146 s ->
 22 s. The table "The friction plant across the gallery" gives the cost per step.
+
+### Part 6: issue 27 item 3, the friction plant's four-wheel robots (bit-identical, commit `5c0d336`)
+
+Husky and Jackal cost 4.89 and 4.80 times the paper plant's control period after Part 5 (eight
+contacts, each a sqrt, a tanh and a Jacobian). The same bits for fewer instructions: a ROS2
+substep's support check is the next substep's own RHS loads (one check a period remains); cos/sin
+of the heading and tau_d(t) are computed once for a value (the first RHS of a period shares the
+last refresh's); the contact Jacobian G^T D G and the product Mass k skip G's and Mass's exact
+zeros, and only the lower triangle the Cholesky factorisation reads is filled; no wheel's floor is
+looked up while the robot is farther from the low-friction band than its wheels reach. 33
+friction-plant CSVs (the 9 robots x line, circle, figure-eight, and fl-i and backstepping on the
+band for Husky, Jackal and Kobuki) are byte-identical to the build before.
 
 ## Not done
 

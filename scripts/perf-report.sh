@@ -118,6 +118,7 @@ flags_of() {  # the CXX_FLAGS, CXX_DEFINES of a target's flags.make
   echo "probe_flags = $(flags_of bench/CMakeFiles/wmr_probe.dir)"
   echo "bench_flags = $(flags_of bench/CMakeFiles/wmr_bench.dir)"
 } >"$res/build.txt"
+"$root/scripts/provenance.sh" "$root" "$build" >"$res/provenance.txt"  # the documents' one provenance (docgen.py)
 { grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//'; nproc; grep -m1 MHz /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//';
   g++ --version | head -1; uptime; } >"$res/machine.txt"
 # Is the second CPU free? Two copies of a fixed loop, one after the other and side by side.

@@ -1,6 +1,6 @@
 """What every generator of the documents shares (issue 21 item 7): the provenance of a run as
 scripts/provenance.sh records it and the one way the documents write it, and the one way they
-format a number. Imported by make_figures.py, robustness.py and contest.py.
+format a number. Imported by make_figures.py, robustness.py, contest.py and bench/perf_report.py.
 """
 import math
 
