@@ -92,7 +92,7 @@ class ClosedLoop {
       : plant_(plant),
         controller_(controller),
         trajectory_(trajectory),
-        truth_(plant_.parameters(), controller_.config().tracking) {
+        truth_(plant_.parameters(), tracking_config_of<Scalar>(controller_)) {
     controller_.reset();
   }
 
@@ -155,7 +155,7 @@ class ClosedLoop {
       rec_.slip_rate = ex.slip.rate;
       rec_.skid = std::isnan(ex.skid) ? std::abs(ex.slip.rate[2]) : ex.skid;
     }
-    rec_.weight_norm = controller_.weight_norm();
+    rec_.weight_norm = weight_norm_of<Scalar>(controller_);
     // The torque that acts now: the one sent act_delay_ periods ago (zero before it).
     ControlVector<Scalar> acting = rec_.control.tau;
     if (act_delay_ > 0) {
@@ -169,7 +169,7 @@ class ClosedLoop {
     // after advance() from them instead of evaluating eq. (13) again.
     constexpr bool kFirstStage = closed_loop_detail::has_first_stage<Plant>::value;
     ExogenousSample<Scalar> ex_k;
-    if constexpr (Controller::kEstimatesF) {
+    if constexpr (estimates_f_v<Controller>) {
       if (log_true_f_) {
         if constexpr (kFirstStage)
           ex_k = plant_.true_exogenous();
@@ -185,7 +185,7 @@ class ClosedLoop {
     }
     if constexpr (has_normal_loads_v<Plant>) rec_.normal_load = plant_.normal_loads(acting);
     plant_.advance(acting);
-    if constexpr (Controller::kEstimatesF && kFirstStage) {
+    if constexpr (estimates_f_v<Controller> && kFirstStage) {
       if (log_true_f_)
         rec_.f = truth_.f(ex_k, plant_.first_stage_wheel_acceleration(), acting, controller_.M_hat_inverse());
     }

@@ -4,11 +4,14 @@
 //   StepStatus step(const Measurement<Scalar>&, const TrajectoryPoint<Scalar>&,
 //                   ControlOutput<Scalar>&) noexcept       one control period: tau_k (eq. 29 for the ASMC)
 //   void reset() noexcept                                  back to the initial memory / weights
+// and, optional (diagnostics the loop logs when a controller has them; issue 21 item 5):
 //   const Config& config() const noexcept                  with a TrackingConfig<Scalar> `tracking`:
 //                                                          the look-ahead C and Lambda the truth uses
-//   static constexpr bool kEstimatesF                      the controller estimates f of eq. (23)
-//   Scalar weight_norm() const noexcept                    0 for controllers without weights
-//   const Matrix2<Scalar>& M_hat_inverse() const noexcept  only when kEstimatesF: the Mhat of eq. (23)
+//                                                          (absent: TrackingConfig<Scalar>{}, the paper's)
+//   static constexpr bool kEstimatesF                      the controller estimates f of eq. (23) (absent: false)
+//   Scalar weight_norm() const noexcept                    its networks' weight norm (absent: 0)
+//   const Matrix2<Scalar>& M_hat_inverse() const noexcept  required when kEstimatesF: the Mhat of eq. (23)
+// Read them through tracking_config_of(), estimates_f_v and weight_norm_of() below.
 // The loop never reads the controller's internal state (its tracking(), its
 // view of e and s): what it logs comes from the plant's truth (truth.hpp).
 #pragma once
@@ -78,13 +81,37 @@ struct estimates_f<C, true> : std::integral_constant<bool, C::kEstimatesF> {};
 
 }  // namespace controller_detail
 
-/// True when C provides the controller interface above for Scalar.
+/// True when C provides the controller interface above for Scalar (the required part).
 template <class C, class Scalar>
 inline constexpr bool is_controller_v =
-    controller_detail::has_step<C, Scalar>::value&& controller_detail::has_reset<C>::value&&
-        controller_detail::has_tracking_config<C, Scalar>::value&& controller_detail::has_estimates_f<C>::value&&
-            controller_detail::has_weight_norm<C, Scalar>::value &&
+    controller_detail::has_step<C, Scalar>::value&& controller_detail::has_reset<C>::value &&
     (!controller_detail::estimates_f<C>::value || controller_detail::has_M_hat_inverse<C, Scalar>::value);
+
+/// True when C declares kEstimatesF = true (it estimates f of eq. 23 and gives M_hat_inverse()).
+template <class C>
+inline constexpr bool estimates_f_v = controller_detail::estimates_f<C>::value;
+
+/// The tracking geometry (C, Lambda) of c's config, or the paper's when it has none.
+template <class Scalar, class C>
+TrackingConfig<Scalar> tracking_config_of(const C& c) noexcept {
+  if constexpr (controller_detail::has_tracking_config<C, Scalar>::value) {
+    return c.config().tracking;
+  } else {
+    (void)c;
+    return TrackingConfig<Scalar>{};
+  }
+}
+
+/// c's weight norm, or 0 for a controller without weights (no weight_norm()).
+template <class Scalar, class C>
+Scalar weight_norm_of(const C& c) noexcept {
+  if constexpr (controller_detail::has_weight_norm<C, Scalar>::value) {
+    return c.weight_norm();
+  } else {
+    (void)c;
+    return Scalar(0);
+  }
+}
 
 /// static_assert each part of the interface, one message per missing member.
 template <class C, class Scalar>
@@ -94,10 +121,6 @@ constexpr bool check_controller() noexcept {
                 "a controller provides StepStatus step(const Measurement<Scalar>&, const TrajectoryPoint<Scalar>&, "
                 "ControlOutput<Scalar>&) noexcept");
   static_assert(has_reset<C>::value, "a controller provides void reset() noexcept");
-  static_assert(has_tracking_config<C, Scalar>::value,
-                "a controller provides config() with a TrackingConfig<Scalar> member `tracking` (C, Lambda)");
-  static_assert(has_estimates_f<C>::value, "a controller declares static constexpr bool kEstimatesF");
-  static_assert(has_weight_norm<C, Scalar>::value, "a controller provides Scalar weight_norm() const noexcept");
   static_assert(!estimates_f<C>::value || has_M_hat_inverse<C, Scalar>::value,
                 "a controller that estimates f provides const Matrix2<Scalar>& M_hat_inverse() const (eq. 23)");
   return is_controller_v<C, Scalar>;

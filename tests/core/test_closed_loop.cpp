@@ -168,6 +168,42 @@ TEST_CASE("a plant wrapping the simulator plugs into ClosedLoop and gives the sa
   CHECK(b.plant().advanced == 3000);
 }
 
+namespace {
+
+/// The least a controller is (issue 21 item 5): step() and reset() only; no config, no kEstimatesF,
+/// no weight_norm(). A constant torque, counting its steps.
+struct BareController {
+  double torque = 0.5;
+  long steps = 0;
+  StepStatus step(const Measurement<double>&, const TrajectoryPoint<double>&, ControlOutput<double>& out) noexcept {
+    ++steps;
+    out.tau = ControlVector<double>::Constant(torque);
+    return StepStatus{};
+  }
+  void reset() noexcept { steps = 0; }
+};
+
+}  // namespace
+
+static_assert(is_controller_v<BareController, double>);
+static_assert(!estimates_f_v<BareController> && estimates_f_v<Asmc<double>>);
+
+TEST_CASE("a controller with only step() and reset() runs: no weights logged as 0, the paper's C and Lambda",
+          "[closed_loop]") {
+  ClosedLoop<double, BareController> bare(paper_plant(), BareController{}, Trajectory<double>::circle());
+  for (int k = 0; k < 500; ++k) {
+    const StepRecord<double>& r = bare.step();
+    REQUIRE(r.control.tau == ControlVector<double>::Constant(0.5));
+    REQUIRE(r.weight_norm == 0);
+    REQUIRE(r.f == Vector2<double>::Zero());
+    REQUIRE(std::isfinite(r.e.norm()));
+  }
+  CHECK(bare.controller().steps == 500);
+  CHECK(bare.truth().config().C == TrackingConfig<double>{}.C);
+  CHECK(weight_norm_of<double>(Asmc<double>(paper_asmc())) == Asmc<double>(paper_asmc()).weight_norm());
+  CHECK(tracking_config_of<double>(BareController{}).Lambda == TrackingConfig<double>{}.Lambda);
+}
+
 TEST_CASE("exact measurement: the logged e and s from the truth equal the controller's bit for bit", "[closed_loop]") {
   ClosedLoop<double, Asmc<double>> asmc(paper_plant(), Asmc<double>(paper_asmc()), Trajectory<double>::circle());
   ClosedLoop<double, FeedbackLinearization<double>> fl(paper_plant(), FeedbackLinearization<double>(paper_fl()),
