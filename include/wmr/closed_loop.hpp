@@ -92,7 +92,7 @@ class ClosedLoop {
       : plant_(plant),
         controller_(controller),
         trajectory_(trajectory),
-        truth_(plant_.parameters(), tracking_config_of<Scalar>(controller_)) {
+        truth_(parameters_of(plant_), tracking_config_of<Scalar>(controller_)) {
     controller_.reset();
   }
 
@@ -151,7 +151,7 @@ class ClosedLoop {
     rec_.e = truth_.e();
     rec_.s = truth_.s();
     {
-      const auto& ex = plant_.true_exogenous();  // one call: it may compute the sample
+      const auto& ex = true_exogenous_of(plant_);  // one call: it may compute the sample
       rec_.slip_rate = ex.slip.rate;
       rec_.skid = std::isnan(ex.skid) ? std::abs(ex.slip.rate[2]) : ex.skid;
     }
@@ -172,7 +172,7 @@ class ClosedLoop {
     if constexpr (estimates_f_v<Controller>) {
       if (log_true_f_) {
         if constexpr (kFirstStage)
-          ex_k = plant_.true_exogenous();
+          ex_k = true_exogenous_of(plant_);
         else
           rec_.f = truth_.f(plant_, acting, controller_.M_hat_inverse());
       }

@@ -19,15 +19,22 @@
 //     Scalar dt() const noexcept                  the control period
 //     void reset(const StateVector<Scalar>& x0) noexcept
 //                                                 back to k = 0 at the start state x0
-//   truth (for logging and metrics, never for the controller):
-//     StateVector<Scalar> state()                 true state at t_k (plant.hpp's layout)
-//     Measurement<Scalar> true_measurement()      what exact sensors would give at t_k
-//     Vector2<Scalar> true_heading()              (cos theta, sin theta) of the true heading
+//   state:
+//     StateVector<Scalar> state() const           true state at t_k (plant.hpp's layout)
+// and, optional: the truth, for logging and metrics, never for the controller (issue 21
+// item 5; read only through the *_of() functions at the end of this header, which give
+// what a plant without it is taken to have):
+//     Measurement<Scalar> true_measurement()      what exact sensors would give at t_k (absent: measure())
+//     Vector2<Scalar> true_heading()              (cos theta, sin theta) of the true heading (absent:
+//                                                 of true_measurement()'s theta)
 //     const ExogenousSample<Scalar>& true_exogenous()
 //                                                 true slips (rates, accelerations) and tau_d at t_k
+//                                                 (absent: none)
 //     Vector2<Scalar> true_wheel_acceleration(tau)
 //                                                 true v' at t_k under tau (eq. 13), for f of eq. (23)
-//     const RobotParameters<Scalar>& parameters() the plant's own robot (b, r, masses)
+//                                                 (absent: NaN, so the logged f is NaN)
+//     const RobotParameters<Scalar>& parameters() the plant's own robot (b, r, masses; absent:
+//                                                 Table 1's, whose b only f of eq. 23 reads)
 //   optional (detected, not required; has_true_wheel_torque_v<P>):
 //     ControlVector<Scalar> true_wheel_torque(tau)
 //                                                 the torque the wheels get at t_k for the
@@ -41,7 +48,9 @@
 //                                                 loops end the run as diverged
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 #include <utility>
 
@@ -112,12 +121,9 @@ struct has_scalar<P, void_t<typename P::Scalar>> : std::true_type {};
 template <class P, bool = has_scalar<P>::value>
 struct all : std::false_type {};
 template <class P>
-struct all<P, true>
-    : std::integral_constant<bool, has_measure<P>::value && has_advance<P>::value && has_time<P>::value &&
-                                       has_steps<P>::value && has_dt<P>::value && has_reset<P>::value &&
-                                       has_state<P>::value && has_true_measurement<P>::value &&
-                                       has_true_heading<P>::value && has_true_exogenous<P>::value &&
-                                       has_true_wheel_acceleration<P>::value && has_parameters<P>::value> {};
+struct all<P, true> : std::integral_constant<bool, has_measure<P>::value && has_advance<P>::value &&
+                                                       has_time<P>::value && has_steps<P>::value && has_dt<P>::value &&
+                                                       has_reset<P>::value && has_state<P>::value> {};
 
 }  // namespace plant_detail
 
@@ -149,16 +155,68 @@ constexpr bool check_plant() noexcept {
     static_assert(has_dt<P>::value, "a plant provides Scalar dt() const noexcept");
     static_assert(has_reset<P>::value, "a plant provides void reset(const StateVector<Scalar>& x0) noexcept");
     static_assert(has_state<P>::value, "a plant provides its true StateVector<Scalar> state() const noexcept");
-    static_assert(has_true_measurement<P>::value, "a plant provides Measurement<Scalar> true_measurement() noexcept");
-    static_assert(has_true_heading<P>::value, "a plant provides Vector2<Scalar> true_heading() noexcept");
-    static_assert(has_true_exogenous<P>::value,
-                  "a plant provides const ExogenousSample<Scalar>& true_exogenous() noexcept (true slips, tau_d)");
-    static_assert(has_true_wheel_acceleration<P>::value,
-                  "a plant provides Vector2<Scalar> true_wheel_acceleration(const ControlVector<Scalar>&) noexcept");
-    static_assert(has_parameters<P>::value,
-                  "a plant provides const RobotParameters<Scalar>& parameters() const noexcept");
   }
   return is_plant_v<P>;
+}
+
+/// True when P gives the whole truth (every optional truth member above): a simulation plant does.
+template <class P>
+inline constexpr bool has_truth_v = plant_detail::has_true_measurement<P>::value&&
+    plant_detail::has_true_heading<P>::value&& plant_detail::has_true_exogenous<P>::value&&
+        plant_detail::has_true_wheel_acceleration<P>::value&& plant_detail::has_parameters<P>::value;
+
+// ---- the truth, read in one place: the plant's own where it has it, else what is said above ----
+
+template <class P>
+Measurement<typename P::Scalar> true_measurement_of(P& p) noexcept {
+  if constexpr (plant_detail::has_true_measurement<P>::value) {
+    return p.true_measurement();
+  } else {
+    return p.measure();
+  }
+}
+
+/// (cos, sin) of the true heading; `m`: true_measurement_of(p) at this step.
+template <class P>
+Vector2<typename P::Scalar> true_heading_of(P& p, const Measurement<typename P::Scalar>& m) noexcept {
+  if constexpr (plant_detail::has_true_heading<P>::value) {
+    (void)m;
+    return p.true_heading();
+  } else {
+    return Vector2<typename P::Scalar>(std::cos(m.pose[2]), std::sin(m.pose[2]));
+  }
+}
+
+template <class P>
+const ExogenousSample<typename P::Scalar>& true_exogenous_of(P& p) noexcept {
+  if constexpr (plant_detail::has_true_exogenous<P>::value) {
+    return p.true_exogenous();
+  } else {
+    (void)p;
+    static const ExogenousSample<typename P::Scalar> none{};
+    return none;
+  }
+}
+
+template <class P>
+Vector2<typename P::Scalar> true_wheel_acceleration_of(P& p, const ControlVector<typename P::Scalar>& tau) noexcept {
+  if constexpr (plant_detail::has_true_wheel_acceleration<P>::value) {
+    return p.true_wheel_acceleration(tau);
+  } else {
+    (void)p;
+    (void)tau;
+    return Vector2<typename P::Scalar>::Constant(std::numeric_limits<typename P::Scalar>::quiet_NaN());
+  }
+}
+
+template <class P>
+RobotParameters<typename P::Scalar> parameters_of(const P& p) noexcept {
+  if constexpr (plant_detail::has_parameters<P>::value) {
+    return p.parameters();
+  } else {
+    (void)p;
+    return RobotParameters<typename P::Scalar>::table1();
+  }
 }
 
 }  // namespace wmr

@@ -36,11 +36,11 @@ class Truth {
   /// The tracking output at the plant's current time t_k for the target ref(t_k).
   template <class Plant>
   void track(Plant& plant, const TrajectoryPoint<Scalar>& ref) noexcept {
-    m_ = plant.true_measurement();
+    m_ = true_measurement_of(plant);
     const Scalar th = m_.pose[2];
     const Scalar th_w = wrap_heading(th);
     // The plant's cached heading, unless the controller would wrap it (beyond 16 turns).
-    cs_ = (th_w == th) ? plant.true_heading() : Vector2<Scalar>(std::cos(th_w), std::sin(th_w));
+    cs_ = (th_w == th) ? true_heading_of(plant, m_) : Vector2<Scalar>(std::cos(th_w), std::sin(th_w));
     p_P_ << m_.pose[0] + cfg_.C * cs_[0], m_.pose[1] + cfg_.C * cs_[1];
     StepStatus ignored;
     compute_tracking(cfg_, m_, ref, ts_, ignored, cs_[0], cs_[1]);
@@ -50,7 +50,7 @@ class Truth {
   /// the state of the last track() (call it first, at the same step).
   template <class Plant>
   Vector2<Scalar> f(Plant& plant, const ControlVector<Scalar>& tau, const Matrix2<Scalar>& M_hat_inv) noexcept {
-    return f(plant.true_exogenous(), plant.true_wheel_acceleration(tau), tau, M_hat_inv);
+    return f(true_exogenous_of(plant), true_wheel_acceleration_of(plant, tau), tau, M_hat_inv);
   }
 
   /// The same from the exogenous signals `ex` and the wheel accelerations

@@ -204,6 +204,40 @@ TEST_CASE("a controller with only step() and reset() runs: no weights logged as 
   CHECK(tracking_config_of<double>(BareController{}).Lambda == TrackingConfig<double>{}.Lambda);
 }
 
+namespace {
+
+/// The least a plant is (issue 21 item 5): measure, advance, time, steps, dt, reset, state; no truth.
+struct BarePlant {
+  using Scalar = double;
+  SlippingSimulator<double> inner;
+  Measurement<double> measure() noexcept { return inner.measure(); }
+  void advance(const ControlVector<double>& tau) noexcept { inner.advance(tau); }
+  double time() const noexcept { return inner.time(); }
+  std::int64_t steps() const noexcept { return inner.steps(); }
+  double dt() const noexcept { return inner.dt(); }
+  void reset(const StateVector<double>& x0) noexcept { inner.reset(x0); }
+  StateVector<double> state() const noexcept { return inner.state(); }
+};
+
+}  // namespace
+
+static_assert(check_plant<BarePlant>() && !has_truth_v<BarePlant> && has_truth_v<SlippingSimulator<double>>);
+
+TEST_CASE("a plant without the truth runs: e and s from its measurement, f NaN (no true wheel accelerations)",
+          "[closed_loop]") {
+  ClosedLoop<double, Asmc<double>> full(paper_plant(), Asmc<double>(paper_asmc()), Trajectory<double>::circle());
+  ClosedLoop<double, Asmc<double>, BarePlant> bare(BarePlant{SlippingSimulator<double>(paper_plant(), 1e-3)},
+                                                   Asmc<double>(paper_asmc()), Trajectory<double>::circle());
+  for (int k = 0; k < 2000; ++k) {
+    const StepRecord<double>& a = full.step();
+    const StepRecord<double>& b = bare.step();
+    REQUIRE(same_bits(a.control.tau, b.control.tau));  // the controller sees the same
+    REQUIRE((a.e - b.e).norm() <= 1e-12);              // the truth's e and s: the measurement is exact
+    REQUIRE((a.s - b.s).norm() <= 1e-9);
+    REQUIRE(std::isnan(b.f[0]));
+  }
+}
+
 TEST_CASE("exact measurement: the logged e and s from the truth equal the controller's bit for bit", "[closed_loop]") {
   ClosedLoop<double, Asmc<double>> asmc(paper_plant(), Asmc<double>(paper_asmc()), Trajectory<double>::circle());
   ClosedLoop<double, FeedbackLinearization<double>> fl(paper_plant(), FeedbackLinearization<double>(paper_fl()),
