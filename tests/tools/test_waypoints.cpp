@@ -138,6 +138,8 @@ TEST_CASE("waypoints: the header tells samples from waypoints, and bad waypoints
       {"x,y\n0,0\n1,nan\n", ":3: y 'nan' is not a finite number"},
       {"x,y\n0,0\n2,0\n0,0.001\n", ":4: the path turns back by 180 degrees"},
       {"t,x,y,heading\n0,0,0,0\n", ":1: a heading column with t"},
+      {"x,y,heading,heading\n0,0,0,0\n1,0,0,0\n", ":1: the column 'heading' is named twice"},
+      {"x,x,y\n0,0,0\n1,1,0\n", ":1: the column 'x' is named twice"},
       {"x,y,heading\n0,0,0\n1,0,inf\n", ":3: heading 'inf' is not a finite number"},
       {"x,y,heading\n0,0,3.14159\n1,0,\n",
        ":3: the heading 3.14159 rad at the waypoint before points away from this one"},

@@ -81,6 +81,10 @@ Result<PathSamples> read_path_text(std::string_view text, const std::string& pat
     if (!have_header) {  // the header
       for (std::size_t i = 0; i < f.size(); ++i) {
         const std::string name = trimmed(f[i]);
+        for (std::size_t j = 0; j < i; ++j)  // a column named twice: which one is meant is unclear
+          if ((name == "t" || name == "x" || name == "y" || name == "speed" || name == "heading") &&
+              trimmed(f[j]) == name)
+            return Error(at + "the column '" + name + "' is named twice in the header");
         if (name == "t") col_t = static_cast<int>(i);
         if (name == "x") col_x = static_cast<int>(i);
         if (name == "y") col_y = static_cast<int>(i);
