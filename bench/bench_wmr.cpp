@@ -36,7 +36,7 @@
 #include "run_compat.hpp"
 #include "wmr/io/csv_writer.hpp"
 #include "wmr/tools/scenario.hpp"
-#include "wmr/tools/trace_rows.hpp"
+#include "wmr/tools/trace_columns.hpp"
 
 namespace {
 
@@ -307,7 +307,7 @@ std::vector<Scalar> csv_values(std::int64_t n) {
   std::vector<Scalar> v;
   for (std::int64_t k = 0; k < n; ++k) {
     const StepRecord<Scalar>& r = loop.step();
-    tools::RowValues<Scalar> row;  // the trace CSV's row (src/wmr/tools/trace_rows.hpp)
+    tools::RowValues<Scalar> row;  // the trace CSV's row (src/wmr/tools/trace_columns.hpp)
     row.set(r);
     v.insert(v.end(), std::begin(row.v), std::end(row.v));
   }

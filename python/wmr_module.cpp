@@ -25,7 +25,6 @@
 #include "wmr/paper.hpp"
 #include "wmr/simulator.hpp"
 #include "result_py.hpp"
-#include "wmr/tools/columns.hpp"
 #include "wmr/tools/prepare.hpp"
 #include "wmr/tools/registry.hpp"
 #include "wmr/tools/options.hpp"
@@ -33,6 +32,8 @@
 #include "wmr/tools/row_sink.hpp"
 #include "wmr/tools/scenario.hpp"
 #include "wmr/tools/sim_cli.hpp"
+#include "wmr/tools/summary_columns.hpp"
+#include "wmr/tools/trace_columns.hpp"
 #include "wmr/version.hpp"
 
 namespace py = pybind11;
@@ -130,38 +131,48 @@ py::dict robot_dict(const wmr::RobotParameters<double>& p) {
 
 // ---- wmr.run ---------------------------------------------------------------
 
-/// The rows of a run straight into numpy arrays (one array per CSV column,
-/// allocated once for the rows the run can log).
+/// The rows of a run straight into numpy arrays: one array per trace column
+/// (trace_columns.hpp), allocated once for the rows the run can log; the
+/// fault flags an int64 array, every other column one in the run's scalar.
 template <class S>
 class ColumnSink final : public wmr::tools::RowSink {
  public:
+  using Table = wmr::tools::TraceTable<S>;
+  static constexpr std::size_t kCount = Table::kCount;
+
+  /// The bytes of one row's arrays.
+  static constexpr std::size_t row_bytes() noexcept {
+    std::size_t n = 0;
+    for (const auto& c : Table::kColumns)
+      n += c.cell == wmr::tools::TraceCell::Flags ? sizeof(std::int64_t) : sizeof(S);
+    return n;
+  }
+
   explicit ColumnSink(std::size_t rows) : cap_(rows) {
-    for (int i = 0; i < kReal; ++i) {
-      real_.emplace_back(static_cast<py::ssize_t>(rows));
-      ptr_[i] = real_.back().mutable_data();
+    const auto n = static_cast<py::ssize_t>(rows);
+    for (std::size_t i = 0; i < kCount; ++i) {
+      if (Table::kColumns[i].cell == wmr::tools::TraceCell::Flags) {
+        py::array_t<std::int64_t> a(n);
+        int_[i] = a.mutable_data();
+        arrays_.push_back(std::move(a));
+      } else {
+        py::array_t<S> a(n);
+        real_[i] = a.mutable_data();
+        arrays_.push_back(std::move(a));
+      }
     }
-    status_ = py::array_t<std::int64_t>(static_cast<py::ssize_t>(rows));
-    status_ptr_ = status_.mutable_data();
   }
   void row(const wmr::tools::RowValues<double>& r) override { put(r); }
   void row(const wmr::tools::RowValues<float>& r) override { put(r); }
   void row(const wmr::tools::RowValues<double, false>& r) override { put(r); }
 
-  /// The CSV's real columns: 24 before status, the wheel torques, slip rates, normal loads and skid rate after it.
-  static constexpr int kReal = 33;
-  static_assert(kReal + 1 == static_cast<int>(wmr::tools::kTraceColumnCount), "one array per CSV column");
-
-  /// The columns in csv_columns() order, cut to the rows written.
+  /// The columns in the table's order, cut to the rows written.
   py::dict columns() {
-    if (n_ < cap_) {
-      for (py::array& a : real_) a.resize({static_cast<py::ssize_t>(n_)}, false);
-      status_.resize({static_cast<py::ssize_t>(n_)}, false);
-    }
-    const std::vector<std::string>& names = wmr::csv_columns();
     py::dict d;
-    for (int i = 0; i < 24; ++i) d[names[i].c_str()] = real_[i];
-    d[names[24].c_str()] = status_;
-    for (int i = 24; i < kReal; ++i) d[names[i + 1].c_str()] = real_[i];  // tau_*_wheel, slip_rate_*, load_*, skid_rate
+    for (std::size_t i = 0; i < kCount; ++i) {
+      if (n_ < cap_) arrays_[i].resize({static_cast<py::ssize_t>(n_)}, false);
+      d[Table::kColumns[i].name] = arrays_[i];
+    }
     return d;
   }
 
@@ -170,23 +181,24 @@ class ColumnSink final : public wmr::tools::RowSink {
   void put(const wmr::tools::RowValues<R, kTrueF>& r) noexcept {
     if constexpr (std::is_same_v<R, S>) {
       if (n_ >= cap_) return;  // cannot happen: cap_ counts every logged step
-      for (int i = 0; i < 24; ++i) ptr_[i][n_] = r.v[i];
-      if (!kTrueF) ptr_[21][n_] = ptr_[22][n_] = std::numeric_limits<S>::quiet_NaN();  // f: n/a (empty in the CSV)
-      status_ptr_[n_] = r.status;
-      ptr_[24][n_] = r.wheel[0];
-      ptr_[25][n_] = r.wheel[1];
-      for (int i = 0; i < 3; ++i) ptr_[26 + i][n_] = r.slip[i];
-      for (int i = 0; i < 3; ++i) ptr_[29 + i][n_] = r.load[i];  // NaN where the plant has no loads
-      ptr_[32][n_] = r.skid;
+      for (std::size_t i = 0; i < kCount; ++i) {
+        switch (Table::kColumns[i].cell) {
+          case wmr::tools::TraceCell::Flags: int_[i][n_] = static_cast<std::int64_t>(r.v[i]); break;
+          case wmr::tools::TraceCell::TrueF:  // f: n/a (empty in the CSV) where eq. (23) does not apply
+            real_[i][n_] = kTrueF ? static_cast<S>(r.v[i]) : std::numeric_limits<S>::quiet_NaN();
+            break;
+          case wmr::tools::TraceCell::Real:
+          case wmr::tools::TraceCell::EmptyIfNaN: real_[i][n_] = static_cast<S>(r.v[i]); break;  // NaN: empty
+        }
+      }
       ++n_;
     }
   }
 
   std::size_t cap_, n_ = 0;
-  std::vector<py::array_t<S>> real_;
-  S* ptr_[kReal]{};
-  py::array_t<std::int64_t> status_;
-  std::int64_t* status_ptr_ = nullptr;
+  std::vector<py::array> arrays_;
+  S* real_[kCount]{};
+  std::int64_t* int_[kCount]{};
 };
 
 /// Polled every step with the GIL released: every 4096 steps, Ctrl-C. The
@@ -367,9 +379,9 @@ py::object run(py::object traj, py::object controller, py::object duration, cons
   // The arrays, refused up front when too large.
   const long long steps = std::llround(s.duration / s.dt);
   const long long rows = (steps + s.log_every - 1) / s.log_every;
-  // Every real column of csv_columns() in the run's scalar, and the int64 status.
-  const double row_bytes =
-      static_cast<double>(ColumnSink<double>::kReal) * (s.scalar == wmr::ScalarKind::Float ? 4 : 8) + 8;
+  // Every column of the trace table: the run's scalar, the flags int64.
+  const double row_bytes = static_cast<double>(s.scalar == wmr::ScalarKind::Float ? ColumnSink<float>::row_bytes()
+                                                                                  : ColumnSink<double>::row_bytes());
   const double bytes = static_cast<double>(rows) * row_bytes;
   if (bytes > kMaxArrayBytes) {
     const double every = std::ceil(static_cast<double>(s.log_every) * bytes / kMaxArrayBytes);
@@ -382,38 +394,20 @@ py::object run(py::object traj, py::object controller, py::object duration, cons
   wmr::ScenarioResult res;
   py::dict d = s.scalar == wmr::ScalarKind::Float ? run_and_collect<float>(s, static_cast<std::size_t>(rows), res)
                                                   : run_and_collect<double>(s, static_cast<std::size_t>(rows), res);
-  const wmr::TrackingMetrics& m = res.metrics;
   d["outcome"] = wmr::to_string(res.outcome);
-  d["rms_error"] = m.rms_error;
-  d["steady_error"] = m.steady_error;
-  d["max_error_after"] = m.max_error_after;
-  d["settle_time"] = m.settle_time;
-  d["max_torque"] = m.max_torque;
-  d["max_torque_after"] = m.max_torque_after;
-  d["energy"] = m.energy;
-  d["steps"] = res.steps;
   d["diverged"] = res.diverged;
-  d["diverged_at"] = res.diverged_at;
-  d["max_wheel_speed"] = res.max_wheel_speed;
-  d["faults_seen"] = res.faults_seen;
-  d["fault_steps"] = res.fault_steps;
-  d["max_weight_norm"] = res.max_weight_norm;
-  d["final_weight_norm"] = res.final_weight_norm;
-  // Where the slip comes from friction (--plant friction, mujoco): wheels, loads, pitch, why it ended.
-  d["max_slip_after_1s"] = res.max_slip_after_1s;
-  d["mean_slip_after_1s"] = res.mean_slip_after_1s;
-  d["max_abs_torque"] = res.max_abs_torque;
-  d["min_normal_load"] = res.min_normal_load;
-  d["max_abs_pitch"] = res.max_abs_pitch;
+  // Every number of the summary's table (summary_columns.hpp), by its column's name: floats (NaN where a metric
+  // does not exist), whole numbers as int. The summary's text columns: outcome (its status), failure, motors.
+  const wmr::tools::SummaryInput in{s, res, 0, "", false, ""};
+  for (std::size_t i = wmr::tools::kSummaryOptionsAfter; i < wmr::tools::kSummaryColumnCount; ++i) {
+    const wmr::tools::SummaryColumn& c = wmr::tools::kSummaryColumns[i];
+    if (!c.numeric()) continue;
+    if (c.cell == wmr::tools::SummaryCell::Count)
+      d[c.name] = static_cast<long long>(c.num(in));
+    else
+      d[c.name] = c.num(in);
+  }
   d["failure"] = res.failure.empty() ? py::object(py::none()) : py::object(py::cast(res.failure));
-  // Issue 22: the error along and across the path, how the run was judged, what it asked.
-  d["steady_along"] = m.steady_along;
-  d["steady_cross"] = m.steady_cross;
-  d["ok_threshold"] = res.ok_threshold;
-  d["torque_limit"] = res.torque_limit;
-  d["saturated_time"] = res.saturated_time;
-  d["airborne_time"] = res.airborne_time;
-  d["torque_variation"] = m.torque_variation;  // issue 23: chattering (N m/s)
   d["fit_robot"] = fit;
   d["motors"] = wmr::tools::to_string(wmr::tools::motors_of(s));  // known, unknown, placeholder: prepare.hpp
   d["warnings"] = warnings;

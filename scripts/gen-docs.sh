@@ -3,7 +3,7 @@
 # option of wmr_sim, wmr_batch, wmr_tune and wmr_plot) and docs/CSV.md (every column of
 # the trace and of the batch summary) from the declarations the tools use:
 # the option table, csv_columns(), the summary header and the column tables
-# of src/wmr/tools/columns.hpp. It builds tests/docs/gen_reference.cpp, which
+# of src/wmr/tools/trace_columns.hpp and summary_columns.hpp. It builds tests/docs/gen_reference.cpp, which
 # prints them, in a build tree with the tests on; the ctests "docs: docs/CLI.md
 # is generated" and "docs: docs/CSV.md is generated" fail until this has run
 # after a change to any of those.

@@ -8,9 +8,9 @@
 // cli: every scenario option (options::table(): name, metavar, default,
 // kind, range or choices, batch axis, help) and every app's own flags, taken
 // from its --help (the flags that are not scenario options). csv: every trace
-// column (csv_columns(), described by kTraceColumns of columns.hpp) and every
+// column (csv_columns(), described by kTraceColumns of trace_columns.hpp) and every
 // summary column of wmr_batch (batch::summary_columns(); the metrics described
-// by kSummaryColumns, the scenario columns by the option table).
+// by kSummaryColumns of summary_columns.hpp, the scenario columns by the option table).
 // --check compares FILE.md with what would be printed and fails (exit 1) with
 // the first differing line and "run scripts/gen-docs.sh" if they differ.
 #include <array>
@@ -19,13 +19,15 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "wmr/tools/batch.hpp"
 #include "wmr/tools/registry.hpp"
-#include "wmr/tools/columns.hpp"
+#include "wmr/tools/summary_columns.hpp"
+#include "wmr/tools/trace_columns.hpp"
 #include "wmr/tools/options.hpp"
 #include "wmr/tools/registry.hpp"
 #include "wmr/tools/scenario.hpp"
@@ -249,22 +251,22 @@ std::string cli_md(const std::map<std::string, std::string>& apps) {
   return md.str();
 }
 
-const wmr::tools::ColumnDoc* trace_doc(const std::string& name) {
+std::optional<wmr::tools::ColumnDoc> trace_doc(const std::string& name) {
   for (const auto& c : wmr::tools::kTraceColumns)
-    if (name == c.name) return &c;
-  return nullptr;
+    if (name == c.name) return c.doc();
+  return std::nullopt;
 }
-const wmr::tools::ColumnDoc* summary_doc(const std::string& name) {
+std::optional<wmr::tools::ColumnDoc> summary_doc(const std::string& name) {
   for (const auto& c : wmr::tools::kSummaryColumns)
-    if (name == c.name) return &c;
-  return nullptr;
+    if (name == c.name) return c.doc();
+  return std::nullopt;
 }
 
 std::string csv_md() {
   std::ostringstream md;
   md << "# CSV reference\n\n"
      << generated_line(
-            "the column tables of `src/wmr/tools/columns.hpp`, `csv_columns()` (`src/wmr/tools/scenario.hpp`), "
+            "the column tables of `src/wmr/tools/trace_columns.hpp` and `src/wmr/tools/summary_columns.hpp`, "
             "`batch::summary_columns()` (`src/wmr/tools/batch.hpp`) and the option table")
      << "\n\n"
      << "Both files have a header line, then one row per line; numbers are written in the shortest form that reads "
@@ -277,9 +279,9 @@ std::string csv_md() {
      << "| # | column | unit | meaning |\n|---|---|---|---|\n";
   int i = 0;
   for (const std::string& name : wmr::csv_columns()) {
-    const wmr::tools::ColumnDoc* d = trace_doc(name);
+    const std::optional<wmr::tools::ColumnDoc> d = trace_doc(name);
     if (!d) {
-      std::cerr << "gen_reference: trace column " << name << " has no row in columns.hpp\n";
+      std::cerr << "gen_reference: trace column " << name << " has no row in trace_columns.hpp\n";
       std::exit(2);
     }
     md << "| " << ++i << " | `" << name << "` | " << cell(d->unit) << " | " << cell(d->description) << " |\n";
@@ -294,7 +296,7 @@ std::string csv_md() {
   i = 0;
   for (const std::string& name : wmr::batch::summary_columns()) {
     ++i;
-    if (const wmr::tools::ColumnDoc* d = summary_doc(name)) {
+    if (const std::optional<wmr::tools::ColumnDoc> d = summary_doc(name)) {
       md << "| " << i << " | `" << name << "` | " << cell(d->unit) << " | " << cell(d->description) << " |\n";
       continue;
     }
@@ -307,7 +309,7 @@ std::string csv_md() {
       if (owner) break;
     }
     if (!owner) {
-      std::cerr << "gen_reference: summary column " << name << " is neither an option nor in columns.hpp\n";
+      std::cerr << "gen_reference: summary column " << name << " is neither an option nor in summary_columns.hpp\n";
       std::exit(2);
     }
     md << "| " << i << " | `" << name << "` | option | `--" << owner->name << "`"

@@ -19,6 +19,7 @@
 #include "wmr/tools/fit_robot.hpp"
 #include "wmr/tools/options.hpp"
 #include "wmr/tools/path_file.hpp"
+#include "wmr/tools/summary_columns.hpp"
 #include "wmr/random.hpp"
 
 namespace wmr {
@@ -578,26 +579,13 @@ bool in_summary(const Option& o) { return o.batch_axis || o.kind == Kind::Path; 
 
 const std::vector<std::string>& summary_columns() {
   static const std::vector<std::string> cols = [] {
-    std::vector<std::string> c = {"index", "tag"};
+    std::vector<std::string> c;  // summary_columns.hpp's table, the options' columns after `tag`
+    for (std::size_t i = 0; i < tools::kSummaryOptionsAfter; ++i) c.emplace_back(tools::kSummaryColumns[i].name);
     for (const Option& o : options::table())
       if (in_summary(o))
         for (const std::string& name : options::columns(o)) c.push_back(name);
-    for (const char* m :
-         {"status", "settle_time", "diverged_at", "steps", "rms_error", "steady_error", "max_error_after", "max_torque",
-          "max_torque_after", "max_wheel_speed", "energy", "faults_seen", "fault_steps", "max_weight_norm",
-          "final_weight_norm",
-          // Traction (issue 16), after the older columns: slip speeds after 1 s (m/s), the
-          // largest |tau_i| (N m), the least normal load (N), the largest |pitch| (rad; the
-          // last two empty where the plant has none), the support failure ("" if none).
-          "max_slip_after_1s", "mean_slip_after_1s", "max_abs_torque", "min_normal_load", "max_abs_pitch", "failure",
-          // Issue 22: what is known of the motors (known, unknown, placeholder: prepare.hpp).
-          "motors",
-          // Issue 22: the steady error along and across the path, the ok threshold, the
-          // torque limit in force, the time at it, the time with every contact lost.
-          "steady_along", "steady_cross", "ok_threshold", "torque_limit", "saturated_time", "airborne_time",
-          // Issue 23: chattering, the total variation of tau after 1 s per second (N m/s).
-          "torque_variation"})
-      c.push_back(m);
+    for (std::size_t i = tools::kSummaryOptionsAfter; i < tools::kSummaryColumnCount; ++i)
+      c.emplace_back(tools::kSummaryColumns[i].name);
     return c;
   }();
   return cols;
@@ -623,10 +611,8 @@ const char* status_text(const ScenarioResult& r) { return to_string(r.outcome); 
 
 void write_row(io::CsvWriter& csv, const Row& row, std::string_view tag) {
   const Scenario& s = row.scenario;
-  const ScenarioResult& r = row.result;
-  const TrackingMetrics& m = r.metrics;
-  csv.field(static_cast<unsigned long long>(row.index));
-  csv.text(tag);
+  const tools::SummaryInput in{s, row.result, row.index, tag, row.refused, row.error};
+  tools::write_summary_fields(csv, in, 0, tools::kSummaryOptionsAfter);
   for (const Option& o : options::table()) {
     if (!in_summary(o)) continue;
     const options::Value v = o.get(s);
@@ -645,43 +631,7 @@ void write_row(io::CsvWriter& csv, const Row& row, std::string_view tag) {
         break;
     }
   }
-  // A metric that does not exist (NaN: a diverged run, a run shorter than the
-  // window) is an empty field, never 0.
-  auto metric = [&csv](double v) {
-    if (std::isnan(v))
-      csv.text("");
-    else
-      csv.field(v);
-  };
-  csv.text(row.refused ? "refused" : status_text(r));
-  metric(m.settle_time);
-  metric(r.diverged_at);
-  csv.field(static_cast<long long>(r.steps));
-  metric(m.rms_error);
-  metric(m.steady_error);
-  metric(m.max_error_after);
-  metric(m.max_torque);
-  metric(m.max_torque_after);
-  metric(r.max_wheel_speed);
-  metric(m.energy);
-  csv.field(static_cast<unsigned long long>(r.faults_seen));
-  csv.field(static_cast<long long>(r.fault_steps));
-  csv.field(r.max_weight_norm);
-  csv.field(r.final_weight_norm);
-  metric(r.max_slip_after_1s);
-  metric(r.mean_slip_after_1s);
-  csv.field(r.max_abs_torque);
-  metric(r.min_normal_load);
-  metric(r.max_abs_pitch);
-  csv.text(row.refused ? row.error : r.failure);
-  csv.text(tools::to_string(tools::motors_of(s)));
-  metric(m.steady_along);
-  metric(m.steady_cross);
-  metric(r.ok_threshold);
-  metric(r.torque_limit);
-  csv.field(r.saturated_time);
-  metric(r.airborne_time);
-  metric(m.torque_variation);
+  tools::write_summary_fields(csv, in, tools::kSummaryOptionsAfter, tools::kSummaryColumnCount);
   csv.end_row();
 }
 

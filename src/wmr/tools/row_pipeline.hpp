@@ -1,7 +1,8 @@
 // RowPipeline: a run's CSV rows formatted on a helper thread while the loop
 // runs (see the class comment). A row type is anything with
 // `set(const Record&)` (take the numbers of one step) and
-// `write(io::CsvWriter&) const` (format them); the bytes written are those of
+// `write(io::CsvWriter&) const` (format them) and `kMaxBytes` (a reserve for one
+// formatted row); the bytes written are those of
 // formatting every row in the loop.
 #pragma once
 
@@ -43,7 +44,7 @@ class RowPipeline {
   /// Starts the helper; throws std::system_error (or std::bad_alloc) if it cannot.
   explicit RowPipeline(io::CsvWriter& csv) : csv_(csv), chunks_(kChunks), bytes_(kChunks) {
     for (std::vector<Row>& c : chunks_) c.resize(kChunkRows);
-    for (std::string& b : bytes_) b.reserve(kChunkRows * kRowBytes);
+    for (std::string& b : bytes_) b.reserve(kChunkRows * Row::kMaxBytes);
     for (std::size_t i = 0; i < kChunks; ++i) free_[i] = i;
     n_free_ = kChunks;
     cur_ = take_free();
@@ -142,9 +143,6 @@ class RowPipeline {
   struct Full {
     std::size_t chunk = 0, rows = 0;
   };
-
-  static constexpr std::size_t kRowBytes =
-      864;  // a reserve: 34 columns (csv_columns()) of <= 24 chars, commas, newline
 
   io::CsvWriter& csv_;
   std::vector<std::vector<Row>> chunks_;

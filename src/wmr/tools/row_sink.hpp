@@ -1,10 +1,10 @@
 // RowSink: the numbers of every logged row of a run, as simulate() would
-// write them to the CSV (trace_rows.hpp, csv_columns() order), handed over
+// write them to the CSV (trace_columns.hpp, csv_columns() order), handed over
 // without formatting: for callers that keep the rows in memory (the Python
 // module's numpy arrays) instead of a file.
 #pragma once
 
-#include "wmr/tools/trace_rows.hpp"
+#include "wmr/tools/trace_columns.hpp"
 
 namespace wmr {
 namespace tools {

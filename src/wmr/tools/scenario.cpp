@@ -1,6 +1,6 @@
 #include "wmr/tools/scenario.hpp"
 
-#include "wmr/tools/columns.hpp"
+#include "wmr/tools/trace_columns.hpp"
 #include "wmr/tools/waypoints.hpp"
 
 #include <algorithm>
@@ -26,9 +26,9 @@ const char* to_string(TrajectoryKind k) {
 }
 
 const std::vector<std::string>& csv_columns() {
-  static const std::vector<std::string> cols = [] {  // the one list: tools/columns.hpp
+  static const std::vector<std::string> cols = [] {  // the one list: tools/trace_columns.hpp
     std::vector<std::string> c;
-    for (const tools::ColumnDoc& d : tools::kTraceColumns) c.emplace_back(d.name);
+    for (const auto& d : tools::kTraceColumns) c.emplace_back(d.name);
     return c;
   }();
   return cols;

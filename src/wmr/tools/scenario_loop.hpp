@@ -35,7 +35,7 @@
 #include "wmr/tools/row_sink.hpp"
 #include "wmr/tools/scenario.hpp"
 #include "wmr/tools/sensors.hpp"
-#include "wmr/tools/trace_rows.hpp"
+#include "wmr/tools/trace_columns.hpp"
 #ifdef WMR_HAVE_MUJOCO
 #include "wmr/mujoco/mujoco_plant.hpp"
 #endif
