@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <limits>
 #include <set>
 #include <string>
@@ -11,6 +13,7 @@
 
 #include "wmr/tools/batch.hpp"
 #include "wmr/io/csv_writer.hpp"
+#include "wmr/tools/row_sink.hpp"
 #include "wmr/tools/summary_columns.hpp"
 #include "wmr/tools/trace_columns.hpp"
 #include "wmr/tools/options.hpp"
@@ -79,6 +82,7 @@ StepRecord<Scalar> distinct_record() {
   r.slip_rate << Scalar(28), Scalar(29), Scalar(30);
   r.normal_load << Scalar(31), Scalar(32), Scalar(33);
   r.skid = Scalar(34);
+  r.ref.pd << Scalar(3), Scalar(4);  // d = p_D - p_P = (-2, -2): along -14/5, cross 2/5
   return r;
 }
 
@@ -99,24 +103,28 @@ TEMPLATE_TEST_CASE("trace_columns.hpp: every getter takes its own number, in the
   const StepRecord<TestType> r = distinct_record<TestType>();
   tools::RowValues<TestType> row;
   row.set(r);
-  REQUIRE(tools::RowValues<TestType>::kCount == 34);
-  for (std::size_t i = 0; i < tools::RowValues<TestType>::kCount; ++i) {
+  REQUIRE(tools::RowValues<TestType>::kCount == 36);
+  for (std::size_t i = 0; i < 34; ++i) {
     INFO(tools::kTraceColumns[i].name);
     const double want = i == 24 ? double(25u | (1u << 30)) : double(i + 1);
     CHECK(row.v[i] == want);
   }
+  CHECK(row.v[34] == Approx(-2.8).epsilon(1e-15));  // e_along: the robot leads (negative lag)
+  CHECK(row.v[35] == Approx(0.4).epsilon(1e-15));   // e_cross
   CHECK(formatted<tools::RowValues<TestType>>(r) ==
-        "1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21,22,23,24,1073741849,26,27,28,29,30,31,32,33,34\n");
+        "1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21,22,23,24,1073741849,26,27,28,29,30,31,32,33,34,-2.8,0."
+        "4\n");
 }
 
 TEST_CASE("trace_columns.hpp: f is empty where eq. (23) does not apply, a NaN load empty, flags a whole number") {
   StepRecord<double> r = distinct_record<double>();
   CHECK(formatted<tools::RowValues<double, false>>(r) ==
-        "1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21,,,24,1073741849,26,27,28,29,30,31,32,33,34\n");
+        "1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21,,,24,1073741849,26,27,28,29,30,31,32,33,34,-2.8,0.4\n");
   r.normal_load.setConstant(std::numeric_limits<double>::quiet_NaN());
+  r.ref.pd.setZero();  // a target at rest: no direction, no along- or cross-track error
   r.t = 0.1;
   CHECK(formatted<tools::RowValues<double>>(r) ==
-        "0.1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21,22,23,24,1073741849,26,27,28,29,30,,,,34\n");
+        "0.1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21,22,23,24,1073741849,26,27,28,29,30,,,,34,,\n");
   // A float run writes the float's shortest form, not the double's of the widened number.
   StepRecord<float> rf = distinct_record<float>();
   rf.t = 0.1f;
@@ -177,4 +185,57 @@ TEST_CASE("summary_columns.hpp: every getter takes its own number or text, a mis
   CHECK(refused.rfind("3,,refused,,2.5,1000,", 0) == 0);
   CHECK(refused.find(",nan,") != std::string::npos);
   CHECK(refused.find(",bad option,") != std::string::npos);
+}
+
+namespace {
+/// The rows of a run, kept (log_every 1: every step).
+struct KeepRows final : tools::RowSink {
+  std::vector<std::array<double, tools::kTraceColumnCount>> rows;
+  template <class Row>
+  void keep(const Row& r) {
+    std::array<double, tools::kTraceColumnCount> a{};
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = r.v[i];
+    rows.push_back(a);
+  }
+  void row(const tools::RowValues<double>& r) override { keep(r); }
+  void row(const tools::RowValues<float>& r) override { keep(r); }
+  void row(const tools::RowValues<double, false>& r) override { keep(r); }
+};
+std::size_t trace_index(const char* name) {
+  for (std::size_t i = 0; i < tools::kTraceColumnCount; ++i)
+    if (std::string(tools::kTraceColumns[i].name) == name) return i;
+  FAIL("no trace column " << name);
+  return 0;
+}
+}  // namespace
+
+TEST_CASE(
+    "trace_columns.hpp: e_along and e_cross over the steady window average to the summary's steady_along, "
+    "steady_cross") {
+  for (const TrajectoryKind traj : {TrajectoryKind::Circle, TrajectoryKind::FigureEight}) {
+    Scenario s;
+    s.trajectory = traj;
+    s.duration = 8.0;
+    KeepRows sink;
+    const Result<ScenarioResult> ran = simulate(s, sink);
+    REQUIRE(ran.ok());
+    const ScenarioResult& res = ran.value();
+    const std::size_t it = trace_index("t"), ia = trace_index("e_along"), ic = trace_index("e_cross");
+    const std::size_t ie1 = trace_index("e1"), ie2 = trace_index("e2");
+    double along = 0, cross = 0;
+    int n = 0;
+    for (const auto& row : sink.rows) {
+      // |e| = |d|: the two components are d in another frame.
+      CHECK(std::hypot(row[ia], row[ic]) == Approx(std::hypot(row[ie1], row[ie2])).epsilon(1e-9).margin(1e-15));
+      if (row[it] < s.duration - kSteadyWindow) continue;
+      along += std::fabs(row[ia]);
+      cross += std::fabs(row[ic]);
+      ++n;
+    }
+    REQUIRE(n > 4000);
+    CHECK(along / n == Approx(res.metrics.steady_along).epsilon(1e-12));
+    CHECK(cross / n == Approx(res.metrics.steady_cross).epsilon(1e-12));
+    CHECK(res.metrics.steady_along > 0);
+    CHECK(res.metrics.steady_cross > 0);
+  }
 }
