@@ -20,6 +20,7 @@
 #include "wmr/controller_shell.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/nominal.hpp"
+#include "wmr/paper_values.hpp"
 #include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/srwnn.hpp"
@@ -32,14 +33,14 @@ namespace wmr {
 
 template <class Scalar>
 struct AsmcConfig {
-  TrackingConfig<Scalar> tracking{};                ///< r, b, C, Lambda, zeta_dot source
-  Vector2<Scalar> K = Vector2<Scalar>(6, 6);        ///< diag(K), eq. (29)
-  Scalar Gamma{0.005};                              ///< tuning gain, eq. (30)
-  Scalar sigma{0.15};                               ///< sigma-modification, eq. (30)
-  Vector2<Scalar> K_I = Vector2<Scalar>::Zero();    ///< integral surface gain (1/s^2; not in the paper: 0)
-  Scalar integral_max{2};                           ///< |int s dt| bound (m), as fl-i's
-  Scalar dt{0.001};                                 ///< control period (s)
-  Matrix2<Scalar> M_hat = Matrix2<Scalar>::Zero();  ///< Mhat (set by from_robot)
+  TrackingConfig<Scalar> tracking{};                          ///< r, b, C, Lambda, zeta_dot source
+  Vector2<Scalar> K = Vector2<Scalar>(paper::kK, paper::kK);  ///< diag(K), eq. (29)
+  Scalar Gamma{Scalar(paper::kGamma)};                        ///< tuning gain, eq. (30)
+  Scalar sigma{Scalar(paper::kSigma)};                        ///< sigma-modification, eq. (30)
+  Vector2<Scalar> K_I = Vector2<Scalar>::Zero();              ///< integral surface gain (1/s^2; not in the paper: 0)
+  Scalar integral_max{2};                                     ///< |int s dt| bound (m), as fl-i's
+  Scalar dt{Scalar(paper::kDt)};                              ///< control period (s)
+  Matrix2<Scalar> M_hat = Matrix2<Scalar>::Zero();            ///< Mhat (set by from_robot)
   Eigen::Matrix<Scalar, 4, 1> input_scale = Eigen::Matrix<Scalar, 4, 1>::Ones();  ///< x_k <- scale_k x_k
   WeightInit init{WeightInit::ZeroOutput};
   std::uint64_t seed{1};

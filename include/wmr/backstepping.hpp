@@ -86,6 +86,7 @@
 #include "wmr/controller_shell.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/nominal.hpp"
+#include "wmr/paper_values.hpp"
 #include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
@@ -100,12 +101,13 @@ struct BacksteppingConfig {
   Scalar k_x{2};                      ///< Kanayama gain on e_x (1/s)
   Scalar k_y{9};                      ///< Kanayama gain on e_y (1/m^2)
   Scalar k_theta{6};                  ///< Kanayama gain on sin e_th (1/m)
-  Vector2<Scalar> K_p = Vector2<Scalar>(20, 20);    ///< wheel-rate loop, proportional (1/s), times Mhat
-  Vector2<Scalar> K_i = Vector2<Scalar>(100, 100);  ///< wheel-rate loop, integral (1/s^2), times Mhat
-  bool feedforward{true};                           ///< add Mhat v_d' (the exact derivative of v_d)
+  Vector2<Scalar> K_p =
+      Vector2<Scalar>(kWheelLoopKp, kWheelLoopKp);  ///< wheel-rate loop, proportional (1/s), times Mhat
+  Vector2<Scalar> K_i = Vector2<Scalar>(kWheelLoopKi, kWheelLoopKi);  ///< wheel-rate loop, integral (1/s^2), times Mhat
+  bool feedforward{true};                                             ///< add Mhat v_d' (the exact derivative of v_d)
   Matrix2<Scalar> M_hat = Matrix2<Scalar>::Zero();
   Scalar Bc_hat{0};                                         ///< nominal B coefficient (ratio Bc)
-  Scalar dt{0.001};                                         ///< control period (s): integrators' step
+  Scalar dt{Scalar(paper::kDt)};                            ///< control period (s): integrators' step
   Scalar integral_max{2};                                   ///< |iota_i| bound (rad); the paper needs ~0.15
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
   MotorLimits<Scalar> motor{};  ///< the drive motors' torque-speed line on top of tau_max (motor.hpp; none by default)

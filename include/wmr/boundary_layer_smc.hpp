@@ -29,6 +29,7 @@
 #include "wmr/controller_shell.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/nominal.hpp"
+#include "wmr/paper_values.hpp"
 #include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
@@ -39,15 +40,15 @@ namespace wmr {
 
 template <class Scalar>
 struct BoundaryLayerSmcConfig {
-  TrackingConfig<Scalar> tracking{};                  ///< r, b, C, Lambda, zeta_dot source
-  Vector2<Scalar> K = Vector2<Scalar>(6, 6);          ///< diag(K) (1/s), as eq. (29)
-  Vector2<Scalar> eta = Vector2<Scalar>(3, 3);        ///< switching gain (m/s^2), above |h M^-1 d|
-  Vector2<Scalar> phi = Vector2<Scalar>(0.05, 0.05);  ///< boundary-layer width (m/s)
+  TrackingConfig<Scalar> tracking{};                          ///< r, b, C, Lambda, zeta_dot source
+  Vector2<Scalar> K = Vector2<Scalar>(paper::kK, paper::kK);  ///< diag(K) (1/s), as eq. (29)
+  Vector2<Scalar> eta = Vector2<Scalar>(3, 3);                ///< switching gain (m/s^2), above |h M^-1 d|
+  Vector2<Scalar> phi = Vector2<Scalar>(0.05, 0.05);          ///< boundary-layer width (m/s)
   Matrix2<Scalar> M_hat = Matrix2<Scalar>::Zero();
   Scalar Bc_hat{0};                                         ///< nominal B coefficient (ratio Bc)
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
   MotorLimits<Scalar> motor{};  ///< the drive motors' torque-speed line on top of tau_max (motor.hpp; none by default)
-  Scalar dt{0.001};             ///< control period (s): the supervisor's hand-over ramp
+  Scalar dt{Scalar(paper::kDt)};      ///< control period (s): the supervisor's hand-over ramp
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's
   TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
 

@@ -38,6 +38,7 @@
 #include <cstdint>
 
 #include "wmr/config_error.hpp"
+#include "wmr/paper_values.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/tracking.hpp"
 #include "wmr/trajectory.hpp"
@@ -49,7 +50,7 @@ template <class Scalar>
 struct DelayCompensationConfig {
   int measurement_delay = 0;                                          ///< control periods the measurement is old
   int actuation_delay = 0;                                            ///< control periods before a sent torque acts
-  Scalar dt{0.001};                                                   ///< control period (s)
+  Scalar dt{Scalar(paper::kDt)};                                      ///< control period (s)
   RobotParameters<Scalar> robot = RobotParameters<Scalar>::table1();  ///< the nominal robot
   Scalar mhat_ratio{0.8};                                             ///< Mhat = ratio M (the controllers')
   Scalar disturbance_bandwidth{20};                                   ///< rad/s; 0: no disturbance estimate

@@ -13,6 +13,7 @@
 #include "wmr/controller_shell.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/nominal.hpp"
+#include "wmr/paper_values.hpp"
 #include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
@@ -24,12 +25,12 @@ namespace wmr {
 template <class Scalar>
 struct FeedbackLinearizationConfig {
   TrackingConfig<Scalar> tracking{};
-  Vector2<Scalar> K = Vector2<Scalar>(6, 6);
+  Vector2<Scalar> K = Vector2<Scalar>(paper::kK, paper::kK);
   Matrix2<Scalar> M_hat = Matrix2<Scalar>::Zero();
   Scalar Bc_hat{0};  ///< nominal B coefficient (ratio Bc)
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};
   MotorLimits<Scalar> motor{};  ///< the drive motors' torque-speed line on top of tau_max (motor.hpp; none by default)
-  Scalar dt{0.001};             ///< control period (s): the supervisor's hand-over ramp
+  Scalar dt{Scalar(paper::kDt)};      ///< control period (s): the supervisor's hand-over ramp
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's
   TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
 

@@ -36,6 +36,7 @@
 #include "wmr/controller_shell.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/nominal.hpp"
+#include "wmr/paper_values.hpp"
 #include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
@@ -46,12 +47,12 @@ namespace wmr {
 
 template <class Scalar>
 struct FeedbackLinearizationIntegralConfig {
-  TrackingConfig<Scalar> tracking{};            ///< r, b, C, Lambda, zeta_dot source
-  Vector2<Scalar> K = Vector2<Scalar>(6, 6);    ///< diag(K) (1/s), as FL's
-  Vector2<Scalar> K_I = Vector2<Scalar>(8, 8);  ///< diag(K_I) (1/s^2), integral gain on sigma = int s
+  TrackingConfig<Scalar> tracking{};                          ///< r, b, C, Lambda, zeta_dot source
+  Vector2<Scalar> K = Vector2<Scalar>(paper::kK, paper::kK);  ///< diag(K) (1/s), as FL's
+  Vector2<Scalar> K_I = Vector2<Scalar>(8, 8);                ///< diag(K_I) (1/s^2), integral gain on sigma = int s
   Matrix2<Scalar> M_hat = Matrix2<Scalar>::Zero();
   Scalar Bc_hat{0};                                         ///< nominal B coefficient (ratio Bc)
-  Scalar dt{0.001};                                         ///< control period (s): the integrator's step
+  Scalar dt{Scalar(paper::kDt)};                            ///< control period (s): the integrator's step
   Scalar integral_max{2};                                   ///< |sigma_i| bound (m); the paper needs ~0.3
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
   MotorLimits<Scalar> motor{};  ///< the drive motors' torque-speed line on top of tau_max (motor.hpp; none by default)

@@ -83,8 +83,10 @@
 #include "wmr/disturbance.hpp"
 #include "wmr/bearing_friction.hpp"
 #include "wmr/motor.hpp"
+#include "wmr/paper_values.hpp"
 #include "wmr/plant.hpp"
 #include "wmr/plant_concept.hpp"
+#include "wmr/robot_limits.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/tracking.hpp"
 #include "wmr/types.hpp"
@@ -94,11 +96,11 @@ namespace wmr {
 /// The floor: friction per region and the contact law's slip scale.
 template <class Scalar>
 struct FrictionFloor {
-  Scalar floor_friction{0.8};       ///< mu of the floor
-  Scalar patch_friction{0.15};      ///< mu of the band
-  Scalar patch_x0{0}, patch_x1{0};  ///< the band across the path; x0 == x1: none
-  Scalar slip_scale{0.02};          ///< s0 of the friction law (m/s)
-  Scalar g{9.81};                   ///< gravity (m/s^2)
+  Scalar floor_friction{Scalar(kNominalFriction)};  ///< mu of the floor (robot_limits.hpp)
+  Scalar patch_friction{Scalar(kBandFriction)};     ///< mu of the band
+  Scalar patch_x0{0}, patch_x1{0};                  ///< the band across the path; x0 == x1: none
+  Scalar slip_scale{0.02};                          ///< s0 of the friction law (m/s)
+  Scalar g{9.81};                                   ///< gravity (m/s^2)
   bool has_patch() const noexcept { return patch_x1 > patch_x0; }
   Scalar mu_at(Scalar x) const noexcept {
     return (has_patch() && x >= patch_x0 && x <= patch_x1) ? patch_friction : floor_friction;
@@ -232,7 +234,7 @@ template <class Scalar>
 struct FrictionPlantConfig {
   RobotParameters<Scalar> robot = RobotParameters<Scalar>::table1();
   FrictionFloor<Scalar> floor{};
-  Scalar dt{0.001};  ///< control period (s)
+  Scalar dt{Scalar(paper::kDt)};  ///< control period (s)
   Disturbance<Scalar> disturbance = Disturbance<Scalar>::none();
   MotorLimits<Scalar> motor = MotorLimits<Scalar>::none();
   BearingFriction<Scalar> bearing =

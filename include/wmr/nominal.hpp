@@ -12,6 +12,11 @@
 
 namespace wmr {
 
+/// The wheel-rate loop's gains of backstepping and pure pursuit, each times
+/// Mhat: K_p (1/s) and K_i (1/s^2), a 10 rad/s loop (backstepping.hpp).
+inline constexpr double kWheelLoopKp = 20;
+inline constexpr double kWheelLoopKi = 100;
+
 /// Fill a baseline configuration's tracking geometry (r, b of the robot, the
 /// look-ahead C) and its nominal model (M_hat, Bc_hat = ratio times the robot's).
 template <class Config, class Scalar>

@@ -14,6 +14,7 @@
 #include "wmr/disturbance.hpp"
 #include "wmr/feedback_linearization.hpp"
 #include "wmr/feedback_linearization_integral.hpp"
+#include "wmr/paper_values.hpp"
 #include "wmr/plant.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/simulator.hpp"
@@ -22,16 +23,6 @@
 
 namespace wmr {
 namespace paper {
-
-inline constexpr double kDt = 1e-3;        ///< control period = RK4 step (s)
-inline constexpr double kDuration = 40.0;  ///< length of a run (s)
-inline constexpr double kC = 0.5;          ///< look-ahead of P (m), Table 1
-inline constexpr double kMhatRatio = 0.8;  ///< Mhat = 0.8 M
-inline constexpr double kK = 6.0;          ///< K = diag(6, 6), eq. (29)
-inline constexpr double kLambda = 2.0;     ///< Lambda = diag(2, 2), eq. (18)
-inline constexpr double kGamma = 0.005;    ///< tuning gain, eq. (30)
-inline constexpr double kSigma = 0.15;     ///< sigma-modification, eq. (30)
-inline constexpr int kProductNodes = 1;    ///< N_v of eq. (14)
 
 /// Table 1.
 template <class Scalar>

@@ -47,6 +47,7 @@
 #include <cmath>
 
 #include "wmr/config_error.hpp"
+#include "wmr/paper_values.hpp"
 #include "wmr/tracking.hpp"
 #include "wmr/types.hpp"
 
@@ -54,11 +55,11 @@ namespace wmr {
 
 template <class Scalar>
 struct PoseRateEstimatorConfig {
-  Scalar dt{0.001};          ///< control period, the pose's sample period (s)
-  Scalar bandwidth{25};      ///< omega (rad/s): both poles at exp(-omega dt); 0 < omega dt <= 1
-  bool use_encoders{false};  ///< complementary: the encoders' body rate as the known input u
-  Scalar r{0.15};            ///< wheel radius (m), for the encoders' rate
-  Scalar b{0.3};             ///< half wheel separation (m), for the encoders' rate
+  Scalar dt{Scalar(paper::kDt)};  ///< control period, the pose's sample period (s)
+  Scalar bandwidth{25};           ///< omega (rad/s): both poles at exp(-omega dt); 0 < omega dt <= 1
+  bool use_encoders{false};       ///< complementary: the encoders' body rate as the known input u
+  Scalar r{0.15};                 ///< wheel radius (m), for the encoders' rate
+  Scalar b{0.3};                  ///< half wheel separation (m), for the encoders' rate
 
   /// The first problem, or ConfigError::None: all finite, dt > 0,
   /// 0 < bandwidth dt <= 1, and with encoders r, b > 0.

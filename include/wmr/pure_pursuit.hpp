@@ -55,6 +55,7 @@
 #include "wmr/controller_shell.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/nominal.hpp"
+#include "wmr/paper_values.hpp"
 #include "wmr/recovery.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
@@ -65,14 +66,15 @@ namespace wmr {
 
 template <class Scalar>
 struct PurePursuitConfig {
-  TrackingConfig<Scalar> tracking{};                ///< r, b, C (the look-ahead), Lambda (logging only)
-  Scalar k_v{2};                                    ///< speed correction on d_x - C (1/s)
-  Scalar k_b{2};                                    ///< bearing term (1/s)
-  Vector2<Scalar> K_p = Vector2<Scalar>(20, 20);    ///< wheel-rate loop, proportional (1/s), times Mhat
-  Vector2<Scalar> K_i = Vector2<Scalar>(100, 100);  ///< wheel-rate loop, integral (1/s^2), times Mhat
+  TrackingConfig<Scalar> tracking{};  ///< r, b, C (the look-ahead), Lambda (logging only)
+  Scalar k_v{2};                      ///< speed correction on d_x - C (1/s)
+  Scalar k_b{2};                      ///< bearing term (1/s)
+  Vector2<Scalar> K_p =
+      Vector2<Scalar>(kWheelLoopKp, kWheelLoopKp);  ///< wheel-rate loop, proportional (1/s), times Mhat
+  Vector2<Scalar> K_i = Vector2<Scalar>(kWheelLoopKi, kWheelLoopKi);  ///< wheel-rate loop, integral (1/s^2), times Mhat
   Matrix2<Scalar> M_hat = Matrix2<Scalar>::Zero();
   Scalar Bc_hat{0};               ///< nominal B coefficient (ratio Bc)
-  Scalar dt{0.001};               ///< control period (s): the integrator's step
+  Scalar dt{Scalar(paper::kDt)};  ///< control period (s): the integrator's step
   Scalar integral_max{2};         ///< |iota_i| bound (rad)
   Scalar wheel_speed_share{0.9};  ///< with a motor: |v_d_i| <= this share of its no-load speed (step 4)
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)

@@ -28,6 +28,9 @@ namespace wmr {
 /// concrete or lino is about 0.8-1; 0.8 is also the friction and MuJoCo plants'
 /// default floor (--floor-friction).
 inline constexpr double kNominalFriction = 0.8;
+/// The friction and MuJoCo plants' low-friction band (--patch-friction): a wet
+/// or polished patch, the slippery interval of the paper's Examples.
+inline constexpr double kBandFriction = 0.15;
 /// The share of the tipping limit the default torque limit lets the wheels
 /// use: traction.hpp's tip margin (the sum stays 20% inside the interval).
 inline constexpr double kTipMargin = 0.8;

@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "wmr/config_error.hpp"
+#include "wmr/paper_values.hpp"
 #include "wmr/status.hpp"
 #include "wmr/trajectory.hpp"
 #include "wmr/types.hpp"
@@ -46,10 +47,10 @@ enum class ZetaDotSource {
 /// Geometry and gains of the tracking output.
 template <class Scalar>
 struct TrackingConfig {
-  Scalar r{0.15};                                  ///< wheel radius (m)
-  Scalar b{0.3};                                   ///< half wheel separation (m)
-  Scalar C{0.5};                                   ///< look-ahead distance of P (m)
-  Vector2<Scalar> Lambda = Vector2<Scalar>(2, 2);  ///< diag(Lambda), eq. (18)
+  Scalar r{0.15};                                                            ///< wheel radius (m)
+  Scalar b{0.3};                                                             ///< half wheel separation (m)
+  Scalar C{Scalar(paper::kC)};                                               ///< look-ahead distance of P (m)
+  Vector2<Scalar> Lambda = Vector2<Scalar>(paper::kLambda, paper::kLambda);  ///< diag(Lambda), eq. (18)
   ZetaDotSource zeta_dot_source = ZetaDotSource::PoseRate;
   Scalar zeta1_floor{0.05};  ///< |zeta1| below this regularises h (sign kept)
 

@@ -15,6 +15,8 @@
 #include <catch2/catch.hpp>
 
 #include "test_files.hpp"
+#include "wmr/friction_plant.hpp"
+#include "wmr/paper.hpp"
 #include "wmr/tools/config_file.hpp"
 #include "wmr/tools/options.hpp"
 #include "wmr/random.hpp"
@@ -356,3 +358,49 @@ TEST_CASE("scenario files: batch lists, inner arrays as components, paths relati
 
 // The option reference (every option, its default and meaning) is docs/CLI.md, generated from
 // the table by tests/docs/gen_reference.cpp and checked by the docs tests (tests/docs.cmake).
+
+// Issue 21 item 1: a default is written once, in the core where it is physics.
+// The tools' Scenario takes each from the core's config (or paper_values.hpp),
+// so a literal written again in one place shows here as a mismatch.
+TEST_CASE("Scenario's defaults are the core configs' own") {
+  const Scenario s;
+  const AsmcConfig<double> asmc;
+  const TrackingConfig<double> tracking;
+  CHECK(s.dt == asmc.dt);
+  CHECK(s.C == tracking.C);
+  for (int i = 0; i < 2; ++i) {
+    CHECK(s.K[i] == asmc.K[i]);
+    CHECK(s.K[i] == FeedbackLinearizationConfig<double>{}.K[i]);
+    CHECK(s.K[i] == FeedbackLinearizationIntegralConfig<double>{}.K[i]);
+    CHECK(s.K[i] == BoundaryLayerSmcConfig<double>{}.K[i]);
+    CHECK(s.Lambda[i] == tracking.Lambda[i]);
+  }
+  CHECK(s.Gamma == asmc.Gamma);
+  CHECK(s.sigma == asmc.sigma);
+  CHECK(s.mhat_ratio == paper::kMhatRatio);
+  CHECK(s.duration == paper::kDuration);
+  const BacksteppingConfig<double> bs;
+  const PurePursuitConfig<double> pp;
+  CHECK(s.kanayama_kx == bs.k_x);
+  CHECK(s.kanayama_ky == bs.k_y);
+  CHECK(s.kanayama_ktheta == bs.k_theta);
+  CHECK(s.wheel_kp == bs.K_p[0]);
+  CHECK(s.wheel_kp == pp.K_p[1]);
+  CHECK(s.wheel_ki == bs.K_i[1]);
+  CHECK(s.wheel_ki == pp.K_i[0]);
+  CHECK(s.pursuit_kv == pp.k_v);
+  CHECK(s.pursuit_kb == pp.k_b);
+  CHECK(s.smc_eta == BoundaryLayerSmcConfig<double>{}.eta[0]);
+  CHECK(s.smc_phi == BoundaryLayerSmcConfig<double>{}.phi[1]);
+  CHECK(s.pose_rate_bandwidth == PoseRateEstimatorConfig<double>{}.bandwidth);
+  const FrictionFloor<double> floor;
+  CHECK(s.floor_friction == floor.floor_friction);
+  CHECK(s.patch_friction == floor.patch_friction);
+  CHECK(s.floor_friction == kNominalFriction);  // the default torque limit's floor is the plants' floor
+  // Every control period's default is the paper's 1 ms.
+  CHECK(BacksteppingConfig<double>{}.dt == s.dt);
+  CHECK(PurePursuitConfig<double>{}.dt == s.dt);
+  CHECK(BoundaryLayerSmcConfig<double>{}.dt == s.dt);
+  CHECK(FrictionPlantConfig<double>{}.dt == s.dt);
+  CHECK(PoseRateEstimatorConfig<double>{}.dt == s.dt);
+}

@@ -17,6 +17,7 @@
 
 #include <string>
 
+#include "wmr/robot_limits.hpp"
 #include "wmr/robot_parameters.hpp"
 
 namespace wmr {
@@ -24,10 +25,10 @@ namespace mujoco {
 
 struct World {
   RobotParameters<double> robot = RobotParameters<double>::table1();
-  double floor_friction = 0.8;        ///< sliding friction coefficient of the floor
-  double patch_friction = 0.15;       ///< of the low-friction band
-  double patch_x0 = 0, patch_x1 = 0;  ///< the band across the path; x0 == x1: no patch
-  double timestep = 2e-4;             ///< MuJoCo's step (s), Euler (semi-implicit)
+  double floor_friction = kNominalFriction;  ///< sliding friction coefficient of the floor (robot_limits.hpp)
+  double patch_friction = kBandFriction;     ///< of the low-friction band
+  double patch_x0 = 0, patch_x1 = 0;         ///< the band across the path; x0 == x1: no patch
+  double timestep = 2e-4;                    ///< MuJoCo's step (s), Euler (semi-implicit)
   bool has_patch() const noexcept { return patch_x1 > patch_x0; }
 };
 

@@ -11,7 +11,13 @@
 
 #include "wmr/io/error.hpp"
 #include "wmr/bearing_friction.hpp"
+#include "wmr/backstepping.hpp"
+#include "wmr/boundary_layer_smc.hpp"
 #include "wmr/metrics.hpp"
+#include "wmr/paper_values.hpp"
+#include "wmr/pose_rate_estimator.hpp"
+#include "wmr/pure_pursuit.hpp"
+#include "wmr/robot_limits.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/srwnn.hpp"
 #include "wmr/tracking.hpp"
@@ -63,27 +69,28 @@ struct Scenario {
   /// asmc-linear, fl-i, backstepping, smc, ...).
   std::string controller = "asmc";
   ScalarKind scalar = ScalarKind::Double;
-  double duration = 40.0;                                             ///< s
-  double dt = 1e-3;                                                   ///< control period = RK4 step (s)
+  double duration = paper::kDuration;                                 ///< s
+  double dt = paper::kDt;                                             ///< control period = RK4 step (s)
   RobotParameters<double> robot = RobotParameters<double>::table1();  ///< loaded from robot_file by the apps
   std::string robot_file;   ///< URDF the robot came from; empty: the project's data/wmr.urdf
   double wheel_radius = 0;  ///< > 0: the wheel radius instead of the URDF's (mesh wheels); 0: the URDF's
   /// The drive wheels' URDF joints by name, joined by '/' (--right-wheels,
   /// --left-wheels); empty: the loader groups them by side.
   std::string right_wheels, left_wheels;
-  double C = 0.5;    ///< look-ahead of P (m)
-  bool slip = true;  ///< the "paper" slip profile
+  double C = paper::kC;  ///< look-ahead of P (m)
+  bool slip = true;      ///< the "paper" slip profile
   double slip_scale = 1.0;
   DisturbanceKind disturbance = DisturbanceKind::Paper;
-  double disturbance_scale = 1.0;  ///< tau_d times this
-  double mhat_ratio = 0.8;         ///< Mhat = ratio M
+  double disturbance_scale = 1.0;         ///< tau_d times this
+  double mhat_ratio = paper::kMhatRatio;  ///< Mhat = ratio M
   WeightInit init = WeightInit::ZeroOutput;
   std::uint64_t seed = 1;
-  double K[2] = {6, 6};
-  double Lambda[2] = {2, 2};
-  double Gamma = 0.005;
-  double sigma = 0.15;
-  int product_nodes = 1;  ///< one of kSupportedProductNodes
+  // The gains: each default the core's, written once (paper_values.hpp, the configs).
+  double K[2] = {paper::kK, paper::kK};
+  double Lambda[2] = {paper::kLambda, paper::kLambda};
+  double Gamma = paper::kGamma;
+  double sigma = paper::kSigma;
+  int product_nodes = paper::kProductNodes;  ///< one of kSupportedProductNodes
   /// The controller's |tau_i| limit (N m); kAuto: the robot's default, torque_limit().
   double tau_max = kAuto;
   double input_scale[4] = {1, 1, 1, 1};
@@ -112,16 +119,16 @@ struct Scenario {
   long long delay = 0;            ///< measurement delay in control periods (0 .. tools::kMaxDelay)
   long long actuation_delay = 0;  ///< a torque acts this many control periods after it is sent
   DelayCompensationMode delay_compensation = DelayCompensationMode::Auto;  ///< --delay-compensation
-  std::uint64_t noise_seed = 1;     ///< seed of the sensor noise (independent of `seed`)
-  double pose_rate_bandwidth = 25;  ///< rad/s: the estimator's omega (pose_rate_estimator.hpp)
+  std::uint64_t noise_seed = 1;  ///< seed of the sensor noise (independent of `seed`)
+  double pose_rate_bandwidth = PoseRateEstimatorConfig<double>{}.bandwidth;  ///< rad/s: the estimator's omega
   // The plant (docs/MUJOCO.md). The MuJoCo plant has no prescribed slip: --slip
   // and --slip-scale are refused with it when given (slip_given).
   /// --plant: a name of the plant registry (registry.hpp): paper (the analytic plant with its
   /// prescribed slip, simulator.hpp), friction (friction_plant.hpp) or mujoco (src/wmr/mujoco).
   std::string plant = "paper";
-  bool slip_given = false;       ///< --slip was set by a flag, a scenario file or a batch axis
-  double floor_friction = 0.8;   ///< MuJoCo: the floor's sliding friction coefficient
-  double patch_friction = 0.15;  ///< MuJoCo: the low-friction band's
+  bool slip_given = false;                   ///< --slip was set by a flag, a scenario file or a batch axis
+  double floor_friction = kNominalFriction;  ///< the floor's sliding friction coefficient (robot_limits.hpp)
+  double patch_friction = kBandFriction;     ///< the low-friction band's
   double patch_x[2] = {
       std::numeric_limits<double>::infinity(),
       std::numeric_limits<double>::infinity()};  ///< the band x in [X0, X1]; inf: per trajectory; X0 == X1: none
@@ -130,16 +137,16 @@ struct Scenario {
   Preset preset = Preset::Default;               ///< --preset (applied by tools::finish)
   // Each baseline's own gains (issue 23: every registered controller is tuned
   // by wmr_tune through the option table). The defaults are the laws' own.
-  double gain_ki = kAuto;      ///< K_I (1/s^2); kAuto: fl-i 2/9 K^2 (the poles -K/3, -2K/3), asmc 0
-  double kanayama_kx = 2;      ///< backstepping: Kanayama's k_x (1/s)
-  double kanayama_ky = 9;      ///< backstepping: Kanayama's k_y (1/m^2)
-  double kanayama_ktheta = 6;  ///< backstepping: Kanayama's k_theta (1/m)
-  double wheel_kp = 20;        ///< backstepping, pure-pursuit: the wheel-rate loop's K_p (1/s)
-  double wheel_ki = 100;       ///< backstepping, pure-pursuit: the wheel-rate loop's K_i (1/s^2)
-  double smc_eta = 3;          ///< smc: the switching gain eta (m/s^2)
-  double smc_phi = 0.05;       ///< smc: the boundary layer's width phi (m/s)
-  double pursuit_kv = 2;       ///< pure-pursuit: the speed correction k_v (1/s)
-  double pursuit_kb = 2;       ///< pure-pursuit: the bearing term k_b (1/s)
+  double gain_ki = kAuto;  ///< K_I (1/s^2); kAuto: fl-i 2/9 K^2 (the poles -K/3, -2K/3), asmc 0
+  double kanayama_kx = BacksteppingConfig<double>{}.k_x;          ///< backstepping: Kanayama's k_x (1/s)
+  double kanayama_ky = BacksteppingConfig<double>{}.k_y;          ///< backstepping: Kanayama's k_y (1/m^2)
+  double kanayama_ktheta = BacksteppingConfig<double>{}.k_theta;  ///< backstepping: Kanayama's k_theta (1/m)
+  double wheel_kp = kWheelLoopKp;  ///< backstepping, pure-pursuit: the wheel-rate loop's K_p (1/s; nominal.hpp)
+  double wheel_ki = kWheelLoopKi;  ///< backstepping, pure-pursuit: the wheel-rate loop's K_i (1/s^2)
+  double smc_eta = BoundaryLayerSmcConfig<double>{}.eta[0];  ///< smc: the switching gain eta (m/s^2)
+  double smc_phi = BoundaryLayerSmcConfig<double>{}.phi[0];  ///< smc: the boundary layer's width phi (m/s)
+  double pursuit_kv = PurePursuitConfig<double>{}.k_v;       ///< pure-pursuit: the speed correction k_v (1/s)
+  double pursuit_kb = PurePursuitConfig<double>{}.k_b;       ///< pure-pursuit: the bearing term k_b (1/s)
   /// True when the controller runs traction control in this scenario: never
   /// for the paper's law alone (asmc-paper: unchanged everywhere, whatever
   /// --traction says); auto: on where the plant's slip comes from friction
