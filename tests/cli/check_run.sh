@@ -10,7 +10,7 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 
-header='t,x_D,y_D,x_P,y_P,x_M,y_M,theta,e1,e2,s1,s2,tau_R,tau_L,phidot_R,phidot_L,gamma_R,gamma_L,eta,fhat1,fhat2,f1,f2,w_norm,status,tau_R_wheel,tau_L_wheel,slip_rate_R,slip_rate_L,slip_rate_lat,load_R,load_L,load_caster,skid_rate'
+header='t,x_D,y_D,x_P,y_P,x_M,y_M,theta,e1,e2,s1,s2,tau_R,tau_L,phidot_R,phidot_L,gamma_R,gamma_L,eta,fhat1,fhat2,f1,f2,w_norm,status,tau_R_wheel,tau_L_wheel,slip_rate_R,slip_rate_L,slip_rate_lat,load_R,load_L,load_caster,skid_rate,e_along,e_cross'
 
 # Default output name, robot found from the executable (not from this directory).
 "$sim" --traj circle --duration 2 2>err.txt || fail "default run failed: $(cat err.txt)"
@@ -29,7 +29,7 @@ grep -Eq 'circle fl-i: ok \(settled at [0-9.]+ s below 0.075 m\), RMS .* steady 
 "$sim" --traj circle --duration 12 --preset paper -o twelve.csv 2>err12.txt || fail "12 s run failed"
 grep -Eq 'circle asmc: lost \(\|e\| not below 0.075 m for the last 5 s\), RMS .* steady error [0-9.e-]+ m ' err12.txt || fail "12 s summary: $(cat err12.txt)"
 sed -n 2p circle_asmc.csv | grep -q '^0,2,2,0.5,0,0,0,0,1.5,2,' || fail "first row: $(sed -n 2p circle_asmc.csv)"
-awk -F, 'NR>1 && NF!=34 {bad=1} END {exit bad}' circle_asmc.csv || fail "a row without 34 fields"
+awk -F, 'NR==1 {n=NF} NR>1 && NF!=n {bad=1} END {exit bad}' circle_asmc.csv || fail "a row without the header's number of fields"
 # No motor model (the default): the wheels get the commanded torque, bit for bit.
 awk -F, 'NR>1 && ($26!=$13 || $27!=$14) {bad=1} END {exit bad}' circle_asmc.csv ||
   fail "tau_R_wheel/tau_L_wheel differ from tau_R/tau_L without a motor model"

@@ -11,22 +11,26 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 status=0
 fail() { echo "FAIL: $*"; status=1; }
-clean_csv() {  # clean_csv FILE FIELDS: every line FIELDS comma-separated fields, no program text
+clean_csv() {  # clean_csv FILE [FIELDS]: every line FIELDS comma-separated fields (default: the trace's), no program text
+  local n=${2:-$trace_fields}
   [ -s "$1" ] || { fail "$1 missing or empty"; return; }
   if grep -q 'wmr_sim:\|wmr_batch:\|warning:\|lateness' "$1"; then fail "$1 holds program messages: $(grep -m2 'wmr_' "$1")"; fi
-  awk -F, -v n="$2" 'NF != n { bad = 1 } END { exit bad }' "$1" || fail "$1 has a line without $2 fields"
+  awk -F, -v n="$n" 'NF != n { bad = 1 } END { exit bad }' "$1" || fail "$1 has a line without $n fields"
 }
+# The trace's number of columns, from a run of its own (the first line: the header).
+trace_fields=$("$sim" --traj line --duration 0.01 -o - 2>/dev/null | head -n1 | awk -F, '{ print NF }')
+[ "${trace_fields:-0}" -ge 25 ] || fail "could not read the trace header's columns (got '${trace_fields:-}')"
 
 # wmr_sim: a warning (--init paper) and the realtime report go to stderr.
 "$sim" --traj line --init paper --duration 0.2 --realtime -o sim_err.csv 2>&-
 echo "wmr_sim 2>&-: exit $?"
-clean_csv sim_err.csv 34
+clean_csv sim_err.csv
 "$sim" --traj line --init paper --duration 0.2 -o sim_out.csv >&- 2>&-
 echo "wmr_sim >&- 2>&-: exit $?"
-clean_csv sim_out.csv 34
+clean_csv sim_out.csv
 "$sim" --traj line --init paper --duration 0.2 -o sim_in.csv <&- >&- 2>&-
 echo "wmr_sim <&- >&- 2>&-: exit $?"
-clean_csv sim_in.csv 34
+clean_csv sim_in.csv
 # An error with stderr closed: no file, a non-zero exit, nothing written anywhere.
 "$sim" --duration -1 -o never.csv 2>&-
 rc=$?
@@ -39,7 +43,7 @@ mkdir traces
 echo "wmr_batch 2>&-: exit $?"
 fields=$(head -n1 sum.csv | awk -F, '{print NF}')
 clean_csv sum.csv "$fields"
-for f in traces/*.csv; do clean_csv "$f" 34; done
+for f in traces/*.csv; do clean_csv "$f"; done
 [ "$(ls traces | wc -l)" -eq 6 ] || fail "expected 6 traces, got $(ls traces)"
 "$batch" --seed 1..3 --duration 0.5 -o sum_out.csv >&- 2>&-
 echo "wmr_batch >&- 2>&-: exit $?"

@@ -37,8 +37,8 @@ awk -v e="$late" 'BEGIN { exit !(e < 0.3) }' || fail "slip speed $late m/s >= 0.
 awk -v e="$load" 'BEGIN { exit !(e > 0) }' || fail "a normal load reached $load N"
 grep -q 'traction control on' a.err || fail "traction control not reported on"
 awk -F, 'NR > 1 && ($22 != "" || $23 != "") { bad = 1 } END { exit bad }' a.csv || fail "f1, f2 not empty"
-awk -F, 'NR > 1 && (NF != 34 || !($31 > 0) || !($32 > 0) || !($33 > 0)) { bad = 1 } END { exit bad }' a.csv ||
-  fail "a row without 34 fields or with a normal load <= 0"
+awk -F, 'NR == 1 { n = NF } NR > 1 && (NF != n || !($31 > 0) || !($32 > 0) || !($33 > 0)) { bad = 1 } END { exit bad }' a.csv ||
+  fail "a row without the header's number of fields or with a normal load <= 0 (load_R, load_L, load_caster: columns 31-33)"
 for extra in "--traction off --tau-max inf" "--controller asmc-paper"; do
   rc=0
   # shellcheck disable=SC2086

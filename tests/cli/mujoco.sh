@@ -23,10 +23,10 @@ steady=$(sed -n 's/.*steady error \([0-9.e+-]*\) m.*/\1/p' a.err)
 echo "steady error $steady m"
 awk -v e="$steady" 'BEGIN { exit !(e < 0.05) }' || fail "steady error $steady m >= 0.05 m"
 head -1 a.csv | grep -q ',f1,f2,' || fail "header lost f1,f2"
-head -1 a.csv | grep -q ',slip_rate_R,slip_rate_L,slip_rate_lat,load_R,load_L,load_caster,skid_rate$' || fail "header lacks the slip speeds at the end"
+head -1 a.csv | grep -q ',status,tau_R_wheel,tau_L_wheel,slip_rate_R,slip_rate_L,slip_rate_lat,load_R,load_L,load_caster,skid_rate' || fail "header lacks the slip speeds after status"
 # f1, f2 (columns 22, 23) are empty on every row.
 awk -F, 'NR > 1 && ($22 != "" || $23 != "") { bad = 1 } END { exit bad }' a.csv || fail "f1, f2 not empty"
-awk -F, 'NR > 1 && NF != 34 { bad = 1 } END { exit bad }' a.csv || fail "rows without 34 fields"
+awk -F, 'NR == 1 { n = NF } NR > 1 && NF != n { bad = 1 } END { exit bad }' a.csv || fail "rows without the header's number of fields"
 # The patch (default band) makes the wheels slip: some |slip_rate| above 0.05 m/s.
 awk -F, 'NR > 1 && ($28 > 0.05 || $28 < -0.05 || $29 > 0.05 || $29 < -0.05) { s = 1 } END { exit !s }' a.csv ||
   fail "no slip speed above 0.05 m/s"
