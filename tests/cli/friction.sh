@@ -10,6 +10,7 @@
 #    default torque limit.
 # 4. --traction off with the default torque limit (what a wheel carries at
 #    mu 0.8, docs/MODEL.md 14): the limit alone keeps the robot on its wheels.
+# 5. --friction-integrator, --friction-substeps (below).
 set -eu
 sim=$1
 work=$(mktemp -d)
@@ -54,4 +55,32 @@ grep -Eq 'circle asmc: (ok|lost)' d.err || fail "--traction off with the default
 grep -q 'limit 5.624 N m' d.err || fail "--traction off: the default limit is not Table 1's 5.624 N m: $(cat d.err)"
 load=$(sed -n 's/.*min normal load \([0-9.e+-]*\) N.*/\1/p' d.err)
 awk -v e="$load" 'BEGIN { exit !(e > 5) }' || fail "--traction off, default limit: a normal load reached $load N"
+# 5. The integrator options (docs/MODEL.md 13.1): Table 1's robot steps with RK4 at 3 substeps, so
+#    --friction-integrator rk4 and --friction-substeps 3 give the default's bytes; ROS2 at 4 substeps
+#    and RK4 at 12 are other integrations of the same ODE: the steady error within 1% of the default's;
+#    a count past 65536 and an unknown method are refused (exit 2, the flag named).
+short="--plant friction --traj circle --duration 12 --log-every 100"
+# shellcheck disable=SC2086
+"$sim" $short -o i0.csv 2>i0.err || fail "integrator: default run failed"
+# shellcheck disable=SC2086
+"$sim" $short --friction-integrator rk4 --friction-substeps 3 -o i1.csv 2>/dev/null || fail "rk4, 3 substeps failed"
+cmp -s i0.csv i1.csv || fail "--friction-integrator rk4 --friction-substeps 3 differs from the default (RK4, 3)"
+e0=$(sed -n 's/.*steady error \([0-9.e+-]*\) m.*/\1/p' i0.err)
+for extra in "--friction-integrator ros2" "--friction-substeps 12"; do
+  # shellcheck disable=SC2086
+  "$sim" $short $extra -o i2.csv 2>i2.err || fail "$extra failed: $(cat i2.err)"
+  cmp -s i0.csv i2.csv && fail "$extra gave the default's bytes (the option did not reach the plant)"
+  e2=$(sed -n 's/.*steady error \([0-9.e+-]*\) m.*/\1/p' i2.err)
+  awk -v a="$e0" -v b="$e2" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 0.01 * a) }' ||
+    fail "$extra: steady error $e2 m, the default's $e0 m (more than 1% apart)"
+  echo "$extra: steady error $e2 m (default $e0 m)"
+done
+for bad in "--friction-substeps 65537" "--friction-integrator euler" "--friction-substeps -1"; do
+  rc=0
+  # shellcheck disable=SC2086
+  "$sim" $short $bad -o never.csv 2>bad.err || rc=$?
+  [ "$rc" = 2 ] || fail "$bad: exit $rc, expected 2"
+  grep -q -- "${bad%% *}" bad.err || fail "$bad: the message does not name the flag: $(cat bad.err)"
+  [ ! -e never.csv ] || fail "$bad: never.csv written"
+done
 echo "friction.sh: passed"

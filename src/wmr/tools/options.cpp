@@ -1079,6 +1079,40 @@ std::vector<Option> make_table() {
        true,
        [](Scenario& s, const Value& v) { s.bearing_coulomb = v.num[0]; },
        [](const Scenario& s) { return num1(s.bearing_coulomb); }},
+      // The friction plant's integrator (docs/MODEL.md 13.1), for convergence studies:
+      // the defaults are what every run uses.
+      {"friction-integrator",
+       "METHOD",
+       "friction: how a control period is integrated: auto (RK4 where at most 4 substeps keep it stable, else "
+       "ROS2, the linearly implicit Rosenbrock-W method), rk4 or ros2 (docs/MODEL.md 13.1)",
+       Kind::Choice,
+       1,
+       {"auto", "rk4", "ros2"},
+       {},
+       {},
+       true,
+       [](Scenario& s, const Value& v) {
+         s.friction_integrator = v.text == "rk4"    ? FrictionIntegrator::Rk4
+                                 : v.text == "ros2" ? FrictionIntegrator::Ros2
+                                                    : FrictionIntegrator::Auto;
+       },
+       [](const Scenario& s) {
+         return text(s.friction_integrator == FrictionIntegrator::Rk4    ? "rk4"
+                     : s.friction_integrator == FrictionIntegrator::Ros2 ? "ros2"
+                                                                         : "auto");
+       }},
+      {"friction-substeps",
+       "N",
+       "friction: the integrator's substeps per control period (1 to 65536; 0: the method's own, RK4's for its "
+       "stability or ROS2's 4 a millisecond); RK4 with fewer than its stability needs diverges",
+       Kind::Count,
+       1,
+       {},
+       {0, static_cast<double>(FrictionPlantConfig<double>::kMaxGivenSubsteps)},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.friction_substeps = static_cast<long long>(v.num[0]); },
+       [](const Scenario& s) { return num1(static_cast<double>(s.friction_substeps)); }},
   };
 }
 

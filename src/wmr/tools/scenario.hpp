@@ -13,6 +13,7 @@
 #include "wmr/bearing_friction.hpp"
 #include "wmr/backstepping.hpp"
 #include "wmr/boundary_layer_smc.hpp"
+#include "wmr/friction_plant.hpp"
 #include "wmr/metrics.hpp"
 #include "wmr/paper_values.hpp"
 #include "wmr/pose_rate_estimator.hpp"
@@ -133,8 +134,12 @@ struct Scenario {
       std::numeric_limits<double>::infinity(),
       std::numeric_limits<double>::infinity()};  ///< the band x in [X0, X1]; inf: per trajectory; X0 == X1: none
   double mujoco_timestep = 2e-4;                 ///< MuJoCo's own step inside a control period (s)
-  TractionMode traction = TractionMode::Auto;    ///< --traction
-  Preset preset = Preset::Default;               ///< --preset (applied by tools::finish)
+  /// --friction-integrator, --friction-substeps: the friction plant's integrator and its substeps per
+  /// control period (0: the method's own); the defaults are the core's (friction_plant.hpp).
+  FrictionIntegrator friction_integrator = FrictionPlantConfig<double>{}.integrator;
+  long long friction_substeps = FrictionPlantConfig<double>{}.substeps;
+  TractionMode traction = TractionMode::Auto;  ///< --traction
+  Preset preset = Preset::Default;             ///< --preset (applied by tools::finish)
   // Each baseline's own gains (issue 23: every registered controller is tuned
   // by wmr_tune through the option table). The defaults are the laws' own.
   double gain_ki = kAuto;  ///< K_I (1/s^2); kAuto: fl-i 2/9 K^2 (the poles -K/3, -2K/3), asmc 0

@@ -97,6 +97,8 @@ inline Result<FrictionPlant<double>> make_friction_plant(const Scenario& s) {
   c.disturbance = make_disturbance<double>(s);
   c.motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed};
   c.bearing = s.bearing();
+  c.integrator = s.friction_integrator;
+  c.substeps = static_cast<int>(s.friction_substeps);
   if (const ConfigError e = c.check(); e != ConfigError::None)
     return Error(std::string("--plant friction: ") + to_string(e));
   return FrictionPlant<double>(c, start_state<double>(s));
