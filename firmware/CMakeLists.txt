@@ -82,11 +82,13 @@ target_include_directories(wmr_fw PRIVATE ${fw_src} ${WMR_CORE_INCLUDE_DIR})
 target_link_libraries(wmr_fw PRIVATE Eigen3::Eigen)
 target_compile_definitions(wmr_fw PRIVATE FW_TARGET_MPS2 FW_DURATION_MS=${WMR_FW_DURATION_MS}
                            "FW_PLATFORM_NAME=\"${WMR_FW_PLATFORM}\"")
-# Warnings are errors here; -Wdouble-promotion catches any float silently
-# widened to (soft-float) double in the float core. -fstack-usage writes one
+# Warnings are errors here, as in a careful user's firmware: -Wdouble-promotion
+# catches any float silently widened to (soft-float) double in the float core,
+# -Wconversion a double constant or value narrowed to float unsaid, -Wshadow a
+# name hiding another; the core headers are clean under all three. -fstack-usage writes one
 # .su file per object, -fcallgraph-info a .ci call graph (the report script
 # reads both).
-target_compile_options(wmr_fw PRIVATE -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion -fstack-usage -fcallgraph-info=su)
+target_compile_options(wmr_fw PRIVATE -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion -Wconversion -Wshadow -fstack-usage -fcallgraph-info=su)
 target_link_options(wmr_fw PRIVATE -T${fw_ld} -nostartfiles -Wl,--defsym=STACK_SIZE=${WMR_FW_STACK_SIZE}
                     -Wl,-Map=$<TARGET_FILE_DIR:wmr_fw>/wmr_fw.map -Wl,--cref -Wl,--print-memory-usage)
 add_custom_command(TARGET wmr_fw POST_BUILD

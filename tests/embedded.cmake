@@ -25,13 +25,15 @@ target_sources(test_realtime PRIVATE ${PROJECT_SOURCE_DIR}/src/wmr/tools/realtim
 target_include_directories(test_realtime PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # ---- the core without exceptions and RTTI -----------------------------------
-# Two objects (float, double) outside `all`: the ctest test compiles them.
+# Two objects (float, double) outside `all`: the ctest test compiles them, with the warnings a
+# careful firmware user turns on (-Wconversion: a double constant narrowed to float unsaid;
+# -Wshadow; -Wdouble-promotion), every class template of the core instantiated whole.
 foreach(_s float double)
   add_library(wmr_noexcept_${_s} OBJECT EXCLUDE_FROM_ALL ${_emb}/noexcept_core.cpp)
   target_link_libraries(wmr_noexcept_${_s} PRIVATE wmr::core)
   target_compile_definitions(wmr_noexcept_${_s} PRIVATE WMR_NOEXCEPT_SCALAR=${_s})
   target_compile_options(wmr_noexcept_${_s} PRIVATE
-    -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror)
+    -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Wdouble-promotion -Wconversion -Wshadow -Werror)
 endforeach()
 add_test(NAME "embedded: core compiles with -fno-exceptions -fno-rtti -Werror (float, double)"
          COMMAND ${_emb}/check_noexcept.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${CMAKE_NM}
@@ -40,6 +42,16 @@ add_test(NAME "embedded: core compiles with -fno-exceptions -fno-rtti -Werror (f
 # overlaps the others under ctest -j.
 set_tests_properties("embedded: core compiles with -fno-exceptions -fno-rtti -Werror (float, double)"
                      PROPERTIES TIMEOUT 300 COST 1000)
+# examples/01 as firmware builds it (-fno-exceptions -fno-rtti -Werror and the strict warnings),
+# outside `all`: the ctest test compiles it.
+add_library(wmr_example01_noexcept OBJECT EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/examples/01_controller_step/main.cpp)
+target_link_libraries(wmr_example01_noexcept PRIVATE wmr::core)
+target_compile_options(wmr_example01_noexcept PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Werror
+                                                      -Wconversion -Wdouble-promotion -Wshadow)
+add_test(NAME "embedded: examples/01_controller_step compiles with -fno-exceptions -fno-rtti -Werror -Wconversion"
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target wmr_example01_noexcept)
+set_tests_properties("embedded: examples/01_controller_step compiles with -fno-exceptions -fno-rtti -Werror -Wconversion"
+                     PROPERTIES TIMEOUT 300)
 
 # ---- the firmware example ------------------------------------------------------
 if(WMR_TEST_FIRMWARE)
@@ -137,6 +149,35 @@ if(WMR_ARM_NONE_EABI_GCC)
       set(_skip_${_cpu} ON)
     endif()
   endforeach()
+  # The float controllers link no soft double on the Cortex-M0+ (no FPU: every double operation and
+  # every 64-bit integer to float conversion is a libgcc routine written in soft double).
+  find_program(WMR_ARM_NONE_EABI_NM arm-none-eabi-nm REQUIRED)  # binutils-arm-none-eabi, with the compiler
+  set(_m0 ${PROJECT_BINARY_DIR}/${_fw_dir_cortex-m0plus}/CMakeFiles/wmr_fw.dir/src)
+  set(_t_m0 "firmware: the float ASMC and the baselines link no soft double on the Cortex-M0+")
+  add_test(NAME "${_t_m0}" COMMAND ${_emb}/check_no_soft_double.sh ${WMR_ARM_NONE_EABI_NM} ${_m0}/controller.cpp.obj
+                                   ${_m0}/baseline.cpp.obj ${_m0}/plant.cpp.obj)
+  set_tests_properties("${_t_m0}" PROPERTIES DEPENDS "${_t_build_cortex-m0plus}")
+  # A user's Debug build (-Og -g, NDEBUG undefined: Eigen's asserts on) for the Cortex-M4F: it
+  # links on the heap-less board (mps2.ld defines no heap: newlib's assert would pull malloc's
+  # _sbrk; include/wmr/eigen_config.hpp routes Eigen's asserts to a trap) and, with QEMU, runs.
+  set(_fw_dbg ${PROJECT_BINARY_DIR}/firmware-debug)
+  ExternalProject_Add(wmr_firmware_debug
+    SOURCE_DIR ${_fw}
+    BINARY_DIR ${_fw_dbg}
+    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake -DCMAKE_BUILD_TYPE=Debug
+               -DWMR_ARM_CPU=cortex-m4f -DEigen3_DIR=${Eigen3_DIR} ${_fw_qemu_arg}
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON
+    USES_TERMINAL_BUILD ON)
+  set(_t_dbg "firmware: a Debug build (Eigen's asserts on) links without a heap for the Cortex-M4F")
+  add_test(NAME "${_t_dbg}" COMMAND ${CMAKE_COMMAND} --build ${_fw_dbg})
+  set_tests_properties("${_t_dbg}" PROPERTIES TIMEOUT 300)
+  if(WMR_QEMU_SYSTEM_ARM)
+    set(_t_dbg_run "firmware: the Debug build runs on the emulated Cortex-M4F (QEMU mps2-an386)")
+    add_test(NAME "${_t_dbg_run}" COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${_fw_dbg} --output-on-failure
+                                          --no-tests=error)
+    set_tests_properties("${_t_dbg_run}" PROPERTIES TIMEOUT 180 DEPENDS "${_t_dbg}")
+  endif()
 else()
   set(_why "arm-none-eabi-gcc not found: install Debian's gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib (and qemu-system-arm) to cross-build and run the firmware")
   foreach(_cpu IN LISTS _fw_cpus)

@@ -17,7 +17,7 @@ set(_pkg_routes
   "install|find_package(wmr CONFIG COMPONENTS core urdf tools) from an installed tree"
   "pkgconfig|g++ with pkg-config --cflags --libs wmr, wmr-urdf, wmr-tools from an installed tree"
   "subdirectory|add_subdirectory(wmr) builds only the libraries and links them"
-  "cross|add_subdirectory(wmr) with the arm-none-eabi toolchain builds a core-only consumer"
+  "cross|add_subdirectory(wmr) with the arm-none-eabi toolchain: a core consumer, -Werror, links without a heap or soft double (M0+, M3, M4F, M7, Release and Debug)"
   "deb|cpack -G DEB: libwmr-dev, wmr-tools, python3-wmr, lintian without errors, a consumer, the apps and module from them")
 foreach(r IN LISTS _pkg_routes)
   string(REPLACE "|" ";" r "${r}")

@@ -44,8 +44,8 @@ struct AsmcConfig {
   Eigen::Matrix<Scalar, 4, 1> input_scale = Eigen::Matrix<Scalar, 4, 1>::Ones();  ///< x_k <- scale_k x_k
   WeightInit init{WeightInit::ZeroOutput};
   std::uint64_t seed{1};
-  Scalar dilation_floor{1e-3};                              ///< |vs| >= floor (projection; not in the paper)
-  Scalar weight_norm_max{1e4};                              ///< ||w_i|| bound (projection; not in the paper)
+  Scalar dilation_floor{Scalar(1e-3)};                      ///< |vs| >= floor (projection; not in the paper)
+  Scalar weight_norm_max{Scalar(1e4)};                      ///< ||w_i|| bound (projection; not in the paper)
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
   MotorLimits<Scalar> motor{};  ///< the drive motors' torque-speed line on top of tau_max (motor.hpp; none by default)
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp); enabled = false: the paper's law only

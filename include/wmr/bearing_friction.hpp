@@ -23,9 +23,9 @@ namespace wmr {
 
 template <class Scalar>
 struct BearingFriction {
-  Scalar viscous{0};          ///< N m s/rad at the wheel
-  Scalar coulomb{0};          ///< N m at the wheel
-  Scalar coulomb_speed{0.1};  ///< rad/s: the tanh's width (sign(phidot) beyond a few times it)
+  Scalar viscous{0};                  ///< N m s/rad at the wheel
+  Scalar coulomb{0};                  ///< N m at the wheel
+  Scalar coulomb_speed{Scalar(0.1)};  ///< rad/s: the tanh's width (sign(phidot) beyond a few times it)
 
   static constexpr BearingFriction none() noexcept { return {}; }
   /// Any friction at all: the plants skip the term otherwise (bit for bit).

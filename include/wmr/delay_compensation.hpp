@@ -52,7 +52,7 @@ struct DelayCompensationConfig {
   int actuation_delay = 0;                                            ///< control periods before a sent torque acts
   Scalar dt{Scalar(paper::kDt)};                                      ///< control period (s)
   RobotParameters<Scalar> robot = RobotParameters<Scalar>::table1();  ///< the nominal robot
-  Scalar mhat_ratio{0.8};                                             ///< Mhat = ratio M (the controllers')
+  Scalar mhat_ratio{Scalar(0.8)};                                     ///< Mhat = ratio M (the controllers')
   Scalar disturbance_bandwidth{20};                                   ///< rad/s; 0: no disturbance estimate
 
   /// The first problem, or None: delays >= 0, a finite dt > 0, a valid robot,

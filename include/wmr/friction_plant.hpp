@@ -77,6 +77,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "wmr/eigen_config.hpp"  // before Eigen: its asserts routed (Debug without a heap)
 #include <Eigen/Cholesky>
 
 #include "wmr/config_error.hpp"
@@ -99,8 +100,8 @@ struct FrictionFloor {
   Scalar floor_friction{Scalar(kNominalFriction)};  ///< mu of the floor (robot_limits.hpp)
   Scalar patch_friction{Scalar(kBandFriction)};     ///< mu of the band
   Scalar patch_x0{0}, patch_x1{0};                  ///< the band across the path; x0 == x1: none
-  Scalar slip_scale{0.02};                          ///< s0 of the friction law (m/s)
-  Scalar g{9.81};                                   ///< gravity (m/s^2)
+  Scalar slip_scale{Scalar(0.02)};                  ///< s0 of the friction law (m/s)
+  Scalar g{Scalar(9.81)};                           ///< gravity (m/s^2)
   bool has_patch() const noexcept { return patch_x1 > patch_x0; }
   Scalar mu_at(Scalar x) const noexcept {
     return (has_patch() && x >= patch_x0 && x <= patch_x1) ? patch_friction : floor_friction;
@@ -246,7 +247,7 @@ struct FrictionPlantConfig {
   /// ROS2's error estimate (m/s: the largest velocity of the step's difference from a first-order
   /// step) above which a substep is halved (at most 10 times): where a wheel breaks loose or grips
   /// again. Infinity: never (the fixed-step method, for its convergence order).
-  Scalar ros2_tolerance{1e-4};
+  Scalar ros2_tolerance{Scalar(1e-4)};
   static constexpr int kMaxGivenSubsteps = 1 << 16;
 
   /// The first problem, or ConfigError::None: the robot valid with I_W > 0

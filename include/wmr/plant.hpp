@@ -19,6 +19,7 @@
 #include <cstring>
 #include <limits>
 
+#include "wmr/eigen_config.hpp"  // before Eigen: its asserts routed (Debug without a heap)
 #include <Eigen/Core>
 
 #include "wmr/bearing_friction.hpp"

@@ -58,8 +58,8 @@ struct PoseRateEstimatorConfig {
   Scalar dt{Scalar(paper::kDt)};  ///< control period, the pose's sample period (s)
   Scalar bandwidth{25};           ///< omega (rad/s): both poles at exp(-omega dt); 0 < omega dt <= 1
   bool use_encoders{false};       ///< complementary: the encoders' body rate as the known input u
-  Scalar r{0.15};                 ///< wheel radius (m), for the encoders' rate
-  Scalar b{0.3};                  ///< half wheel separation (m), for the encoders' rate
+  Scalar r{Scalar(0.15)};         ///< wheel radius (m), for the encoders' rate
+  Scalar b{Scalar(0.3)};          ///< half wheel separation (m), for the encoders' rate
 
   /// The first problem, or ConfigError::None: all finite, dt > 0,
   /// 0 < bandwidth dt <= 1, and with encoders r, b > 0.

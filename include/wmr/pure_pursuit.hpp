@@ -73,10 +73,10 @@ struct PurePursuitConfig {
       Vector2<Scalar>(kWheelLoopKp, kWheelLoopKp);  ///< wheel-rate loop, proportional (1/s), times Mhat
   Vector2<Scalar> K_i = Vector2<Scalar>(kWheelLoopKi, kWheelLoopKi);  ///< wheel-rate loop, integral (1/s^2), times Mhat
   Matrix2<Scalar> M_hat = Matrix2<Scalar>::Zero();
-  Scalar Bc_hat{0};               ///< nominal B coefficient (ratio Bc)
-  Scalar dt{Scalar(paper::kDt)};  ///< control period (s): the integrator's step
-  Scalar integral_max{2};         ///< |iota_i| bound (rad)
-  Scalar wheel_speed_share{0.9};  ///< with a motor: |v_d_i| <= this share of its no-load speed (step 4)
+  Scalar Bc_hat{0};                       ///< nominal B coefficient (ratio Bc)
+  Scalar dt{Scalar(paper::kDt)};          ///< control period (s): the integrator's step
+  Scalar integral_max{2};                 ///< |iota_i| bound (rad)
+  Scalar wheel_speed_share{Scalar(0.9)};  ///< with a motor: |v_d_i| <= this share of its no-load speed (step 4)
   Scalar tau_max{std::numeric_limits<Scalar>::infinity()};  ///< |tau_i| limit (off by default)
   MotorLimits<Scalar> motor{};  ///< the drive motors' torque-speed line on top of tau_max (motor.hpp; none by default)
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's (issue 22)

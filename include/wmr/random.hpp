@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
+
+#include "wmr/types.hpp"
 
 namespace wmr {
 
@@ -21,14 +24,18 @@ class SplitMix64 {
   }
 
   /// Uniform in [0, 1): the top 53 bits scaled by 2^-53 (exact in double).
-  /// uniform01<float>() converts those 53 bits to float directly (one
-  /// rounding, then an exact scaling): bit for bit the float of the double
-  /// draw, without double arithmetic (no soft-float double on a
-  /// single-precision FPU). The 53-bit integer fits int64, so the conversion
-  /// is the signed one every target rounds to nearest.
+  /// uniform01<float>() rounds those 53 bits to float once (float_of_u64,
+  /// types.hpp), then scales exactly: bit for bit the float of the double draw,
+  /// without double arithmetic and without a 64-bit integer to float
+  /// conversion (on a Cortex-M0+ libgcc's __aeabi_l2f is written in soft
+  /// double, 3.7 KB).
   template <class Scalar = double>
   constexpr Scalar uniform01() noexcept {
-    return static_cast<Scalar>(static_cast<std::int64_t>(next() >> 11)) * static_cast<Scalar>(0x1p-53);
+    if constexpr (std::is_same<Scalar, float>::value) {
+      return float_of_u64(next() >> 11) * 0x1p-53f;  // types.hpp
+    } else {
+      return static_cast<Scalar>(static_cast<std::int64_t>(next() >> 11)) * static_cast<Scalar>(0x1p-53);
+    }
   }
 
  private:

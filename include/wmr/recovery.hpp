@@ -47,12 +47,12 @@ namespace wmr {
 /// 0.95 C): there the supervisor never acts.
 template <class Scalar>
 struct RecoveryConfig {
-  bool enabled{true};                 ///< false: the paper's law everywhere (--controller asmc-paper)
-  Scalar cos_bearing_in{0.69465837};  ///< cos 46 deg: the law's domain is the cone |alpha| <= 46 deg ...
-  Scalar zeta1_in{0.6};               ///< ... with zeta1 >= 0.6 C
-  Scalar handover_radius{1.0};        ///< back to the law once inside its domain with |e| <= this times C
-  Scalar ramp_time{0.5};              ///< s: w rises 0 -> 1 over this at the hand-over
-  Scalar release_time{0.05};          ///< s: w falls 1 -> 0 over this on leaving the domain
+  bool enabled{true};                         ///< false: the paper's law everywhere (--controller asmc-paper)
+  Scalar cos_bearing_in{Scalar(0.69465837)};  ///< cos 46 deg: the law's domain is the cone |alpha| <= 46 deg ...
+  Scalar zeta1_in{Scalar(0.6)};               ///< ... with zeta1 >= 0.6 C
+  Scalar handover_radius{Scalar(1.0)};        ///< back to the law once inside its domain with |e| <= this times C
+  Scalar ramp_time{Scalar(0.5)};              ///< s: w rises 0 -> 1 over this at the hand-over
+  Scalar release_time{Scalar(0.05)};          ///< s: w falls 1 -> 0 over this on leaving the domain
 
   /// The first problem, or ConfigError::None: finite, 0 < cos_bearing_in <= 1,
   /// 0 < zeta1_in <= 1 (a fraction of C), handover radius > 0, times >= 0.

@@ -27,21 +27,21 @@ template <class Scalar>
 struct RobotParameters {
   static constexpr int kMaxWheelsPerSide = 4;
 
-  Scalar m_G{10};    ///< platform mass (kg)
-  Scalar I_G{4};     ///< platform yaw inertia about G (kg m^2)
-  Scalar a{0.2};     ///< distance from M (axle midpoint) forward to G (m)
-  Scalar m_W{2};     ///< mass of one drive wheel (kg)
-  Scalar I_W{0.1};   ///< wheel inertia about its axle (kg m^2)
-  Scalar I_D{0.05};  ///< wheel inertia about a diameter (kg m^2)
-  Scalar b{0.3};     ///< half of the wheel separation (m)
-  Scalar r{0.15};    ///< wheel radius (m)
+  Scalar m_G{10};            ///< platform mass (kg)
+  Scalar I_G{4};             ///< platform yaw inertia about G (kg m^2)
+  Scalar a{Scalar(0.2)};     ///< distance from M (axle midpoint) forward to G (m)
+  Scalar m_W{2};             ///< mass of one drive wheel (kg)
+  Scalar I_W{Scalar(0.1)};   ///< wheel inertia about its axle (kg m^2)
+  Scalar I_D{Scalar(0.05)};  ///< wheel inertia about a diameter (kg m^2)
+  Scalar b{Scalar(0.3)};     ///< half of the wheel separation (m)
+  Scalar r{Scalar(0.15)};    ///< wheel radius (m)
   /// Where the platform rests besides its wheels (not in the paper's planar
   /// model; used by the plants with normal loads, --plant friction|mujoco,
   /// and by traction control, docs/MODEL.md 13): the contact point of the
   /// foremost caster ahead of M (m, >= 0) and of the rearmost behind it
   /// (m, <= 0); 0 = no caster on that side. Table 1 has none: one ball
   /// caster 0.45 m ahead (2a + 0.05, data/wmr.urdf's caster_link).
-  Scalar caster_front{0.45};
+  Scalar caster_front{Scalar(0.45)};
   Scalar caster_back{0};   ///< rearmost caster contact, behind M (m, <= 0; 0: none)
   int wheels_per_side{1};  ///< drive wheels on each side, 1 (differential drive) to kMaxWheelsPerSide
   /// The longitudinal positions of one side's wheels ahead of M (m), the

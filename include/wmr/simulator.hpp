@@ -80,11 +80,12 @@ class SlippingSimulator {
   /// Hold tau over one classic RK4 step from t_k to t_{k+1} = (k + 1) dt.
   void advance(const ControlVector<Scalar>& tau) noexcept {
     model_.set_torque(tau);
-    stepper_.do_step(model_, x_, time(), dt_, Scalar(k_ + 1) * dt_);  // last stage at t_{k+1}: cached for the next step
+    stepper_.do_step(model_, x_, time(), dt_,
+                     scalar_of_count<Scalar>(k_ + 1) * dt_);  // last stage at t_{k+1}: cached for the next step
     ++k_;
   }
 
-  Scalar time() const noexcept { return Scalar(k_) * dt_; }  ///< t_k = k dt
+  Scalar time() const noexcept { return scalar_of_count<Scalar>(k_) * dt_; }  ///< t_k = k dt
   std::int64_t steps() const noexcept { return k_; }
   Scalar dt() const noexcept { return dt_; }
 

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <type_traits>
 
+#include "wmr/eigen_config.hpp"  // before Eigen: its asserts routed (Debug without a heap)
 #include <Eigen/Core>
 
 #include "wmr/types.hpp"

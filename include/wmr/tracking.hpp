@@ -47,12 +47,12 @@ enum class ZetaDotSource {
 /// Geometry and gains of the tracking output.
 template <class Scalar>
 struct TrackingConfig {
-  Scalar r{0.15};                                                            ///< wheel radius (m)
-  Scalar b{0.3};                                                             ///< half wheel separation (m)
+  Scalar r{Scalar(0.15)};                                                    ///< wheel radius (m)
+  Scalar b{Scalar(0.3)};                                                     ///< half wheel separation (m)
   Scalar C{Scalar(paper::kC)};                                               ///< look-ahead distance of P (m)
   Vector2<Scalar> Lambda = Vector2<Scalar>(paper::kLambda, paper::kLambda);  ///< diag(Lambda), eq. (18)
   ZetaDotSource zeta_dot_source = ZetaDotSource::PoseRate;
-  Scalar zeta1_floor{0.05};  ///< |zeta1| below this regularises h (sign kept)
+  Scalar zeta1_floor{Scalar(0.05)};  ///< |zeta1| below this regularises h (sign kept)
 
   /// The first problem, or ConfigError::None: r, b > 0, Lambda > 0,
   /// 0 < zeta1_floor < C, all finite.

@@ -60,16 +60,16 @@ namespace wmr {
 
 template <class Scalar>
 struct TractionConfig {
-  bool enabled{false};            ///< off: the controllers are the paper's (no effect at all)
-  Scalar slip_on{0.15};           ///< |s| above: the wheel slips (m/s)
-  Scalar slip_off{0.05};          ///< |s| below: it grips again (m/s)
-  Scalar slip_target{0.03};       ///< the PI loop's slip speed while the window acts (m/s), < slip_off
-  Scalar bandwidth{30};           ///< w_n of the slip loop (rad/s)
-  Scalar release_time{0.2};       ///< gripping and inside the window this long: window released (s)
-  Scalar wheel_inertia{0.1};      ///< I_W, the wheel's spin inertia (kg m^2)
-  Scalar r{0.15};                 ///< wheel radius (m)
-  Scalar b{0.3};                  ///< half the wheel separation (m)
-  Scalar dt{Scalar(paper::kDt)};  ///< control period (s)
+  bool enabled{false};                ///< off: the controllers are the paper's (no effect at all)
+  Scalar slip_on{Scalar(0.15)};       ///< |s| above: the wheel slips (m/s)
+  Scalar slip_off{Scalar(0.05)};      ///< |s| below: it grips again (m/s)
+  Scalar slip_target{Scalar(0.03)};   ///< the PI loop's slip speed while the window acts (m/s), < slip_off
+  Scalar bandwidth{30};               ///< w_n of the slip loop (rad/s)
+  Scalar release_time{Scalar(0.2)};   ///< gripping and inside the window this long: window released (s)
+  Scalar wheel_inertia{Scalar(0.1)};  ///< I_W, the wheel's spin inertia (kg m^2)
+  Scalar r{Scalar(0.15)};             ///< wheel radius (m)
+  Scalar b{Scalar(0.3)};              ///< half the wheel separation (m)
+  Scalar dt{Scalar(paper::kDt)};      ///< control period (s)
   /// |tau_i| above this spins the wheel on any floor: mu_max m g r with mu_max = 1.5 (rubber on
   /// dry concrete is about 0.8-1; the whole weight on one wheel). N m.
   Scalar wheel_torque_max{std::numeric_limits<Scalar>::infinity()};

@@ -34,10 +34,10 @@ struct TrajectoryParams {
   Vector2<Scalar> line_velocity = Vector2<Scalar>(1, 0.5);  ///< its constant velocity (m/s)
   Vector2<Scalar> circle_center = Vector2<Scalar>(5, 2);    ///< (m)
   Scalar circle_radius{3};                                  ///< (m)
-  Scalar circle_rate{0.25};                                 ///< angular rate (rad/s)
+  Scalar circle_rate{Scalar(0.25)};                         ///< angular rate (rad/s)
   Vector2<Scalar> figure8_center = Vector2<Scalar>(4, 0);   ///< (m)
   Vector2<Scalar> figure8_size = Vector2<Scalar>(3, 1.5);   ///< half-width Ax, half-height Ay (m)
-  Scalar figure8_rate{0.2};                                 ///< w: x = Ax sin(w t), y = Ay sin(2 w t) (rad/s)
+  Scalar figure8_rate{Scalar(0.2)};                         ///< w: x = Ax sin(w t), y = Ay sin(2 w t) (rad/s)
   Scalar scale{1};                                          ///< S: every length times S
   Scalar rate{1};                                           ///< R: run R times faster
 

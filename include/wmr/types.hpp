@@ -2,8 +2,11 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <type_traits>
 
+#include "wmr/eigen_config.hpp"  // before Eigen: its asserts routed (Debug without a heap)
 #include <Eigen/Core>
 
 /// A hot-path function inlined into its one caller whatever the compiler's
@@ -25,6 +28,37 @@ template <class Scalar>
 using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
 template <class Scalar>
 using Matrix2 = Eigen::Matrix<Scalar, 2, 2>;
+
+/// The float nearest to x (ties to even): static_cast<float>(x) of an IEEE
+/// target, from 32-bit integer operations and one uint32 -> float conversion,
+/// because a 64-bit integer to float conversion is, on a Cortex-M0+, libgcc's
+/// __aeabi_ul2f, written in soft double (3.7 KB). Above 2^32, x >> s keeps 32
+/// bits (s = 1..32) and the bits shifted out are OR-ed into its lowest (a
+/// sticky bit, below the rounding's guard bit): the conversion then rounds as
+/// the whole x would, and the scaling by 2^s is exact.
+constexpr float float_of_u64(std::uint64_t x) noexcept {
+  const auto hi = static_cast<std::uint32_t>(x >> 32);
+  if (hi == 0) return static_cast<float>(static_cast<std::uint32_t>(x));
+  int s = 0;  // bits of hi: 1..32
+  while (s < 32 && (hi >> s) != 0u) ++s;
+  const auto kept = static_cast<std::uint32_t>(x >> s);
+  const std::uint32_t below = s == 32 ? 0xFFFFFFFFu : (1u << s) - 1u;
+  const std::uint32_t sticky = (static_cast<std::uint32_t>(x) & below) != 0u ? 1u : 0u;
+  const float scale = s == 32 ? 4294967296.0f : static_cast<float>(1u << s);
+  return static_cast<float>(kept | sticky) * scale;
+}
+
+/// A step count as the Scalar (t_k = k dt): Scalar(k), for float through
+/// float_of_u64 (the same value, without soft double on a Cortex-M0+).
+template <class Scalar>
+constexpr Scalar scalar_of_count(std::int64_t k) noexcept {
+  if constexpr (std::is_same<Scalar, float>::value) {
+    const std::uint64_t u = static_cast<std::uint64_t>(k);
+    return k >= 0 ? float_of_u64(u) : -float_of_u64(std::uint64_t{0} - u);
+  } else {
+    return static_cast<Scalar>(k);
+  }
+}
 
 /// Wheel torques [tau_R, tau_L] (N m): the control input of eq. (13).
 template <class Scalar>

@@ -3,8 +3,9 @@
 #   WMR_CONSUMER_MODE=package       find_package(wmr 0.3 CONFIG COMPONENTS ${WMR_CONSUMER_COMPONENTS})
 #                                   (an installed tree, or the unpacked .deb, on CMAKE_PREFIX_PATH)
 #   WMR_CONSUMER_MODE=subdirectory  add_subdirectory(${WMR_SOURCE_DIR}): the libraries only, no apps or tests
-# Targets: fw (wmr::core; a static library when cross-compiling: no board to
-# link for), tool (wmr::urdf + wmr::io), tools (wmr::tools).
+# Targets: fw (wmr::core; a static library when cross-compiling, with fw_image,
+# the image a heap-less board links, and example01, examples/01 compiled for the
+# board), tool (wmr::urdf + wmr::io), tools (wmr::tools).
 cmake_minimum_required(VERSION 3.25)
 project(wmr_consumer LANGUAGES CXX)
 set(WMR_CONSUMER_MODE package CACHE STRING "package or subdirectory")
@@ -26,7 +27,19 @@ else()
 endif()
 
 if(CMAKE_CROSSCOMPILING)
+  # As a firmware team builds: every warning an error, with -Wconversion -Wshadow -Wdouble-promotion
+  # (the toolchain file adds -fno-exceptions -fno-rtti); the build type is the caller's (Debug too).
+  add_compile_options(-Wall -Wextra -Wpedantic -Werror -Wconversion -Wdouble-promotion -Wshadow)
   add_library(fw STATIC step.cpp)
+  # The image a board links (image.cpp): no start files, no syscalls, no heap.
+  add_executable(fw_image image.cpp)
+  target_link_libraries(fw_image PRIVATE fw wmr::core)
+  target_link_options(fw_image PRIVATE -nostartfiles -Wl,-e,consumer_reset -Wl,--gc-sections)
+  # examples/01, compiled for the board (linking it needs the board's stdio and clock).
+  if(DEFINED WMR_SOURCE_DIR)
+    add_library(example01 OBJECT ${WMR_SOURCE_DIR}/examples/01_controller_step/main.cpp)
+    target_link_libraries(example01 PRIVATE wmr::core)
+  endif()
 else()
   add_executable(fw main.cpp)
 endif()

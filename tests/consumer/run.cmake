@@ -3,7 +3,8 @@
 #                 find_package(wmr CONFIG COMPONENTS core urdf tools); run it
 #   pkgconfig     the same install, then g++ with `pkg-config --cflags --libs wmr / wmr-urdf`
 #   subdirectory  tests/consumer with add_subdirectory(<source>) (libraries only)
-#   cross         the same with the arm-none-eabi toolchain: a core-only static library
+#   cross         the same with the arm-none-eabi toolchain, for the M0+, M3, M4F and M7, Release
+#                 and Debug: a core-only static library, the image a heap-less board links, examples/01
 #   deb           cpack -G DEB (libwmr-dev, wmr-tools, python3-wmr), each dpkg-deb -x into one
 #                 temporary root (never the system) and lintian-checked, tests/consumer against
 #                 it (CMAKE_PREFIX_PATH), its apps and module run from there
@@ -110,16 +111,47 @@ elseif(ROUTE STREQUAL "cross")
     message("SKIP: ${why}")  # the test's SKIP_REGULAR_EXPRESSION
     return()
   endif()
-  run("configuring the cross consumer" ${CMAKE_COMMAND} -S ${consumer} -B ${WORK_DIR}/build
-      -DCMAKE_TOOLCHAIN_FILE=${SOURCE_DIR}/cmake/arm-none-eabi.cmake -DCMAKE_BUILD_TYPE=Release
-      -DWMR_CONSUMER_MODE=subdirectory -DWMR_SOURCE_DIR=${SOURCE_DIR} -DWMR_CONSUMER_COMPONENTS=core)
-  run("building the cross consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2)
+  # Every CPU of cmake/arm-none-eabi.cmake, in Release and in Debug (NDEBUG undefined: Eigen's
+  # asserts on, routed by include/wmr/eigen_config.hpp): the consumer compiles with -Werror and the
+  # strict warnings; its image links with no heap, no syscalls, no stdio, no start files; the
+  # controller's object calls no soft-double routine (__aeabi_d*, conversions to double) and no
+  # 64-bit integer to float conversion (libgcc's is written in double on Armv6-M); and the image
+  # holds none either, except on the M7, whose newlib cosf/sinf convert to double themselves
+  # (__aeabi_l2d in their argument reduction: the library's code, on a double-precision FPU).
   get_filename_component(arm_bin ${ARM_GCC} DIRECTORY)
-  run("arm-none-eabi-objdump -f" ${arm_bin}/arm-none-eabi-objdump -f ${WORK_DIR}/build/libfw.a)
-  if(NOT run_out MATCHES "elf32-littlearm")
-    message(FATAL_ERROR "libfw.a is not an Arm object:\n${run_out}")
-  endif()
-  message(STATUS "cross consumer: libfw.a is elf32-littlearm")
+  set(soft_double "__aeabi_d[a-z0-9]*|__aeabi_[iu]?i2d|__aeabi_u?l2d|__aeabi_f2d")
+  set(no_board "_sbrk|_sbrk_r|malloc|_malloc_r|free|__assert_func|_exit|abort|printf|fiprintf|_write")
+  foreach(cpu cortex-m0plus cortex-m3 cortex-m4f cortex-m7)
+    foreach(type Release Debug)
+      set(b ${WORK_DIR}/${cpu}-${type})
+      run("configuring the cross consumer (${cpu}, ${type})" ${CMAKE_COMMAND} -S ${consumer} -B ${b}
+          -DCMAKE_TOOLCHAIN_FILE=${SOURCE_DIR}/cmake/arm-none-eabi.cmake -DCMAKE_BUILD_TYPE=${type}
+          -DWMR_ARM_CPU=${cpu} -DWMR_CONSUMER_MODE=subdirectory -DWMR_SOURCE_DIR=${SOURCE_DIR}
+          -DWMR_CONSUMER_COMPONENTS=core)
+      run("building the cross consumer (${cpu}, ${type})" ${CMAKE_COMMAND} --build ${b} -j2)
+      run("arm-none-eabi-objdump -f" ${arm_bin}/arm-none-eabi-objdump -f ${b}/fw_image)
+      if(NOT run_out MATCHES "elf32-littlearm")
+        message(FATAL_ERROR "fw_image (${cpu}, ${type}) is not an Arm image:\n${run_out}")
+      endif()
+      run("arm-none-eabi-nm -u" ${arm_bin}/arm-none-eabi-nm -u ${b}/CMakeFiles/fw.dir/step.cpp.obj)
+      string(REGEX MATCHALL "U (${soft_double}|__aeabi_u?l2f)\n" bad "${run_out}\n")
+      if(bad)
+        message(FATAL_ERROR "step.cpp.obj (${cpu}, ${type}): the float controller calls soft double:${bad}")
+      endif()
+      set(forbidden "${no_board}")
+      if(NOT cpu STREQUAL "cortex-m7")
+        set(forbidden "${no_board}|${soft_double}")
+      endif()
+      run("arm-none-eabi-nm" ${arm_bin}/arm-none-eabi-nm ${b}/fw_image)
+      string(REGEX MATCHALL "[ \n][TtWwU] (${forbidden})\n" bad "${run_out}\n")
+      if(bad)
+        message(FATAL_ERROR "fw_image (${cpu}, ${type}) links a heap, stdio or soft double:${bad}")
+      endif()
+      run("arm-none-eabi-size" ${arm_bin}/arm-none-eabi-size ${b}/fw_image)
+      string(REGEX REPLACE "\n$" "" sz "${run_out}")
+      message(STATUS "cross consumer ${cpu} ${type}: links with no heap, no syscalls, no soft double\n${sz}")
+    endforeach()
+  endforeach()
 
 elseif(ROUTE STREQUAL "deb")
   # Three packages (docs/PACKAGING.md): libwmr-dev, wmr-tools and, with the module, python3-wmr;

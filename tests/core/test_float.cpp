@@ -20,9 +20,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "sim_helpers.hpp"
+#include "wmr/random.hpp"
+#include "wmr/types.hpp"
 
 using namespace wmr_test;
 
@@ -164,4 +168,42 @@ TEST_CASE("flush_tiny: float values below 2^-96 to 0, everything else and every 
   nf.flush_tiny_weights();
   CHECK(nf.weights()[3] == 0.25f);
   CHECK(nf.weights().cwiseAbs().sum() == 0.25f);
+}
+
+TEST_CASE("float_of_u64 and scalar_of_count round as static_cast<float> (every exponent, ties, random)", "[float]") {
+  const auto same = [](std::uint64_t x) {
+    const float a = wmr::float_of_u64(x);
+    const float b = static_cast<float>(x);
+    const auto k = static_cast<std::int64_t>(x);
+    const float c = wmr::scalar_of_count<float>(k);
+    const float d = static_cast<float>(k);
+    return std::memcmp(&a, &b, sizeof a) == 0 && std::memcmp(&c, &d, sizeof c) == 0;
+  };
+  long checked = 0;
+  for (int e = 0; e < 64; ++e) {
+    const std::uint64_t base = std::uint64_t{1} << e;
+    for (std::uint64_t d = 0; d <= 3; ++d) {
+      REQUIRE(same(base + d));
+      REQUIRE(same(base - d));
+      checked += 2;
+    }
+    if (e >= 25) {  // the halfway points between neighbouring floats, and one either side
+      const std::uint64_t half = std::uint64_t{1} << (e - 24);
+      for (const std::uint64_t x : {base + half, base + 3 * half, base - half / 2}) {
+        REQUIRE(same(x - 1));
+        REQUIRE(same(x));
+        REQUIRE(same(x + 1));
+        checked += 3;
+      }
+    }
+  }
+  wmr::SplitMix64 g(0xF10A7u);
+  for (int i = 0; i < 1000000; ++i) {
+    const std::uint64_t r = g.next();
+    REQUIRE(same(r));
+    REQUIRE(same(r >> (i % 64)));
+    checked += 2;
+  }
+  CHECK(checked > 2000000);
+  CHECK(wmr::scalar_of_count<double>(123456789012345) == 123456789012345.0);
 }

@@ -3,7 +3,8 @@
 #
 # Compiles the no-exceptions/no-RTTI translation units of the core (the
 # targets wmr_noexcept_float and wmr_noexcept_double: -fno-exceptions
-# -fno-rtti -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror, not part of
+# -fno-rtti -Wall -Wextra -Wpedantic -Wdouble-promotion -Wconversion -Wshadow
+# -Werror, not part of
 # `all`), then checks with nm that the objects reference no exception
 # machinery, no RTTI and no heap: the core can link into firmware that
 # provides none of them.
@@ -16,7 +17,7 @@ log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 if ! "$cmake" --build "$build" --target wmr_noexcept_float wmr_noexcept_double --parallel 2 >"$log" 2>&1; then
   grep -vE '^(\[|gmake|make)' "$log"
-  echo "FAIL: the core does not compile warning-free with -fno-exceptions -fno-rtti -Werror"
+  echo "FAIL: the core does not compile warning-free with -fno-exceptions -fno-rtti -Wconversion -Wshadow -Werror"
   exit 1
 fi
 forbidden='^(__cxa_throw|__cxa_allocate_exception|__cxa_begin_catch|__cxa_end_catch|__cxa_rethrow|__gxx_personality_v0|_Unwind_Resume|_Unwind_RaiseException|__cxa_bad_cast|__cxa_bad_typeid|__dynamic_cast|_ZTI.*|_ZTS.*|_ZTV.*|_Znwm.*|_Znam.*|_ZdlPv.*|_ZdaPv.*|malloc|calloc|realloc|free|aligned_alloc|posix_memalign|memalign)$'
