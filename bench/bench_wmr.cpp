@@ -36,7 +36,11 @@
 #include "run_compat.hpp"
 #include "wmr/io/csv_writer.hpp"
 #include "wmr/tools/scenario.hpp"
+#if __has_include("wmr/tools/trace_columns.hpp")
 #include "wmr/tools/trace_columns.hpp"
+#else
+#include "wmr/tools/trace_rows.hpp"  // the report's baseline build (scripts/perf-report.sh): RowValues before the table
+#endif
 
 namespace {
 
