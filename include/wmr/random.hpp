@@ -24,15 +24,14 @@ class SplitMix64 {
   }
 
   /// Uniform in [0, 1): the top 53 bits scaled by 2^-53 (exact in double).
-  /// uniform01<float>() rounds those 53 bits to float once (float_of_u64,
+  /// uniform01<float>() rounds those 53 bits to float once (float_of_i64,
   /// types.hpp), then scales exactly: bit for bit the float of the double draw,
-  /// without double arithmetic and without a 64-bit integer to float
-  /// conversion (on a Cortex-M0+ libgcc's __aeabi_l2f is written in soft
-  /// double, 3.7 KB).
+  /// without double arithmetic (on a Cortex-M0+ not even libgcc's 64-bit
+  /// integer to float conversion, __aeabi_l2f, written in soft double: 3.7 KB).
   template <class Scalar = double>
   constexpr Scalar uniform01() noexcept {
     if constexpr (std::is_same<Scalar, float>::value) {
-      return float_of_u64(next() >> 11) * 0x1p-53f;  // types.hpp
+      return float_of_i64(static_cast<std::int64_t>(next() >> 11)) * 0x1p-53f;  // types.hpp
     } else {
       return static_cast<Scalar>(static_cast<std::int64_t>(next() >> 11)) * static_cast<Scalar>(0x1p-53);
     }

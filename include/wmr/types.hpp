@@ -48,13 +48,35 @@ constexpr float float_of_u64(std::uint64_t x) noexcept {
   return static_cast<float>(kept | sticky) * scale;
 }
 
+/// Where a 64-bit integer to float conversion is soft double: Armv6-M (Cortex-M0,
+/// M0+, M1) and Armv8-M Baseline (M23), whose libgcc converts in C through double.
+/// Elsewhere it is an instruction or a single-precision routine (libgcc's
+/// ieee754-sf on Armv7-M), and float_of_u64 inlined at every call would only
+/// cost flash (measured on the M4F: +356 B in the controller's object, +544 B
+/// in the plant's, the same instruction counts).
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+inline constexpr bool kSoftDoubleIntToFloat = true;
+#else
+inline constexpr bool kSoftDoubleIntToFloat = false;
+#endif
+
+/// A 64-bit integer as float: static_cast<float>(k), through float_of_u64 where
+/// that conversion is soft double (kSoftDoubleIntToFloat). The same value.
+constexpr float float_of_i64(std::int64_t k) noexcept {
+  if constexpr (kSoftDoubleIntToFloat) {
+    const std::uint64_t u = static_cast<std::uint64_t>(k);
+    return k >= 0 ? float_of_u64(u) : -float_of_u64(std::uint64_t{0} - u);
+  } else {
+    return static_cast<float>(k);
+  }
+}
+
 /// A step count as the Scalar (t_k = k dt): Scalar(k), for float through
-/// float_of_u64 (the same value, without soft double on a Cortex-M0+).
+/// float_of_i64 (no soft double on a Cortex-M0+).
 template <class Scalar>
 constexpr Scalar scalar_of_count(std::int64_t k) noexcept {
   if constexpr (std::is_same<Scalar, float>::value) {
-    const std::uint64_t u = static_cast<std::uint64_t>(k);
-    return k >= 0 ? float_of_u64(u) : -float_of_u64(std::uint64_t{0} - u);
+    return float_of_i64(k);
   } else {
     return static_cast<Scalar>(k);
   }

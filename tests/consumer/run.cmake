@@ -114,8 +114,9 @@ elseif(ROUTE STREQUAL "cross")
   # Every CPU of cmake/arm-none-eabi.cmake, in Release and in Debug (NDEBUG undefined: Eigen's
   # asserts on, routed by include/wmr/eigen_config.hpp): the consumer compiles with -Werror and the
   # strict warnings; its image links with no heap, no syscalls, no stdio, no start files; the
-  # controller's object calls no soft-double routine (__aeabi_d*, conversions to double) and no
-  # 64-bit integer to float conversion (libgcc's is written in double on Armv6-M); and the image
+  # controller's object calls no soft-double routine (__aeabi_d*, conversions to double) and, on
+  # the M0+, no 64-bit integer to float conversion (libgcc's is written in double on Armv6-M,
+  # in single-precision assembly on Armv7-M); and the image
   # holds none either, except on the M7, whose newlib cosf/sinf convert to double themselves
   # (__aeabi_l2d in their argument reduction: the library's code, on a double-precision FPU).
   get_filename_component(arm_bin ${ARM_GCC} DIRECTORY)
@@ -134,7 +135,11 @@ elseif(ROUTE STREQUAL "cross")
         message(FATAL_ERROR "fw_image (${cpu}, ${type}) is not an Arm image:\n${run_out}")
       endif()
       run("arm-none-eabi-nm -u" ${arm_bin}/arm-none-eabi-nm -u ${b}/CMakeFiles/fw.dir/step.cpp.obj)
-      string(REGEX MATCHALL "U (${soft_double}|__aeabi_u?l2f)\n" bad "${run_out}\n")
+      set(calls "${soft_double}")
+      if(cpu STREQUAL "cortex-m0plus")  # there libgcc's __aeabi_l2f is C through double
+        set(calls "${soft_double}|__aeabi_u?l2f")
+      endif()
+      string(REGEX MATCHALL "U (${calls})\n" bad "${run_out}\n")
       if(bad)
         message(FATAL_ERROR "step.cpp.obj (${cpu}, ${type}): the float controller calls soft double:${bad}")
       endif()
