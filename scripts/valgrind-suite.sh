@@ -55,6 +55,12 @@
 #         RK4 reference" (RK4 at 1,024 substeps a millisecond for the reference: 0.8 s
 #         natively, about 40 s under valgrind); ROS2 and RK4 run under valgrind
 #         in the program's other cases and in every friction-plant closed loop.
+#       - test_float "scalar_of_count and float_of_i64 (the target's own
+#         conversion) ...": not for its length but because valgrind converts a
+#         64-bit integer to float through double and so rounds twice (2^60 +
+#         2^36 + 1 becomes 2^60); the native suite checks the compiler's
+#         conversion, and the case before it checks the soft path against an
+#         integer reference under valgrind too.
 #     A name here that matches no test case is reported (the list is stale).
 #   * test_soak with WMR_SOAK_SECONDS=480, the least the test accepts (12 slip
 #     cycles of 40 s instead of 90; the loop allocates nothing after its
@@ -151,6 +157,7 @@ traction control over a gain grid: ok on friction wherever the paper plant witho
 tipped on MuJoCo: fl-i without traction control or torque limit pitches past the tip-over angle
 delay compensation with a robot's sensors: 20 ms no worse than twice the undelayed run"
 leave_out[test_friction_plant]="ROS2 on a stiff robot: stable at 31 times RK4's step, order 2 against a fine RK4 reference"
+leave_out[test_float]="scalar_of_count and float_of_i64 (the target's own conversion) round to nearest even"
 leave_out[test_tune]="tuning: a deliberately bad gain set (fl, K = 0.8, Lambda 0.3) is improved 5 times on a short run"
 leave_out[test_delay_compensation]="closed loop: a 20 ms delay's gap is mostly closed, also with the delay assumed off by 1 period or 25%"
 

@@ -60,12 +60,18 @@ inline constexpr bool kSoftDoubleIntToFloat = true;
 inline constexpr bool kSoftDoubleIntToFloat = false;
 #endif
 
-/// A 64-bit integer as float: static_cast<float>(k), through float_of_u64 where
-/// that conversion is soft double (kSoftDoubleIntToFloat). The same value.
+/// A 64-bit integer as float through float_of_u64: the magnitude rounded, then
+/// the sign (round to nearest even is symmetric; |INT64_MIN| = 2^63 is a float).
+constexpr float float_of_i64_soft(std::int64_t k) noexcept {
+  const std::uint64_t u = static_cast<std::uint64_t>(k);
+  return k >= 0 ? float_of_u64(u) : -float_of_u64(std::uint64_t{0} - u);
+}
+
+/// A 64-bit integer as float: static_cast<float>(k), through float_of_i64_soft
+/// where that conversion is soft double (kSoftDoubleIntToFloat). The same value.
 constexpr float float_of_i64(std::int64_t k) noexcept {
   if constexpr (kSoftDoubleIntToFloat) {
-    const std::uint64_t u = static_cast<std::uint64_t>(k);
-    return k >= 0 ? float_of_u64(u) : -float_of_u64(std::uint64_t{0} - u);
+    return float_of_i64_soft(k);
   } else {
     return static_cast<float>(k);
   }

@@ -170,40 +170,107 @@ TEST_CASE("flush_tiny: float values below 2^-96 to 0, everything else and every 
   CHECK(nf.weights().cwiseAbs().sum() == 0.25f);
 }
 
-TEST_CASE("float_of_u64 and scalar_of_count round as static_cast<float> (every exponent, ties, random)", "[float]") {
-  const auto same = [](std::uint64_t x) {
-    const float a = wmr::float_of_u64(x);
-    const float b = static_cast<float>(x);
-    const auto k = static_cast<std::int64_t>(x);
-    const float c = wmr::scalar_of_count<float>(k);
-    const float d = static_cast<float>(k);
-    return std::memcmp(&a, &b, sizeof a) == 0 && std::memcmp(&c, &d, sizeof c) == 0;
-  };
+namespace {
+
+// The float nearest to x, ties to even, from integer operations alone: the top
+// 24 bits, rounded up when the rest is over half their last bit or exactly half
+// with the last bit odd, then scaled by 2^shift (std::ldexp of a 24-bit integer
+// is exact). It trusts no 64-bit conversion of the machine or of a tool: valgrind,
+// for one, converts I64 to F32 through F64 and so rounds twice.
+float nearest_float(std::uint64_t x) {
+  int n = 0;
+  while (n < 64 && (x >> n) != 0u) ++n;
+  if (n <= 24) return static_cast<float>(static_cast<std::uint32_t>(x));
+  int shift = n - 24;
+  std::uint64_t m = x >> shift;
+  const std::uint64_t rest = x & ((std::uint64_t{1} << shift) - 1u);
+  const std::uint64_t half = std::uint64_t{1} << (shift - 1);
+  if (rest > half || (rest == half && (m & 1u) != 0u)) ++m;
+  if (m == (std::uint64_t{1} << 24)) {
+    m >>= 1;
+    ++shift;
+  }
+  return std::ldexp(static_cast<float>(static_cast<std::uint32_t>(m)), shift);
+}
+
+float nearest_float(std::int64_t k) {
+  const auto u = static_cast<std::uint64_t>(k);
+  return k >= 0 ? nearest_float(u) : -nearest_float(std::uint64_t{0} - u);
+}
+
+bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Every exponent +-3, the halfway points between neighbouring floats and one
+// either side, then 10^6 SplitMix64 draws at every shift: f(x) for each.
+template <class F>
+long for_probes(F&& f) {
   long checked = 0;
   for (int e = 0; e < 64; ++e) {
     const std::uint64_t base = std::uint64_t{1} << e;
     for (std::uint64_t d = 0; d <= 3; ++d) {
-      REQUIRE(same(base + d));
-      REQUIRE(same(base - d));
+      f(base + d);
+      f(base - d);
       checked += 2;
     }
-    if (e >= 25) {  // the halfway points between neighbouring floats, and one either side
+    if (e >= 25) {
       const std::uint64_t half = std::uint64_t{1} << (e - 24);
       for (const std::uint64_t x : {base + half, base + 3 * half, base - half / 2}) {
-        REQUIRE(same(x - 1));
-        REQUIRE(same(x));
-        REQUIRE(same(x + 1));
+        f(x - 1);
+        f(x);
+        f(x + 1);
         checked += 3;
       }
     }
   }
+  f(~std::uint64_t{0});
   wmr::SplitMix64 g(0xF10A7u);
   for (int i = 0; i < 1000000; ++i) {
     const std::uint64_t r = g.next();
-    REQUIRE(same(r));
-    REQUIRE(same(r >> (i % 64)));
+    f(r);
+    f(r >> (i % 64));
     checked += 2;
   }
+  return checked;
+}
+
+}  // namespace
+
+TEST_CASE("nearest_float, the tests' integer reference, rounds ties to even", "[float]") {
+  // 2^24 + 1 is halfway between 2^24 and 2^24 + 2: to even, down; 2^24 + 3 up.
+  CHECK(nearest_float(std::uint64_t{(1u << 24) + 1u}) == 16777216.0f);
+  CHECK(nearest_float(std::uint64_t{(1u << 24) + 3u}) == 16777220.0f);
+  // 2^60 + 2^36 is a tie whose kept bit is even; one more is past it, up.
+  const std::uint64_t t = (std::uint64_t{1} << 60) + (std::uint64_t{1} << 36);
+  CHECK(nearest_float(t) == 0x1p60f);
+  CHECK(nearest_float(t + 1) == 0x1p60f + 0x1p37f);
+  CHECK(nearest_float(~std::uint64_t{0}) == 0x1p64f);  // rounds up a binade
+  CHECK(nearest_float(std::int64_t{-5}) == -5.0f);
+  CHECK(nearest_float(std::numeric_limits<std::int64_t>::min()) == -0x1p63f);
+}
+
+TEST_CASE("float_of_u64 and float_of_i64_soft (the Cortex-M0+ path) round to nearest even", "[float]") {
+  // The soft path is the one the M0+ runs; here it is tested on the host against
+  // the integer reference, negative values included, whatever the host uses.
+  const long checked = for_probes([](std::uint64_t x) {
+    REQUIRE(same_bits(wmr::float_of_u64(x), nearest_float(x)));
+    const auto k = static_cast<std::int64_t>(x);  // two's complement: both signs
+    REQUIRE(same_bits(wmr::float_of_i64_soft(k), nearest_float(k)));
+    REQUIRE(same_bits(wmr::float_of_i64_soft(-(k >> 1)), nearest_float(-(k >> 1))));
+  });
+  CHECK(checked > 2000000);
+  CHECK(wmr::float_of_i64_soft(std::numeric_limits<std::int64_t>::min()) == -0x1p63f);
+  CHECK(wmr::float_of_i64_soft(0) == 0.0f);
+}
+
+TEST_CASE("scalar_of_count and float_of_i64 (the target's own conversion) round to nearest even", "[float]") {
+  // On a host this is the compiler's int64 -> float, which the soft path must
+  // equal; left out under valgrind, which rounds that conversion twice.
+  const long checked = for_probes([](std::uint64_t x) {
+    const auto k = static_cast<std::int64_t>(x);
+    REQUIRE(same_bits(wmr::scalar_of_count<float>(k), nearest_float(k)));
+    REQUIRE(same_bits(wmr::float_of_i64(k), wmr::float_of_i64_soft(k)));
+    REQUIRE(same_bits(static_cast<float>(x), wmr::float_of_u64(x)));
+  });
   CHECK(checked > 2000000);
   CHECK(wmr::scalar_of_count<double>(123456789012345) == 123456789012345.0);
 }
