@@ -44,6 +44,21 @@ inline constexpr double kSteadyWindow = 5.0;  ///< s: the steady error's window,
 inline constexpr double kOkFraction = 0.02;   ///< ok: |e| below this fraction of the path's size
 inline constexpr double kOkFloor = 0.005;     ///< m: the least ok threshold (a target standing still)
 
+/// The along- and cross-track components [along, cross] of the world-frame
+/// error d = p_D - p_P against the target's velocity v (header comment), in
+/// double: along positive when the robot lags behind, cross positive when the
+/// target is to the robot's left of the path direction; both NaN where the
+/// target is at rest (no direction). The summary's steady_along/steady_cross
+/// and the trace's e_along/e_cross columns are this one projection.
+template <class Scalar>
+Vector2<double> track_components(const Vector2<Scalar>& d, const Vector2<Scalar>& v) noexcept {
+  const double vx = static_cast<double>(v[0]), vy = static_cast<double>(v[1]);
+  const double sp = std::sqrt(vx * vx + vy * vy);
+  if (!(sp > 0)) return Vector2<double>::Constant(std::numeric_limits<double>::quiet_NaN());
+  const double dx = static_cast<double>(d[0]), dy = static_cast<double>(d[1]);
+  return Vector2<double>((dx * vx + dy * vy) / sp, (vx * dy - vy * dx) / sp);
+}
+
 /// The ok threshold (m) of a path whose target moves at `mean_speed` (m/s) on
 /// average over the run (header comment).
 inline double ok_threshold(double mean_speed) noexcept {
@@ -98,12 +113,10 @@ class MetricsAccumulator {
            const Vector2<Scalar>& v) noexcept {
     add(t_, e, tau);
     if (static_cast<double>(t_) < tail_start_) return;
-    const double vx = static_cast<double>(v[0]), vy = static_cast<double>(v[1]);
-    const double sp = std::sqrt(vx * vx + vy * vy);
-    if (!(sp > 0)) return;  // no direction
-    const double dx = static_cast<double>(d[0]), dy = static_cast<double>(d[1]);
-    sum_along_ += std::fabs(dx * vx + dy * vy) / sp;
-    sum_cross_ += std::fabs(vx * dy - vy * dx) / sp;
+    const Vector2<double> ac = track_components(d, v);
+    if (std::isnan(ac[0])) return;   // no direction
+    sum_along_ += std::fabs(ac[0]);  // |a| / sp = |a / sp| (rounding is symmetric)
+    sum_cross_ += std::fabs(ac[1]);
     ++n_track_;
   }
 

@@ -17,6 +17,7 @@
 
 #include "wmr/closed_loop.hpp"
 #include "wmr/io/csv_writer.hpp"
+#include "wmr/metrics.hpp"
 #include "wmr/tools/columns.hpp"
 
 namespace wmr {
@@ -44,24 +45,11 @@ struct TraceColumn {
   constexpr ColumnDoc doc() const noexcept { return {name, unit, description}; }
 };
 
-/// The along- and cross-track components of the world-frame error d = p_D - p_P against the
-/// target's velocity v, as metrics.hpp's steady_along and steady_cross (in double); NaN
-/// where the target is at rest (no direction).
+/// [along, cross] of the step's world-frame error against the target's velocity: metrics.hpp's
+/// track_components, the projection the summary's steady_along and steady_cross average.
 template <class Scalar>
-double along_track(const StepRecord<Scalar>& r) noexcept {
-  const double vx = static_cast<double>(r.ref.pd[0]), vy = static_cast<double>(r.ref.pd[1]);
-  const double sp = std::sqrt(vx * vx + vy * vy);
-  if (!(sp > 0)) return std::numeric_limits<double>::quiet_NaN();
-  const double dx = static_cast<double>(r.ref.p[0] - r.p_P[0]), dy = static_cast<double>(r.ref.p[1] - r.p_P[1]);
-  return (dx * vx + dy * vy) / sp;
-}
-template <class Scalar>
-double cross_track(const StepRecord<Scalar>& r) noexcept {
-  const double vx = static_cast<double>(r.ref.pd[0]), vy = static_cast<double>(r.ref.pd[1]);
-  const double sp = std::sqrt(vx * vx + vy * vy);
-  if (!(sp > 0)) return std::numeric_limits<double>::quiet_NaN();
-  const double dx = static_cast<double>(r.ref.p[0] - r.p_P[0]), dy = static_cast<double>(r.ref.p[1] - r.p_P[1]);
-  return (vx * dy - vy * dx) / sp;
+Vector2<double> track_components(const StepRecord<Scalar>& r) noexcept {
+  return wmr::track_components<Scalar>(r.ref.p - r.p_P, r.ref.pd);
 }
 
 /// The trace's columns: one row per logged step at t_k = k dt, the state
@@ -151,11 +139,11 @@ struct TraceTable {
       {"e_along", "m",
        "along-track error at t_k: p_D - p_P along the target's velocity, positive when the robot lags behind (the "
        "summary's steady_along is the mean of its magnitude); empty while the target is at rest",
-       TraceCell::EmptyIfNaN, [](const R& r) noexcept -> double { return along_track(r); }},
+       TraceCell::EmptyIfNaN, [](const R& r) noexcept -> double { return track_components(r)[0]; }},
       {"e_cross", "m",
        "cross-track error at t_k: p_D - p_P across the target's velocity (its component 90 degrees left of it), "
        "positive when the robot is right of the path; empty while the target is at rest",
-       TraceCell::EmptyIfNaN, [](const R& r) noexcept -> double { return cross_track(r); }},
+       TraceCell::EmptyIfNaN, [](const R& r) noexcept -> double { return track_components(r)[1]; }},
   };
   static constexpr std::size_t kCount = sizeof(kColumns) / sizeof(kColumns[0]);
 };
