@@ -160,11 +160,17 @@ if(WMR_BUILD_LIBRARIES)
     list(APPEND WMR_LEFT_OUT "wmr::mujoco and --plant mujoco (WMR_WITH_MUJOCO=OFF)")
   endif()
   if(WMR_HAVE_MUJOCO)
-    add_library(wmr_mujoco STATIC src/wmr/mujoco/mjcf.cpp src/wmr/mujoco/mujoco_plant.cpp)
+    # MuJoCo itself is opened on first use (dlopen: src/wmr/mujoco/mujoco_api.hpp), not
+    # linked: its headers are compiled against, its library is named for the loader.
+    add_library(wmr_mujoco STATIC src/wmr/mujoco/mjcf.cpp src/wmr/mujoco/mujoco_api.cpp
+                                  src/wmr/mujoco/mujoco_plant.cpp)
     add_library(wmr::mujoco ALIAS wmr_mujoco)
     set_target_properties(wmr_mujoco PROPERTIES EXPORT_NAME mujoco)
-    target_include_directories(wmr_mujoco PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
-    target_link_libraries(wmr_mujoco PUBLIC wmr::core PRIVATE mujoco::mujoco $<BUILD_INTERFACE:wmr_warnings>)
+    target_include_directories(wmr_mujoco PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                               PRIVATE $<TARGET_PROPERTY:mujoco::mujoco,INTERFACE_INCLUDE_DIRECTORIES>)
+    target_compile_definitions(wmr_mujoco PRIVATE WMR_MUJOCO_SONAME="$<TARGET_SONAME_FILE_NAME:mujoco::mujoco>"
+                                                  WMR_MUJOCO_LIBRARY="$<TARGET_FILE:mujoco::mujoco>")
+    target_link_libraries(wmr_mujoco PUBLIC wmr::core PRIVATE ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:wmr_warnings>)
     target_link_libraries(wmr_tools PUBLIC wmr::mujoco)
     target_compile_definitions(wmr_tools PUBLIC WMR_HAVE_MUJOCO=1)
   endif()

@@ -67,10 +67,14 @@ install(FILES ${PROJECT_BINARY_DIR}/wmrConfig.cmake ${PROJECT_BINARY_DIR}/wmrCon
 set(WMR_PKGCONFIG_DIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 # prefix relative to the .pc file, so an unpacked or moved tree works too.
 file(RELATIVE_PATH WMR_PC_TO_PREFIX /prefix/${WMR_PKGCONFIG_DIR} /prefix)
-# Built with the MuJoCo plant: the static tools need wmr_mujoco and MuJoCo (no .pc of its own in Debian).
+# Built with the MuJoCo plant: the static tools need wmr_mujoco, which opens MuJoCo on first use
+# (dlopen: src/wmr/mujoco/mujoco_api.hpp), so it links the loader's library, not MuJoCo.
 set(WMR_PC_TOOLS_MUJOCO "")
 if(TARGET wmr_mujoco)
-  set(WMR_PC_TOOLS_MUJOCO " -lwmr_mujoco -lmujoco")
+  set(WMR_PC_TOOLS_MUJOCO " -lwmr_mujoco")
+  foreach(_l IN LISTS CMAKE_DL_LIBS)
+    string(APPEND WMR_PC_TOOLS_MUJOCO " -l${_l}")
+  endforeach()
 endif()
 string(REGEX REPLACE "/$" "" WMR_PC_TO_PREFIX "${WMR_PC_TO_PREFIX}")
 set(_wmr_pcs wmr)
@@ -154,9 +158,6 @@ set(CPACK_DEBIAN_DEV_DESCRIPTION
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4)")
 if(WMR_BUILD_LIBRARIES)
   string(APPEND CPACK_DEBIAN_DEV_PACKAGE_DEPENDS ", liburdfdom-dev, libtinyxml-dev, libtomlplusplus-dev (>= 3), pkg-config")
-  if(TARGET wmr_mujoco)  # the static tools link the MuJoCo plant
-    string(APPEND CPACK_DEBIAN_DEV_PACKAGE_DEPENDS ", libmujoco-dev, libqhull-dev")
-  endif()
 else()
   set(CPACK_DEBIAN_DEV_PACKAGE_ARCHITECTURE all)
 endif()
@@ -166,12 +167,30 @@ set(CPACK_DEBIAN_TOOLS_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_DEPENDS "python3")  # wmr_plot
 set(CPACK_DEBIAN_TOOLS_PACKAGE_RECOMMENDS "python3-matplotlib, python3-numpy")
+# The MuJoCo plant opens MuJoCo at run time (dlopen), which dpkg-shlibdeps cannot see: its runtime
+# package is recommended (only --plant mujoco needs it), named by dpkg for the library the build found.
+set(WMR_MUJOCO_DEB "")
+if(TARGET wmr_mujoco)
+  get_target_property(_wmr_mj_lib mujoco::mujoco LOCATION)
+  find_program(WMR_DPKG_QUERY dpkg-query)
+  if(_wmr_mj_lib AND WMR_DPKG_QUERY)
+    execute_process(COMMAND ${WMR_DPKG_QUERY} --search ${_wmr_mj_lib} OUTPUT_VARIABLE _wmr_mj_owner
+                    ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+    string(REGEX MATCH "^[a-z0-9][a-z0-9.+-]*" WMR_MUJOCO_DEB "${_wmr_mj_owner}")
+  endif()
+  if(WMR_MUJOCO_DEB)
+    string(APPEND CPACK_DEBIAN_TOOLS_PACKAGE_RECOMMENDS ", ${WMR_MUJOCO_DEB}")
+  endif()
+endif()
 set(CPACK_DEBIAN_TOOLS_DESCRIPTION
     "SRWNN adaptive sliding-mode control of a slipping WMR: command-line tools\nwmr_sim runs one scenario (the paper's controller or a baseline on the\nslipping robot, a URDF robot, a path of your own) and writes it as CSV;\nwmr_batch runs grids and random samples of scenarios on every core;\nwmr_tune tunes a controller; wmr_plot draws runs and batch summaries.\nWith the robot gallery (TurtleBot3, Kobuki, Pioneer 3-DX, MiR100, Husky,\nJackal).")
 # python3-wmr: the module for Debian's python3 (this build's version; numpy at import).
 set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-wmr)
 set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
 set(CPACK_DEBIAN_PYTHON_PACKAGE_SHLIBDEPS ON)
+if(WMR_MUJOCO_DEB)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_RECOMMENDS "${WMR_MUJOCO_DEB}")
+endif()
 if(TARGET wmr_python)
   set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS
       "python3 (>= ${WMR_PYTHON_ABI}), python3 (<< ${WMR_PYTHON_ABI}.99), python3-numpy")

@@ -115,4 +115,9 @@ if(WMR_BUILD_TESTS)
     set_tests_properties("${name}" PROPERTIES LABELS python ENVIRONMENT
       "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};WMR_SIM=$<TARGET_FILE:wmr_sim>;WMR_BATCH=$<TARGET_FILE:wmr_batch>;WMR_DATA=${PROJECT_SOURCE_DIR}/data;WMR_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
+  if(TARGET wmr_mujoco)  # the module, like the apps, opens MuJoCo only for --plant mujoco (tests/cli/lazy_mujoco.sh)
+    add_test(NAME "python: the module does not link MuJoCo (it opens it for plant mujoco)"
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/lazy_mujoco.sh $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_python>)
+    set_tests_properties("python: the module does not link MuJoCo (it opens it for plant mujoco)" PROPERTIES LABELS python)
+  endif()
 endif()

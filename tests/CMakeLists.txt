@@ -89,6 +89,14 @@ if(WMR_BUILD_APPS)
   # one test says so (and fails under CI=true, where MuJoCo must be there).
   if(WMR_HAVE_MUJOCO)
     wmr_unit_test(mujoco wmr::mujoco mujoco::mujoco)
+    set(_wmr_programs $<TARGET_FILE:wmr_sim> $<TARGET_FILE:wmr_batch>)
+    foreach(_t wmr_tune)  # the Python module's own check: python/CMakeLists.txt
+      if(TARGET ${_t})
+        list(APPEND _wmr_programs $<TARGET_FILE:${_t}>)
+      endif()
+    endforeach()
+    add_test(NAME "mujoco: loaded only when --plant mujoco runs (no program links it; paper and friction runs never open it)"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/lazy_mujoco.sh ${_wmr_programs})
     add_test(NAME "mujoco: wmr_sim --plant mujoco tracks the circle (fl-i, tau-max 6), deterministic, f1 f2 empty"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mujoco.sh $<TARGET_FILE:wmr_sim>)
     set(mujoco_cases

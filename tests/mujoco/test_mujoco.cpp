@@ -6,11 +6,14 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "skid_spin.hpp"
 #include "wmr/closed_loop.hpp"
 #include "wmr/friction_plant.hpp"
 #include "wmr/feedback_linearization.hpp"
+#include "wmr/mujoco/mujoco_api.hpp"
 #include "wmr/mujoco/mujoco_plant.hpp"
 #include "wmr/simulator.hpp"
 
@@ -317,4 +320,34 @@ TEST_CASE("skid steer: MuJoCo's spin in place agrees with the friction plant's I
   CHECK(a.yaw_rate == Approx(b.yaw_rate).epsilon(0.2));
   CHECK(a.skid == Approx(b.skid).epsilon(0.15));
   CHECK(a.yaw_rate > 0.5);  // it spins: the torque overcomes the skid
+}
+
+TEST_CASE("MuJoCo is opened on first use: the library's own functions, or an error naming each file tried") {
+  using wmr::mujoco::open_mujoco;
+  const std::vector<std::string> files = wmr::mujoco::mujoco_library_files();
+  REQUIRE(!files.empty());
+  CHECK(files.front().find("libmujoco.so") != std::string::npos);  // the soname first
+  // This test links MuJoCo itself: the functions bound are the very ones it links.
+  const wmr::Result<wmr::mujoco::MujocoApi> a = open_mujoco({"/nonexistent/libmujoco.so.0", files.front()});
+  REQUIRE(a.ok());
+  CHECK(a.value().version() == mjVERSION_HEADER);
+  CHECK(a.value().step == &::mj_step);
+  CHECK(a.value().contactForce == &::mj_contactForce);
+  CHECK(a.value().rotVecQuat == &::mju_rotVecQuat);
+  const wmr::Result<const wmr::mujoco::MujocoApi*> once = wmr::mujoco::mujoco_api();
+  REQUIRE(once.ok());
+  CHECK(once.value() == wmr::mujoco::mujoco_api().value());
+  CHECK(once.value()->loadXML == &::mj_loadXML);
+
+  const wmr::Result<wmr::mujoco::MujocoApi> none = open_mujoco({"/nonexistent/libmujoco.so.0"});
+  REQUIRE(!none.ok());
+  CHECK(none.error().message().find("could not be loaded") != std::string::npos);
+  CHECK(none.error().message().find("/nonexistent/libmujoco.so.0") != std::string::npos);
+  // A library that opens but is not MuJoCo: the first missing function named, each file tried listed.
+  const wmr::Result<wmr::mujoco::MujocoApi> libm = open_mujoco({"/nonexistent/a.so", "libm.so.6"});
+  REQUIRE(!libm.ok());
+  CHECK(libm.error().message().find("libm.so.6 has no mj_version") != std::string::npos);
+  CHECK(libm.error().message().find("/nonexistent/a.so") != std::string::npos);
+  CHECK(!open_mujoco({}).ok());
+  CHECK(!open_mujoco({""}).ok());
 }

@@ -2,6 +2,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "wmr/mujoco/mujoco_api.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -16,20 +18,27 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/// MuJoCo's functions (mujoco_api.hpp): opened by build() before any plant
+/// exists, so every member of a plant finds them loaded.
+const MujocoApi& mj() noexcept {
+  static const MujocoApi* const api = mujoco_api().value();
+  return *api;
+}
+
 /// Compile MJCF text from memory (a one-file VFS), or say why not.
 Result<mjModel*> compile(const std::string& xml) {
   // mjVFS holds its file names inline (about 2 MB in MuJoCo 2.2): on the heap, not the stack
   // (a worker thread's stack, and valgrind's stack tracking, are not made for such a frame).
   const std::unique_ptr<mjVFS> vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
+  mj().defaultVFS(vfs.get());
   const char* name = "wmr.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
+  if (mj().makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
     return Error("MuJoCo: cannot hold the model in its virtual file system");
-  const int i = mj_findFileVFS(vfs.get(), name);
+  const int i = mj().findFileVFS(vfs.get(), name);
   std::memcpy(vfs->filedata[i], xml.data(), xml.size());
   char err[1000] = "";
-  mjModel* m = mj_loadXML(name, vfs.get(), err, sizeof err);
-  mj_deleteVFS(vfs.get());
+  mjModel* m = mj().loadXML(name, vfs.get(), err, sizeof err);
+  mj().deleteVFS(vfs.get());
   if (!m) return Error(std::string("MuJoCo: the robot's model does not compile: ") + err);
   return m;
 }
@@ -47,6 +56,7 @@ MujocoPlant::MujocoPlant(const Config& c, const State& x0) {
 }
 
 Error MujocoPlant::build(const Config& c, const State& x0) {
+  if (const Result<const MujocoApi*> api = mujoco_api(); !api.ok()) return api.error();
   cfg_ = c;
   dt_ = c.dt;
   // A robot that would tip onto its platform is no robot to simulate (docs/MUJOCO.md).
@@ -60,23 +70,23 @@ Error MujocoPlant::build(const Config& c, const State& x0) {
   const Result<mjModel*> compiled = compile(xml_);
   if (!compiled.ok()) return compiled.error();
   mjModel* m = compiled.value();
-  model_ = std::shared_ptr<const mjModel_>(m, [](const mjModel_* q) { mj_deleteModel(const_cast<mjModel*>(q)); });
+  model_ = std::shared_ptr<const mjModel_>(m, [](const mjModel_* q) { mj().deleteModel(const_cast<mjModel*>(q)); });
   drive_ = c.world.robot.equivalent_drive();
   n_wheels_ = std::max(1, std::min(c.world.robot.wheels_per_side, RobotParameters<double>::kMaxWheelsPerSide));
   geom_slot_.assign(static_cast<std::size_t>(m->ngeom), -1);
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < n_wheels_; ++j) {
       const std::string name = wheel_name(i, j);
-      const int jid = mj_name2id(m, mjOBJ_JOINT, name.c_str());
-      const int gid = mj_name2id(m, mjOBJ_GEOM, name.c_str());
+      const int jid = mj().name2id(m, mjOBJ_JOINT, name.c_str());
+      const int gid = mj().name2id(m, mjOBJ_GEOM, name.c_str());
       if (jid < 0 || gid < 0) return Error("MuJoCo: the model lacks " + name);
       dof_[i][j] = m->jnt_dofadr[jid];
       qpos_[i][j] = m->jnt_qposadr[jid];
       geom_slot_[static_cast<std::size_t>(gid)] = static_cast<signed char>(i);
     }
   for (const char* caster : {"caster_front", "caster_back"})  // absent where the robot has no caster on that side
-    if (const int g = mj_name2id(m, mjOBJ_GEOM, caster); g >= 0) geom_slot_[static_cast<std::size_t>(g)] = 2;
-  data_ = mj_makeData(m);
+    if (const int g = mj().name2id(m, mjOBJ_GEOM, caster); g >= 0) geom_slot_[static_cast<std::size_t>(g)] = 2;
+  data_ = mj().makeData(m);
   if (!data_) return Error("MuJoCo: out of memory for the model's data");
   reset(x0);
   return Error{};
@@ -100,9 +110,9 @@ MujocoPlant::MujocoPlant(const MujocoPlant& o)
   std::memcpy(dof_, o.dof_, sizeof dof_);
   std::memcpy(qpos_, o.qpos_, sizeof qpos_);
   const mjModel* m = model_.get();
-  data_ = mj_makeData(m);
+  data_ = mj().makeData(m);
   if (!data_) throw std::bad_alloc();  // a copy's one failure, as any container's
-  mj_copyData(data_, m, o.data_);
+  mj().copyData(data_, m, o.data_);
 }
 
 MujocoPlant& MujocoPlant::operator=(const MujocoPlant& o) {
@@ -136,7 +146,7 @@ MujocoPlant::MujocoPlant(MujocoPlant&& o) noexcept
 
 MujocoPlant& MujocoPlant::operator=(MujocoPlant&& o) noexcept {
   if (this != &o) {
-    if (data_) mj_deleteData(data_);
+    if (data_) mj().deleteData(data_);
     cfg_ = o.cfg_;
     xml_ = std::move(o.xml_);
     model_ = std::move(o.model_);
@@ -160,12 +170,12 @@ MujocoPlant& MujocoPlant::operator=(MujocoPlant&& o) noexcept {
 }
 
 MujocoPlant::~MujocoPlant() {
-  if (data_) mj_deleteData(data_);
+  if (data_) mj().deleteData(data_);
 }
 
 void MujocoPlant::reset(const State& x0) noexcept {
   const mjModel* m = model_.get();
-  mj_resetData(m, data_);
+  mj().resetData(m, data_);
   const RobotParameters<double>& p = drive_;
   const double th = x0[state::kTheta];
   const double c = std::cos(th), s = std::sin(th);
@@ -191,7 +201,7 @@ void MujocoPlant::reset(const State& x0) noexcept {
     data_->qvel[dof_[0][j]] = vR;
     data_->qvel[dof_[1][j]] = vL;
   }
-  mj_forward(m, data_);
+  mj().forward(m, data_);
   k_ = 0;
   loads_.setConstant(std::numeric_limits<double>::quiet_NaN());
   x_ = x0;
@@ -212,7 +222,7 @@ void MujocoPlant::read_state() noexcept {
   // The body's angular velocity in the world frame: its z component is theta'.
   mjtNum wl[3] = {v[3], v[4], v[5]}, ww[3];
   const mjtNum quat[4] = {qw, qx, qy, qz};
-  mju_rotVecQuat(ww, wl, quat);
+  mj().rotVecQuat(ww, wl, quat);
   const double c = std::cos(th), s = std::sin(th);
   const double Omega = v[0] * c + v[1] * s, etad = -v[0] * s + v[1] * c, w = ww[2];
   const double vR = v[dof_[0][0]], vL = v[dof_[1][0]];
@@ -244,7 +254,7 @@ void MujocoPlant::advance(const ControlVector<double>& tau) noexcept {
     const Vector2<double> td = cfg_.disturbance(t0 + i * h_);
     data_->ctrl[0] = tw[0] - td[0];
     data_->ctrl[1] = tw[1] - td[1];
-    mj_step(m, data_);
+    mj().step(m, data_);
     loads += contact_loads();
     // The slip coordinates: rectangle rule on the slip rates after each MuJoCo step.
     read_state();
@@ -269,7 +279,7 @@ Vector3<double> MujocoPlant::contact_loads() const noexcept {
         slot = geom_slot_[static_cast<std::size_t>(g)];
     if (slot < 0) continue;
     mjtNum f[6];
-    mj_contactForce(m, data_, i, f);  // in the contact frame: f[0] is the normal force (>= 0)
+    mj().contactForce(m, data_, i, f);  // in the contact frame: f[0] is the normal force (>= 0)
     n[slot] += f[0];
   }
   return n;
