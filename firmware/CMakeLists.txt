@@ -18,6 +18,9 @@
 #                         patched copy to measure a proposed core change
 #   WMR_FW_DURATION_MS    simulated milliseconds (default 6000)
 #   WMR_FW_STACK_SIZE     bytes reserved for the main stack (default 8192)
+#   WMR_FW_SETUP          paper (default): Asmc<float, 1, NoTractionControl<float>>, the
+#                         plant's cos/sin of the heading handed over; user: wmr::Asmc<float>
+#                         as the README names it, the heading as an angle only (src/app.hpp)
 cmake_minimum_required(VERSION 3.25)
 project(wmr_firmware VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -36,6 +39,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(WMR_CORE_INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../include" CACHE PATH "wmr core headers")
 set(WMR_FW_DURATION_MS 6000 CACHE STRING "simulated milliseconds")
 set(WMR_FW_STACK_SIZE 8192 CACHE STRING "main stack bytes")
+set(WMR_FW_SETUP paper CACHE STRING "the measured set-up: paper or user (src/app.hpp)")
+set_property(CACHE WMR_FW_SETUP PROPERTY STRINGS paper user)
+if(NOT WMR_FW_SETUP MATCHES "^(paper|user)$")
+  message(FATAL_ERROR "WMR_FW_SETUP='${WMR_FW_SETUP}': paper or user")
+endif()
 if(NOT EXISTS "${WMR_CORE_INCLUDE_DIR}/wmr/asmc.hpp")
   message(FATAL_ERROR "no wmr core headers in WMR_CORE_INCLUDE_DIR=${WMR_CORE_INCLUDE_DIR}")
 endif()
@@ -82,6 +90,9 @@ target_include_directories(wmr_fw PRIVATE ${fw_src} ${WMR_CORE_INCLUDE_DIR})
 target_link_libraries(wmr_fw PRIVATE Eigen3::Eigen)
 target_compile_definitions(wmr_fw PRIVATE FW_TARGET_MPS2 FW_DURATION_MS=${WMR_FW_DURATION_MS}
                            "FW_PLATFORM_NAME=\"${WMR_FW_PLATFORM}\"")
+if(WMR_FW_SETUP STREQUAL "user")
+  target_compile_definitions(wmr_fw PRIVATE FW_SETUP_USER)
+endif()
 # Warnings are errors here, as in a careful user's firmware: -Wdouble-promotion
 # catches any float silently widened to (soft-float) double in the float core,
 # -Wconversion a double constant or value narrowed to float unsaid, -Wshadow a

@@ -67,6 +67,17 @@ target_compile_options(wmr_fw_host PRIVATE -Werror -Wdouble-promotion)
 add_test(NAME "firmware: host float build equals wmr::ClosedLoop<float> bit for bit" COMMAND wmr_fw_host)
 set_tests_properties("firmware: host float build equals wmr::ClosedLoop<float> bit for bit" PROPERTIES
                      FAIL_REGULAR_EXPRESSION "FAIL")
+# The same in a user's set-up (firmware/src/app.hpp, WMR_FW_SETUP=user): wmr::Asmc<float> and a
+# heading sensor without cos/sin, over the whole 40 s run (the set-up docs/EMBEDDED.md measures).
+add_executable(wmr_fw_host_user ${_fw}/src/main.cpp ${_fw}/src/controller.cpp ${_fw}/src/baseline.cpp
+               ${_fw}/src/plant.cpp ${_fw}/src/format.cpp ${_fw}/src/port_host.cpp)
+target_include_directories(wmr_fw_host_user PRIVATE ${_fw}/src)
+target_link_libraries(wmr_fw_host_user PRIVATE wmr::core wmr_warnings)
+target_compile_definitions(wmr_fw_host_user PRIVATE FW_HOST_CROSSCHECK FW_SETUP_USER FW_DURATION_MS=40000)
+target_compile_options(wmr_fw_host_user PRIVATE -Werror -Wdouble-promotion)
+set(_t_user "firmware: host float build, user set-up (wmr::Asmc<float>, heading angle only, 40 s), equals wmr::ClosedLoop<float> bit for bit")
+add_test(NAME "${_t_user}" COMMAND wmr_fw_host_user)
+set_tests_properties("${_t_user}" PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
 
 # The cross builds: a separate CMake project (firmware/) configured with
 # cmake/arm-none-eabi.cmake, one build directory per CPU (WMR_ARM_CPU), each

@@ -18,10 +18,24 @@
 namespace fw {
 
 using Scalar = float;
+#if defined(FW_SETUP_USER)
+// A user's set-up (WMR_FW_SETUP=user; docs/EMBEDDED.md, "As a user builds it"): the
+// types the README and the examples name, traction control compiled in (off in
+// the paper's configuration), and a heading sensor that reports the angle alone.
+using Controller = wmr::Asmc<Scalar>;
+using Baseline = wmr::FeedbackLinearization<Scalar>;
+inline constexpr bool kSensorGivesCosSin = false;
+inline constexpr const char* kSetupName = "user set-up: wmr::Asmc<float>, the heading as an angle (no cos/sin)";
+#else
 // The paper's robot on the paper's plant: no friction-limited floor, so traction
-// control (traction.hpp) is compiled out (NoTractionControl: 3.4 KB less flash).
+// control (traction.hpp) is compiled out (NoTractionControl: 3.4 KB less flash);
+// the simulator hands the controller its heading's cos/sin (Measurement::heading_cs).
 using Controller = wmr::Asmc<Scalar, 1, wmr::NoTractionControl<Scalar>>;
 using Baseline = wmr::FeedbackLinearization<Scalar, wmr::NoTractionControl<Scalar>>;
+inline constexpr bool kSensorGivesCosSin = true;
+inline constexpr const char* kSetupName =
+    "paper set-up: Asmc<float, 1, NoTractionControl<float>>, the plant's cos/sin of the heading";
+#endif
 using Plant = wmr::SlippingSimulator<Scalar>;
 using State = wmr::StateVector<Scalar>;
 using Measurement = wmr::Measurement<Scalar>;
@@ -38,6 +52,14 @@ inline Scalar wrap_heading(Scalar th) noexcept {
   if (th >= -pi && th <= pi) return th;
   const Scalar two_pi = Scalar(6.28318530717958647692);
   return th - two_pi * std::round(th / two_pi);
+}
+
+/// The sensors as the set-up has them: the heading wrapped into [-pi, pi], and
+/// in the user's set-up without the simulator's cos/sin (a real heading sensor
+/// gives an angle; the controller then computes cos and sin itself).
+inline void sensor(Measurement& m) noexcept {
+  m.pose[2] = wrap_heading(m.pose[2]);
+  if (!kSensorGivesCosSin) m.has_heading = false;
 }
 
 // controller.cpp: the ASMC with the paper's settings (wmr::paper: Mhat = 0.8 M) and the circle.

@@ -451,6 +451,8 @@ int main() {
       .i(kSteps)
       .str(" steps on ")
       .str(fw::platform_name())
+      .str("; ")
+      .str(fw::kSetupName)
       .emit();
   bool ok = calibrate_counter(line);
 
@@ -514,7 +516,7 @@ int main() {
 #if defined(FW_HOST_CROSSCHECK)
     // The same heading sensor as plant_measure.
     const wmr::StepRecord<Scalar>& r =
-        library.step([](std::int64_t, fw::Measurement& lm) { lm.pose[2] = fw::wrap_heading(lm.pose[2]); });
+        library.step([](std::int64_t, fw::Measurement& lm) { fw::sensor(lm); });
     if (crosscheck_mismatch < 0 &&
         (std::memcmp(r.control.tau.data(), out.tau.data(), sizeof(Scalar) * 2) != 0 ||
          std::memcmp(library.state().data(), fw::plant.state().data(), sizeof(Scalar) * 8) != 0 ||
@@ -598,9 +600,9 @@ int main() {
     line.str("stack controller_step_unwrapped_heading bytes ").u(stack_far).emit();
     line.str("stack baseline_step bytes ").u(stack_baseline).emit();
     line.str("stack plant_step bytes ").u(stack_plant).emit();
-    line.str("ram sizeof Asmc<float,1> ")
+    line.str("ram sizeof Controller ")
         .u(sizeof(fw::Controller))
-        .str(" FeedbackLinearization<float> ")
+        .str(" Baseline ")
         .u(sizeof(fw::Baseline))
         .str(" SlippingSimulator<float> (SlippingWmr + Rk4 + step count) ")
         .u(sizeof(fw::Plant))

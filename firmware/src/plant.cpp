@@ -14,7 +14,7 @@ void plant_init() noexcept {
 
 void plant_measure(Measurement& m) noexcept {
   m = plant.measure();
-  m.pose[2] = wrap_heading(m.pose[2]);  // as a real heading sensor reports it
+  sensor(m);  // as the set-up's heading sensor reports it
 }
 
 void plant_step(const wmr::ControlVector<Scalar>& tau) noexcept { plant.advance(tau); }
