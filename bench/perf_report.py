@@ -165,6 +165,40 @@ def friction_gallery(res):
     return out
 
 
+def startup_total(res, which):
+    """Instructions of the whole 1 ms wmr_sim run (perf-report.sh's cg.WHICH.startup), or None."""
+    path = os.path.join(res, f"cg.{which}.startup")
+    if not os.path.exists(path):
+        return None
+    return parse_callgrind(path)[2]
+
+
+def monte_carlo(res):
+    """perf-report.sh's mc_time.txt as a dict, or None."""
+    path = os.path.join(res, "mc_time.txt")
+    if not os.path.exists(path):
+        return None
+    lines = read(path).strip().split("\n")
+    t = lines[0].split()
+    if len(t) < 5:
+        return None
+    d = {"elapsed": float(t[0]), "user": float(t[1]), "sys": float(t[2]), "pct": t[3], "rss_mib": int(t[4]) / 1024,
+         "rows": 0, "distinct": 0, "ok": 0, "cpus": "?", "shard": None, "args": ""}
+    for line in lines[1:]:
+        p = line.split()
+        if not p:
+            continue
+        if p[0] in ("rows", "distinct", "ok"):
+            d[p[0]] = int(p[1])
+        elif p[0] == "cpus":
+            d["cpus"] = p[1]
+        elif p[0] == "shard1":
+            d["shard"] = int(p[2]) if p[1] == "same" else None
+        elif p[0] == "args":
+            d["args"] = " ".join(p[1:])
+    return d
+
+
 def per_step(res, which, case, n1, n2):
     p1 = os.path.join(res, f"cg.{which}.{case}.{n1}")
     p2 = os.path.join(res, f"cg.{which}.{case}.{n2}")
@@ -407,6 +441,15 @@ def main():
         w(f"| friction plant / paper plant, instructions per step of `wmr_sim --traj circle` (no CSV rows, steps "
           f"2,000-6,000), the largest over the {len(fr)} robots of data/ (table below) | | {worst[3]:.2f}x "
           f"({worst[0]}) | | <= 4x ({met} of {len(fr)} met) |")
+    st_c, st_b = startup_total(res, "cur"), startup_total(res, "base")
+    if st_c:
+        w(f"| instructions of a 1 ms `wmr_sim --traj circle` run (`--duration 0.001`: start-up, the process with "
+          f"its libraries and the URDF; callgrind, whole process) | {f'{st_b:,}' if st_b else '-'} | {st_c:,} | "
+          f"{ratio(st_c, st_b)} | |")
+    mc = monte_carlo(res)
+    if mc:
+        w(f"| 10,000 distinct 40 s scenarios, `wmr_batch --sample 10000` (Monte Carlo below), elapsed on {mc['cpus']} "
+          f"CPUs | | {mc['elapsed']:.1f} s | | <= 60 s ({'met' if mc['elapsed'] <= 60 else 'missed'}) |")
     csv_c, csv_b = cg["cur"].get("csv-circle"), cg["base"].get("csv-circle")
     if csv_c:
         w(f"| instructions per step of the CSV run (step + one row, all threads) | "
@@ -429,7 +472,8 @@ def main():
         w(f"Whole process (`hyperfine -N`, includes process start, loading the URDF and committing the {mb}")
         w("file: the rename over the previous output, and with `--fsync` the `fsync` before it; wmr_sim's")
         w("reported wall time stops before the commit (apps/wmr_sim.cpp). `--fsync` is opt-in since 9132d3a;")
-        w("a baseline older than that always calls `fsync`. The last row writes to tmpfs (`/dev/shm`):")
+        w("a baseline older than that always calls `fsync`. The start-up rows run 1 ms (one step and one row:")
+        w("the process, its libraries, the URDF, the commit); the last row writes to tmpfs (`/dev/shm`):")
         w("")
         w("| command | mean | sd | min |")
         w("|---|---|---|---|")
@@ -555,6 +599,17 @@ def main():
         el, us, sy, pct, ncpu = bt[0], bt[1], bt[2], bt[3], bt[4]
         w(f"Batch runner: `wmr_batch --traj line,circle --seed 1..20` (40 scenarios of 40 s) took {el} s elapsed,")
         w(f"{us} s user + {sy} s system: {pct} CPU on {ncpu} cores (100% = one core busy).")
+        w("")
+    mc = monte_carlo(res)
+    if mc:
+        w(f"Monte Carlo (issue 27): `wmr_batch {mc['args']}` runs {mc['rows']:,} scenarios of 40 s, each with its own")
+        w(f"start pose, sensor-noise seed and disturbance scale ({mc['distinct']:,} distinct summary rows; {mc['ok']:,} ok),")
+        w(f"in {mc['elapsed']:.1f} s elapsed, {mc['user']:.1f} s user + {mc['sys']:.1f} s system ({mc['pct']} CPU on "
+          f"{mc['cpus']} cores; peak resident memory {mc['rss_mib']:.1f} MiB): {1e3 * mc['user'] / mc['rows']:.1f} ms of "
+          f"CPU per scenario. The goal, 60 s on 2 cores, is "
+          + ("met." if mc['elapsed'] <= 60 else f"missed by {mc['elapsed'] - 60:.1f} s ({100 * (mc['elapsed'] / 60 - 1):.0f} %)."))
+        w(f"Reproducible: the first of 50 shards run alone on one thread (`--shard 1/50 --jobs 1`) gives "
+          + (f"the same {mc['shard']} rows, byte for byte." if mc['shard'] else "**other rows** (a defect)."))
         w("")
 
     # ---- callgrind

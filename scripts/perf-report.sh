@@ -201,6 +201,10 @@ if command -v hyperfine >/dev/null; then
       -n current "$cur/wmr_sim --traj circle --robot $robot -o $tmp/h.csv"
       -n "current, --fsync" "$cur/wmr_sim --traj circle --robot $robot --fsync -o $tmp/h.csv")
   [ -n "$base" ] && hf+=(-n baseline "$base/wmr_sim --traj circle --robot $robot -o $tmp/h.csv")
+  # Start-up: a 1 ms run (one step, one row): the process, its libraries, the URDF, the commit.
+  hf+=(-n "current, start-up (--duration 0.001)" "$cur/wmr_sim --traj circle --duration 0.001 --robot $robot -o $tmp/s.csv")
+  [ -n "$base" ] &&
+    hf+=(-n "baseline, start-up (--duration 0.001)" "$base/wmr_sim --traj circle --duration 0.001 --robot $robot -o $tmp/s.csv")
   if [ -d /dev/shm ] && [ -w /dev/shm ]; then
     hf+=(-n "current, output on tmpfs" "$cur/wmr_sim --traj circle --robot $robot -o /dev/shm/wmr-perf-h.csv")
   fi
@@ -212,6 +216,29 @@ fi
 /usr/bin/time -f "%e %U %S %P" "$cur/wmr_batch" --traj line,circle --seed 1..20 -o "$tmp/b.csv" \
   2>&1 >/dev/null | tail -n 1 >"$res/batch_time.txt"
 nproc >>"$res/batch_time.txt"
+# The Monte Carlo of issue 27: 10,000 distinct 40 s scenarios (start pose, sensor noise seed and
+# disturbance scale drawn), all CPUs; then the first of 50 shards run alone must give the same
+# rows (bit-identical, whatever the threads), and every row must be distinct.
+mc_args=(--sample 10000 --sample-seed 1 --start-x -1:1 --start-y -1:1 --start-theta -0.5:0.5
+         --pose-noise 0.001 --noise-seed 1..1000000 --disturbance-scale 0.5:1.5)
+log "Monte Carlo: wmr_batch ${mc_args[*]}"
+/usr/bin/time -f "%e %U %S %P %M" "$cur/wmr_batch" "${mc_args[@]}" -o "$tmp/mc.csv" 2>&1 >/dev/null | tail -n 1 >"$res/mc_time.txt"
+"$cur/wmr_batch" "${mc_args[@]}" --shard 1/50 --jobs 1 -o "$tmp/mc1.csv" 2>/dev/null
+{
+  echo "rows $(($(wc -l <"$tmp/mc.csv") - 1))"
+  echo "distinct $(tail -n +2 "$tmp/mc.csv" | cut -d, -f2- | sort -u | wc -l)"
+  if cmp -s "$tmp/mc1.csv" <(head -n "$(wc -l <"$tmp/mc1.csv")" "$tmp/mc.csv"); then echo "shard1 same $(($(wc -l <"$tmp/mc1.csv") - 1))"; else echo "shard1 differs"; fi
+  grep -c ',ok,' "$tmp/mc.csv" | sed 's/^/ok /'
+  nproc | sed 's/^/cpus /'
+} >>"$res/mc_time.txt"
+echo "args ${mc_args[*]}" >>"$res/mc_time.txt"
+# Start-up instructions: a 1 ms run, whole process (callgrind counts the dynamic loader too).
+for which in cur base; do
+  [ "$which" = base ] && [ -z "$base" ] && continue
+  bin=$cur; [ "$which" = base ] && bin=$base
+  valgrind --tool=callgrind --callgrind-out-file="$res/cg.$which.startup" "$bin/wmr_sim" --traj circle \
+    --duration 0.001 --robot "$robot" -o "$tmp/s.csv" >/dev/null 2>"$res/cg.$which.startup.log"
+done
 
 # ---- Google Benchmark ------------------------------------------------------------------------
 log "benchmarks (current)"
