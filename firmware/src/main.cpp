@@ -515,8 +515,7 @@ int main() {
 
 #if defined(FW_HOST_CROSSCHECK)
     // The same heading sensor as plant_measure.
-    const wmr::StepRecord<Scalar>& r =
-        library.step([](std::int64_t, fw::Measurement& lm) { fw::sensor(lm); });
+    const wmr::StepRecord<Scalar>& r = library.step([](std::int64_t, fw::Measurement& lm) { fw::sensor(lm); });
     if (crosscheck_mismatch < 0 &&
         (std::memcmp(r.control.tau.data(), out.tau.data(), sizeof(Scalar) * 2) != 0 ||
          std::memcmp(library.state().data(), fw::plant.state().data(), sizeof(Scalar) * 8) != 0 ||
