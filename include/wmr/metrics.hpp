@@ -112,12 +112,7 @@ class MetricsAccumulator {
   void add(Scalar t_, const Vector2<Scalar>& e, const Vector2<Scalar>& tau, const Vector2<Scalar>& d,
            const Vector2<Scalar>& v) noexcept {
     add(t_, e, tau);
-    if (static_cast<double>(t_) < tail_start_) return;
-    const Vector2<double> ac = track_components(d, v);
-    if (std::isnan(ac[0])) return;   // no direction
-    sum_along_ += std::fabs(ac[0]);  // |a| / sp = |a / sp| (rounding is symmetric)
-    sum_cross_ += std::fabs(ac[1]);
-    ++n_track_;
+    if (!(static_cast<double>(t_) < tail_start_)) add_track(d, v);
   }
 
   template <class Scalar>
@@ -178,6 +173,17 @@ class MetricsAccumulator {
   }
 
  private:
+  /// The steady window's along- and cross-track sums (the cold part of add()).
+  template <class Scalar>
+  WMR_NOINLINE void add_track(const Vector2<Scalar>& d, const Vector2<Scalar>& v) noexcept {
+    const double vx = static_cast<double>(v[0]), vy = static_cast<double>(v[1]);
+    if (!(vx * vx + vy * vy > 0)) return;  // no direction (track_components' speed is 0); a NaN d still counts
+    const Vector2<double> ac = track_components(d, v);
+    sum_along_ += std::fabs(ac[0]);  // |a| / sp = |a / sp| (rounding is symmetric)
+    sum_cross_ += std::fabs(ac[1]);
+    ++n_track_;
+  }
+
   double dt_, duration_, threshold_, tail_start_;
   double sum_e2_ = 0, sum_tail_ = 0, sum_along_ = 0, sum_cross_ = 0;
   double max_error_after_ = 0, max_torque_ = 0, max_torque_after_ = 0, energy_ = 0;

@@ -188,7 +188,7 @@ class SlippingWmr {
     return Vector3<Scalar>(Omega * c - etad * s, Omega * s + etad * c, w);
   }
 
-  void refresh(Scalar t) noexcept {
+  WMR_NOINLINE void refresh(Scalar t) noexcept {  // out of line: the RHS that calls it stays inlined (types.hpp)
     const bool shifted = slip_shift_.h > Scalar(0) && t == cache_t_ + slip_shift_.h;
     if (shifted && slip_.advance(slip_phase_, cache_t_, slip_shift_)) {
       Disturbance<Scalar>::advance(dist_phase_, dist_shift_);

@@ -19,6 +19,15 @@
 #else
 #define WMR_INLINE inline
 #endif
+/// A cold part of a hot function kept out of line, so that the hot part stays
+/// small in its callers' inline budget (MetricsAccumulator::add's steady-window
+/// projection: inlined, it made GCC move the plant's RHS out of the loop,
+/// +100 instructions a step of wmr_sim, callgrind).
+#if defined(__GNUC__) || defined(__clang__)
+#define WMR_NOINLINE __attribute__((noinline))
+#else
+#define WMR_NOINLINE
+#endif
 
 namespace wmr {
 
