@@ -71,25 +71,31 @@ Result<MujocoApi> open_mujoco(const std::vector<std::string>& files) {
   }
   if (tried.empty()) tried = "no library file given";
   return Error(
-      "MuJoCo's library could not be loaded (--plant mujoco needs it; Debian: apt-get install libmujoco-dev): " +
+      "MuJoCo's library could not be loaded (the MuJoCo plant needs it; on Debian: apt-get install libmujoco-dev, "
+      "or only its runtime package): " +
       tried);
 }
 
 std::vector<std::string> mujoco_library_files() {
-  return {
+  std::vector<std::string> files;
+  for (const char* f : {
 #ifdef WMR_MUJOCO_SONAME
-      WMR_MUJOCO_SONAME,
+           WMR_MUJOCO_SONAME,
 #endif
 #ifdef WMR_MUJOCO_LIBRARY
-      WMR_MUJOCO_LIBRARY,
+           WMR_MUJOCO_LIBRARY,
 #endif
-  };
+           ""})
+    if (*f != '\0') files.emplace_back(f);  // an imported target without a soname gives ""
+  return files;
 }
 
 Result<const MujocoApi*> mujoco_api() {
-  static const Result<MujocoApi> api = open_mujoco(mujoco_library_files());  // once, thread-safe
-  if (!api.ok()) return api.error();
-  return &api.value();
+  // Once, thread-safe; never destroyed (as the library is never closed): a plant destroyed
+  // during static destruction or by a thread still running at exit finds it intact.
+  static const Result<MujocoApi>* const api = new Result<MujocoApi>(open_mujoco(mujoco_library_files()));
+  if (!api->ok()) return api->error();
+  return &api->value();
 }
 
 }  // namespace mujoco

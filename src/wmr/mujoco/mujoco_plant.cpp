@@ -109,6 +109,7 @@ MujocoPlant::MujocoPlant(const MujocoPlant& o)
       loads_(o.loads_) {
   std::memcpy(dof_, o.dof_, sizeof dof_);
   std::memcpy(qpos_, o.qpos_, sizeof qpos_);
+  if (!o.data_) return;  // a moved-from plant: its copy is one too (nothing to copy, MuJoCo not needed)
   const mjModel* m = model_.get();
   data_ = mj().makeData(m);
   if (!data_) throw std::bad_alloc();  // a copy's one failure, as any container's
