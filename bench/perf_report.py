@@ -601,7 +601,7 @@ def main():
         w(f"{us} s user + {sy} s system: {pct} CPU on {ncpu} cores (100% = one core busy).")
         w("")
     mc = monte_carlo(res)
-    if mc:
+    if mc and mc["rows"] > 0:
         w(f"Monte Carlo (issue 27): `wmr_batch {mc['args']}` runs {mc['rows']:,} scenarios of 40 s, each with its own")
         w(f"start pose, sensor-noise seed and disturbance scale ({mc['distinct']:,} distinct summary rows; {mc['ok']:,} ok),")
         w(f"in {mc['elapsed']:.1f} s elapsed, {mc['user']:.1f} s user + {mc['sys']:.1f} s system ({mc['pct']} CPU on "
@@ -609,7 +609,7 @@ def main():
           f"CPU per scenario. The goal, 60 s on 2 cores, is "
           + ("met." if mc['elapsed'] <= 60 else f"missed by {mc['elapsed'] - 60:.1f} s ({100 * (mc['elapsed'] / 60 - 1):.0f} %)."))
         w(f"Reproducible: the first of 50 shards run alone on one thread (`--shard 1/50 --jobs 1`) gives "
-          + (f"the same {mc['shard']} rows, byte for byte." if mc['shard'] else "**other rows** (a defect)."))
+          + (f"the same {mc['shard']:,} rows, byte for byte." if mc['shard'] else "**other rows** (a defect)."))
         w("")
 
     # ---- callgrind

@@ -222,14 +222,16 @@ nproc >>"$res/batch_time.txt"
 mc_args=(--sample 10000 --sample-seed 1 --start-x -1:1 --start-y -1:1 --start-theta -0.5:0.5
          --pose-noise 0.001 --noise-seed 1..1000000 --disturbance-scale 0.5:1.5)
 log "Monte Carlo: wmr_batch ${mc_args[*]}"
-/usr/bin/time -f "%e %U %S %P %M" "$cur/wmr_batch" "${mc_args[@]}" -o "$tmp/mc.csv" 2>&1 >/dev/null | tail -n 1 >"$res/mc_time.txt"
-"$cur/wmr_batch" "${mc_args[@]}" --shard 1/50 --jobs 1 -o "$tmp/mc1.csv" 2>/dev/null
+/usr/bin/time -o "$res/mc_time.txt" -f "%e %U %S %P %M" "$cur/wmr_batch" "${mc_args[@]}" -o "$tmp/mc.csv" \
+  >/dev/null 2>"$tmp/mc.err" || { cat "$tmp/mc.err" >&2; log "the Monte Carlo run failed"; exit 1; }
+"$cur/wmr_batch" "${mc_args[@]}" --shard 1/50 --jobs 1 -o "$tmp/mc1.csv" 2>"$tmp/mc.err" ||
+  { cat "$tmp/mc.err" >&2; log "the Monte Carlo's first shard failed"; exit 1; }
 {
   echo "rows $(($(wc -l <"$tmp/mc.csv") - 1))"
   echo "distinct $(tail -n +2 "$tmp/mc.csv" | cut -d, -f2- | sort -u | wc -l)"
   if cmp -s "$tmp/mc1.csv" <(head -n "$(wc -l <"$tmp/mc1.csv")" "$tmp/mc.csv"); then echo "shard1 same $(($(wc -l <"$tmp/mc1.csv") - 1))"; else echo "shard1 differs"; fi
-  grep -c ',ok,' "$tmp/mc.csv" | sed 's/^/ok /'
-  nproc | sed 's/^/cpus /'
+  echo "ok $(grep -c ',ok,' "$tmp/mc.csv" || true)"
+  echo "cpus $(nproc)"
 } >>"$res/mc_time.txt"
 echo "args ${mc_args[*]}" >>"$res/mc_time.txt"
 # Start-up instructions: a 1 ms run, whole process (callgrind counts the dynamic loader too).
@@ -237,7 +239,8 @@ for which in cur base; do
   [ "$which" = base ] && [ -z "$base" ] && continue
   bin=$cur; [ "$which" = base ] && bin=$base
   valgrind --tool=callgrind --callgrind-out-file="$res/cg.$which.startup" "$bin/wmr_sim" --traj circle \
-    --duration 0.001 --robot "$robot" -o "$tmp/s.csv" >/dev/null 2>"$res/cg.$which.startup.log"
+    --duration 0.001 --robot "$robot" -o "$tmp/s.csv" >/dev/null 2>"$res/cg.$which.startup.log" ||
+    { cat "$res/cg.$which.startup.log" >&2; log "callgrind of the $which start-up run failed"; exit 1; }
 done
 
 # ---- Google Benchmark ------------------------------------------------------------------------
