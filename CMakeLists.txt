@@ -115,7 +115,8 @@ if(WMR_BUILD_LIBRARIES)
   add_library(wmr_tools STATIC src/wmr/tools/scenario.cpp src/wmr/tools/realtime.cpp src/wmr/tools/batch.cpp
                                src/wmr/tools/sim_cli.cpp src/wmr/tools/options.cpp src/wmr/tools/sensors.cpp
                                src/wmr/tools/config_file.cpp src/wmr/tools/path_file.cpp src/wmr/tools/waypoints.cpp src/wmr/tools/outcome_tally.cpp src/wmr/tools/fit_robot.cpp
-                               src/wmr/tools/prepare.cpp src/wmr/tools/registry.cpp src/wmr/tools/plan_cli.cpp)
+                               src/wmr/tools/prepare.cpp src/wmr/tools/registry.cpp src/wmr/tools/plan_cli.cpp
+                               src/wmr/tools/shared_exogenous.cpp)
   # The closed loop is instantiated here for every controller and scalar (registry.cpp): GCC's
   # default inline limits leave parts of the step out of line there (issue 27, item 1). Release
   # only: under the sanitizers (RelWithDebInfo, -O1) the raised limits make this one file take

@@ -866,6 +866,24 @@ looked up while the robot is farther from the low-friction band than its wheels 
 friction-plant CSVs (the 9 robots x line, circle, figure-eight, and fl-i and backstepping on the
 band for Husky, Jackal and Kobuki) are byte-identical to the build before.
 
+### Part 7: issue 27 item 2, the phases a Monte Carlo's scenarios share (bit-identical)
+
+The slips' and tau_d's sin, cos and tanh depend on time and on the profiles' frequencies and windows
+only, not on the robot's state, the amplitudes or the scales (`include/wmr/exogenous_recording.hpp`):
+every scenario of a plan over start poses, noise seeds, gains or disturbance scales evaluates the same
+ones. `wmr_batch` (`src/wmr/tools/shared_exogenous.hpp`) records them once per phase key, on the key's
+second sighting (a copy of the plant stepped under zero torque, about 0.6 of a run's plant work), and
+every later paper-plant run of that key replays them read-only from any thread: 2 entries a step,
+160 B each in double (12.8 MB for 40 s), at most 256 MB in all. A replaying plant computes on from the
+first time that differs (an earlier end, a reset, another dt), from the phases the recording had there,
+so it is exact in every case; no result of one scenario is used for another. Measured at the commit that
+made the change, on 12 scenarios of the Monte Carlo below (callgrind, `--jobs 1`): 2,737,790,750 ->
+2,440,303,432 instructions (-10.9 %; -14 % for a replaying run); the 1,000-scenario plan on 2 cores took
+11.5 s -> 10.8 s (-6 %), the rows byte-identical. Tests: ctest "a replayed recording steps as computing
+does, bit for bit" (float and double: other amplitudes, scales, start and torques, past the recording's
+end, after a reset, a wrap of a repeating window), "run: sharing the exogenous phases ... changes no
+byte of the summary" (40 scenarios over scales, starts, durations, dt, float and double, slip on and off).
+
 ## Not done
 
 - Reuse the controller's tracking state for the truth's e and s (about 300 instructions a step, measured at eb1073f):

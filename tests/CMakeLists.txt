@@ -30,7 +30,7 @@ endfunction()
 foreach(t robot_parameters rk4 plant motor slip trajectory srwnn tracking asmc feedback_linearization
           feedback_linearization_integral backstepping boundary_layer_smc recovery closed_loop metrics
           pose_rate_estimator friction_plant controller_conformance pure_pursuit robot_limits
-          delay_compensation skid_steer bearing_friction eigen_config)
+          delay_compensation skid_steer bearing_friction eigen_config exogenous_recording)
   wmr_unit_test(${t})
 endforeach()
 

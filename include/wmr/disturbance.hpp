@@ -62,6 +62,17 @@ class Disturbance {
   Scalar omega(int i) const noexcept { return omega_[i]; }
   bool oscillates(int i) const noexcept { return sin_amp_[i] != Scalar(0) || cos_amp_[i] != Scalar(0); }
 
+  /// What phase(), shift() and advance() depend on, written to out[0..4]:
+  /// whether it is active, both frequencies, and which channels oscillate.
+  /// Not the offsets, amplitudes or step: equal here, equal phases at every t.
+  void phase_key(Scalar* out) const noexcept {
+    out[0] = active_ ? Scalar(1) : Scalar(0);
+    out[1] = omega_[0];
+    out[2] = omega_[1];
+    out[3] = oscillates(0) ? Scalar(1) : Scalar(0);
+    out[4] = oscillates(1) ? Scalar(1) : Scalar(0);
+  }
+
   Vector2<Scalar> operator()(Scalar t) const noexcept { return sample(phase<1>(t, nullptr), t); }
 
   /// The same, taking sin/cos of an argument already in `memo` from there

@@ -24,6 +24,7 @@
 
 #include "wmr/bearing_friction.hpp"
 #include "wmr/disturbance.hpp"
+#include "wmr/exogenous_recording.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/slip.hpp"
@@ -115,6 +116,47 @@ class SlippingWmr {
     slip_shift_ = h > Scalar(0) ? slip_.shift(h) : SlipShift<Scalar>{};  // h = 0: off
     dist_shift_ = h > Scalar(0) ? dist_.shift(h) : DisturbanceShift<Scalar>{};
     cache_t_ = std::numeric_limits<Scalar>::quiet_NaN();
+    replay_ = nullptr;  // the key changed: a recording no longer applies
+    recording_ = nullptr;
+  }
+
+  /// The key of this plant's phases (exogenous_recording.hpp): its slip
+  /// profile's and disturbance's phase parameters and the stage shift.
+  ExogenousPhaseKey<Scalar> phase_key() const noexcept {
+    ExogenousPhaseKey<Scalar> k;
+    k.v[0] = slip_shift_.h;
+    slip_.phase_key(k.v + 1);
+    dist_.phase_key(k.v + 1 + ExogenousPhaseKey<Scalar>::kSlip);
+    return k;
+  }
+
+  /// From the next evaluation on (the cache emptied), take the phases from
+  /// `rec` while its times match this plant's, then compute on (exact: see
+  /// exogenous_recording.hpp). Refused (false, nothing changed) when `rec`
+  /// was made under another key; null stops replaying. Call it before the
+  /// first evaluation, where record_exogenous starts: emptying a full cache
+  /// mid-run may change the next evaluation's last bits (as set_stage_shift).
+  bool replay_exogenous(const ExogenousRecording<Scalar>* rec) noexcept {
+    if (rec && rec->key() != phase_key()) return false;
+    replay_ = rec;
+    replay_next_ = 0;
+    recording_ = nullptr;
+    cache_t_ = std::numeric_limits<Scalar>::quiet_NaN();
+    return true;
+  }
+
+  /// Evaluations taken from the replayed recording so far (since replay_exogenous).
+  std::size_t replayed() const noexcept { return replay_next_; }
+
+  /// From the next evaluation on (the cache emptied), append every
+  /// evaluation's phases to `rec` (until it is full); null stops. For
+  /// SlippingSimulator::record_exogenous, on a plant of its own: a copy of
+  /// this plant would append to the same recording.
+  void record_exogenous(ExogenousRecording<Scalar>* rec) noexcept {
+    recording_ = rec;
+    replay_ = nullptr;
+    if (rec) rec->start(phase_key());
+    cache_t_ = std::numeric_limits<Scalar>::quiet_NaN();
   }
 
   /// (cos theta, sin theta). The last angle is cached by its bit pattern: the
@@ -189,6 +231,24 @@ class SlippingWmr {
   }
 
   WMR_NOINLINE void refresh(Scalar t) noexcept {  // out of line: the RHS that calls it stays inlined (types.hpp)
+    if (replay_) {
+      if (const ExogenousPhases<Scalar>* e = replay_->at(replay_next_, t)) {  // what compute_phases(t) gives here
+        ++replay_next_;
+        slip_phase_ = e->slip;
+        dist_phase_ = e->dist;
+        finish_refresh(t);
+        return;
+      }
+      replay_ = nullptr;  // another time than the recording's: compute from here on, from the same phases
+    }
+    compute_phases(t);
+    if (recording_) recording_->push(t, slip_phase_, dist_phase_);
+    finish_refresh(t);
+  }
+
+  /// The slip and tau_d phases at t (from the cached ones at t - h by the
+  /// addition theorems where the stage shift applies).
+  void compute_phases(Scalar t) noexcept {
     const bool shifted = slip_shift_.h > Scalar(0) && t == cache_t_ + slip_shift_.h;
     if (shifted && slip_.advance(slip_phase_, cache_t_, slip_shift_)) {
       Disturbance<Scalar>::advance(dist_phase_, dist_shift_);
@@ -208,6 +268,10 @@ class SlippingWmr {
       }
       dist_phase_ = dist_.phase(t, sine, cosine);
     }
+  }
+
+  /// The samples at t from the phases (arithmetic only: amplitudes and scales).
+  void finish_refresh(Scalar t) noexcept {
     cache_.slip = slip_.sample(slip_phase_);
     cache_.tau_d = dist_.sample(dist_phase_, t);
     cache_t_ = t;
@@ -250,7 +314,10 @@ class SlippingWmr {
   DisturbancePhase<Scalar> dist_phase_{};
   SlipShift<Scalar> slip_shift_{};  // h == 0: no stage shift
   DisturbanceShift<Scalar> dist_shift_{};
-  int dist_src_[2] = {-1, -1};  // match_disturbance_to_slip()
+  int dist_src_[2] = {-1, -1};                          // match_disturbance_to_slip()
+  const ExogenousRecording<Scalar>* replay_ = nullptr;  // replay_exogenous(): phases read from here
+  std::size_t replay_next_ = 0;                         // its next entry
+  ExogenousRecording<Scalar>* recording_ = nullptr;     // record_exogenous(): phases appended here
   Vector2<Scalar> heading_ = Vector2<Scalar>(Scalar(1), Scalar(0));
   Scalar heading_theta_{0};  // (cos 0, sin 0) = (1, 0): +0 only, -0 has other bits
 };

@@ -85,6 +85,23 @@ class SlippingSimulator {
     ++k_;
   }
 
+  // ---- shared exogenous phases (exogenous_recording.hpp) ----------------------
+
+  /// Record into `rec` the phases a run of this plant from k = 0 evaluates
+  /// over `steps` steps (two entries a step; until `rec` is full): a copy of
+  /// the plant is stepped under zero torque, for the phases depend on time alone.
+  void record_exogenous(ExogenousRecording<Scalar>& rec, std::int64_t steps) const noexcept {
+    SlippingSimulator sim(*this);
+    sim.reset(x_);
+    sim.model_.record_exogenous(&rec);
+    for (std::int64_t k = 0; k < steps && rec.size() < rec.capacity(); ++k) sim.advance(ControlVector<Scalar>::Zero());
+    sim.model_.record_exogenous(nullptr);
+  }
+  /// Replay `rec` (made by record_exogenous of a plant with the same phase
+  /// key) from the next evaluation on: the same bits as computing them. False
+  /// (nothing changed) for another key.
+  bool replay_exogenous(const ExogenousRecording<Scalar>* rec) noexcept { return model_.replay_exogenous(rec); }
+
   Scalar time() const noexcept { return scalar_of_count<Scalar>(k_) * dt_; }  ///< t_k = k dt
   std::int64_t steps() const noexcept { return k_; }
   Scalar dt() const noexcept { return dt_; }

@@ -87,6 +87,22 @@ class SlipProfile {
     return p;
   }
 
+  /// What phase(), shift() and advance() depend on, written to out[0..10]:
+  /// whether the profile is active, the period, the window (t_on, t_off,
+  /// 1/width) and every channel's w0 and w1. Not the amplitudes or the scale
+  /// (beyond its being 0): profiles equal here have the same phases at every t.
+  void phase_key(Scalar* out) const noexcept {
+    out[0] = active() ? Scalar(1) : Scalar(0);
+    out[1] = period_;
+    out[2] = t_on_;
+    out[3] = t_off_;
+    out[4] = inv_width_;
+    for (int i = 0; i < 3; ++i) {
+      out[5 + i] = channel_[i].w0;
+      out[8 + i] = channel_[i].w1;
+    }
+  }
+
   const SlipChannel<Scalar>& channel(int i) const noexcept { return channel_[i]; }
   void set_channel(int i, const SlipChannel<Scalar>& c) noexcept {
     channel_[i] = c;

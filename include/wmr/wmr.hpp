@@ -11,6 +11,7 @@
 #include "wmr/control_output.hpp"
 #include "wmr/delay_compensation.hpp"
 #include "wmr/disturbance.hpp"
+#include "wmr/exogenous_recording.hpp"
 #include "wmr/feedback_linearization.hpp"
 #include "wmr/feedback_linearization_integral.hpp"
 #include "wmr/friction_plant.hpp"

@@ -18,6 +18,7 @@
 #include "wmr/tools/batch.hpp"
 #include "wmr/tools/options.hpp"
 #include "wmr/tools/scenario.hpp"
+#include "wmr/tools/shared_exogenous.hpp"
 #include "test_files.hpp"
 
 using namespace wmr;
@@ -373,6 +374,64 @@ TEST_CASE("run: rows in index order, the same for 1 and 3 threads, each equal to
     CHECK(same_metrics(c[i].result, a[5 + i].result));
   }
   CHECK(run(p, 4, 4, three).empty());
+}
+
+TEST_CASE("run: sharing the exogenous phases (shared_exogenous.hpp) changes no byte of the summary") {
+  // Scales, starts, durations (recordings shorter and longer than a run), dt, float and double, slip off and on.
+  TempDir dir;
+  Plan p = plan_of({{"traj", "circle,figure8"},
+                    {"start-x", "-1:1"},
+                    {"disturbance-scale", "0.5:1.5"},
+                    {"slip-scale", "0.5,1"},
+                    {"slip", "paper,none"},
+                    {"duration", "0.4,0.9"},
+                    {"dt", "0.001,0.002"},
+                    {"scalar", "double,float"},
+                    {"pose-noise", "0.001"},
+                    {"noise-seed", "1..1000"}});
+  p.sample = 40;
+  p.sample_seed = 3;
+  const std::uint64_t n = p.size();
+  REQUIRE(n == 40u);
+  RunOptions on, off;
+  on.jobs = off.jobs = 2;
+  off.share_exogenous = false;
+  const std::string a = dir.path + "/on.csv", b = dir.path + "/off.csv";
+  REQUIRE(write_summary(a, run(p, 0, n, on), "t", header_wanted(Header::Auto, Shard{1, 1})).ok());
+  REQUIRE(write_summary(b, run(p, 0, n, off), "t", header_wanted(Header::Auto, Shard{1, 1})).ok());
+  CHECK(read_file(a) == read_file(b));
+}
+
+TEST_CASE("SharedExogenous: recorded on a key's second sighting, replayed from then on, the same results") {
+  Scenario s;
+  s.trajectory = TrajectoryKind::Circle;
+  s.duration = 0.5;
+  tools::SharedExogenous share;
+  std::vector<ScenarioResult> shared, alone;
+  for (int i = 0; i < 5; ++i) {
+    Scenario si = s;
+    si.disturbance_scale = 0.6 + 0.2 * i;  // amplitudes are not in the key
+    si.start[1] = 0.1 * i;
+    {
+      const tools::SharedExogenous::Scope scope(&share);
+      CHECK(tools::SharedExogenous::current() == &share);
+      shared.push_back(run_ok(si));
+    }
+    CHECK(tools::SharedExogenous::current() == nullptr);
+    alone.push_back(run_ok(si));
+  }
+  CHECK(share.recordings() == 1u);
+  CHECK(share.replays() == 4u);  // the first sighting computes; the second records, then replays
+  for (int i = 0; i < 5; ++i) CHECK(same_metrics(shared[i], alone[i]));
+  // Another key (dt): noted, not recorded on its first sighting.
+  Scenario other = s;
+  other.dt = 0.002;
+  {
+    const tools::SharedExogenous::Scope scope(&share);
+    run_ok(other);
+  }
+  CHECK(share.recordings() == 1u);
+  CHECK(share.replays() == 4u);
 }
 
 TEST_CASE("summary CSV: the shards' files concatenated in order equal the unsharded file byte for byte") {

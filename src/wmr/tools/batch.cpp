@@ -19,6 +19,7 @@
 #include "wmr/tools/fit_robot.hpp"
 #include "wmr/tools/options.hpp"
 #include "wmr/tools/path_file.hpp"
+#include "wmr/tools/shared_exogenous.hpp"
 #include "wmr/tools/summary_columns.hpp"
 #include "wmr/random.hpp"
 
@@ -477,8 +478,12 @@ std::uint64_t run(const Plan& plan, std::uint64_t first, std::uint64_t last, con
   std::condition_variable main_cv, work_cv;
   std::uint64_t next = 0, emitted = 0, done = 0, diverged = 0;  // under mu
   bool halt = false;                                            // under mu
+  // The phases the scenarios share (shared_exogenous.hpp), for every thread of this call.
+  tools::SharedExogenous share;
+  tools::SharedExogenous* const shared = opts.share_exogenous ? &share : nullptr;
 
   auto worker = [&]() {
+    const tools::SharedExogenous::Scope scope(shared);
     for (;;) {
       std::uint64_t i;
       {
@@ -520,7 +525,10 @@ std::uint64_t run(const Plan& plan, std::uint64_t first, std::uint64_t last, con
       lock.unlock();
       Row r;
       r.index = first + emitted;
-      run_one(plan, opts, r);
+      {
+        const tools::SharedExogenous::Scope scope(shared);
+        run_one(plan, opts, r);
+      }
       lock.lock();
       ++next;
       ++done;

@@ -162,6 +162,9 @@ struct RunOptions {
   std::string trace_dir;         ///< non-empty: per-scenario CSV traces here
   long long log_every = 0;       ///< trace: one row every N steps; 0: each scenario's --log-every (default 1)
   double progress_period = 2.0;  ///< s between progress() calls (<= 0: never; at least kMinProgressPeriod)
+  /// Record the slips' and tau_d's phases once per phase key and replay them in every paper-plant run of that key
+  /// (shared_exogenous.hpp): the same bits, less work. False: every run computes its own (for comparison).
+  bool share_exogenous = true;
   /// Called from the calling thread while the batch runs (done, total, diverged).
   std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)> progress;
 };

@@ -35,6 +35,7 @@
 #include "wmr/tools/row_sink.hpp"
 #include "wmr/tools/scenario.hpp"
 #include "wmr/tools/sensors.hpp"
+#include "wmr/tools/shared_exogenous.hpp"
 #include "wmr/tools/trace_columns.hpp"
 #ifdef WMR_HAVE_MUJOCO
 #include "wmr/mujoco/mujoco_plant.hpp"
@@ -441,7 +442,10 @@ struct PaperPlantType {  // the paper's analytic plant with its prescribed slip 
   using Row = tools::RowValues<Scalar>;
   template <class Scalar>
   static Result<Plant<Scalar>> make(const Scenario& s) {
-    return make_plant<Scalar>(s);
+    SlippingSimulator<Scalar> plant = make_plant<Scalar>(s);
+    // A batch's runs share the slips' and tau_d's phases (shared_exogenous.hpp): the same bits.
+    if (SharedExogenous* share = SharedExogenous::current()) share->attach(plant, std::llround(s.duration / s.dt));
+    return plant;
   }
 };
 
