@@ -1,8 +1,56 @@
 """What every generator of the documents shares (issue 21 item 7): the provenance of a run as
-scripts/provenance.sh records it and the one way the documents write it, and the one way they
-format a number. Imported by make_figures.py, robustness.py, contest.py and bench/perf_report.py.
+scripts/provenance.sh records it and the one way the documents write it, the one way they
+format a number, and their prose: the documents' static text lives in template files under
+scripts/figures/templates/, filled by render(). Imported by make_figures.py, robustness.py,
+contest.py and bench/perf_report.py.
 """
 import math
+import os
+import string
+
+TEMPLATES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "templates")
+
+
+# -------------------------------------------------------------- templates --
+class TemplateError(Exception):
+    """A template and its fields do not match: a placeholder without a value, a value without a
+    placeholder, or a stray `$` (write a literal dollar as `$$`)."""
+
+
+def render(name, **fields):
+    """The template scripts/figures/templates/NAME filled with FIELDS and returned as text (its
+    bytes as written, the last newline included). The convention is Python's string.Template: a
+    placeholder is `${name}` (or `$name`), `$$` is a literal `$`; everything else is the document's
+    text as it is written out. Every placeholder must get a field and every field must have a
+    placeholder: either mismatch raises TemplateError naming the template and the placeholder."""
+    path = os.path.join(TEMPLATES, name)
+    with open(path, encoding="utf-8") as f:
+        text = f.read()
+    tmpl = string.Template(text)
+    used = []
+    for m in tmpl.pattern.finditer(text):
+        if m.group("invalid") is not None:
+            line = text.count("\n", 0, m.start("invalid")) + 1
+            raise TemplateError("template %s, line %d: a `$` that starts no placeholder (a literal `$` is `$$`)"
+                                % (path, line))
+        key = m.group("named") or m.group("braced")
+        if key and key not in used:
+            used.append(key)
+    missing = [k for k in used if k not in fields]
+    if missing:
+        raise TemplateError("template %s: placeholder ${%s} has no value (fields given: %s)"
+                            % (path, missing[0], ", ".join(sorted(fields)) or "none"))
+    unused = sorted(k for k in fields if k not in used)
+    if unused:
+        raise TemplateError("template %s: field %s has no placeholder ${%s} in the template"
+                            % (path, unused[0], unused[0]))
+    return tmpl.substitute({k: str(v) for k, v in fields.items()})
+
+
+def render_lines(name, **fields):
+    """render() split into lines, for the generators that assemble a document as a list of lines
+    (a template ending in a newline ends the list with an empty line)."""
+    return render(name, **fields).split("\n")
 
 
 # ------------------------------------------------------------ provenance --

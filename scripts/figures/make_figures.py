@@ -23,7 +23,8 @@ import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from docgen import g3, mm, provenance_lines as provenance_of, read_kv  # noqa: E402  (one provenance, one format)
+from docgen import g3, mm, provenance_lines as provenance_of, read_kv, render, render_lines  # noqa: E402
+# (one provenance, one format; the prose in templates/)
 
 BEGIN, END = "<!-- results:begin -->", "<!-- results:end -->"
 EXAMPLES = [("line", "Example 1 (line)"), ("circle", "Example 2 (circle)")]
@@ -796,22 +797,8 @@ def skid_steer_section(D):
                     okc += r["status"] == "ok"
                     cells.append("%s, %s" % (r["status"], mm(r["steady_error#"])))
                 body.append(cells)
-    return [
-        "### Skid-steer robots where the floor decides the skid",
-        "",
-        "`wmr_batch --robot data/robots/husky.urdf,data/robots/jackal.urdf --plant friction,mujoco --traj "
-        "line,circle,figure8 --controller %s` (the defaults: `--fit-robot auto`, the robots' motors, the torque "
-        "limit a side carries at mu 0.8, traction control on). The controllers see each robot's equivalent "
-        "differential drive (half track chi b, docs/MODEL.md 17); on these plants every wheel touches the floor and "
-        "skids sideways in every turn. Each cell: outcome, steady error (mm). **%d of %d runs are ok.** The turns "
-        "need a large part of the torque a side can carry just to skid the wheels sideways (about 2 r mu N (chi - 1) "
-        "b / sqrt(((chi - 1) b)^2 + L^2) per side in a spin, docs/MODEL.md 17), so the tight paths saturate; on "
-        "MuJoCo the rigid four-wheel chassis also hops (contact lost), which the outcomes count." % (
-            ",".join(SKID_CONTROLLERS), okc, total),
-        "",
-        table(["robot", "plant", "path"] + SKID_CONTROLLERS, body),
-        "",
-    ]
+    return render_lines("results-skid-steer.md", controllers=",".join(SKID_CONTROLLERS), n_ok=okc, n_runs=total,
+                        table=table(["robot", "plant", "path"] + SKID_CONTROLLERS, body))
 
 
 # ------------------------------------------------------- MuJoCo gallery --
@@ -823,7 +810,7 @@ MJG_CONTROLLERS = [("asmc", "SRWNN-ASMC"), ("fl", "fl"), ("fl-i", "fl-i"), ("bac
 
 
 def mujoco_gallery_section(D, robots_dir, robots):
-    """(README lines, RESULTS.md lines) of the gallery robots on MuJoCo."""
+    """RESULTS.md lines: the gallery robots on MuJoCo (templates/results-mujoco-gallery.md)."""
     rows = []
     for robot in robots:
         info = read_urdf(os.path.join(robots_dir, robot + ".urdf"))
@@ -842,29 +829,12 @@ def mujoco_gallery_section(D, robots_dir, robots):
                  "no torque limit (`--tau-max inf`): steady error (mm), outcome"], rows)
     same = sum(r[2] == r[3] for r in rows)
     lost = [r for r in rows if ", ok" not in r[2] or ", ok" not in r[3]]
-    note = (
-        "The two columns agree in %d of %d runs: the drive motors (the URDF's `<limit>`, a torque falling from "
-        "the stall torque at rest to 0 at the no-load speed) cap the wheels' torque in both, so the controller's "
-        "own limit matters only where a controller asks for more than the motor gives. %s"
-        % (same, len(rows),
-           "Every run settles." if not lost else
-           "Not ok: %s. The circle crosses the default band once per lap: at the paper's rate from about 10 s to "
-           "15 s and again at 35-40 s, the last 5 s, in which a run must stay below the settle threshold and the "
-           "steady error is measured (docs/MUJOCO.md, \"The gallery robots\")." % ", ".join(sorted({"%s %s" % (r[0].split(" (")[0], r[1])
-                                                                              for r in lost}))))
-    setup = (
-        "Each robot of `data/robots/` on MuJoCo: `wmr_batch --robot data/robots/X.urdf --plant mujoco --traj circle "
-        "--controller asmc,fl,fl-i,backstepping,smc --tau-max STALL,inf` (40 s; `--fit-robot auto` scales the "
-        "circle, the disturbance, the look-ahead and the gains to the robot as in the gallery above; the drive "
-        "motors are the URDF's `<limit>`; a frictionless ball at each of the robot's casters, from the URDF, "
-        "docs/URDF.md \"Casters\"; the default floor: μ 0.8 with the low-friction band μ 0.15 across the path). "
-        "STALL is the robot's stall torque (the URDF's `<limit effort>`, data/robots/README.md). Steady error = "
-        "mean |e| over the last 5 s.")
-
-    def block(heading):
-        return [heading, "", setup, "", tab, "", note, ""]
-
-    return (block("#### The gallery robots on MuJoCo"), block("### The gallery robots on MuJoCo"))
+    not_ok = ("Every run settles." if not lost else
+              "Not ok: %s. The circle crosses the default band once per lap: at the paper's rate from about 10 s to "
+              "15 s and again at 35-40 s, the last 5 s, in which a run must stay below the settle threshold and the "
+              "steady error is measured (docs/MUJOCO.md, \"The gallery robots\")."
+              % ", ".join(sorted({"%s %s" % (r[0].split(" (")[0], r[1]) for r in lost})))
+    return render_lines("results-mujoco-gallery.md", table=tab, n_same=same, n_runs=len(rows), not_ok=not_ok)
 
 
 # ---------------------------------------------------------------- traction --
@@ -1316,7 +1286,7 @@ def main():
         gallery.append((robot, info))
     figs["gallery"] = fig_gallery(gallery, gtr, a.figures)
     mujoco_readme, mujoco_results = mujoco_section(D, a.figures, figs)
-    mjg_readme, mjg_results = mujoco_gallery_section(D, a.robots, [robot for robot, _ in gallery])
+    mjg_results = mujoco_gallery_section(D, a.robots, [robot for robot, _ in gallery])
     tr_readme, tr_results = traction_section(D, a.figures, figs)
 
     # ---- tables
