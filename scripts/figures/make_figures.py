@@ -651,7 +651,7 @@ def fig_mujoco_slip(tr, band, figdir):
 
 
 def mujoco_section(D, figdir, figs):
-    """The MuJoCo figures, and (README lines, RESULTS.md lines)."""
+    """The MuJoCo figures, and RESULTS.md's lines on them (templates/results-mujoco.md)."""
     M, t20, bands = mj_load(D)
     sim = read_trace(os.path.join(D, "traces", "mujoco_circle_improved6_asmc.csv"))
     # Cross-check: the wmr_sim trace (1 kHz) and the batch row are the same run.
@@ -711,63 +711,29 @@ def mujoco_section(D, figdir, figs):
     paper6_vs_fli = sum(beats(M[c + ("asmc_paper6",)], M[c + ("fl-i",)]) for c in cases)
     paper6_vs_bs = sum(beats(M[c + ("asmc_paper6",)], M[c + ("backstepping",)]) for c in cases)
     div_nolimit = sum(M[c + ("asmc_paper",)]["row"]["status"] == "diverged" for c in cases)
-    holds = ("holds" if paper6_vs_fl == n else "does not hold" if paper6_vs_fl == 0 else
-             "holds in %d of %d cases only" % (paper6_vs_fl, n))
-    verdict = (
-        "**Does the ASMC's advantage hold when the slip comes from friction?** Over the %d cases (3 paths x 2 "
-        "floors), all with τ_max = 6 N m: against the paper's baseline fl, %s: the ASMC with the paper's settings "
-        "is better than fl in %d of %d cases (steady error %s mm against fl's %s mm), with the improved settings "
-        "(%s mm) in %d of %d. Against the stronger baselines fl-i (%s mm) and backstepping (%s mm), the paper's "
-        "settings beat them in %d and %d of %d cases; the improved settings beat fl-i in %d of %d and backstepping "
-        "in %d of %d. Without a torque limit the paper's settings diverge in %d of %d cases and are lost in "
-        "the others (the start asks for more torque than the floor carries). \"Better\": settled before lost "
-        "before diverged, then the lower steady error."
-        % (n, "the advantage holds" if paper6_vs_fl == n else "the advantage does not hold" if paper6_vs_fl == 0
-           else "the advantage holds in %d of %d cases only" % (paper6_vs_fl, n),
-           paper6_vs_fl, n, rng("asmc_paper6"), rng("fl"), rng("asmc_improved6"), improved_vs_fl, n,
-           rng("fl-i"), rng("backstepping"), paper6_vs_fli, paper6_vs_bs, n, improved_vs_fli, n, improved_vs_bs, n,
-           div_nolimit, n))
-    if sum(M[c + ("asmc_paper",)]["row"]["status"] == "ok" for c in cases):
-        verdict = verdict.replace(" and are lost in the others", "")
     r20 = t20["row"]
     r6 = M[("mu08", "circle", "asmc_improved6")]["row"]
-    tau_note = (
-        "The improved settings run here with τ_max = 6 N m, not their 20: the floor carries about mu N r = 5.6 N m "
-        "per wheel at μ 0.8 (docs/MUJOCO.md's estimate), so 20 N m asks for torque the floor cannot pass on, and "
-        "6 is the baselines' limit too. Measured on the circle at μ 0.8: with τ_max 20 the improved ASMC is %s "
-        "(steady error %s mm, max |τ| after 1 s %s N m, peak longitudinal slip speed after 1 s %s m/s), with 6 "
-        "%s (%s mm, %s N m, %s m/s)%s."
-        % (mj_short_outcome(r20), mm(r20["steady_error#"]), g3(r20["max_torque_after#"]), g3(t20["slip_lon"]),
-           mj_short_outcome(r6), mm(r6["steady_error#"]), g3(r6["max_torque_after#"]),
-           g3(M[("mu08", "circle", "asmc_improved6")]["slip_lon"]),
-           (": the same steady error" if mm(r20["steady_error#"]) == mm(r6["steady_error#"]) else "") +
-           (", a peak slip speed %s times lower" % g3(t20["slip_lon"] / M[("mu08", "circle", "asmc_improved6")]["slip_lon"])
-            if t20["slip_lon"] > M[("mu08", "circle", "asmc_improved6")]["slip_lon"] else "")))
-    setup = (
-        "`wmr_batch --plant mujoco --traj line,circle,figure8` (40 s, the paper's disturbance τ_d at the wheels), "
-        "on two floors: μ 0.8 with the default low-friction band (μ 0.15, x in [%.2f, %.2f] m on the line, "
-        "[%.2f, %.2f] m on the circle, [%.2f, %.2f] m on the figure-eight: the target's x at 10 s and 12 s) and "
-        "μ 3 with no band (`--patch-x 0 0`), the high-friction reference. The ASMC with the paper's settings "
-        "(without and with `--tau-max 6`) and with the improved settings (τ_max 6); every baseline with its "
-        "default gains and `--tau-max 6`. Steady error = mean |e| over the last 5 s; the slip speeds are "
-        "MuJoCo's measured `slip_rate_R/L/lat` columns of the runs' traces (every 10 ms), their peak after "
-        "the first second (the start's wheel spin excluded)."
-        % (bands["line"] + bands["circle"] + bands["figure8"]))
-    slip_note = (
-        "The slip-speed figure is `wmr_sim` at every control period (the improved ASMC on the circle at μ 0.8; its "
-        "steady error agrees with `wmr_batch`'s to %.2g%%): peak slip speed after 1 s %s m/s longitudinal, %s m/s "
-        "lateral; the axle midpoint is over the band in %s."
-        % (100 * sim_rel, g3(sim_lon), g3(sim_lat),
-           ", ".join("%.1f-%.1f s" % iv for iv in on) if on else "no interval"))
-
-    def block(prefix, heading):
-        return [heading, "", setup, "", tab, "", verdict, "", tau_note, "", slip_note, "",
-                "![MuJoCo: paths on the circle](%s%s)" % (prefix, figs["mujoco_paths"]), "",
-                "![MuJoCo: position errors](%s%s)" % (prefix, figs["mujoco_errors"]), "",
-                "![MuJoCo: slip speeds](%s%s)" % (prefix, figs["mujoco_slip"]), ""]
-
-    return (block("docs/figures/", "### Results on MuJoCo (slip from friction)"),
-            block("figures/", "## Results on MuJoCo (slip from friction)"))
+    slip6 = M[("mu08", "circle", "asmc_improved6")]["slip_lon"]
+    band = {"band_%s_%d" % (ex, i): "%.2f" % bands[ex][i] for ex in ("line", "circle", "figure8") for i in (0, 1)}
+    return render_lines(
+        "results-mujoco.md", table=tab, n=n,
+        advantage=("the advantage holds" if paper6_vs_fl == n else "the advantage does not hold" if paper6_vs_fl == 0
+                   else "the advantage holds in %d of %d cases only" % (paper6_vs_fl, n)),
+        paper6_vs_fl=paper6_vs_fl, paper6_range=rng("asmc_paper6"), fl_range=rng("fl"),
+        improved_range=rng("asmc_improved6"), improved_vs_fl=improved_vs_fl, fli_range=rng("fl-i"),
+        backstepping_range=rng("backstepping"), paper6_vs_fli=paper6_vs_fli, paper6_vs_bs=paper6_vs_bs,
+        improved_vs_fli=improved_vs_fli, improved_vs_bs=improved_vs_bs, div_nolimit=div_nolimit,
+        lost_in_others="" if n_ok("asmc_paper") else " and are lost in the others",
+        outcome_tau20=mj_short_outcome(r20), steady_tau20=mm(r20["steady_error#"]),
+        after1s_tau20=g3(r20["max_torque_after#"]), slip_tau20=g3(t20["slip_lon"]),
+        outcome_tau6=mj_short_outcome(r6), steady_tau6=mm(r6["steady_error#"]),
+        after1s_tau6=g3(r6["max_torque_after#"]), slip_tau6=g3(slip6),
+        comparison=((": the same steady error" if mm(r20["steady_error#"]) == mm(r6["steady_error#"]) else "") +
+                    (", a peak slip speed %s times lower" % g3(t20["slip_lon"] / slip6) if t20["slip_lon"] > slip6
+                     else "")),
+        sim_agree_pct="%.2g" % (100 * sim_rel), sim_slip_lon=g3(sim_lon), sim_slip_lat=g3(sim_lat),
+        on_band=", ".join("%.1f-%.1f s" % iv for iv in on) if on else "no interval",
+        fig_paths=figs["mujoco_paths"], fig_errors=figs["mujoco_errors"], fig_slip=figs["mujoco_slip"], **band)
 
 
 # ------------------------------------------------------- skid steer --
@@ -1285,7 +1251,7 @@ def main():
                     gworst = max(gworst, abs(e5 - row["steady_error#"]) / row["steady_error#"])
         gallery.append((robot, info))
     figs["gallery"] = fig_gallery(gallery, gtr, a.figures)
-    mujoco_readme, mujoco_results = mujoco_section(D, a.figures, figs)
+    mujoco_results = mujoco_section(D, a.figures, figs)
     mjg_results = mujoco_gallery_section(D, a.robots, [robot for robot, _ in gallery])
     tr_readme, tr_results = traction_section(D, a.figures, figs)
 
