@@ -909,7 +909,7 @@ def tr_pose_diff(D, ex, ctrl, lim, on):
 
 
 def traction_section(D, figdir, figs):
-    """The traction figures, and (README lines, RESULTS.md lines)."""
+    """The traction figures, and RESULTS.md's lines on them (templates/results-traction.md)."""
     T = tr_load(D)
     for plant, title in TR_PLANTS:
         on = read_trace(os.path.join(D, "traces", "traction", "%s_circle_asmc_on.csv" % plant))
@@ -958,14 +958,14 @@ def traction_section(D, figdir, figs):
                 "pitch %s°)" % (100.0 * lift.mean(), first, g3(float(np.nanmax(np.abs(np.concatenate(
                     [t["phidot_R"], t["phidot_L"]]))))), g3(math.degrees(r["max_abs_pitch#"]))))
 
-    g1 = ("**Goal 1, no controller diverges or loses the path with traction control: %s.** %d of %d runs "
-          "(2 plants x 3 paths x %d controllers with traction control) settle%s."
-          % ("met" if not bad else "missed", len(runs_on) - len(bad), len(runs_on), len(with_tc),
-             "" if not bad else "; not ok: " + "; ".join(
+    F = {}  # the fields of templates/results-traction.md
+    F.update(goal1="met" if not bad else "missed", n_on_ok=len(runs_on) - len(bad), n_on=len(runs_on),
+             n_controllers=len(with_tc),
+             goal1_not_ok="" if not bad else "; not ok: " + "; ".join(
                  "%s: %s%s" % (name(p, ex, k), tr_outcome(r).replace("**", ""), diagnose(p, ex, k, r))
-                 for p, ex, k, r in bad)))
+                 for p, ex, k, r in bad))
     off_bad = sum(T[(p, ex, k, "off")]["status"] != "ok" for p, ex in cases for k in with_tc)
-    g1 += " Without traction control %d of %d of the same runs are not ok." % (off_bad, len(runs_on))
+    F["n_off_bad"] = off_bad
 
     g2_rows = []
     g2_met = 0
@@ -988,21 +988,15 @@ def traction_section(D, figdir, figs):
         imp_met += ai["status"] == "ok" and all(
             T[(p, ex, b, "on")]["status"] != "ok" or ai["steady_error#"] < T[(p, ex, b, "on")]["steady_error#"]
             for b in TR_BASELINES)
-    g2 = ("**Goal 2, the ASMC's steady error below every baseline's (traction on): %s (%d of %d cases).** %s."
-          % ("met" if g2_met == len(cases) else "missed", g2_met, len(cases), "; ".join(g2_rows)))
-    g2 += (" The improved settings (without τ_max) beat every baseline in %d of %d cases; the paper's gains "
-           "(K = 6, Γ = 0.005) have not learned the disturbance in 40 s (the slow adaptation of the paper's "
-           "settings, as on the paper's plant), and backstepping's own gains are much stiffer." % (imp_met, len(cases)))
+    F.update(goal2="met" if g2_met == len(cases) else "missed", n_goal2=g2_met, n_cases=len(cases),
+             goal2_cases="; ".join(g2_rows), n_improved_best=imp_met)
 
     slips = [(r["max_slip_after_1s#"], name(p, ex, k)) for p, ex, k, r in runs_on if r["max_slip_after_1s#"] == r["max_slip_after_1s#"]]
     over = sorted([s for s in slips if s[0] >= 0.5], reverse=True)
-    g3_ = ("**Goal 3, slip speed under 0.5 m/s after the first second (traction on): %s.** Peak over the runs "
-           "%s m/s (%s); %d of %d runs stay under 0.5 m/s%s."
-           % ("met" if not over else "missed", g3(max(slips)[0]) if slips else "n/a", max(slips)[1] if slips else "",
-              len(slips) - len(over), len(slips),
-              "" if not over else "; over: " + ", ".join("%s %s m/s" % (n_, g3(v)) for v, n_ in over)))
-    g3_ += (" Without traction control the peak is %s m/s." %
-            g3(fmax([T[(p, ex, k, "off")]["max_slip_after_1s#"] for p, ex in cases for k in with_tc])))
+    F.update(goal3="met" if not over else "missed", slip_peak=g3(max(slips)[0]) if slips else "n/a",
+             slip_peak_run=max(slips)[1] if slips else "", n_slip_under=len(slips) - len(over), n_slip=len(slips),
+             slip_over="" if not over else "; over: " + ", ".join("%s %s m/s" % (n_, g3(v)) for v, n_ in over),
+             slip_peak_off=g3(fmax([T[(p, ex, k, "off")]["max_slip_after_1s#"] for p, ex in cases for k in with_tc])))
 
     def loads(p, on):
         v = [(T[(p, ex, k, on)]["min_normal_load#"], name(p, ex, k)) for ex, _ in TR_TRAJ for k in with_tc]
@@ -1013,24 +1007,17 @@ def traction_section(D, figdir, figs):
     tipped = [(p, ex, k, r) for p, ex, k, r in runs_on if r.get("failure")]
     pitch_on = fmax([T[(p, ex, k, "on")]["max_abs_pitch#"] for p, ex in cases if p == "mujoco" for k in with_tc])
     pitch_off = fmax([T[(p, ex, k, "off")]["max_abs_pitch#"] for p, ex in cases if p == "mujoco" for k in with_tc])
-    g4 = ("**Goal 4, no normal load reaching zero (traction on): %s.** Least load on the friction plant %s N "
-          "(%s), on MuJoCo %s N (%s; MuJoCo's contact forces, averaged over each control period); %d support "
-          "failures; peak "
-          "|pitch| on MuJoCo %s° (without traction control %s°)."
-          % ("met" if not zero and not tipped else "missed", g3(min(fl_on)[0]) if fl_on else "n/a",
-             min(fl_on)[1] if fl_on else "", g3(min(mj_on)[0]) if mj_on else "n/a", min(mj_on)[1] if mj_on else "",
-             len(tipped), g3(math.degrees(pitch_on)), g3(math.degrees(pitch_off))))
+    F.update(goal4="met" if not zero and not tipped else "missed",
+             load_friction=g3(min(fl_on)[0]) if fl_on else "n/a", load_friction_run=min(fl_on)[1] if fl_on else "",
+             load_mujoco=g3(min(mj_on)[0]) if mj_on else "n/a", load_mujoco_run=min(mj_on)[1] if mj_on else "",
+             n_tipped=len(tipped), pitch_on=g3(math.degrees(pitch_on)), pitch_off=g3(math.degrees(pitch_off)))
     mjt = read_trace(os.path.join(D, "traces", "traction", "mujoco_circle_asmc_on.csv"))
     mm_ = mjt["t"] >= 1.0
     zero_share = float((np.minimum(np.minimum(mjt["load_R"], mjt["load_L"]), mjt["load_caster"])[mm_] <= 0).mean())
-    g4 += (" On MuJoCo a zero is not a tip: in the ASMC's circle run with traction control (pitch under %s°) "
-           "some load is 0 in %.1f%% of the 10 ms samples after 1 s, a wheel or the caster hopping off MuJoCo's "
-           "contact for a control period while the others carry more (the load is the mean over the period's "
-           "MuJoCo steps), mostly where they cross the edges of the band (a box 1 mm thick on the floor; the "
-           "spikes of the figure); the friction plant's quasi-static loads have no such hops."
-           % (g3(math.degrees(T[("mujoco", "circle", "asmc", "on")]["max_abs_pitch#"])), 100.0 * zero_share))
+    F.update(pitch_circle=g3(math.degrees(T[("mujoco", "circle", "asmc", "on")]["max_abs_pitch#"])),
+             zero_share="%.1f" % (100.0 * zero_share))
     tipped_off = [(p, ex, k) for p, ex in cases for k in with_tc if T[(p, ex, k, "off")].get("failure")]
-    g4 += " Without traction control %d runs end in a support failure." % len(tipped_off)
+    F["n_tipped_off"] = len(tipped_off)
 
     # Agreement 1: friction plant against MuJoCo, the same runs.
     agree_rows = []
@@ -1045,12 +1032,11 @@ def traction_section(D, figdir, figs):
                 if a["status"] == "ok" and b["status"] == "ok":
                     ratios.append(a["steady_error#"] / b["steady_error#"])
             agree_rows.append(cells)
-    agree_tab = table(["controller", "traction"] + ["%s: steady error (mm), friction / MuJoCo" % t for _, t in TR_TRAJ],
-                      agree_rows)
+    F["table_agree"] = table(["controller", "traction"] + ["%s: steady error (mm), friction / MuJoCo" % t
+                                                           for _, t in TR_TRAJ], agree_rows)
     both_ok = len(ratios)
-    agree_note = ("Where both runs settle (%d pairs), the friction plant's steady error over MuJoCo's: median "
-                  "%s, range %s-%s." % (both_ok, g3(float(np.median(ratios))) if ratios else "n/a",
-                                        g3(min(ratios)) if ratios else "n/a", g3(max(ratios)) if ratios else "n/a"))
+    F.update(n_pairs=both_ok, ratio_median=g3(float(np.median(ratios))) if ratios else "n/a",
+             ratio_min=g3(min(ratios)) if ratios else "n/a", ratio_max=g3(max(ratios)) if ratios else "n/a")
 
     # Agreement 2: friction plant at mu 3 against the paper's plant with slip off.
     rows2 = []
@@ -1069,9 +1055,9 @@ def traction_section(D, figdir, figs):
                     ended[v] += 1
                     cells.append("n/a: the friction run diverged at %.3f s" % (tend + 1e-3))
             rows2.append(cells)
-    agree2_tab = table(["path", "controller", "no torque limit, traction off: \\|Δp_M\\|, \\|Δθ\\| at t = 10 s",
-                        "no torque limit, traction on (friction plant): \\|Δp_M\\|, \\|Δθ\\|",
-                        "`--tau-max 6`, traction off: \\|Δp_M\\|, \\|Δθ\\|"], rows2)
+    F["table_agree_high_mu"] = table(["path", "controller", "no torque limit, traction off: \\|Δp_M\\|, \\|Δθ\\| at t = 10 s",
+                                      "no torque limit, traction on (friction plant): \\|Δp_M\\|, \\|Δθ\\|",
+                                      "`--tau-max 6`, traction off: \\|Δp_M\\|, \\|Δθ\\|"], rows2)
 
     def worst_text(v):
         n_ = len(TR_TRAJ) * 2
@@ -1079,41 +1065,12 @@ def traction_section(D, figdir, figs):
             return "every friction run diverged"
         return "largest %s mm%s" % (mm(worst[v]), "" if not ended[v] else " (%d of %d friction runs diverged)" % (ended[v], n_))
 
-    setup = (
-        "`wmr_batch --plant friction,mujoco --traj line,circle,figure8 --floor-friction 0.8 --patch-friction 0.15 "
-        "--patch-x inf --disturbance paper --tau-max inf --traction on,off --controller "
-        "asmc,asmc-paper,fl,fl-i,backstepping,smc` (40 s; one batch per plant), and the improved ASMC without "
-        "its torque limit (the improved settings with `--tau-max inf`). The floor: μ 0.8 with the band μ 0.15 "
-        "across the path (the target's x at 10 s and 12 s, as on MuJoCo above). `asmc-paper` never runs "
-        "traction control (its on and off rows are the same law) and is left out of the goals. Steady error = "
-        "mean |e| over the last 5 s; slip speed = the larger |slip_rate_R/L| at every 1 ms step after the "
-        "first second (peak and mean); min normal load over the run (the friction plant's quasi-static loads, "
-        "MuJoCo's contact forces); pitch (MuJoCo): the platform's forward axis above the floor; peak |τ| over "
-        "the run.")
-    agree2_setup = (
-        "`wmr_sim --plant friction --floor-friction 3 --patch-x 0 0 --disturbance none` against "
-        "`wmr_sim --plant paper --slip none --disturbance none` (10 s, the same controller), the pose of the axle "
-        "midpoint M at the last step. Without a torque limit and traction control off (the same law on both): %s "
-        "(the first torques, 60-90 N m, exceed the tipping limit m_G g a = 19.6 N m: the friction plant rears up, "
-        "the slip-free plant has no loads). With traction control on the friction plant (the tipping window holds "
-        "the torque sum): %s, the difference being the law's. With `--tau-max 6` (traction off on both, torques "
-        "the floor carries): %s."
-        % (worst_text(("inf", "off")), worst_text(("inf", "on")), worst_text(("6", "off"))))
-
-    def block(prefix, h2, h3):
-        out = [h2, "", setup, ""]
-        for plant, title in TR_PLANTS:
-            out += [h3 + " " + title, "", tabs[plant], ""]
-        out += [g1, "", g2, "", g3_, "", g4, ""]
-        out += [h3 + " The friction plant against MuJoCo (the same runs)", "", agree_tab, "", agree_note, "",
-                h3 + " The friction plant at high μ against the paper's plant with slip off", "", agree2_setup, "",
-                agree2_tab, ""]
-        for plant, title in TR_PLANTS:
-            out += ["![traction: %s](%s%s)" % (plant, prefix, figs["traction_" + plant]), ""]
-        return out
-
-    return (block("docs/figures/", "### Traction and tipping control (issue 16)", "####"),
-            block("figures/", "## Traction and tipping control (issue 16)", "###"))
+    F.update(agree_inf_off=worst_text(("inf", "off")), agree_inf_on=worst_text(("inf", "on")),
+             agree_6_off=worst_text(("6", "off")))
+    for plant, _ in TR_PLANTS:
+        F["table_" + plant] = tabs[plant]
+        F["fig_" + plant] = figs["traction_" + plant]
+    return render_lines("results-traction.md", **F)
 
 
 # ------------------------------------------------------------------- main --
@@ -1132,7 +1089,7 @@ def main():
     os.makedirs(a.figures, exist_ok=True)
     if a.only_traction:
         figs = {}
-        _, tr_results = traction_section(D, a.figures, figs)
+        tr_results = traction_section(D, a.figures, figs)
         with open(a.only_traction, "w") as f:
             f.write("\n".join(tr_results))
         print("make_figures: %d figures in %s, %s" % (len(figs), a.figures, a.only_traction))
@@ -1253,7 +1210,7 @@ def main():
     figs["gallery"] = fig_gallery(gallery, gtr, a.figures)
     mujoco_results = mujoco_section(D, a.figures, figs)
     mjg_results = mujoco_gallery_section(D, a.robots, [robot for robot, _ in gallery])
-    tr_readme, tr_results = traction_section(D, a.figures, figs)
+    tr_results = traction_section(D, a.figures, figs)
 
     # ---- tables
     def gallery_table(ctrl):
