@@ -47,10 +47,11 @@ def render(name, **fields):
     return tmpl.substitute({k: str(v) for k, v in fields.items()})
 
 
-def render_lines(name, **fields):
-    """render() split into lines, for the generators that assemble a document as a list of lines
-    (a template ending in a newline ends the list with an empty line)."""
-    return render(name, **fields).split("\n")
+def render_block(name, **fields):
+    """render() without its last newline: a block that fills a placeholder of another template
+    (a section of a document, one bullet repeated per item)."""
+    text = render(name, **fields)
+    return text[:-1] if text.endswith("\n") else text
 
 
 # ------------------------------------------------------------ provenance --

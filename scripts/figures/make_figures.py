@@ -5,7 +5,9 @@ Run by scripts/figures.sh with Debian's /usr/bin/python3 (python3-matplotlib,
 python3-numpy). Reads the wmr_sim traces and the wmr_batch summaries in
 --data, writes the PNGs to --figures, docs/RESULTS.md to --results, and the
 part of --readme between <!-- results:begin --> and <!-- results:end -->.
-Nothing here is typed by hand: every number comes from the runs.
+Nothing here is typed by hand: every number comes from the runs. The documents'
+prose is in templates/ beside this script (results.md, readme-results.md and
+the results-*.md sections), filled by docgen.render: edit the text there.
 """
 import argparse
 import csv
@@ -23,7 +25,7 @@ import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from docgen import g3, mm, provenance_lines as provenance_of, read_kv, render, render_lines  # noqa: E402
+from docgen import g3, mm, provenance_lines as provenance_of, read_kv, render, render_block  # noqa: E402
 # (one provenance, one format; the prose in templates/)
 
 BEGIN, END = "<!-- results:begin -->", "<!-- results:end -->"
@@ -685,9 +687,6 @@ def mujoco_section(D, figdir, figs):
     cases = [(f, ex) for f, _ in MJ_FLOORS for ex, _ in MJ_TRAJ]
     n = len(cases)
 
-    def best_asmc(c):
-        return min((M[c + (k,)] for k in ("asmc_paper6", "asmc_improved6")), key=mj_rank)
-
     def beats(a, b):
         return mj_rank(a) < mj_rank(b)
 
@@ -702,9 +701,6 @@ def mujoco_section(D, figdir, figs):
         return sum(M[c + (key,)]["row"]["status"] == "ok" for c in cases)
 
     paper6_vs_fl = sum(beats(M[c + ("asmc_paper6",)], M[c + ("fl",)]) for c in cases)
-    best_vs_fl = sum(beats(best_asmc(c), M[c + ("fl",)]) for c in cases)
-    best_vs_fli = sum(beats(best_asmc(c), M[c + ("fl-i",)]) for c in cases)
-    best_vs_bs = sum(beats(best_asmc(c), M[c + ("backstepping",)]) for c in cases)
     improved_vs_fl = sum(beats(M[c + ("asmc_improved6",)], M[c + ("fl",)]) for c in cases)
     improved_vs_fli = sum(beats(M[c + ("asmc_improved6",)], M[c + ("fl-i",)]) for c in cases)
     improved_vs_bs = sum(beats(M[c + ("asmc_improved6",)], M[c + ("backstepping",)]) for c in cases)
@@ -715,7 +711,7 @@ def mujoco_section(D, figdir, figs):
     r6 = M[("mu08", "circle", "asmc_improved6")]["row"]
     slip6 = M[("mu08", "circle", "asmc_improved6")]["slip_lon"]
     band = {"band_%s_%d" % (ex, i): "%.2f" % bands[ex][i] for ex in ("line", "circle", "figure8") for i in (0, 1)}
-    return render_lines(
+    return render_block(
         "results-mujoco.md", table=tab, n=n,
         advantage=("the advantage holds" if paper6_vs_fl == n else "the advantage does not hold" if paper6_vs_fl == 0
                    else "the advantage holds in %d of %d cases only" % (paper6_vs_fl, n)),
@@ -763,7 +759,7 @@ def skid_steer_section(D):
                     okc += r["status"] == "ok"
                     cells.append("%s, %s" % (r["status"], mm(r["steady_error#"])))
                 body.append(cells)
-    return render_lines("results-skid-steer.md", controllers=",".join(SKID_CONTROLLERS), n_ok=okc, n_runs=total,
+    return render_block("results-skid-steer.md", controllers=",".join(SKID_CONTROLLERS), n_ok=okc, n_runs=total,
                         table=table(["robot", "plant", "path"] + SKID_CONTROLLERS, body))
 
 
@@ -800,7 +796,7 @@ def mujoco_gallery_section(D, robots_dir, robots):
               "15 s and again at 35-40 s, the last 5 s, in which a run must stay below the settle threshold and the "
               "steady error is measured (docs/MUJOCO.md, \"The gallery robots\")."
               % ", ".join(sorted({"%s %s" % (r[0].split(" (")[0], r[1]) for r in lost})))
-    return render_lines("results-mujoco-gallery.md", table=tab, n_same=same, n_runs=len(rows), not_ok=not_ok)
+    return render_block("results-mujoco-gallery.md", table=tab, n_same=same, n_runs=len(rows), not_ok=not_ok)
 
 
 # ---------------------------------------------------------------- traction --
@@ -1070,7 +1066,7 @@ def traction_section(D, figdir, figs):
     for plant, _ in TR_PLANTS:
         F["table_" + plant] = tabs[plant]
         F["fig_" + plant] = figs["traction_" + plant]
-    return render_lines("results-traction.md", **F)
+    return render_block("results-traction.md", **F)
 
 
 # ------------------------------------------------------------------- main --
@@ -1091,7 +1087,7 @@ def main():
         figs = {}
         tr_results = traction_section(D, a.figures, figs)
         with open(a.only_traction, "w") as f:
-            f.write("\n".join(tr_results))
+            f.write(tr_results + "\n")
         print("make_figures: %d figures in %s, %s" % (len(figs), a.figures, a.only_traction))
         return
 
@@ -1229,39 +1225,10 @@ def main():
                      ["%s: steady error (mm) / peak \\|τ\\| (N m) / peak wheel speed (rad/s), outcome" % t
                       for _, t in GALLERY_TRAJ], rows)
 
-    def gallery_block(full):
-        out = [
-            "Each robot of `data/robots/` with the defaults: `wmr_batch --robot data/robots/X.urdf --traj "
-            "line,circle,figure8 --controller asmc,fl` (40 s; `--fit-robot auto` scales the paper's scenario to "
-            "the robot: path size and speed, slips, disturbance, look-ahead, Λ and K, τ_max = the stall torque; "
-            "the drive motors are the URDF's `<limit>`, their torque-speed envelope in the plant). r is the wheel "
-            "radius, b half the wheel separation, the mass the sum of the URDF's links (the robot's own numbers: "
-            "data/robots/README.md). The skid-steer Husky and Jackal run here as their equivalent differential "
-            "drive (half track chi b: the paper's plant, whose prescribed slips stand in for the skid; on the "
-            "plants where the floor decides the skid: the next section); their stall torque is a side's, "
-            "two wheels'. Steady error = mean |e| over the last 5 s; peak |τ| and peak wheel speed "
-            "over the whole run; \"(limit)\": the peak is τ_max, the stall torque (the first instants, the "
-            "initial offset).",
-            "",
-            "**SRWNN-ASMC**",
-            "",
-            gallery_table("asmc"),
-            "",
-            "**Baseline (feedback linearisation, `--controller fl`)**",
-            "",
-            gallery_table("fl"),
-            "",
-        ]
-        if full:
-            out += ["What `--fit-robot auto` did (wmr_sim's `fit-robot:` line, ASMC; the baseline gets the same "
-                    "scenario):", "", "```"]
-            for robot, info in gallery:
-                for ex, _ in GALLERY_TRAJ:
-                    out.append("%s %s: %s" % (robot, ex, info["fit"][(ex, "asmc")]))
-            out += ["```", "",
-                    "The paths come from `wmr_sim` with the same options (`--log-every 10`); their steady error "
-                    "agrees with `wmr_batch`'s to %.2g%%." % (100 * gworst), ""]
-        return out
+    def gallery_fit():
+        """What `--fit-robot auto` did: wmr_sim's fit-robot line per robot and path (ASMC)."""
+        return "\n".join("%s %s: %s" % (robot, ex, info["fit"][(ex, "asmc")])
+                         for robot, info in gallery for ex, _ in GALLERY_TRAJ)
 
     def main_table():
         rows = []
@@ -1495,23 +1462,16 @@ def main():
     kci = k_claims("improved")
 
     def k_bullets(claims, setting_label):
-        lines = []
-        for c in claims:
-            lines.append(
-                "- %s, %s%s: raising K from %s to %s (%.0f×) changes the steady |s| (mean over the last 10 s) from "
-                "%s to %s mm/s (%s; log-log slope %.2f, where the bound (39) on |s| would give −1) and the steady "
-                "|e| from %s to %s mm (%s; smallest, %s mm, at K = %s). Max |e| after 5 s goes from %s to %s mm. The "
-                "peak torque goes from %s to %s N m (%.1f×), the torque after the first second from %s to %s N m, "
-                "the control energy from %s to %s N² m² s."
-                % (c["title"], setting_label,
-                   ("".join(" (K = %s %s: left out)" % (k, ksw[c["setting"]][c["ex"]][k]["row"]["status"])
-                            for k in c["dropped"])) if c["dropped"] else "",
-                   c["k0"], c["k1"], c["k1"] / c["k0"], mm(c["s0"]), mm(c["s1"]),
-                   "monotonically" if c["mono_s"] else "not monotonically", c["slope"], mm(c["e0"]), mm(c["e1"]),
-                   "monotonically" if c["mono_e"] else "not monotonically", mm(c["emin"]), c["emin_k"],
-                   mm(c["ma0"]), mm(c["ma1"]), g3(c["pk0"]), g3(c["pk1"]), c["pk1"] / c["pk0"], g3(c["pa0"]),
-                   g3(c["pa1"]), g3(c["E0"]), g3(c["E1"])))
-        return "\n".join(lines)
+        return "\n".join(render_block(
+            "results-k-claim.md", title=c["title"], setting=setting_label,
+            dropped=("".join(" (K = %s %s: left out)" % (k, ksw[c["setting"]][c["ex"]][k]["row"]["status"])
+                             for k in c["dropped"])) if c["dropped"] else "",
+            k0=c["k0"], k1=c["k1"], k_factor="%.0f" % (c["k1"] / c["k0"]), s0=mm(c["s0"]), s1=mm(c["s1"]),
+            s_mono="monotonically" if c["mono_s"] else "not monotonically", s_slope="%.2f" % c["slope"],
+            e0=mm(c["e0"]), e1=mm(c["e1"]), e_mono="monotonically" if c["mono_e"] else "not monotonically",
+            e_min=mm(c["emin"]), e_min_k=c["emin_k"], max_e0=mm(c["ma0"]), max_e1=mm(c["ma1"]),
+            peak0=g3(c["pk0"]), peak1=g3(c["pk1"]), peak_factor="%.1f" % (c["pk1"] / c["pk0"]),
+            after0=g3(c["pa0"]), after1=g3(c["pa1"]), energy0=g3(c["E0"]), energy1=g3(c["E1"])) for c in claims)
 
     def k_verdict():
         slow = all(c["slope"] > -0.8 for c in kc)
@@ -1557,249 +1517,92 @@ def main():
     def pct(a_, b_):
         return "%.0f×" % (a_ / b_) if b_ > 0 else "∞"
 
-    summary_lines = [
-        "- **Paper settings** (K = 6, Λ = 2, Γ = 0.005, σ = 0.15, one product node, Mhat = 0.8 M, zero-output "
-        "initial weights): the ASMC's steady error (mean |e| over the last 5 s) is %s mm on the line and %s mm on the circle; "
-        "the baseline's %s mm and %s mm (%s and %s larger). The ASMC's torque peaks at %s N m (line) and %s N m "
-        "(circle) in the first instant (the initial error is %.2f m and %.2f m), then stays below %s N m after "
-        "the first second."
-        % (mm(P[("line", "asmc")]["steady_error#"]), mm(P[("circle", "asmc")]["steady_error#"]),
-           mm(P[("line", "fl")]["steady_error#"]), mm(P[("circle", "fl")]["steady_error#"]),
-           pct(P[("line", "fl")]["steady_error#"], P[("line", "asmc")]["steady_error#"]),
-           pct(P[("circle", "fl")]["steady_error#"], P[("circle", "asmc")]["steady_error#"]),
-           g3(P[("line", "asmc")]["max_torque#"]), g3(P[("circle", "asmc")]["max_torque#"]),
-           math.hypot(tr[("line", "paper", "asmc")]["e1"][0], tr[("line", "paper", "asmc")]["e2"][0]),
-           math.hypot(tr[("circle", "paper", "asmc")]["e1"][0], tr[("circle", "paper", "asmc")]["e2"][0]),
-           g3(max(P[("line", "asmc")]["max_torque_after#"], P[("circle", "asmc")]["max_torque_after#"]))),
-        "- **Improved settings** (%s): steady error (mean |e| over the last 5 s) %s mm (line) and %s mm (circle), max |τ| after "
-        "the first second %s and %s N m, peak %s N m (the limit); the aim (under 5 mm with |τ| under 10 N m "
-        "after 1 s on both examples) is %s. The baseline with the same gains and limit stays at %s and %s mm: "
-        "the gain comes from the networks, not from K."
-        % (improved_flags, mm(I[("line", "asmc")]["steady_error#"]), mm(I[("circle", "asmc")]["steady_error#"]),
-           g3(I[("line", "asmc")]["max_torque_after#"]), g3(I[("circle", "asmc")]["max_torque_after#"]),
-           g3(max(I[("line", "asmc")]["max_torque#"], I[("circle", "asmc")]["max_torque#"])),
-           "**met**" if aim_met else "**not met**",
-           mm(I[("line", "fl")]["steady_error#"]), mm(I[("circle", "fl")]["steady_error#"])),
-        "- **`--init paper`** (every weight U[0, 1], as the paper says) over seeds 1-%d: with the paper's law "
-        "alone (`--controller asmc-paper`) %d of %d (%s%%) diverge on the line and %d (%s%%) on the circle, %d and %d "
-        "more are lost (|e| does not stay below 0.2 m over the last 5 s); with the any-start supervisor (the default "
-        "`asmc`) %d and %d diverge and %d and %d are lost. Under the improved settings (with the torque limit) "
-        "%d and %d diverge with the paper's law alone, %d and %d with the supervisor."
-        % (n_init, pinit[("asmc-paper", "line")]["div"], n_init, g3(100.0 * pinit[("asmc-paper", "line")]["div"] / n_init),
-           pinit[("asmc-paper", "circle")]["div"], g3(100.0 * pinit[("asmc-paper", "circle")]["div"] / n_init),
-           pinit[("asmc-paper", "line")]["lost"], pinit[("asmc-paper", "circle")]["lost"],
-           pinit[("asmc", "line")]["div"], pinit[("asmc", "circle")]["div"],
-           pinit[("asmc", "line")]["lost"], pinit[("asmc", "circle")]["lost"],
-           pinit_i[("asmc-paper", "line")]["div"], pinit_i[("asmc-paper", "circle")]["div"],
-           pinit_i[("asmc", "line")]["div"], pinit_i[("asmc", "circle")]["div"]),
-    ]
+    def e0(ex):
+        """The initial position error |e(0)| of the paper run's trace (m)."""
+        t = tr[(ex, "paper", "asmc")]
+        return "%.2f" % math.hypot(t["e1"][0], t["e2"][0])
 
-    def supports_for(where):
-        return [x.replace("(see docs/RESULTS.md)", where) for x in supports]
+    def init_fields(prefix, s_):
+        return {"%s%s_%s_%s" % (prefix, "ap" if ctrl == "asmc-paper" else "a", ex, k): s_[(ctrl, ex)][k]
+                for ctrl in ("asmc-paper", "asmc") for ex, _ in EXAMPLES for k in ("div", "lost")}
 
-    supports = [
-        "What the data supports and what it does not:",
-        "",
-        "- *Supported:* s and e stay bounded for every K and σ tried and for Γ up to %s (uniform ultimate "
-        "boundedness), and the ASMC beats the baseline on both examples by a factor of %s-%s in steady error "
-        "with the paper's gains."
-        % (g3(gamma_ok_max),pct(min(P[(ex, "fl")]["steady_error#"] / P[(ex, "asmc")]["steady_error#"] for ex, _ in EXAMPLES), 1),
-           pct(max(P[(ex, "fl")]["steady_error#"] / P[(ex, "asmc")]["steady_error#"] for ex, _ in EXAMPLES), 1)),
-        k_bullets(kc, "paper settings"),
-        k_verdict(),
-        "- *Also measured:* the slips matter little for the steady error (slips off: ASMC %s / %s mm, "
-        "baseline %s / %s mm on line / circle): the disturbance τ_d does (disturbance off: ASMC %s / %s mm, "
-        "baseline %s / %s mm%s). Raising Γ is what removes the error: from Γ = %s to %s the steady |e| "
-        "(last 10 s) goes from %s to %s mm on the line and from %s to %s mm on the circle, but the peak "
-        "torque goes from %s to %s N m, and Γ = %s diverges at the paper's other settings. σ changes the "
-        "steady |e| by at most %.0f%% between 0 and 1.5 (σ = %s: %s / %s mm). The wavelet layer is inert: "
-        "%s (see docs/RESULTS.md). With ζ̇ from the encoders only, the improved ASMC stays at %s / %s mm; "
-        "with the slips off as well it is back to %s / %s mm: the encoders are blind to the slip velocity, "
-        "which goes straight into s."
-        % (mm(SO[("line", "asmc")]["steady_error#"]), mm(SO[("circle", "asmc")]["steady_error#"]),
-           mm(SO[("line", "fl")]["steady_error#"]), mm(SO[("circle", "fl")]["steady_error#"]),
-           mm(DO[("line", "asmc")]["steady_error#"]), mm(DO[("circle", "asmc")]["steady_error#"]),
-           mm(DO[("line", "fl")]["steady_error#"]), mm(DO[("circle", "fl")]["steady_error#"]),
-           "; without it the baseline is better than the ASMC on the %s" % " and the ".join(
-               ex for ex, _ in EXAMPLES if DO[(ex, "fl")]["steady_error#"] < DO[(ex, "asmc")]["steady_error#"])
-           if any(DO[(ex, "fl")]["steady_error#"] < DO[(ex, "asmc")]["steady_error#"] for ex, _ in EXAMPLES)
-           else "",
-           "%g" % g_lo, "%g" % g_hi, mm(gsw["line"][g_lo]["e10"]), mm(gsw["line"][g_hi]["e10"]),
-           mm(gsw["circle"][g_lo]["e10"]), mm(gsw["circle"][g_hi]["e10"]),
-           g3(max(gsw[ex][g_lo]["row"]["max_torque#"] for ex, _ in EXAMPLES)),
-           g3(max(gsw[ex][g_hi]["row"]["max_torque#"] for ex, _ in EXAMPLES)),
-           ", ".join(gamma_div) if gamma_div else "none",
-           100 * sig_dev, "%g" % sig_top, mm(ssw["line"][sig_top]["e10"]), mm(ssw["circle"][sig_top]["e10"]),
-           "1, 4 and 16 product nodes give bit-for-bit the same metrics" if pn_same else
-           "the number of product nodes changes the metrics a little",
-           mm(ENC_I["line"]["steady_error#"]), mm(ENC_I["circle"]["steady_error#"]),
-           mm(ENC_I0["line"]["steady_error#"]), mm(ENC_I0["circle"]["steady_error#"])),
-        "- *The torque limit is part of the improvement:* without it the improved gains peak at %s N m "
-        "(line) and %s N m (circle) in the first second."
-        % (g3(NL["line"]["max_torque#"]), g3(NL["circle"]["max_torque#"])),
-    ]
+    def se(d, ex, c=None):
+        return mm((d[(ex, c)] if c else d[ex])["steady_error#"])
 
-    def img(name, prefix, alt):
-        return "![%s](%s%s)" % (alt, prefix, name)
-
-    def figures_block(prefix, full):
-        out = [img(figs["slips"], prefix, "wheel slips"), ""]
-        for ex, title in EXAMPLES:
-            out += ["**%s**" % title, "",
-                    img(figs[ex + "_paths"], prefix, title + ": paths"), "",
-                    img(figs[ex + "_errors"], prefix, title + ": position errors"), "",
-                    img(figs[ex + "_torques"], prefix, title + ": ASMC torques"), ""]
-            if full:
-                out += [img(figs[ex + "_network"], prefix, title + ": network estimate and weight norm"), ""]
-        return out
-
-    def provenance_lines():
-        """Commit, compiler, flags and machine of the run (scripts/provenance.sh via figures.sh)."""
-        path = os.path.join(D, "provenance.txt")
-        return provenance_of(read_kv(path) if os.path.exists(path) else {})
-
-    regen = ("Generated by `scripts/figures.sh` (`wmr_sim` traces and `wmr_batch` sweeps, 40 s runs at the "
-             "1 ms control period); do not edit by hand.")
-
-    def quote(name, text):
-        """A block the README quotes verbatim (tests/docs/check_readme.py checks the copy)."""
-        return "<!-- generated:%s begin -->\n%s\n<!-- generated:%s end -->" % (name, text, name)
-
-    # The README's results section is short (issue 21: the README is a tutorial
-    # of at most 300 lines): the table of Examples 1 and 2, quoted from
-    # docs/RESULTS.md, which holds every other table and figure.
-    readme_part = "\n".join([
-        "",
-        regen,
-        "",
-        quote("examples", main_table()),
-        "",
-        "Steady error = mean |e| over the last 5 s; the improved settings are %s. Every other table and figure "
-        "(ablations, the paper's initial weights, the sweeps of K, Γ and σ, the robot gallery, MuJoCo, traction "
-        "and tipping control, random scenarios): [docs/RESULTS.md](docs/RESULTS.md)." % improved_flags,
-        "",
-    ])
-
-    results = "\n".join([
-        "# Results: the paper's Examples 1 and 2, reproduced and measured",
-        "",
-        regen + " The README quotes the table of Examples 1 and 2 from this file (between the `generated:examples` markers).",
-        "",
-        "Reproduce: `scripts/figures.sh` (installs python3-matplotlib, builds `wmr_sim` and `wmr_batch`, "
-        "runs everything on 2 threads, writes `docs/figures/*.png`, this file and the README section). The "
-        "raw runs stay in `build-repro/figures-data/` (one CSV per batch, the traces in `traces/`).",
-        "",
-    ] + provenance_lines() + [
-        "",
-        "Metrics: |e| = |p_D − p_P| (m); RMS over the whole 40 s run; the steady error (mean |e| over the last "
-        "5 s); max after 5 s; max |τ_i| over the run and after the first second; energy ∫τᵀτ dt. The outcome: "
-        "ok (settled: |e| below 0.2 m times the path's scale from at least 5 s before the end on; the settling "
-        "time in brackets), lost (finite, never settled) or diverged (the state left its bounds; when). A metric "
-        "that does not exist (a diverged run has no steady error) is n/a, and left out of every minimum, maximum "
-        "and median. These come from `wmr_batch` "
-        "(every 1 ms step, the same code as `wmr_sim`). The means of |s| and |e| over the last 10 s come from "
-        "the runs' traces, one row every 10 ms (the batch summary has the 5 s tail only; no flag sets a 10 s window); as a check, the "
-        "traces' mean |e| over the last 5 s agrees with `wmr_batch`'s to %.2g%%." % (100 * worst),
-        "",
-        "## Examples 1 and 2",
-        "",
-        quote("examples", main_table()),
-        "",
-    ] + summary_lines + [
-        "",
-        "How the improved settings were found: `wmr_batch` grids, the last of them `wmr_batch --traj "
-        "line,circle --gain-k 6,12,24 --lambda 1,2 --gamma 0.5,1,2,5 --sigma 0.15,1,3 --input-scale "
-        "1/1/0.1/0.1,1/1/0.01/0.01 --tau-max 15,20,30,50,100` (1,440 scenarios, about a minute and a half "
-        "on 2 cores), keeping the settings with a steady error (mean |e| over the last 5 s) under 5 mm on both examples and "
-        "max |τ| after 1 s under 10 N m, and among them the lowest peak torque. The table below moves one "
-        "knob at a time away from them. What it shows: Γ (%g times the paper's) is what removes the steady "
-        "error; the networks then act as a fast adaptive linear regressor on the wheel rates (which are "
-        "nearly constant on both paths, so Σ a_k v_k can stand for the disturbance); scaling the κ inputs "
-        "down keeps the large κ of the first second from driving the weights; σ, Λ and τ_max decide "
-        "whether the torque is still on its limit after the first second."
-        % (float(settings["GAMMA"]) / 0.005),
-        "",
-        "### One knob at a time around the improved settings",
-        "",
-        oat_table(),
-        "",
-    ] + figures_block("figures/", True) + [
-        "## Ablations",
-        "",
-        "Steady error (mean |e| over the last 5 s), mm:",
-        "",
-        ablation_pivot(ablations + ablations_i),
-        "",
-        "Every metric:",
-        "",
-        ablation_full(ablations + ablations_i),
-        "",
-        "## The paper's initial weights (`--init paper`, seeds 1-%d)" % n_init,
-        "",
-        init_table(),
-        "",
-        "## Theorem 1 measured",
-        "",
-        "### Sweep of K, paper settings otherwise",
-        "",
-        k_table("paper"),
-        "",
-        "### Sweep of K, improved settings otherwise",
-        "",
-        k_table("improved"),
-        "",
-        img(figs["k_sweep"], "figures/", "K sweep"),
-        "",
-    ] + supports_for("(see the wavelet table below)") + [
-        "",
-        k_bullets(kci, "improved settings"),
-        "",
-        "### Sweep of Γ (paper settings otherwise)",
-        "",
-        gs_table(gsw, "Γ"),
-        "",
-        "### Sweep of σ (paper settings otherwise)",
-        "",
-        gs_table(ssw, "σ"),
-        "",
-        img(figs["gamma_sigma"], "figures/", "Gamma and sigma sweeps"),
-        "",
-        "## The wavelet layer and the input scaling (improved settings otherwise)",
-        "",
-        "With the inputs unscaled (wheel rates up to %.0f rad/s in the transient and %.1f-%.1f rad/s after 5 s"
-        "; β and the dilations drawn in [0, 1]) the wavelets φ(z) = −z exp(−z²/2) are numerically zero and "
-        "only the linear part Σ a_k x_k learns: %s. Scaling v by 0.1 puts the inputs where the wavelets "
-        "live, but it also slows the linear part's learning 100-fold (its gradient is the input): the error "
-        "grows to %s / %s mm (line / circle; the baseline with the same gains: %s / %s mm)."
-        % (vmax, vlo, vhi,
-           "1, 4 and 16 product nodes give bit-for-bit the same metrics" if pn_same else
-           "the number of product nodes changes the metrics only a little",
-           mm(one(B["wavelets"], traj="line", product_nodes=1, input_scale1="0.1", input_scale3="0.01")["steady_error#"]),
-           mm(one(B["wavelets"], traj="circle", product_nodes=1, input_scale1="0.1", input_scale3="0.01")["steady_error#"]),
-           mm(I[("line", "fl")]["steady_error#"]), mm(I[("circle", "fl")]["steady_error#"])),
-        "",
-        wavelet_table(),
-        "",
-        "## The robot gallery",
-        "",
-    ] + gallery_block(True) + [
-        img(figs["gallery"], "figures/", "gallery: paths of every robot"),
-        "",
-    ] + skid_steer_section(D) + mujoco_results + mjg_results + tr_results + [
-        "## Robustness: 100 random scenarios per setting",
-        "",
-        "`wmr_batch --sample 100 --sample-seed 2024 --traj line,circle,figure8 --mhat-ratio 0.5:1.5 "
-        "--slip-scale 0:2 --seed 1..1000` (the figure-eight is not in the paper):",
-        "",
-        random_table(),
-        "",
-    ])
+    wl_line, wl_circle = (one(B["wavelets"], traj=ex, product_nodes=1, input_scale1="0.1",
+                              input_scale3="0.01") for ex in ("line", "circle"))
+    F = {}  # the fields of templates/results.md
+    F.update(init_fields("init_", pinit))
+    F.update(init_fields("init_i_", pinit_i))
+    for k in ("init_i_ap_line_lost", "init_i_ap_circle_lost", "init_i_a_line_lost", "init_i_a_circle_lost"):
+        del F[k]  # the text does not quote them
+    F.update(
+        trace_agree_pct="%.2g" % (100 * worst), examples_table=main_table(),
+        p_line_asmc=se(P, "line", "asmc"), p_circle_asmc=se(P, "circle", "asmc"),
+        p_line_fl=se(P, "line", "fl"), p_circle_fl=se(P, "circle", "fl"),
+        p_line_ratio=pct(P[("line", "fl")]["steady_error#"], P[("line", "asmc")]["steady_error#"]),
+        p_circle_ratio=pct(P[("circle", "fl")]["steady_error#"], P[("circle", "asmc")]["steady_error#"]),
+        p_line_peak=g3(P[("line", "asmc")]["max_torque#"]), p_circle_peak=g3(P[("circle", "asmc")]["max_torque#"]),
+        e0_line=e0("line"), e0_circle=e0("circle"),
+        p_after=g3(max(P[("line", "asmc")]["max_torque_after#"], P[("circle", "asmc")]["max_torque_after#"])),
+        improved_flags=improved_flags, i_line_asmc=se(I, "line", "asmc"), i_circle_asmc=se(I, "circle", "asmc"),
+        i_line_after=g3(I[("line", "asmc")]["max_torque_after#"]),
+        i_circle_after=g3(I[("circle", "asmc")]["max_torque_after#"]),
+        i_peak=g3(max(I[("line", "asmc")]["max_torque#"], I[("circle", "asmc")]["max_torque#"])),
+        aim="**met**" if aim_met else "**not met**", i_line_fl=se(I, "line", "fl"), i_circle_fl=se(I, "circle", "fl"),
+        n_init=n_init,
+        init_ap_line_pct=g3(100.0 * pinit[("asmc-paper", "line")]["div"] / n_init),
+        init_ap_circle_pct=g3(100.0 * pinit[("asmc-paper", "circle")]["div"] / n_init),
+        gamma_factor="%g" % (float(settings["GAMMA"]) / 0.005), oat_table=oat_table(),
+        ablation_pivot=ablation_pivot(ablations + ablations_i), ablation_full=ablation_full(ablations + ablations_i),
+        init_table=init_table(), k_table_paper=k_table("paper"), k_table_improved=k_table("improved"),
+        gamma_ok_max=g3(gamma_ok_max),
+        p_ratio_min=pct(min(P[(ex, "fl")]["steady_error#"] / P[(ex, "asmc")]["steady_error#"] for ex, _ in EXAMPLES), 1),
+        p_ratio_max=pct(max(P[(ex, "fl")]["steady_error#"] / P[(ex, "asmc")]["steady_error#"] for ex, _ in EXAMPLES), 1),
+        k_claims_paper=k_bullets(kc, "paper settings"), k_verdict=k_verdict(),
+        so_line_asmc=se(SO, "line", "asmc"), so_circle_asmc=se(SO, "circle", "asmc"),
+        so_line_fl=se(SO, "line", "fl"), so_circle_fl=se(SO, "circle", "fl"),
+        do_line_asmc=se(DO, "line", "asmc"), do_circle_asmc=se(DO, "circle", "asmc"),
+        do_line_fl=se(DO, "line", "fl"), do_circle_fl=se(DO, "circle", "fl"),
+        do_baseline_better="; without it the baseline is better than the ASMC on the %s" % " and the ".join(
+            ex for ex, _ in EXAMPLES if DO[(ex, "fl")]["steady_error#"] < DO[(ex, "asmc")]["steady_error#"])
+        if any(DO[(ex, "fl")]["steady_error#"] < DO[(ex, "asmc")]["steady_error#"] for ex, _ in EXAMPLES) else "",
+        gamma_lo="%g" % g_lo, gamma_hi="%g" % g_hi,
+        gamma_lo_line=mm(gsw["line"][g_lo]["e10"]), gamma_hi_line=mm(gsw["line"][g_hi]["e10"]),
+        gamma_lo_circle=mm(gsw["circle"][g_lo]["e10"]), gamma_hi_circle=mm(gsw["circle"][g_hi]["e10"]),
+        gamma_lo_peak=g3(max(gsw[ex][g_lo]["row"]["max_torque#"] for ex, _ in EXAMPLES)),
+        gamma_hi_peak=g3(max(gsw[ex][g_hi]["row"]["max_torque#"] for ex, _ in EXAMPLES)),
+        gamma_diverged=", ".join(gamma_div) if gamma_div else "none",
+        sigma_dev_pct="%.0f" % (100 * sig_dev), sigma_top="%g" % sig_top,
+        sigma_top_line=mm(ssw["line"][sig_top]["e10"]), sigma_top_circle=mm(ssw["circle"][sig_top]["e10"]),
+        product_nodes="1, 4 and 16 product nodes give bit-for-bit the same metrics" if pn_same else
+        "the number of product nodes changes the metrics a little",
+        enc_line=se(ENC_I, "line"), enc_circle=se(ENC_I, "circle"),
+        enc_noslip_line=se(ENC_I0, "line"), enc_noslip_circle=se(ENC_I0, "circle"),
+        nl_line_peak=g3(NL["line"]["max_torque#"]), nl_circle_peak=g3(NL["circle"]["max_torque#"]),
+        k_claims_improved=k_bullets(kci, "improved settings"),
+        gamma_table=gs_table(gsw, "Γ"), sigma_table=gs_table(ssw, "σ"),
+        v_max="%.0f" % vmax, v_lo="%.1f" % vlo, v_hi="%.1f" % vhi,
+        product_nodes_wavelet="1, 4 and 16 product nodes give bit-for-bit the same metrics" if pn_same else
+        "the number of product nodes changes the metrics only a little",
+        wl_line=mm(wl_line["steady_error#"]), wl_circle=mm(wl_circle["steady_error#"]),
+        wavelet_table=wavelet_table(), gallery_asmc=gallery_table("asmc"), gallery_fl=gallery_table("fl"),
+        gallery_fit=gallery_fit(), gallery_agree_pct="%.2g" % (100 * gworst),
+        skid_steer=skid_steer_section(D), mujoco=mujoco_results, mujoco_gallery=mjg_results, traction=tr_results,
+        random_table=random_table())
+    path = os.path.join(D, "provenance.txt")  # scripts/provenance.sh via figures.sh
+    F["provenance"] = "\n".join(provenance_of(read_kv(path) if os.path.exists(path) else {}))
+    F.update(("fig_" + k, v) for k, v in figs.items() if not k.startswith(("mujoco_", "traction_")))
+    results = render("results.md", **F)
+    # The README's results section is short (issue 21: the README is a tutorial of at most 300 lines): the
+    # table of Examples 1 and 2, quoted from docs/RESULTS.md, which holds every other table and figure.
+    readme_part = render("readme-results.md", examples_table=F["examples_table"], improved_flags=improved_flags)
 
     with open(a.results, "w") as f:
         f.write(results)
     start = readme.index(BEGIN) + len(BEGIN)
     stop = readme.index(END)
-    new = readme[:start] + "\n" + readme_part + "\n" + readme[stop:]
+    new = readme[:start] + "\n\n" + readme_part + "\n" + readme[stop:]
     tmp = a.readme + ".tmp"
     with open(tmp, "w") as f:
         f.write(new)
