@@ -4,7 +4,8 @@
 Reads the wmr_batch summaries in --data, writes the PNGs to --figures, the
 report to --doc, and --readme with its block between <!-- robustness:begin -->
 and <!-- robustness:end --> rewritten to --readme-out. Nothing is typed by hand:
-every number of the text comes from the runs.
+every number of the text comes from the runs; the text itself is in
+templates/robustness*.md (filled by docgen.render).
 
 Statistics: a percentile is numpy's (linear interpolation); a fraction's 95%
 interval is Wilson's score interval; the steady error and the peak torque are
@@ -24,7 +25,7 @@ matplotlib.use("Agg")
 import matplotlib.lines  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from docgen import g3, mm, num, provenance_lines, read_kv  # noqa: E402,F401  (one provenance, one format)
+from docgen import g3, mm, num, provenance_lines, read_kv, render, render_block  # noqa: E402,F401
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -151,9 +152,8 @@ FAR_MAX_LOST = 0.01
 FAR_GOAL = "0 diverged, at most 1% lost, every other run ok (settled within 60 s of the 65 s)"
 
 
-def far_section(data, far_controllers, quick):
-    """(f) Far starts: per controller and plant, the outcomes of every far_* summary."""
-    lines = ["## (f) Far starts", ""]
+def far_fields(data, far_controllers, quick):
+    """The fields of (f) Far starts: per controller and plant, the outcomes of every far_* summary."""
     plants = []
     cells = {}
     for c in far_controllers:
@@ -162,15 +162,7 @@ def far_section(data, far_controllers, quick):
             if plant not in plants:
                 plants.append(plant)
             cells.setdefault((c, plant), []).extend(read_rows(path))
-    lines.append("Issue 22: starts on a grid of offsets -20, -10, 0, 10, 20 m in x and y from each path's start "
-                 "point p_D(0) (the corners 28 m away), headings 0, 90, 180 and 270 deg, line / circle / "
-                 "figure-eight, 65 s, every controller with its defaults (the torque limit from the robot), on "
-                 "the paper's and the friction plant. The goal: %s." % FAR_GOAL +
-                 (" (Quick run: the offsets -10 and 10 m, the circle, the paper's plant.)" if quick else ""))
-    lines.append("")
-    lines.append("| controller | plant | n | ok | lost | diverged | tipped | infeasible | latest settling (s) "
-                 "| steady error median / max (mm) |")
-    lines.append("|---|---|---|---|---|---|---|---|---|---|")
+    rows_text = []
     for c in far_controllers:
         for plant in plants:
             rows = cells.get((c, plant), [])
@@ -179,10 +171,9 @@ def far_section(data, far_controllers, quick):
             s = stats(rows)
             settle = finite([r["settle_time#"] for r in rows if r["status"] == "ok"])
             steady = finite([r["steady_error#"] for r in rows if r["status"] != "diverged"])
-            lines.append("| %s | %s | %d | %d | %s | %d | %d | %d | %s | %s / %s |" % (
+            rows_text.append("| %s | %s | %d | %d | %s | %d | %d | %d | %s | %s / %s |" % (
                 c, plant, s["n"], s["ok"], pc(s["lost"], s["n"]), s["diverged"], s["tipped"], s["infeasible"],
                 g3(max(settle)) if settle else "n/a", mm(pct(steady, 50)), mm(max(steady) if steady else float("nan"))))
-    lines.append("")
     # The goal, judged from the table's own rows, per controller and plant. In a 65 s run an ok
     # run has settled within 60 s (the 5 s window), so "ok" carries the settling part.
     misses = []
@@ -194,12 +185,14 @@ def far_section(data, far_controllers, quick):
                 c, plant, s["diverged"], pc(s["lost"], s["n"]), other))
     scope = " of this quick run" if quick else ""
     if misses:
-        lines.append("**Goal missed**%s by %s." % (scope, "; ".join(misses)))
+        verdict = "**Goal missed**%s by %s." % (scope, "; ".join(misses))
     else:
-        lines.append("**Goal met**%s by every controller on every plant (%s; %d runs)." % (
-            scope, FAR_GOAL, sum(len(r) for r in cells.values())))
-    lines.append("")
-    return lines
+        verdict = "**Goal met**%s by every controller on every plant (%s; %d runs)." % (
+            scope, FAR_GOAL, sum(len(r) for r in cells.values()))
+    return {"far_goal": FAR_GOAL,
+            "far_quick": " (Quick run: the offsets -10 and 10 m, the circle, the paper's plant.)" if quick else "",
+            "far_rows": "".join("\n" + r for r in rows_text),  # after the table's head: no line when no row
+            "far_verdict": verdict}
 
 
 def compact_table(by_ctrl, controllers):
@@ -363,39 +356,33 @@ def best(by_ctrl, controllers, key):
     return min(vals) if vals else (float("nan"), "n/a")
 
 
-def what_it_shows(any_s, rnd_s, any_rows_g, rnd_rows_g, controllers, abl_any, abl_rnd, delay, noise):
-    """The paragraph of (e), every number from the runs."""
+def what_it_shows(any_s, rnd_s, any_rows_g, rnd_rows_g, controllers, delay, noise):
+    """The fields of (e)'s paragraphs (templates/robustness.md), every number from the runs."""
     others = [c for c in controllers if c != "asmc"]
-    out = []
     a = any_s["asmc"]
     nodiv = [c for c in controllers if any_s[c]["diverged"] == 0]
     allok = [c for c in controllers if any_s[c]["ok"] == any_s[c]["n"]]
-    out.append("**Any start.** `asmc` diverges in %d and is lost in %d of %d any-start scenarios; the paper's law "
-               "alone (`asmc-paper`) diverges in %d and is lost in %d%s. Controllers that never diverge here: %s; that settle in every scenario: %s." % (
-                   a["diverged"], a["lost"], a["n"], any_s["asmc-paper"]["diverged"], any_s["asmc-paper"]["lost"],
-                   ": the any-start supervisor is what keeps the ASMC from diverging"
-                   if a["diverged"] < any_s["asmc-paper"]["diverged"] else "",
-                   ", ".join("`%s`" % c for c in nodiv) or "none", ", ".join("`%s`" % c for c in allok) or "none"))
+    F = dict(asmc_diverged=a["diverged"], asmc_lost=a["lost"], paper_diverged=any_s["asmc-paper"]["diverged"],
+             paper_lost=any_s["asmc-paper"]["lost"],
+             supervisor=(": the any-start supervisor is what keeps the ASMC from diverging"
+                         if a["diverged"] < any_s["asmc-paper"]["diverged"] else ""),
+             never_diverge=", ".join("`%s`" % c for c in nodiv) or "none",
+             always_settle=", ".join("`%s`" % c for c in allok) or "none")
     bv, bc = best(any_s, controllers, "steady_med")
     rank = sorted(controllers, key=lambda c: any_s[c]["steady_med"] if any_s[c]["steady_med"] == any_s[c]["steady_med"]
                   else 1e9)
     worse = [c for c in others if any_s[c]["steady_med"] < a["steady_med"]]
-    out.append("**Accuracy.** The lowest median steady error over the any-start set is `%s`'s, %s mm; `asmc`'s is "
-               "%s mm (rank %d of %d)%s." % (
-                   bc, mm(bv), mm(a["steady_med"]), rank.index("asmc") + 1, len(controllers),
-                   (": lower than the ASMC's are " + ", ".join("`%s` (%s mm)" % (c, mm(any_s[c]["steady_med"]))
-                                                              for c in worse)) if worse else ": the best"))
+    F.update(accurate=bc, accurate_mm=mm(bv), asmc_mm=mm(a["steady_med"]), asmc_rank=rank.index("asmc") + 1,
+             n_controllers=len(controllers),
+             lower_than_asmc=(": lower than the ASMC's are " + ", ".join("`%s` (%s mm)" % (c, mm(any_s[c]["steady_med"]))
+                                                                         for c in worse)) if worse else ": the best")
     r = rnd_s["asmc"]
     bv, bc = best(rnd_s, controllers, "steady_med")
     ok_best = max(controllers, key=lambda c: rnd_s[c]["ok"])
-    out.append("**Randomised (start, path and scale, disturbance, slips, Mhat, pose noise, delay).** `asmc`: %d ok, "
-               "%d lost, %d diverged of %d, median steady error %s mm; the most ok is `%s` (%d), the lowest median "
-               "steady error `%s`'s (%s mm)." % (
-                   r["ok"], r["lost"], r["diverged"], r["n"], mm(r["steady_med"]), ok_best, rnd_s[ok_best]["ok"], bc,
-                   mm(bv)))
+    F.update(rnd_ok=r["ok"], rnd_lost=r["lost"], rnd_diverged=r["diverged"], rnd_mm=mm(r["steady_med"]),
+             most_ok=ok_best, most_ok_n=rnd_s[ok_best]["ok"], rnd_accurate=bc, rnd_accurate_mm=mm(bv))
     tq = sorted(controllers, key=lambda c: any_s[c]["torque_med"])
-    out.append("**Peak torque** (median of `max_torque`, any start, N m): " +
-               ", ".join("`%s` %s" % (c, g3(any_s[c]["torque_med"])) for c in tq) + ".")
+    F["torques"] = ", ".join("`%s` %s" % (c, g3(any_s[c]["torque_med"])) for c in tq)
     # Wins and losses, paired scenario by scenario (the same draws for every controller).
     wins, losses, mixed = [], [], []
     for c in others:
@@ -414,11 +401,9 @@ def what_it_shows(any_s, rnd_s, any_rows_g, rnd_rows_g, controllers, abl_any, ab
             signs.append((w > l_) - (w < l_))
         text = "`%s` (%s)" % (c, "; ".join(cells))
         (wins if min(signs) > 0 else losses if max(signs) < 0 else mixed).append(text)
-    out.append("**Where the ASMC wins and loses**, scenario by scenario on the same draws (a better outcome class "
-               "wins; within a class, the lower steady error): `asmc` wins against " + (", ".join(wins) or "none") +
-               "; it loses against " + (", ".join(losses) or "none") +
-               ("; mixed against " + ", ".join(mixed) if mixed else "") + ".")
-    # Noise: the raise at 1 mm of each controller on the circle and the line.
+    F.update(wins=", ".join(wins) or "none", losses=", ".join(losses) or "none",
+             mixed="; mixed against " + ", ".join(mixed) if mixed else "")
+    # Noise: the raise at 1 mm of each controller on the circle and the line (no paragraph without).
     parts = []
     for c in CURVE_CTRL + ("asmc-improved",):
         raises = []
@@ -430,9 +415,7 @@ def what_it_shows(any_s, rnd_s, any_rows_g, rnd_rows_g, controllers, abl_any, ab
                 raises.append("%s %+.3g" % (traj, (one - base) * 1000))
         if raises:
             parts.append("`%s` %s mm" % (label(c), ", ".join(raises)))
-    if parts:
-        out.append("**Pose noise** (estimated pose rate; median steady error at 1 mm / 1 mrad minus at 0): " +
-                   "; ".join(parts) + ".")
+    F["pose_noise"] = render("robustness-pose-noise.md", raises="; ".join(parts)) + "\n" if parts else ""
     # Delay: the largest delay with every run ok.
     parts = []
     for c in CURVE_CTRL + ("asmc-improved",):
@@ -446,21 +429,18 @@ def what_it_shows(any_s, rnd_s, any_rows_g, rnd_rows_g, controllers, abl_any, ab
                                            "ok up to %s, not at %g" % ("%g" % last if last is not None else "none",
                                                                       first_bad))))
         parts.append("`%s` %s" % (label(c), ", ".join(ok_up)))
-    out.append("**Delay** (control periods of 1 ms, exact sensors otherwise): " + "; ".join(parts) + ".")
-    out.append("**The wavelet layer** (asmc against asmc-linear on the same draws): %s" % ablation_sentence(
-        abl_any, abl_rnd))
-    return out
+    F["delays"] = "; ".join(parts)
+    return F
 
 
 def ablation_sentence(abl_any, abl_rnd):
     parts = []
     for name, ab in (("any-start", abl_any), ("randomised", abl_rnd)):
-        parts.append("over the %s set the median paired difference of the steady error (asmc − asmc-linear) is "
-                     "%s mm (5th–95th percentile %s to %s mm, largest |difference| %s mm; %d of %d pairs identical to "
-                     "the last digit; asmc lower in %d, asmc-linear lower in %d), and %d of %d outcomes differ" % (
-                         name, g3(ab["med"] * 1000), g3(ab["p5"] * 1000), g3(ab["p95"] * 1000),
-                         g3(ab["absmax"] * 1000), ab["identical"], ab["pairs"], ab["asmc_better"],
-                         ab["linear_better"], len(ab["outcome_diff"]), ab["n"]))
+        parts.append(render_block(
+            "robustness-ablation-set.md", set=name, median=g3(ab["med"] * 1000), p5=g3(ab["p5"] * 1000),
+            p95=g3(ab["p95"] * 1000), absmax=g3(ab["absmax"] * 1000), identical=ab["identical"], pairs=ab["pairs"],
+            asmc_lower=ab["asmc_better"], linear_lower=ab["linear_better"], n_differ=len(ab["outcome_diff"]),
+            n=ab["n"]))
     worst = max(ab["absmax"] for ab in (abl_any, abl_rnd))
     same_outcomes = not abl_any["outcome_diff"] and not abl_rnd["outcome_diff"]
     if worst < 1e-6 and same_outcomes:
@@ -533,99 +513,27 @@ def main():
     plot_curves(delay, "delay", "measurement delay (control periods of 1 ms)",
                 os.path.join(args.figures, "robustness_delay.png"), 1)
 
+    # ---- the document: its prose in templates/robustness*.md, the tables and verdicts computed here.
     fig_rel = os.path.relpath(args.figures, os.path.dirname(os.path.abspath(args.doc)))
-    n_any = a["n"]
-    L = []
-    L.append("# Robustness study: any start, noise, delay, baselines")
-    L.append("")
-    L.append("Generated by `scripts/robustness-study.sh`%s (with `scripts/figures/robustness.py`); do not edit by "
-             "hand: every number here comes from the run recorded below." % (" --quick" if args.quick else ""))
-    L.append("")
-    L += provenance_lines(prov, "wmr_batch on %s threads; the runs took %s s" % (prov.get("jobs"),
-                                                                                  prov.get("runs_seconds")))
-    L.append("- robot: the paper's (Table 1), the paper's slips and disturbance, Mhat = 0.8 M, unless a table "
-             "draws them; outcome classes of `wmr_batch` (docs/USAGE.md, \"Metrics and outcomes\"): ok = |e| "
-             "below the ok threshold (2% of the distance the target covers in 5 s at its mean speed, at least "
-             "5 mm: the summary's `ok_threshold`) from at least 5 s before the end, lost = finite but not "
-             "settled, diverged = the state left its bounds (the run stops there), tipped and infeasible = "
-             "the physics' limits passed")
-    L.append("- statistics: steady error = mean |e| over the last 5 s, median and 95th percentile (numpy, linear "
-             "interpolation) over the runs that did not diverge; settling time over the ok runs; peak |τ| = "
-             "`max_torque` (whole run) over the runs that did not diverge; the interval of a fraction is Wilson's "
-             "95% score interval for a binomial proportion")
-    L.append("")
-    L.append("Contents: (a) any start · (b) randomised · (c) error vs noise and delay · (d) the wavelet ablation · "
-             "(e) what it shows, and the goals of issue 11 · the commands.")
-    L.append("")
-
-    # (a)
-    L.append("## (a) Any start: %d random starts per controller" % n_any)
-    L.append("")
-    L.append("Start uniform in x0, y0 ∈ [−2, 2] m, θ0 ∈ [−π, π); trajectory drawn from line, circle, figure-eight; "
-             "30 s; the defaults otherwise. The same %d draws (`--sample-seed 2011`) for every controller." % n_any)
-    L.append("")
-    L.extend(outcome_table(any_s, controllers))
-    L.append("")
-    L.append("Per trajectory, asmc against asmc-paper:")
-    L.append("")
-    L.append("| controller | trajectory | n | ok | lost | diverged | steady error median / 95th (mm) "
-             "| settling time median / 95th (s) | peak \\|τ\\| median / 95th (N m) |")
-    L.append("|---|---|---|---|---|---|---|---|---|")
+    any_traj_rows = []
     for c in ("asmc", "asmc-paper"):
         for traj in TRAJS:
             s = stats([r for r in any_rows[c] if r["traj"] == traj])
-            L.append("| %s | %s | %d | %d | %d | %d | %s / %s | %s / %s | %s / %s |" % (
+            any_traj_rows.append("| %s | %s | %d | %d | %d | %d | %s / %s | %s / %s | %s / %s |" % (
                 c, traj, s["n"], s["ok"], s["lost"], s["diverged"], mm(s["steady_med"]), mm(s["steady_p95"]),
                 g3(s["settle_med"]), g3(s["settle_p95"]), g3(s["torque_med"]), g3(s["torque_p95"])))
-    L.append("")
-    L.append("![outcomes per controller](%s/robustness_outcomes.png)" % fig_rel)
-    L.append("")
-    L.append("![start poses by outcome, asmc and asmc-paper](%s/robustness_starts.png)" % fig_rel)
-    L.append("")
-
-    # (b)
-    n_rnd = rnd_s["asmc"]["n"]
-    L.append("## (b) Randomised: %d scenarios per controller, several factors at once" % n_rnd)
-    L.append("")
-    L.append("Each scenario draws (`--sample-seed 2012`, the same draws for every controller): the start as in (a); "
-             "the trajectory from line, circle, figure-eight and `--traj-scale` ∈ [0.5, 2]; `--disturbance-scale` "
-             "∈ [0, 2]; `--slip-scale` ∈ [0, 2]; `--mhat-ratio` ∈ [0.5, 1.2]; pose noise from 0, 1 mm / 1 mrad, "
-             "5 mm / 5 mrad (`--pose-rate estimated` throughout); `--delay` from 0, 1, 2, 5 control periods; "
-             "`--noise-seed` ∈ 1..10⁶. 30 s each.")
-    L.append("")
-    L.extend(outcome_table(rnd_s, controllers))
-    L.append("")
-    L.append("asmc by pose noise and by delay (randomised set):")
-    L.append("")
-    L.append("| factor | value | n | ok | lost | diverged | steady error median / 95th (mm) |")
-    L.append("|---|---|---|---|---|---|---|")
+    rnd_factor_rows = []
     for key, name, fmt in (("pose_noise1", "pose noise σ (mm, mrad)", lambda v: g3(v * 1000)),
                            ("delay", "delay (periods)", lambda v: "%g" % v)):
         for v in sorted({r[key + "#"] for r in rnd_rows["asmc"]}):
             s = stats([r for r in rnd_rows["asmc"] if r[key + "#"] == v])
-            L.append("| %s | %s | %d | %d | %d | %d | %s / %s |" % (
+            rnd_factor_rows.append("| %s | %s | %d | %d | %d | %d | %s / %s |" % (
                 name, fmt(v), s["n"], s["ok"], s["lost"], s["diverged"], mm(s["steady_med"]), mm(s["steady_p95"])))
-    L.append("")
 
-    # (c)
-    n_seeds = max(len(v) for v in noise[("asmc", "line")].values())
-    L.append("## (c) Error vs noise and error vs delay")
-    L.append("")
-    L.append("The paper's start (0, 0, 0) on Example 1 (line) and Example 2 (circle), 40 s. Pose noise σ on x_M, "
-             "y_M (m) and the same number on θ (rad), with the estimated pose rate, %d noise seeds per point; "
-             "delay in control periods (1 ms) with exact sensors (deterministic: one run per point). `asmc, "
-             "improved` is asmc at the README's improved settings (`%s`)." % (n_seeds, improved))
-    L.append("")
-    for title, series, xname, xfmt in (("Steady error (mm), median / 95th over the noise seeds; "
-                                        "`*` marks a point where a run is not ok", noise, "σ (mm, mrad)",
-                                        lambda v: g3(v * 1000)),
-                                       ("Steady error (mm) against delay; `*` marks a run that is not ok",
-                                        delay, "delay (periods)", lambda v: "%g" % v)):
+    def curve_table(series, xname, xfmt):
         xs = list(series[("asmc", "line")])
-        L.append(title + ":")
-        L.append("")
-        L.append("| controller | trajectory | " + " | ".join("%s = %s" % (xname, xfmt(x)) for x in xs) + " |")
-        L.append("|---|---|" + "---|" * len(xs))
+        lines = ["| controller | trajectory | " + " | ".join("%s = %s" % (xname, xfmt(x)) for x in xs) + " |",
+                 "|---|---|" + "---|" * len(xs)]
         for c in CURVE_CTRL + ("asmc-improved",):
             for traj in ("line", "circle"):
                 cx, med, p95, bad, n = curve_stats(series[(c, traj)])
@@ -633,68 +541,42 @@ def main():
                 for m, p, b, k in zip(med, p95, bad, n):
                     cell = mm(m) if k == 1 else "%s / %s" % (mm(m), mm(p))
                     cells.append(cell + (" *" if b else ""))
-                L.append("| %s | %s | %s |" % (label(c), traj, " | ".join(cells)))
-        L.append("")
-    L.append("![steady error vs pose noise](%s/robustness_noise.png)" % fig_rel)
-    L.append("")
-    L.append("![steady error vs delay](%s/robustness_delay.png)" % fig_rel)
-    L.append("")
+                lines.append("| %s | %s | %s |" % (label(c), traj, " | ".join(cells)))
+        return "\n".join(lines)
 
-    # (d)
-    L.append("## (d) The wavelet ablation: asmc against asmc-linear, paired")
-    L.append("")
-    L.append("`asmc-linear` is `asmc` without the wavelet layer; both ran the same draws of (a) and (b), so each "
-             "scenario gives one paired difference.")
-    L.append("")
-    L.append("| set | pairs (both not diverged) | median of asmc − asmc-linear (mm) | 5th / 95th percentile (mm) "
-             "| largest \\|difference\\| (mm) | identical pairs | asmc lower / asmc-linear lower | outcomes that differ |")
-    L.append("|---|---|---|---|---|---|---|---|")
+    ablation_rows = []
     for name, ab in (("any start", abl_any), ("randomised", abl_rnd)):
-        L.append("| %s | %d | %s | %s / %s | %s | %d | %d / %d | %d of %d |" % (
+        ablation_rows.append("| %s | %d | %s | %s / %s | %s | %d | %d / %d | %d of %d |" % (
             name, ab["pairs"], g3(ab["med"] * 1000), g3(ab["p5"] * 1000), g3(ab["p95"] * 1000),
             g3(ab["absmax"] * 1000), ab["identical"], ab["asmc_better"], ab["linear_better"],
             len(ab["outcome_diff"]), ab["n"]))
-    L.append("")
     diff_rows = abl_any["outcome_diff"] + abl_rnd["outcome_diff"]
+    outcome_diffs = ""
     if diff_rows:
-        L.append("Scenarios whose outcome differs (index, trajectory, start; asmc → asmc-linear):")
-        L.append("")
-        for a_, b_ in diff_rows[:20]:
-            L.append("- %s %s at (%s, %s, %s): %s → %s" % (
-                a_["index"], a_["traj"], g3(float(a_["start_x"])), g3(float(a_["start_y"])),
-                g3(float(a_["start_theta"])), a_["status"], b_["status"]))
+        items = ["- %s %s at (%s, %s, %s): %s → %s" % (
+            a_["index"], a_["traj"], g3(float(a_["start_x"])), g3(float(a_["start_y"])),
+            g3(float(a_["start_theta"])), a_["status"], b_["status"]) for a_, b_ in diff_rows[:20]]
         if len(diff_rows) > 20:
-            L.append("- … and %d more" % (len(diff_rows) - 20))
-        L.append("")
-    L.append("What the wavelet layer adds, measured: " + ablation_sentence(abl_any, abl_rnd))
-    L.append("")
-
-    # (e)
-    L.append("## (e) What it shows")
-    L.append("")
-    for p in what_it_shows(any_s, rnd_s, any_rows, rnd_rows, controllers, abl_any, abl_rnd, delay, noise):
-        L.append(p)
-        L.append("")
-    goal_lines = goals_text(a, goal_any, noise_goal, goal_noise)
-    L.append("### The goals of issue 11")
-    L.append("")
-    L.extend(goal_lines)
-    L.append("")
-
-    L.extend(far_section(data, args.far_controllers.split(), args.quick))
-
-    L.append("## The commands")
-    L.append("")
-    L.append("Run in the data directory (`$WMR_BUILD_DIR/robustness-data`), in this order; `wmr_batch` is "
-             "`$WMR_BUILD_DIR/bin/wmr_batch`.")
-    L.append("")
-    L.append("```")
-    for name, cmd in cmds:
-        L.append(cmd)
-    L.append("```")
-    L.append("")
+            items.append("- … and %d more" % (len(diff_rows) - 20))
+        outcome_diffs = render("robustness-outcome-diffs.md", scenarios="\n".join(items)) + "\n"
+    n_seeds = max(len(v) for v in noise[("asmc", "line")].values())
+    goals = goals_text(a, goal_any, noise_goal, goal_noise)
+    doc = render(
+        "robustness.md", quick=" --quick" if args.quick else "",
+        provenance="\n".join(provenance_lines(prov, "wmr_batch on %s threads; the runs took %s s" % (
+            prov.get("jobs"), prov.get("runs_seconds")))),
+        n_any=a["n"], any_table="\n".join(outcome_table(any_s, controllers)), any_traj_rows="\n".join(any_traj_rows),
+        fig=fig_rel, n_rnd=rnd_s["asmc"]["n"], rnd_table="\n".join(outcome_table(rnd_s, controllers)),
+        rnd_factor_rows="\n".join(rnd_factor_rows), n_seeds=n_seeds, improved=improved,
+        noise_table=curve_table(noise, "σ (mm, mrad)", lambda v: g3(v * 1000)),
+        delay_table=curve_table(delay, "delay (periods)", lambda v: "%g" % v),
+        ablation_rows="\n".join(ablation_rows), outcome_diffs=outcome_diffs,
+        ablation=ablation_sentence(abl_any, abl_rnd), goals=goals,
+        commands="\n".join(cmd for name, cmd in cmds),
+        **what_it_shows(any_s, rnd_s, any_rows, rnd_rows, controllers, delay, noise),
+        **far_fields(data, args.far_controllers.split(), args.quick))
     with open(args.doc, "w") as f:
-        f.write("\n".join(L))
+        f.write(doc)
 
     # README block.
     with open(args.readme) as f:
@@ -705,10 +587,10 @@ def main():
     figs = "docs/figures"
     R = ["", "", "Generated by `scripts/robustness-study.sh` (%d seeded random scenarios per controller and table, "
          "`wmr_batch`); do not edit by hand. Any start: x0, y0 ∈ [−2, 2] m, θ0 ∈ [−π, π), line / circle / "
-         "figure-eight, 30 s, defaults otherwise; steady error over the runs that did not diverge." % n_any, ""]
+         "figure-eight, 30 s, defaults otherwise; steady error over the runs that did not diverge." % a["n"], ""]
     R.extend(compact_table(any_s, controllers))
     R.append("")
-    R.extend(goal_lines)
+    R.append(goals)
     R.append("")
     R.append("- Wavelet ablation (asmc − asmc-linear, same draws): median paired difference of the steady error "
              "%s mm (any start) and %s mm (randomised), largest |difference| %s and %s mm; outcomes that differ: "
@@ -732,29 +614,25 @@ def main():
 
 
 def goals_text(a, goal_any, noise_goal, goal_noise):
+    """The two goals of issue 11 (templates/robustness-goals.md), in the document and the README."""
     lo, hi = wilson(a["lost"], a["n"])
     dlo, dhi = wilson(a["diverged"], a["n"])
-    lines = ["- **Goal: `asmc` 0 diverged and at most 1%% lost over the any-start set: %s.** %d diverged "
-             "(95%% CI %.2f–%.2f%%), %d lost of %d = %s (95%% CI %.2f–%.2f%%)%s." % (
-                 "met" if goal_any else "not met", a["diverged"], 100 * dlo, 100 * dhi, a["lost"], a["n"],
-                 pc(a["lost"], a["n"]), 100 * lo, 100 * hi,
-                 "" if goal_any else "; over the goal by %s" % ", ".join(filter(None, [
-                     ("%d diverged" % a["diverged"]) if a["diverged"] else "",
-                     ("%d lost (%s above 1%%)" % (a["lost"] - int(GOAL_LOST * a["n"]),
-                                                  "%.2f points" % (100.0 * a["lost"] / a["n"] - 100 * GOAL_LOST)))
-                     if a["lost"] > GOAL_LOST * a["n"] else ""])))]
-    cells = []
+    over = "" if goal_any else "; over the goal by %s" % ", ".join(filter(None, [
+        ("%d diverged" % a["diverged"]) if a["diverged"] else "",
+        ("%d lost (%s above 1%%)" % (a["lost"] - int(GOAL_LOST * a["n"]),
+                                     "%.2f points" % (100.0 * a["lost"] / a["n"] - 100 * GOAL_LOST)))
+        if a["lost"] > GOAL_LOST * a["n"] else ""]))
+    cases = []
     for settings, traj, ref, zero, med1, worst1, n, raise_, met in noise_goal:
-        cells.append("%s settings, %s: %s mm exact → %s mm median, %s mm worst of %d seeds at 1 mm / 1 mrad "
-                     "(%s mm with the estimated rate and no noise): raise %s mm, %s" % (
-                         settings, traj, mm(ref), mm(med1), mm(worst1), n, mm(zero), g3(raise_ * 1000),
-                         "met" if met else "not met, by %s mm" % g3(raise_ * 1000 - GOAL_NOISE_MM)))
-    lines.append("- **Goal: pose noise 1 mm / 1 mrad (`--pose-rate estimated`) raises `asmc`'s steady error on the "
-                 "paper's examples (line, circle, the paper's start, 40 s) by at most %d mm over the exact-sensor "
-                 "run, at the defaults (asmc's tuned settings) and at the README's improved settings (worst seed counts): "
-                 "%s.** %s." % (
-                     GOAL_NOISE_MM, "met" if goal_noise else "not met", "; ".join(cells)))
-    return lines
+        cases.append(render_block(
+            "robustness-goal-noise-case.md", settings=settings, traj=traj, exact=mm(ref), median=mm(med1),
+            worst=mm(worst1), n=n, zero=mm(zero), raise_mm=g3(raise_ * 1000),
+            verdict="met" if met else "not met, by %s mm" % g3(raise_ * 1000 - GOAL_NOISE_MM)))
+    return render_block(
+        "robustness-goals.md", any_verdict="met" if goal_any else "not met", diverged=a["diverged"],
+        diverged_lo="%.2f" % (100 * dlo), diverged_hi="%.2f" % (100 * dhi), lost=a["lost"], n=a["n"],
+        lost_pc=pc(a["lost"], a["n"]), lost_lo="%.2f" % (100 * lo), lost_hi="%.2f" % (100 * hi), over_goal=over,
+        goal_mm=GOAL_NOISE_MM, noise_verdict="met" if goal_noise else "not met", noise_cases="; ".join(cases))
 
 
 if __name__ == "__main__":
