@@ -107,6 +107,23 @@ add_custom_command(TARGET wmr_fw POST_BUILD
   COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:wmr_fw> $<TARGET_FILE_DIR:wmr_fw>/wmr_fw.bin
   VERBATIM)
 
+# ---- examples/01 linked for the board ----------------------------------------
+# The program a user starts from (examples/01_controller_step/main.cpp), unchanged, as
+# firmware links it: -fno-exceptions -fno-rtti and the same warnings as errors, with the
+# newlib system calls a hosted program needs (src/newlib_mps2.cpp: printf over semihosting,
+# a fixed 16 KB arena for malloc, exit and abort with a status) and newlib-nano's float printf.
+add_executable(wmr_example01
+  ${fw_src}/startup_mps2.cpp ${fw_src}/port_mps2.cpp ${fw_src}/newlib_mps2.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../examples/01_controller_step/main.cpp)
+set_target_properties(wmr_example01 PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${fw_ld})
+target_include_directories(wmr_example01 PRIVATE ${fw_src} ${WMR_CORE_INCLUDE_DIR})
+target_link_libraries(wmr_example01 PRIVATE Eigen3::Eigen)
+target_compile_definitions(wmr_example01 PRIVATE FW_TARGET_MPS2 "FW_PLATFORM_NAME=\"${WMR_FW_PLATFORM}\"")
+target_compile_options(wmr_example01 PRIVATE -Wall -Wextra -Wpedantic -Werror -Wdouble-promotion -Wconversion -Wshadow)
+# The example's own `double` (its |e| for printf) is the only double: -Wdouble-promotion is clean.
+target_link_options(wmr_example01 PRIVATE -T${fw_ld} -nostartfiles -u _printf_float
+                    -Wl,--defsym=STACK_SIZE=${WMR_FW_STACK_SIZE} -Wl,-Map=$<TARGET_FILE_DIR:wmr_example01>/wmr_example01.map)
+
 # ---- run it on the emulated CPU ----------------------------------------------
 # Semihosting output arrives on QEMU's stderr; the exit status is the firmware's.
 enable_testing()
@@ -116,6 +133,10 @@ elseif(WMR_QEMU_SYSTEM_ARM)
   set(_t "firmware: float ASMC at 1 kHz on the emulated ${WMR_FW_CPU_NAME} (QEMU ${WMR_FW_BOARD})")
   add_test(NAME "${_t}" COMMAND wmr_fw)
   set_tests_properties("${_t}" PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL|FAULT|qemu: fatal" TIMEOUT 120)
+  # examples/01 on the board: its exit status says 0 heap allocations in the loop and |e| < 0.5 m at 20 s.
+  set(_t "firmware: examples/01_controller_step linked and run on the emulated ${WMR_FW_CPU_NAME} (QEMU ${WMR_FW_BOARD})")
+  add_test(NAME "${_t}" COMMAND wmr_example01)
+  set_tests_properties("${_t}" PROPERTIES FAIL_REGULAR_EXPRESSION "FAULT|qemu: fatal" TIMEOUT 120)
 else()
   message(WARNING "qemu-system-arm not found (Debian: qemu-system-arm): the firmware builds but its test is not registered")
 endif()

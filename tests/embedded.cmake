@@ -150,7 +150,12 @@ if(WMR_ARM_NONE_EABI_GCC)
     elseif(WMR_QEMU_SYSTEM_ARM)
       # The firmware project's own test (CMAKE_CROSSCOMPILING_EMULATOR = QEMU).
       add_test(NAME "${_t_qemu_${_cpu}}" COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${_fw_bin} --output-on-failure
-                                                --no-tests=error)
+                                                --no-tests=error -E examples/01)
+      # examples/01 linked unchanged for the board (firmware/src/newlib_mps2.cpp) and run there.
+      set(_t_ex01 "firmware: examples/01_controller_step linked for the ${_fw_name_${_cpu}} and run on QEMU ${_fw_board_${_cpu}}")
+      add_test(NAME "${_t_ex01}" COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${_fw_bin} --output-on-failure
+                                         --no-tests=error -R examples/01)
+      set_tests_properties("${_t_ex01}" PROPERTIES TIMEOUT 180)
       add_test(NAME "${_t_cmp_${_cpu}}" COMMAND ${_emb}/compare_host_qemu.sh ${WMR_QEMU_SYSTEM_ARM} ${_fw_bin}/wmr_fw.elf
                                                 $<TARGET_FILE:wmr_fw_host> ${_fw_board_${_cpu}} "${_fw_name_${_cpu}}"
                                                 ${_fw_cmp_${_cpu}})
