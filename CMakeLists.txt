@@ -227,6 +227,7 @@ endif()
 
 if(WMR_BUILD_TESTS)
   enable_testing()
+  include(bench/plain_reference.cmake)  # wmr_plain_reference, which a ctest of tests/ checks against wmr_sim
   add_subdirectory(tests)
 else()
   list(APPEND WMR_LEFT_OUT "the tests (WMR_BUILD_TESTS=OFF: the README's second command turns them on)")

@@ -138,6 +138,11 @@ if(WMR_BUILD_APPS)
                    ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/data ${skid_mujoco})
 
   # wmr_sim: successful runs, then every refused input.
+  # The plain reference of the paper's circle run (bench/plain_reference.cpp, issue 27; the
+  # target: bench/plain_reference.cmake), the denominator of docs/PERFORMANCE.md's ratios.
+  add_test(NAME "bench: the plain reference (bench/plain_reference.cpp) tracks wmr_sim --traj circle --preset paper within 1e-9"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plain_reference.sh $<TARGET_FILE:wmr_plain_reference>
+                   $<TARGET_FILE:wmr_sim>)
   add_test(NAME "wmr_sim: runs, CSV layout, determinism"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_run.sh $<TARGET_FILE:wmr_sim>)
   add_test(NAME "wmr_sim: the paper's Example 2 (golden circle CSV, sha256) and --write-config / --config round trip"
