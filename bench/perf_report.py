@@ -3,7 +3,7 @@
 
 Reads, in --results: machine.txt, verify_format.txt, peer_check.txt, bits.txt,
 wall.txt, hyperfine.json (optional), time_v.txt, bench.{cur,base}.json,
-cg.{cur,base}.<case>.<n> (callgrind outputs) and head.ref / baseline.ref.
+cg.{cur,base}.<case>.<n> (callgrind outputs), plain_ref_agree.txt and head.ref / baseline.ref.
 Only the standard library is used.
 """
 import argparse
@@ -31,13 +31,16 @@ CASES = {
     "csv-circle-float": "the same in float",
     "sim-default": "`wmr_sim --traj circle` as shipped (the default run; no CSV rows)",
     "sim-paper": "`wmr_sim --traj circle --preset paper` as shipped (no CSV rows)",
+    "plain-ref": "the plain reference of the `--preset paper` run (bench/plain_reference.cpp; whole process)",
 }
 
 
 # The figures callgrind makes the same on every run of the same binary, libm and
 # inputs (single-threaded cases: the CSV cases' second thread waits, so their
 # counts vary by a few instructions and are not checked). The document carries
-# them in a comment line that --verify compares with a fresh run.
+# them in a comment line that --verify compares with a fresh run. The whole-process
+# counts of separate programs (sim-default, sim-paper and the plain reference they
+# are set against, plain-ref) are not in it: --verify reruns the library loop only.
 DETERMINISTIC = ["asmc1", "asmc1-notruef", "asmc1-paper-law", "asmc1-float", "asmc4-figure8", "fl", "rk4-ours", "rk4-odeint"]
 MARK = "<!-- perf-report:deterministic "
 
@@ -197,6 +200,83 @@ def monte_carlo(res):
         elif p[0] == "args":
             d["args"] = " ".join(p[1:])
     return d
+
+
+def plain_ref_agreement(res):
+    """[(column, largest |reference - wmr_sim|, rows)] from perf-report.sh's plain_ref_agree.txt; None when
+    missing, [] when the layouts differ."""
+    text = read(os.path.join(res, "plain_ref_agree.txt")).strip()
+    if not text:
+        return None
+    out = []
+    for line in text.split("\n"):
+        p = line.split()
+        if len(p) != 3:
+            return []
+        out.append((p[0], float(p[1]), int(p[2])))
+    return out
+
+
+def plain_reference_section(w, cg, res, n1, n2):
+    """The shipped wmr_sim against the plain reference (issue 27), all from this run's counts."""
+    ref = cg["cur"].get("plain-ref")
+    if not ref:
+        return
+    w("## Against a plain reference")
+    w("")
+    w("`bench/plain_reference.cpp` is `wmr_sim --traj circle --preset paper` written as a careful engineer ports")
+    w("the paper's simulation to C: one C++17 file of scalar code and fixed arrays (no Eigen, no library header),")
+    w("the same equations in the same evaluation order, the same libm calls (the slips' mid-points by the addition")
+    w("theorems, tau_d's sin/cos shared with the slips', one sincos per heading) and the same projections of the")
+    w("weights, so its trajectory is the shipped binary's (below). It leaves out what the shipped binary does")
+    w("besides the paper's step: the CSV writer (the counted runs write no rows either), the metrics and the")
+    w("outcome, the truth's second tracking computation (with exact sensors the controller's e and s are the")
+    w("truth's), every fault check (finite inputs and outputs, a stale input, h's regularisation), traction")
+    w("control, motors and the torque limit, and the any-start supervisor (it stops if the target leaves the")
+    w("law's domain, which the paper's run never does): the ratios are the cost of that generality and")
+    w("bookkeeping on the paper's run, not of other arithmetic.")
+    w("")
+    w("Instructions per step counted as the `wmr_sim` rows are, in the same run: callgrind on the whole process,")
+    w(f"(I({n2:,} steps) - I({n1:,})) / {n2 - n1:,} (`wmr_plain_reference {n1 / 1000:g}` and "
+      f"`wmr_plain_reference {n2 / 1000:g}`; `wmr_sim ... --duration {n1 / 1000:g}` and `{n2 / 1000:g}`, no CSV rows).")
+    w("")
+    w("| program | instructions per step | libm | rest | ratio to the reference | rest: ratio |")
+    w("|---|---|---|---|---|---|")
+    rows = [("the plain reference (bench/plain_reference.cpp)", ref),
+            ("`wmr_sim --traj circle --preset paper` as shipped", cg["cur"].get("sim-paper")),
+            ("`wmr_sim --traj circle` as shipped (the default run: the tuned gains and the torque limit on the same "
+             "equations)", cg["cur"].get("sim-default")),
+            ("the library's own loop on the same scenario, the paper's law alone (`wmr_probe asmc1-paper-law`: "
+             "ClosedLoop without the tools' metrics; no supervisor, traction control compiled out, true f not "
+             "computed)", cg["cur"].get("asmc1-paper-law"))]
+    ref_rest = ref["total"] - ref["libm"]
+    for label, x in rows:
+        if not x:
+            continue
+        rest = x["total"] - x["libm"]
+        w(f"| {label} | {x['total']:.0f} | {x['libm']:.0f} | {rest:.0f} | {x['total'] / ref['total']:.2f}x | "
+          f"{rest / ref_rest:.2f}x |" if ref_rest > 0 else
+          f"| {label} | {x['total']:.0f} | {x['libm']:.0f} | {rest:.0f} | {x['total'] / ref['total']:.2f}x | - |")
+    w("")
+    calls = ", ".join(f"{k} {v:.2f}" for k, v in sorted(ref["libm_calls"].items(), key=lambda kv: -kv[1]) if v >= 0.01)
+    if calls:
+        w(f"libm calls per step of the reference: {calls}.")
+    agree = plain_ref_agreement(res)
+    if agree:
+        nonzero = [(c, d) for c, d, _ in agree if d != 0]
+        cols = len(agree)
+        if not nonzero:
+            w(f"Its trajectory in this run: over the whole 40 s ({agree[0][2]:,} rows) its {cols} columns (t, x_D, ..., "
+              f"tau_L) are bit-identical to wmr_sim's first {cols}; ctest \"bench: the plain reference "
+              f"(bench/plain_reference.cpp) tracks wmr_sim --traj circle --preset paper within 1e-9\" checks 5 s.")
+        else:
+            w(f"Its trajectory in this run: over the whole 40 s ({agree[0][2]:,} rows), the largest |difference| "
+              f"from wmr_sim's first {cols} columns: " + ", ".join(f"{c} {d:.2g}" for c, d in nonzero) +
+              " (every other column bit-identical); ctest \"bench: the plain reference (bench/plain_reference.cpp) "
+              "tracks wmr_sim --traj circle --preset paper within 1e-9\" checks 5 s.")
+    elif agree == []:
+        w("Its trajectory in this run: its CSV and wmr_sim's have different layouts (a defect).")
+    w("")
 
 
 def per_step(res, which, case, n1, n2):
@@ -483,6 +563,8 @@ def main():
     if rss:
         w(f"Peak resident memory of `wmr_sim --traj circle`: {int(rss.group(1)) / 1024:.1f} MiB (`/usr/bin/time -v`).")
         w("")
+
+    plain_reference_section(w, cg, res, a.n1, a.n2)
 
     # ---- correctness
     w("## Results")
@@ -945,14 +1027,17 @@ on tmpfs in the same rounds).
     scripts/perf-report.sh                    # this tree and the baseline, writes docs/PERFORMANCE.md
     scripts/perf-report.sh --no-baseline      # this tree only
     cmake -S . -B build-perf -DCMAKE_BUILD_TYPE=Release -DWMR_BUILD_BENCHMARKS=ON
-    cmake --build build-perf -j2 --target wmr_bench wmr_probe wmr_verify_format wmr_sim
+    cmake --build build-perf -j2 --target wmr_bench wmr_probe wmr_verify_format wmr_sim wmr_plain_reference
     build-perf/bin/wmr_bench --benchmark_filter=Rk4      # ours against Boost.Odeint
     build-perf/bin/wmr_verify_format --float-exhaustive  # every float against std::to_chars
     valgrind --tool=callgrind build-perf/bin/wmr_probe asmc1 40000
+    valgrind --tool=callgrind build-perf/bin/wmr_plain_reference 40  # the plain reference, whole process
 
 Benchmarks never assert times. With `WMR_BUILD_BENCHMARKS=ON` and tests on, ctest also runs two quick
 checks (bench/CMakeLists.txt): "bench: format_double/format_float equal std::to_chars" (`--count 2000000`)
-and "bench: ours and odeint RK4 agree" (agreement to round-off on the same grid).
+and "bench: ours and odeint RK4 agree" (agreement to round-off on the same grid); with the tests alone
+already, "bench: the plain reference (bench/plain_reference.cpp) tracks wmr_sim --traj circle --preset
+paper within 1e-9" (tests/cli/plain_reference.sh: 5 s, every one of the 14 columns).
 """
 
 if __name__ == "__main__":

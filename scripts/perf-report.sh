@@ -6,6 +6,8 @@
 # instructions per step with callgrind (averaged over a whole 40 s run), time the
 # MuJoCo plant beside the analytic one when built, count chained stage shifts,
 # record commit, compiler and flags read from the build, and write the document.
+# The shipped wmr_sim's counts are set against a plain reference of the paper's
+# circle run (bench/plain_reference.cpp, issue 27), counted the same way.
 #
 #   scripts/perf-report.sh [--build DIR] [--baseline REF | --no-baseline]
 #                          [--repetitions N] [--out FILE] [--keep]
@@ -67,7 +69,7 @@ res="$tmp/results"
 mkdir -p "$res"
 log() { echo "perf-report: $*" >&2; }
 
-targets=(wmr_sim wmr_batch wmr_bench wmr_probe wmr_verify_format)
+targets=(wmr_sim wmr_batch wmr_bench wmr_probe wmr_verify_format wmr_plain_reference)
 build_tree() {  # src build cmake-option targets...
   cmake -S "$1" -B "$2" -DCMAKE_BUILD_TYPE=Release -DWMR_BUILD_BENCHMARKS=ON "$3" >"$res/cmake.$(basename "$2").log"
   cmake --build "$2" -j2 --target "${@:4}" >"$res/build.$(basename "$2").log" 2>&1 ||
@@ -284,6 +286,25 @@ for which in cur base; do
     done
   done
 done
+
+# ---- the plain reference (bench/plain_reference.cpp, issue 27): sim-paper's scenario written plainly, counted the
+# same way (whole process, the same n1, n2 steps), this tree only (it uses no library: a baseline's would be the same
+# program). Then its 14 columns against wmr_sim --preset paper's over the whole 40 s run, from this build.
+for n in $n1 $n2; do
+  valgrind --tool=callgrind --callgrind-out-file="$res/cg.cur.plain-ref.$n" "$cur/wmr_plain_reference" \
+    "$(awk "BEGIN { print $n / 1000 }")" >/dev/null 2>"$res/cg.cur.plain-ref.$n.log" ||
+    { cat "$res/cg.cur.plain-ref.$n.log" >&2; log "callgrind of wmr_plain_reference failed"; exit 1; }
+done
+"$cur/wmr_plain_reference" 40 --csv >"$tmp/plain-ref.csv" 2>/dev/null
+"$cur/wmr_sim" --traj circle --preset paper --robot "$robot" -o "$tmp/plain-sim.csv" 2>/dev/null
+python3 - "$tmp/plain-ref.csv" "$tmp/plain-sim.csv" >"$res/plain_ref_agree.txt" <<'PY'
+import sys
+a, b = ([line.rstrip("\n").split(",") for line in open(f)] for f in sys.argv[1:3])
+if len(a) != len(b) or b[0][:len(a[0])] != a[0]:
+    print("layout differs"); sys.exit()
+for j, col in enumerate(a[0]):  # the largest |reference - wmr_sim| of each column, over every row
+    print(col, max(abs(float(x[j]) - float(y[j])) for x, y in zip(a[1:], b[1:])), len(a) - 1)
+PY
 
 # ---- the friction plant across the gallery (issue 27 item 3): instructions per step of wmr_sim's circle on
 # the friction plant and on the paper's plant, for every robot, over steps 2,000-6,000, no CSV rows.
