@@ -492,6 +492,14 @@ def main():
     ]:
         now_v, base_v = item_ns(cur.get(name), counter), item_ns(base.get(name), counter)
         w(f"| {label} | {fmt_ns(base_v)} | {fmt_ns(now_v)} | {ratio(now_v, base_v)} | {goal} |")
+    # Issue 27's whole-process goals (hyperfine -N, the minimum of its runs; the one-CPU run under taskset -c 0).
+    for key, label, goal in [("current", "whole process, `wmr_sim --traj circle` writing its CSV to this disk "
+                              "(hyperfine, minimum of 10 runs)", 57e-3),
+                             ("current, one CPU (taskset -c 0)", "the same on one CPU (`taskset -c 0`)", 76e-3)]:
+        h = hyper.get(key)
+        if h:
+            met = "met" if h["min"] <= goal else f"missed by {(h['min'] - goal) * 1e3:.1f} ms"
+            w(f"| {label} | | {h['min'] * 1e3:.1f} ms | | <= {goal * 1e3:.0f} ms ({met}) |")
     cs = cg["cur"].get("asmc1")
     bs = cg["base"].get("asmc1")
     if cs:

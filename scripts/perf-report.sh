@@ -210,6 +210,10 @@ if command -v hyperfine >/dev/null; then
   if [ -d /dev/shm ] && [ -w /dev/shm ]; then
     hf+=(-n "current, output on tmpfs" "$cur/wmr_sim --traj circle --robot $robot -o /dev/shm/wmr-perf-h.csv")
   fi
+  # One CPU (issue 27's goal: 76 ms): the rows are formatted in the loop, no helper thread.
+  if command -v taskset >/dev/null; then
+    hf+=(-n "current, one CPU (taskset -c 0)" "taskset -c 0 $cur/wmr_sim --traj circle --robot $robot -o $tmp/h.csv")
+  fi
   "${hf[@]}" >"$res/hyperfine.txt" 2>&1 || { cat "$res/hyperfine.txt" >&2; exit 1; }
 fi
 /usr/bin/time -v "$cur/wmr_sim" --traj circle --robot "$robot" -o "$tmp/t.csv" 2>"$res/time_v.txt" >/dev/null
