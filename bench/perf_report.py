@@ -962,14 +962,18 @@ The slips' and tau_d's sin, cos and tanh depend on time and on the profiles' fre
 only, not on the robot's state, the amplitudes or the scales (`include/wmr/exogenous_recording.hpp`):
 every scenario of a plan over start poses, noise seeds, gains or disturbance scales evaluates the same
 ones. `wmr_batch` (`src/wmr/tools/shared_exogenous.hpp`) records them once per phase key, on the key's
-second sighting (a copy of the plant stepped under zero torque, about 0.6 of a run's plant work), and
-every later paper-plant run of that key replays them read-only from any thread: 2 entries a step,
-160 B each in double (12.8 MB for 40 s), at most 256 MB in all. A replaying plant computes on from the
+second sighting (a copy of the model evaluated at the RK4 stages' times, about what one run's slips and
+tau_d cost, outside the lock), and every later paper-plant run of that key replays them read-only from
+any thread: 2 entries a step, 160 B each in double (12.8 MB for 40 s), at most 64 MB in all. A copy of
+a recording plant never records. A replaying plant computes on from the
 first time that differs (an earlier end, a reset, another dt), from the phases the recording had there,
 so it is exact in every case; no result of one scenario is used for another. Measured at the commit that
 made the change, on 12 scenarios of the Monte Carlo below (callgrind, `--jobs 1`): 2,737,790,750 ->
-2,440,303,432 instructions (-10.9 %; -14 % for a replaying run); the 1,000-scenario plan on 2 cores took
-11.5 s -> 10.8 s (-6 %), the rows byte-identical. Tests: ctest "a replayed recording steps as computing
+2,395,477,029 instructions (-12.5 %); the 1,000-scenario plan on 2 cores took 11.4 s -> 10.5 s (-8 %), the
+rows byte-identical. The cost where nothing replays (runs that end early, or a key met twice): one
+recording per key, at most 64 MB in all, about 0.2 s of CPU per batch at worst (`--dt 0.0002 --duration
+40 --disturbance-scale 1,1.5`, two runs that diverge early: 0.18 s -> 0.34 s, 6.8 MB -> 69.5 MB peak).
+Tests: ctest "a replayed recording steps as computing
 does, bit for bit" (float and double: other amplitudes, scales, start and torques, past the recording's
 end, after a reset, a wrap of a repeating window), "run: sharing the exogenous phases ... changes no
 byte of the summary" (40 scenarios over scales, starts, durations, dt, float and double, slip on and off).

@@ -111,6 +111,7 @@ foreach(_cpu IN LISTS _fw_cpus)
   set(_b "${_fw_board_${_cpu}}")
   if(_b)
     set(_t_qemu_${_cpu} "firmware: float ASMC at 1 kHz on the emulated ${_n} (QEMU ${_b})")
+    set(_t_ex01_${_cpu} "firmware: examples/01_controller_step linked for the ${_n} and run on QEMU ${_b}")
     if(_fw_cmp_${_cpu} STREQUAL "exact")
       set(_t_cmp_${_cpu} "firmware: QEMU ${_b} (${_n}) results equal the host float build bit for bit")
     else()
@@ -152,10 +153,11 @@ if(WMR_ARM_NONE_EABI_GCC)
       add_test(NAME "${_t_qemu_${_cpu}}" COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${_fw_bin} --output-on-failure
                                                 --no-tests=error -E examples/01)
       # examples/01 linked unchanged for the board (firmware/src/newlib_mps2.cpp) and run there.
-      set(_t_ex01 "firmware: examples/01_controller_step linked for the ${_fw_name_${_cpu}} and run on QEMU ${_fw_board_${_cpu}}")
-      add_test(NAME "${_t_ex01}" COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${_fw_bin} --output-on-failure
-                                         --no-tests=error -R examples/01)
-      set_tests_properties("${_t_ex01}" PROPERTIES TIMEOUT 180)
+      add_test(NAME "${_t_ex01_${_cpu}}" COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${_fw_bin} --output-on-failure
+                                                 --no-tests=error -R examples/01)
+      # Both run a ctest in the same build directory (its Testing/ files): one at a time.
+      set_tests_properties("${_t_qemu_${_cpu}}" "${_t_ex01_${_cpu}}" PROPERTIES RESOURCE_LOCK ${_fw_dir_${_cpu}})
+      set_tests_properties("${_t_ex01_${_cpu}}" PROPERTIES TIMEOUT 180 COST 300)
       add_test(NAME "${_t_cmp_${_cpu}}" COMMAND ${_emb}/compare_host_qemu.sh ${WMR_QEMU_SYSTEM_ARM} ${_fw_bin}/wmr_fw.elf
                                                 $<TARGET_FILE:wmr_fw_host> ${_fw_board_${_cpu}} "${_fw_name_${_cpu}}"
                                                 ${_fw_cmp_${_cpu}})
@@ -206,7 +208,7 @@ if(DEFINED _why)
     if(NOT _skip_${_cpu})
       continue()
     endif()
-    foreach(_t "${_t_qemu_${_cpu}}" "${_t_cmp_${_cpu}}" "${_t_build_${_cpu}}")
+    foreach(_t "${_t_qemu_${_cpu}}" "${_t_ex01_${_cpu}}" "${_t_cmp_${_cpu}}" "${_t_build_${_cpu}}")
       if(_t)
         add_test(NAME "${_t}" COMMAND ${_emb}/missing_tool.sh "SKIP: ${_why}")
         set_tests_properties("${_t}" PROPERTIES SKIP_RETURN_CODE 77)

@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 
 #include "port.hpp"
 
@@ -45,11 +46,32 @@ int _write(int fd, const char* buf, int n) {
   return n;
 }
 
-int _read(int, char*, int) { return 0; }  // no console input: end of file
-int _close(int) { return -1; }
-int _lseek(int, int, int) { return 0; }
-int _isatty(int fd) { return fd >= 0 && fd <= 2 ? 1 : 0; }
-int _fstat(int, struct stat* st) {
+// The console is the only file: descriptors 0 (no input: end of file), 1 and 2.
+int _read(int fd, char*, int) {
+  if (fd != 0) {
+    errno = EBADF;
+    return -1;
+  }
+  return 0;
+}
+int _close(int) {  // the console stays open
+  errno = EBADF;
+  return -1;
+}
+int _lseek(int fd, int, int) {
+  errno = fd >= 0 && fd <= 2 ? ESPIPE : EBADF;  // a console does not seek
+  return -1;
+}
+int _isatty(int fd) {
+  if (fd >= 0 && fd <= 2) return 1;
+  errno = EBADF;
+  return 0;
+}
+int _fstat(int fd, struct stat* st) {
+  if (fd < 0 || fd > 2) {
+    errno = EBADF;
+    return -1;
+  }
   st->st_mode = S_IFCHR;  // a character device: newlib buffers by line
   return 0;
 }
@@ -59,5 +81,9 @@ int _kill(int, int) {
   return -1;
 }
 [[noreturn]] void _exit(int code) { fw::exit(code); }
+
+// main's return goes through the C library's exit (startup_mps2.cpp): the
+// streams are flushed and atexit handlers run before the status reaches the host.
+[[noreturn]] void fw_return_from_main(int status) { std::exit(status); }
 
 }  // extern "C"

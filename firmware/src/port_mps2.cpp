@@ -13,6 +13,7 @@
 namespace fw {
 namespace {
 
+constexpr std::uint32_t kSysWriteC = 0x03;           // write one character (a NUL too)
 constexpr std::uint32_t kSysWrite0 = 0x04;           // write a NUL-terminated string
 constexpr std::uint32_t kSysExitExtended = 0x20;     // exit with a status (semihosting v2)
 constexpr std::uint32_t kApplicationExit = 0x20026;  // ADP_Stopped_ApplicationExit
@@ -32,11 +33,21 @@ volatile std::uint32_t& syst_cvr = *reinterpret_cast<volatile std::uint32_t*>(0x
 }  // namespace
 
 void write(const char* s, std::size_t n) noexcept {
-  // SYS_WRITE0 needs a NUL-terminated string: send in NUL-terminated chunks.
+  // SYS_WRITE0 needs a NUL-terminated string: send in NUL-terminated chunks of
+  // up to 64 characters; a NUL byte itself goes out with SYS_WRITEC.
   char chunk[65];
   while (n > 0) {
-    std::size_t k = n < 64 ? n : 64;
-    for (std::size_t i = 0; i < k; ++i) chunk[i] = s[i];
+    if (*s == '\0') {
+      semihost(kSysWriteC, s);
+      ++s;
+      --n;
+      continue;
+    }
+    std::size_t k = 0;
+    while (k < n && k < 64 && s[k] != '\0') {
+      chunk[k] = s[k];
+      ++k;
+    }
     chunk[k] = '\0';
     semihost(kSysWrite0, chunk);
     s += k;

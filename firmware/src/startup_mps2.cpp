@@ -17,6 +17,7 @@ extern void (*__init_array_end[])();
 
 // C++ may not call ::main; the application's main is reached by its symbol.
 int application_main() __asm__("main");
+[[noreturn]] void fw_return_from_main(int status);
 void Reset_Handler();
 void Fault_Handler();
 void Default_Handler();
@@ -56,6 +57,12 @@ extern "C" void Fault_Handler() {
 
 extern "C" void Default_Handler() { fault_exit("FAULT: unexpected interrupt\n"); }
 
+// What main's return value becomes: the exit status, straight to the host (no C
+// library in the image: wmr_fw). A program linked with newlib's stdio
+// (newlib_mps2.cpp) overrides it with the C library's exit(), which flushes the
+// streams and runs atexit handlers and static destructors first.
+extern "C" __attribute__((weak, noreturn)) void fw_return_from_main(int status) { fw::exit(status); }
+
 extern "C" __attribute__((noreturn)) void Reset_Handler() {
 #if defined(__ARM_FP)
   // Enable CP10/CP11 (the FPU) before any floating-point instruction runs.
@@ -77,7 +84,7 @@ extern "C" __attribute__((noreturn)) void Reset_Handler() {
   for (std::uint32_t* dst = __bss_start; dst < __bss_end;) *dst++ = 0;
   for (void (**f)() = __init_array_start; f < __init_array_end; ++f) (*f)();
 
-  fw::exit(application_main());
+  fw_return_from_main(application_main());
 }
 
 // The vector table (initial SP, then 15 system exceptions; the board's 32

@@ -117,7 +117,7 @@ class SlippingWmr {
     dist_shift_ = h > Scalar(0) ? dist_.shift(h) : DisturbanceShift<Scalar>{};
     cache_t_ = std::numeric_limits<Scalar>::quiet_NaN();
     replay_ = nullptr;  // the key changed: a recording no longer applies
-    recording_ = nullptr;
+    recording_.p = nullptr;
   }
 
   /// The key of this plant's phases (exogenous_recording.hpp): its slip
@@ -140,7 +140,7 @@ class SlippingWmr {
     if (rec && rec->key() != phase_key()) return false;
     replay_ = rec;
     replay_next_ = 0;
-    recording_ = nullptr;
+    recording_.p = nullptr;
     cache_t_ = std::numeric_limits<Scalar>::quiet_NaN();
     return true;
   }
@@ -149,11 +149,11 @@ class SlippingWmr {
   std::size_t replayed() const noexcept { return replay_next_; }
 
   /// From the next evaluation on (the cache emptied), append every
-  /// evaluation's phases to `rec` (until it is full); null stops. For
-  /// SlippingSimulator::record_exogenous, on a plant of its own: a copy of
-  /// this plant would append to the same recording.
+  /// evaluation's phases to `rec` (until it is full); null stops. Copies of
+  /// this plant do not record (SlippingSimulator::record_exogenous records on
+  /// a copy of its own).
   void record_exogenous(ExogenousRecording<Scalar>* rec) noexcept {
-    recording_ = rec;
+    recording_.p = rec;
     replay_ = nullptr;
     if (rec) rec->start(phase_key());
     cache_t_ = std::numeric_limits<Scalar>::quiet_NaN();
@@ -242,7 +242,7 @@ class SlippingWmr {
       replay_ = nullptr;  // another time than the recording's: compute from here on, from the same phases
     }
     compute_phases(t);
-    if (recording_) recording_->push(t, slip_phase_, dist_phase_);
+    if (recording_.p) recording_.p->push(t, slip_phase_, dist_phase_);
     finish_refresh(t);
   }
 
@@ -317,7 +317,18 @@ class SlippingWmr {
   int dist_src_[2] = {-1, -1};                          // match_disturbance_to_slip()
   const ExogenousRecording<Scalar>* replay_ = nullptr;  // replay_exogenous(): phases read from here
   std::size_t replay_next_ = 0;                         // its next entry
-  ExogenousRecording<Scalar>* recording_ = nullptr;     // record_exogenous(): phases appended here
+  /// record_exogenous()'s recording: phases appended here. A copy of the plant never records (it is
+  /// null in every copy): two plants appending to one recording would interleave their sequences.
+  struct RecordingTarget {
+    ExogenousRecording<Scalar>* p = nullptr;
+    RecordingTarget() noexcept = default;
+    RecordingTarget(const RecordingTarget&) noexcept {}
+    RecordingTarget& operator=(const RecordingTarget&) noexcept {
+      p = nullptr;
+      return *this;
+    }
+  };
+  RecordingTarget recording_{};
   Vector2<Scalar> heading_ = Vector2<Scalar>(Scalar(1), Scalar(0));
   Scalar heading_theta_{0};  // (cos 0, sin 0) = (1, 0): +0 only, -0 has other bits
 };

@@ -88,14 +88,25 @@ class SlippingSimulator {
   // ---- shared exogenous phases (exogenous_recording.hpp) ----------------------
 
   /// Record into `rec` the phases a run of this plant from k = 0 evaluates
-  /// over `steps` steps (two entries a step; until `rec` is full): a copy of
-  /// the plant is stepped under zero torque, for the phases depend on time alone.
+  /// over `steps` steps (two entries a step; until `rec` is full). The phases
+  /// depend on time alone: a copy of the model is evaluated at the times
+  /// advance() gives it (the same RK4 code with a system that only asks for
+  /// the exogenous signals), about what one run's slips and tau_d cost.
   void record_exogenous(ExogenousRecording<Scalar>& rec, std::int64_t steps) const noexcept {
-    SlippingSimulator sim(*this);
-    sim.reset(x_);
-    sim.model_.record_exogenous(&rec);
-    for (std::int64_t k = 0; k < steps && rec.size() < rec.capacity(); ++k) sim.advance(ControlVector<Scalar>::Zero());
-    sim.model_.record_exogenous(nullptr);
+    Model model = model_;
+    model.record_exogenous(&rec);
+    struct TimesOnly {  // the RK4 stages' times, nothing integrated
+      Model& m;
+      void operator()(const State&, State& dxdt, Scalar t) noexcept {
+        m.exogenous(t);
+        dxdt.setZero();
+      }
+    } sys{model};
+    Rk4<State> stepper;
+    State x = State::Zero();
+    for (std::int64_t k = 0; k < steps && rec.size() < rec.capacity(); ++k)
+      stepper.do_step(sys, x, scalar_of_count<Scalar>(k) * dt_, dt_, scalar_of_count<Scalar>(k + 1) * dt_);
+    model.record_exogenous(nullptr);
   }
   /// Replay `rec` (made by record_exogenous of a plant with the same phase
   /// key) from the next evaluation on: the same bits as computing them. False

@@ -116,3 +116,23 @@ TEST_CASE("a wrong replay would be seen: entries shifted by one step differ", "[
   REQUIRE(b.replay_exogenous(&rec));
   CHECK_FALSE(lockstep(a, b, 200, 1));
 }
+
+TEST_CASE("a copy of a recording plant does not record: one sequence per recording", "[exogenous]") {
+  std::vector<ExogenousPhases<double>> store(16);
+  ExogenousRecording<double> rec(store.data(), store.size());
+  SlippingWmr<double> p(RobotParameters<double>::table1(), SlipProfile<double>::paper(), Disturbance<double>::paper());
+  p.set_stage_shift(0.0005);
+  p.record_exogenous(&rec);
+  p.exogenous(0.0);
+  REQUIRE(rec.size() == 1u);
+  SlippingWmr<double> q = p;  // copied mid-recording
+  q.exogenous(0.0005);
+  q.exogenous(0.001);
+  CHECK(rec.size() == 1u);  // the copy computed, and wrote nothing
+  SlippingWmr<double> r(RobotParameters<double>::table1());
+  r = p;  // assigned: the same
+  r.exogenous(0.0005);
+  CHECK(rec.size() == 1u);
+  p.exogenous(0.0005);  // the recording plant itself goes on
+  CHECK(rec.size() == 2u);
+}

@@ -396,10 +396,18 @@ TEST_CASE("run: sharing the exogenous phases (shared_exogenous.hpp) changes no b
   RunOptions on, off;
   on.jobs = off.jobs = 2;
   off.share_exogenous = false;
+  SharedCounts c_on, c_off;
+  on.shared_counts = &c_on;
+  off.shared_counts = &c_off;
   const std::string a = dir.path + "/on.csv", b = dir.path + "/off.csv";
   REQUIRE(write_summary(a, run(p, 0, n, on), "t", header_wanted(Header::Auto, Shard{1, 1})).ok());
   REQUIRE(write_summary(b, run(p, 0, n, off), "t", header_wanted(Header::Auto, Shard{1, 1})).ok());
   CHECK(read_file(a) == read_file(b));
+  // Sharing did happen (about 8 keys over 40 scenarios), and not without it.
+  CHECK(c_on.recordings >= 4u);
+  CHECK(c_on.replays >= 20u);
+  CHECK(c_off.recordings == 0u);
+  CHECK(c_off.replays == 0u);
 }
 
 TEST_CASE("SharedExogenous: recorded on a key's second sighting, replayed from then on, the same results") {

@@ -568,6 +568,7 @@ std::uint64_t run(const Plan& plan, std::uint64_t first, std::uint64_t last, con
   lock.unlock();
   work_cv.notify_all();
   for (std::thread& t : pool) t.join();
+  if (opts.shared_counts) *opts.shared_counts = SharedCounts{share.recordings(), share.replays()};
   return emitted;
 }
 

@@ -156,6 +156,12 @@ inline constexpr double kMinProgressPeriod = 0.25;
 /// longer would overflow the clock's nanoseconds (issue 26 I).
 inline constexpr double kMaxProgressPeriod = 1e6;
 
+/// What the shared exogenous phases (shared_exogenous.hpp) did in one run() call.
+struct SharedCounts {
+  std::size_t recordings = 0;  ///< phase keys recorded
+  std::size_t replays = 0;     ///< scenarios that replayed a recording (the recording ones among them)
+};
+
 struct RunOptions {
   unsigned jobs = 1;             ///< worker threads (>= 1)
   StopFn stop = nullptr;         ///< polled every step of every scenario
@@ -165,6 +171,7 @@ struct RunOptions {
   /// Record the slips' and tau_d's phases once per phase key and replay them in every paper-plant run of that key
   /// (shared_exogenous.hpp): the same bits, less work. False: every run computes its own (for comparison).
   bool share_exogenous = true;
+  SharedCounts* shared_counts = nullptr;  ///< non-null: set when run() returns (tests, reports)
   /// Called from the calling thread while the batch runs (done, total, diverged).
   std::function<void(std::uint64_t, std::uint64_t, std::uint64_t)> progress;
 };

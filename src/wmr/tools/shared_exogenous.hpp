@@ -4,15 +4,17 @@
 // so every scenario of a plan that varies start poses, noise, gains or
 // disturbance scales evaluates the same ones. SharedExogenous records them once
 // per phase key, when a key is seen the second time (a key met once costs
-// nothing), and hands the recording read-only to every later paper-plant run of
-// that key on any thread. A replaying run is bit for bit the run that computes
-// (tests/tools/test_shared_exogenous.cpp compares whole batches); no result of
-// one scenario is reused for another: only the phases, which are the same
-// computation.
-// Memory: at most kBudgetBytes of recordings (two entries a control step,
+// nothing; the recording costs about what one run's slips and tau_d cost, so a
+// key seen twice breaks even), and hands the recording read-only to every later
+// paper-plant run of that key on any thread. A replaying run is bit for bit the
+// run that computes (tests/tools/test_batch.cpp compares whole batches with and
+// without); no result of one scenario is reused for another: only the phases,
+// which are the same computation.
+// Memory: at most kBudgetBytes of recordings in all (two entries a control step,
 // 160 B each in double: 12.8 MB for 40 s at 1 kHz) and kMaxKeys keys; past
-// them, runs compute as without. tools::run (batch.cpp) owns one per call and
-// names it for its worker threads (Scope).
+// them, runs compute as without. A recording is made outside the lock (other
+// runs of its key compute meanwhile). tools::run (batch.cpp) owns one per call
+// and names it for its worker threads (Scope).
 #pragma once
 
 #include <cstddef>
@@ -29,7 +31,7 @@ namespace tools {
 
 class SharedExogenous {
  public:
-  static constexpr std::size_t kBudgetBytes = std::size_t(256) << 20;
+  static constexpr std::size_t kBudgetBytes = std::size_t(64) << 20;
   static constexpr std::size_t kMaxKeys = 4096;
 
   SharedExogenous() = default;
@@ -62,12 +64,13 @@ class SharedExogenous {
   };
 
  private:
+  enum class State { Seen, Recording, Ready, Refused };  // Refused: over the budget, or no memory
   template <class Scalar>
   struct Slot {
-    ExogenousPhaseKey<Scalar> key{};  // seen once at least; recorded on the second sighting
-    bool refused = false;             // over the budget, or no memory: this key computes
+    ExogenousPhaseKey<Scalar> key{};
+    State state = State::Seen;  // seen once; recorded on the second sighting
     std::unique_ptr<ExogenousPhases<Scalar>[]> storage;
-    ExogenousRecording<Scalar> recording;
+    ExogenousRecording<Scalar> recording;  // read only once Ready
   };
   template <class Scalar>
   void attach_impl(std::vector<std::unique_ptr<Slot<Scalar>>>& slots, SlippingSimulator<Scalar>& plant,
