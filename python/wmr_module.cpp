@@ -623,9 +623,8 @@ A run whose arrays would exceed wmr.MAX_ARRAY_BYTES (2 GiB) is refused; use log_
                   "paper's slips and disturbance by default, fitted to the robot and with its motors as wmr_sim "
                   "runs it; robot: a dict (wmr.load_urdf) or None for Table 1.")
       .def(py::init([](py::object robot, bool slip, bool disturbance, double dt, const Eigen::Vector3d& start) {
-             if (!(dt > 0 && std::isfinite(dt)))
-               fail("Plant: dt must be positive, got " + wmr::options::number_text(dt));
-             // The plant of a run (tools::paper_plant), from the scenario the front end prepares.
+             // The plant of a run (tools::paper_plant), from the scenario the front end prepares
+             // (which refuses a dt the option table refuses, as for wmr_sim --dt).
              const OptionItems items = {{"slip", py::str(slip ? "paper" : "none")},
                                         {"disturbance", py::str(disturbance ? "paper" : "none")},
                                         {"dt", py::float_(dt)},

@@ -76,6 +76,10 @@ def test_asmc_and_plant_refuse_through_the_same_table(wmr):
         wmr.Asmc(K=1e-310)
     with pytest.raises(ValueError, match="dt"):
         wmr.Plant(dt=1e300)
+    # The option table's one refusal, as wmr_sim --dt gives it (no check of Python's own before it).
+    for dt in (-1.0, 0.0, float("nan")):
+        with pytest.raises(ValueError, match=r"^Plant: --dt: must be in \[1e-04, 0.05\], got "):
+            wmr.Plant(dt=dt)
     # A parameter dict meets the bounds a URDF's parameters meet (urdf/physical_bounds.hpp).
     base = wmr.load_urdf(wmr.DEFAULT_ROBOT)
     for key, value, says in (("m_G", 1e-320, "m_G = 1e-320 kg, outside 0.001 to 1e+06 kg"),
