@@ -30,7 +30,7 @@ endfunction()
 foreach(t robot_parameters rk4 plant motor slip trajectory srwnn tracking asmc feedback_linearization
           feedback_linearization_integral backstepping boundary_layer_smc recovery closed_loop metrics
           pose_rate_estimator friction_plant controller_conformance pure_pursuit robot_limits
-          delay_compensation skid_steer bearing_friction eigen_config exogenous_recording)
+          delay_compensation skid_steer bearing_friction eigen_config exogenous_recording field)
   wmr_unit_test(${t})
 endforeach()
 
@@ -51,6 +51,7 @@ if(WMR_BUILD_APPS)
   wmr_unit_test(outcome_tally wmr::tools)
   wmr_unit_test(fit_robot wmr::tools)
   wmr_unit_test(prepare wmr::tools)
+  wmr_unit_test(registry wmr::tools)
   wmr_unit_test(sensors wmr::tools)
   wmr_unit_test(outcomes wmr::tools)
   # wmr_tune (NLopt): its parts, and the program's reruns, resume and refusals.

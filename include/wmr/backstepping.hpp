@@ -81,6 +81,7 @@
 #include <cmath>
 #include <limits>
 
+#include "wmr/field.hpp"
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
 #include "wmr/controller_shell.hpp"
@@ -113,6 +114,20 @@ struct BacksteppingConfig {
   MotorLimits<Scalar> motor{};  ///< the drive motors' torque-speed line on top of tau_max (motor.hpp; none by default)
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's (issue 22)
   TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
+
+  /// Its own gains, declared once (field.hpp): the tools' --kanayama-kx, --kanayama-ky,
+  /// --kanayama-ktheta, --wheel-kp, --wheel-ki (one value for both wheels).
+  template <class Self, class Visit>
+  static void visit_gains(Self& c, Visit&& visit) {
+    visit(c.k_x, FieldSpec{"kanayama-kx", "KX", "k", "1/s", "Kanayama's gain k_x on the along-track error", 0, 1e6,
+                           true, 0.1, 200, true});
+    visit(c.k_y, FieldSpec{"kanayama-ky", "KY", "k", "1/m^2", "Kanayama's gain k_y on the cross-track error", 0, 1e6,
+                           true, 0.9, 2000, true});
+    visit(c.k_theta, FieldSpec{"kanayama-ktheta", "KT", "k", "1/m", "Kanayama's gain k_theta on the heading error", 0,
+                               1e6, true, 0.3, 600, true});
+    visit(c.K_p, kWheelLoopKpSpec);
+    visit(c.K_i, kWheelLoopKiSpec);
+  }
 
   /// The first problem, or ConfigError::None (in this order): the tracking
   /// output, every number finite (tau_max may be +inf), dt > 0, k_x, k_y,

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <limits>
 
+#include "wmr/field.hpp"
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
 #include "wmr/controller_shell.hpp"
@@ -51,6 +52,15 @@ struct BoundaryLayerSmcConfig {
   Scalar dt{Scalar(paper::kDt)};      ///< control period (s): the supervisor's hand-over ramp
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's
   TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
+
+  /// Its own gains, declared once (field.hpp): the tools' --smc-eta, --smc-phi (one value for both wheels).
+  template <class Self, class Visit>
+  static void visit_gains(Self& c, Visit&& visit) {
+    visit(c.eta, FieldSpec{"smc-eta", "ETA", "eta", "m/s^2", "the switching gain eta, above |h M^-1 d|", 0, 1e6, false,
+                           0.3, 100, true});
+    visit(c.phi,
+          FieldSpec{"smc-phi", "PHI", "phi", "m/s", "the boundary layer's width phi", 0, 1e3, true, 0.001, 0.5, true});
+  }
 
   /// The first problem, or ConfigError::None (in this order): the tracking
   /// output, the supervisor, every number finite (tau_max may be +inf), dt > 0, K > 0, eta >= 0,

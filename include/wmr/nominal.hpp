@@ -5,6 +5,7 @@
 //   tau_i <- clamp(tau_i, -tau_max, tau_max)   (a NaN is clipped to +tau_max: finite)
 #pragma once
 
+#include "wmr/field.hpp"
 #include "wmr/robot_parameters.hpp"
 #include "wmr/status.hpp"
 #include "wmr/tracking.hpp"
@@ -16,6 +17,11 @@ namespace wmr {
 /// Mhat: K_p (1/s) and K_i (1/s^2), a 10 rad/s loop (backstepping.hpp).
 inline constexpr double kWheelLoopKp = 20;
 inline constexpr double kWheelLoopKi = 100;
+/// Their declarations (field.hpp), the same in both laws' visit_gains: the tools' --wheel-kp, --wheel-ki.
+inline constexpr FieldSpec kWheelLoopKpSpec{
+    "wheel-kp", "KP", "k", "1/s", "the wheel-rate loop's proportional gain, times Mhat", 0, 1e6, true, 0.05, 200, true};
+inline constexpr FieldSpec kWheelLoopKiSpec{
+    "wheel-ki", "KI", "k", "1/s^2", "the wheel-rate loop's integral gain, times Mhat", 0, 1e6, false, 1, 10000, true};
 
 /// Fill a baseline configuration's tracking geometry (r, b of the robot, the
 /// look-ahead C) and its nominal model (M_hat, Bc_hat = ratio times the robot's).

@@ -53,6 +53,7 @@
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
 #include "wmr/controller_shell.hpp"
+#include "wmr/field.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/nominal.hpp"
 #include "wmr/paper_values.hpp"
@@ -81,6 +82,17 @@ struct PurePursuitConfig {
   MotorLimits<Scalar> motor{};  ///< the drive motors' torque-speed line on top of tau_max (motor.hpp; none by default)
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's (issue 22)
   TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp)
+
+  /// Its own gains, declared once (field.hpp): the tools' --pursuit-kv, --pursuit-kb, --wheel-kp,
+  /// --wheel-ki (one value for both wheels), with their ranges and wmr_tune's intervals.
+  template <class Self, class Visit>
+  static void visit_gains(Self& c, Visit&& visit) {
+    visit(c.k_v, FieldSpec{"pursuit-kv", "KV", "k", "1/s", "the speed correction k_v on d_x - C", 0, 1e6, true, 0.1, 20,
+                           true});
+    visit(c.k_b, FieldSpec{"pursuit-kb", "KB", "k", "1/s", "the bearing gain k_b", 0, 1e6, true, 0.1, 20, true});
+    visit(c.K_p, kWheelLoopKpSpec);
+    visit(c.K_i, kWheelLoopKiSpec);
+  }
 
   /// The first problem, or ConfigError::None: the tracking output, traction,
   /// every number finite (tau_max may be +inf), dt > 0, k_v, k_b, K_p > 0,

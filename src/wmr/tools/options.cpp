@@ -7,11 +7,16 @@
 
 #include "wmr/io/number_read.hpp"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <iterator>
 #include <limits>
 #include <system_error>
+#include <utility>
 
 #include "wmr/tools/registry.hpp"
 #include "wmr/tools/sensors.hpp"
@@ -64,9 +69,50 @@ const char* controller_help() {
   return h.c_str();
 }
 
+/// A law gain's value in its slot of Scenario::gains (one setter and getter per slot: the rows hold plain functions).
+template <std::size_t Slot>
+void set_law_gain(Scenario& s, const Value& v) {
+  s.gains.value[Slot] = v.num[0];
+}
+template <std::size_t Slot>
+Value get_law_gain(const Scenario& s) {
+  return num1(s.gains.value[Slot]);
+}
+template <std::size_t... I>
+constexpr auto law_gain_setters(std::index_sequence<I...>) {
+  return std::array<void (*)(Scenario&, const Value&), sizeof...(I)>{&set_law_gain<I>...};
+}
+template <std::size_t... I>
+constexpr auto law_gain_getters(std::index_sequence<I...>) {
+  return std::array<Value (*)(const Scenario&), sizeof...(I)>{&get_law_gain<I>...};
+}
+
+/// The law gains whose rows keep the place they had when each was a hand-written row (0.9),
+/// between --gain-ki and --path-speed: the table's order is the summary's columns and a
+/// random sample's draws (tests/tools/test_registry.cpp checks each is still declared).
+constexpr const char* kLawGainsInPlace[] = {"kanayama-kx", "kanayama-ky", "kanayama-ktheta", "wheel-kp",  "wheel-ki",
+                                            "smc-eta",     "smc-phi",     "pursuit-kv",      "pursuit-kb"};
+
+/// The option row of the law gain `name` (tools::law_gains()): from its declaration (field.hpp).
+Option law_gain_row(const char* name) {
+  static constexpr auto kSet = law_gain_setters(std::make_index_sequence<LawGains::kMax>{});
+  static constexpr auto kGet = law_gain_getters(std::make_index_sequence<LawGains::kMax>{});
+  const int found = tools::law_gain_slot(name);
+  if (found < 0) {  // a gain of kLawGainsInPlace no law declares any more: a programming error every test meets
+    std::fprintf(stderr, "wmr: no registered law declares the gain %s (options.cpp, kLawGainsInPlace)\n", name);
+    std::abort();
+  }
+  const std::size_t slot = static_cast<std::size_t>(found);
+  const tools::LawGain& g = tools::law_gains()[slot];
+  Option o{g.spec.name, g.spec.metavar, g.help.c_str(), Kind::Real, 1, {}, {g.spec.lo, g.spec.hi, g.spec.lo_open},
+           {},          true,           kSet[slot],     kGet[slot]};
+  o.tune = {g.spec.typical_lo, g.spec.typical_hi, g.spec.typical_log};
+  return o;
+}
+
 std::vector<Option> make_table() {
   // name, metavar, help, kind, arity, choices, range {lo, hi, lo_open, hi_open, inf_ok}, allowed, batch axis, set, get
-  return {
+  std::vector<Option> t = {
       {"traj",
        "NAME",
        "target trajectory: line (Example 1), circle (Example 2), figure8, or file:PATH.csv (columns t,x,y: "
@@ -877,243 +923,140 @@ std::vector<Option> make_table() {
        [](const Scenario& s) { return num1(s.gain_ki); },
        nullptr,
        {0.008, 8000, true}},
-      {"kanayama-kx",
-       "KX",
-       "backstepping: Kanayama's gain k_x on the along-track error (1/s, 0 < k <= 1e6)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e6, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.kanayama_kx = v.num[0]; },
-       [](const Scenario& s) { return num1(s.kanayama_kx); },
-       nullptr,
-       {0.1, 200, true}},
-      {"kanayama-ky",
-       "KY",
-       "backstepping: Kanayama's gain k_y on the cross-track error (1/m^2, 0 < k <= 1e6)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e6, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.kanayama_ky = v.num[0]; },
-       [](const Scenario& s) { return num1(s.kanayama_ky); },
-       nullptr,
-       {0.9, 2000, true}},
-      {"kanayama-ktheta",
-       "KT",
-       "backstepping: Kanayama's gain k_theta on the heading error (1/m, 0 < k <= 1e6)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e6, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.kanayama_ktheta = v.num[0]; },
-       [](const Scenario& s) { return num1(s.kanayama_ktheta); },
-       nullptr,
-       {0.3, 600, true}},
-      {"wheel-kp",
-       "KP",
-       "backstepping, pure-pursuit: the wheel-rate loop's proportional gain, times Mhat (1/s, 0 < k <= 1e6)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e6, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.wheel_kp = v.num[0]; },
-       [](const Scenario& s) { return num1(s.wheel_kp); },
-       nullptr,
-       {0.05, 200, true}},
-      {"wheel-ki",
-       "KI",
-       "backstepping, pure-pursuit: the wheel-rate loop's integral gain, times Mhat (1/s^2, 0 to 1e6)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e6, false},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.wheel_ki = v.num[0]; },
-       [](const Scenario& s) { return num1(s.wheel_ki); },
-       nullptr,
-       {1, 10000, true}},
-      {"smc-eta",
-       "ETA",
-       "smc: the switching gain eta, above |h M^-1 d| (m/s^2, 0 to 1e6)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e6, false},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.smc_eta = v.num[0]; },
-       [](const Scenario& s) { return num1(s.smc_eta); },
-       nullptr,
-       {0.3, 100, true}},
-      {"smc-phi",
-       "PHI",
-       "smc: the boundary layer's width phi (m/s, 0 < phi <= 1e3)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e3, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.smc_phi = v.num[0]; },
-       [](const Scenario& s) { return num1(s.smc_phi); },
-       nullptr,
-       {0.001, 0.5, true}},
-      {"pursuit-kv",
-       "KV",
-       "pure-pursuit: the speed correction k_v on d_x - C (1/s, 0 < k <= 1e6)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e6, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.pursuit_kv = v.num[0]; },
-       [](const Scenario& s) { return num1(s.pursuit_kv); },
-       nullptr,
-       {0.1, 20, true}},
-      {"pursuit-kb",
-       "KB",
-       "pure-pursuit: the bearing gain k_b (1/s, 0 < k <= 1e6)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e6, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.pursuit_kb = v.num[0]; },
-       [](const Scenario& s) { return num1(s.pursuit_kb); },
-       nullptr,
-       {0.1, 20, true}},
-      {"path-speed",
-       "V",
-       "a waypoint path's (--traj file: with x, y and no t) top speed (m/s, 0 < V <= 50, or auto: half the "
-       "robot's top speed r times the motors' no-load speed where they are known, else 0.5; "
-       "src/wmr/tools/waypoints.hpp)",
-       Kind::Real,
-       1,
-       {},
-       {0, 50, true, false, false, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.path_speed = v.num[0]; },
-       [](const Scenario& s) { return num1(s.path_speed); }},
-      {"path-accel",
-       "A",
-       "a waypoint path's largest acceleration, tangential and lateral each (m/s^2, 0 < A <= 100, or auto: 0.5)",
-       Kind::Real,
-       1,
-       {},
-       {0, 100, true, false, false, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.path_accel = v.num[0]; },
-       [](const Scenario& s) { return num1(s.path_accel); }},
-      // The drive wheels by name (ros2_control's right_wheel_names / left_wheel_names):
-      // both or neither; without them the URDF's lateral-axis joints are grouped by side.
-      {"right-wheels",
-       "J1 [J2 ...]",
-       "the URDF joints of the right (-y) drive wheels, 1 to 4 (wmr_batch: J1/J2; TOML: an array), instead of "
-       "grouping the lateral-axis joints by the sign of their y; give --left-wheels too; default: grouped",
-       Kind::Names,
-       4,
-       {},
-       {},
-       {},
-       false,
-       [](Scenario& s, const Value& v) { s.right_wheels = v.text; },
-       [](const Scenario& s) { return text(s.right_wheels.c_str()); }},
-      {"left-wheels",
-       "J1 [J2 ...]",
-       "the URDF joints of the left (+y) drive wheels, 1 to 4, as --right-wheels",
-       Kind::Names,
-       4,
-       {},
-       {},
-       {},
-       false,
-       [](Scenario& s, const Value& v) { s.left_wheels = v.text; },
-       [](const Scenario& s) { return text(s.left_wheels.c_str()); }},
-      {"icr-factor",
-       "CHI",
-       "a skid-steer robot's ICR expansion factor chi: its equivalent differential drive has the half track "
-       "chi b (1 to 100, e.g. measured; or auto: from the wheel layout on a Coulomb floor, docs/MODEL.md 17)",
-       Kind::Real,
-       1,
-       {},
-       {1, 100, false, false, false, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.robot.icr_factor = std::isnan(v.num[0]) ? 0.0 : v.num[0]; },
-       [](const Scenario& s) { return num1(s.robot.icr_factor == 0 ? Scenario::kAuto : s.robot.icr_factor); }},
-      {"bearing-viscous",
-       "N_M_S",
-       "viscous friction in each wheel's bearing and gearbox, tau_f = c phidot (N m s/rad at the wheel, 0 to 1e3): "
-       "an unmodelled dynamics that no controller knows (docs/MODEL.md 19)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e3},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.bearing_viscous = v.num[0]; },
-       [](const Scenario& s) { return num1(s.bearing_viscous); }},
-      {"bearing-coulomb",
-       "N_M",
-       "Coulomb friction in each wheel's bearing and gearbox, tau_f = c tanh(phidot / 0.1 rad/s) (N m at the "
-       "wheel, 0 to 1e3): an unmodelled dynamics that no controller knows (docs/MODEL.md 19)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e3},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.bearing_coulomb = v.num[0]; },
-       [](const Scenario& s) { return num1(s.bearing_coulomb); }},
-      // The friction plant's integrator (docs/MODEL.md 13.1), for convergence studies:
-      // the defaults are what every run uses.
-      {"friction-integrator",
-       "METHOD",
-       "friction: how a control period is integrated: auto (RK4 where at most 4 substeps keep it stable, else "
-       "ROS2, the linearly implicit Rosenbrock-W method), rk4 or ros2 (docs/MODEL.md 13.1)",
-       Kind::Choice,
-       1,
-       {"auto", "rk4", "ros2"},
-       {},
-       {},
-       true,
-       [](Scenario& s, const Value& v) {
-         s.friction_integrator = v.text == "rk4"    ? FrictionIntegrator::Rk4
-                                 : v.text == "ros2" ? FrictionIntegrator::Ros2
-                                                    : FrictionIntegrator::Auto;
-       },
-       [](const Scenario& s) {
-         return text(s.friction_integrator == FrictionIntegrator::Rk4    ? "rk4"
-                     : s.friction_integrator == FrictionIntegrator::Ros2 ? "ros2"
-                                                                         : "auto");
-       }},
-      {"friction-substeps",
-       "N",
-       "friction: the integrator's substeps per control period (1 to 65536; 0: the method's own, RK4's for its "
-       "stability or ROS2's 4 a millisecond); RK4 with fewer than its stability needs diverges",
-       Kind::Count,
-       1,
-       {},
-       {0, static_cast<double>(FrictionPlantConfig<double>::kMaxGivenSubsteps)},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.friction_substeps = static_cast<long long>(v.num[0]); },
-       [](const Scenario& s) { return num1(static_cast<double>(s.friction_substeps)); }},
+      // Then the law gains the controllers' configs declare (field.hpp, registry.cpp's
+      // law_gains()), generated: kLawGainsInPlace here, any other at the end of the table.
   };
+  for (const char* name : kLawGainsInPlace) t.push_back(law_gain_row(name));
+  for (Option& o : std::vector<Option>{
+           {"path-speed",
+            "V",
+            "a waypoint path's (--traj file: with x, y and no t) top speed (m/s, 0 < V <= 50, or auto: half the "
+            "robot's top speed r times the motors' no-load speed where they are known, else 0.5; "
+            "src/wmr/tools/waypoints.hpp)",
+            Kind::Real,
+            1,
+            {},
+            {0, 50, true, false, false, true},
+            {},
+            true,
+            [](Scenario&s, const Value&v) { s.path_speed = v.num[0]; },
+            [](const Scenario&s) { return num1(s.path_speed); }},
+           {"path-accel",
+            "A",
+            "a waypoint path's largest acceleration, tangential and lateral each (m/s^2, 0 < A <= 100, or auto: 0.5)",
+            Kind::Real,
+            1,
+            {},
+            {0, 100, true, false, false, true},
+            {},
+            true,
+            [](Scenario&s, const Value&v) { s.path_accel = v.num[0]; },
+            [](const Scenario&s) { return num1(s.path_accel); }},
+           // The drive wheels by name (ros2_control's right_wheel_names / left_wheel_names):
+           // both or neither; without them the URDF's lateral-axis joints are grouped by side.
+           {"right-wheels",
+            "J1 [J2 ...]",
+            "the URDF joints of the right (-y) drive wheels, 1 to 4 (wmr_batch: J1/J2; TOML: an array), instead of "
+            "grouping the lateral-axis joints by the sign of their y; give --left-wheels too; default: grouped",
+            Kind::Names,
+            4,
+            {},
+            {},
+            {},
+            false,
+            [](Scenario&s, const Value&v) { s.right_wheels = v.text; },
+            [](const Scenario&s) { return text(s.right_wheels.c_str()); }},
+           {"left-wheels",
+            "J1 [J2 ...]",
+            "the URDF joints of the left (+y) drive wheels, 1 to 4, as --right-wheels",
+            Kind::Names,
+            4,
+            {},
+            {},
+            {},
+            false,
+            [](Scenario&s, const Value&v) { s.left_wheels = v.text; },
+            [](const Scenario&s) { return text(s.left_wheels.c_str()); }},
+           {"icr-factor",
+            "CHI",
+            "a skid-steer robot's ICR expansion factor chi: its equivalent differential drive has the half track "
+            "chi b (1 to 100, e.g. measured; or auto: from the wheel layout on a Coulomb floor, docs/MODEL.md 17)",
+            Kind::Real,
+            1,
+            {},
+            {1, 100, false, false, false, true},
+            {},
+            true,
+            [](Scenario&s, const Value&v) { s.robot.icr_factor = std::isnan(v.num[0]) ? 0.0 : v.num[0]; },
+            [](const Scenario&s) { return num1(s.robot.icr_factor == 0 ? Scenario::kAuto : s.robot.icr_factor); }},
+           {"bearing-viscous",
+            "N_M_S",
+            "viscous friction in each wheel's bearing and gearbox, tau_f = c phidot (N m s/rad at the wheel, 0 to "
+            "1e3): "
+            "an unmodelled dynamics that no controller knows (docs/MODEL.md 19)",
+            Kind::Real,
+            1,
+            {},
+            {0, 1e3},
+            {},
+            true,
+            [](Scenario&s, const Value&v) { s.bearing_viscous = v.num[0]; },
+            [](const Scenario&s) { return num1(s.bearing_viscous); }},
+           {"bearing-coulomb",
+            "N_M",
+            "Coulomb friction in each wheel's bearing and gearbox, tau_f = c tanh(phidot / 0.1 rad/s) (N m at the "
+            "wheel, 0 to 1e3): an unmodelled dynamics that no controller knows (docs/MODEL.md 19)",
+            Kind::Real,
+            1,
+            {},
+            {0, 1e3},
+            {},
+            true,
+            [](Scenario&s, const Value&v) { s.bearing_coulomb = v.num[0]; },
+            [](const Scenario&s) { return num1(s.bearing_coulomb); }},
+           // The friction plant's integrator (docs/MODEL.md 13.1), for convergence studies:
+           // the defaults are what every run uses.
+           {"friction-integrator",
+            "METHOD",
+            "friction: how a control period is integrated: auto (RK4 where at most 4 substeps keep it stable, else "
+            "ROS2, the linearly implicit Rosenbrock-W method), rk4 or ros2 (docs/MODEL.md 13.1)",
+            Kind::Choice,
+            1,
+            {"auto", "rk4", "ros2"},
+            {},
+            {},
+            true,
+            [](Scenario&s, const Value&v) {
+              s.friction_integrator = v.text == "rk4"    ? FrictionIntegrator::Rk4
+                                      : v.text == "ros2" ? FrictionIntegrator::Ros2
+                                                         : FrictionIntegrator::Auto;
+            },
+            [](const Scenario&s) {
+              return text(s.friction_integrator == FrictionIntegrator::Rk4    ? "rk4"
+                          : s.friction_integrator == FrictionIntegrator::Ros2 ? "ros2"
+                                                                              : "auto");
+            }},
+           {"friction-substeps",
+            "N",
+            "friction: the integrator's substeps per control period (1 to 65536; 0: the method's own, RK4's for its "
+            "stability or ROS2's 4 a millisecond); RK4 with fewer than its stability needs diverges",
+            Kind::Count,
+            1,
+            {},
+            {0, static_cast<double>(FrictionPlantConfig<double>::kMaxGivenSubsteps)},
+            {},
+            true,
+            [](Scenario&s, const Value&v) { s.friction_substeps = static_cast<long long>(v.num[0]); },
+            [](const Scenario&s) { return num1(static_cast<double>(s.friction_substeps)); }},
+       })
+    t.push_back(std::move(o));
+  // A law gain declared since: appended, as every new row is (a random sample draws one number
+  // per row in table order, so an earlier plan's draws never move).
+  for (const tools::LawGain& g : tools::law_gains())
+    if (std::find_if(std::begin(kLawGainsInPlace), std::end(kLawGainsInPlace),
+                     [&g](const char* n) { return std::string_view(n) == g.spec.name; }) == std::end(kLawGainsInPlace))
+      t.push_back(law_gain_row(g.spec.name));
+  return t;
 }
 
 }  // namespace

@@ -7,7 +7,9 @@
 // read from and written to a Scenario. The default is what Scenario{} holds.
 //
 // Adding an option: a field in Scenario (scenario.hpp), one row in
-// options.cpp, and its use where the run is built (scenario.cpp).
+// options.cpp, and its use where the run is built (registry.cpp, scenario_loop.hpp).
+// A controller's own gain is none of these: its config declares it
+// (visit_gains, include/wmr/field.hpp) and the rows are generated from that.
 #pragma once
 
 #include <array>

@@ -3,16 +3,21 @@
 // simulate), so that the scenario's own file knows nothing of the registry.
 //
 // Adding a controller: its header in include/wmr/ (a config with from_robot(),
-// tracking, tau_max, dt, traction and optionally K; the law with init, reset,
-// step), its #include here and one line in controllers():
+// tracking, tau_max, dt, traction, optionally K, and its own gains declared in
+// a static visit_gains (field.hpp); the law with init, reset, step), its
+// #include here and one line in controllers():
 //   entry<BaselineMaker<MyLawConfig, MyLaw>>("my-law", "one line of help", traits({"gain-k"}, false, false)),
+// Its declared gains become option rows (options.cpp), Scenario slots and the
+// config's values here (own_gains), with no line of their own anywhere.
 // A law that needs more of the scenario gets a maker of its own (AsmcMaker,
 // FlIMaker). Nothing else in the tools names controllers.
 #include "wmr/tools/registry.hpp"
 
 #include <algorithm>
-
+#include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <new>
 #include <stdexcept>
@@ -104,6 +109,7 @@ AsmcConfig<Scalar> asmc_config_of(const Scenario& s, bool supervisor, bool wavel
 /// integral surface's K_I from --gain-ki where the traits read it (not asmc-paper).
 template <bool kSupervisor, bool kWavelets>
 struct AsmcMaker {
+  static std::vector<DeclaredGain> declared() { return {}; }  // its gains are the paper's rows (options.cpp)
   template <class Scalar, int PN, class Run>
   static Result<ScenarioResult> make(const Scenario& s, Run&& run) {
     return run(Asmc<Scalar, PN>(asmc_config_of<Scalar>(s, kSupervisor, kWavelets)));
@@ -125,28 +131,51 @@ struct has_K : std::false_type {};
 template <class Config>
 struct has_K<Config, std::void_t<decltype(std::declval<Config&>().K)>> : std::true_type {};
 
-/// A law's own gains from their option rows (options.cpp; issue 23): none by default.
+/// A declared gain (field.hpp) is a Scalar or a Vector2 (one value for both wheels).
+template <class Scalar>
+void assign_gain(Scalar& f, double v) {
+  f = Scalar(v);
+}
+template <class Scalar>
+void assign_gain(Vector2<Scalar>& f, double v) {
+  f.setConstant(Scalar(v));
+}
+template <class Scalar>
+double gain_value(const Scalar& f) {
+  return static_cast<double>(f);
+}
+template <class Scalar>
+double gain_value(const Vector2<Scalar>& f) {
+  return static_cast<double>(f[0]);
+}
+
+struct NoVisit {
+  template <class Field>
+  void operator()(Field&, const FieldSpec&) const {}
+};
+/// The config declares gains of its own (a static visit_gains, field.hpp).
+template <class Config, class = void>
+struct has_gains : std::false_type {};
 template <class Config>
-void own_gains(const Scenario&, Config&) {}
-template <class Scalar>
-void own_gains(const Scenario& s, BacksteppingConfig<Scalar>& c) {
-  c.k_x = Scalar(s.kanayama_kx);
-  c.k_y = Scalar(s.kanayama_ky);
-  c.k_theta = Scalar(s.kanayama_ktheta);
-  c.K_p.setConstant(Scalar(s.wheel_kp));
-  c.K_i.setConstant(Scalar(s.wheel_ki));
+struct has_gains<Config, std::void_t<decltype(Config::visit_gains(std::declval<Config&>(), NoVisit{}))>>
+    : std::true_type {};
+
+/// A law's own gains from the scenario (their option rows are the declarations: options.cpp).
+template <class Config>
+void own_gains(const Scenario& s, Config& c) {
+  if constexpr (has_gains<Config>::value)
+    Config::visit_gains(c, [&s](auto& field, const FieldSpec& spec) { assign_gain(field, s.gain(spec.name)); });
 }
-template <class Scalar>
-void own_gains(const Scenario& s, PurePursuitConfig<Scalar>& c) {
-  c.k_v = Scalar(s.pursuit_kv);
-  c.k_b = Scalar(s.pursuit_kb);
-  c.K_p.setConstant(Scalar(s.wheel_kp));
-  c.K_i.setConstant(Scalar(s.wheel_ki));
-}
-template <class Scalar>
-void own_gains(const Scenario& s, BoundaryLayerSmcConfig<Scalar>& c) {
-  c.eta.setConstant(Scalar(s.smc_eta));
-  c.phi.setConstant(Scalar(s.smc_phi));
+
+/// The gains Config declares, with the defaults of a default-constructed double config.
+template <class Config>
+std::vector<DeclaredGain> declared_gains() {
+  std::vector<DeclaredGain> d;
+  if constexpr (has_gains<Config>::value) {
+    const Config c{};
+    Config::visit_gains(c, [&d](const auto& field, const FieldSpec& spec) { d.push_back({spec, gain_value(field)}); });
+  }
+  return d;
 }
 
 /// A controller whose config takes what baseline_config() gives, K (--gain-k)
@@ -161,9 +190,11 @@ struct BaselineMaker {
     own_gains(s, c);
     return run(Law<Scalar>(c));
   }
+  static std::vector<DeclaredGain> declared() { return declared_gains<Config<double>>(); }
 };
 
 struct FlIMaker {  // FL with integral action (feedback_linearization_integral.hpp)
+  static std::vector<DeclaredGain> declared() { return {}; }
   template <class Scalar, class Run>
   static Result<ScenarioResult> with(const Scenario& s, Run&& run) {
     auto c = baseline_config<FeedbackLinearizationIntegralConfig<Scalar>, Scalar>(s);
@@ -189,9 +220,12 @@ Result<ScenarioResult> run_with(const Scenario& s, io::CsvWriter* csv, RowSink* 
   });
 }
 
+/// A registration: the traits' gains list gets the declared gains after the shared ones it names.
 template <class Maker>
 ControllerEntry entry(const char* name, const char* help, ControllerTraits t) {
-  return {name, help, t, &run_with<Maker, double>, t.float_capable ? &run_with<Maker, float> : nullptr};
+  std::vector<DeclaredGain> d = Maker::declared();
+  for (const DeclaredGain& g : d) t.gains.push_back(g.spec.name);
+  return {name, help, t, &run_with<Maker, double>, t.float_capable ? &run_with<Maker, float> : nullptr, std::move(d)};
 }
 
 ControllerTraits traits(std::vector<const char*> gains, bool estimates_f, bool has_networks, bool paper_law = false,
@@ -266,27 +300,23 @@ const std::vector<ControllerEntry>& controllers() {
               {{"gain-k", "31.518825522654804"}, {"lambda", "6.765141567349392"}, {"gain-ki", "2174.1024010333917"}})),
       entry<BaselineMaker<BacksteppingConfig, Backstepping>>(
           "backstepping", "Kanayama kinematic law with a PI wheel-speed loop",
-          with_defaults(traits({"kanayama-kx", "kanayama-ky", "kanayama-ktheta", "wheel-kp", "wheel-ki"}, false, false,
-                               false, false),
-                        {{"kanayama-kx", "145.59954984958065"},
-                         {"kanayama-ky", "131.02660738036823"},
-                         {"kanayama-ktheta", "59.99999999999997"},
-                         {"wheel-kp", "1.2529178012147089"},
-                         {"wheel-ki", "30.758814235924643"}})),
+          with_defaults(traits({}, false, false, false, false), {{"kanayama-kx", "145.59954984958065"},
+                                                                 {"kanayama-ky", "131.02660738036823"},
+                                                                 {"kanayama-ktheta", "59.99999999999997"},
+                                                                 {"wheel-kp", "1.2529178012147089"},
+                                                                 {"wheel-ki", "30.758814235924643"}})),
       entry<BaselineMaker<BoundaryLayerSmcConfig, BoundaryLayerSmc>>(
           "smc", "boundary-layer sliding mode on the nominal model, no networks",
-          with_defaults(traits({"gain-k", "lambda", "smc-eta", "smc-phi"}, false, false),
-                        {{"gain-k", "600.0"},
-                         {"lambda", "9.176088639506906"},
-                         {"smc-eta", "100.0"},
-                         {"smc-phi", "0.12109906976012612"}})),
+          with_defaults(traits({"gain-k", "lambda"}, false, false), {{"gain-k", "600.0"},
+                                                                     {"lambda", "9.176088639506906"},
+                                                                     {"smc-eta", "100.0"},
+                                                                     {"smc-phi", "0.12109906976012612"}})),
       entry<BaselineMaker<PurePursuitConfig, PurePursuit>>(
           "pure-pursuit", "pure pursuit of the target with a PI wheel-speed loop",
-          with_defaults(traits({"pursuit-kv", "pursuit-kb", "wheel-kp", "wheel-ki"}, false, false, false, false),
-                        {{"wheel-kp", "22.77967669787776"},
-                         {"wheel-ki", "3353.8260794472785"},
-                         {"pursuit-kv", "3.6463695136801437"},
-                         {"pursuit-kb", "4.837865180168624"}})),
+          with_defaults(traits({}, false, false, false, false), {{"wheel-kp", "22.77967669787776"},
+                                                                 {"wheel-ki", "3353.8260794472785"},
+                                                                 {"pursuit-kv", "3.6463695136801437"},
+                                                                 {"pursuit-kb", "4.837865180168624"}})),
   };
   return c;
 }
@@ -334,6 +364,79 @@ const std::vector<std::string>& law_options() {
     return v;
   }();
   return all;
+}
+
+namespace {
+/// A range's bound as --help writes it: shortest round trip, a power of ten from 1000 up as "1e3", "1e6".
+std::string bound_text(double x) {
+  double p = 1000;
+  for (int k = 3; k <= 22; ++k, p *= 10)
+    if (x == p) return "1e" + std::to_string(k);
+  char b[32];
+  const std::to_chars_result r = std::to_chars(b, b + sizeof b, x);
+  std::string s(b, r.ptr);
+  const std::size_t e = s.find("e+");
+  if (e != std::string::npos) {
+    std::size_t d = e + 2;
+    while (d + 1 < s.size() && s[d] == '0') ++d;
+    s = s.substr(0, e + 1) + s.substr(d);
+  }
+  return s;
+}
+
+bool same_spec(const FieldSpec& a, const FieldSpec& b) {
+  const auto eq = [](const char* x, const char* y) { return std::string_view(x) == std::string_view(y); };
+  return eq(a.name, b.name) && eq(a.metavar, b.metavar) && eq(a.symbol, b.symbol) && eq(a.unit, b.unit) &&
+         eq(a.help, b.help) && a.lo == b.lo && a.hi == b.hi && a.lo_open == b.lo_open && a.typical_lo == b.typical_lo &&
+         a.typical_hi == b.typical_hi && a.typical_log == b.typical_log;
+}
+}  // namespace
+
+const std::vector<LawGain>& law_gains() {
+  static const std::vector<LawGain> all = [] {
+    std::vector<LawGain> v;
+    for (const ControllerEntry& c : controllers())
+      for (const DeclaredGain& d : c.declared) {
+        auto it = std::find_if(v.begin(), v.end(),
+                               [&d](const LawGain& g) { return std::string_view(g.spec.name) == d.spec.name; });
+        if (it == v.end()) {
+          v.push_back({d.spec, d.default_value, {}, {}});
+          it = v.end() - 1;
+        } else if (!same_spec(it->spec, d.spec) || !(it->default_value == d.default_value)) {
+          // Two laws declare one name differently: a programming error, which every test run meets here.
+          std::fprintf(stderr, "wmr: the law gain %s is declared differently by %s\n", d.spec.name, c.name);
+          std::abort();
+        }
+        it->controllers.push_back(c.name);
+      }
+    if (v.size() > static_cast<std::size_t>(LawGains::kMax)) {
+      std::fprintf(stderr, "wmr: %zu law gains, more than LawGains::kMax (scenario.hpp)\n", v.size());
+      std::abort();
+    }
+    for (LawGain& g : v) {
+      for (std::size_t i = 0; i < g.controllers.size(); ++i) g.help += std::string(i ? ", " : "") + g.controllers[i];
+      g.help += std::string(": ") + g.spec.help + " (" + g.spec.unit + ", " +
+                (g.spec.lo_open ? bound_text(g.spec.lo) + " < " + g.spec.symbol + " <= " + bound_text(g.spec.hi)
+                                : bound_text(g.spec.lo) + " to " + bound_text(g.spec.hi)) +
+                ")";
+    }
+    return v;
+  }();
+  return all;
+}
+
+int law_gain_slot(std::string_view name) noexcept {
+  const std::vector<LawGain>& g = law_gains();
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (name == g[i].spec.name) return static_cast<int>(i);
+  return -1;
+}
+
+LawGains default_law_gains() {
+  LawGains d;
+  const std::vector<LawGain>& g = law_gains();
+  for (std::size_t i = 0; i < g.size(); ++i) d.value[i] = g[i].default_value;
+  return d;
 }
 
 const ControllerEntry* find_controller(std::string_view name) {
@@ -392,6 +495,16 @@ TorqueLimit<double> robot_torque_limit(const Scenario& s) noexcept {
   return default_torque_limit(s.robot.equivalent_drive(), m);
 }
 }  // namespace
+
+double Scenario::gain(std::string_view name) const noexcept {
+  const int i = tools::law_gain_slot(name);
+  return i < 0 ? std::numeric_limits<double>::quiet_NaN() : gains.value[i];
+}
+
+void Scenario::set_gain(std::string_view name, double value) noexcept {
+  const int i = tools::law_gain_slot(name);
+  if (i >= 0) gains.value[i] = value;
+}
 
 double Scenario::torque_limit() const noexcept {
   if (!std::isnan(tau_max)) return tau_max;  // given

@@ -10,11 +10,13 @@
 // function pointer to a template instance, here in the tools layer).
 #pragma once
 
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "wmr/asmc.hpp"
+#include "wmr/field.hpp"
 #include "wmr/simulator.hpp"
 #include "wmr/tools/scenario.hpp"
 
@@ -50,13 +52,38 @@ struct ControllerTraits {
 /// One closed-loop run of a scenario with this controller (csv and rows may be null), or why it cannot run.
 using RunFn = Result<ScenarioResult> (*)(const Scenario&, io::CsvWriter*, RowSink*, StopFn);
 
-struct ControllerEntry {
-  const char* name;  ///< the --controller choice
-  const char* help;  ///< one line for --help and docs/CLI.md
-  ControllerTraits traits;
-  RunFn run_double;
-  RunFn run_float;  ///< null unless traits.float_capable
+/// A gain a law's config declares (visit_gains, field.hpp) with its default:
+/// what a default-constructed config holds (a Vector2's first component).
+struct DeclaredGain {
+  FieldSpec spec;
+  double default_value;
 };
+
+struct ControllerEntry {
+  const char* name;         ///< the --controller choice
+  const char* help;         ///< one line for --help and docs/CLI.md
+  ControllerTraits traits;  ///< its gains list ends with the declared ones
+  RunFn run_double;
+  RunFn run_float;                     ///< null unless traits.float_capable
+  std::vector<DeclaredGain> declared;  ///< the gains its config declares, in their order
+};
+
+/// One law gain as the option table has it: a field some registered
+/// controllers' configs declare, the same in each (a test checks), with the
+/// names of those controllers and its help as --help shows it
+/// ("backstepping, pure-pursuit: ... (1/s, 0 < k <= 1e+06)").
+struct LawGain {
+  FieldSpec spec;
+  double default_value;
+  std::vector<const char*> controllers;
+  std::string help;
+};
+
+/// Every law gain, a slot each (Scenario::gains), in the registry's order of
+/// controllers and of their declarations; a name declared twice is one slot.
+const std::vector<LawGain>& law_gains();
+/// The slot of the law gain named `name`, or -1.
+int law_gain_slot(std::string_view name) noexcept;
 
 /// What a plant is, as the tools need to know it.
 struct PlantTraits {

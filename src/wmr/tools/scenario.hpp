@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "wmr/io/error.hpp"
@@ -56,6 +57,18 @@ enum class Preset { Default, Paper };
 /// --delay-compensation: the library's delay compensator (delay_compensation.hpp):
 /// auto = on when --delay or --actuation-delay is set.
 enum class DelayCompensationMode { Auto, On, Off };
+
+/// The values of every registered law's own gains (the fields their configs
+/// declare: visit_gains, field.hpp), one slot each in the order of
+/// tools::law_gains() (registry.hpp), which names the slots and holds the defaults.
+struct LawGains {
+  static constexpr int kMax = 16;
+  double value[kMax] = {};
+};
+namespace tools {
+/// Every slot at its law's default (registry.cpp).
+LawGains default_law_gains();
+}  // namespace tools
 
 struct Scenario {
   /// The value "auto" of an option that allows it (--tau-max, --settle-threshold):
@@ -141,17 +154,14 @@ struct Scenario {
   TractionMode traction = TractionMode::Auto;  ///< --traction
   Preset preset = Preset::Default;             ///< --preset (applied by tools::finish)
   // Each baseline's own gains (issue 23: every registered controller is tuned
-  // by wmr_tune through the option table). The defaults are the laws' own.
+  // by wmr_tune through the option table): --gain-ki here; the rest are the
+  // fields the laws' configs declare (visit_gains, field.hpp), their defaults
+  // the configs' own, held by slot (tools::law_gains(), registry.hpp).
   double gain_ki = kAuto;  ///< K_I (1/s^2); kAuto: fl-i 2/9 K^2 (the poles -K/3, -2K/3), asmc 0
-  double kanayama_kx = BacksteppingConfig<double>{}.k_x;          ///< backstepping: Kanayama's k_x (1/s)
-  double kanayama_ky = BacksteppingConfig<double>{}.k_y;          ///< backstepping: Kanayama's k_y (1/m^2)
-  double kanayama_ktheta = BacksteppingConfig<double>{}.k_theta;  ///< backstepping: Kanayama's k_theta (1/m)
-  double wheel_kp = kWheelLoopKp;  ///< backstepping, pure-pursuit: the wheel-rate loop's K_p (1/s; nominal.hpp)
-  double wheel_ki = kWheelLoopKi;  ///< backstepping, pure-pursuit: the wheel-rate loop's K_i (1/s^2)
-  double smc_eta = BoundaryLayerSmcConfig<double>{}.eta[0];  ///< smc: the switching gain eta (m/s^2)
-  double smc_phi = BoundaryLayerSmcConfig<double>{}.phi[0];  ///< smc: the boundary layer's width phi (m/s)
-  double pursuit_kv = PurePursuitConfig<double>{}.k_v;       ///< pure-pursuit: the speed correction k_v (1/s)
-  double pursuit_kb = PurePursuitConfig<double>{}.k_b;       ///< pure-pursuit: the bearing term k_b (1/s)
+  LawGains gains = tools::default_law_gains();
+  /// The law gain named `name` (--kanayama-kx, --pursuit-kv, ...); NaN if no registered law declares it.
+  double gain(std::string_view name) const noexcept;
+  void set_gain(std::string_view name, double value) noexcept;  ///< no effect if no law declares it
   /// True when the controller runs traction control in this scenario: never
   /// for the paper's law alone (asmc-paper: unchanged everywhere, whatever
   /// --traction says); auto: on where the plant's slip comes from friction

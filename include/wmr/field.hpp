@@ -1,0 +1,34 @@
+// A config field that describes itself (issue 21, item 1): what a tool needs
+// to know of a gain to read it from a flag, a scenario file or a Python
+// keyword, check it, document it and tune it. A law's config declares its own
+// gains once, beside their defaults:
+//
+//   template <class Self, class Visit>
+//   static void visit_gains(Self& c, Visit&& visit) {
+//     visit(c.k_v, FieldSpec{"pursuit-kv", "KV", "k", "1/s", "the speed correction k_v on d_x - C",
+//                            0, 1e6, true, 0.1, 20, true});
+//   }
+//
+// `Self` is the config or a const config; a field is a Scalar or a
+// Vector2<Scalar> (one value for both wheels). The default is the field's
+// initialiser: a tool reads it from a default-constructed config, so it is
+// written once, here in the core. The tools layer (src/wmr/tools/registry.cpp)
+// turns every registered controller's declarations into option rows; the core
+// only declares (no allocation, no static object, nothing at run time).
+#pragma once
+
+namespace wmr {
+
+struct FieldSpec {
+  const char* name;     ///< the tools' spelling: flag --name, TOML key, Python keyword (with '_'), summary column
+  const char* metavar;  ///< the value's name in --help ("KV")
+  const char* symbol;   ///< the value's symbol in the range text ("0 < k <= 1e6")
+  const char* unit;     ///< "1/s", "m/s^2"
+  const char* help;     ///< what it is, without the controllers' names, the unit or the range (added by the tools)
+  double lo, hi;        ///< the values accepted: (lo, hi] when lo_open, else [lo, hi]
+  bool lo_open;
+  double typical_lo, typical_hi;  ///< where good values lie: wmr_tune's default search interval
+  bool typical_log;               ///< searched on a log scale
+};
+
+}  // namespace wmr

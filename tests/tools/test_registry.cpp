@@ -1,0 +1,137 @@
+// The registry's law gains (src/wmr/tools/registry.hpp): each is a field a
+// controller's config declares once (visit_gains, include/wmr/field.hpp), and
+// the option table, the scenario's defaults and the run all come from that
+// declaration.
+#include "wmr/tools/registry.hpp"
+
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <iterator>
+#include <string_view>
+
+#include "wmr/tools/options.hpp"
+
+using namespace wmr;
+
+namespace {
+std::string str(const char* s) { return s ? s : ""; }
+}  // namespace
+
+TEST_CASE("every declared gain is one option row: its name, default, range and tuning interval") {
+  const std::vector<tools::LawGain>& gains = tools::law_gains();
+  REQUIRE(!gains.empty());
+  CHECK(gains.size() <= static_cast<std::size_t>(LawGains::kMax));
+  const Scenario defaults;
+  int declared = 0;
+  for (const tools::ControllerEntry& c : tools::controllers()) {
+    for (const tools::DeclaredGain& d : c.declared) {
+      ++declared;
+      INFO(str(c.name) + " declares " + d.spec.name);
+      const int slot = tools::law_gain_slot(d.spec.name);
+      REQUIRE(slot >= 0);
+      const tools::LawGain& g = gains[static_cast<std::size_t>(slot)];
+      CHECK(g.default_value == d.default_value);  // one name declared twice: the same default
+      CHECK(std::find(g.controllers.begin(), g.controllers.end(), c.name) != g.controllers.end());
+      // The controller's traits list it among the gains wmr_tune tunes, and say it reads it.
+      CHECK(std::find_if(c.traits.gains.begin(), c.traits.gains.end(), [&](const char* n) {
+              return std::string_view(n) == d.spec.name;
+            }) != c.traits.gains.end());
+      CHECK(c.traits.reads(d.spec.name));
+      const options::Option* row = options::find(d.spec.name);
+      REQUIRE(row != nullptr);
+      CHECK(row->kind == options::Kind::Real);
+      CHECK(row->arity == 1);
+      CHECK(row->batch_axis);
+      CHECK(row->range.lo == d.spec.lo);
+      CHECK(row->range.hi == d.spec.hi);
+      CHECK(row->range.lo_open == d.spec.lo_open);
+      CHECK(!row->range.inf_ok);
+      CHECK(row->tune.lo == d.spec.typical_lo);
+      CHECK(row->tune.hi == d.spec.typical_hi);
+      CHECK(row->tune.log == d.spec.typical_log);
+      CHECK(str(row->metavar) == d.spec.metavar);
+      CHECK(std::string(row->help).find(d.spec.help) != std::string::npos);
+      CHECK(std::string(row->help).find(d.spec.unit) != std::string::npos);
+      // The default is the config's, read through the row, and lies in the range and the tuning interval.
+      CHECK(row->get(defaults).num[0] == d.default_value);
+      CHECK(defaults.gain(d.spec.name) == d.default_value);
+      CHECK(options::check(*row, row->get(defaults)).ok());
+      CHECK(d.default_value >= d.spec.typical_lo);
+      CHECK(d.default_value <= d.spec.typical_hi);
+    }
+  }
+  CHECK(declared >= static_cast<int>(gains.size()));
+  // Another controller's row is not this one's: a law that does not declare a gain does not read it.
+  for (const tools::LawGain& g : gains)
+    for (const tools::ControllerEntry& c : tools::controllers()) {
+      const bool declares = std::find(g.controllers.begin(), g.controllers.end(), c.name) != g.controllers.end();
+      INFO(str(c.name) + ", " + g.spec.name);
+      CHECK(c.traits.reads(g.spec.name) == declares);
+    }
+}
+
+TEST_CASE("a law gain set through its row is held in its slot, read back bit for bit, and nowhere else") {
+  for (const tools::LawGain& g : tools::law_gains()) {
+    INFO(g.spec.name);
+    const options::Option* row = options::find(g.spec.name);
+    REQUIRE(row != nullptr);
+    Scenario s;
+    const Scenario before = s;
+    const double x = g.default_value * 1.25 + 0.125;
+    options::Value v;
+    v.num[0] = x;
+    v.n = 1;
+    row->set(s, v);
+    CHECK(s.gain(g.spec.name) == x);
+    CHECK(row->get(s).num[0] == x);
+    for (const tools::LawGain& other : tools::law_gains())
+      if (&other != &g) CHECK(s.gain(other.spec.name) == before.gain(other.spec.name));
+  }
+  Scenario s;
+  CHECK(std::isnan(s.gain("no-such-gain")));
+  s.set_gain("no-such-gain", 1);  // no effect, no slot
+  CHECK(tools::law_gain_slot("no-such-gain") == -1);
+}
+
+TEST_CASE("each declared gain reaches its law: doubling it changes the run of every controller that declares it") {
+  for (const tools::LawGain& g : tools::law_gains())
+    for (const char* name : g.controllers) {
+      INFO(std::string(name) + ", " + g.spec.name);
+      Scenario s;
+      s.controller = name;
+      s.duration = 0.3;
+      s.tau_max = std::numeric_limits<double>::infinity();  // no clamp to hide a gain
+      const Result<ScenarioResult> a = simulate(s, static_cast<io::CsvWriter*>(nullptr));
+      s.set_gain(g.spec.name, 2 * g.default_value + 1);
+      const Result<ScenarioResult> b = simulate(s, static_cast<io::CsvWriter*>(nullptr));
+      REQUIRE(a.ok());
+      REQUIRE(b.ok());
+      CHECK((a.value().metrics.rms_error != b.value().metrics.rms_error ||
+             a.value().max_abs_torque != b.value().max_abs_torque));
+    }
+}
+
+TEST_CASE("the law gains' rows keep their place in the table: between --gain-ki and --path-speed, as in 0.9") {
+  // The table's order is the summary's columns and a random sample's draws: a row that moved
+  // would change every earlier plan's sample. New law gains go at the end (options.cpp).
+  const std::vector<options::Option>& t = options::table();
+  const auto index = [&t](std::string_view name) {
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (name == t[i].name) return static_cast<long>(i);
+    return -1L;
+  };
+  const char* in_place[] = {"gain-ki", "kanayama-kx", "kanayama-ky", "kanayama-ktheta", "wheel-kp", "wheel-ki",
+                            "smc-eta", "smc-phi",     "pursuit-kv",  "pursuit-kb",      "path-speed"};
+  const long first = index("gain-ki");
+  REQUIRE(first >= 0);
+  for (std::size_t k = 0; k < std::size(in_place); ++k) CHECK(index(in_place[k]) == first + static_cast<long>(k));
+  // Every law gain has exactly one row.
+  for (const tools::LawGain& g : tools::law_gains()) {
+    int rows = 0;
+    for (const options::Option& o : t) rows += std::string_view(o.name) == g.spec.name ? 1 : 0;
+    CHECK(rows == 1);
+  }
+}
