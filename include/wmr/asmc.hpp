@@ -110,6 +110,9 @@ class Asmc : public ControllerShell<Asmc<Scalar, ProductNodes, Traction>, AsmcCo
   using Network = Srwnn<Scalar, 4, ProductNodes>;
   using Config = AsmcConfig<Scalar>;
   static constexpr bool kEstimatesF = true;
+  /// control_law computes the whole tracking state (tracking()) from m first, every time it runs
+  /// (controller_shell.hpp: exact_tracking()).
+  static constexpr bool kFullTracking = true;
 
   Asmc() noexcept = default;
   /// init(cfg); its result stays available as init_status().

@@ -106,6 +106,9 @@ class BoundaryLayerSmc
  public:
   using Config = BoundaryLayerSmcConfig<Scalar>;
   static constexpr bool kEstimatesF = false;
+  /// control_law computes the whole tracking state (tracking()) from m first, every time it runs
+  /// (controller_shell.hpp: exact_tracking()).
+  static constexpr bool kFullTracking = true;
 
   BoundaryLayerSmc() noexcept = default;
   /// init(cfg); its result stays available as init_status().

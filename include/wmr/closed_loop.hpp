@@ -61,6 +61,12 @@ struct has_first_stage : std::false_type {};
 template <class P>
 struct has_first_stage<P, std::void_t<decltype(std::declval<const P&>().first_stage_wheel_acceleration())>>
     : std::true_type {};
+/// The controller offers its tracking state of this step (controller_shell.hpp: exact_tracking()).
+template <class C, class S, class = void>
+struct has_exact_tracking : std::false_type {};
+template <class C, class S>
+struct has_exact_tracking<C, S, std::void_t<decltype(std::declval<const C&>().exact_tracking())>>
+    : std::is_same<decltype(std::declval<const C&>().exact_tracking()), const TrackingState<S>*> {};
 }  // namespace closed_loop_detail
 
 /// Identity measurement filter (the default of ClosedLoop::step).
@@ -115,6 +121,14 @@ class ClosedLoop {
   /// controllers that estimate f.
   void set_log_true_f(bool on) noexcept { log_true_f_ = on; }
 
+  /// Log the controller's own tracking state as the truth's where it is the
+  /// same function of the same values (on by default; off: computed again, for
+  /// the test that both give the same bits). Only with exact sensors
+  /// (ExactMeasurement, ExactReference, a plant whose measure() is the truth:
+  /// measure_is_truth_v), a controller that offers it for this step
+  /// (exact_tracking()) and the truth's geometry (Truth::same_geometry).
+  void set_reuse_tracking(bool on) noexcept { reuse_tracking_ = on; }
+
   /// The torque the controller sends at t_k acts on the plant from t_{k+n}
   /// on (n control periods of actuation delay, 0 .. kMaxActuationDelay; the
   /// plant gets zero torque before the first one arrives). 0: none (the default).
@@ -146,7 +160,20 @@ class ClosedLoop {
       controller_.step(m, seen, rec_.control);
     }
 
-    truth_.track(plant_, rec_.ref);
+    constexpr bool kMayAdopt = std::is_same<std::decay_t<Filter>, ExactMeasurement>::value &&
+                               std::is_same<std::decay_t<RefFilter>, ExactReference>::value &&
+                               measure_is_truth_v<Plant> &&
+                               closed_loop_detail::has_exact_tracking<Controller, Scalar>::value;
+    if constexpr (kMayAdopt) {
+      // Checked every step: a controller re-initialised through controller() may have another geometry.
+      const TrackingState<Scalar>* ts = reuse_tracking_ ? controller_.exact_tracking() : nullptr;
+      if (ts && truth_.same_geometry(tracking_config_of<Scalar>(controller_)))
+        truth_.adopt(plant_, m, *ts);
+      else
+        truth_.track(plant_, rec_.ref);
+    } else {
+      truth_.track(plant_, rec_.ref);
+    }
     rec_.p_P = truth_.p_P();
     rec_.e = truth_.e();
     rec_.s = truth_.s();
@@ -216,6 +243,7 @@ class ClosedLoop {
   std::array<ControlVector<Scalar>, kMaxActuationDelay + 1> act_ring_{};
   StepRecord<Scalar> rec_{};
   bool log_true_f_{true};
+  bool reuse_tracking_{true};
 };
 
 }  // namespace wmr

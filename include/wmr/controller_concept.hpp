@@ -12,8 +12,12 @@
 //   Scalar weight_norm() const noexcept                    its networks' weight norm (absent: 0)
 //   const Matrix2<Scalar>& M_hat_inverse() const noexcept  required when kEstimatesF: the Mhat of eq. (23)
 // Read them through tracking_config_of(), estimates_f_v and weight_norm_of() below.
-// The loop never reads the controller's internal state (its tracking(), its
-// view of e and s): what it logs comes from the plant's truth (truth.hpp).
+// What the loop logs comes from the plant's truth (truth.hpp). One optional
+// member lets it skip computing that truth twice: exact_tracking() (the
+// shell's, controller_shell.hpp), the controller's tracking state of this step
+// from the measurement as given, which ClosedLoop logs as the truth's only
+// where it is the same function of the same values (exact sensors, the
+// truth's geometry: closed_loop.hpp, set_reuse_tracking).
 #pragma once
 
 #include <type_traits>

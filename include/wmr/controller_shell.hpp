@@ -51,6 +51,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "wmr/config_error.hpp"
 #include "wmr/control_output.hpp"
@@ -106,7 +107,9 @@ class ControllerShell {
     StepStatus st;
     ControlVector<Scalar> tau;
     bool computed = false;
-    if (!all_finite(m, ref)) {
+    const bool runs = all_finite(m, ref);
+    if constexpr (full_tracking_law()) tracked_exact_ = runs && &m == &measured;  // no traction latch
+    if (!runs) {
       st.set(Fault::NonFiniteInput);  // hold the last torque; the law does not run
     } else if (law().control_law(m, ref, tau, out, st) && finite_all(tau)) {
       computed = true;  // the law's candidate (and its estimates) are finite
@@ -147,6 +150,19 @@ class ControllerShell {
 
   const Config& config() const noexcept { return cfg_; }
 
+  /// The law's tracking state (eq. 16-19: e, s, h, kappa, ...) computed at the last step
+  /// from the measurement exactly as given, or null: a law that computes only part of it
+  /// (Law::kFullTracking unset: backstepping, pure pursuit), a step where the law did not
+  /// run (non-finite input) or where traction control latched a wheel's rate out. What
+  /// ClosedLoop logs as the truth's with exact sensors, instead of computing it again.
+  const TrackingState<Scalar>* exact_tracking() const noexcept {
+    if constexpr (full_tracking_law()) {
+      return tracked_exact_ ? &static_cast<const Law&>(*this).tracking() : nullptr;
+    } else {
+      return nullptr;
+    }
+  }
+
  protected:
   ControllerShell() noexcept = default;
 
@@ -180,10 +196,18 @@ class ControllerShell {
  private:
   Law& law() noexcept { return static_cast<Law&>(*this); }
 
+  template <class L, class = void>
+  struct full_tracking : std::false_type {};
+  template <class L>
+  struct full_tracking<L, std::void_t<decltype(L::kFullTracking)>> : std::integral_constant<bool, L::kFullTracking> {};
+  // A function, not a constant: evaluated where a member is used, when Law is complete.
+  static constexpr bool full_tracking_law() noexcept { return full_tracking<Law>::value; }
+
   ConfigError init_status_{ConfigError::NotInitialised};
   Scalar tau_limit_{std::numeric_limits<Scalar>::infinity()};
   Scalar supervisor_limit_{std::numeric_limits<Scalar>::infinity()};  ///< min(tau_limit_, stall torque)
   ControlVector<Scalar> last_tau_ = ControlVector<Scalar>::Zero();
+  bool tracked_exact_ = false;  ///< exact_tracking() is valid (laws with kFullTracking)
   RecoverySupervisor<Scalar> supervisor_{};
   Traction traction_{};
 };

@@ -75,6 +75,9 @@ class FeedbackLinearization : public ControllerShell<FeedbackLinearization<Scala
  public:
   using Config = FeedbackLinearizationConfig<Scalar>;
   static constexpr bool kEstimatesF = false;
+  /// control_law computes the whole tracking state (tracking()) from m first, every time it runs
+  /// (controller_shell.hpp: exact_tracking()).
+  static constexpr bool kFullTracking = true;
 
   FeedbackLinearization() noexcept = default;
   /// init(cfg); its result stays available as init_status().

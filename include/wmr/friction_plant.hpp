@@ -373,6 +373,8 @@ class FrictionPlant {
     refresh();
   }
 
+  /// measure() is the true measurement and true_heading() its heading_cs (plant_concept.hpp).
+  static constexpr bool kMeasureIsTruth = true;
   Measurement<Scalar> measure() noexcept { return meas_; }
   Measurement<Scalar> true_measurement() noexcept { return meas_; }
 

@@ -176,6 +176,19 @@ Measurement<typename P::Scalar> true_measurement_of(P& p) noexcept {
   }
 }
 
+/// True when the plant declares `static constexpr bool kMeasureIsTruth = true`:
+/// measure() is its true measurement, and true_heading() the measurement's
+/// heading_cs whenever it carries one for its own pose (its sensors are exact).
+/// ClosedLoop then logs the controller's own tracking state as the truth's
+/// (the same function of the same values) instead of computing it again.
+template <class P, class = void>
+struct measure_is_truth : std::false_type {};
+template <class P>
+struct measure_is_truth<P, std::void_t<decltype(P::kMeasureIsTruth)>>
+    : std::integral_constant<bool, P::kMeasureIsTruth> {};
+template <class P>
+inline constexpr bool measure_is_truth_v = measure_is_truth<P>::value;
+
 /// (cos, sin) of the true heading; `m`: true_measurement_of(p) at this step.
 template <class P>
 Vector2<typename P::Scalar> true_heading_of(P& p, const Measurement<typename P::Scalar>& m) noexcept {

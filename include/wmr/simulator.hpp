@@ -66,6 +66,9 @@ class SlippingSimulator {
   /// with the slip), the wheel rates. Exact here: a noisy sensor is a filter
   /// of the loop (ClosedLoop::step) or another plant. It carries the cos/sin
   /// of its heading (Measurement::heading_cs), which compute_tracking reuses.
+  /// measure() is the true measurement and true_heading() its heading_cs (plant_concept.hpp).
+  static constexpr bool kMeasureIsTruth = true;
+
   Measurement<Scalar> measure() noexcept {
     Measurement<Scalar> m;
     m.pose = x_.template head<3>();

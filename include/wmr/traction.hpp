@@ -156,11 +156,13 @@ class TractionControl {
   }
 
   /// observe() (on a finite measurement) and effective(): what a controller's
-  /// step does first. m itself (no copy) when traction control is off; else
-  /// this object's copy, valid until the next view().
+  /// step does first. m itself (no copy) when traction control is off or no
+  /// wheel is latched; else this object's copy, valid until the next view().
   const Measurement<Scalar>& view(const TractionConfig<Scalar>& c, const Measurement<Scalar>& m) noexcept {
     if (!c.enabled) return m;
     if (finite_all(m.pose) && finite_all(m.pose_rate) && finite_all(m.wheel_rates)) observe(c, m);
+    if (!wheel_[0].slipping && !wheel_[1].slipping)
+      return m;  // nothing latched: m itself, as effective() would copy it
     eff_ = effective(c, m);
     return eff_;
   }

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 
 #include "wmr/plant_concept.hpp"
 #include "wmr/tracking.hpp"
@@ -44,6 +45,32 @@ class Truth {
     p_P_ << m_.pose[0] + cfg_.C * cs_[0], m_.pose[1] + cfg_.C * cs_[1];
     StepStatus ignored;
     compute_tracking(cfg_, m_, ref, ts_, ignored, cs_[0], cs_[1]);
+  }
+
+  /// The same as track() from what a controller computed at this step: `m`,
+  /// the plant's measure() at t_k (a plant whose measure() is the truth,
+  /// measure_is_truth_v), and `ts`, compute_tracking's state from m and the same
+  /// target with this truth's config (same_geometry()). The same function of
+  /// the same values: e, s and f equal track()'s bit for bit, with the
+  /// measurement and the tracking output computed once a step (issue 27).
+  template <class Plant>
+  void adopt(Plant& plant, const Measurement<Scalar>& m, const TrackingState<Scalar>& ts) noexcept {
+    m_ = m;
+    const Scalar th = m_.pose[2];
+    const Scalar th_w = wrap_heading(th);
+    cs_ = (th_w == th) ? true_heading_of(plant, m_) : Vector2<Scalar>(std::cos(th_w), std::sin(th_w));
+    p_P_ << m_.pose[0] + cfg_.C * cs_[0], m_.pose[1] + cfg_.C * cs_[1];
+    ts_ = ts;
+  }
+
+  /// True when a controller's tracking config `c` is this truth's bit for bit
+  /// (r, b of the plant, C, Lambda, the zeta1 floor, the true pose rate as
+  /// zeta_dot): then its tracking state from the true measurement is the truth's.
+  bool same_geometry(const TrackingConfig<Scalar>& c) const noexcept {
+    const auto same = [](Scalar a, Scalar b) { return std::memcmp(&a, &b, sizeof(Scalar)) == 0; };
+    return same(c.r, cfg_.r) && same(c.b, cfg_.b) && same(c.C, cfg_.C) && same(c.Lambda[0], cfg_.Lambda[0]) &&
+           same(c.Lambda[1], cfg_.Lambda[1]) && same(c.zeta1_floor, cfg_.zeta1_floor) &&
+           c.zeta_dot_source == cfg_.zeta_dot_source;
   }
 
   /// The true f(x) of eq. (23) with tau held and the controller's Mhat^-1, at

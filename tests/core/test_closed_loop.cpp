@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 #include "sim_helpers.hpp"
 
@@ -354,4 +356,94 @@ TEST_CASE("RK4's first stage is the true wheel acceleration at t_k, bit for bit,
       REQUIRE(std::memcmp(want.data(), got.data(), sizeof(double) * 2) == 0);
     }
   }
+}
+
+namespace {
+
+template <class V>
+bool same_mem(const V& a, const V& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(typename V::Scalar) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+/// Two copies of a loop, the truth computed again in one (set_reuse_tracking(false)) and taken
+/// from the controller in the other: every logged number equal bit for bit; returns the steps
+/// at which the controller offered its tracking state (the reuse happened).
+template <class Loop, class State = std::decay_t<decltype(std::declval<Loop&>().state())>>
+long compare_reuse(Loop on, long steps, const State* x0 = nullptr) {
+  Loop off = on;
+  off.set_reuse_tracking(false);
+  if (x0) {
+    on.reset(*x0);
+    off.reset(*x0);
+  }
+  long offered = 0;
+  for (long k = 0; k < steps; ++k) {
+    const auto& a = on.step();
+    const auto& b = off.step();
+    offered += on.controller().exact_tracking() != nullptr ? 1 : 0;
+    REQUIRE(same_mem(a.e, b.e));
+    REQUIRE(same_mem(a.s, b.s));
+    REQUIRE(same_mem(a.p_P, b.p_P));
+    REQUIRE(same_mem(a.f, b.f));
+    REQUIRE(same_mem(a.control.tau, b.control.tau));
+    REQUIRE(same_mem(a.x, b.x));
+    REQUIRE(same_mem(on.truth().tracking().kappa, off.truth().tracking().kappa));
+    REQUIRE(same_mem(on.truth().tracking().zeta_dot, off.truth().tracking().zeta_dot));
+  }
+  return offered;
+}
+
+}  // namespace
+
+// Issue 27: with exact sensors the truth's tracking output is the controller's own (the same
+// function of the same values), so the loop takes it instead of computing it again.
+TEST_CASE("the truth taken from the controller's tracking state equals the truth computed again, bit for bit",
+          "[closed_loop]") {
+  using L = ClosedLoop<double, Asmc<double>>;
+  CHECK(compare_reuse(L(paper_plant(), Asmc<double>(paper_asmc()), Trajectory<double>::circle()), 6000) == 6000);
+  CHECK(compare_reuse(ClosedLoop<float, Asmc<float>>(paper_plant<float>(), Asmc<float>(paper_asmc<float>()),
+                                                     Trajectory<float>::circle()),
+                      6000) == 6000);
+  CHECK(compare_reuse(ClosedLoop<double, FeedbackLinearization<double>>(
+                          paper_plant(), FeedbackLinearization<double>(paper_fl()), Trajectory<double>::figure_eight()),
+                      4000) == 4000);
+  CHECK(
+      compare_reuse(ClosedLoop<double, FeedbackLinearizationIntegral<double>>(
+                        paper_plant(), FeedbackLinearizationIntegral<double>(paper_fli()), Trajectory<double>::line()),
+                    4000) == 4000);
+  CHECK(compare_reuse(ClosedLoop<double, BoundaryLayerSmc<double>>(paper_plant(), BoundaryLayerSmc<double>(paper_smc()),
+                                                                   Trajectory<double>::circle()),
+                      4000) == 4000);
+  // A heading past 16 turns, which the controller and the truth wrap alike (remainder, then sincos).
+  StateVector<double> far = StateVector<double>::Zero();
+  far[state::kTheta] = 120.0;
+  CHECK(compare_reuse(L(paper_plant(), Asmc<double>(paper_asmc()), Trajectory<double>::circle()), 3000, &far) == 3000);
+  // The controller's geometry is not the plant's: never taken, computed again.
+  RobotParameters<double> wide = paper::robot<double>();
+  wide.b = 0.31;
+  CHECK(compare_reuse(L(SlippingWmr<double>(wide), Asmc<double>(paper_asmc()), Trajectory<double>::circle()), 2000) ==
+        2000);  // offered by the controller ...
+  L other(SlippingWmr<double>(wide), Asmc<double>(paper_asmc()), Trajectory<double>::circle());
+  for (int k = 0; k < 2000; ++k) {
+    const StepRecord<double>& r = other.step();
+    REQUIRE(r.e.norm() == Approx(true_distance(r, paper::kC)).margin(1e-12));  // ... but the truth is the plant's
+  }
+  // Laws that compute only part of the state offer none.
+  ClosedLoop<double, Backstepping<double>> bs(paper_plant(), Backstepping<double>(paper_backstepping()),
+                                              Trajectory<double>::circle());
+  CHECK(compare_reuse(bs, 2000) == 0);
+}
+
+TEST_CASE("the friction plant: the truth taken from the controller equals the truth computed again, traction on",
+          "[closed_loop]") {
+  FrictionPlantConfig<double> c;
+  c.floor.floor_friction = 0.3;  // the wheels break loose: traction control latches their rates out
+  AsmcConfig<double> a = paper_asmc();
+  a.traction = TractionConfig<double>::from_robot(paper::robot<double>(), 1e-3);
+  a.tau_max = 5;
+  ClosedLoop<double, Asmc<double>, FrictionPlant<double>> loop(FrictionPlant<double>(c), Asmc<double>(a),
+                                                               Trajectory<double>::figure_eight());
+  const long offered = compare_reuse(loop, 6000);
+  CHECK(offered > 0);
+  CHECK(offered <= 6000);
 }

@@ -36,9 +36,8 @@ TEST_CASE("every declared gain is one option row: its name, default, range and t
       CHECK(g.default_value == d.default_value);  // one name declared twice: the same default
       CHECK(std::find(g.controllers.begin(), g.controllers.end(), c.name) != g.controllers.end());
       // The controller's traits list it among the gains wmr_tune tunes, and say it reads it.
-      CHECK(std::find_if(c.traits.gains.begin(), c.traits.gains.end(), [&](const char* n) {
-              return std::string_view(n) == d.spec.name;
-            }) != c.traits.gains.end());
+      CHECK(std::find_if(c.traits.gains.begin(), c.traits.gains.end(),
+                         [&](const char* n) { return std::string_view(n) == d.spec.name; }) != c.traits.gains.end());
       CHECK(c.traits.reads(d.spec.name));
       const options::Option* row = options::find(d.spec.name);
       REQUIRE(row != nullptr);
@@ -123,7 +122,7 @@ TEST_CASE("the law gains' rows keep their place in the table: between --gain-ki 
       if (name == t[i].name) return static_cast<long>(i);
     return -1L;
   };
-  const char* in_place[] = {"gain-ki", "kanayama-kx", "kanayama-ky", "kanayama-ktheta", "wheel-kp", "wheel-ki",
+  const char* in_place[] = {"gain-ki", "kanayama-kx", "kanayama-ky", "kanayama-ktheta", "wheel-kp",  "wheel-ki",
                             "smc-eta", "smc-phi",     "pursuit-kv",  "pursuit-kb",      "path-speed"};
   const long first = index("gain-ki");
   REQUIRE(first >= 0);
