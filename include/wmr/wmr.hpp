@@ -14,6 +14,7 @@
 #include "wmr/exogenous_recording.hpp"
 #include "wmr/feedback_linearization.hpp"
 #include "wmr/feedback_linearization_integral.hpp"
+#include "wmr/field.hpp"
 #include "wmr/friction_plant.hpp"
 #include "wmr/metrics.hpp"
 #include "wmr/nominal.hpp"
