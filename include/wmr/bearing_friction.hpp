@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "wmr/config_error.hpp"
+#include "wmr/field.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/types.hpp"
 
@@ -26,6 +27,18 @@ struct BearingFriction {
   Scalar viscous{0};                  ///< N m s/rad at the wheel
   Scalar coulomb{0};                  ///< N m at the wheel
   Scalar coulomb_speed{Scalar(0.1)};  ///< rad/s: the tanh's width (sign(phidot) beyond a few times it)
+
+  /// Its fields, declared once (field.hpp): the tools' --bearing-viscous, --bearing-coulomb.
+  template <class Self, class Visit>
+  static void visit_fields(Self& c, Visit&& visit) {
+    visit(c.viscous, FieldSpec{"bearing-viscous", "N_M_S", "c", "N m s/rad at the wheel",
+                               "viscous friction in each wheel's bearing and gearbox, tau_f = c phidot", 0, 1e3, false,
+                               0, 0, false, "an unmodelled dynamics that no controller knows (docs/MODEL.md 19)"});
+    visit(c.coulomb,
+          FieldSpec{"bearing-coulomb", "N_M", "c", "N m at the wheel",
+                    "Coulomb friction in each wheel's bearing and gearbox, tau_f = c tanh(phidot / 0.1 rad/s)", 0, 1e3,
+                    false, 0, 0, false, "an unmodelled dynamics that no controller knows (docs/MODEL.md 19)"});
+  }
 
   static constexpr BearingFriction none() noexcept { return {}; }
   /// Any friction at all: the plants skip the term otherwise (bit for bit).

@@ -10,7 +10,9 @@
 //   }
 //
 // `Self` is the config or a const config; a field is a Scalar or a
-// Vector2<Scalar> (one value for both wheels). The default is the field's
+// Vector2<Scalar> (one value for both wheels). A component that is not a law
+// (the bearing friction, the pose-rate estimator) declares its fields the same
+// way in a static visit_fields; the tools hold it whole in their Scenario. The default is the field's
 // initialiser: a tool reads it from a default-constructed config, so it is
 // written once, here in the core. The tools layer (src/wmr/tools/registry.cpp)
 // turns every registered controller's declarations into option rows; the core
@@ -27,8 +29,9 @@ struct FieldSpec {
   const char* help;     ///< what it is, without the controllers' names, the unit or the range (added by the tools)
   double lo, hi;        ///< the values accepted: (lo, hi] when lo_open, else [lo, hi]
   bool lo_open;
-  double typical_lo, typical_hi;  ///< where good values lie: wmr_tune's default search interval
+  double typical_lo, typical_hi;  ///< where good values lie: wmr_tune's default search interval (lo = hi: not tuned)
   bool typical_log;               ///< searched on a log scale
+  const char* note = nullptr;     ///< said after the range in --help ("an unmodelled dynamics ..."), if any
 };
 
 }  // namespace wmr

@@ -47,6 +47,7 @@
 #include <cmath>
 
 #include "wmr/config_error.hpp"
+#include "wmr/field.hpp"
 #include "wmr/paper_values.hpp"
 #include "wmr/tracking.hpp"
 #include "wmr/types.hpp"
@@ -60,6 +61,15 @@ struct PoseRateEstimatorConfig {
   bool use_encoders{false};       ///< complementary: the encoders' body rate as the known input u
   Scalar r{Scalar(0.15)};         ///< wheel radius (m), for the encoders' rate
   Scalar b{Scalar(0.3)};          ///< half wheel separation (m), for the encoders' rate
+
+  /// Its field a user sets, declared once (field.hpp): the tools' --pose-rate-bandwidth
+  /// (dt, r and b come from the run and the robot).
+  template <class Self, class Visit>
+  static void visit_fields(Self& c, Visit&& visit) {
+    visit(c.bandwidth,
+          FieldSpec{"pose-rate-bandwidth", "OMEGA", "omega", "rad/s", "the pose-rate estimator's bandwidth", 0.1, 1e4,
+                    false, 0, 0, false, "at most 1/dt; rate noise ~ sigma sqrt(OMEGA^3 dt / 4), lag ~ 2 / OMEGA"});
+  }
 
   /// The first problem, or ConfigError::None: all finite, dt > 0,
   /// 0 < bandwidth dt <= 1, and with encoders r, b > 0.

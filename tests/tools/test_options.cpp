@@ -392,7 +392,7 @@ TEST_CASE("Scenario's defaults are the core configs' own") {
   CHECK(s.gain("pursuit-kb") == pp.k_b);
   CHECK(s.gain("smc-eta") == BoundaryLayerSmcConfig<double>{}.eta[0]);
   CHECK(s.gain("smc-phi") == BoundaryLayerSmcConfig<double>{}.phi[1]);
-  CHECK(s.pose_rate_bandwidth == PoseRateEstimatorConfig<double>{}.bandwidth);
+  CHECK(s.pose_rate_estimator.bandwidth == PoseRateEstimatorConfig<double>{}.bandwidth);
   const FrictionFloor<double> floor;
   CHECK(s.floor_friction == floor.floor_friction);
   CHECK(s.patch_friction == floor.patch_friction);

@@ -161,7 +161,7 @@ TEST_CASE("finish(): every check of the table after the fit, naming the option, 
   CHECK(contains(refused(s), "--slip-scale"));
   s = Scenario{};
   s.pose_rate = PoseRateSource::Estimated;
-  s.pose_rate_bandwidth = 2000;
+  s.pose_rate_estimator.bandwidth = 2000;
   CHECK(contains(refused(s), "--pose-rate-bandwidth times --dt"));
   s = Scenario{};
   s.trajectory = TrajectoryKind::Spline;
@@ -249,12 +249,12 @@ TEST_CASE("bearing friction stiffer than the plant's step resolves is refused, n
   // Table 1: I_W = 0.1 kg m^2 at dt 1 ms allows a slope C_V + C_C / 0.1 rad/s up to 20 N m s/rad on the
   // friction plant (the wheel spins on its own inertia); the paper's plant has the reduced M, larger.
   Scenario s;
-  s.bearing_viscous = 0.05;
-  s.bearing_coulomb = 0.3;
+  s.bearing_friction.viscous = 0.05;
+  s.bearing_friction.coulomb = 0.3;
   CHECK(tools::prepare(s, {}).ok());
   s.plant = "friction";
   CHECK(tools::prepare(s, {}).ok());
-  s.bearing_viscous = 21;
+  s.bearing_friction.viscous = 21;
   const Result<tools::Prepared> r = tools::prepare(s, {});
   REQUIRE_FALSE(r.ok());
   CHECK(contains(r.error().message(), "bearing friction (--bearing-viscous 21, --bearing-coulomb 0.3)"));
@@ -263,8 +263,8 @@ TEST_CASE("bearing friction stiffer than the plant's step resolves is refused, n
   s.dt = 1e-4;  // ten times finer: 200 N m s/rad allowed
   CHECK(tools::prepare(s, {}).ok());
   s.dt = 1e-3;
-  s.bearing_viscous = 0;
-  s.bearing_coulomb = 2.1;  // slope 21 from the tanh alone
+  s.bearing_friction.viscous = 0;
+  s.bearing_friction.coulomb = 2.1;  // slope 21 from the tanh alone
   CHECK_FALSE(tools::prepare(s, {}).ok());
 }
 

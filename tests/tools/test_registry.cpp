@@ -12,6 +12,7 @@
 #include <iterator>
 #include <string_view>
 
+#include "wmr/tools/declared_fields.hpp"
 #include "wmr/tools/options.hpp"
 
 using namespace wmr;
@@ -133,4 +134,50 @@ TEST_CASE("the law gains' rows keep their place in the table: between --gain-ki 
     for (const options::Option& o : t) rows += std::string_view(o.name) == g.spec.name ? 1 : 0;
     CHECK(rows == 1);
   }
+}
+
+// Components that are not laws declare their fields the same way (visit_fields, field.hpp):
+// the Scenario holds the component whole and its rows are generated from the declaration.
+namespace {
+template <class Config, class Get>
+void check_component_rows(Get member) {
+  const Config defaults{};
+  Scenario s;
+  std::size_t i = 0;
+  Config::visit_fields(defaults, [&](const auto& field, const FieldSpec& spec) {
+    INFO(spec.name);
+    const options::Option* row = options::find(spec.name);
+    REQUIRE(row != nullptr);
+    CHECK(row->get(Scenario{}).num[0] == tools::field_value(field));  // the default is the component's
+    CHECK(row->range.lo == spec.lo);
+    CHECK(row->range.hi == spec.hi);
+    CHECK(row->range.lo_open == spec.lo_open);
+    CHECK(std::string(row->help).find(spec.help) == 0);
+    if (spec.note) CHECK(std::string(row->help).find(spec.note) != std::string::npos);
+    CHECK(options::check(*row, row->get(Scenario{})).ok());
+    // Set through the row: that field of the Scenario's component, and no other.
+    options::Value v;
+    v.num[0] = spec.hi;
+    v.n = 1;
+    row->set(s, v);
+    std::size_t j = 0;
+    Config::visit_fields(member(s), [&](const auto& f, const FieldSpec&) {
+      if (j == i)
+        CHECK(tools::field_value(f) == spec.hi);
+      else
+        CHECK(tools::field_value(f) != spec.hi);
+      ++j;
+    });
+    row->set(s, row->get(Scenario{}));
+    ++i;
+  });
+  CHECK(i > 0);
+}
+}  // namespace
+
+TEST_CASE("component rows: the bearing friction and the pose-rate estimator declare their options") {
+  check_component_rows<BearingFriction<double>>(
+      [](Scenario& s) -> BearingFriction<double>& { return s.bearing_friction; });
+  check_component_rows<PoseRateEstimatorConfig<double>>(
+      [](Scenario& s) -> PoseRateEstimatorConfig<double>& { return s.pose_rate_estimator; });
 }

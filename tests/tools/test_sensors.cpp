@@ -84,7 +84,7 @@ TEST_CASE("sensors: the defaults are the exact sensors, and the options set the 
   Scenario t;
   t.noise_seed = 99;
   t.dt = 2e-3;
-  t.pose_rate_bandwidth = 40;
+  t.pose_rate_estimator.bandwidth = 40;
   CHECK(tools::sensor_config(t).exact());
   CHECK(options::default_text(*options::find("pose-noise")) == "0 0");
   CHECK(options::default_text(*options::find("pose-rate")) == "measured");
@@ -100,7 +100,7 @@ TEST_CASE("sensors: validate cross-checks the period, the duration and the bandw
   s = Scenario{};
   s.pose_rate = PoseRateSource::Estimated;
   s.dt = 0.01;
-  s.pose_rate_bandwidth = 200;  // omega dt = 2
+  s.pose_rate_estimator.bandwidth = 200;  // omega dt = 2
   CHECK(options::validate(s).message().find("--pose-rate-bandwidth times --dt") != std::string::npos);
   s.pose_rate = PoseRateSource::Measured;  // no estimator: nothing to check
   CHECK(options::validate(s).ok());

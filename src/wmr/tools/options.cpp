@@ -18,6 +18,7 @@
 #include <system_error>
 #include <utility>
 
+#include "wmr/tools/declared_fields.hpp"
 #include "wmr/tools/registry.hpp"
 #include "wmr/tools/sensors.hpp"
 #include "wmr/tools/sim_cli.hpp"
@@ -110,9 +111,60 @@ Option law_gain_row(const char* name) {
   return o;
 }
 
-std::vector<Option> make_table() {
+/// A component's declared field I (visit_fields, field.hpp) of the Scenario member `Member`
+/// (one setter and getter per field: the rows hold plain functions).
+template <class Config, Config Scenario::*Member, std::size_t I>
+void set_component_field(Scenario& s, const Value& v) {
+  std::size_t i = 0;
+  Config::visit_fields(s.*Member, [&](auto& field, const FieldSpec&) {
+    if (i++ == I) tools::assign_field(field, v.num[0]);
+  });
+}
+template <class Config, Config Scenario::*Member, std::size_t I>
+Value get_component_field(const Scenario& s) {
+  std::size_t i = 0;
+  double x = 0;
+  Config::visit_fields(s.*Member, [&](const auto& field, const FieldSpec&) {
+    if (i++ == I) x = tools::field_value(field);
+  });
+  return num1(x);
+}
+
+/// The option row of a component's declared field I, from its declaration (field.hpp):
+/// name, metavar, help with unit, range and note, the range, the tuning interval; the
+/// default is what Scenario{} holds (the component's own).
+template <class Config, Config Scenario::*Member, std::size_t I>
+Option component_row() {
+  static std::string help;
+  const Config defaults{};
+  Option o{};
+  std::size_t i = 0;
+  Config::visit_fields(defaults, [&](const auto&, const FieldSpec& spec) {
+    if (i++ != I) return;
+    help = tools::declared_help("", spec);
+    o = Option{spec.name,
+               spec.metavar,
+               help.c_str(),
+               Kind::Real,
+               1,
+               {},
+               {spec.lo, spec.hi, spec.lo_open},
+               {},
+               true,
+               &set_component_field<Config, Member, I>,
+               &get_component_field<Config, Member, I>};
+    o.tune = {spec.typical_lo, spec.typical_hi, spec.typical_log};
+  });
+  if (!o.name) {  // fewer fields than I: a programming error every test meets
+    std::fprintf(stderr, "wmr: a component declares no field %zu (options.cpp, component_row)\n", I);
+    std::abort();
+  }
+  return o;
+}
+
+std::vector<Option> rows_before_law_gains() {
   // name, metavar, help, kind, arity, choices, range {lo, hi, lo_open, hi_open, inf_ok}, allowed, batch axis, set, get
-  std::vector<Option> t = {
+  return {
       {"traj",
        "NAME",
        "target trajectory: line (Example 1), circle (Example 2), figure8, or file:PATH.csv (columns t,x,y: "
@@ -774,18 +826,7 @@ std::vector<Option> make_table() {
        true,
        [](Scenario& s, const Value& v) { s.dt = v.num[0]; },
        [](const Scenario& s) { return num1(s.dt); }},
-      {"pose-rate-bandwidth",
-       "OMEGA",
-       "the pose-rate estimator's bandwidth (rad/s, 0.1 to 1e4, at most 1/dt): rate noise ~ sigma sqrt(OMEGA^3 dt / "
-       "4), lag ~ 2 / OMEGA",
-       Kind::Real,
-       1,
-       {},
-       {0.1, 1e4},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.pose_rate_bandwidth = v.num[0]; },
-       [](const Scenario& s) { return num1(s.pose_rate_bandwidth); }},
+      component_row<PoseRateEstimatorConfig<double>, &Scenario::pose_rate_estimator, 0>(),
       // The plant (docs/MUJOCO.md).
       {"plant",
        "NAME",
@@ -926,130 +967,114 @@ std::vector<Option> make_table() {
       // Then the law gains the controllers' configs declare (field.hpp, registry.cpp's
       // law_gains()), generated: kLawGainsInPlace here, any other at the end of the table.
   };
+}
+
+std::vector<Option> rows_after_law_gains() {
+  return {
+      {"path-speed",
+       "V",
+       "a waypoint path's (--traj file: with x, y and no t) top speed (m/s, 0 < V <= 50, or auto: half the "
+       "robot's top speed r times the motors' no-load speed where they are known, else 0.5; "
+       "src/wmr/tools/waypoints.hpp)",
+       Kind::Real,
+       1,
+       {},
+       {0, 50, true, false, false, true},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.path_speed = v.num[0]; },
+       [](const Scenario& s) { return num1(s.path_speed); }},
+      {"path-accel",
+       "A",
+       "a waypoint path's largest acceleration, tangential and lateral each (m/s^2, 0 < A <= 100, or auto: 0.5)",
+       Kind::Real,
+       1,
+       {},
+       {0, 100, true, false, false, true},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.path_accel = v.num[0]; },
+       [](const Scenario& s) { return num1(s.path_accel); }},
+      // The drive wheels by name (ros2_control's right_wheel_names / left_wheel_names):
+      // both or neither; without them the URDF's lateral-axis joints are grouped by side.
+      {"right-wheels",
+       "J1 [J2 ...]",
+       "the URDF joints of the right (-y) drive wheels, 1 to 4 (wmr_batch: J1/J2; TOML: an array), instead of "
+       "grouping the lateral-axis joints by the sign of their y; give --left-wheels too; default: grouped",
+       Kind::Names,
+       4,
+       {},
+       {},
+       {},
+       false,
+       [](Scenario& s, const Value& v) { s.right_wheels = v.text; },
+       [](const Scenario& s) { return text(s.right_wheels.c_str()); }},
+      {"left-wheels",
+       "J1 [J2 ...]",
+       "the URDF joints of the left (+y) drive wheels, 1 to 4, as --right-wheels",
+       Kind::Names,
+       4,
+       {},
+       {},
+       {},
+       false,
+       [](Scenario& s, const Value& v) { s.left_wheels = v.text; },
+       [](const Scenario& s) { return text(s.left_wheels.c_str()); }},
+      {"icr-factor",
+       "CHI",
+       "a skid-steer robot's ICR expansion factor chi: its equivalent differential drive has the half track "
+       "chi b (1 to 100, e.g. measured; or auto: from the wheel layout on a Coulomb floor, docs/MODEL.md 17)",
+       Kind::Real,
+       1,
+       {},
+       {1, 100, false, false, false, true},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.robot.icr_factor = std::isnan(v.num[0]) ? 0.0 : v.num[0]; },
+       [](const Scenario& s) { return num1(s.robot.icr_factor == 0 ? Scenario::kAuto : s.robot.icr_factor); }},
+      component_row<BearingFriction<double>, &Scenario::bearing_friction, 0>(),
+      component_row<BearingFriction<double>, &Scenario::bearing_friction, 1>(),
+      // The friction plant's integrator (docs/MODEL.md 13.1), for convergence studies:
+      // the defaults are what every run uses.
+      {"friction-integrator",
+       "METHOD",
+       "friction: how a control period is integrated: auto (RK4 where at most 4 substeps keep it stable, else "
+       "ROS2, the linearly implicit Rosenbrock-W method), rk4 or ros2 (docs/MODEL.md 13.1)",
+       Kind::Choice,
+       1,
+       {"auto", "rk4", "ros2"},
+       {},
+       {},
+       true,
+       [](Scenario& s, const Value& v) {
+         s.friction_integrator = v.text == "rk4"    ? FrictionIntegrator::Rk4
+                                 : v.text == "ros2" ? FrictionIntegrator::Ros2
+                                                    : FrictionIntegrator::Auto;
+       },
+       [](const Scenario& s) {
+         return text(s.friction_integrator == FrictionIntegrator::Rk4    ? "rk4"
+                     : s.friction_integrator == FrictionIntegrator::Ros2 ? "ros2"
+                                                                         : "auto");
+       }},
+      {"friction-substeps",
+       "N",
+       "friction: the integrator's substeps per control period (1 to 65536; 0: the method's own, RK4's for its "
+       "stability or ROS2's 4 a millisecond); RK4 with fewer than its stability needs diverges",
+       Kind::Count,
+       1,
+       {},
+       {0, static_cast<double>(FrictionPlantConfig<double>::kMaxGivenSubsteps)},
+       {},
+       true,
+       [](Scenario& s, const Value& v) { s.friction_substeps = static_cast<long long>(v.num[0]); },
+       [](const Scenario& s) { return num1(static_cast<double>(s.friction_substeps)); }},
+  };
+}
+
+std::vector<Option> make_table() {
+  std::vector<Option> t = rows_before_law_gains();
   for (const char* name : kLawGainsInPlace) t.push_back(law_gain_row(name));
-  for (Option& o : std::vector<Option>{
-           {"path-speed",
-            "V",
-            "a waypoint path's (--traj file: with x, y and no t) top speed (m/s, 0 < V <= 50, or auto: half the "
-            "robot's top speed r times the motors' no-load speed where they are known, else 0.5; "
-            "src/wmr/tools/waypoints.hpp)",
-            Kind::Real,
-            1,
-            {},
-            {0, 50, true, false, false, true},
-            {},
-            true,
-            [](Scenario&s, const Value&v) { s.path_speed = v.num[0]; },
-            [](const Scenario&s) { return num1(s.path_speed); }},
-           {"path-accel",
-            "A",
-            "a waypoint path's largest acceleration, tangential and lateral each (m/s^2, 0 < A <= 100, or auto: 0.5)",
-            Kind::Real,
-            1,
-            {},
-            {0, 100, true, false, false, true},
-            {},
-            true,
-            [](Scenario&s, const Value&v) { s.path_accel = v.num[0]; },
-            [](const Scenario&s) { return num1(s.path_accel); }},
-           // The drive wheels by name (ros2_control's right_wheel_names / left_wheel_names):
-           // both or neither; without them the URDF's lateral-axis joints are grouped by side.
-           {"right-wheels",
-            "J1 [J2 ...]",
-            "the URDF joints of the right (-y) drive wheels, 1 to 4 (wmr_batch: J1/J2; TOML: an array), instead of "
-            "grouping the lateral-axis joints by the sign of their y; give --left-wheels too; default: grouped",
-            Kind::Names,
-            4,
-            {},
-            {},
-            {},
-            false,
-            [](Scenario&s, const Value&v) { s.right_wheels = v.text; },
-            [](const Scenario&s) { return text(s.right_wheels.c_str()); }},
-           {"left-wheels",
-            "J1 [J2 ...]",
-            "the URDF joints of the left (+y) drive wheels, 1 to 4, as --right-wheels",
-            Kind::Names,
-            4,
-            {},
-            {},
-            {},
-            false,
-            [](Scenario&s, const Value&v) { s.left_wheels = v.text; },
-            [](const Scenario&s) { return text(s.left_wheels.c_str()); }},
-           {"icr-factor",
-            "CHI",
-            "a skid-steer robot's ICR expansion factor chi: its equivalent differential drive has the half track "
-            "chi b (1 to 100, e.g. measured; or auto: from the wheel layout on a Coulomb floor, docs/MODEL.md 17)",
-            Kind::Real,
-            1,
-            {},
-            {1, 100, false, false, false, true},
-            {},
-            true,
-            [](Scenario&s, const Value&v) { s.robot.icr_factor = std::isnan(v.num[0]) ? 0.0 : v.num[0]; },
-            [](const Scenario&s) { return num1(s.robot.icr_factor == 0 ? Scenario::kAuto : s.robot.icr_factor); }},
-           {"bearing-viscous",
-            "N_M_S",
-            "viscous friction in each wheel's bearing and gearbox, tau_f = c phidot (N m s/rad at the wheel, 0 to "
-            "1e3): "
-            "an unmodelled dynamics that no controller knows (docs/MODEL.md 19)",
-            Kind::Real,
-            1,
-            {},
-            {0, 1e3},
-            {},
-            true,
-            [](Scenario&s, const Value&v) { s.bearing_viscous = v.num[0]; },
-            [](const Scenario&s) { return num1(s.bearing_viscous); }},
-           {"bearing-coulomb",
-            "N_M",
-            "Coulomb friction in each wheel's bearing and gearbox, tau_f = c tanh(phidot / 0.1 rad/s) (N m at the "
-            "wheel, 0 to 1e3): an unmodelled dynamics that no controller knows (docs/MODEL.md 19)",
-            Kind::Real,
-            1,
-            {},
-            {0, 1e3},
-            {},
-            true,
-            [](Scenario&s, const Value&v) { s.bearing_coulomb = v.num[0]; },
-            [](const Scenario&s) { return num1(s.bearing_coulomb); }},
-           // The friction plant's integrator (docs/MODEL.md 13.1), for convergence studies:
-           // the defaults are what every run uses.
-           {"friction-integrator",
-            "METHOD",
-            "friction: how a control period is integrated: auto (RK4 where at most 4 substeps keep it stable, else "
-            "ROS2, the linearly implicit Rosenbrock-W method), rk4 or ros2 (docs/MODEL.md 13.1)",
-            Kind::Choice,
-            1,
-            {"auto", "rk4", "ros2"},
-            {},
-            {},
-            true,
-            [](Scenario&s, const Value&v) {
-              s.friction_integrator = v.text == "rk4"    ? FrictionIntegrator::Rk4
-                                      : v.text == "ros2" ? FrictionIntegrator::Ros2
-                                                         : FrictionIntegrator::Auto;
-            },
-            [](const Scenario&s) {
-              return text(s.friction_integrator == FrictionIntegrator::Rk4    ? "rk4"
-                          : s.friction_integrator == FrictionIntegrator::Ros2 ? "ros2"
-                                                                              : "auto");
-            }},
-           {"friction-substeps",
-            "N",
-            "friction: the integrator's substeps per control period (1 to 65536; 0: the method's own, RK4's for its "
-            "stability or ROS2's 4 a millisecond); RK4 with fewer than its stability needs diverges",
-            Kind::Count,
-            1,
-            {},
-            {0, static_cast<double>(FrictionPlantConfig<double>::kMaxGivenSubsteps)},
-            {},
-            true,
-            [](Scenario&s, const Value&v) { s.friction_substeps = static_cast<long long>(v.num[0]); },
-            [](const Scenario&s) { return num1(static_cast<double>(s.friction_substeps)); }},
-       })
-    t.push_back(std::move(o));
+  for (Option& o : rows_after_law_gains()) t.push_back(std::move(o));
   // A law gain declared since: appended, as every new row is (a random sample draws one number
   // per row in table order, so an earlier plan's draws never move).
   for (const tools::LawGain& g : tools::law_gains())
@@ -1311,9 +1336,9 @@ Error validate(const Scenario& s) {
   if (!std::isfinite(s.dt) || s.dt <= 0 || s.dt > 0.1) return Error("dt must be in (0, 0.1] s");
   if (s.duration / s.dt > 1e10) return Error("--duration is too long (more than 1e10 control steps)");
   if (std::llround(s.duration / s.dt) < 1) return Error("--duration is shorter than one control step (--dt)");
-  if (s.pose_rate != PoseRateSource::Measured && s.pose_rate_bandwidth * s.dt > 1)
-    return Error("--pose-rate-bandwidth times --dt must be at most 1, got " + number_text(s.pose_rate_bandwidth) +
-                 " rad/s at " + number_text(s.dt) + " s");
+  if (s.pose_rate != PoseRateSource::Measured && s.pose_rate_estimator.bandwidth * s.dt > 1)
+    return Error("--pose-rate-bandwidth times --dt must be at most 1, got " +
+                 number_text(s.pose_rate_estimator.bandwidth) + " rad/s at " + number_text(s.dt) + " s");
   if (s.robot.skid_steer()) {
     if (s.robot.caster_front != 0 || s.robot.caster_back != 0)
       return Error(std::string(s.robot.caster_front != 0 ? "--caster-front" : "--caster-back") +
@@ -1359,7 +1384,8 @@ Error validate(const Scenario& s) {
   // wheel mode of time constant I / slope, which the plant's fixed step must resolve (at least 5 control
   // periods); I is the wheel's own spin inertia on a plant whose wheels spin apart from the chassis, else the
   // least eigenvalue of the reduced mass matrix M of eq. (13).
-  const double slope = s.bearing_viscous + s.bearing_coulomb / BearingFriction<double>{}.coulomb_speed;
+  const double slope =
+      s.bearing_friction.viscous + s.bearing_friction.coulomb / BearingFriction<double>{}.coulomb_speed;
   if (slope > 0) {
     const Matrix2<double> M = ReducedDynamics<double>::from(s.robot.equivalent_drive()).M();
     const double m_least = 0.5 * (M(0, 0) + M(1, 1)) - std::hypot(0.5 * (M(0, 0) - M(1, 1)), M(0, 1));
@@ -1371,9 +1397,10 @@ Error validate(const Scenario& s) {
       return std::string(b, r.ptr);
     };
     if (!(slope <= most))
-      return Error("bearing friction (--bearing-viscous " + number_text(s.bearing_viscous) + ", --bearing-coulomb " +
-                   number_text(s.bearing_coulomb) + "): its slope at rest, C_V + C_C / 0.1 rad/s = " + g4(slope) +
-                   " N m s/rad, exceeds " + g4(most) + " N m s/rad, the wheel's inertia (" + g4(inertia) +
+      return Error("bearing friction (--bearing-viscous " + number_text(s.bearing_friction.viscous) +
+                   ", --bearing-coulomb " + number_text(s.bearing_friction.coulomb) +
+                   "): its slope at rest, C_V + C_C / 0.1 rad/s = " + g4(slope) + " N m s/rad, exceeds " + g4(most) +
+                   " N m s/rad, the wheel's inertia (" + g4(inertia) +
                    " kg m^2) over 5 control periods: the plant's step cannot resolve so stiff a friction (give less "
                    "friction or a smaller --dt)");
   }

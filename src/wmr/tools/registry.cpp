@@ -32,6 +32,7 @@
 #include "wmr/feedback_linearization_integral.hpp"
 #include "wmr/pure_pursuit.hpp"
 #include "wmr/robot_limits.hpp"
+#include "wmr/tools/declared_fields.hpp"
 #include "wmr/tools/scenario_loop.hpp"
 
 namespace wmr {
@@ -131,24 +132,6 @@ struct has_K : std::false_type {};
 template <class Config>
 struct has_K<Config, std::void_t<decltype(std::declval<Config&>().K)>> : std::true_type {};
 
-/// A declared gain (field.hpp) is a Scalar or a Vector2 (one value for both wheels).
-template <class Scalar>
-void assign_gain(Scalar& f, double v) {
-  f = Scalar(v);
-}
-template <class Scalar>
-void assign_gain(Vector2<Scalar>& f, double v) {
-  f.setConstant(Scalar(v));
-}
-template <class Scalar>
-double gain_value(const Scalar& f) {
-  return static_cast<double>(f);
-}
-template <class Scalar>
-double gain_value(const Vector2<Scalar>& f) {
-  return static_cast<double>(f[0]);
-}
-
 struct NoVisit {
   template <class Field>
   void operator()(Field&, const FieldSpec&) const {}
@@ -164,7 +147,7 @@ struct has_gains<Config, std::void_t<decltype(Config::visit_gains(std::declval<C
 template <class Config>
 void own_gains(const Scenario& s, Config& c) {
   if constexpr (has_gains<Config>::value)
-    Config::visit_gains(c, [&s](auto& field, const FieldSpec& spec) { assign_gain(field, s.gain(spec.name)); });
+    Config::visit_gains(c, [&s](auto& field, const FieldSpec& spec) { assign_field(field, s.gain(spec.name)); });
 }
 
 /// The gains Config declares, with the defaults of a default-constructed double config.
@@ -173,7 +156,7 @@ std::vector<DeclaredGain> declared_gains() {
   std::vector<DeclaredGain> d;
   if constexpr (has_gains<Config>::value) {
     const Config c{};
-    Config::visit_gains(c, [&d](const auto& field, const FieldSpec& spec) { d.push_back({spec, gain_value(field)}); });
+    Config::visit_gains(c, [&d](const auto& field, const FieldSpec& spec) { d.push_back({spec, field_value(field)}); });
   }
   return d;
 }
@@ -367,27 +350,11 @@ const std::vector<std::string>& law_options() {
 }
 
 namespace {
-/// A range's bound as --help writes it: shortest round trip, a power of ten from 1000 up as "1e3", "1e6".
-std::string bound_text(double x) {
-  double p = 1000;
-  for (int k = 3; k <= 22; ++k, p *= 10)
-    if (x == p) return "1e" + std::to_string(k);
-  char b[32];
-  const std::to_chars_result r = std::to_chars(b, b + sizeof b, x);
-  std::string s(b, r.ptr);
-  const std::size_t e = s.find("e+");
-  if (e != std::string::npos) {
-    std::size_t d = e + 2;
-    while (d + 1 < s.size() && s[d] == '0') ++d;
-    s = s.substr(0, e + 1) + s.substr(d);
-  }
-  return s;
-}
-
 bool same_spec(const FieldSpec& a, const FieldSpec& b) {
   const auto eq = [](const char* x, const char* y) { return std::string_view(x) == std::string_view(y); };
   return eq(a.name, b.name) && eq(a.metavar, b.metavar) && eq(a.symbol, b.symbol) && eq(a.unit, b.unit) &&
-         eq(a.help, b.help) && a.lo == b.lo && a.hi == b.hi && a.lo_open == b.lo_open && a.typical_lo == b.typical_lo &&
+         eq(a.help, b.help) && (a.note == nullptr) == (b.note == nullptr) && (!a.note || eq(a.note, b.note)) &&
+         a.lo == b.lo && a.hi == b.hi && a.lo_open == b.lo_open && a.typical_lo == b.typical_lo &&
          a.typical_hi == b.typical_hi && a.typical_log == b.typical_log;
 }
 }  // namespace
@@ -414,11 +381,9 @@ const std::vector<LawGain>& law_gains() {
       std::abort();
     }
     for (LawGain& g : v) {
-      for (std::size_t i = 0; i < g.controllers.size(); ++i) g.help += std::string(i ? ", " : "") + g.controllers[i];
-      g.help += std::string(": ") + g.spec.help + " (" + g.spec.unit + ", " +
-                (g.spec.lo_open ? bound_text(g.spec.lo) + " < " + g.spec.symbol + " <= " + bound_text(g.spec.hi)
-                                : bound_text(g.spec.lo) + " to " + bound_text(g.spec.hi)) +
-                ")";
+      std::string users;
+      for (std::size_t i = 0; i < g.controllers.size(); ++i) users += std::string(i ? ", " : "") + g.controllers[i];
+      g.help = declared_help(users + ": ", g.spec);
     }
     return v;
   }();

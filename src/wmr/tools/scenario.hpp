@@ -117,9 +117,9 @@ struct Scenario {
   double motor_stall_torque = std::numeric_limits<double>::infinity();   ///< N m at the wheel
   double motor_no_load_speed = std::numeric_limits<double>::infinity();  ///< rad/s at the wheel
   /// The wheels' bearing friction (bearing_friction.hpp): unmodelled by every controller (issue 23, item 4).
-  double bearing_viscous = 0;  ///< N m s/rad at the wheel
-  double bearing_coulomb = 0;  ///< N m at the wheel
-  BearingFriction<double> bearing() const noexcept { return {bearing_viscous, bearing_coulomb}; }
+  /// Its declared fields (visit_fields) are options: --bearing-viscous, --bearing-coulomb.
+  BearingFriction<double> bearing_friction{};
+  const BearingFriction<double>& bearing() const noexcept { return bearing_friction; }
   FitRobot fit_robot = FitRobot::Auto;
   /// m at path scale 1: settled when |e| stays below this times --traj-scale;
   /// kAuto: kOkFraction of the path's size (metrics.hpp: ok_threshold).
@@ -134,7 +134,9 @@ struct Scenario {
   long long actuation_delay = 0;  ///< a torque acts this many control periods after it is sent
   DelayCompensationMode delay_compensation = DelayCompensationMode::Auto;  ///< --delay-compensation
   std::uint64_t noise_seed = 1;  ///< seed of the sensor noise (independent of `seed`)
-  double pose_rate_bandwidth = PoseRateEstimatorConfig<double>{}.bandwidth;  ///< rad/s: the estimator's omega
+  /// The pose-rate estimator (--pose-rate estimated): its declared field (visit_fields) is an option,
+  /// --pose-rate-bandwidth; dt, r and b are the run's and the robot's (sensors.cpp).
+  PoseRateEstimatorConfig<double> pose_rate_estimator{};
   // The plant (docs/MUJOCO.md). The MuJoCo plant has no prescribed slip: --slip
   // and --slip-scale are refused with it when given (slip_given).
   /// --plant: a name of the plant registry (registry.hpp): paper (the analytic plant with its

@@ -14,7 +14,7 @@ SensorConfig sensor_config(const Scenario& s) {
   c.delay = static_cast<int>(s.delay < 0 ? 0 : s.delay > kMaxDelay ? kMaxDelay : s.delay);
   c.seed = s.noise_seed;
   c.dt = s.dt;
-  c.bandwidth = s.pose_rate_bandwidth;
+  c.bandwidth = s.pose_rate_estimator.bandwidth;
   c.r = s.robot.r;
   c.b = s.robot.equivalent_drive().b;  // the kinematics the controller sees (chi b for a skid-steer robot)
   return c;

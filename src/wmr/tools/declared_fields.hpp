@@ -1,0 +1,57 @@
+// What the tools do with a field a core config declares (include/wmr/field.hpp):
+// set it from one option value, read it back, and say it in --help. Shared by
+// the registry's law gains (registry.cpp) and the option table's component
+// rows (options.cpp).
+#pragma once
+
+#include <charconv>
+#include <string>
+
+#include "wmr/field.hpp"
+#include "wmr/types.hpp"
+
+namespace wmr {
+namespace tools {
+
+/// A declared field is a Scalar or a Vector2 (one value for both wheels).
+template <class Scalar>
+void assign_field(Scalar& f, double v) {
+  f = Scalar(v);
+}
+template <class Scalar>
+void assign_field(Vector2<Scalar>& f, double v) {
+  f.setConstant(Scalar(v));
+}
+template <class Scalar>
+double field_value(const Scalar& f) {
+  return static_cast<double>(f);
+}
+template <class Scalar>
+double field_value(const Vector2<Scalar>& f) {
+  return static_cast<double>(f[0]);
+}
+
+/// A range's bound as --help writes it: shortest round trip, a power of ten from 1000 up as "1e3", "1e6".
+inline std::string bound_text(double x) {
+  double p = 1000;
+  for (int k = 3; k <= 22; ++k, p *= 10)
+    if (x == p) return "1e" + std::to_string(k);
+  char b[32];
+  const std::to_chars_result r = std::to_chars(b, b + sizeof b, x);
+  return std::string(b, r.ptr);
+}
+
+/// The help of a declared field as --help shows it: `users` (who reads it, "backstepping,
+/// pure-pursuit: "; may be empty), what it is, its unit and range, and its note:
+/// "smc: the switching gain eta (m/s^2, 0 to 1e6)".
+inline std::string declared_help(const std::string& users, const FieldSpec& f) {
+  std::string h = users + f.help + " (" + f.unit + ", " +
+                  (f.lo_open ? bound_text(f.lo) + " < " + f.symbol + " <= " + bound_text(f.hi)
+                             : bound_text(f.lo) + " to " + bound_text(f.hi)) +
+                  ")";
+  if (f.note) h += std::string(": ") + f.note;
+  return h;
+}
+
+}  // namespace tools
+}  // namespace wmr
