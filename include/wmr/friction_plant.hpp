@@ -82,6 +82,7 @@
 
 #include "wmr/config_error.hpp"
 #include "wmr/disturbance.hpp"
+#include "wmr/field.hpp"
 #include "wmr/bearing_friction.hpp"
 #include "wmr/motor.hpp"
 #include "wmr/paper_values.hpp"
@@ -103,6 +104,18 @@ struct FrictionFloor {
   Scalar slip_scale{Scalar(0.02)};                  ///< s0 of the friction law (m/s)
   Scalar g{Scalar(9.81)};                           ///< gravity (m/s^2)
   bool has_patch() const noexcept { return patch_x1 > patch_x0; }
+
+  /// Its fields a user sets, declared once (field.hpp): the tools' --floor-friction,
+  /// --patch-friction (the band's place, slip_scale and g are the run's).
+  template <class Self, class Visit>
+  static void visit_fields(Self& c, Visit&& visit) {
+    visit(c.floor_friction, FieldSpec{"floor-friction", "MU", "MU", "", "the floor's sliding friction coefficient", 0,
+                                      100, true, 0, 0, false});
+    visit(c.patch_friction,
+          FieldSpec{"patch-friction", "MU", "MU", "", "the low-friction band's sliding friction coefficient", 0, 100,
+                    true, 0, 0, false});
+  }
+
   Scalar mu_at(Scalar x) const noexcept {
     return (has_patch() && x >= patch_x0 && x <= patch_x1) ? patch_friction : floor_friction;
   }

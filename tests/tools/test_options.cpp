@@ -394,9 +394,9 @@ TEST_CASE("Scenario's defaults are the core configs' own") {
   CHECK(s.gain("smc-phi") == BoundaryLayerSmcConfig<double>{}.phi[1]);
   CHECK(s.pose_rate_estimator.bandwidth == PoseRateEstimatorConfig<double>{}.bandwidth);
   const FrictionFloor<double> floor;
-  CHECK(s.floor_friction == floor.floor_friction);
-  CHECK(s.patch_friction == floor.patch_friction);
-  CHECK(s.floor_friction == kNominalFriction);  // the default torque limit's floor is the plants' floor
+  CHECK(s.floor.floor_friction == floor.floor_friction);
+  CHECK(s.floor.patch_friction == floor.patch_friction);
+  CHECK(s.floor.floor_friction == kNominalFriction);  // the default torque limit's floor is the plants' floor
   // Every control period's default is the paper's 1 ms.
   CHECK(BacksteppingConfig<double>{}.dt == s.dt);
   CHECK(PurePursuitConfig<double>{}.dt == s.dt);

@@ -152,7 +152,7 @@ void check_component_rows(Get member) {
     CHECK(row->range.lo == spec.lo);
     CHECK(row->range.hi == spec.hi);
     CHECK(row->range.lo_open == spec.lo_open);
-    CHECK(std::string(row->help).find(spec.help) == 0);
+    CHECK(std::string(row->help).find(spec.help) != std::string::npos);
     if (spec.note) CHECK(std::string(row->help).find(spec.note) != std::string::npos);
     CHECK(options::check(*row, row->get(Scenario{})).ok());
     // Set through the row: that field of the Scenario's component, and no other.
@@ -175,7 +175,9 @@ void check_component_rows(Get member) {
 }
 }  // namespace
 
-TEST_CASE("component rows: the bearing friction and the pose-rate estimator declare their options") {
+TEST_CASE("component rows: the bearing friction, the pose-rate estimator and the floor declare their options") {
+  check_component_rows<FrictionFloor<double>>([](Scenario& s) -> FrictionFloor<double>& { return s.floor; });
+  CHECK(std::string(options::find("floor-friction")->help).rfind("friction, mujoco: ", 0) == 0);
   check_component_rows<BearingFriction<double>>(
       [](Scenario& s) -> BearingFriction<double>& { return s.bearing_friction; });
   check_component_rows<PoseRateEstimatorConfig<double>>(

@@ -111,6 +111,15 @@ Option law_gain_row(const char* name) {
   return o;
 }
 
+/// "friction, mujoco: ": the plants whose slip comes from friction (the registry's
+/// traits), which read the floor's options.
+std::string friction_plants() {
+  std::string u;
+  for (const tools::PlantEntry& p : tools::plants())
+    if (p.traits.friction_slip) u += (u.empty() ? "" : ", ") + std::string(p.name);
+  return u + ": ";
+}
+
 /// A component's declared field I (visit_fields, field.hpp) of the Scenario member `Member`
 /// (one setter and getter per field: the rows hold plain functions).
 template <class Config, Config Scenario::*Member, std::size_t I>
@@ -134,14 +143,14 @@ Value get_component_field(const Scenario& s) {
 /// name, metavar, help with unit, range and note, the range, the tuning interval; the
 /// default is what Scenario{} holds (the component's own).
 template <class Config, Config Scenario::*Member, std::size_t I>
-Option component_row() {
-  static std::string help;
+Option component_row(const std::string& users = "") {
+  static std::string help;  // one call per row (make_table, once)
   const Config defaults{};
   Option o{};
   std::size_t i = 0;
   Config::visit_fields(defaults, [&](const auto&, const FieldSpec& spec) {
     if (i++ != I) return;
-    help = tools::declared_help("", spec);
+    help = tools::declared_help(users, spec);
     o = Option{spec.name,
                spec.metavar,
                help.c_str(),
@@ -859,28 +868,8 @@ std::vector<Option> rows_before_law_gains() {
        [](const Scenario& s) {
          return text(s.traction == TractionMode::On ? "on" : s.traction == TractionMode::Off ? "off" : "auto");
        }},
-      {"floor-friction",
-       "MU",
-       "friction, mujoco: the floor's sliding friction coefficient (0 < MU <= 100)",
-       Kind::Real,
-       1,
-       {},
-       {0, 100, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.floor_friction = v.num[0]; },
-       [](const Scenario& s) { return num1(s.floor_friction); }},
-      {"patch-friction",
-       "MU",
-       "friction, mujoco: the low-friction band's sliding friction coefficient (0 < MU <= 100)",
-       Kind::Real,
-       1,
-       {},
-       {0, 100, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.patch_friction = v.num[0]; },
-       [](const Scenario& s) { return num1(s.patch_friction); }},
+      component_row<FrictionFloor<double>, &Scenario::floor, 0>(friction_plants()),
+      component_row<FrictionFloor<double>, &Scenario::floor, 1>(friction_plants()),
       {"patch-x",
        "X0 X1",
        "friction, mujoco: the low-friction band x in [X0, X1] across the path (m, -1e4 to 1e4); inf: the target's x at "

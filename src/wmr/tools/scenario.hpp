@@ -142,9 +142,11 @@ struct Scenario {
   /// --plant: a name of the plant registry (registry.hpp): paper (the analytic plant with its
   /// prescribed slip, simulator.hpp), friction (friction_plant.hpp) or mujoco (src/wmr/mujoco).
   std::string plant = "paper";
-  bool slip_given = false;                   ///< --slip was set by a flag, a scenario file or a batch axis
-  double floor_friction = kNominalFriction;  ///< the floor's sliding friction coefficient (robot_limits.hpp)
-  double patch_friction = kBandFriction;     ///< the low-friction band's
+  bool slip_given = false;  ///< --slip was set by a flag, a scenario file or a batch axis
+  /// The floor's and the low-friction band's sliding friction (friction_plant.hpp; defaults
+  /// robot_limits.hpp's): its declared fields (visit_fields) are options, --floor-friction and
+  /// --patch-friction. The band's place is patch_x (patch_band()), slip_scale and g the plant's.
+  FrictionFloor<double> floor{};
   double patch_x[2] = {
       std::numeric_limits<double>::infinity(),
       std::numeric_limits<double>::infinity()};  ///< the band x in [X0, X1]; inf: per trajectory; X0 == X1: none

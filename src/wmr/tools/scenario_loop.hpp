@@ -91,8 +91,8 @@ SlippingSimulator<Scalar> make_plant(const Scenario& s) {
 inline Result<FrictionPlant<double>> make_friction_plant(const Scenario& s) {
   FrictionPlantConfig<double> c;
   c.robot = s.robot;
-  c.floor.floor_friction = s.floor_friction;
-  c.floor.patch_friction = s.patch_friction;
+  c.floor.floor_friction = s.floor.floor_friction;
+  c.floor.patch_friction = s.floor.patch_friction;
   if (Error e = patch_band(s, c.floor.patch_x0, c.floor.patch_x1)) return e;
   c.dt = s.dt;
   c.disturbance = make_disturbance<double>(s);
@@ -111,8 +111,8 @@ inline Result<FrictionPlant<double>> make_friction_plant(const Scenario& s) {
 inline Result<mujoco::MujocoPlant> make_mujoco_plant(const Scenario& s) {
   mujoco::MujocoPlant::Config c;
   c.world.robot = s.robot;
-  c.world.floor_friction = s.floor_friction;
-  c.world.patch_friction = s.patch_friction;
+  c.world.floor_friction = s.floor.floor_friction;
+  c.world.patch_friction = s.floor.patch_friction;
   if (Error e = patch_band(s, c.world.patch_x0, c.world.patch_x1)) return e;
   c.world.timestep = s.mujoco_timestep;
   c.dt = s.dt;
