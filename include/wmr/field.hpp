@@ -16,8 +16,11 @@
 // initialiser: a tool reads it from a default-constructed config, so it is
 // written once, here in the core. The tools layer (src/wmr/tools/registry.cpp)
 // turns every registered controller's declarations into option rows; the core
-// only declares (no allocation, no static object, nothing at run time).
+// only declares (no allocation, no static object, nothing at run time);
+// assign_field and field_value below set and read a declared field.
 #pragma once
+
+#include "wmr/types.hpp"
 
 namespace wmr {
 
@@ -33,5 +36,24 @@ struct FieldSpec {
   bool typical_log;               ///< searched on a log scale
   const char* note = nullptr;     ///< said after the range in --help ("an unmodelled dynamics ..."), if any
 };
+
+/// A declared field from one value: a Scalar, or a Vector2 set alike for both wheels.
+template <class Scalar>
+void assign_field(Scalar& f, double v) noexcept {
+  f = Scalar(v);
+}
+template <class Scalar>
+void assign_field(Vector2<Scalar>& f, double v) noexcept {
+  f.setConstant(Scalar(v));
+}
+/// Its value as one number (a Vector2's first component).
+template <class Scalar>
+double field_value(const Scalar& f) noexcept {
+  return static_cast<double>(f);
+}
+template <class Scalar>
+double field_value(const Vector2<Scalar>& f) noexcept {
+  return static_cast<double>(f[0]);
+}
 
 }  // namespace wmr

@@ -17,29 +17,12 @@ using namespace wmr;
 
 namespace {
 
-template <class S>
-void set_field(S& f, double v) {
-  f = S(v);
-}
-template <class S>
-void set_field(Vector2<S>& f, double v) {
-  f.setConstant(S(v));
-}
-template <class S>
-double first(const S& f) {
-  return double(f);
-}
-template <class S>
-double first(const Vector2<S>& f) {
-  return double(f[0]);
-}
-
 /// The config of the Table 1 robot, as the tools build it, with the declared field `name` at `value`.
 template <class Config>
 ConfigError check_with(const char* name, double value) {
   Config c = Config::from_robot(RobotParameters<double>::table1(), 0.5, 0.9);
   Config::visit_gains(c, [&](auto& field, const FieldSpec& spec) {
-    if (std::string(spec.name) == name) set_field(field, value);
+    if (std::string(spec.name) == name) assign_field(field, value);
   });
   return c.check();
 }
@@ -55,7 +38,7 @@ void check_declarations(const char* law) {
     ++n;
     INFO(spec.name);
     CHECK(names.insert(spec.name).second);  // one declaration a name
-    const double d = first(field);
+    const double d = field_value(field);
     CHECK(std::isfinite(d));
     CHECK((spec.lo_open ? d > spec.lo : d >= spec.lo));
     CHECK(d <= spec.hi);
@@ -89,11 +72,11 @@ TEST_CASE("declared gains: the same names and bits from a float config, visited 
   std::vector<double> fv, dv;
   PurePursuitConfig<float>::visit_gains(f, [&](auto& field, const FieldSpec& spec) {
     fn.push_back(spec.name);
-    fv.push_back(first(field));
+    fv.push_back(field_value(field));
   });
   PurePursuitConfig<double>::visit_gains(d, [&](const auto& field, const FieldSpec& spec) {
     dn.push_back(spec.name);
-    dv.push_back(first(field));
+    dv.push_back(field_value(field));
   });
   CHECK(fn == dn);
   REQUIRE(fv.size() == dv.size());

@@ -148,7 +148,7 @@ void check_component_rows(Get member) {
     INFO(spec.name);
     const options::Option* row = options::find(spec.name);
     REQUIRE(row != nullptr);
-    CHECK(row->get(Scenario{}).num[0] == tools::field_value(field));  // the default is the component's
+    CHECK(row->get(Scenario{}).num[0] == field_value(field));  // the default is the component's
     CHECK(row->range.lo == spec.lo);
     CHECK(row->range.hi == spec.hi);
     CHECK(row->range.lo_open == spec.lo_open);
@@ -163,9 +163,9 @@ void check_component_rows(Get member) {
     std::size_t j = 0;
     Config::visit_fields(member(s), [&](const auto& f, const FieldSpec&) {
       if (j == i)
-        CHECK(tools::field_value(f) == spec.hi);
+        CHECK(field_value(f) == spec.hi);
       else
-        CHECK(tools::field_value(f) != spec.hi);
+        CHECK(field_value(f) != spec.hi);
       ++j;
     });
     row->set(s, row->get(Scenario{}));

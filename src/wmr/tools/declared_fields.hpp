@@ -1,5 +1,5 @@
 // What the tools do with a field a core config declares (include/wmr/field.hpp):
-// set it from one option value, read it back, and say it in --help. Shared by
+// say it in --help (setting and reading it: field.hpp's assign_field, field_value). Shared by
 // the registry's law gains (registry.cpp) and the option table's component
 // rows (options.cpp).
 #pragma once
@@ -8,28 +8,9 @@
 #include <string>
 
 #include "wmr/field.hpp"
-#include "wmr/types.hpp"
 
 namespace wmr {
 namespace tools {
-
-/// A declared field is a Scalar or a Vector2 (one value for both wheels).
-template <class Scalar>
-void assign_field(Scalar& f, double v) {
-  f = Scalar(v);
-}
-template <class Scalar>
-void assign_field(Vector2<Scalar>& f, double v) {
-  f.setConstant(Scalar(v));
-}
-template <class Scalar>
-double field_value(const Scalar& f) {
-  return static_cast<double>(f);
-}
-template <class Scalar>
-double field_value(const Vector2<Scalar>& f) {
-  return static_cast<double>(f[0]);
-}
 
 /// A range's bound as --help writes it: shortest round trip, a power of ten from 1000 up as "1e3", "1e6".
 inline std::string bound_text(double x) {

@@ -126,7 +126,7 @@ template <class Config, Config Scenario::*Member, std::size_t I>
 void set_component_field(Scenario& s, const Value& v) {
   std::size_t i = 0;
   Config::visit_fields(s.*Member, [&](auto& field, const FieldSpec&) {
-    if (i++ == I) tools::assign_field(field, v.num[0]);
+    if (i++ == I) assign_field(field, v.num[0]);
   });
 }
 template <class Config, Config Scenario::*Member, std::size_t I>
@@ -134,7 +134,7 @@ Value get_component_field(const Scenario& s) {
   std::size_t i = 0;
   double x = 0;
   Config::visit_fields(s.*Member, [&](const auto& field, const FieldSpec&) {
-    if (i++ == I) x = tools::field_value(field);
+    if (i++ == I) x = field_value(field);
   });
   return num1(x);
 }
