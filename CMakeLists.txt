@@ -132,6 +132,7 @@ if(WMR_BUILD_LIBRARIES)
   set_target_properties(wmr_tools PROPERTIES EXPORT_NAME tools)
   target_include_directories(wmr_tools PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(wmr_tools PRIVATE ${CMAKE_DL_LIBS})  # dladdr: prepare.cpp, default_robot_file_for
   target_link_libraries(wmr_tools PUBLIC wmr::core wmr::io wmr::urdf Threads::Threads
                                   PRIVATE $<BUILD_INTERFACE:CLI11::CLI11> tomlplusplus::tomlplusplus
                                           $<BUILD_INTERFACE:wmr_warnings>)

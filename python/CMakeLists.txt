@@ -64,7 +64,6 @@ set_target_properties(wmr_python PROPERTIES OUTPUT_NAME wmr LIBRARY_OUTPUT_DIREC
 target_link_libraries(wmr_python PRIVATE wmr::tools wmr::urdf wmr_warnings)
 # The robot of an option-less run: the front end finds it beside the module
 # (tools::default_robot_file_beside: wmr_data/ installed, share/wmr in the build tree).
-target_link_libraries(wmr_python PRIVATE ${CMAKE_DL_LIBS})  # dladdr: where the module was loaded from
 
 # cmake --install: the module where Debian's python3 finds it (/usr: lib/python3/dist-packages;
 # another prefix such as /usr/local: lib/python3.X/dist-packages), its data beside it.

@@ -2,7 +2,6 @@
 // its CSV columns as numpy arrays; step the ASMC and the slipping plant from
 // Python; load a URDF. The options, their checks and their error messages are
 // the option table's (src/wmr/tools/options.hpp), as for the command line.
-#include <dlfcn.h>
 
 #include <pybind11/eigen.h>
 #include <pybind11/eval.h>
@@ -246,17 +245,12 @@ py::dict run_and_collect(const wmr::Scenario& s, std::size_t rows, wmr::Scenario
 
 using OptionItems = std::vector<std::pair<std::string, py::object>>;
 
-/// The default robot (Table 1's data/wmr.urdf) as the front end finds it for
-/// code loaded from this module's file (tools::default_robot_file_beside).
-std::string default_robot() {
-  static const std::string path = [] {
-    Dl_info info{};
-    if (::dladdr(reinterpret_cast<void*>(&default_robot), &info) != 0 && info.dli_fname != nullptr)
-      return wmr::tools::default_robot_file_beside(info.dli_fname);
-    const wmr::Result<std::string> exe = wmr::tools::default_robot_file();
-    return exe.ok() ? exe.value() : std::string();
-  }();
-  return path;
+/// An address in this module's code: the front end finds the default robot
+/// (Table 1's data/wmr.urdf) beside the shared object that holds it
+/// (tools::default_robot_file_for), as an app's beside its executable.
+const void* module_code() {
+  static const char here = 0;
+  return &here;
 }
 
 /// traj as data (issue 24): an (N, 2) array of x, y waypoints, an (N, 3) array
@@ -351,7 +345,7 @@ wmr::tools::Prepared prepared_scenario(const OptionItems& items, py::handle robo
     given.push_back({name, components(*o, value)});
   }
   wmr::tools::FrontEnd fe;
-  fe.default_robot = default_robot();
+  fe.code = module_code();
   if (py::isinstance<py::dict>(robot)) {  // the user's parameters: the front end checks them (step 1)
     const py::dict d = py::reinterpret_borrow<py::dict>(robot);
     auto motor = [&](const char* key) {
@@ -535,7 +529,8 @@ PYBIND11_MODULE(wmr, m) {
         "--system-site-packages");
   }
   m.attr("__version__") = WMR_VERSION_STRING;
-  m.attr("DEFAULT_ROBOT") = default_robot();
+  const wmr::Result<std::string> default_robot = wmr::tools::default_robot_file_for(module_code());
+  m.attr("DEFAULT_ROBOT") = default_robot.ok() ? default_robot.value() : std::string();
   m.doc() =
       "wmr-asmc from Python: run a scenario as wmr_sim does (wmr.run), step the SRWNN ASMC and the slipping "
       "plant in one's own loop (wmr.Asmc, wmr.Plant, wmr.Trajectory), load a URDF (wmr.load_urdf).";

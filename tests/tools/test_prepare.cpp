@@ -296,3 +296,22 @@ TEST_CASE("prepare from option texts: each parsed by its row and given, as the f
   CHECK(contains(refused({{"gain-k", {"banana"}}}), "--gain-k: "));
   CHECK(contains(refused({{"dt", {"-1"}}}), "--dt"));
 }
+
+TEST_CASE("the default robot of a front end's code: beside the object that holds it, else beside the executable") {
+  const Result<std::string> exe = tools::default_robot_file();
+  const Result<std::string> none = tools::default_robot_file_for(nullptr);
+  REQUIRE(exe.ok());
+  REQUIRE(none.ok());
+  CHECK(none.value() == exe.value());
+  static const char here = 0;  // an address in this test program
+  const Result<std::string> mine = tools::default_robot_file_for(&here);
+  REQUIRE(mine.ok());
+  CHECK(mine.value().size() > std::string("/wmr.urdf").size());
+  CHECK(mine.value().substr(mine.value().size() - 9) == "/wmr.urdf");
+  // The build tree has the install tree's layout: the file is there, and it is Table 1's robot.
+  tools::FrontEnd fe;
+  fe.code = &here;
+  const Result<tools::Prepared> p = tools::prepare(Scenario{}, FitInputs{}, fe);
+  REQUIRE(p.ok());
+  CHECK(p.value().robot.file == mine.value());
+}

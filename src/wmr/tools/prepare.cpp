@@ -1,6 +1,7 @@
 // The one front end (prepare.hpp).
 #include "wmr/tools/prepare.hpp"
 
+#include <dlfcn.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -68,6 +69,13 @@ std::string default_robot_file_beside(const std::string& module) {
   return candidates[0];
 }
 
+Result<std::string> default_robot_file_for(const void* code) {
+  Dl_info info{};
+  if (code != nullptr && ::dladdr(code, &info) != 0 && info.dli_fname != nullptr && *info.dli_fname != '\0')
+    return default_robot_file_beside(info.dli_fname);
+  return default_robot_file();
+}
+
 Result<LoadedRobot> load_robot(const Scenario& s, const FrontEnd& fe) {
   LoadedRobot r;
   if (fe.robot) {  // by its parameters: checked as the loader checks a URDF's
@@ -84,7 +92,7 @@ Result<LoadedRobot> load_robot(const Scenario& s, const FrontEnd& fe) {
   } else if (!fe.default_robot.empty()) {
     r.file = fe.default_robot;
   } else {
-    Result<std::string> d = default_robot_file();
+    Result<std::string> d = default_robot_file_for(fe.code);
     if (!d.ok()) return d.error();
     r.file = d.value();
   }

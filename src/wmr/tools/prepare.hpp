@@ -35,6 +35,10 @@ Result<std::string> default_robot_file();
 /// install's), else share/wmr/wmr.urdf relative to its folder as to bin/ (the
 /// build tree); the first of the two if neither exists (its load then says so).
 std::string default_robot_file_beside(const std::string& module);
+/// The default robot for the front end whose code holds the address `code`: beside the
+/// object that holds it (dladdr: the Python module's shared object, or an executable;
+/// default_robot_file_beside); null, or an address dladdr cannot place: default_robot_file().
+Result<std::string> default_robot_file_for(const void* code);
 
 /// A robot as its URDF gives it.
 struct LoadedRobot {
@@ -54,9 +58,12 @@ struct RobotByParameters {
 
 /// What the app tells the front end besides the options.
 struct FrontEnd {
-  /// Where the default robot is; empty: default_robot_file(). (The Python module
-  /// passes default_robot_file_beside(its own file).)
+  /// Where the default robot is; empty: default_robot_file_for(code).
   std::string default_robot;
+  /// An address in the calling front end's code: a front end loaded as a shared object by
+  /// another program (the Python module) gives one, so that its default robot is the one
+  /// installed beside it (default_robot_file_for); null: beside the executable.
+  const void* code = nullptr;
   /// A robot by its parameters: step 1 checks them as the loader checks a URDF's
   /// (RobotParameters::check; the physical bounds follow in finish()) instead of
   /// reading a file; s.robot_file must then be empty.
