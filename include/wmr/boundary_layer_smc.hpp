@@ -53,9 +53,10 @@ struct BoundaryLayerSmcConfig {
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's
   TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
 
-  /// Its own gains, declared once (field.hpp): the tools' --smc-eta, --smc-phi (one value for both wheels).
+  /// Its gains, declared once (field.hpp): K of eq. (29), as the ASMC's; its own --smc-eta, --smc-phi (one value for both wheels).
   template <class Self, class Visit>
   static void visit_gains(Self& c, Visit&& visit) {
+    visit(c.K, kGainKSpec);
     visit(c.eta, FieldSpec{"smc-eta", "ETA", "eta", "m/s^2", "the switching gain eta, above |h M^-1 d|", 0, 1e6, false,
                            0.3, 100, true});
     visit(c.phi,

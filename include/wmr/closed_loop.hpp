@@ -167,7 +167,7 @@ class ClosedLoop {
     if constexpr (kMayAdopt) {
       // Checked every step: a controller re-initialised through controller() may have another geometry.
       const TrackingState<Scalar>* ts = reuse_tracking_ ? controller_.exact_tracking() : nullptr;
-      if (ts && truth_.same_geometry(tracking_config_of<Scalar>(controller_)))
+      if (ts && same_geometry_as_truth())
         truth_.adopt(plant_, m, *ts);
       else
         truth_.track(plant_, rec_.ref);
@@ -235,6 +235,15 @@ class ClosedLoop {
   const Truth<Scalar>& truth() const noexcept { return truth_; }
 
  private:
+  /// The controller's tracking geometry is the truth's (read in place: no copy of its config).
+  bool same_geometry_as_truth() const noexcept {
+    if constexpr (controller_detail::has_tracking_config<Controller, Scalar>::value) {
+      return truth_.same_geometry(controller_.config().tracking);
+    } else {
+      return truth_.same_geometry(TrackingConfig<Scalar>{});
+    }
+  }
+
   Plant plant_;
   Controller controller_;
   Trajectory<Scalar> trajectory_;

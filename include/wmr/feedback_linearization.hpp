@@ -34,6 +34,12 @@ struct FeedbackLinearizationConfig {
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's
   TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
 
+  /// Its declared gain (field.hpp): K of eq. (29), as the ASMC's.
+  template <class Self, class Visit>
+  static void visit_gains(Self& c, Visit&& visit) {
+    visit(c.K, kGainKSpec);
+  }
+
   /// The first problem, or ConfigError::None: the tracking output, the supervisor, every
   /// number finite (tau_max may be +inf), K > 0, Mhat invertible, tau_max > 0.
   ConfigError check() const noexcept {

@@ -59,6 +59,12 @@ struct FeedbackLinearizationIntegralConfig {
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's
   TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
 
+  /// Its declared gain (field.hpp): K of eq. (29), as the ASMC's.
+  template <class Self, class Visit>
+  static void visit_gains(Self& c, Visit&& visit) {
+    visit(c.K, kGainKSpec);
+  }
+
   /// The first problem, or ConfigError::None (in this order): the tracking
   /// output, the supervisor, every number finite (tau_max may be +inf), dt > 0, K > 0,
   /// K_I >= 0 (0: plain FL), tau_max and integral_max > 0, Mhat invertible.

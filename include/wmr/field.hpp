@@ -9,8 +9,8 @@
 //                            0, 1e6, true, 0.1, 20, true});
 //   }
 //
-// `Self` is the config or a const config; a field is a Scalar or a
-// Vector2<Scalar> (one value for both wheels). A component that is not a law
+// `Self` is the config or a const config; a field is a Scalar or a column
+// vector (Vector2<Scalar>: one value per wheel; one value given sets all). A component that is not a law
 // (the bearing friction, the pose-rate estimator) declares its fields the same
 // way in a static visit_fields; the tools hold it whole in their Scenario. The default is the field's
 // initialiser: a tool reads it from a default-constructed config, so it is
@@ -35,25 +35,57 @@ struct FieldSpec {
   double typical_lo, typical_hi;  ///< where good values lie: wmr_tune's default search interval (lo = hi: not tuned)
   bool typical_log;               ///< searched on a log scale
   const char* note = nullptr;     ///< said after the range in --help ("an unmodelled dynamics ..."), if any
+  /// The numbers the option takes: 1 (a Scalar, or a vector set alike: "one value for both
+  /// wheels"), or the vector's size (K1 K2: one each, or one for all).
+  int arity = 1;
 };
 
-/// A declared field from one value: a Scalar, or a Vector2 set alike for both wheels.
+/// A declared field's count of numbers: 1 for a Scalar, N for a column vector
+/// (Vector2: one per wheel; the ASMC's input scales: 4).
+template <class Scalar>
+constexpr int field_size(const Scalar&) noexcept {
+  return 1;
+}
+template <class Scalar, int N>
+constexpr int field_size(const Eigen::Matrix<Scalar, N, 1>&) noexcept {
+  return N;
+}
+
+/// A declared field from one value: a Scalar, or a vector set alike in every component.
 template <class Scalar>
 void assign_field(Scalar& f, double v) noexcept {
   f = Scalar(v);
 }
-template <class Scalar>
-void assign_field(Vector2<Scalar>& f, double v) noexcept {
+template <class Scalar, int N>
+void assign_field(Eigen::Matrix<Scalar, N, 1>& f, double v) noexcept {
   f.setConstant(Scalar(v));
 }
-/// Its value as one number (a Vector2's first component).
+/// ... or from field_size(f) values, one a component.
 template <class Scalar>
-double field_value(const Scalar& f) noexcept {
+void assign_field(Scalar& f, const double* v) noexcept {
+  f = Scalar(v[0]);
+}
+template <class Scalar, int N>
+void assign_field(Eigen::Matrix<Scalar, N, 1>& f, const double* v) noexcept {
+  for (int i = 0; i < N; ++i) f[i] = Scalar(v[i]);
+}
+/// A declared field from the option's values: `v` holds spec.arity numbers (1: every component alike).
+template <class Field>
+void assign_declared(Field& f, const FieldSpec& spec, const double* v) noexcept {
+  if (spec.arity == 1)
+    assign_field(f, v[0]);
+  else
+    assign_field(f, v);
+}
+/// Its component k as a number (0: a Scalar's value, a vector's first).
+template <class Scalar>
+double field_value(const Scalar& f, int k = 0) noexcept {
+  (void)k;
   return static_cast<double>(f);
 }
-template <class Scalar>
-double field_value(const Vector2<Scalar>& f) noexcept {
-  return static_cast<double>(f[0]);
+template <class Scalar, int N>
+double field_value(const Eigen::Matrix<Scalar, N, 1>& f, int k = 0) noexcept {
+  return static_cast<double>(f[k]);
 }
 
 }  // namespace wmr

@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "wmr/config_error.hpp"
+#include "wmr/field.hpp"
 #include "wmr/paper_values.hpp"
 #include "wmr/status.hpp"
 #include "wmr/trajectory.hpp"
@@ -44,6 +45,12 @@ enum class ZetaDotSource {
   Encoders,  ///< zeta_dot = h v + R^T pD_dot: encoders only, blind to slip
 };
 
+/// The reaching gain K = diag(K1, K2) of s' = -K s, eq. (29): declared alike by
+/// every law that has one (the ASMC, FL, FL-I, the boundary-layer SMC), one
+/// option for all of them (field.hpp).
+inline constexpr FieldSpec kGainKSpec{"gain-k", "K1 [K2]", "K", "1/s", "K = diag(K1, K2) of eq. (29)", 0, 1e6, true,
+                                      0.6,      600,       true, nullptr, 2};
+
 /// Geometry and gains of the tracking output.
 template <class Scalar>
 struct TrackingConfig {
@@ -53,6 +60,14 @@ struct TrackingConfig {
   Vector2<Scalar> Lambda = Vector2<Scalar>(paper::kLambda, paper::kLambda);  ///< diag(Lambda), eq. (18)
   ZetaDotSource zeta_dot_source = ZetaDotSource::PoseRate;
   Scalar zeta1_floor{Scalar(0.05)};  ///< |zeta1| below this regularises h (sign kept)
+
+  /// Its declared field (field.hpp), read by every controller: Lambda of the
+  /// sliding surface (the tools' --lambda; r, b and C come from the robot and the run).
+  template <class Self, class Visit>
+  static void visit_fields(Self& c, Visit&& visit) {
+    visit(c.Lambda, FieldSpec{"lambda", "L1 [L2]", "L", "1/s", "Lambda = diag(L1, L2) of the surface s = e' + Lambda e, eq. (18)",
+                              0, 1e4, true, 0.2, 50, true, nullptr, 2});
+  }
 
   /// The first problem, or ConfigError::None: r, b > 0, Lambda > 0,
   /// 0 < zeta1_floor < C, all finite.

@@ -37,12 +37,7 @@ class Truth {
   /// The tracking output at the plant's current time t_k for the target ref(t_k).
   template <class Plant>
   void track(Plant& plant, const TrajectoryPoint<Scalar>& ref) noexcept {
-    m_ = true_measurement_of(plant);
-    const Scalar th = m_.pose[2];
-    const Scalar th_w = wrap_heading(th);
-    // The plant's cached heading, unless the controller would wrap it (beyond 16 turns).
-    cs_ = (th_w == th) ? true_heading_of(plant, m_) : Vector2<Scalar>(std::cos(th_w), std::sin(th_w));
-    p_P_ << m_.pose[0] + cfg_.C * cs_[0], m_.pose[1] + cfg_.C * cs_[1];
+    locate(plant, true_measurement_of(plant));
     StepStatus ignored;
     compute_tracking(cfg_, m_, ref, ts_, ignored, cs_[0], cs_[1]);
   }
@@ -55,11 +50,7 @@ class Truth {
   /// measurement and the tracking output computed once a step (issue 27).
   template <class Plant>
   void adopt(Plant& plant, const Measurement<Scalar>& m, const TrackingState<Scalar>& ts) noexcept {
-    m_ = m;
-    const Scalar th = m_.pose[2];
-    const Scalar th_w = wrap_heading(th);
-    cs_ = (th_w == th) ? true_heading_of(plant, m_) : Vector2<Scalar>(std::cos(th_w), std::sin(th_w));
-    p_P_ << m_.pose[0] + cfg_.C * cs_[0], m_.pose[1] + cfg_.C * cs_[1];
+    locate(plant, m);
     ts_ = ts;
   }
 
@@ -102,6 +93,17 @@ class Truth {
   const TrackingConfig<Scalar>& config() const noexcept { return cfg_; }
 
  private:
+  /// The true measurement m, the heading's cos/sin and the tracked point P.
+  template <class Plant>
+  void locate(Plant& plant, const Measurement<Scalar>& m) noexcept {
+    m_ = m;
+    const Scalar th = m_.pose[2];
+    const Scalar th_w = wrap_heading(th);
+    // The plant's cached heading, unless the controller would wrap it (beyond 16 turns).
+    cs_ = (th_w == th) ? true_heading_of(plant, m_) : Vector2<Scalar>(std::cos(th_w), std::sin(th_w));
+    p_P_ << m_.pose[0] + cfg_.C * cs_[0], m_.pose[1] + cfg_.C * cs_[1];
+  }
+
   TrackingConfig<Scalar> cfg_{};
   Measurement<Scalar> m_{};
   TrackingState<Scalar> ts_{};

@@ -78,16 +78,16 @@ TEST_CASE("grid: the product of the lists, first knob slowest, seed fastest, wha
   const Scenario s0 = p.at(0);
   CHECK(s0.trajectory == TrajectoryKind::Line);
   CHECK(s0.controller == "asmc");
-  CHECK(s0.K[0] == 3.0);
-  CHECK(s0.K[1] == 3.0);
+  CHECK(s0.gain("gain-k", 0) == 3.0);
+  CHECK(s0.gain("gain-k", 1) == 3.0);
   CHECK(s0.seed == 1u);
   const Scenario s1 = p.at(1);
   CHECK(s1.seed == 2u);
-  CHECK(s1.K[0] == 3.0);
+  CHECK(s1.gain("gain-k", 0) == 3.0);
   const Scenario s3 = p.at(3);
   CHECK(s3.seed == 1u);
-  CHECK(s3.K[0] == 6.0);
-  CHECK(s3.K[1] == 12.0);
+  CHECK(s3.gain("gain-k", 0) == 6.0);
+  CHECK(s3.gain("gain-k", 1) == 12.0);
   const Scenario s6 = p.at(6);
   CHECK(s6.controller == "fl");
   CHECK(s6.trajectory == TrajectoryKind::Line);
@@ -97,14 +97,14 @@ TEST_CASE("grid: the product of the lists, first knob slowest, seed fastest, wha
   const Scenario last = p.at(23);
   CHECK(last.trajectory == TrajectoryKind::Circle);
   CHECK(last.controller == "fl");
-  CHECK(last.K[1] == 12.0);
+  CHECK(last.gain("gain-k", 1) == 12.0);
   CHECK(last.seed == 3u);
   // Every combination exactly once.
   std::set<std::string> seen;
   for (std::uint64_t i = 0; i < p.size(); ++i) {
     const Scenario s = p.at(i);
     std::ostringstream key;
-    key << static_cast<int>(s.trajectory) << s.controller << "/" << s.K[0] << "/" << s.K[1] << "/" << s.seed;
+    key << static_cast<int>(s.trajectory) << s.controller << "/" << s.gain("gain-k", 0) << "/" << s.gain("gain-k", 1) << "/" << s.seed;
     seen.insert(key.str());
   }
   CHECK(seen.size() == p.size());
@@ -114,8 +114,8 @@ TEST_CASE("grid: the product of the lists, first knob slowest, seed fastest, wha
   tools::apply_controller_defaults(own, FitInputs{});
   CHECK(s0.duration == 40.0);
   CHECK(s0.mhat_ratio == 0.8);
-  CHECK(s0.Gamma == own.Gamma);
-  CHECK(s0.Lambda[0] == own.Lambda[0]);
+  CHECK(s0.gain("gamma") == own.gain("gamma"));
+  CHECK(s0.gain("lambda", 0) == own.gain("lambda", 0));
   CHECK(std::isnan(s0.tau_max));  // auto: the robot's limit (issue 22)
 }
 
@@ -129,7 +129,7 @@ TEST_CASE(
   REQUIRE(p.set("gamma", "0.1,0.2").ok());
   REQUIRE(p.set("--gamma", "0.3").ok());  // leading dashes accepted
   REQUIRE(p.size() == 1u);
-  CHECK(p.at(0).Gamma == 0.3);
+  CHECK(p.at(0).gain("gamma") == 0.3);
 }
 
 TEST_CASE("values: components, integer ranges, inf, every knob") {
@@ -150,10 +150,10 @@ TEST_CASE("values: components, integer ranges, inf, every knob") {
                     {"seed", "18446744073709551615"}});
   REQUIRE(p.size() == 1u);
   const Scenario s = p.at(0);
-  CHECK(s.input_scale[0] == 1.0);
-  CHECK(s.input_scale[3] == 0.01);
-  CHECK(s.Lambda[0] == 1.0);
-  CHECK(s.Lambda[1] == 3.0);
+  CHECK(s.gain("input-scale", 0) == 1.0);
+  CHECK(s.gain("input-scale", 3) == 0.01);
+  CHECK(s.gain("lambda", 0) == 1.0);
+  CHECK(s.gain("lambda", 1) == 3.0);
   CHECK(std::isinf(s.tau_max));
   CHECK_FALSE(s.slip);
   CHECK(s.slip_scale == 2.5);
@@ -161,7 +161,7 @@ TEST_CASE("values: components, integer ranges, inf, every knob") {
   CHECK(s.mhat_ratio == 1.0);
   CHECK(s.init == WeightInit::Paper);
   CHECK(s.zeta_dot == ZetaDotSource::Encoders);
-  CHECK(s.sigma == 0.0);
+  CHECK(s.gain("sigma") == 0.0);
   CHECK(s.product_nodes == 16);
   CHECK(s.C == 0.4);
   CHECK(s.duration == 12.5);
@@ -173,7 +173,7 @@ TEST_CASE("values: components, integer ranges, inf, every knob") {
   CHECK(q.at(0).seed == 5u);
   CHECK(q.at(2).seed == 7u);
   CHECK(q.at(3).seed == 1u);
-  for (double v : q.at(0).input_scale) CHECK(v == 0.5);
+  for (int k = 0; k < 4; ++k) CHECK(q.at(0).gain("input-scale", k) == 0.5);
 }
 
 TEST_CASE("values: bad lists are refused with a line naming the flag") {
@@ -260,9 +260,9 @@ TEST_CASE("sample: scenario i depends on (seed, i) only, stays in its ranges, co
   std::set<std::uint64_t> seeds;
   for (std::uint64_t i = 0; i < p.size(); ++i) {
     const Scenario s = p.at(i);
-    REQUIRE(s.K[0] >= 2.0);
-    REQUIRE(s.K[0] < 50.0);
-    REQUIRE(s.K[1] == s.K[0]);
+    REQUIRE(s.gain("gain-k", 0) >= 2.0);
+    REQUIRE(s.gain("gain-k", 0) < 50.0);
+    REQUIRE(s.gain("gain-k", 1) == s.gain("gain-k", 0));
     REQUIRE(s.mhat_ratio >= 0.5);
     REQUIRE(s.mhat_ratio < 1.5);
     REQUIRE(s.seed >= 1u);
@@ -270,7 +270,7 @@ TEST_CASE("sample: scenario i depends on (seed, i) only, stays in its ranges, co
     REQUIRE(options::validate(s).ok());
     lines += s.trajectory == TrajectoryKind::Line;
     dist += s.disturbance == DisturbanceKind::Paper;
-    k_low += s.K[0] < 10.0;  // log-uniform: P(K < 10) = ln 5 / ln 25 = 0.5
+    k_low += s.gain("gain-k", 0) < 10.0;  // log-uniform: P(K < 10) = ln 5 / ln 25 = 0.5
     m_low += s.mhat_ratio < 1.0;
     seeds.insert(s.seed);
   }
@@ -285,14 +285,14 @@ TEST_CASE("sample: scenario i depends on (seed, i) only, stays in its ranges, co
   Plan q = p;
   q.sample = 1000;
   for (std::uint64_t i : {0ull, 1ull, 17ull, 399ull}) {
-    CHECK(p.at(i).K[0] == q.at(i).K[0]);
+    CHECK(p.at(i).gain("gain-k", 0) == q.at(i).gain("gain-k", 0));
     CHECK(p.at(i).seed == q.at(i).seed);
   }
   // Adding a knob leaves the draws of the others unchanged.
   Plan r = p;
   REQUIRE(r.set("sigma", "0.01:1").ok());
   for (std::uint64_t i : {0ull, 5ull, 123ull}) {
-    CHECK(p.at(i).K[0] == r.at(i).K[0]);
+    CHECK(p.at(i).gain("gain-k", 0) == r.at(i).gain("gain-k", 0));
     CHECK(p.at(i).mhat_ratio == r.at(i).mhat_ratio);
     CHECK(p.at(i).trajectory == r.at(i).trajectory);
   }
@@ -300,7 +300,7 @@ TEST_CASE("sample: scenario i depends on (seed, i) only, stays in its ranges, co
   Plan o = p;
   o.sample_seed = 43;
   int same = 0;
-  for (std::uint64_t i = 0; i < 50; ++i) same += o.at(i).K[0] == p.at(i).K[0];
+  for (std::uint64_t i = 0; i < 50; ++i) same += o.at(i).gain("gain-k", 0) == p.at(i).gain("gain-k", 0);
   CHECK(same == 0);
 }
 

@@ -45,17 +45,17 @@ bool same_scenario(const Scenario& a, const Scenario& b) {
                       a.slip_scale,
                       a.disturbance_scale,
                       a.mhat_ratio,
-                      a.K[0],
-                      a.K[1],
-                      a.Lambda[0],
-                      a.Lambda[1],
-                      a.Gamma,
-                      a.sigma,
+                      a.gain("gain-k", 0),
+                      a.gain("gain-k", 1),
+                      a.gain("lambda", 0),
+                      a.gain("lambda", 1),
+                      a.gain("gamma"),
+                      a.gain("sigma"),
                       a.tau_max,
-                      a.input_scale[0],
-                      a.input_scale[1],
-                      a.input_scale[2],
-                      a.input_scale[3],
+                      a.gain("input-scale", 0),
+                      a.gain("input-scale", 1),
+                      a.gain("input-scale", 2),
+                      a.gain("input-scale", 3),
                       a.start[0],
                       a.start[1],
                       a.start[2],
@@ -82,17 +82,17 @@ bool same_scenario(const Scenario& a, const Scenario& b) {
                       b.slip_scale,
                       b.disturbance_scale,
                       b.mhat_ratio,
-                      b.K[0],
-                      b.K[1],
-                      b.Lambda[0],
-                      b.Lambda[1],
-                      b.Gamma,
-                      b.sigma,
+                      b.gain("gain-k", 0),
+                      b.gain("gain-k", 1),
+                      b.gain("lambda", 0),
+                      b.gain("lambda", 1),
+                      b.gain("gamma"),
+                      b.gain("sigma"),
                       b.tau_max,
-                      b.input_scale[0],
-                      b.input_scale[1],
-                      b.input_scale[2],
-                      b.input_scale[3],
+                      b.gain("input-scale", 0),
+                      b.gain("input-scale", 1),
+                      b.gain("input-scale", 2),
+                      b.gain("input-scale", 3),
                       b.start[0],
                       b.start[1],
                       b.start[2],
@@ -152,18 +152,18 @@ TEST_CASE("a TurtleBot3 gets a one-line summary, a smaller path, its motors' tor
   CHECK(s.traj.scale == Approx(0.08 / 0.3));
   CHECK(s.traj.rate < 1.0);
   CHECK(s.C == Approx(0.5 * 0.08 / 0.3));
-  CHECK(s.Lambda[0] < 2.0);
-  CHECK(s.K[0] > 6.0);
-  CHECK(s.K[0] <= fit::kMaxK);
-  CHECK(s.Gamma == Scenario{}.Gamma);
+  CHECK(s.gain("lambda", 0) < 2.0);
+  CHECK(s.gain("gain-k", 0) > 6.0);
+  CHECK(s.gain("gain-k", 0) <= fit::kMaxK);
+  CHECK(s.gain("gamma") == Scenario{}.gain("gamma"));
 }
 
 TEST_CASE("an explicit flag is kept") {
   Scenario s = turtlebot3_scenario(TrajectoryKind::Circle);
   s.tau_max = 0.7;
   s.traj.rate = 0.9;
-  s.Lambda[0] = s.Lambda[1] = 1.5;
-  s.K[0] = s.K[1] = 8;
+  s.set_gain("lambda", 1.5);
+  s.set_gain("gain-k", 8);
   s.disturbance_scale = 0.5;
   s.C = 0.2;
   FitInputs in;
@@ -172,9 +172,9 @@ TEST_CASE("an explicit flag is kept") {
   CHECK(r.applied);
   CHECK(s.tau_max == 0.7);
   CHECK(s.traj.rate == 0.9);
-  CHECK(s.Lambda[0] == 1.5);
-  CHECK(s.Lambda[1] == 1.5);
-  CHECK(s.K[0] == 8);
+  CHECK(s.gain("lambda", 0) == 1.5);
+  CHECK(s.gain("lambda", 1) == 1.5);
+  CHECK(s.gain("gain-k", 0) == 8);
   CHECK(s.disturbance_scale == 0.5);
   CHECK(s.C == 0.2);
   CHECK(s.traj.scale == Approx(0.08 / 0.3));  // not given: still fitted
@@ -266,10 +266,10 @@ TEST_CASE(
     // lower; never the approach's 0.069. K keeps the static stiffness K Lambda, up to kMaxK.
     Scenario d;
     tools::apply_controller_defaults(d, FitInputs{});
-    const double lam0 = d.Lambda[0], k0 = d.K[0];
-    CHECK(f.Lambda[0] > 0.4);
-    CHECK(f.Lambda[0] <= lam0 * f.traj.rate * (1 + 1e-12));
-    CHECK(f.K[0] == Approx(std::min(fit::kMaxK, std::max(k0, k0 * lam0 / f.Lambda[0]))));
+    const double lam0 = d.gain("lambda", 0), k0 = d.gain("gain-k", 0);
+    CHECK(f.gain("lambda", 0) > 0.4);
+    CHECK(f.gain("lambda", 0) <= lam0 * f.traj.rate * (1 + 1e-12));
+    CHECK(f.gain("gain-k", 0) == Approx(std::min(fit::kMaxK, std::max(k0, k0 * lam0 / f.gain("lambda", 0)))));
     const ScenarioResult r = run_ok(f);
     INFO("steady error " << r.metrics.steady_error << " m, threshold " << r.ok_threshold << " m, " << r.failure);
     CHECK(r.outcome == Outcome::Ok);

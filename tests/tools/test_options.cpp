@@ -150,11 +150,11 @@ TEST_CASE("option table: one value sets every component, a wrong count is refuse
   const Option& k = *options::find("gain-k");
   Scenario s;
   k.set(s, options::parse(k, {"24"}).value());
-  CHECK(s.K[0] == 24.0);
-  CHECK(s.K[1] == 24.0);
+  CHECK(s.gain("gain-k", 0) == 24.0);
+  CHECK(s.gain("gain-k", 1) == 24.0);
   k.set(s, options::parse(k, {"1", "50"}).value());
-  CHECK(s.K[0] == 1.0);
-  CHECK(s.K[1] == 50.0);
+  CHECK(s.gain("gain-k", 0) == 1.0);
+  CHECK(s.gain("gain-k", 1) == 50.0);
   CHECK(options::parse(k, {"1", "2", "3"}).error().message() == "takes 1 or 2 values, got 3");
   const Option& in = *options::find("input-scale");
   CHECK(!options::parse(in, {"1", "2"}).ok());
@@ -238,7 +238,7 @@ TEST_CASE("option table: ranges refuse what would make the model meaningless, wi
 
 TEST_CASE("option table: validate names the option of the first bad value") {
   Scenario s;
-  s.K[1] = -1;
+  s.set_gain("gain-k", 1, -1);
   CHECK(options::validate(s).message() == "--gain-k: must be positive and at most 1e+06, got -1");
   s = Scenario{};
   s.tau_max = -1;
@@ -284,7 +284,7 @@ TEST_CASE("scenario files: large seeds, negative zero and infinity survive TOML"
   Scenario s;
   s.seed = 18446744073709551615ull;  // above TOML's int64: written as a string
   s.tau_max = std::numeric_limits<double>::infinity();
-  s.Gamma = 0.1 + 0.2;  // not a short decimal
+  s.set_gain("gamma", 0.1 + 0.2);  // not a short decimal
   const std::string text = config::write(s, "");
   CHECK(text.find("seed = \"18446744073709551615\"") != std::string::npos);
   CHECK(text.find("tau-max = inf") != std::string::npos);
@@ -369,14 +369,14 @@ TEST_CASE("Scenario's defaults are the core configs' own") {
   CHECK(s.dt == asmc.dt);
   CHECK(s.C == tracking.C);
   for (int i = 0; i < 2; ++i) {
-    CHECK(s.K[i] == asmc.K[i]);
-    CHECK(s.K[i] == FeedbackLinearizationConfig<double>{}.K[i]);
-    CHECK(s.K[i] == FeedbackLinearizationIntegralConfig<double>{}.K[i]);
-    CHECK(s.K[i] == BoundaryLayerSmcConfig<double>{}.K[i]);
-    CHECK(s.Lambda[i] == tracking.Lambda[i]);
+    CHECK(s.gain("gain-k", i) == asmc.K[i]);
+    CHECK(s.gain("gain-k", i) == FeedbackLinearizationConfig<double>{}.K[i]);
+    CHECK(s.gain("gain-k", i) == FeedbackLinearizationIntegralConfig<double>{}.K[i]);
+    CHECK(s.gain("gain-k", i) == BoundaryLayerSmcConfig<double>{}.K[i]);
+    CHECK(s.gain("lambda", i) == tracking.Lambda[i]);
   }
-  CHECK(s.Gamma == asmc.Gamma);
-  CHECK(s.sigma == asmc.sigma);
+  CHECK(s.gain("gamma") == asmc.Gamma);
+  CHECK(s.gain("sigma") == asmc.sigma);
   CHECK(s.mhat_ratio == paper::kMhatRatio);
   CHECK(s.duration == paper::kDuration);
   const BacksteppingConfig<double> bs;

@@ -185,8 +185,8 @@ TEST_CASE("traction control over a gain grid: ok on friction wherever the paper 
       for (double L : {0.5, 2.0, 8.0}) {
         Scenario s;
         s.controller = c;
-        s.K[0] = s.K[1] = K;
-        s.Lambda[0] = s.Lambda[1] = L;
+        s.set_gain("gain-k", K);
+        s.set_gain("lambda", L);
         Scenario paper = s;
         paper.slip = false;
         paper.slip_given = true;
@@ -205,11 +205,12 @@ TEST_CASE("delay compensation with a robot's sensors: 20 ms no worse than twice 
   // line (docs/MODEL.md 15: the observer at 3 rad/s with such sensors; at 20 rad/s it made 43 mm).
   Scenario s;
   s.trajectory = TrajectoryKind::Line;
-  s.K[0] = s.K[1] = 24;
-  s.Lambda[0] = s.Lambda[1] = 1;
-  s.Gamma = 5;
-  s.sigma = 3;
-  s.input_scale[2] = s.input_scale[3] = 0.01;
+  s.set_gain("gain-k", 24);
+  s.set_gain("lambda", 1);
+  s.set_gain("gamma", 5);
+  s.set_gain("sigma", 3);
+  s.set_gain("input-scale", 2, 0.01);
+  s.set_gain("input-scale", 3, 0.01);
   s.tau_max = 20;
   s.encoder_counts = 4096;
   s.pose_noise[0] = s.pose_noise[1] = 0.001;
@@ -252,7 +253,7 @@ TEST_CASE("simulate: a run that cannot be made is an Error naming its option, ne
     s = Scenario{};
     s.duration = 0.1;
     s.controller = law;
-    s.K[0] = -1;
+    s.set_gain("gain-k", 0, -1);
     INFO(law);
     CHECK_THAT(refused(s), Catch::StartsWith(std::string("--controller ") + law + ": "));
   }

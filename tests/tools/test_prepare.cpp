@@ -65,16 +65,16 @@ TEST_CASE("casters and motors: what the user gave wins over the URDF's, the URDF
 TEST_CASE("preset paper: every option in the preset not given takes the paper's value, robot properties never") {
   Scenario s;
   s.preset = Preset::Paper;
-  s.K[0] = s.K[1] = 24;   // not given: a stale value
-  s.Gamma = 0.5;          // given: kept
+  s.set_gain("gain-k", 24);   // not given: a stale value
+  s.set_gain("gamma", 0.5);          // given: kept
   s.log_every = 7;        // never in a preset
   s.wheel_radius = 0.05;  // a robot property
   s.trajectory = TrajectoryKind::Line;
   tools::apply_preset(s, given_of({"gamma"}));
   const Scenario p = tools::paper_settings();
-  CHECK(s.K[0] == p.K[0]);
-  CHECK(s.K[1] == p.K[1]);
-  CHECK(s.Gamma == 0.5);
+  CHECK(s.gain("gain-k", 0) == p.gain("gain-k", 0));
+  CHECK(s.gain("gain-k", 1) == p.gain("gain-k", 1));
+  CHECK(s.gain("gamma") == 0.5);
   CHECK(s.log_every == 7);
   CHECK(s.wheel_radius == 0.05);
   CHECK(s.trajectory == TrajectoryKind::Line);
@@ -82,9 +82,9 @@ TEST_CASE("preset paper: every option in the preset not given takes the paper's 
   // The default preset changes only what the controller's own defaults set (next test).
   Scenario d;
   d.controller = "asmc-paper";  // the paper's law alone: no defaults of its own
-  d.K[0] = 24;
+  d.set_gain("gain-k", 0, 24);
   tools::apply_preset(d, {});
-  CHECK(d.K[0] == 24);
+  CHECK(d.gain("gain-k", 0) == 24);
 }
 
 TEST_CASE("each controller's own defaults: they parse, are in range, apply unless given or --preset paper") {
@@ -127,7 +127,7 @@ TEST_CASE("each controller's own defaults: they parse, are in range, apply unles
   // asmc has tuned defaults off the paper's (docs/CONTEST.md): the run of a default scenario uses them.
   Scenario a;
   tools::apply_preset(a, {});
-  CHECK(!(a.K[0] == 6 && a.Lambda[0] == 2 && a.Gamma == 0.005));
+  CHECK(!(a.gain("gain-k", 0) == 6 && a.gain("lambda", 0) == 2 && a.gain("gamma") == 0.005));
 }
 
 TEST_CASE("paper_settings() are today's defaults on every option but those moved off the paper's (documented)") {
@@ -273,14 +273,14 @@ TEST_CASE("prepare from option texts: each parsed by its row and given, as the f
   // The same options as a Scenario with its given set (wmr_sim's path) and as texts (Python's).
   Scenario s;
   s.robot_file = kobuki;
-  s.K[0] = s.K[1] = 9;
+  s.set_gain("gain-k", 9);
   s.trajectory = TrajectoryKind::Line;
   const Result<tools::Prepared> a = tools::prepare(s, given_of({"robot", "gain-k", "traj"}));
   const Result<tools::Prepared> b =
       tools::prepare(std::vector<tools::OptionText>{{"robot", {kobuki}}, {"gain-k", {"9"}}, {"traj", {"line"}}});
   REQUIRE(a.ok());
   REQUIRE(b.ok());
-  CHECK(b.value().scenario.K[0] == 9);  // given: the fit and the controller's defaults leave it
+  CHECK(b.value().scenario.gain("gain-k", 0) == 9);  // given: the fit and the controller's defaults leave it
   CHECK(b.value().fit == a.value().fit);
   CHECK(!b.value().fit.empty());  // the Kobuki is fitted
   CHECK(options::validate(b.value().scenario).ok());

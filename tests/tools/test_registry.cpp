@@ -43,7 +43,7 @@ TEST_CASE("every declared gain is one option row: its name, default, range and t
       const options::Option* row = options::find(d.spec.name);
       REQUIRE(row != nullptr);
       CHECK(row->kind == options::Kind::Real);
-      CHECK(row->arity == 1);
+      CHECK(row->arity == d.spec.arity);
       CHECK(row->batch_axis);
       CHECK(row->range.lo == d.spec.lo);
       CHECK(row->range.hi == d.spec.hi);
@@ -67,7 +67,8 @@ TEST_CASE("every declared gain is one option row: its name, default, range and t
   // Another controller's row is not this one's: a law that does not declare a gain does not read it.
   for (const tools::LawGain& g : gains)
     for (const tools::ControllerEntry& c : tools::controllers()) {
-      const bool declares = std::find(g.controllers.begin(), g.controllers.end(), c.name) != g.controllers.end();
+      const bool declares = g.controllers.empty() ||  // the tracking output's: every controller's
+                            std::find(g.controllers.begin(), g.controllers.end(), c.name) != g.controllers.end();
       INFO(str(c.name) + ", " + g.spec.name);
       CHECK(c.traits.reads(g.spec.name) == declares);
     }
@@ -85,10 +86,22 @@ TEST_CASE("a law gain set through its row is held in its slot, read back bit for
     v.num[0] = x;
     v.n = 1;
     row->set(s, v);
-    CHECK(s.gain(g.spec.name) == x);
-    CHECK(row->get(s).num[0] == x);
+    CHECK(row->get(s).n == g.size);
+    for (int k = 0; k < g.size; ++k) {
+      CHECK(s.gain(g.spec.name, k) == x);  // one value sets every component
+      CHECK(row->get(s).num[static_cast<std::size_t>(k)] == x);
+    }
+    CHECK(std::isnan(s.gain(g.spec.name, g.size)));  // no component beyond its size
     for (const tools::LawGain& other : tools::law_gains())
-      if (&other != &g) CHECK(s.gain(other.spec.name) == before.gain(other.spec.name));
+      if (&other != &g)
+        for (int k = 0; k < other.size; ++k) CHECK(s.gain(other.spec.name, k) == before.gain(other.spec.name, k));
+    if (g.size > 1) {  // one number each: component k gets the k-th
+      options::Value w;
+      w.n = g.size;
+      for (int k = 0; k < g.size; ++k) w.num[static_cast<std::size_t>(k)] = x + k;
+      row->set(s, w);
+      for (int k = 0; k < g.size; ++k) CHECK(s.gain(g.spec.name, k) == x + k);
+    }
   }
   Scenario s;
   CHECK(std::isnan(s.gain("no-such-gain")));
@@ -97,8 +110,16 @@ TEST_CASE("a law gain set through its row is held in its slot, read back bit for
 }
 
 TEST_CASE("each declared gain reaches its law: doubling it changes the run of every controller that declares it") {
-  for (const tools::LawGain& g : tools::law_gains())
-    for (const char* name : g.controllers) {
+  for (const tools::LawGain& g : tools::law_gains()) {
+    // The tracking output's gains (no names) are every controller's; the laws that use
+    // Lambda beyond logging s list it among their gains (backstepping and pure pursuit do not).
+    std::vector<const char*> tuned;
+    for (const tools::ControllerEntry& c : tools::controllers())
+      if (std::find_if(c.traits.gains.begin(), c.traits.gains.end(),
+                       [&g](const char* n) { return std::string_view(n) == g.spec.name; }) != c.traits.gains.end())
+        tuned.push_back(c.name);
+    if (g.controllers.empty()) CHECK(tuned.size() >= 6u);
+    for (const char* name : g.controllers.empty() ? tuned : g.controllers) {
       INFO(std::string(name) + ", " + g.spec.name);
       Scenario s;
       s.controller = name;
@@ -112,6 +133,7 @@ TEST_CASE("each declared gain reaches its law: doubling it changes the run of ev
       CHECK((a.value().metrics.rms_error != b.value().metrics.rms_error ||
              a.value().max_abs_torque != b.value().max_abs_torque));
     }
+  }
 }
 
 TEST_CASE("the law gains' rows keep their place in the table: between --gain-ki and --path-speed, as in 0.9") {
@@ -128,6 +150,13 @@ TEST_CASE("the law gains' rows keep their place in the table: between --gain-ki 
   const long first = index("gain-ki");
   REQUIRE(first >= 0);
   for (std::size_t k = 0; k < std::size(in_place); ++k) CHECK(index(in_place[k]) == first + static_cast<long>(k));
+  // The paper's gains (declared by the tracking output and the ASMC since 0.10) where their hand rows were.
+  const char* paper_in_place[] = {"zeta-dot", "gain-k", "lambda", "gamma", "sigma", "product-nodes", "input-scale",
+                                  "tau-max"};
+  const long zeta = index("zeta-dot");
+  REQUIRE(zeta >= 0);
+  for (std::size_t k = 0; k < std::size(paper_in_place); ++k)
+    CHECK(index(paper_in_place[k]) == zeta + static_cast<long>(k));
   // Every law gain has exactly one row.
   for (const tools::LawGain& g : tools::law_gains()) {
     int rows = 0;

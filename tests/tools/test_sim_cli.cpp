@@ -74,11 +74,11 @@ TEST_CASE("sim cli: every option is a flag of its own name, values as documented
   REQUIRE(p.r.action == SimCliAction::Run);
   CHECK(p.s.trajectory == TrajectoryKind::Line);
   CHECK(p.s.controller == "fl");
-  CHECK(p.s.K[0] == 1.0);
-  CHECK(p.s.K[1] == 50.0);
-  CHECK(p.s.Lambda[0] == 3.0);
-  CHECK(p.s.Lambda[1] == 3.0);
-  CHECK(p.s.input_scale[2] == 0.01);
+  CHECK(p.s.gain("gain-k", 0) == 1.0);
+  CHECK(p.s.gain("gain-k", 1) == 50.0);
+  CHECK(p.s.gain("lambda", 0) == 3.0);
+  CHECK(p.s.gain("lambda", 1) == 3.0);
+  CHECK(p.s.gain("input-scale", 2) == 0.01);
   CHECK(std::isinf(p.s.tau_max));
   CHECK(p.s.seed == 18446744073709551615ull);
   CHECK(p.s.product_nodes == 4);
@@ -203,8 +203,8 @@ TEST_CASE("sim cli: a scenario file sets options, the command line wins, errors 
   REQUIRE(p.r.action == SimCliAction::Run);
   CHECK(p.s.trajectory == TrajectoryKind::Line);
   CHECK(p.s.duration == 2.0);
-  CHECK(p.s.K[0] == 24.0);
-  CHECK(p.s.K[1] == 12.0);
+  CHECK(p.s.gain("gain-k", 0) == 24.0);
+  CHECK(p.s.gain("gain-k", 1) == 12.0);
   CHECK(p.s.tau_max == 20.0);
   CHECK(p.s.robot_file == dir / "robots/r.urdf");  // relative to the file
   CHECK(p.o.config == dir / "s.toml");
@@ -212,8 +212,8 @@ TEST_CASE("sim cli: a scenario file sets options, the command line wins, errors 
   p = parse({"--duration", "5", "--config", dir / "s.toml", "--gain-k", "3"});
   REQUIRE(p.r.action == SimCliAction::Run);
   CHECK(p.s.duration == 5.0);  // the command line wins
-  CHECK(p.s.K[0] == 3.0);
-  CHECK(p.s.K[1] == 3.0);
+  CHECK(p.s.gain("gain-k", 0) == 3.0);
+  CHECK(p.s.gain("gain-k", 1) == 3.0);
   CHECK(p.s.trajectory == TrajectoryKind::Line);  // the file still sets the rest
 
   {

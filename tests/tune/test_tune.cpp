@@ -188,8 +188,8 @@ TEST_CASE("params: a tuned option given one value starts the search there, for e
   CHECK(p.axes.size() == 1);  // traj alone
   CHECK(p.size() == 2);
   const batch::Plan q = with_values(p, r.value(), {20, 0.25});
-  CHECK(q.at(0).K[1] == 20);
-  CHECK(q.at(1).Gamma == 0.25);
+  CHECK(q.at(0).gain("gain-k", 1) == 20);
+  CHECK(q.at(1).gain("gamma") == 0.25);
 }
 
 TEST_CASE("params: with_values sets every scenario of the plan and marks the options given") {
@@ -199,9 +199,9 @@ TEST_CASE("params: with_values sets every scenario of the plan and marks the opt
   const batch::Plan q = with_values(p, r.value(), {17, 0.01});
   for (std::uint64_t i = 0; i < q.size(); ++i) {
     const Scenario s = q.at(i);
-    CHECK(s.K[0] == 6);
-    CHECK(s.K[1] == 17);
-    CHECK(s.Gamma == 0.01);
+    CHECK(s.gain("gain-k", 0) == 6);
+    CHECK(s.gain("gain-k", 1) == 17);
+    CHECK(s.gain("gamma") == 0.01);
   }
   CHECK(q.given.count("gain-k") == 1);
 }
@@ -289,8 +289,8 @@ TEST_CASE("log: rows read back bit for bit, another tuning's log is refused") {
 
 TEST_CASE("tuning: a deliberately bad gain set (fl, K = 0.8, Lambda 0.3) is improved 5 times on a short run") {
   batch::Plan p = plan_of({{"controller", "fl"}, {"traj", "line,circle"}, {"duration", "10"}});
-  p.base.K[0] = p.base.K[1] = 0.8;
-  p.base.Lambda[0] = p.base.Lambda[1] = 0.3;
+  p.base.set_gain("gain-k", 0.8);
+  p.base.set_gain("lambda", 0.3);
   p.given.insert("gain-k");
   p.given.insert("lambda");
   const auto params = parse_params("gain-k,lambda", p);

@@ -24,12 +24,15 @@ inline std::string bound_text(double x) {
 
 /// The help of a declared field as --help shows it: `users` (who reads it, "backstepping,
 /// pure-pursuit: "; may be empty), what it is, its unit and range, and its note:
-/// "smc: the switching gain eta (m/s^2, 0 to 1e6)"; a dimensionless one without the unit.
-inline std::string declared_help(const std::string& users, const FieldSpec& f) {
+/// "smc: the switching gain eta (m/s^2, 0 to 1e6)"; a dimensionless one without the unit;
+/// a field of `size` numbers says that one value sets them all.
+inline std::string declared_help(const std::string& users, const FieldSpec& f, int size = 1) {
   std::string h = users + f.help + " (" + (*f.unit ? std::string(f.unit) + ", " : std::string()) +
                   (f.lo_open ? bound_text(f.lo) + " < " + f.symbol + " <= " + bound_text(f.hi)
                              : bound_text(f.lo) + " to " + bound_text(f.hi)) +
                   ")";
+  if (size == 2) h += "; one value sets both";
+  if (size > 2) h += "; one value sets all";
   if (f.note) h += std::string(": ") + f.note;
   return h;
 }

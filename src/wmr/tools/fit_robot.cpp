@@ -179,7 +179,7 @@ FitReport fit_robot(Scenario& s, const FitInputs& given) {
   // 22, which set TurtleBot3 Waffle's Lambda to 0.069 1/s and lost the line): the
   // approach from far is the any-start supervisor's and the torque limit's.
   if (path && !given.has("lambda")) {
-    const double lam0 = std::min(s.Lambda[0], s.Lambda[1]);
+    const double lam0 = std::min(s.gain("lambda", 0), s.gain("lambda", 1));
     const double R = s.traj.rate;
     const double tau = s.torque_limit();
     const double a_max =
@@ -187,18 +187,18 @@ FitReport fit_robot(Scenario& s, const FitInputs& given) {
     const double L = fit::kPathSize * s.traj.scale;
     const double by_rate = lam0 * std::min(1.0, R), by_accel = std::sqrt(a_max / L);
     const double lam = std::min(by_rate, by_accel);
-    if (lam < s.Lambda[0] || lam < s.Lambda[1]) {
+    if (lam < s.gain("lambda", 0) || lam < s.gain("lambda", 1)) {
       // K: with s = e' + Lambda e and s' = -K s + (f - fhat), a constant
       // unlearned f leaves e = f / (K Lambda); keep the paper's K Lambda
       // (the error's static stiffness) when Lambda is lowered, with K at most
       // kMaxK (K dt = 0.1 at 1 kHz).
       if (!given.has("gain-k")) {
-        const double k0 = std::min(s.K[0], s.K[1]);
+        const double k0 = std::min(s.gain("gain-k", 0), s.gain("gain-k", 1));
         const double K = std::min(fit::kMaxK, std::max(k0, k0 * lam0 / lam));
-        s.K[0] = s.K[1] = K;
+        s.set_gain("gain-k", K);
         add("K " + g3(K) + " 1/s (K Lambda " + g3(K * lam) + " 1/s^2)");
       }
-      s.Lambda[0] = s.Lambda[1] = lam;
+      s.set_gain("lambda", lam);
       add("Lambda " + g3(lam) + " 1/s (" +
           (by_rate <= by_accel ? "the paper's x R " + g3(R)
                                : "sqrt(a_max / L): a_max " + g3(a_max) + " m/s^2 at the " + g3(tau) +

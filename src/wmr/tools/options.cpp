@@ -71,13 +71,18 @@ const char* controller_help() {
 }
 
 /// A law gain's value in its slot of Scenario::gains (one setter and getter per slot: the rows hold plain functions).
+/// A vector gain's components from one value (all alike) or one each.
 template <std::size_t Slot>
 void set_law_gain(Scenario& s, const Value& v) {
-  s.gains.value[Slot] = v.num[0];
+  const int n = tools::law_gains()[Slot].size;
+  for (int k = 0; k < n; ++k) s.gains.value[Slot][k] = comp(v, k);
 }
 template <std::size_t Slot>
 Value get_law_gain(const Scenario& s) {
-  return num1(s.gains.value[Slot]);
+  Value v = num1(s.gains.value[Slot][0]);
+  v.n = tools::law_gains()[Slot].size;
+  for (int k = 1; k < v.n; ++k) v.num[static_cast<std::size_t>(k)] = s.gains.value[Slot][k];
+  return v;
 }
 template <std::size_t... I>
 constexpr auto law_gain_setters(std::index_sequence<I...>) {
@@ -88,11 +93,21 @@ constexpr auto law_gain_getters(std::index_sequence<I...>) {
   return std::array<Value (*)(const Scenario&), sizeof...(I)>{&get_law_gain<I>...};
 }
 
-/// The law gains whose rows keep the place they had when each was a hand-written row (0.9),
-/// between --gain-ki and --path-speed: the table's order is the summary's columns and a
-/// random sample's draws (tests/tools/test_registry.cpp checks each is still declared).
+/// The law gains whose rows keep the place they had when each was a hand-written row (0.9):
+/// the table's order is the summary's columns and a random sample's draws
+/// (tests/tools/test_registry.cpp checks each is still declared). These between
+/// --gain-ki and --path-speed; the paper's (kPaperGainsInPlace) among the first rows.
 constexpr const char* kLawGainsInPlace[] = {"kanayama-kx", "kanayama-ky", "kanayama-ktheta", "wheel-kp",  "wheel-ki",
                                             "smc-eta",     "smc-phi",     "pursuit-kv",      "pursuit-kb"};
+constexpr const char* kPaperGainsInPlace[] = {"gain-k", "lambda", "gamma", "sigma", "input-scale"};
+
+bool placed_by_hand(std::string_view name) {
+  const auto in = [name](const auto& list) {
+    return std::find_if(std::begin(list), std::end(list), [name](const char* n) { return name == n; }) !=
+           std::end(list);
+  };
+  return in(kLawGainsInPlace) || in(kPaperGainsInPlace);
+}
 
 /// The option row of the law gain `name` (tools::law_gains()): from its declaration (field.hpp).
 Option law_gain_row(const char* name) {
@@ -105,7 +120,7 @@ Option law_gain_row(const char* name) {
   }
   const std::size_t slot = static_cast<std::size_t>(found);
   const tools::LawGain& g = tools::law_gains()[slot];
-  Option o{g.spec.name, g.spec.metavar, g.help.c_str(), Kind::Real, 1, {}, {g.spec.lo, g.spec.hi, g.spec.lo_open},
+  Option o{g.spec.name, g.spec.metavar, g.help.c_str(), Kind::Real, g.size, {}, {g.spec.lo, g.spec.hi, g.spec.lo_open},
            {},          true,           kSet[slot],     kGet[slot]};
   o.tune = {g.spec.typical_lo, g.spec.typical_hi, g.spec.typical_log};
   return o;
@@ -296,74 +311,10 @@ std::vector<Option> rows_before_law_gains() {
          s.zeta_dot = v.text == "encoders" ? ZetaDotSource::Encoders : ZetaDotSource::PoseRate;
        },
        [](const Scenario& s) { return text(s.zeta_dot == ZetaDotSource::Encoders ? "encoders" : "pose-rate"); }},
-      {"gain-k",
-       "K1 [K2]",
-       "K = diag(K1, K2) of eq. (29); one value sets both (0 < K <= 1e6)",
-       Kind::Real,
-       2,
-       {},
-       {0, 1e6, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) {
-         s.K[0] = comp(v, 0);
-         s.K[1] = comp(v, 1);
-       },
-       [](const Scenario& s) {
-         Value v = num1(s.K[0]);
-         v.num[1] = s.K[1];
-         v.n = 2;
-         return v;
-       },
-       nullptr,
-       {0.6, 600, true}},
-      {"lambda",
-       "L1 [L2]",
-       "Lambda = diag(L1, L2) of eq. (18); one value sets both (0 < L <= 1e4)",
-       Kind::Real,
-       2,
-       {},
-       {0, 1e4, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) {
-         s.Lambda[0] = comp(v, 0);
-         s.Lambda[1] = comp(v, 1);
-       },
-       [](const Scenario& s) {
-         Value v = num1(s.Lambda[0]);
-         v.num[1] = s.Lambda[1];
-         v.n = 2;
-         return v;
-       },
-       nullptr,
-       {0.2, 50, true}},
-      {"gamma",
-       "G",
-       "tuning gain Gamma of eq. (30) (0 to 1e6)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e6},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.Gamma = v.num[0]; },
-       [](const Scenario& s) { return num1(s.Gamma); },
-       nullptr,
-       {1e-4, 10, true}},
-      {"sigma",
-       "S",
-       "sigma-modification gain of eq. (30) (0 to 1e6)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e6},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.sigma = v.num[0]; },
-       [](const Scenario& s) { return num1(s.sigma); },
-       nullptr,
-       {0.01, 10, true}},
+      law_gain_row("gain-k"),  // the paper's gains: declared (tracking.hpp, asmc.hpp), generated in place
+      law_gain_row("lambda"),
+      law_gain_row("gamma"),
+      law_gain_row("sigma"),
       {"product-nodes",
        "N",
        "SRWNN product nodes N_v",
@@ -375,26 +326,7 @@ std::vector<Option> rows_before_law_gains() {
        true,
        [](Scenario& s, const Value& v) { s.product_nodes = static_cast<int>(v.num[0]); },
        [](const Scenario& s) { return num1(s.product_nodes); }},
-      {"input-scale",
-       "S1 [S2 S3 S4]",
-       "scale of the network inputs [v1, v2, kappa1, kappa2]; one value sets all (0 < S <= 1e6)",
-       Kind::Real,
-       4,
-       {},
-       {0, 1e6, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) {
-         for (int i = 0; i < 4; ++i) s.input_scale[i] = comp(v, i);
-       },
-       [](const Scenario& s) {
-         Value v;
-         for (int i = 0; i < 4; ++i) v.num[static_cast<std::size_t>(i)] = s.input_scale[i];
-         v.n = 4;
-         return v;
-       },
-       nullptr,
-       {0.01, 10, true}},
+      law_gain_row("input-scale"),
       {"tau-max",
        "N_M",
        "torque limit |tau_i| <= tau-max of the controller, with anti-windup (N m, 1e-3 to 1e6, inf: none, or "
@@ -1067,9 +999,7 @@ std::vector<Option> make_table() {
   // A law gain declared since: appended, as every new row is (a random sample draws one number
   // per row in table order, so an earlier plan's draws never move).
   for (const tools::LawGain& g : tools::law_gains())
-    if (std::find_if(std::begin(kLawGainsInPlace), std::end(kLawGainsInPlace),
-                     [&g](const char* n) { return std::string_view(n) == g.spec.name; }) == std::end(kLawGainsInPlace))
-      t.push_back(law_gain_row(g.spec.name));
+    if (!placed_by_hand(g.spec.name)) t.push_back(law_gain_row(g.spec.name));
   return t;
 }
 

@@ -3,7 +3,7 @@
 // simulate), so that the scenario's own file knows nothing of the registry.
 //
 // Adding a controller: its header in include/wmr/ (a config with from_robot(),
-// tracking, tau_max, dt, traction, optionally K, and its own gains declared in
+// tracking, tau_max, dt, traction, and its gains (K among them, where it has one) declared in
 // a static visit_gains (field.hpp); the law with init, reset, step), its
 // #include here and one line in controllers():
 //   entry<BaselineMaker<MyLawConfig, MyLaw>>("my-law", "one line of help", traits({"gain-k"}, false, false)),
@@ -41,10 +41,21 @@ namespace {
 
 // ---- what every controller takes from a scenario -----------------------------
 
-/// The tracking output (Lambda, the zeta-dot source) of eq. (19)-(21).
+/// The values of the law gain `name` in the scenario: its slot (every declared name has one).
+const double* gain_values(const Scenario& s, const char* name) {
+  const int i = law_gain_slot(name);
+  if (i < 0) {  // law_gains() holds every declared name: a programming error every test meets
+    std::fprintf(stderr, "wmr: the declared gain %s has no slot (registry.cpp)\n", name);
+    std::abort();
+  }
+  return s.gains.value[i];
+}
+
+/// The tracking output of eq. (19)-(21): its declared fields (Lambda) and the zeta-dot source.
 template <class Scalar>
 void fill_tracking(const Scenario& s, TrackingConfig<Scalar>& t) {
-  t.Lambda << Scalar(s.Lambda[0]), Scalar(s.Lambda[1]);
+  TrackingConfig<Scalar>::visit_fields(
+      t, [&s](auto& field, const FieldSpec& spec) { assign_declared(field, spec, gain_values(s, spec.name)); });
   t.zeta_dot_source = s.zeta_dot;
 }
 
@@ -76,9 +87,46 @@ Config baseline_config(const Scenario& s) {
   return c;
 }
 
-template <class Scalar>
-Vector2<Scalar> gain_K(const Scenario& s) {
-  return Vector2<Scalar>(Scalar(s.K[0]), Scalar(s.K[1]));
+struct NoVisit {
+  template <class Field>
+  void operator()(Field&, const FieldSpec&) const {}
+};
+/// The config declares gains of its own (a static visit_gains, field.hpp).
+template <class Config, class = void>
+struct has_gains : std::false_type {};
+template <class Config>
+struct has_gains<Config, std::void_t<decltype(Config::visit_gains(std::declval<Config&>(), NoVisit{}))>>
+    : std::true_type {};
+
+/// A law's own gains from the scenario (their option rows are the declarations: options.cpp).
+template <class Config>
+void own_gains(const Scenario& s, Config& c) {
+  if constexpr (has_gains<Config>::value)
+    Config::visit_gains(c, [&s](auto& field, const FieldSpec& spec) { assign_declared(field, spec, gain_values(s, spec.name)); });
+}
+
+/// A declared field with its default, each component (at most LawGains::kWidth).
+template <class Field>
+DeclaredGain declared_gain(const FieldSpec& spec, const Field& field) {
+  DeclaredGain d{spec, field_value(field), spec.arity, {}};
+  if (d.size > LawGains::kWidth || (d.size != 1 && d.size != field_size(field))) {  // a programming error every test meets
+    std::fprintf(stderr, "wmr: the gain %s takes %d numbers: not 1 or its field's, or more than LawGains::kWidth\n",
+                 spec.name, d.size);
+    std::abort();
+  }
+  for (int k = 0; k < d.size; ++k) d.defaults[static_cast<std::size_t>(k)] = field_value(field, k);
+  return d;
+}
+
+/// The gains Config declares, with the defaults of a default-constructed double config.
+template <class Config>
+std::vector<DeclaredGain> declared_gains() {
+  std::vector<DeclaredGain> d;
+  if constexpr (has_gains<Config>::value) {
+    const Config c{};
+    Config::visit_gains(c, [&d](const auto& field, const FieldSpec& spec) { d.push_back(declared_gain(spec, field)); });
+  }
+  return d;
 }
 
 /// The ASMC's config from the scenario (the makers' and asmc_config()'s).
@@ -87,9 +135,7 @@ AsmcConfig<Scalar> asmc_config_of(const Scenario& s, bool supervisor, bool wavel
   AsmcConfig<Scalar> c =
       AsmcConfig<Scalar>::from_robot(s.robot.equivalent_drive().cast<Scalar>(), Scalar(s.C), Scalar(s.mhat_ratio));
   fill_tracking(s, c.tracking);
-  c.K = gain_K<Scalar>(s);
-  c.Gamma = Scalar(s.Gamma);
-  c.sigma = Scalar(s.sigma);
+  own_gains(s, c);  // K, Gamma, sigma, the input scales
   // The integral surface where the controller's traits say it reads --gain-ki (asmc, asmc-linear); auto: 0.
   if (controller_traits(s.controller).reads("gain-ki") && !std::isnan(s.gain_ki)) c.K_I.setConstant(Scalar(s.gain_ki));
   c.dt = Scalar(s.dt);
@@ -99,7 +145,6 @@ AsmcConfig<Scalar> asmc_config_of(const Scenario& s, bool supervisor, bool wavel
   c.recovery.enabled = supervisor;
   c.wavelets = wavelets;
   c.traction = traction_config<Scalar>(s);
-  for (int i = 0; i < 4; ++i) c.input_scale[i] = Scalar(s.input_scale[i]);
   return c;
 }
 
@@ -110,7 +155,7 @@ AsmcConfig<Scalar> asmc_config_of(const Scenario& s, bool supervisor, bool wavel
 /// integral surface's K_I from --gain-ki where the traits read it (not asmc-paper).
 template <bool kSupervisor, bool kWavelets>
 struct AsmcMaker {
-  static std::vector<DeclaredGain> declared() { return {}; }  // its gains are the paper's rows (options.cpp)
+  static std::vector<DeclaredGain> declared() { return declared_gains<AsmcConfig<double>>(); }
   template <class Scalar, int PN, class Run>
   static Result<ScenarioResult> make(const Scenario& s, Run&& run) {
     return run(Asmc<Scalar, PN>(asmc_config_of<Scalar>(s, kSupervisor, kWavelets)));
@@ -127,49 +172,16 @@ struct AsmcMaker {
   }
 };
 
-template <class Config, class = void>
-struct has_K : std::false_type {};
-template <class Config>
-struct has_K<Config, std::void_t<decltype(std::declval<Config&>().K)>> : std::true_type {};
 
-struct NoVisit {
-  template <class Field>
-  void operator()(Field&, const FieldSpec&) const {}
-};
-/// The config declares gains of its own (a static visit_gains, field.hpp).
-template <class Config, class = void>
-struct has_gains : std::false_type {};
-template <class Config>
-struct has_gains<Config, std::void_t<decltype(Config::visit_gains(std::declval<Config&>(), NoVisit{}))>>
-    : std::true_type {};
 
-/// A law's own gains from the scenario (their option rows are the declarations: options.cpp).
-template <class Config>
-void own_gains(const Scenario& s, Config& c) {
-  if constexpr (has_gains<Config>::value)
-    Config::visit_gains(c, [&s](auto& field, const FieldSpec& spec) { assign_field(field, s.gain(spec.name)); });
-}
-
-/// The gains Config declares, with the defaults of a default-constructed double config.
-template <class Config>
-std::vector<DeclaredGain> declared_gains() {
-  std::vector<DeclaredGain> d;
-  if constexpr (has_gains<Config>::value) {
-    const Config c{};
-    Config::visit_gains(c, [&d](const auto& field, const FieldSpec& spec) { d.push_back({spec, field_value(field)}); });
-  }
-  return d;
-}
-
-/// A controller whose config takes what baseline_config() gives, K (--gain-k)
-/// when it has one, and its own gains (own_gains): fl, smc, backstepping,
-/// pure-pursuit, and a new simple law.
+/// A controller whose config takes what baseline_config() gives and its
+/// declared gains (own_gains, K among them where it has one): fl, smc,
+/// backstepping, pure-pursuit, and a new simple law.
 template <template <class> class Config, template <class, class...> class Law>
 struct BaselineMaker {
   template <class Scalar, class Run>
   static Result<ScenarioResult> with(const Scenario& s, Run&& run) {
     auto c = baseline_config<Config<Scalar>, Scalar>(s);
-    if constexpr (has_K<Config<Scalar>>::value) c.K = gain_K<Scalar>(s);
     own_gains(s, c);
     return run(Law<Scalar>(c));
   }
@@ -177,12 +189,12 @@ struct BaselineMaker {
 };
 
 struct FlIMaker {  // FL with integral action (feedback_linearization_integral.hpp)
-  static std::vector<DeclaredGain> declared() { return {}; }
+  static std::vector<DeclaredGain> declared() { return declared_gains<FeedbackLinearizationIntegralConfig<double>>(); }
   template <class Scalar, class Run>
   static Result<ScenarioResult> with(const Scenario& s, Run&& run) {
     auto c = baseline_config<FeedbackLinearizationIntegralConfig<Scalar>, Scalar>(s);
-    const Vector2<Scalar> K = gain_K<Scalar>(s);
-    c.K = K;
+    own_gains(s, c);  // K
+    const Vector2<Scalar> K = c.K;
     // --gain-ki auto: poles -K/3, -2K/3 of s (the paper's K = 6 gives K_I = 8).
     if (std::isnan(s.gain_ki))
       c.K_I = K.cwiseProduct(K) * Scalar(2.0 / 9.0);
@@ -207,7 +219,10 @@ Result<ScenarioResult> run_with(const Scenario& s, io::CsvWriter* csv, RowSink* 
 template <class Maker>
 ControllerEntry entry(const char* name, const char* help, ControllerTraits t) {
   std::vector<DeclaredGain> d = Maker::declared();
-  for (const DeclaredGain& g : d) t.gains.push_back(g.spec.name);
+  for (const DeclaredGain& g : d)
+    if (std::find_if(t.gains.begin(), t.gains.end(), [&g](const char* n) { return std::string_view(n) == g.spec.name; }) ==
+        t.gains.end())
+      t.gains.push_back(g.spec.name);
   return {name, help, t, &run_with<Maker, double>, t.float_capable ? &run_with<Maker, float> : nullptr, std::move(d)};
 }
 
@@ -355,21 +370,29 @@ bool same_spec(const FieldSpec& a, const FieldSpec& b) {
   return eq(a.name, b.name) && eq(a.metavar, b.metavar) && eq(a.symbol, b.symbol) && eq(a.unit, b.unit) &&
          eq(a.help, b.help) && (a.note == nullptr) == (b.note == nullptr) && (!a.note || eq(a.note, b.note)) &&
          a.lo == b.lo && a.hi == b.hi && a.lo_open == b.lo_open && a.typical_lo == b.typical_lo &&
-         a.typical_hi == b.typical_hi && a.typical_log == b.typical_log;
+         a.typical_hi == b.typical_hi && a.typical_log == b.typical_log && a.arity == b.arity;
 }
 }  // namespace
 
 const std::vector<LawGain>& law_gains() {
   static const std::vector<LawGain> all = [] {
     std::vector<LawGain> v;
+    // The tracking output's fields first: every controller has one (no names in their help).
+    const TrackingConfig<double> tracking{};
+    TrackingConfig<double>::visit_fields(tracking, [&v](const auto& field, const FieldSpec& spec) {
+      const DeclaredGain d = declared_gain(spec, field);
+      v.push_back({d.spec, d.default_value, d.size, d.defaults, {}, {}});
+    });
+    const std::size_t shared = v.size();
     for (const ControllerEntry& c : controllers())
       for (const DeclaredGain& d : c.declared) {
         auto it = std::find_if(v.begin(), v.end(),
                                [&d](const LawGain& g) { return std::string_view(g.spec.name) == d.spec.name; });
         if (it == v.end()) {
-          v.push_back({d.spec, d.default_value, {}, {}});
+          v.push_back({d.spec, d.default_value, d.size, d.defaults, {}, {}});
           it = v.end() - 1;
-        } else if (!same_spec(it->spec, d.spec) || !(it->default_value == d.default_value)) {
+        } else if (static_cast<std::size_t>(it - v.begin()) < shared || !same_spec(it->spec, d.spec) ||
+                   it->size != d.size || it->defaults != d.defaults) {
           // Two laws declare one name differently: a programming error, which every test run meets here.
           std::fprintf(stderr, "wmr: the law gain %s is declared differently by %s\n", d.spec.name, c.name);
           std::abort();
@@ -383,7 +406,7 @@ const std::vector<LawGain>& law_gains() {
     for (LawGain& g : v) {
       std::string users;
       for (std::size_t i = 0; i < g.controllers.size(); ++i) users += std::string(i ? ", " : "") + g.controllers[i];
-      g.help = declared_help(users + ": ", g.spec);
+      g.help = declared_help(users.empty() ? users : users + ": ", g.spec, g.size);
     }
     return v;
   }();
@@ -400,7 +423,8 @@ int law_gain_slot(std::string_view name) noexcept {
 LawGains default_law_gains() {
   LawGains d;
   const std::vector<LawGain>& g = law_gains();
-  for (std::size_t i = 0; i < g.size(); ++i) d.value[i] = g[i].default_value;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    for (int k = 0; k < LawGains::kWidth; ++k) d.value[i][k] = g[i].defaults[static_cast<std::size_t>(k)];
   return d;
 }
 
@@ -461,14 +485,22 @@ TorqueLimit<double> robot_torque_limit(const Scenario& s) noexcept {
 }
 }  // namespace
 
-double Scenario::gain(std::string_view name) const noexcept {
+double Scenario::gain(std::string_view name, int k) const noexcept {
   const int i = tools::law_gain_slot(name);
-  return i < 0 ? std::numeric_limits<double>::quiet_NaN() : gains.value[i];
+  if (i < 0 || k < 0 || k >= tools::law_gains()[static_cast<std::size_t>(i)].size)
+    return std::numeric_limits<double>::quiet_NaN();
+  return gains.value[i][k];
 }
 
 void Scenario::set_gain(std::string_view name, double value) noexcept {
   const int i = tools::law_gain_slot(name);
-  if (i >= 0) gains.value[i] = value;
+  if (i < 0) return;
+  for (int k = 0; k < tools::law_gains()[static_cast<std::size_t>(i)].size; ++k) gains.value[i][k] = value;
+}
+
+void Scenario::set_gain(std::string_view name, int k, double value) noexcept {
+  const int i = tools::law_gain_slot(name);
+  if (i >= 0 && k >= 0 && k < tools::law_gains()[static_cast<std::size_t>(i)].size) gains.value[i][k] = value;
 }
 
 double Scenario::torque_limit() const noexcept {

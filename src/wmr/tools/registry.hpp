@@ -10,6 +10,7 @@
 // function pointer to a template instance, here in the tools layer).
 #pragma once
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -53,10 +54,13 @@ struct ControllerTraits {
 using RunFn = Result<ScenarioResult> (*)(const Scenario&, io::CsvWriter*, RowSink*, StopFn);
 
 /// A gain a law's config declares (visit_gains, field.hpp) with its default:
-/// what a default-constructed config holds (a Vector2's first component).
+/// what a default-constructed config holds (default_value: the first component;
+/// defaults: each of its `size` components, at most LawGains::kWidth).
 struct DeclaredGain {
   FieldSpec spec;
   double default_value;
+  int size = 1;
+  std::array<double, LawGains::kWidth> defaults{};
 };
 
 struct ControllerEntry {
@@ -75,11 +79,14 @@ struct ControllerEntry {
 struct LawGain {
   FieldSpec spec;
   double default_value;
-  std::vector<const char*> controllers;
+  int size = 1;  ///< its count of numbers (K: 2, the input scales: 4)
+  std::array<double, LawGains::kWidth> defaults{};
+  std::vector<const char*> controllers;  ///< empty: every controller's (the tracking output's Lambda)
   std::string help;
 };
 
-/// Every law gain, a slot each (Scenario::gains), in the registry's order of
+/// Every law gain, a slot each (Scenario::gains): first the tracking output's
+/// (TrackingConfig::visit_fields, every controller's), then in the registry's order of
 /// controllers and of their declarations; a name declared twice is one slot.
 const std::vector<LawGain>& law_gains();
 /// The slot of the law gain named `name`, or -1.

@@ -62,8 +62,9 @@ enum class DelayCompensationMode { Auto, On, Off };
 /// declare: visit_gains, field.hpp), one slot each in the order of
 /// tools::law_gains() (registry.hpp), which names the slots and holds the defaults.
 struct LawGains {
-  static constexpr int kMax = 16;
-  double value[kMax] = {};
+  static constexpr int kMax = 24;   ///< slots
+  static constexpr int kWidth = 4;  ///< numbers a slot holds (a vector gain's components)
+  double value[kMax][kWidth] = {};
 };
 namespace tools {
 /// Every slot at its law's default (registry.cpp).
@@ -99,15 +100,10 @@ struct Scenario {
   double mhat_ratio = paper::kMhatRatio;  ///< Mhat = ratio M
   WeightInit init = WeightInit::ZeroOutput;
   std::uint64_t seed = 1;
-  // The gains: each default the core's, written once (paper_values.hpp, the configs).
-  double K[2] = {paper::kK, paper::kK};
-  double Lambda[2] = {paper::kLambda, paper::kLambda};
-  double Gamma = paper::kGamma;
-  double sigma = paper::kSigma;
+  // The paper's gains K, Lambda, Gamma, sigma and the input scales are law gains (gain(), below).
   int product_nodes = paper::kProductNodes;  ///< one of kSupportedProductNodes
   /// The controller's |tau_i| limit (N m); kAuto: the robot's default, torque_limit().
   double tau_max = kAuto;
-  double input_scale[4] = {1, 1, 1, 1};
   ZetaDotSource zeta_dot = ZetaDotSource::PoseRate;
   long long log_every = 1;      ///< CSV row every N control steps
   double start[3] = {0, 0, 0};  ///< the robot's start pose x_M, y_M (m), theta (rad); the paper's: 0
@@ -163,9 +159,13 @@ struct Scenario {
   // the configs' own, held by slot (tools::law_gains(), registry.hpp).
   double gain_ki = kAuto;  ///< K_I (1/s^2); kAuto: fl-i 2/9 K^2 (the poles -K/3, -2K/3), asmc 0
   LawGains gains = tools::default_law_gains();
-  /// The law gain named `name` (--kanayama-kx, --pursuit-kv, ...); NaN if no registered law declares it.
-  double gain(std::string_view name) const noexcept;
-  void set_gain(std::string_view name, double value) noexcept;  ///< no effect if no law declares it
+  /// The law gain named `name` (--gain-k, --lambda, --kanayama-kx, ...), its component k
+  /// (K's second wheel: gain("gain-k", 1)); NaN if no registered law declares it.
+  double gain(std::string_view name, int k = 0) const noexcept;
+  /// Every component of the gain `name` set to `value`; no effect if no law declares it.
+  void set_gain(std::string_view name, double value) noexcept;
+  /// Its component k alone (0 <= k < its size).
+  void set_gain(std::string_view name, int k, double value) noexcept;
   /// True when the controller runs traction control in this scenario: never
   /// for the paper's law alone (asmc-paper: unchanged everywhere, whatever
   /// --traction says); auto: on where the plant's slip comes from friction
