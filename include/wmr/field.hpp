@@ -38,6 +38,7 @@ struct FieldSpec {
   /// The numbers the option takes: 1 (a Scalar, or a vector set alike: "one value for both
   /// wheels"), or the vector's size (K1 K2: one each, or one for all).
   int arity = 1;
+  const char* inf_means = nullptr;  ///< +infinity is accepted too, meaning this ("no motor model"); null: it is not
 };
 
 /// A declared field's count of numbers: 1 for a Scalar, N for a column vector

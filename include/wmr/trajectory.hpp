@@ -12,6 +12,7 @@
 
 #include <cmath>
 
+#include "wmr/field.hpp"
 #include "wmr/spline_path.hpp"
 #include "wmr/types.hpp"
 
@@ -40,6 +41,31 @@ struct TrajectoryParams {
   Scalar figure8_rate{Scalar(0.2)};                         ///< w: x = Ax sin(w t), y = Ay sin(2 w t) (rad/s)
   Scalar scale{1};                                          ///< S: every length times S
   Scalar rate{1};                                           ///< R: run R times faster
+
+  /// Its declared fields (field.hpp): the tools' --traj-scale, --traj-rate and each shape's.
+  template <class Self, class Visit>
+  static void visit_fields(Self& c, Visit&& visit) {
+    visit(c.scale, FieldSpec{"traj-scale", "S", "S", "", "every length of the path times S, about the origin", 0, 1e3,
+                             true, 0, 0, false});
+    visit(c.rate, FieldSpec{"traj-rate", "R", "R", "", "run the path R times faster", 0, 1e3, true, 0, 0, false});
+    visit(c.line_start, FieldSpec{"line-start", "X Y", "p", "m", "line: the target's start point", -1e4, 1e4, false, 0,
+                                  0, false, nullptr, 2});
+    visit(c.line_velocity, FieldSpec{"line-velocity", "VX VY", "v", "m/s", "line: the target's velocity", -100, 100,
+                                     false, 0, 0, false, nullptr, 2});
+    visit(c.circle_center, FieldSpec{"circle-center", "X Y", "p", "m", "circle: its centre", -1e4, 1e4, false, 0, 0,
+                                     false, nullptr, 2});
+    visit(c.circle_radius,
+          FieldSpec{"circle-radius", "R", "R", "m", "circle: its radius", 0, 1e4, true, 0, 0, false});
+    visit(c.circle_rate,
+          FieldSpec{"circle-rate", "W", "W", "rad/s", "circle: its angular rate", 0, 100, true, 0, 0, false});
+    visit(c.figure8_center, FieldSpec{"figure8-center", "X Y", "p", "m", "figure8: its centre", -1e4, 1e4, false, 0, 0,
+                                      false, nullptr, 2});
+    visit(c.figure8_size,
+          FieldSpec{"figure8-size", "AX AY", "A", "m", "figure8: half-width and half-height", 0, 1e4, true, 0, 0, false,
+                    "x = AX sin(w t), y = AY sin(2 w t)", 2});
+    visit(c.figure8_rate,
+          FieldSpec{"figure8-rate", "W", "W", "rad/s", "figure8: its rate w", 0, 100, true, 0, 0, false});
+  }
 
   template <class To>
   TrajectoryParams<To> cast() const noexcept {

@@ -21,8 +21,8 @@ Scenario turtlebot3_scenario(TrajectoryKind k) {
   Scenario s;
   s.trajectory = k;
   s.robot = turtlebot3();
-  s.motor_stall_torque = 1.5;
-  s.motor_no_load_speed = 6.4;
+  s.motor.stall_torque = 1.5;
+  s.motor.no_load_speed = 6.4;
   return s;
 }
 
@@ -59,8 +59,8 @@ bool same_scenario(const Scenario& a, const Scenario& b) {
                       a.start[0],
                       a.start[1],
                       a.start[2],
-                      a.motor_stall_torque,
-                      a.motor_no_load_speed,
+                      a.motor.stall_torque,
+                      a.motor.no_load_speed,
                       a.robot.m_G,
                       a.robot.I_G,
                       a.robot.a,
@@ -96,8 +96,8 @@ bool same_scenario(const Scenario& a, const Scenario& b) {
                       b.start[0],
                       b.start[1],
                       b.start[2],
-                      b.motor_stall_torque,
-                      b.motor_no_load_speed,
+                      b.motor.stall_torque,
+                      b.motor.no_load_speed,
                       b.robot.m_G,
                       b.robot.I_G,
                       b.robot.a,
@@ -124,8 +124,8 @@ TEST_CASE("Table 1's robot: nothing changes, every field bit-identical") {
   }
   // Even with motor values given: Table 1's robot keeps the paper's scenario.
   Scenario s;
-  s.motor_stall_torque = 1.5;
-  s.motor_no_load_speed = 6.4;
+  s.motor.stall_torque = 1.5;
+  s.motor.no_load_speed = 6.4;
   const Scenario before = s;
   CHECK_FALSE(fit_robot(s, FitInputs{}).applied);
   CHECK(same_scenario(s, before));
@@ -194,9 +194,9 @@ TEST_CASE("the fitted path's peak wheel speed is within the stated fraction of t
     Scenario s = turtlebot3_scenario(k);
     fit_robot(s, FitInputs{});
     const PathPeaks pk = path_peaks(s);
-    CHECK(pk.wheel_speed <= fit::kSpeedFraction * s.motor_no_load_speed * (1 + 1e-6));        // sampled every 10 ms
-    CHECK(pk.speed <= fit::kSpeedFraction * s.robot.r * s.motor_no_load_speed * (1 + 1e-6));  // sampled every 10 ms
-    CHECK(pk.speed > 0.25 * fit::kSpeedFraction * s.robot.r * s.motor_no_load_speed);         // not stalled either
+    CHECK(pk.wheel_speed <= fit::kSpeedFraction * s.motor.no_load_speed * (1 + 1e-6));        // sampled every 10 ms
+    CHECK(pk.speed <= fit::kSpeedFraction * s.robot.r * s.motor.no_load_speed * (1 + 1e-6));  // sampled every 10 ms
+    CHECK(pk.speed > 0.25 * fit::kSpeedFraction * s.robot.r * s.motor.no_load_speed);         // not stalled either
   }
 }
 
@@ -205,7 +205,7 @@ TEST_CASE("the fitted disturbance's peak is within the stated fraction of the st
     Scenario s = turtlebot3_scenario(k);
     fit_robot(s, FitInputs{});
     CHECK(disturbance_peak(s) > 0);
-    CHECK(disturbance_peak(s) <= fit::kDisturbanceFraction * s.motor_stall_torque * (1 + 1e-9));
+    CHECK(disturbance_peak(s) <= fit::kDisturbanceFraction * s.motor.stall_torque * (1 + 1e-9));
   }
   // A heavy robot with weak motors hits the cap.
   Scenario s = turtlebot3_scenario(TrajectoryKind::Circle);
@@ -213,7 +213,7 @@ TEST_CASE("the fitted disturbance's peak is within the stated fraction of the st
   s.robot.I_G = 5;
   s.robot.b = 0.25;
   s.robot.r = 0.1;
-  s.motor_stall_torque = 0.5;
+  s.motor.stall_torque = 0.5;
   fit_robot(s, FitInputs{});
   CHECK(disturbance_peak(s) == Approx(fit::kDisturbanceFraction * 0.5));
 }
@@ -261,7 +261,7 @@ TEST_CASE(
     REQUIRE(p.ok());
     const Scenario& f = p.value().scenario;
     INFO(to_string(k) << ": " << p.value().fit);
-    CHECK(f.motor_stall_torque == 3.0);
+    CHECK(f.motor.stall_torque == 3.0);
     // The controller's own Lambda (its tuned default, issue 23) times R, or sqrt(a_max / L) where
     // lower; never the approach's 0.069. K keeps the static stiffness K Lambda, up to kMaxK.
     Scenario d;

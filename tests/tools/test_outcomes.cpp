@@ -38,8 +38,8 @@ TEST_CASE("tipped: the friction plant's robot rears up under the paper's unlimit
 
 TEST_CASE("infeasible: a wheel driven past its motor's no-load speed, a torque asked above its stall torque") {
   Scenario s;
-  s.motor_stall_torque = 3;
-  s.motor_no_load_speed = 20;
+  s.motor.stall_torque = 3;
+  s.motor.no_load_speed = 20;
   s.duration = 3;
   s.disturbance_scale = 5;  // tau_d up to 20 N m against a 3 N m motor: the wheels are driven backwards
   const ScenarioResult r = run_ok(s);
@@ -49,8 +49,8 @@ TEST_CASE("infeasible: a wheel driven past its motor's no-load speed, a torque a
   CHECK(r.max_wheel_speed > 20 * 1.02);
   // --tau-max above the stall torque: the controller asks what the motor cannot give.
   Scenario t;
-  t.motor_stall_torque = 3;
-  t.motor_no_load_speed = 20;
+  t.motor.stall_torque = 3;
+  t.motor.no_load_speed = 20;
   t.tau_max = 10;
   t.duration = 6;
   const ScenarioResult q = run_ok(t);

@@ -49,17 +49,17 @@ TEST_CASE("casters and motors: what the user gave wins over the URDF's, the URDF
   REQUIRE(r.ok());
   Scenario a = s;
   a.robot.caster_front = 0.3;
-  a.motor_stall_torque = 2;
+  a.motor.stall_torque = 2;
   tools::apply_robot(a, r.value(), given_of({"caster-front", "motor-stall-torque"}));
   CHECK(a.robot.caster_front == 0.3);
   CHECK(a.robot.caster_back == r.value().params.caster_back);
-  CHECK(a.motor_stall_torque == 2);
+  CHECK(a.motor.stall_torque == 2);
   Scenario b = s;
   b.robot.caster_front = 0.3;  // not given: a stale value the URDF replaces
   tools::apply_robot(b, r.value(), {});
   CHECK(b.robot.caster_front == r.value().params.caster_front);
   CHECK(b.robot.m_G == r.value().params.m_G);
-  if (r.value().stall_torque) CHECK(b.motor_stall_torque == *r.value().stall_torque);
+  if (r.value().stall_torque) CHECK(b.motor.stall_torque == *r.value().stall_torque);
 }
 
 TEST_CASE("preset paper: every option in the preset not given takes the paper's value, robot properties never") {
@@ -231,8 +231,8 @@ TEST_CASE("a robot by its parameters (FrontEnd::robot, Python's dict): checked i
   const Result<tools::Prepared> p = tools::prepare(Scenario{}, {}, fe);
   REQUIRE(p.ok());
   CHECK(p.value().scenario.robot.r == 0.1);
-  CHECK(p.value().scenario.motor_stall_torque == 3.0);
-  CHECK(std::isinf(p.value().scenario.motor_no_load_speed));  // absent: unknown
+  CHECK(p.value().scenario.motor.stall_torque == 3.0);
+  CHECK(std::isinf(p.value().scenario.motor.no_load_speed));  // absent: unknown
   fe.robot->params.r = -1;                                    // refused as the loader refuses a URDF's
   const Result<tools::Prepared> bad = tools::prepare(Scenario{}, {}, fe);
   REQUIRE(!bad.ok());

@@ -204,7 +204,13 @@ void check_component_rows(Get member) {
 }
 }  // namespace
 
-TEST_CASE("component rows: the bearing friction, the pose-rate estimator and the floor declare their options") {
+TEST_CASE("component rows: the path, the bearing friction, the pose-rate estimator and the floor declare their options") {
+  check_component_rows<TrajectoryParams<double>>([](Scenario& s) -> TrajectoryParams<double>& { return s.traj; });
+  check_component_rows<MotorLimits<double>>([](Scenario& s) -> MotorLimits<double>& { return s.motor; });
+  CHECK(options::find("motor-stall-torque")->range.inf_ok);  // inf: no motor model
+  CHECK(!options::find("line-start")->range.inf_ok);
+  CHECK(options::find("line-start")->arity == 2);
+  CHECK(std::string(options::find("line-start")->help).find("-1e4 to 1e4") != std::string::npos);
   check_component_rows<FrictionFloor<double>>([](Scenario& s) -> FrictionFloor<double>& { return s.floor; });
   CHECK(std::string(options::find("floor-friction")->help).rfind("friction, mujoco: ", 0) == 0);
   check_component_rows<BearingFriction<double>>(

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <charconv>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "wmr/field.hpp"
@@ -12,11 +14,17 @@
 namespace wmr {
 namespace tools {
 
-/// A range's bound as --help writes it: shortest round trip, a power of ten from 1000 up as "1e3", "1e6".
+/// A range's bound as --help writes it: shortest round trip, a power of ten from 1000 up as "1e3", "1e6" ("-1e4"), down from 0.001 as "1e-3".
 inline std::string bound_text(double x) {
+  if (x < 0) return "-" + bound_text(-x);
   double p = 1000;
   for (int k = 3; k <= 22; ++k, p *= 10)
     if (x == p) return "1e" + std::to_string(k);
+  for (int k = 3; k <= 22; ++k) {  // 1e-3 .. 1e-22: the double nearest, as the literal gives it
+    char lit[8];
+    std::snprintf(lit, sizeof lit, "1e-%d", k);
+    if (x == std::strtod(lit, nullptr)) return lit;
+  }
   char b[32];
   const std::to_chars_result r = std::to_chars(b, b + sizeof b, x);
   return std::string(b, r.ptr);
@@ -30,7 +38,7 @@ inline std::string declared_help(const std::string& users, const FieldSpec& f, i
   std::string h = users + f.help + " (" + (*f.unit ? std::string(f.unit) + ", " : std::string()) +
                   (f.lo_open ? bound_text(f.lo) + " < " + f.symbol + " <= " + bound_text(f.hi)
                              : bound_text(f.lo) + " to " + bound_text(f.hi)) +
-                  ")";
+                  (f.inf_means ? std::string(", or inf: ") + f.inf_means : std::string()) + ")";
   if (size == 2) h += "; one value sets both";
   if (size > 2) h += "; one value sets all";
   if (f.note) h += std::string(": ") + f.note;

@@ -100,8 +100,8 @@ FitReport fit_robot(Scenario& s, const FitInputs& given) {
   if (s.fit_robot == FitRobot::Off || is_table1(s.robot)) return rep;
   const RobotParameters<double> t1 = RobotParameters<double>::table1();
   const RobotParameters<double> p = s.robot.equivalent_drive();  // what the controllers see
-  const bool stall_known = std::isfinite(s.motor_stall_torque);
-  const bool speed_known = std::isfinite(s.motor_no_load_speed);
+  const bool stall_known = std::isfinite(s.motor.stall_torque);
+  const bool speed_known = std::isfinite(s.motor.no_load_speed);
   const bool path = s.trajectory != TrajectoryKind::Spline;  // a user's path is in the user's units
   std::string out = "fit-robot:";
   auto add = [&out](const std::string& part) { out += (out.back() == ':' ? " " : ", ") + part; };
@@ -123,13 +123,13 @@ FitReport fit_robot(Scenario& s, const FitInputs& given) {
     if (speed_known) {
       const PathPeaks pk = path_peaks(s);
       const double R =
-          pk.wheel_speed > 0 ? std::min(1.0, fit::kSpeedFraction * s.motor_no_load_speed / pk.wheel_speed) : 1.0;
+          pk.wheel_speed > 0 ? std::min(1.0, fit::kSpeedFraction * s.motor.no_load_speed / pk.wheel_speed) : 1.0;
       s.traj.rate *= R;
       speed_factor *= R;
       const PathPeaks now = path_peaks(s);
       add("x" + g3(speed_factor) + " in speed (R " + g3(R) + ": peak " + g3(now.speed) + " m/s, wheel " +
-          g3(now.wheel_speed) + " rad/s = " + g3(now.wheel_speed / s.motor_no_load_speed) + " of the " +
-          g3(s.motor_no_load_speed) + " rad/s no-load speed)");
+          g3(now.wheel_speed) + " rad/s = " + g3(now.wheel_speed / s.motor.no_load_speed) + " of the " +
+          g3(s.motor.no_load_speed) + " rad/s no-load speed)");
     } else {
       add("x" + g3(speed_factor) + " in speed (no motor speed known: the paper's time scale)");
     }
@@ -160,13 +160,13 @@ FitReport fit_robot(Scenario& s, const FitInputs& given) {
     const double lam = soft_mode(p) / soft_mode(t1);
     double k = std::min(1.0, lam * q);
     std::string why = "x" + g3(lam) + " for the inertia, x" + g3(q) + " for the path";
-    if (stall_known && 4.0 * k > fit::kDisturbanceFraction * s.motor_stall_torque) {
-      k = fit::kDisturbanceFraction * s.motor_stall_torque / 4.0;
+    if (stall_known && 4.0 * k > fit::kDisturbanceFraction * s.motor.stall_torque) {
+      k = fit::kDisturbanceFraction * s.motor.stall_torque / 4.0;
       why = "capped at " + g3(fit::kDisturbanceFraction) + " of the stall torque";
     }
     s.disturbance_scale *= k;
     add("disturbance x" + g3(k) + " (" + why + "; peak " + g3(disturbance_peak(s)) + " N m" +
-        (stall_known ? " = " + g3(disturbance_peak(s) / s.motor_stall_torque) + " of the " + g3(s.motor_stall_torque) +
+        (stall_known ? " = " + g3(disturbance_peak(s) / s.motor.stall_torque) + " of the " + g3(s.motor.stall_torque) +
                            " N m stall torque)"
                      : ")"));
   }

@@ -29,6 +29,7 @@ namespace options {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kMaxArity = static_cast<int>(std::tuple_size<decltype(Value::num)>::value);  ///< numbers a Value holds
 
 Value num1(double x) {
   Value v;
@@ -120,7 +121,7 @@ Option law_gain_row(const char* name) {
   }
   const std::size_t slot = static_cast<std::size_t>(found);
   const tools::LawGain& g = tools::law_gains()[slot];
-  Option o{g.spec.name, g.spec.metavar, g.help.c_str(), Kind::Real, g.size, {}, {g.spec.lo, g.spec.hi, g.spec.lo_open},
+  Option o{g.spec.name, g.spec.metavar, g.help.c_str(), Kind::Real, g.size, {}, {g.spec.lo, g.spec.hi, g.spec.lo_open, false, g.spec.inf_means != nullptr},
            {},          true,           kSet[slot],     kGet[slot]};
   o.tune = {g.spec.typical_lo, g.spec.typical_hi, g.spec.typical_log};
   return o;
@@ -140,18 +141,23 @@ std::string friction_plants() {
 template <class Config, Config Scenario::*Member, std::size_t I>
 void set_component_field(Scenario& s, const Value& v) {
   std::size_t i = 0;
-  Config::visit_fields(s.*Member, [&](auto& field, const FieldSpec&) {
-    if (i++ == I) assign_field(field, v.num[0]);
+  Config::visit_fields(s.*Member, [&](auto& field, const FieldSpec& spec) {
+    if (i++ != I) return;
+    double x[kMaxArity] = {};
+    for (int k = 0; k < spec.arity && k < kMaxArity; ++k) x[k] = comp(v, k);
+    assign_declared(field, spec, x);
   });
 }
 template <class Config, Config Scenario::*Member, std::size_t I>
 Value get_component_field(const Scenario& s) {
   std::size_t i = 0;
-  double x = 0;
-  Config::visit_fields(s.*Member, [&](const auto& field, const FieldSpec&) {
-    if (i++ == I) x = field_value(field);
+  Value x = num1(0);
+  Config::visit_fields(s.*Member, [&](const auto& field, const FieldSpec& spec) {
+    if (i++ != I) return;
+    x.n = spec.arity;
+    for (int k = 0; k < spec.arity && k < kMaxArity; ++k) x.num[static_cast<std::size_t>(k)] = field_value(field, k);
   });
-  return num1(x);
+  return x;
 }
 
 /// The option row of a component's declared field I, from its declaration (field.hpp):
@@ -165,14 +171,18 @@ Option component_row(const std::string& users = "") {
   std::size_t i = 0;
   Config::visit_fields(defaults, [&](const auto&, const FieldSpec& spec) {
     if (i++ != I) return;
-    help = tools::declared_help(users, spec);
+    if (spec.arity > kMaxArity) {  // a programming error every test meets
+      std::fprintf(stderr, "wmr: the field %s takes %d numbers, more than an option holds\n", spec.name, spec.arity);
+      std::abort();
+    }
+    help = tools::declared_help(users, spec, spec.arity);
     o = Option{spec.name,
                spec.metavar,
                help.c_str(),
                Kind::Real,
-               1,
+               spec.arity,
                {},
-               {spec.lo, spec.hi, spec.lo_open},
+               {spec.lo, spec.hi, spec.lo_open, false, spec.inf_means != nullptr},
                {},
                true,
                &set_component_field<Config, Member, I>,
@@ -419,116 +429,17 @@ std::vector<Option> rows_before_law_gains() {
        }},
       // Rows below were added after the first release: appended, so that they
       // never move a sample's draws or an old plan's scenario indices.
-      {"traj-scale",
-       "S",
-       "every length of the path times S, about the origin (0 < S <= 1000)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e3, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.traj.scale = v.num[0]; },
-       [](const Scenario& s) { return num1(s.traj.scale); }},
-      {"traj-rate",
-       "R",
-       "run the path R times faster (0 < R <= 1000)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e3, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.traj.rate = v.num[0]; },
-       [](const Scenario& s) { return num1(s.traj.rate); }},
-      {"line-start",
-       "X Y",
-       "line: the target's start point (m)",
-       Kind::Real,
-       2,
-       {},
-       {-1e4, 1e4},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.traj.line_start << comp(v, 0), comp(v, 1); },
-       [](const Scenario& s) { return vec2(s.traj.line_start); }},
-      {"line-velocity",
-       "VX VY",
-       "line: the target's velocity (m/s)",
-       Kind::Real,
-       2,
-       {},
-       {-100, 100},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.traj.line_velocity << comp(v, 0), comp(v, 1); },
-       [](const Scenario& s) { return vec2(s.traj.line_velocity); }},
-      {"circle-center",
-       "X Y",
-       "circle: its centre (m)",
-       Kind::Real,
-       2,
-       {},
-       {-1e4, 1e4},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.traj.circle_center << comp(v, 0), comp(v, 1); },
-       [](const Scenario& s) { return vec2(s.traj.circle_center); }},
-      {"circle-radius",
-       "R",
-       "circle: its radius (m)",
-       Kind::Real,
-       1,
-       {},
-       {0, 1e4, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.traj.circle_radius = v.num[0]; },
-       [](const Scenario& s) { return num1(s.traj.circle_radius); }},
-      {"circle-rate",
-       "W",
-       "circle: its angular rate (rad/s)",
-       Kind::Real,
-       1,
-       {},
-       {0, 100, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.traj.circle_rate = v.num[0]; },
-       [](const Scenario& s) { return num1(s.traj.circle_rate); }},
-      {"figure8-center",
-       "X Y",
-       "figure8: its centre (m)",
-       Kind::Real,
-       2,
-       {},
-       {-1e4, 1e4},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.traj.figure8_center << comp(v, 0), comp(v, 1); },
-       [](const Scenario& s) { return vec2(s.traj.figure8_center); }},
-      {"figure8-size",
-       "AX AY",
-       "figure8: half-width and half-height (m): x = AX sin(w t), y = AY sin(2 w t)",
-       Kind::Real,
-       2,
-       {},
-       {0, 1e4, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.traj.figure8_size << comp(v, 0), comp(v, 1); },
-       [](const Scenario& s) { return vec2(s.traj.figure8_size); }},
-      {"figure8-rate",
-       "W",
-       "figure8: its rate w (rad/s)",
-       Kind::Real,
-       1,
-       {},
-       {0, 100, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.traj.figure8_rate = v.num[0]; },
-       [](const Scenario& s) { return num1(s.traj.figure8_rate); }},
+      // The path's parameters: declared by TrajectoryParams (trajectory.hpp).
+      component_row<TrajectoryParams<double>, &Scenario::traj, 0>(),
+      component_row<TrajectoryParams<double>, &Scenario::traj, 1>(),
+      component_row<TrajectoryParams<double>, &Scenario::traj, 2>(),
+      component_row<TrajectoryParams<double>, &Scenario::traj, 3>(),
+      component_row<TrajectoryParams<double>, &Scenario::traj, 4>(),
+      component_row<TrajectoryParams<double>, &Scenario::traj, 5>(),
+      component_row<TrajectoryParams<double>, &Scenario::traj, 6>(),
+      component_row<TrajectoryParams<double>, &Scenario::traj, 7>(),
+      component_row<TrajectoryParams<double>, &Scenario::traj, 8>(),
+      component_row<TrajectoryParams<double>, &Scenario::traj, 9>(),
       {"start-x",
        "X",
        "the robot's start position x_M (m)",
@@ -573,30 +484,9 @@ std::vector<Option> rows_before_law_gains() {
        false,
        [](Scenario& s, const Value& v) { s.wheel_radius = v.num[0]; },
        [](const Scenario& s) { return num1(s.wheel_radius); }},
-      {"motor-stall-torque",
-       "N_M",
-       "drive motor: torque at the wheel at rest (N m, 1e-3 to 1e6, or inf: no motor model); default: the URDF's "
-       "<limit effort>, else none",
-       Kind::Real,
-       1,
-       {},
-       {1e-3, 1e6, false, false, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.motor_stall_torque = v.num[0]; },
-       [](const Scenario& s) { return num1(s.motor_stall_torque); }},
-      {"motor-no-load-speed",
-       "RAD_PER_S",
-       "drive motor: wheel speed where its torque falls to 0 (rad/s, 1e-3 to 1e6, or inf); default: the URDF's "
-       "<limit velocity>, else none",
-       Kind::Real,
-       1,
-       {},
-       {1e-3, 1e6, false, false, true},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.motor_no_load_speed = v.num[0]; },
-       [](const Scenario& s) { return num1(s.motor_no_load_speed); }},
+      // The drive motors: declared by MotorLimits (motor.hpp).
+      component_row<MotorLimits<double>, &Scenario::motor, 0>(),
+      component_row<MotorLimits<double>, &Scenario::motor, 1>(),
       {"fit-robot",
        "MODE",
        "auto: a robot other than Table 1's gets the paper's scenario scaled to its size, speed and motors "

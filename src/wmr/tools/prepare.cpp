@@ -128,8 +128,8 @@ void apply_robot(Scenario& s, const LoadedRobot& r, const FitInputs& given) {
   if (given.has("caster-front")) s.robot.caster_front = caster_front;
   if (given.has("caster-back")) s.robot.caster_back = caster_back;
   if (given.has("icr-factor")) s.robot.icr_factor = icr_factor;
-  if (!given.has("motor-stall-torque") && r.stall_torque) s.motor_stall_torque = *r.stall_torque;
-  if (!given.has("motor-no-load-speed") && r.no_load_speed) s.motor_no_load_speed = *r.no_load_speed;
+  if (!given.has("motor-stall-torque") && r.stall_torque) s.motor.stall_torque = *r.stall_torque;
+  if (!given.has("motor-no-load-speed") && r.no_load_speed) s.motor.no_load_speed = *r.no_load_speed;
 }
 
 Scenario paper_settings() {
@@ -177,8 +177,8 @@ void apply_preset(Scenario& s, const FitInputs& given) {
 }
 
 Motors motors_of(const Scenario& s) noexcept {
-  if (!std::isfinite(s.motor_stall_torque) || !std::isfinite(s.motor_no_load_speed)) return Motors::Unknown;
-  if (s.motor_stall_torque == 100 && s.motor_no_load_speed == 100) return Motors::Placeholder;
+  if (!std::isfinite(s.motor.stall_torque) || !std::isfinite(s.motor.no_load_speed)) return Motors::Unknown;
+  if (s.motor.stall_torque == 100 && s.motor.no_load_speed == 100) return Motors::Placeholder;
   return Motors::Known;
 }
 
@@ -213,13 +213,13 @@ Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings) 
       const auto path = load_timed_path(s.traj_file, s.path_speed_limit(), s.path_accel_limit());
       if (!path.ok()) return path.error();
       // A path the robot's motors cannot come near (path_file.hpp: kPathSpeedFactor).
-      const double top = s.motor_no_load_speed * s.robot.r;
+      const double top = s.motor.no_load_speed * s.robot.r;
       if (motors_of(s) == Motors::Known && path.value()->peak_speed > kPathSpeedFactor * top)
         return Error("--traj file:" + s.traj_file + ":" + std::to_string(path.value()->peak_line) +
                      ": the path moves at " + options::number_text(std::round(path.value()->peak_speed * 1e3) / 1e3) +
                      " m/s, more than " + options::number_text(kPathSpeedFactor) + " times the robot's top speed " +
                      options::number_text(std::round(top * 1e3) / 1e3) + " m/s (motor no-load speed " +
-                     options::number_text(s.motor_no_load_speed) + " rad/s x wheel radius " +
+                     options::number_text(s.motor.no_load_speed) + " rad/s x wheel radius " +
                      options::number_text(s.robot.r) + " m): slow the path (its t column) or give the motor's figures");
     }
     if (!with_warnings) {
@@ -246,11 +246,11 @@ Result<Prepared> finish(Scenario s, const FitInputs& given, bool with_warnings) 
                                "paper's unlimited law");
     }
     // Half a motor: both figures make its torque-speed line; one alone is not used (said, not dropped).
-    if (std::isfinite(s.motor_stall_torque) != std::isfinite(s.motor_no_load_speed)) {
-      const bool speed = std::isfinite(s.motor_no_load_speed);
+    if (std::isfinite(s.motor.stall_torque) != std::isfinite(s.motor.no_load_speed)) {
+      const bool speed = std::isfinite(s.motor.no_load_speed);
       out.warnings.push_back(std::string("only one motor figure is known: the ") +
-                             (speed ? "no-load speed " + options::number_text(s.motor_no_load_speed) + " rad/s"
-                                    : "stall torque " + options::number_text(s.motor_stall_torque) + " N m") +
+                             (speed ? "no-load speed " + options::number_text(s.motor.no_load_speed) + " rad/s"
+                                    : "stall torque " + options::number_text(s.motor.stall_torque) + " N m") +
                              ", without the " + (speed ? "stall torque" : "no-load speed") +
                              "; a motor is modelled only with both (its torque-speed line), so this one is not used: "
                              "give --" +

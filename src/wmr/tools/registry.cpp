@@ -72,7 +72,7 @@ template <class Config>
 void set_torque_limit(const Scenario& s, Config& c) {
   using Scalar = decltype(c.tau_max);
   c.tau_max = Scalar(s.torque_limit());
-  if (s.follows_motor_line()) c.motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed}.cast<Scalar>();
+  if (s.follows_motor_line()) c.motor = MotorLimits<double>{s.motor.stall_torque, s.motor.no_load_speed}.cast<Scalar>();
 }
 
 /// A controller's config from the scenario: the robot (its nominal model with
@@ -479,7 +479,7 @@ namespace {
 /// The robot's default limit (robot_limits.hpp) with its motors where they are known.
 TorqueLimit<double> robot_torque_limit(const Scenario& s) noexcept {
   const MotorLimits<double> m = tools::motors_of(s) == tools::Motors::Known
-                                    ? MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed}
+                                    ? MotorLimits<double>{s.motor.stall_torque, s.motor.no_load_speed}
                                     : MotorLimits<double>::none();
   return default_torque_limit(s.robot.equivalent_drive(), m);
 }

@@ -44,7 +44,7 @@ bool have_mujoco() noexcept {
 
 double Scenario::path_speed_limit() const noexcept {
   if (!std::isnan(path_speed)) return path_speed;
-  const double top = motor_no_load_speed * robot.r;
+  const double top = motor.no_load_speed * robot.r;
   return std::isfinite(top) && top > 0 ? 0.5 * top : 0.5;
 }
 

@@ -110,8 +110,9 @@ struct Scenario {
   /// The drive motors (the plant's actuators, not the controller's limit):
   /// available torque from stall_torque at rest falling linearly to 0 at
   /// no_load_speed; infinity: no motor model (the paper's robot).
-  double motor_stall_torque = std::numeric_limits<double>::infinity();   ///< N m at the wheel
-  double motor_no_load_speed = std::numeric_limits<double>::infinity();  ///< rad/s at the wheel
+  /// Its declared fields (visit_fields) are options: --motor-stall-torque (N m at the wheel),
+  /// --motor-no-load-speed (rad/s at the wheel).
+  MotorLimits<double> motor{};
   /// The wheels' bearing friction (bearing_friction.hpp): unmodelled by every controller (issue 23, item 4).
   /// Its declared fields (visit_fields) are options: --bearing-viscous, --bearing-coulomb.
   BearingFriction<double> bearing_friction{};

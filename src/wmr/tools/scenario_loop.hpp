@@ -79,7 +79,7 @@ SlippingSimulator<Scalar> make_plant(const Scenario& s) {
   SlipProfile<Scalar> slip =
       s.slip ? SlipProfile<Scalar>::paper().scaled(Scalar(s.slip_scale)) : SlipProfile<Scalar>::none();
   // The drive motors (infinity: none, the paper's robot, bit for bit as without).
-  const MotorLimits<Scalar> motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed}.cast<Scalar>();
+  const MotorLimits<Scalar> motor = MotorLimits<double>{s.motor.stall_torque, s.motor.no_load_speed}.cast<Scalar>();
   return SlippingSimulator<Scalar>(SlippingWmr<Scalar>(s.robot.equivalent_drive().cast<Scalar>(), slip,
                                                        make_disturbance<Scalar>(s), motor, s.bearing().cast<Scalar>()),
                                    Scalar(s.dt), start_state<Scalar>(s));
@@ -96,7 +96,7 @@ inline Result<FrictionPlant<double>> make_friction_plant(const Scenario& s) {
   if (Error e = patch_band(s, c.floor.patch_x0, c.floor.patch_x1)) return e;
   c.dt = s.dt;
   c.disturbance = make_disturbance<double>(s);
-  c.motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed};
+  c.motor = MotorLimits<double>{s.motor.stall_torque, s.motor.no_load_speed};
   c.bearing = s.bearing();
   c.integrator = s.friction_integrator;
   c.substeps = static_cast<int>(s.friction_substeps);
@@ -117,7 +117,7 @@ inline Result<mujoco::MujocoPlant> make_mujoco_plant(const Scenario& s) {
   c.world.timestep = s.mujoco_timestep;
   c.dt = s.dt;
   c.disturbance = make_disturbance<double>(s);
-  c.motor = MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed};
+  c.motor = MotorLimits<double>{s.motor.stall_torque, s.motor.no_load_speed};
   c.bearing = s.bearing();
   return mujoco::MujocoPlant::create(c, start_state<double>(s));
 }
@@ -186,8 +186,8 @@ struct Judge {
   static constexpr double kSpeedSlack = 0.02;
   explicit Judge(const Scenario& s)
       : motors(motors_of(s) == Motors::Known),
-        stall(s.motor_stall_torque),
-        no_load(s.motor_no_load_speed),
+        stall(s.motor.stall_torque),
+        no_load(s.motor.no_load_speed),
         tip(tip_over_angles(s.robot.equivalent_drive())) {}
   template <class Scalar>
   void command(double t, const ControlVector<Scalar>& tau) {

@@ -15,7 +15,7 @@ namespace {
 /// The robot's default torque limit (the same scale for every controller).
 double torque_scale(const Scenario& s) {
   const MotorLimits<double> m = tools::motors_of(s) == tools::Motors::Known
-                                    ? MotorLimits<double>{s.motor_stall_torque, s.motor_no_load_speed}
+                                    ? MotorLimits<double>{s.motor.stall_torque, s.motor.no_load_speed}
                                     : MotorLimits<double>::none();
   const double t = default_torque_limit(s.robot, m).value;
   return std::isfinite(t) && t > 0 ? t : 1.0;
