@@ -9,8 +9,9 @@
 //                            0, 1e6, true, 0.1, 20, true});
 //   }
 //
-// `Self` is the config or a const config; a field is a Scalar or a column
-// vector (Vector2<Scalar>: one value per wheel; one value given sets all). A component that is not a law
+// `Self` is the config or a const config; a field is a Scalar (an integer for a
+// count), a column vector (Vector2<Scalar>: one value per wheel; one value given
+// sets all) or a plain array. A component that is not a law
 // (the bearing friction, the pose-rate estimator) declares its fields the same
 // way in a static visit_fields; the tools hold it whole in their Scenario. The default is the field's
 // initialiser: a tool reads it from a default-constructed config, so it is
@@ -19,6 +20,10 @@
 // only declares (no allocation, no static object, nothing at run time);
 // assign_field and field_value below set and read a declared field.
 #pragma once
+
+#include <cstddef>
+#include <limits>
+#include <type_traits>
 
 #include "wmr/types.hpp"
 
@@ -39,6 +44,7 @@ struct FieldSpec {
   /// wheels"), or the vector's size (K1 K2: one each, or one for all).
   int arity = 1;
   const char* inf_means = nullptr;  ///< +infinity is accepted too, meaning this ("no motor model"); null: it is not
+  bool integer = false;             ///< a count (encoder counts, a delay in periods): whole numbers only
 };
 
 /// A declared field's count of numbers: 1 for a Scalar, N for a column vector
@@ -52,14 +58,32 @@ constexpr int field_size(const Eigen::Matrix<Scalar, N, 1>&) noexcept {
   return N;
 }
 
+template <class Scalar, std::size_t N>
+constexpr int field_size(const Scalar (&)[N]) noexcept {
+  return static_cast<int>(N);
+}
+
 /// A declared field from one value: a Scalar, or a vector set alike in every component.
 template <class Scalar>
 void assign_field(Scalar& f, double v) noexcept {
-  f = Scalar(v);
+  if constexpr (std::is_integral<Scalar>::value) {  // a count: saturated, never an undefined conversion
+    constexpr double lo = static_cast<double>(std::numeric_limits<Scalar>::min());
+    constexpr double hi = static_cast<double>(std::numeric_limits<Scalar>::max());
+    f = !(v == v) ? Scalar(0)
+        : v <= lo ? std::numeric_limits<Scalar>::min()
+        : v >= hi ? std::numeric_limits<Scalar>::max()
+                  : static_cast<Scalar>(v);
+  } else {
+    f = Scalar(v);
+  }
 }
 template <class Scalar, int N>
 void assign_field(Eigen::Matrix<Scalar, N, 1>& f, double v) noexcept {
   f.setConstant(Scalar(v));
+}
+template <class Scalar, std::size_t N>
+void assign_field(Scalar (&f)[N], double v) noexcept {
+  for (Scalar& x : f) x = Scalar(v);
 }
 /// ... or from field_size(f) values, one a component.
 template <class Scalar>
@@ -69,6 +93,10 @@ void assign_field(Scalar& f, const double* v) noexcept {
 template <class Scalar, int N>
 void assign_field(Eigen::Matrix<Scalar, N, 1>& f, const double* v) noexcept {
   for (int i = 0; i < N; ++i) f[i] = Scalar(v[i]);
+}
+template <class Scalar, std::size_t N>
+void assign_field(Scalar (&f)[N], const double* v) noexcept {
+  for (std::size_t i = 0; i < N; ++i) f[i] = Scalar(v[i]);
 }
 /// A declared field from the option's values: `v` holds spec.arity numbers (1: every component alike).
 template <class Field>
@@ -86,6 +114,10 @@ double field_value(const Scalar& f, int k = 0) noexcept {
 }
 template <class Scalar, int N>
 double field_value(const Eigen::Matrix<Scalar, N, 1>& f, int k = 0) noexcept {
+  return static_cast<double>(f[k]);
+}
+template <class Scalar, std::size_t N>
+double field_value(const Scalar (&f)[N], int k = 0) noexcept {
   return static_cast<double>(f[k]);
 }
 

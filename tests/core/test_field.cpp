@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <string>
 
@@ -138,4 +139,24 @@ TEST_CASE("declared gains: the same names and bits from a float config, visited 
   CHECK(fn == dn);
   REQUIRE(fv.size() == dv.size());
   for (std::size_t i = 0; i < fv.size(); ++i) CHECK(fv[i] == double(float(dv[i])));
+}
+
+TEST_CASE("a count field saturates instead of an undefined conversion, and an array takes one value or one each") {
+  long long n = 5;
+  assign_field(n, 1e300);
+  CHECK(n == std::numeric_limits<long long>::max());
+  assign_field(n, -1e300);
+  CHECK(n == std::numeric_limits<long long>::min());
+  assign_field(n, std::nan(""));
+  CHECK(n == 0);
+  int d = 0;
+  assign_field(d, 7.0);
+  CHECK(d == 7);
+  double a[2] = {0, 0};
+  assign_field(a, 3.0);
+  CHECK((a[0] == 3 && a[1] == 3));
+  const double v[2] = {1, 2};
+  assign_field(a, v);
+  CHECK((field_value(a, 0) == 1 && field_value(a, 1) == 2));
+  CHECK(field_size(a) == 2);
 }

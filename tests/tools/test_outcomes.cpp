@@ -212,11 +212,11 @@ TEST_CASE("delay compensation with a robot's sensors: 20 ms no worse than twice 
   s.set_gain("input-scale", 2, 0.01);
   s.set_gain("input-scale", 3, 0.01);
   s.tau_max = 20;
-  s.encoder_counts = 4096;
-  s.pose_noise[0] = s.pose_noise[1] = 0.001;
+  s.sensors.encoder_counts = 4096;
+  s.sensors.pose_sigma[0] = s.sensors.pose_sigma[1] = 0.001;
   s.pose_rate = PoseRateSource::Estimated;
   const double none = run_ok(s).metrics.steady_error;
-  s.delay = 20;
+  s.sensors.delay = 20;
   const double compensated = run_ok(s).metrics.steady_error;
   s.delay_compensation = DelayCompensationMode::Off;
   const double off = run_ok(s).metrics.steady_error;

@@ -207,6 +207,11 @@ void check_component_rows(Get member) {
 TEST_CASE("component rows: the path, the bearing friction, the pose-rate estimator and the floor declare their options") {
   check_component_rows<TrajectoryParams<double>>([](Scenario& s) -> TrajectoryParams<double>& { return s.traj; });
   check_component_rows<MotorLimits<double>>([](Scenario& s) -> MotorLimits<double>& { return s.motor; });
+  check_component_rows<tools::SensorNoise>([](Scenario& s) -> tools::SensorNoise& { return s.sensors; });
+  CHECK(options::find("encoder-counts")->kind == options::Kind::Count);  // a whole number
+  CHECK(options::find("delay")->kind == options::Kind::Count);
+  CHECK(options::find("pose-noise")->kind == options::Kind::Real);
+  CHECK(options::find("pose-noise")->arity == 2);
   CHECK(options::find("motor-stall-torque")->range.inf_ok);  // inf: no motor model
   CHECK(!options::find("line-start")->range.inf_ok);
   CHECK(options::find("line-start")->arity == 2);

@@ -268,7 +268,7 @@ TEST_CASE("sensors: the weights' seed and the noise seed are independent") {
   Scenario s;
   s.duration = 1;
   s.tau_max = kNoLimit;  // the paper's: a torque held at its limit in 1 s would hide the noise
-  s.pose_noise[0] = s.pose_noise[1] = 1e-3;
+  s.sensors.pose_sigma[0] = s.sensors.pose_sigma[1] = 1e-3;
   const double base = run_ok(s).metrics.rms_error;
   Scenario t = s;
   t.noise_seed = 2;
@@ -283,8 +283,8 @@ TEST_CASE("sensors: 1 mm / 1 mrad pose noise with the estimated rate keeps the c
   Scenario s;  // the paper's circle, 40 s, the paper's unlimited torque (--preset paper)
   s.tau_max = kNoLimit;
   const double exact_sensors = steady_error(s);
-  s.pose_noise[0] = 1e-3;
-  s.pose_noise[1] = 1e-3;
+  s.sensors.pose_sigma[0] = 1e-3;
+  s.sensors.pose_sigma[1] = 1e-3;
   s.pose_rate = PoseRateSource::Estimated;
   const double noisy = steady_error(s);
   INFO("steady error: exact sensors " << exact_sensors << " m, 1 mm / 1 mrad + estimated rate " << noisy << " m");

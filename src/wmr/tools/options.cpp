@@ -179,7 +179,7 @@ Option component_row(const std::string& users = "") {
     o = Option{spec.name,
                spec.metavar,
                help.c_str(),
-               Kind::Real,
+               spec.integer ? Kind::Count : Kind::Real,
                spec.arity,
                {},
                {spec.lo, spec.hi, spec.lo_open, false, spec.inf_means != nullptr},
@@ -525,36 +525,9 @@ std::vector<Option> rows_before_law_gains() {
        [](const Scenario& s) { return num1(s.disturbance_scale); }},
       // Sensors as a robot has them (src/wmr/tools/sensors.hpp); every default
       // is the exact sensor of the paper's simulation, bit for bit.
-      {"pose-noise",
-       "SIGMA_M [SIGMA_RAD]",
-       "Gaussian noise of the measured pose: standard deviation on x_M, y_M (m) and on theta (rad); one value sets "
-       "both (0 to 1)",
-       Kind::Real,
-       2,
-       {},
-       {0, 1},
-       {},
-       true,
-       [](Scenario& s, const Value& v) {
-         s.pose_noise[0] = comp(v, 0);
-         s.pose_noise[1] = comp(v, 1);
-       },
-       [](const Scenario& s) { return vec2(Vector2<double>(s.pose_noise[0], s.pose_noise[1])); }},
-      {"rate-noise",
-       "SIGMA_MPS [SIGMA_RADPS]",
-       "Gaussian noise of the measured pose rate (with --pose-rate measured): standard deviation on x_M', y_M' "
-       "(m/s) and on theta' (rad/s); one value sets both (0 to 100)",
-       Kind::Real,
-       2,
-       {},
-       {0, 100},
-       {},
-       true,
-       [](Scenario& s, const Value& v) {
-         s.rate_noise[0] = comp(v, 0);
-         s.rate_noise[1] = comp(v, 1);
-       },
-       [](const Scenario& s) { return vec2(Vector2<double>(s.rate_noise[0], s.rate_noise[1])); }},
+      // The sensors: declared by SensorNoise (sensor_noise.hpp).
+      component_row<tools::SensorNoise, &Scenario::sensors, 0>(),
+      component_row<tools::SensorNoise, &Scenario::sensors, 1>(),
       {"pose-rate",
        "NAME",
        "the controller's pose rate: measured (the plant's exact rate, plus --rate-noise), estimated (the "
@@ -576,29 +549,8 @@ std::vector<Option> rows_before_law_gains() {
                      : s.pose_rate == PoseRateSource::EstimatedPoseOnly ? "pose-only"
                                                                         : "measured");
        }},
-      {"encoder-counts",
-       "N",
-       "encoder counts per wheel turn: the wheel rates become count differences per control period (0: exact "
-       "rates; at most 1e6)",
-       Kind::Count,
-       1,
-       {},
-       {0, 1e6},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.encoder_counts = static_cast<long long>(v.num[0]); },
-       [](const Scenario& s) { return num1(static_cast<double>(s.encoder_counts)); }},
-      {"delay",
-       "N",
-       "measurement delay: the controller sees the sensors of N control periods ago (0 to 1000)",
-       Kind::Count,
-       1,
-       {},
-       {0, static_cast<double>(tools::kMaxDelay)},
-       {},
-       true,
-       [](Scenario& s, const Value& v) { s.delay = static_cast<long long>(v.num[0]); },
-       [](const Scenario& s) { return num1(static_cast<double>(s.delay)); }},
+      component_row<tools::SensorNoise, &Scenario::sensors, 2>(),
+      component_row<tools::SensorNoise, &Scenario::sensors, 3>(),
       {"actuation-delay",
        "N",
        "actuation delay: a torque acts N control periods after the controller sends it (0 to 1000; zero torque "

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "wmr/io/error.hpp"
+#include "wmr/tools/sensor_noise.hpp"
 #include "wmr/bearing_friction.hpp"
 #include "wmr/backstepping.hpp"
 #include "wmr/boundary_layer_smc.hpp"
@@ -123,11 +124,10 @@ struct Scenario {
   double settle_threshold = kAuto;
   // Sensors as a robot has them (src/wmr/tools/sensors.hpp); the defaults are
   // the exact sensors of the paper's simulation, bit for bit.
-  double pose_noise[2] = {0, 0};  ///< Gaussian pose noise: sigma on x, y (m), on theta (rad)
-  double rate_noise[2] = {0, 0};  ///< Gaussian pose-rate noise (--pose-rate measured): m/s on x', y', rad/s on theta'
+  /// The sensors' noise, resolution and delay (sensor_noise.hpp): its declared fields (visit_fields)
+  /// are options, --pose-noise, --rate-noise, --encoder-counts, --delay.
+  tools::SensorNoise sensors{};
   PoseRateSource pose_rate = PoseRateSource::Measured;
-  long long encoder_counts = 0;   ///< encoder counts per wheel turn; 0: exact wheel rates
-  long long delay = 0;            ///< measurement delay in control periods (0 .. tools::kMaxDelay)
   long long actuation_delay = 0;  ///< a torque acts this many control periods after it is sent
   DelayCompensationMode delay_compensation = DelayCompensationMode::Auto;  ///< --delay-compensation
   std::uint64_t noise_seed = 1;  ///< seed of the sensor noise (independent of `seed`)
@@ -191,7 +191,7 @@ struct Scenario {
   /// True when the controller runs behind the delay compensator: on, or auto with a delay set.
   bool delay_compensated() const noexcept {
     return delay_compensation == DelayCompensationMode::On ||
-           (delay_compensation == DelayCompensationMode::Auto && (delay > 0 || actuation_delay > 0));
+           (delay_compensation == DelayCompensationMode::Auto && (sensors.delay > 0 || actuation_delay > 0));
   }
 };
 

@@ -274,7 +274,7 @@ Result<ScenarioResult> run_loop_on(const Scenario& s, const Controller& controll
   std::unique_ptr<DelayCompensator<Scalar>> comp;
   if (s.delay_compensated()) {
     DelayCompensationConfig<Scalar> dc;
-    dc.measurement_delay = static_cast<int>(s.delay);
+    dc.measurement_delay = s.sensors.delay;
     dc.actuation_delay = static_cast<int>(s.actuation_delay);
     dc.dt = Scalar(s.dt);
     dc.robot = s.robot.equivalent_drive().cast<Scalar>();
@@ -282,8 +282,8 @@ Result<ScenarioResult> run_loop_on(const Scenario& s, const Controller& controll
     // The disturbance observer differentiates the measured wheel rates: 20 rad/s with exact ones,
     // 3 rad/s where encoders quantise them or noise is added (docs/MODEL.md 15: at 20 rad/s 4096
     // counts and 1 mm of pose noise made the compensated line 43 mm, against 7.5 mm at 3 rad/s).
-    const bool noisy = s.encoder_counts > 0 || s.pose_noise[0] > 0 || s.pose_noise[1] > 0 || s.rate_noise[0] > 0 ||
-                       s.rate_noise[1] > 0;
+    const bool noisy = s.sensors.encoder_counts > 0 || s.sensors.pose_sigma[0] > 0 || s.sensors.pose_sigma[1] > 0 ||
+                       s.sensors.rate_sigma[0] > 0 || s.sensors.rate_sigma[1] > 0;
     if (noisy) dc.disturbance_bandwidth = Scalar(3);
     comp = std::make_unique<DelayCompensator<Scalar>>();
     if (const ConfigError e = comp->init(dc); e != ConfigError::None)

@@ -5,13 +5,9 @@ namespace tools {
 
 SensorConfig sensor_config(const Scenario& s) {
   SensorConfig c;
-  c.pose_sigma[0] = s.pose_noise[0];
-  c.pose_sigma[1] = s.pose_noise[1];
-  c.rate_sigma[0] = s.rate_noise[0];
-  c.rate_sigma[1] = s.rate_noise[1];
+  static_cast<SensorNoise&>(c) = s.sensors;
+  c.delay = s.sensors.delay < 0 ? 0 : s.sensors.delay > kMaxDelay ? kMaxDelay : s.sensors.delay;
   c.pose_rate = s.pose_rate;
-  c.encoder_counts = s.encoder_counts;
-  c.delay = static_cast<int>(s.delay < 0 ? 0 : s.delay > kMaxDelay ? kMaxDelay : s.delay);
   c.seed = s.noise_seed;
   c.dt = s.dt;
   c.bandwidth = s.pose_rate_estimator.bandwidth;

@@ -29,23 +29,20 @@
 #include "wmr/pose_rate_estimator.hpp"
 #include "wmr/random.hpp"
 #include "wmr/tools/scenario.hpp"
+#include "wmr/tools/sensor_noise.hpp"
 #include "wmr/tracking.hpp"
 
 namespace wmr {
 namespace tools {
 
-/// The longest measurement delay, in control periods (the ring buffer's size - 1).
-inline constexpr int kMaxDelay = 1000;
 
 /// Streams of counter_stream (random.hpp).
 inline constexpr std::uint64_t kPoseNoiseStream = 1, kRateNoiseStream = 2;
 
-struct SensorConfig {
-  double pose_sigma[2] = {0, 0};  ///< m on x, y; rad on theta
-  double rate_sigma[2] = {0, 0};  ///< m/s on x', y'; rad/s on theta'
+/// The sensors of a run: what the user sets (SensorNoise: pose_sigma, rate_sigma,
+/// encoder_counts, delay; sensor_noise.hpp) and what the run and the robot give.
+struct SensorConfig : SensorNoise {
   PoseRateSource pose_rate = PoseRateSource::Measured;
-  long long encoder_counts = 0;  ///< per wheel turn; 0: exact
-  int delay = 0;                 ///< control periods
   std::uint64_t seed = 1;
   double dt = 1e-3;
   double bandwidth = 25;     ///< estimator omega (rad/s)
