@@ -59,12 +59,13 @@ struct AsmcConfig {
   template <class Self, class Visit>
   static void visit_gains(Self& c, Visit&& visit) {
     visit(c.K, kGainKSpec);
-    visit(c.Gamma, FieldSpec{"gamma", "G", "G", "", "the tuning gain Gamma of eq. (30)", 0, 1e6, false, 1e-4, 10, true});
+    visit(c.Gamma,
+          FieldSpec{"gamma", "G", "G", "", "the tuning gain Gamma of eq. (30)", 0, 1e6, false, 1e-4, 10, true});
     visit(c.sigma,
           FieldSpec{"sigma", "S", "S", "", "the sigma-modification gain of eq. (30)", 0, 1e6, false, 0.01, 10, true});
-    visit(c.input_scale, FieldSpec{"input-scale", "S1 [S2 S3 S4]", "S", "",
-                                   "the scale of the network inputs [v1, v2, kappa1, kappa2]", 0, 1e6, true, 0.01, 10,
-                                   true, nullptr, 4});
+    visit(c.input_scale,
+          FieldSpec{"input-scale", "S1 [S2 S3 S4]", "S", "", "the scale of the network inputs [v1, v2, kappa1, kappa2]",
+                    0, 1e6, true, 0.01, 10, true, nullptr, 4});
   }
 
   /// The first problem of the configuration, or ConfigError::None (checked

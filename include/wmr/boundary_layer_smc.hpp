@@ -53,7 +53,8 @@ struct BoundaryLayerSmcConfig {
   RecoveryConfig<Scalar> recovery{};  ///< any-start supervisor (recovery.hpp), as the ASMC's
   TractionConfig<Scalar> traction{};  ///< traction and tipping control (traction.hpp); off by default
 
-  /// Its gains, declared once (field.hpp): K of eq. (29), as the ASMC's; its own --smc-eta, --smc-phi (one value for both wheels).
+  /// Its gains, declared once (field.hpp): K of eq. (29), as the ASMC's; its own --smc-eta, --smc-phi (one value for
+  /// both wheels).
   template <class Self, class Visit>
   static void visit_gains(Self& c, Visit&& visit) {
     visit(c.K, kGainKSpec);

@@ -61,13 +61,12 @@ struct MotorLimits {
   /// Its declared fields (field.hpp): the tools' --motor-stall-torque, --motor-no-load-speed.
   template <class Self, class Visit>
   static void visit_fields(Self& c, Visit&& visit) {
-    visit(c.stall_torque, FieldSpec{"motor-stall-torque", "N_M", "tau", "N m", "drive motor: torque at the wheel at rest",
-                                    1e-3, 1e6, false, 0, 0, false, "the URDF's <limit effort> by default, else none", 1,
-                                    "no motor model"});
-    visit(c.no_load_speed,
-          FieldSpec{"motor-no-load-speed", "RAD_PER_S", "w", "rad/s", "drive motor: wheel speed where its torque falls to 0",
-                    1e-3, 1e6, false, 0, 0, false, "the URDF's <limit velocity> by default, else none", 1,
-                    "no fall-off"});
+    visit(c.stall_torque,
+          FieldSpec{"motor-stall-torque", "N_M", "tau", "N m", "drive motor: torque at the wheel at rest", 1e-3, 1e6,
+                    false, 0, 0, false, "the URDF's <limit effort> by default, else none", 1, "no motor model"});
+    visit(c.no_load_speed, FieldSpec{"motor-no-load-speed", "RAD_PER_S", "w", "rad/s",
+                                     "drive motor: wheel speed where its torque falls to 0", 1e-3, 1e6, false, 0, 0,
+                                     false, "the URDF's <limit velocity> by default, else none", 1, "no fall-off"});
   }
 
   /// No motor model: every commanded torque reaches the wheel (the default).

@@ -48,8 +48,8 @@ enum class ZetaDotSource {
 /// The reaching gain K = diag(K1, K2) of s' = -K s, eq. (29): declared alike by
 /// every law that has one (the ASMC, FL, FL-I, the boundary-layer SMC), one
 /// option for all of them (field.hpp).
-inline constexpr FieldSpec kGainKSpec{"gain-k", "K1 [K2]", "K", "1/s", "K = diag(K1, K2) of eq. (29)", 0, 1e6, true,
-                                      0.6,      600,       true, nullptr, 2};
+inline constexpr FieldSpec kGainKSpec{
+    "gain-k", "K1 [K2]", "K", "1/s", "K = diag(K1, K2) of eq. (29)", 0, 1e6, true, 0.6, 600, true, nullptr, 2};
 
 /// Geometry and gains of the tracking output.
 template <class Scalar>
@@ -65,8 +65,9 @@ struct TrackingConfig {
   /// sliding surface (the tools' --lambda; r, b and C come from the robot and the run).
   template <class Self, class Visit>
   static void visit_fields(Self& c, Visit&& visit) {
-    visit(c.Lambda, FieldSpec{"lambda", "L1 [L2]", "L", "1/s", "Lambda = diag(L1, L2) of the surface s = e' + Lambda e, eq. (18)",
-                              0, 1e4, true, 0.2, 50, true, nullptr, 2});
+    visit(c.Lambda,
+          FieldSpec{"lambda", "L1 [L2]", "L", "1/s", "Lambda = diag(L1, L2) of the surface s = e' + Lambda e, eq. (18)",
+                    0, 1e4, true, 0.2, 50, true, nullptr, 2});
   }
 
   /// The first problem, or ConfigError::None: r, b > 0, Lambda > 0,

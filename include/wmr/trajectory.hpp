@@ -52,17 +52,15 @@ struct TrajectoryParams {
                                   0, false, nullptr, 2});
     visit(c.line_velocity, FieldSpec{"line-velocity", "VX VY", "v", "m/s", "line: the target's velocity", -100, 100,
                                      false, 0, 0, false, nullptr, 2});
-    visit(c.circle_center, FieldSpec{"circle-center", "X Y", "p", "m", "circle: its centre", -1e4, 1e4, false, 0, 0,
-                                     false, nullptr, 2});
-    visit(c.circle_radius,
-          FieldSpec{"circle-radius", "R", "R", "m", "circle: its radius", 0, 1e4, true, 0, 0, false});
+    visit(c.circle_center,
+          FieldSpec{"circle-center", "X Y", "p", "m", "circle: its centre", -1e4, 1e4, false, 0, 0, false, nullptr, 2});
+    visit(c.circle_radius, FieldSpec{"circle-radius", "R", "R", "m", "circle: its radius", 0, 1e4, true, 0, 0, false});
     visit(c.circle_rate,
           FieldSpec{"circle-rate", "W", "W", "rad/s", "circle: its angular rate", 0, 100, true, 0, 0, false});
     visit(c.figure8_center, FieldSpec{"figure8-center", "X Y", "p", "m", "figure8: its centre", -1e4, 1e4, false, 0, 0,
                                       false, nullptr, 2});
-    visit(c.figure8_size,
-          FieldSpec{"figure8-size", "AX AY", "A", "m", "figure8: half-width and half-height", 0, 1e4, true, 0, 0, false,
-                    "x = AX sin(w t), y = AY sin(2 w t)", 2});
+    visit(c.figure8_size, FieldSpec{"figure8-size", "AX AY", "A", "m", "figure8: half-width and half-height", 0, 1e4,
+                                    true, 0, 0, false, "x = AX sin(w t), y = AY sin(2 w t)", 2});
     visit(c.figure8_rate,
           FieldSpec{"figure8-rate", "W", "W", "rad/s", "figure8: its rate w", 0, 100, true, 0, 0, false});
   }

@@ -67,8 +67,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // What the CLI let through must be what the controller can take.
   auto finite_pos = [](double v) { return std::isfinite(v) && v > 0; };
   if (!finite_pos(s.duration) || !finite_pos(s.C) || !finite_pos(s.mhat_ratio) || !finite_pos(s.gain("gain-k", 0)) ||
-      !finite_pos(s.gain("gain-k", 1)) || !finite_pos(s.gain("lambda", 0)) || !finite_pos(s.gain("lambda", 1)) || !(s.torque_limit() > 0) ||
-      !(std::isfinite(s.gain("gamma")) && s.gain("gamma") >= 0) || !(std::isfinite(s.gain("sigma")) && s.gain("sigma") >= 0) ||
+      !finite_pos(s.gain("gain-k", 1)) || !finite_pos(s.gain("lambda", 0)) || !finite_pos(s.gain("lambda", 1)) ||
+      !(s.torque_limit() > 0) || !(std::isfinite(s.gain("gamma")) && s.gain("gamma") >= 0) ||
+      !(std::isfinite(s.gain("sigma")) && s.gain("sigma") >= 0) ||
       !(std::isfinite(s.slip_scale) && s.slip_scale >= 0) || s.log_every < 1)
     contract("a non-finite or out-of-range value was accepted", "");
   for (int k = 0; k < 4; ++k)

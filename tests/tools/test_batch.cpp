@@ -104,7 +104,8 @@ TEST_CASE("grid: the product of the lists, first knob slowest, seed fastest, wha
   for (std::uint64_t i = 0; i < p.size(); ++i) {
     const Scenario s = p.at(i);
     std::ostringstream key;
-    key << static_cast<int>(s.trajectory) << s.controller << "/" << s.gain("gain-k", 0) << "/" << s.gain("gain-k", 1) << "/" << s.seed;
+    key << static_cast<int>(s.trajectory) << s.controller << "/" << s.gain("gain-k", 0) << "/" << s.gain("gain-k", 1)
+        << "/" << s.seed;
     seen.insert(key.str());
   }
   CHECK(seen.size() == p.size());

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "sim_helpers.hpp"
 #include "wmr/tools/prepare.hpp"
@@ -28,85 +29,48 @@ Scenario turtlebot3_scenario(TrajectoryKind k) {
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+/// The numeric fields of a scenario that fit_robot may touch, and more.
+std::vector<double> numbers(const Scenario& a) {
+  std::vector<double> x = {a.traj.scale,
+                           a.traj.rate,
+                           a.traj.circle_radius,
+                           a.traj.circle_rate,
+                           a.traj.figure8_rate,
+                           a.traj.line_start[0],
+                           a.traj.line_velocity[0],
+                           a.duration,
+                           a.dt,
+                           a.C,
+                           a.slip_scale,
+                           a.disturbance_scale,
+                           a.mhat_ratio,
+                           a.gain("gamma"),
+                           a.gain("sigma"),
+                           a.tau_max,
+                           a.start[0],
+                           a.start[1],
+                           a.start[2],
+                           a.motor.stall_torque,
+                           a.motor.no_load_speed,
+                           a.robot.m_G,
+                           a.robot.I_G,
+                           a.robot.a,
+                           a.robot.m_W,
+                           a.robot.I_W,
+                           a.robot.I_D,
+                           a.robot.b,
+                           a.robot.r};
+  for (int k = 0; k < 2; ++k) x.insert(x.end(), {a.gain("gain-k", k), a.gain("lambda", k)});
+  for (int k = 0; k < 4; ++k) x.push_back(a.gain("input-scale", k));
+  return x;
+}
+
 /// Every numeric field of the scenario, bit for bit (the fields fit_robot may touch and more).
 bool same_scenario(const Scenario& a, const Scenario& b) {
   bool ok = a.trajectory == b.trajectory && a.controller == b.controller && a.slip == b.slip &&
             a.disturbance == b.disturbance && a.fit_robot == b.fit_robot && a.product_nodes == b.product_nodes;
-  const double x[] = {a.traj.scale,
-                      a.traj.rate,
-                      a.traj.circle_radius,
-                      a.traj.circle_rate,
-                      a.traj.figure8_rate,
-                      a.traj.line_start[0],
-                      a.traj.line_velocity[0],
-                      a.duration,
-                      a.dt,
-                      a.C,
-                      a.slip_scale,
-                      a.disturbance_scale,
-                      a.mhat_ratio,
-                      a.gain("gain-k", 0),
-                      a.gain("gain-k", 1),
-                      a.gain("lambda", 0),
-                      a.gain("lambda", 1),
-                      a.gain("gamma"),
-                      a.gain("sigma"),
-                      a.tau_max,
-                      a.gain("input-scale", 0),
-                      a.gain("input-scale", 1),
-                      a.gain("input-scale", 2),
-                      a.gain("input-scale", 3),
-                      a.start[0],
-                      a.start[1],
-                      a.start[2],
-                      a.motor.stall_torque,
-                      a.motor.no_load_speed,
-                      a.robot.m_G,
-                      a.robot.I_G,
-                      a.robot.a,
-                      a.robot.m_W,
-                      a.robot.I_W,
-                      a.robot.I_D,
-                      a.robot.b,
-                      a.robot.r};
-  const double y[] = {b.traj.scale,
-                      b.traj.rate,
-                      b.traj.circle_radius,
-                      b.traj.circle_rate,
-                      b.traj.figure8_rate,
-                      b.traj.line_start[0],
-                      b.traj.line_velocity[0],
-                      b.duration,
-                      b.dt,
-                      b.C,
-                      b.slip_scale,
-                      b.disturbance_scale,
-                      b.mhat_ratio,
-                      b.gain("gain-k", 0),
-                      b.gain("gain-k", 1),
-                      b.gain("lambda", 0),
-                      b.gain("lambda", 1),
-                      b.gain("gamma"),
-                      b.gain("sigma"),
-                      b.tau_max,
-                      b.gain("input-scale", 0),
-                      b.gain("input-scale", 1),
-                      b.gain("input-scale", 2),
-                      b.gain("input-scale", 3),
-                      b.start[0],
-                      b.start[1],
-                      b.start[2],
-                      b.motor.stall_torque,
-                      b.motor.no_load_speed,
-                      b.robot.m_G,
-                      b.robot.I_G,
-                      b.robot.a,
-                      b.robot.m_W,
-                      b.robot.I_W,
-                      b.robot.I_D,
-                      b.robot.b,
-                      b.robot.r};
-  for (std::size_t i = 0; i < sizeof x / sizeof x[0]; ++i) ok = ok && same_bits(x[i], y[i]);
+  const std::vector<double> x = numbers(a), y = numbers(b);
+  for (std::size_t i = 0; i < x.size(); ++i) ok = ok && same_bits(x[i], y[i]);
   return ok;
 }
 

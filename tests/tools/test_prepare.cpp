@@ -65,10 +65,10 @@ TEST_CASE("casters and motors: what the user gave wins over the URDF's, the URDF
 TEST_CASE("preset paper: every option in the preset not given takes the paper's value, robot properties never") {
   Scenario s;
   s.preset = Preset::Paper;
-  s.set_gain("gain-k", 24);   // not given: a stale value
-  s.set_gain("gamma", 0.5);          // given: kept
-  s.log_every = 7;        // never in a preset
-  s.wheel_radius = 0.05;  // a robot property
+  s.set_gain("gain-k", 24);  // not given: a stale value
+  s.set_gain("gamma", 0.5);  // given: kept
+  s.log_every = 7;           // never in a preset
+  s.wheel_radius = 0.05;     // a robot property
   s.trajectory = TrajectoryKind::Line;
   tools::apply_preset(s, given_of({"gamma"}));
   const Scenario p = tools::paper_settings();

@@ -151,8 +151,8 @@ TEST_CASE("the law gains' rows keep their place in the table: between --gain-ki 
   REQUIRE(first >= 0);
   for (std::size_t k = 0; k < std::size(in_place); ++k) CHECK(index(in_place[k]) == first + static_cast<long>(k));
   // The paper's gains (declared by the tracking output and the ASMC since 0.10) where their hand rows were.
-  const char* paper_in_place[] = {"zeta-dot", "gain-k", "lambda", "gamma", "sigma", "product-nodes", "input-scale",
-                                  "tau-max"};
+  const char* paper_in_place[] = {"zeta-dot", "gain-k",        "lambda",      "gamma",
+                                  "sigma",    "product-nodes", "input-scale", "tau-max"};
   const long zeta = index("zeta-dot");
   REQUIRE(zeta >= 0);
   for (std::size_t k = 0; k < std::size(paper_in_place); ++k)
@@ -204,7 +204,8 @@ void check_component_rows(Get member) {
 }
 }  // namespace
 
-TEST_CASE("component rows: the path, the bearing friction, the pose-rate estimator and the floor declare their options") {
+TEST_CASE(
+    "component rows: the path, the bearing friction, the pose-rate estimator and the floor declare their options") {
   check_component_rows<TrajectoryParams<double>>([](Scenario& s) -> TrajectoryParams<double>& { return s.traj; });
   check_component_rows<MotorLimits<double>>([](Scenario& s) -> MotorLimits<double>& { return s.motor; });
   check_component_rows<tools::SensorNoise>([](Scenario& s) -> tools::SensorNoise& { return s.sensors; });

@@ -14,7 +14,8 @@
 namespace wmr {
 namespace tools {
 
-/// A range's bound as --help writes it: shortest round trip, a power of ten from 1000 up as "1e3", "1e6" ("-1e4"), down from 0.001 as "1e-3".
+/// A range's bound as --help writes it: shortest round trip, a power of ten from 1000 up as "1e3", "1e6" ("-1e4"), down
+/// from 0.001 as "1e-3".
 inline std::string bound_text(double x) {
   if (x < 0) return "-" + bound_text(-x);
   double p = 1000;

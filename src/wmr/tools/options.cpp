@@ -121,8 +121,17 @@ Option law_gain_row(const char* name) {
   }
   const std::size_t slot = static_cast<std::size_t>(found);
   const tools::LawGain& g = tools::law_gains()[slot];
-  Option o{g.spec.name, g.spec.metavar, g.help.c_str(), Kind::Real, g.size, {}, {g.spec.lo, g.spec.hi, g.spec.lo_open, false, g.spec.inf_means != nullptr},
-           {},          true,           kSet[slot],     kGet[slot]};
+  Option o{g.spec.name,
+           g.spec.metavar,
+           g.help.c_str(),
+           Kind::Real,
+           g.size,
+           {},
+           {g.spec.lo, g.spec.hi, g.spec.lo_open, false, g.spec.inf_means != nullptr},
+           {},
+           true,
+           kSet[slot],
+           kGet[slot]};
   o.tune = {g.spec.typical_lo, g.spec.typical_hi, g.spec.typical_log};
   return o;
 }

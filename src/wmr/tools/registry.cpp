@@ -102,14 +102,16 @@ struct has_gains<Config, std::void_t<decltype(Config::visit_gains(std::declval<C
 template <class Config>
 void own_gains(const Scenario& s, Config& c) {
   if constexpr (has_gains<Config>::value)
-    Config::visit_gains(c, [&s](auto& field, const FieldSpec& spec) { assign_declared(field, spec, gain_values(s, spec.name)); });
+    Config::visit_gains(
+        c, [&s](auto& field, const FieldSpec& spec) { assign_declared(field, spec, gain_values(s, spec.name)); });
 }
 
 /// A declared field with its default, each component (at most LawGains::kWidth).
 template <class Field>
 DeclaredGain declared_gain(const FieldSpec& spec, const Field& field) {
   DeclaredGain d{spec, field_value(field), spec.arity, {}};
-  if (d.size > LawGains::kWidth || (d.size != 1 && d.size != field_size(field))) {  // a programming error every test meets
+  if (d.size > LawGains::kWidth ||
+      (d.size != 1 && d.size != field_size(field))) {  // a programming error every test meets
     std::fprintf(stderr, "wmr: the gain %s takes %d numbers: not 1 or its field's, or more than LawGains::kWidth\n",
                  spec.name, d.size);
     std::abort();
@@ -172,8 +174,6 @@ struct AsmcMaker {
   }
 };
 
-
-
 /// A controller whose config takes what baseline_config() gives and its
 /// declared gains (own_gains, K among them where it has one): fl, smc,
 /// backstepping, pure-pursuit, and a new simple law.
@@ -220,8 +220,8 @@ template <class Maker>
 ControllerEntry entry(const char* name, const char* help, ControllerTraits t) {
   std::vector<DeclaredGain> d = Maker::declared();
   for (const DeclaredGain& g : d)
-    if (std::find_if(t.gains.begin(), t.gains.end(), [&g](const char* n) { return std::string_view(n) == g.spec.name; }) ==
-        t.gains.end())
+    if (std::find_if(t.gains.begin(), t.gains.end(),
+                     [&g](const char* n) { return std::string_view(n) == g.spec.name; }) == t.gains.end())
       t.gains.push_back(g.spec.name);
   return {name, help, t, &run_with<Maker, double>, t.float_capable ? &run_with<Maker, float> : nullptr, std::move(d)};
 }

@@ -28,14 +28,31 @@ struct SensorNoise {
                                   "Gaussian noise of the measured pose rate (with --pose-rate measured): standard "
                                   "deviation on x_M', y_M' (m/s) and on theta' (rad/s)",
                                   0, 100, false, 0, 0, false, nullptr, 2});
-    FieldSpec counts{"encoder-counts", "N", "N", "",
+    FieldSpec counts{"encoder-counts",
+                     "N",
+                     "N",
+                     "",
                      "encoder counts per wheel turn: the wheel rates become count differences per control period",
-                     0, 1e6, false, 0, 0, false, "exact rates at 0"};
+                     0,
+                     1e6,
+                     false,
+                     0,
+                     0,
+                     false,
+                     "exact rates at 0"};
     counts.integer = true;
     visit(c.encoder_counts, counts);
-    FieldSpec delay{"delay", "N", "N", "",
-                    "measurement delay: the controller sees the sensors of N control periods ago", 0,
-                    static_cast<double>(kMaxDelay), false, 0, 0, false};
+    FieldSpec delay{"delay",
+                    "N",
+                    "N",
+                    "",
+                    "measurement delay: the controller sees the sensors of N control periods ago",
+                    0,
+                    static_cast<double>(kMaxDelay),
+                    false,
+                    0,
+                    0,
+                    false};
     delay.integer = true;
     visit(c.delay, delay);
   }

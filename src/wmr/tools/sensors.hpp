@@ -35,7 +35,6 @@
 namespace wmr {
 namespace tools {
 
-
 /// Streams of counter_stream (random.hpp).
 inline constexpr std::uint64_t kPoseNoiseStream = 1, kRateNoiseStream = 2;
 
