@@ -5,8 +5,6 @@
 #pragma once
 
 #include <charconv>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "wmr/field.hpp"
@@ -21,11 +19,10 @@ inline std::string bound_text(double x) {
   double p = 1000;
   for (int k = 3; k <= 22; ++k, p *= 10)
     if (x == p) return "1e" + std::to_string(k);
-  for (int k = 3; k <= 22; ++k) {  // 1e-3 .. 1e-22: the double nearest, as the literal gives it
-    char lit[8];
-    std::snprintf(lit, sizeof lit, "1e-%d", k);
-    if (x == std::strtod(lit, nullptr)) return lit;
-  }
+  // 1e-3 .. 1e-9: each the double nearest its literal (what the declaration wrote).
+  static constexpr double kSmall[] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9};
+  for (int k = 0; k < 7; ++k)
+    if (x == kSmall[k]) return "1e-" + std::to_string(k + 3);
   char b[32];
   const std::to_chars_result r = std::to_chars(b, b + sizeof b, x);
   return std::string(b, r.ptr);
